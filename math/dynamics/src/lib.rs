@@ -1,1 +1,41 @@
-//! placeholder
+//! Plain-Rust dynamics of an n-link planar flexible-joint robot (the "math layer"
+//! of the flexible-joint FMU; no FFI here).
+//!
+//! The model, in the paper's notation, is
+//!
+//! ```text
+//! M(q) q'' + V(q,q') q' + G(q) + F(q') + K q + tau_L = K qf      (link side)
+//! J qf'' + B qf' + K (qf - q) + tau_E = u                         (motor side)
+//! ```
+//!
+//! for a serial planar chain in a vertical plane, gravity along `-y`, relative
+//! joint angles, `q = 0` being the arm hanging straight down.  For `n = 1` it
+//! reduces exactly to the paper's single-link model
+//! `(I + m lc^2) q'' + m g lc sin q + Fv q' + K q = K qf`,
+//! `J qf'' + B qf' + K (qf - q) = u`.
+//!
+//! * [`derivatives`] is the hot path: the articulated-body algorithm (O(n), planar
+//!   3-DOF spatial algebra) for the link side plus the diagonal motor side; it
+//!   never allocates once a [`Workspace`] exists.
+//! * [`mass_matrix`] (composite-rigid-body algorithm), [`rnea`] / [`bias_forces`]
+//!   (recursive Newton-Euler), [`coriolis_matrix`] (Christoffel symbols),
+//!   [`gravity_vector`] and [`friction`] give the terms of the equation
+//!   separately, as an independent cross-check and for controllers.
+//! * [`energy`] gives the stored energy, [`Rk4`] a fixed-step integrator.
+//!
+//! State layout: `x = [q(1..n), q'(1..n), qf(1..n), qf'(1..n)]`, length `4n`.
+
+mod aba;
+mod energy;
+mod integrate;
+mod params;
+mod rigid;
+mod scalar;
+
+pub use aba::{derivatives, Inputs, Workspace};
+pub use energy::{energy, Energy};
+pub use integrate::Rk4;
+pub use params::{Link, ParamError, Robot, DEFAULT_COULOMB_VELOCITY};
+pub use rigid::{
+    bias_forces, coriolis_matrix, friction, gravity_vector, mass_matrix, mass_matrix_partials, rnea,
+};

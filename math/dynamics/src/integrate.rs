@@ -1,0 +1,76 @@
+//! Fixed-step classical Runge-Kutta integration of the model.
+
+use crate::aba::{derivatives, Inputs, Workspace};
+use crate::params::Robot;
+
+/// Classical 4th-order Runge-Kutta integrator with preallocated stage buffers;
+/// inputs are held constant over a step (zero-order hold, as in an FMU
+/// communication step). [`Rk4::step`] does not allocate.
+#[derive(Debug, Clone)]
+pub struct Rk4 {
+    k1: Vec<f64>,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    k4: Vec<f64>,
+    tmp: Vec<f64>,
+}
+
+impl Rk4 {
+    /// Integrator for `n_states` states (`4n` for an n-link robot).
+    pub fn new(n_states: usize) -> Self {
+        Rk4 {
+            k1: vec![0.0; n_states],
+            k2: vec![0.0; n_states],
+            k3: vec![0.0; n_states],
+            k4: vec![0.0; n_states],
+            tmp: vec![0.0; n_states],
+        }
+    }
+
+    /// One RK4 step of size `h`: `x <- x + h/6 (k1 + 2 k2 + 2 k3 + k4)`, in place.
+    ///
+    /// # Panics
+    /// If `x.len()` differs from `n_states` or the dimensions do not match `robot`.
+    pub fn step(&mut self, robot: &Robot, ws: &mut Workspace, x: &mut [f64], inp: &Inputs, h: f64) {
+        let m = self.tmp.len();
+        assert_eq!(x.len(), m, "Rk4::step: state length mismatch");
+        let Rk4 {
+            k1,
+            k2,
+            k3,
+            k4,
+            tmp,
+        } = self;
+        let (k1, k2, k3, k4, tmp) = (
+            &mut k1[..m],
+            &mut k2[..m],
+            &mut k3[..m],
+            &mut k4[..m],
+            &mut tmp[..m],
+        );
+        let hh = 0.5 * h;
+        derivatives(robot, ws, x, inp, k1);
+        for ((t, &xi), &k) in tmp.iter_mut().zip(x.iter()).zip(k1.iter()) {
+            *t = xi + hh * k;
+        }
+        derivatives(robot, ws, tmp, inp, k2);
+        for ((t, &xi), &k) in tmp.iter_mut().zip(x.iter()).zip(k2.iter()) {
+            *t = xi + hh * k;
+        }
+        derivatives(robot, ws, tmp, inp, k3);
+        for ((t, &xi), &k) in tmp.iter_mut().zip(x.iter()).zip(k3.iter()) {
+            *t = xi + h * k;
+        }
+        derivatives(robot, ws, tmp, inp, k4);
+        let h6 = h / 6.0;
+        for ((((xi, &a), &b), &c), &d) in x
+            .iter_mut()
+            .zip(k1.iter())
+            .zip(k2.iter())
+            .zip(k3.iter())
+            .zip(k4.iter())
+        {
+            *xi += h6 * (a + 2.0 * (b + c) + d);
+        }
+    }
+}

@@ -1,0 +1,178 @@
+//! Robot parameters, presets and validation.
+
+use std::fmt;
+
+/// Default smoothing velocity `v_eps` (rad/s) of the Coulomb friction
+/// `Fc tanh(q'/v_eps)`.
+pub const DEFAULT_COULOMB_VELOCITY: f64 = 1e-3;
+
+/// Parameters of one link i of the chain together with its flexible joint and motor
+/// (joint i drives link i).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Link {
+    /// Link mass `m` (kg).
+    pub m: f64,
+    /// Link length `l` (m), from joint i to joint i+1.
+    pub l: f64,
+    /// Distance `lc` (m) from joint i to the link centre of mass, along the link.
+    pub lc: f64,
+    /// Link inertia `I` (kg m^2) about its centre of mass.
+    pub inertia: f64,
+    /// Joint stiffness `K` (N m/rad) of the elastic transmission.
+    pub k: f64,
+    /// Motor (rotor) inertia `J` (kg m^2), reflected to the link side.
+    pub j: f64,
+    /// Motor viscous damping `B` (N m s/rad).
+    pub b: f64,
+    /// Link viscous friction `Fv` (N m s/rad).
+    pub fv: f64,
+    /// Link Coulomb friction level `Fc` (N m), smoothed by `tanh(q'/v_eps)`.
+    pub fc: f64,
+}
+
+/// An n-link planar flexible-joint robot: the links from the base outwards plus
+/// the global parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Robot {
+    /// Links 1..n, base first.
+    pub links: Vec<Link>,
+    /// Gravitational acceleration `g` (m/s^2) along `-y`; may be 0 or negative.
+    pub g: f64,
+    /// Smoothing velocity `v_eps` (rad/s) of the Coulomb friction, `> 0`.
+    pub coulomb_velocity: f64,
+}
+
+/// A parameter that failed [`Robot::validate`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParamError {
+    /// The offending variable in FMI structured naming, 1-based: `"m[2]"`, `"lc[1]"`, `"g"`.
+    pub variable: String,
+    /// Human-readable reason.
+    pub reason: String,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "invalid parameter {}: {}", self.variable, self.reason)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+impl Robot {
+    /// Robot with the given links, gravity `g` and the default Coulomb smoothing
+    /// velocity [`DEFAULT_COULOMB_VELOCITY`].
+    pub fn new(links: Vec<Link>, g: f64) -> Robot {
+        Robot {
+            links,
+            g,
+            coulomb_velocity: DEFAULT_COULOMB_VELOCITY,
+        }
+    }
+
+    /// Number of links (= joints = motors) n.
+    pub fn n(&self) -> usize {
+        self.links.len()
+    }
+
+    /// Number of states, `4n`.
+    pub fn n_states(&self) -> usize {
+        4 * self.links.len()
+    }
+
+    /// The paper's single-link flexible-joint arm:
+    /// m = 1, l = lc = 0.1, I = 0.09, K = 100, J = 1, B = 1, Fv = 1, Fc = 0, g = 9.8.
+    pub fn paper_single_link() -> Robot {
+        Robot::new(
+            vec![Link {
+                m: 1.0,
+                l: 0.1,
+                lc: 0.1,
+                inertia: 0.09,
+                k: 100.0,
+                j: 1.0,
+                b: 1.0,
+                fv: 1.0,
+                fc: 0.0,
+            }],
+            9.8,
+        )
+    }
+
+    /// A two-link arm: m = (2, 0.85), l = (0.35, 0.31), lc = l/2, I = m l^2/12
+    /// (uniform rods), K = 100, J = 1, B = 1, Fv = 1, Fc = 0, g = 9.8.
+    pub fn two_link_preset() -> Robot {
+        let rod = |m: f64, l: f64| Link {
+            m,
+            l,
+            lc: l / 2.0,
+            inertia: m * l * l / 12.0,
+            k: 100.0,
+            j: 1.0,
+            b: 1.0,
+            fv: 1.0,
+            fc: 0.0,
+        };
+        Robot::new(vec![rod(2.0, 0.35), rod(0.85, 0.31)], 9.8)
+    }
+
+    /// Checks every parameter; the error names the variable in FMI structured
+    /// naming, 1-based: `"m[2]"`, `"lc[1]"`, `"g"`, ...
+    ///
+    /// Rules: m, I, K, J > 0 and finite; l > 0 finite; 0 <= lc <= l;
+    /// B, Fv, Fc >= 0 finite; g finite; coulomb_velocity > 0 finite; n >= 1.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        fn err(variable: String, reason: &str, value: f64) -> Result<(), ParamError> {
+            Err(ParamError {
+                variable,
+                reason: format!("{reason} (got {value})"),
+            })
+        }
+        fn positive(name: &str, i: usize, v: f64) -> Result<(), ParamError> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                err(format!("{name}[{i}]"), "must be finite and > 0", v)
+            }
+        }
+        fn nonneg(name: &str, i: usize, v: f64) -> Result<(), ParamError> {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                err(format!("{name}[{i}]"), "must be finite and >= 0", v)
+            }
+        }
+        if self.links.is_empty() {
+            return Err(ParamError {
+                variable: "n".to_string(),
+                reason: "the robot must have at least one link".to_string(),
+            });
+        }
+        for (idx, link) in self.links.iter().enumerate() {
+            let i = idx + 1;
+            positive("m", i, link.m)?;
+            positive("l", i, link.l)?;
+            if !(link.lc.is_finite() && link.lc >= 0.0 && link.lc <= link.l) {
+                return err(
+                    format!("lc[{i}]"),
+                    &format!("must satisfy 0 <= lc <= l[{i}] = {}", link.l),
+                    link.lc,
+                );
+            }
+            positive("I", i, link.inertia)?;
+            positive("K", i, link.k)?;
+            positive("J", i, link.j)?;
+            nonneg("B", i, link.b)?;
+            nonneg("Fv", i, link.fv)?;
+            nonneg("Fc", i, link.fc)?;
+        }
+        if !self.g.is_finite() {
+            return err("g".to_string(), "must be finite", self.g);
+        }
+        let v = self.coulomb_velocity;
+        if !(v.is_finite() && v > 0.0) {
+            return err("coulomb_velocity".to_string(), "must be finite and > 0", v);
+        }
+        Ok(())
+    }
+}
