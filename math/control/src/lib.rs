@@ -1,1 +1,177 @@
-//! placeholder
+//! Robust dynamic surface control of flexible-joint robots with recurrent
+//! neural networks (RNN-DSC), plus a singular-perturbation composite baseline.
+//!
+//! Both controllers share the co-simulation timing contract used by the FMU:
+//! at a communication point `t_k` the master passes the measured state and the
+//! reference in [`ControllerInputs`]; `output` computes `u_k` from the current
+//! internal state and these inputs (direct feedthrough, no delay) without
+//! changing the persistent state; `advance(h)` then integrates the internal
+//! states from `t_k` to `t_k + h` with the inputs held at their `t_k` values.
+
+// Index loops over several per-joint arrays read more clearly than zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
+mod composite;
+mod dsc;
+mod filter;
+mod hinf;
+mod reference;
+mod rng;
+mod rnn;
+
+pub use composite::{CompositeController, CompositeParams, SlowLaw};
+pub use dsc::{DscSignals, FilterInit, HOracle, RnnDsc, RnnDscParams};
+pub use filter::FirstOrderFilter;
+pub use hinf::HInfinityTerm;
+pub use reference::SineReference;
+pub use rng::SplitMix64;
+pub use rnn::{InitScales, RecurrentNet};
+
+use std::fmt;
+
+/// Measured plant state and reference at one communication point, `n` joints each.
+#[derive(Debug, Clone, Copy)]
+pub struct ControllerInputs<'a> {
+    /// Time of the communication point (s).
+    pub t: f64,
+    /// Link positions q (rad).
+    pub q: &'a [f64],
+    /// Link velocities q' (rad/s).
+    pub dq: &'a [f64],
+    /// Motor (actuator) positions q_f (rad).
+    pub qf: &'a [f64],
+    /// Motor velocities q_f' (rad/s).
+    pub dqf: &'a [f64],
+    /// Desired link position q_d (rad).
+    pub q_d: &'a [f64],
+    /// Desired link velocity q_d' (rad/s).
+    pub dq_d: &'a [f64],
+    /// Desired link acceleration q_d'' (rad/s^2).
+    pub ddq_d: &'a [f64],
+}
+
+/// Invalid parameter; `variable` is the FMU parameter name (e.g. `"tau2"`, `"K_nom[1]"`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamError {
+    /// FMU parameter name.
+    pub variable: String,
+    /// Human-readable reason.
+    pub reason: String,
+}
+
+impl ParamError {
+    pub(crate) fn new(variable: impl Into<String>, reason: impl Into<String>) -> Self {
+        Self {
+            variable: variable.into(),
+            reason: reason.into(),
+        }
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "invalid parameter {}: {}", self.variable, self.reason)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// A non-finite (NaN or infinite) value was detected; the controller state is
+/// left as it was before the failing call.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NonFinite {
+    /// Which quantity became non-finite (e.g. `"u"`, `"theta1"`, `"input q"`).
+    pub quantity: &'static str,
+    /// Index inside that quantity.
+    pub index: usize,
+    /// Time of the communication point at which it was detected.
+    pub t: f64,
+}
+
+impl fmt::Display for NonFinite {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "non-finite value in {}[{}] at t = {}",
+            self.quantity, self.index, self.t
+        )
+    }
+}
+
+impl std::error::Error for NonFinite {}
+
+/// Returns the first non-finite entry of `x` as an error.
+pub(crate) fn check_finite(x: &[f64], quantity: &'static str, t: f64) -> Result<(), NonFinite> {
+    match x.iter().position(|v| !v.is_finite()) {
+        Some(index) => Err(NonFinite { quantity, index, t }),
+        None => Ok(()),
+    }
+}
+
+/// Validates a finite, strictly positive scalar parameter.
+pub(crate) fn positive(name: &str, v: f64) -> Result<(), ParamError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(ParamError::new(
+            name,
+            format!("must be finite and > 0, got {v}"),
+        ))
+    }
+}
+
+/// Validates a finite, non-negative scalar parameter.
+pub(crate) fn non_negative(name: &str, v: f64) -> Result<(), ParamError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(ParamError::new(
+            name,
+            format!("must be finite and >= 0, got {v}"),
+        ))
+    }
+}
+
+/// Validates a per-joint vector: length `n`, each entry checked by `f`.
+pub(crate) fn per_joint(
+    name: &str,
+    v: &[f64],
+    n: usize,
+    f: fn(&str, f64) -> Result<(), ParamError>,
+) -> Result<(), ParamError> {
+    if v.len() != n {
+        return Err(ParamError::new(
+            name,
+            format!("needs {n} entries (one per joint), got {}", v.len()),
+        ));
+    }
+    for (i, &x) in v.iter().enumerate() {
+        f(&format!("{name}[{i}]"), x)?;
+    }
+    Ok(())
+}
+
+/// Checks that every slice of the inputs has length `n` and finite entries.
+pub(crate) fn check_inputs(inp: &ControllerInputs, n: usize) -> Result<(), NonFinite> {
+    let fields: [(&[f64], &'static str); 7] = [
+        (inp.q, "input q"),
+        (inp.dq, "input dq"),
+        (inp.qf, "input qf"),
+        (inp.dqf, "input dqf"),
+        (inp.q_d, "input q_d"),
+        (inp.dq_d, "input dq_d"),
+        (inp.ddq_d, "input ddq_d"),
+    ];
+    for (x, name) in fields {
+        assert_eq!(x.len(), n, "{name} must have one entry per joint");
+        check_finite(x, name, inp.t)?;
+    }
+    if !inp.t.is_finite() {
+        return Err(NonFinite {
+            quantity: "input t",
+            index: 0,
+            t: inp.t,
+        });
+    }
+    Ok(())
+}

@@ -1,0 +1,970 @@
+//! RNN-based dynamic surface controller (section 4, eqs. 22-39).
+
+use crate::filter::FirstOrderFilter;
+use crate::hinf::HInfinityTerm;
+use crate::rng::SplitMix64;
+use crate::rnn::{InitScales, RecurrentNet};
+use crate::{
+    check_finite, check_inputs, non_negative, positive, ControllerInputs, NonFinite, ParamError,
+};
+
+/// Initial condition of the three DSC filters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FilterInit {
+    /// The paper's `x_id(0) = x_bar_i(0)` (eqs. 24, 28, 31).
+    Paper,
+    /// `x_id(0) = x_i(0)` (measured state), i.e. `s2 = s3 = s4 = 0` at the start.
+    Measured,
+}
+
+impl FilterInit {
+    /// FMU integer code: 1 = paper, 2 = measured.
+    pub fn code(self) -> i32 {
+        match self {
+            FilterInit::Paper => 1,
+            FilterInit::Measured => 2,
+        }
+    }
+
+    /// Inverse of [`FilterInit::code`].
+    pub fn from_code(c: i32) -> Result<Self, ParamError> {
+        match c {
+            1 => Ok(FilterInit::Paper),
+            2 => Ok(FilterInit::Measured),
+            _ => Err(ParamError::new(
+                "filter_init",
+                format!("must be 1 (paper) or 2 (measured), got {c}"),
+            )),
+        }
+    }
+}
+
+/// Parameters of [`RnnDsc`]. FMU variable names are given in brackets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RnnDscParams {
+    /// Number of joints n [`n`].
+    pub n: usize,
+    /// Nominal joint stiffness per joint for the state map `x3 = K_nom q_f`, `x4 = K_nom q_f'` [`K_nom[i]`].
+    pub k_nom: Vec<f64>,
+    /// H-infinity attenuation level gamma; gain `c = 1/2 + 1/(2 gamma^2)` [`gamma`].
+    pub gamma: f64,
+    /// Filter time constant of step 1, eq. (24) [`tau2`].
+    pub tau2: f64,
+    /// Filter time constant of step 2, eq. (28) [`tau3`].
+    pub tau3: f64,
+    /// Filter time constant of step 3, eq. (31) [`tau4`].
+    pub tau4: f64,
+    /// Hidden neurons per network n2 [`hidden`].
+    pub hidden: usize,
+    /// Adaptation gain Gamma1 of network 1, eq. (37) [`Gamma1`].
+    pub gamma1: f64,
+    /// Adaptation gain Gamma2 of network 2, eq. (38) [`Gamma2`].
+    pub gamma2: f64,
+    /// Multiplier of Gamma_i on the output weights omega [`gain_omega`] (1 = as printed).
+    pub gain_omega: f64,
+    /// Multiplier of Gamma_i on the input-to-hidden weights vartheta [`gain_vartheta`] (1 = as printed).
+    pub gain_vartheta: f64,
+    /// Multiplier of Gamma_i on the self-feedback weights alpha [`gain_alpha`] (1 = as printed).
+    pub gain_alpha: f64,
+    /// Projection bound `|alpha_j| <= alpha_max` after each step; `f64::INFINITY` = none [`alpha_max`].
+    pub alpha_max: f64,
+    /// Half-widths of the uniform initial weights [`init_omega`, `init_vartheta`, `init_alpha`].
+    pub init: InitScales,
+    /// Seed of the weight initialisation (SplitMix64) [`seed`].
+    pub seed: u64,
+    /// Initial condition of the DSC filters [`filter_init`].
+    pub filter_init: FilterInit,
+}
+
+impl Default for RnnDscParams {
+    /// The project's recommended single-link configuration (see STUDY.md).
+    fn default() -> Self {
+        Self {
+            n: 1,
+            k_nom: vec![100.0],
+            gamma: 0.2,
+            tau2: 1e-3,
+            tau3: 1e-3,
+            tau4: 1e-3,
+            hidden: 10,
+            gamma1: 1000.0,
+            gamma2: 1000.0,
+            gain_omega: 1.0,
+            gain_vartheta: 0.01,
+            gain_alpha: 0.01,
+            alpha_max: 1.0,
+            init: InitScales::uniform(1.0),
+            seed: 0,
+            filter_init: FilterInit::Paper,
+        }
+    }
+}
+
+impl RnnDscParams {
+    /// The paper's printed configuration (section 5): tau = 0.05, Gamma1 = Gamma2 = 1000,
+    /// 10 hidden neurons, all weights random in [-1, 1], no per-layer gains, no projection.
+    pub fn paper(gamma: f64, seed: u64) -> Self {
+        Self {
+            n: 1,
+            k_nom: vec![100.0],
+            gamma,
+            tau2: 0.05,
+            tau3: 0.05,
+            tau4: 0.05,
+            hidden: 10,
+            gamma1: 1000.0,
+            gamma2: 1000.0,
+            gain_omega: 1.0,
+            gain_vartheta: 1.0,
+            gain_alpha: 1.0,
+            alpha_max: f64::INFINITY,
+            init: InitScales::uniform(1.0),
+            seed,
+            filter_init: FilterInit::Paper,
+        }
+    }
+
+    /// The defaults for `n` joints with the same nominal stiffness on each.
+    pub fn for_joints(n: usize, k_nom: f64) -> Self {
+        Self {
+            n,
+            k_nom: vec![k_nom; n],
+            ..Self::default()
+        }
+    }
+
+    /// Checks every parameter; the error names the FMU variable.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        if self.n == 0 {
+            return Err(ParamError::new("n", "must be >= 1"));
+        }
+        crate::per_joint("K_nom", &self.k_nom, self.n, positive)?;
+        positive("gamma", self.gamma)?;
+        positive("tau2", self.tau2)?;
+        positive("tau3", self.tau3)?;
+        positive("tau4", self.tau4)?;
+        if self.hidden == 0 {
+            return Err(ParamError::new("hidden", "must be >= 1"));
+        }
+        non_negative("Gamma1", self.gamma1)?;
+        non_negative("Gamma2", self.gamma2)?;
+        non_negative("gain_omega", self.gain_omega)?;
+        non_negative("gain_vartheta", self.gain_vartheta)?;
+        non_negative("gain_alpha", self.gain_alpha)?;
+        if self.alpha_max.is_nan() || self.alpha_max <= 0.0 {
+            return Err(ParamError::new(
+                "alpha_max",
+                format!("must be > 0 (or +inf), got {}", self.alpha_max),
+            ));
+        }
+        non_negative("init_omega", self.init.omega)?;
+        non_negative("init_vartheta", self.init.vartheta)?;
+        non_negative("init_alpha", self.init.alpha)?;
+        Ok(())
+    }
+}
+
+/// Intermediate DSC signals of the last `output` call (each an n-vector).
+#[derive(Debug, Clone)]
+pub struct DscSignals {
+    /// Error surfaces s1..s4.
+    pub s: [Vec<f64>; 4],
+    /// Robust terms v1..v4 (eq. 39).
+    pub v: [Vec<f64>; 4],
+    /// Virtual controls x2bar, x3bar, x4bar (eqs. 23, 27, 30).
+    pub x_bar: [Vec<f64>; 3],
+    /// Filter outputs x2d, x3d, x4d used at this point (after initialisation).
+    pub x_d: [Vec<f64>; 3],
+    /// Filter derivatives x2d', x3d', x4d'.
+    pub x_d_dot: [Vec<f64>; 3],
+    /// Network outputs H1hat, H2hat.
+    pub h_hat: [Vec<f64>; 2],
+}
+
+impl DscSignals {
+    fn new(n: usize) -> Self {
+        let z = || vec![0.0; n];
+        Self {
+            s: [z(), z(), z(), z()],
+            v: [z(), z(), z(), z()],
+            x_bar: [z(), z(), z()],
+            x_d: [z(), z(), z()],
+            x_d_dot: [z(), z(), z()],
+            h_hat: [z(), z()],
+        }
+    }
+}
+
+/// Replaces the two networks by known functions (for studies with an exact model).
+///
+/// `h1` is called after `s2` and `x2d'` are known, `h2` after `x4d'`.
+pub trait HOracle {
+    /// `H1(chi1)` of eq. (25).
+    fn h1(&mut self, inp: &ControllerInputs, sig: &DscSignals, out: &mut [f64]);
+    /// `H2(chi2)` of eq. (32).
+    fn h2(&mut self, inp: &ControllerInputs, sig: &DscSignals, out: &mut [f64]);
+}
+
+const RNN_DSC_STATE_TAG: f64 = 2_024_001.0;
+
+/// The RNN-based robust dynamic surface controller.
+///
+/// State map `x1 = q, x2 = q', x3 = K_nom q_f, x4 = K_nom q_f'`. Per joint vector:
+/// ```text
+/// s1 = x1 - q_d,  x2bar = v1 + q_d',         tau2 x2d' + x2d = x2bar
+/// s2 = x2 - x2d,  x3bar = v2 - H1hat(chi1),  tau3 x3d' + x3d = x3bar
+/// s3 = x3 - x3d,  x4bar = v3 + x3d',         tau4 x4d' + x4d = x4bar
+/// s4 = x4 - x4d,  u     = v4 - H2hat(chi2)
+/// ```
+/// with `v` from [`HInfinityTerm`], `chi1 = [q; q'; q_d]`, `chi2 = [q; q'; q_f; q_f'; q_d]`
+/// (joint vectors stacked), and the adaptive laws `theta1' = Gamma1 (dH1/dtheta1)^T s2`,
+/// `theta2' = Gamma2 (dH2/dtheta2)^T s4` (eqs. 37-38).
+///
+/// `advance(h)` integrates from the values computed by the last `output`: the
+/// filters exactly (zero-order hold), the weights by one forward-Euler step
+/// (then the alpha projection), and the networks' hidden states by one
+/// recurrent iteration (`O2(N-1) <- O2(N)`, so one iteration per communication step).
+#[derive(Debug, Clone)]
+pub struct RnnDsc {
+    p: RnnDscParams,
+    hinf: HInfinityTerm,
+    f2: FirstOrderFilter,
+    f3: FirstOrderFilter,
+    f4: FirstOrderFilter,
+    net1: RecurrentNet,
+    net2: RecurrentNet,
+    /// Per-parameter adaptation gains (Gamma_i times the block multiplier).
+    rate1: Vec<f64>,
+    rate2: Vec<f64>,
+    initialized: bool,
+    /// Held inputs: t then q, dq, qf, dqf, q_d, dq_d, ddq_d (n each).
+    t_in: f64,
+    inputs: Vec<f64>,
+    // --- cache of the last output() ---
+    cache_valid: bool,
+    cache_oracle: bool,
+    sig: DscSignals,
+    chi1: Vec<f64>,
+    chi2: Vec<f64>,
+    u: Vec<f64>,
+    // --- scratch for advance() ---
+    g1: Vec<f64>,
+    g2: Vec<f64>,
+    new_xd: [Vec<f64>; 3],
+}
+
+impl RnnDsc {
+    /// Validates `params` and builds the controller in its initial state.
+    pub fn new(params: RnnDscParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        let n = params.n;
+        let net1 = RecurrentNet::new(3 * n, params.hidden, n);
+        let net2 = RecurrentNet::new(5 * n, params.hidden, n);
+        let rates = |net: &RecurrentNet, g: f64| {
+            let mut r = vec![0.0; net.n_params()];
+            r[net.omega_range()].fill(g * params.gain_omega);
+            r[net.vartheta_range()].fill(g * params.gain_vartheta);
+            r[net.alpha_range()].fill(g * params.gain_alpha);
+            r
+        };
+        let rate1 = rates(&net1, params.gamma1);
+        let rate2 = rates(&net2, params.gamma2);
+        let (p1, p2) = (net1.n_params(), net2.n_params());
+        let mut c = Self {
+            hinf: HInfinityTerm::new(params.gamma),
+            f2: FirstOrderFilter::new(n, params.tau2),
+            f3: FirstOrderFilter::new(n, params.tau3),
+            f4: FirstOrderFilter::new(n, params.tau4),
+            net1,
+            net2,
+            rate1,
+            rate2,
+            initialized: false,
+            t_in: 0.0,
+            inputs: vec![0.0; 7 * n],
+            cache_valid: false,
+            cache_oracle: false,
+            sig: DscSignals::new(n),
+            chi1: vec![0.0; 3 * n],
+            chi2: vec![0.0; 5 * n],
+            u: vec![0.0; n],
+            g1: vec![0.0; p1],
+            g2: vec![0.0; p2],
+            new_xd: [vec![0.0; n], vec![0.0; n], vec![0.0; n]],
+            p: params,
+        };
+        c.reset();
+        Ok(c)
+    }
+
+    /// Parameters.
+    pub fn params(&self) -> &RnnDscParams {
+        &self.p
+    }
+
+    /// Number of joints.
+    pub fn n(&self) -> usize {
+        self.p.n
+    }
+
+    /// Network 1 (approximates H1).
+    pub fn net1(&self) -> &RecurrentNet {
+        &self.net1
+    }
+
+    /// Network 2 (approximates H2).
+    pub fn net2(&self) -> &RecurrentNet {
+        &self.net2
+    }
+
+    /// Signals of the last `output` call.
+    pub fn signals(&self) -> &DscSignals {
+        &self.sig
+    }
+
+    /// Back to the initial state: weights redrawn from `seed`, filters uninitialised, inputs zero.
+    pub fn reset(&mut self) {
+        let mut rng = SplitMix64::new(self.p.seed);
+        self.net1.init_random(&mut rng, self.p.init);
+        self.net2.init_random(&mut rng, self.p.init);
+        self.project();
+        self.f2.state_mut().fill(0.0);
+        self.f3.state_mut().fill(0.0);
+        self.f4.state_mut().fill(0.0);
+        self.initialized = false;
+        self.t_in = 0.0;
+        self.inputs.fill(0.0);
+        self.cache_valid = false;
+    }
+
+    fn project(&mut self) {
+        let a = self.p.alpha_max;
+        if a.is_finite() {
+            for net in [&mut self.net1, &mut self.net2] {
+                let r = net.alpha_range();
+                for x in &mut net.theta_mut()[r] {
+                    *x = x.clamp(-a, a);
+                }
+            }
+        }
+    }
+
+    /// Computes `u` at the current communication point (direct feedthrough).
+    ///
+    /// The inputs are stored (held for `advance`); the persistent state is not changed,
+    /// so calling `output` again with other inputs before `advance` is allowed.
+    pub fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        self.output_impl(inp, None, u)
+    }
+
+    /// Like [`RnnDsc::output`] but with `H1`, `H2` supplied by `oracle` instead of the
+    /// networks; the following `advance` then does not adapt the weights.
+    pub fn output_with_oracle(
+        &mut self,
+        inp: &ControllerInputs,
+        oracle: &mut dyn HOracle,
+        u: &mut [f64],
+    ) -> Result<(), NonFinite> {
+        self.output_impl(inp, Some(oracle), u)
+    }
+
+    fn output_impl(
+        &mut self,
+        inp: &ControllerInputs,
+        oracle: Option<&mut dyn HOracle>,
+        u: &mut [f64],
+    ) -> Result<(), NonFinite> {
+        let n = self.p.n;
+        assert_eq!(u.len(), n, "u must have one entry per joint");
+        check_inputs(inp, n)?;
+        self.t_in = inp.t;
+        for (k, x) in [inp.q, inp.dq, inp.qf, inp.dqf, inp.q_d, inp.dq_d, inp.ddq_d]
+            .iter()
+            .enumerate()
+        {
+            self.inputs[k * n..(k + 1) * n].copy_from_slice(x);
+        }
+        self.compute(inp, oracle);
+        u.copy_from_slice(&self.u);
+        check_finite(u, "u", inp.t)
+    }
+
+    /// Evaluates the four DSC steps into the cache.
+    fn compute(&mut self, inp: &ControllerInputs, mut oracle: Option<&mut dyn HOracle>) {
+        let n = self.p.n;
+        let init = !self.initialized;
+        let paper_init = self.p.filter_init == FilterInit::Paper;
+        let sig = &mut self.sig;
+        let k = &self.p.k_nom;
+        let hinf = self.hinf;
+
+        // Step 1: s1, v1, x2bar, x2d.
+        for i in 0..n {
+            sig.s[0][i] = inp.q[i] - inp.q_d[i];
+        }
+        hinf.stage(&sig.s[0], None, &mut sig.v[0]);
+        for i in 0..n {
+            sig.x_bar[0][i] = sig.v[0][i] + inp.dq_d[i];
+            sig.x_d[0][i] = match (init, paper_init) {
+                (false, _) => self.f2.state()[i],
+                (true, true) => sig.x_bar[0][i],
+                (true, false) => inp.dq[i],
+            };
+        }
+        self.f2
+            .derivative_at(&sig.x_d[0], &sig.x_bar[0], &mut sig.x_d_dot[0]);
+
+        // Step 2: s2, v2, H1hat, x3bar, x3d.
+        for i in 0..n {
+            sig.s[1][i] = inp.dq[i] - sig.x_d[0][i];
+        }
+        {
+            let (a, b) = sig.s.split_at(1);
+            hinf.stage(&b[0], Some(&a[0]), &mut sig.v[1]);
+        }
+        for i in 0..n {
+            self.chi1[i] = inp.q[i];
+            self.chi1[n + i] = inp.dq[i];
+            self.chi1[2 * n + i] = inp.q_d[i];
+        }
+        match oracle.as_deref_mut() {
+            Some(o) => {
+                let mut h = std::mem::take(&mut sig.h_hat[0]);
+                o.h1(inp, sig, &mut h);
+                sig.h_hat[0] = h;
+            }
+            None => self.net1.forward(&self.chi1, &mut sig.h_hat[0]),
+        }
+        for i in 0..n {
+            sig.x_bar[1][i] = sig.v[1][i] - sig.h_hat[0][i];
+            sig.x_d[1][i] = match (init, paper_init) {
+                (false, _) => self.f3.state()[i],
+                (true, true) => sig.x_bar[1][i],
+                (true, false) => k[i] * inp.qf[i],
+            };
+        }
+        self.f3
+            .derivative_at(&sig.x_d[1], &sig.x_bar[1], &mut sig.x_d_dot[1]);
+
+        // Step 3: s3, v3, x4bar, x4d.
+        for i in 0..n {
+            sig.s[2][i] = k[i] * inp.qf[i] - sig.x_d[1][i];
+        }
+        {
+            let (a, b) = sig.s.split_at(2);
+            hinf.stage(&b[0], Some(&a[1]), &mut sig.v[2]);
+        }
+        for i in 0..n {
+            sig.x_bar[2][i] = sig.v[2][i] + sig.x_d_dot[1][i];
+            sig.x_d[2][i] = match (init, paper_init) {
+                (false, _) => self.f4.state()[i],
+                (true, true) => sig.x_bar[2][i],
+                (true, false) => k[i] * inp.dqf[i],
+            };
+        }
+        self.f4
+            .derivative_at(&sig.x_d[2], &sig.x_bar[2], &mut sig.x_d_dot[2]);
+
+        // Step 4: s4, v4, H2hat, u.
+        for i in 0..n {
+            sig.s[3][i] = k[i] * inp.dqf[i] - sig.x_d[2][i];
+        }
+        {
+            let (a, b) = sig.s.split_at(3);
+            hinf.stage(&b[0], Some(&a[2]), &mut sig.v[3]);
+        }
+        for i in 0..n {
+            self.chi2[i] = inp.q[i];
+            self.chi2[n + i] = inp.dq[i];
+            self.chi2[2 * n + i] = inp.qf[i];
+            self.chi2[3 * n + i] = inp.dqf[i];
+            self.chi2[4 * n + i] = inp.q_d[i];
+        }
+        let oracle_used = oracle.is_some();
+        match oracle {
+            Some(o) => {
+                let mut h = std::mem::take(&mut sig.h_hat[1]);
+                o.h2(inp, sig, &mut h);
+                sig.h_hat[1] = h;
+            }
+            None => self.net2.forward(&self.chi2, &mut sig.h_hat[1]),
+        }
+        for i in 0..n {
+            self.u[i] = sig.v[3][i] - sig.h_hat[1][i];
+        }
+        self.cache_valid = true;
+        self.cache_oracle = oracle_used;
+    }
+
+    /// Integrates the internal state from the last communication point over `h`.
+    ///
+    /// Uses the values of the last `output` (recomputed from the held inputs if none
+    /// since the last `advance` or `read_state`). On a non-finite result nothing is
+    /// changed and the offending quantity is returned.
+    pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        let t = self.t_in;
+        if !(h.is_finite() && h >= 0.0) {
+            return Err(NonFinite {
+                quantity: "h",
+                index: 0,
+                t,
+            });
+        }
+        if h == 0.0 {
+            return Ok(());
+        }
+        if !self.cache_valid {
+            self.recompute_from_held_inputs();
+        }
+        check_finite(&self.u, "u", t)?;
+        // Filters: exact ZOH step from the (initialised) filter values.
+        let filters = [&self.f2, &self.f3, &self.f4];
+        for (m, f) in filters.iter().enumerate() {
+            f.step_from(&self.sig.x_d[m], &self.sig.x_bar[m], h, &mut self.new_xd[m]);
+        }
+        check_finite(&self.new_xd[0], "x2d", t)?;
+        check_finite(&self.new_xd[1], "x3d", t)?;
+        check_finite(&self.new_xd[2], "x4d", t)?;
+        let adapt = !self.cache_oracle;
+        if adapt {
+            // Adaptive laws (37)-(38), forward Euler: theta += h Gamma (dH/dtheta)^T s.
+            self.net1
+                .jacobian_transpose_mul(&self.sig.s[1], &mut self.g1);
+            self.net2
+                .jacobian_transpose_mul(&self.sig.s[3], &mut self.g2);
+            for (g, (th, r)) in self
+                .g1
+                .iter_mut()
+                .zip(self.net1.theta().iter().zip(&self.rate1))
+            {
+                *g = th + h * r * *g;
+            }
+            for (g, (th, r)) in self
+                .g2
+                .iter_mut()
+                .zip(self.net2.theta().iter().zip(&self.rate2))
+            {
+                *g = th + h * r * *g;
+            }
+            check_finite(&self.g1, "theta1", t)?;
+            check_finite(&self.g2, "theta2", t)?;
+            check_finite(self.net1.hidden_output(), "hidden1", t)?;
+            check_finite(self.net2.hidden_output(), "hidden2", t)?;
+        }
+        // Commit.
+        self.f2.state_mut().copy_from_slice(&self.new_xd[0]);
+        self.f3.state_mut().copy_from_slice(&self.new_xd[1]);
+        self.f4.state_mut().copy_from_slice(&self.new_xd[2]);
+        if adapt {
+            self.net1.theta_mut().copy_from_slice(&self.g1);
+            self.net2.theta_mut().copy_from_slice(&self.g2);
+            self.net1.commit();
+            self.net2.commit();
+            self.project();
+        }
+        self.initialized = true;
+        self.cache_valid = false;
+        Ok(())
+    }
+
+    fn recompute_from_held_inputs(&mut self) {
+        let n = self.p.n;
+        let buf = std::mem::take(&mut self.inputs);
+        {
+            let sl = |k: usize| &buf[k * n..(k + 1) * n];
+            let inp = ControllerInputs {
+                t: self.t_in,
+                q: sl(0),
+                dq: sl(1),
+                qf: sl(2),
+                dqf: sl(3),
+                q_d: sl(4),
+                dq_d: sl(5),
+                ddq_d: sl(6),
+            };
+            self.compute(&inp, None);
+        }
+        self.inputs = buf;
+    }
+
+    fn state_len(&self) -> usize {
+        let n = self.p.n;
+        5 + 7 * n + 3 * n + self.net1.n_params() + self.net2.n_params() + 2 * self.p.hidden
+    }
+
+    /// Serialises the complete internal state (header, held inputs, filters, weights, hidden states).
+    pub fn write_state(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.reserve(self.state_len());
+        out.push(RNN_DSC_STATE_TAG);
+        out.push(self.p.n as f64);
+        out.push(self.p.hidden as f64);
+        out.push(if self.initialized { 1.0 } else { 0.0 });
+        out.push(self.t_in);
+        out.extend_from_slice(&self.inputs);
+        out.extend_from_slice(self.f2.state());
+        out.extend_from_slice(self.f3.state());
+        out.extend_from_slice(self.f4.state());
+        out.extend_from_slice(self.net1.theta());
+        out.extend_from_slice(self.net1.hidden_state());
+        out.extend_from_slice(self.net2.theta());
+        out.extend_from_slice(self.net2.hidden_state());
+    }
+
+    /// Restores a state written by [`RnnDsc::write_state`] for the same dimensions.
+    pub fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
+        let n = self.p.n;
+        if s.len() != self.state_len()
+            || s[0] != RNN_DSC_STATE_TAG
+            || s[1] != n as f64
+            || s[2] != self.p.hidden as f64
+        {
+            return Err(format!(
+                "not an RnnDsc state for n = {n}, hidden = {} (expected {} values, got {})",
+                self.p.hidden,
+                self.state_len(),
+                s.len()
+            ));
+        }
+        let mut pos = 3;
+        let mut take = |len: usize| {
+            let r = &s[pos..pos + len];
+            pos += len;
+            r
+        };
+        self.initialized = take(1)[0] != 0.0;
+        self.t_in = take(1)[0];
+        self.inputs.copy_from_slice(take(7 * n));
+        self.f2.state_mut().copy_from_slice(take(n));
+        self.f3.state_mut().copy_from_slice(take(n));
+        self.f4.state_mut().copy_from_slice(take(n));
+        let (p1, p2, n2) = (self.net1.n_params(), self.net2.n_params(), self.p.hidden);
+        self.net1.theta_mut().copy_from_slice(take(p1));
+        self.net1.hidden_state_mut().copy_from_slice(take(n2));
+        self.net2.theta_mut().copy_from_slice(take(p2));
+        self.net2.hidden_state_mut().copy_from_slice(take(n2));
+        self.cache_valid = false;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Single-link flexible joint (paper eqs. 50-51), semi-implicit Euler, for tests only.
+    fn plant_step(x: &mut [f64; 4], u: f64, h: f64) {
+        let (i, j, mgl, k, b1, b2) = (0.1, 1.0, 0.98, 100.0, 1.0, 1.0);
+        let ddq = (k * (x[2] - x[0]) - mgl * x[0].sin() - b1 * x[1]) / i;
+        let ddqf = (u - b2 * x[3] - k * (x[2] - x[0])) / j;
+        x[1] += h * ddq;
+        x[3] += h * ddqf;
+        x[0] += h * x[1];
+        x[2] += h * x[3];
+    }
+
+    /// Runs `steps` closed-loop steps from `x`, returning the torques.
+    fn run(c: &mut RnnDsc, x: &mut [f64; 4], t0: f64, steps: usize) -> Vec<f64> {
+        let h = 1e-4;
+        let mut us = Vec::new();
+        for k in 0..steps {
+            let t = t0 + k as f64 * h;
+            let (qd, dqd, ddqd) = (
+                (2.0 * t).sin(),
+                2.0 * (2.0 * t).cos(),
+                -4.0 * (2.0 * t).sin(),
+            );
+            let inp = ControllerInputs {
+                t,
+                q: &[x[0]],
+                dq: &[x[1]],
+                qf: &[x[2]],
+                dqf: &[x[3]],
+                q_d: &[qd],
+                dq_d: &[dqd],
+                ddq_d: &[ddqd],
+            };
+            let mut u = [0.0];
+            c.output(&inp, &mut u).unwrap();
+            c.advance(h).unwrap();
+            plant_step(x, u[0], h);
+            us.push(u[0]);
+        }
+        us
+    }
+
+    fn zero_inputs(t: f64, v: &[f64; 7]) -> ControllerInputs<'_> {
+        ControllerInputs {
+            t,
+            q: std::slice::from_ref(&v[0]),
+            dq: std::slice::from_ref(&v[1]),
+            qf: std::slice::from_ref(&v[2]),
+            dqf: std::slice::from_ref(&v[3]),
+            q_d: std::slice::from_ref(&v[4]),
+            dq_d: std::slice::from_ref(&v[5]),
+            ddq_d: std::slice::from_ref(&v[6]),
+        }
+    }
+
+    #[test]
+    fn first_output_matches_hand_computation_paper_init() {
+        // Zero weights, so H1hat = H2hat = 0; gamma = 1 gives c = 1.
+        let p = RnnDscParams {
+            gamma: 1.0,
+            init: InitScales::uniform(0.0),
+            ..RnnDscParams::default()
+        };
+        let mut c = RnnDsc::new(p).unwrap();
+        // q = 0.1, dq = 0.2, qf = 0.01, dqf = 0.03, q_d = 0, dq_d = 2
+        let v = [0.1, 0.2, 0.01, 0.03, 0.0, 2.0, 0.0];
+        let mut u = [0.0];
+        c.output(&zero_inputs(0.0, &v), &mut u).unwrap();
+        let s1 = 0.1;
+        let x2bar = -s1 + 2.0; // x2d(0) = x2bar(0)
+        let s2 = 0.2 - x2bar;
+        let x3bar = -s2 - s1; // x3d(0) = x3bar(0), x3d' = 0
+        let s3 = 100.0 * 0.01 - x3bar;
+        let x4bar = -s3 - s2; // x4d(0) = x4bar(0)
+        let s4 = 100.0 * 0.03 - x4bar;
+        let want = -s4 - s3;
+        assert!((u[0] - want).abs() < 1e-12, "{} vs {want}", u[0]);
+        assert_eq!(c.signals().x_d_dot[1][0], 0.0);
+    }
+
+    #[test]
+    fn measured_filter_init_zeroes_the_upper_surfaces() {
+        let p = RnnDscParams {
+            filter_init: FilterInit::Measured,
+            ..RnnDscParams::default()
+        };
+        let mut c = RnnDsc::new(p).unwrap();
+        let v = [0.1, 0.2, 0.01, 0.03, 0.0, 2.0, 0.0];
+        let mut u = [0.0];
+        c.output(&zero_inputs(0.0, &v), &mut u).unwrap();
+        for m in 1..4 {
+            assert!(c.signals().s[m][0].abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn output_is_repeatable_and_does_not_change_state() {
+        let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
+        let mut x = [0.0; 4];
+        run(&mut c, &mut x, 0.0, 100);
+        let mut before = Vec::new();
+        c.write_state(&mut before);
+        let v = [x[0], x[1], x[2], x[3], 0.5, 1.0, 0.0];
+        let (mut u1, mut u2) = ([0.0], [0.0]);
+        c.output(
+            &zero_inputs(0.01, &[9.0, 9.0, 9.0, 9.0, 9.0, 9.0, 9.0]),
+            &mut u2,
+        )
+        .unwrap();
+        c.output(&zero_inputs(0.01, &v), &mut u1).unwrap();
+        c.output(&zero_inputs(0.01, &v), &mut u2).unwrap();
+        assert_eq!(u1, u2);
+        let mut after = Vec::new();
+        c.write_state(&mut after);
+        // only the held inputs differ
+        assert_eq!(before[..4], after[..4]);
+        assert_eq!(before[5 + 7..], after[5 + 7..]);
+    }
+
+    #[test]
+    fn save_restore_replays_bit_for_bit() {
+        let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
+        let mut x = [0.0; 4];
+        run(&mut c, &mut x, 0.0, 3000);
+        let mut saved = Vec::new();
+        c.write_state(&mut saved);
+        let x_saved = x;
+        let us_a = run(&mut c, &mut x, 0.3, 2000);
+        let x_a = x;
+        // restore into a fresh controller with another seed: everything must come from the state
+        let mut d = RnnDsc::new(RnnDscParams {
+            seed: 99,
+            ..RnnDscParams::default()
+        })
+        .unwrap();
+        d.read_state(&saved).unwrap();
+        let mut x = x_saved;
+        let us_b = run(&mut d, &mut x, 0.3, 2000);
+        assert_eq!(us_a.len(), us_b.len());
+        for (a, b) in us_a.iter().zip(&us_b) {
+            assert_eq!(a.to_bits(), b.to_bits());
+        }
+        assert_eq!(x_a, x);
+        // and restoring into the original also replays
+        c.read_state(&saved).unwrap();
+        let mut x = x_saved;
+        let us_c = run(&mut c, &mut x, 0.3, 2000);
+        assert_eq!(us_a, us_c);
+    }
+
+    #[test]
+    fn restore_between_output_and_advance_replays() {
+        let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
+        let mut x = [0.0; 4];
+        run(&mut c, &mut x, 0.0, 500);
+        let v = [x[0], x[1], x[2], x[3], 0.1, 1.9, -0.4];
+        let mut u = [0.0];
+        c.output(&zero_inputs(0.05, &v), &mut u).unwrap();
+        let mut saved = Vec::new();
+        c.write_state(&mut saved);
+        c.advance(1e-4).unwrap();
+        let mut s1 = Vec::new();
+        c.write_state(&mut s1);
+        c.read_state(&saved).unwrap();
+        c.advance(1e-4).unwrap(); // no output in between: uses the held inputs
+        let mut s2 = Vec::new();
+        c.write_state(&mut s2);
+        assert_eq!(s1, s2);
+    }
+
+    #[test]
+    fn read_state_rejects_wrong_shape() {
+        let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
+        let mut s = Vec::new();
+        c.write_state(&mut s);
+        assert!(c.read_state(&s[1..]).is_err());
+        let mut d = RnnDsc::new(RnnDscParams {
+            hidden: 4,
+            ..RnnDscParams::default()
+        })
+        .unwrap();
+        assert!(d.read_state(&s).is_err());
+    }
+
+    #[test]
+    fn init_is_reproducible_from_seed() {
+        let a = RnnDsc::new(RnnDscParams::default()).unwrap();
+        let b = RnnDsc::new(RnnDscParams::default()).unwrap();
+        let c = RnnDsc::new(RnnDscParams {
+            seed: 1,
+            ..RnnDscParams::default()
+        })
+        .unwrap();
+        assert_eq!(a.net1().theta(), b.net1().theta());
+        assert_eq!(a.net2().theta(), b.net2().theta());
+        assert_ne!(a.net1().theta(), c.net1().theta());
+        assert_ne!(a.net2().theta(), c.net2().theta());
+        assert_ne!(a.net1().theta()[..10], a.net2().theta()[..10]);
+        // reset redraws the same weights
+        let mut d = a.clone();
+        let mut x = [0.0; 4];
+        run(&mut d, &mut x, 0.0, 100);
+        assert_ne!(d.net1().theta(), a.net1().theta());
+        d.reset();
+        assert_eq!(d.net1().theta(), a.net1().theta());
+        assert!(d.net1().hidden_state().iter().all(|&h| h == 0.0));
+    }
+
+    #[test]
+    fn alpha_projection_is_enforced() {
+        let p = RnnDscParams {
+            init: InitScales::uniform(3.0),
+            alpha_max: 0.5,
+            ..RnnDscParams::default()
+        };
+        let c = RnnDsc::new(p).unwrap();
+        let r = c.net1().alpha_range();
+        assert!(c.net1().theta()[r].iter().all(|a| a.abs() <= 0.5));
+        assert!(c.net1().theta()[c.net1().omega_range()]
+            .iter()
+            .any(|a| a.abs() > 0.5));
+    }
+
+    #[test]
+    fn adaptation_follows_the_gradient_law() {
+        // One step: theta1 change = h Gamma1 gain (dH1/dtheta1)^T s2.
+        let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
+        let v = [0.1, 0.2, 0.01, 0.03, 0.0, 2.0, 0.0];
+        let mut u = [0.0];
+        c.output(&zero_inputs(0.0, &v), &mut u).unwrap();
+        let th0 = c.net1().theta().to_vec();
+        let mut g = vec![0.0; th0.len()];
+        c.net1().jacobian_transpose_mul(&c.signals().s[1], &mut g);
+        let p = c.params().clone();
+        let o2 = c.net1().hidden_output().to_vec();
+        c.advance(1e-4).unwrap();
+        let th1 = c.net1().theta();
+        for i in c.net1().omega_range() {
+            let want = th0[i] + 1e-4 * p.gamma1 * p.gain_omega * g[i];
+            assert!((th1[i] - want).abs() < 1e-15);
+        }
+        for i in c.net1().vartheta_range() {
+            let want = th0[i] + 1e-4 * p.gamma1 * p.gain_vartheta * g[i];
+            assert!((th1[i] - want).abs() < 1e-15);
+        }
+        assert!(g.iter().any(|x| x.abs() > 1e-3));
+        assert_eq!(c.net1().hidden_state(), &o2[..]);
+    }
+
+    #[test]
+    fn params_validation_names_the_variable() {
+        let bad = |f: fn(&mut RnnDscParams)| {
+            let mut p = RnnDscParams::default();
+            f(&mut p);
+            RnnDsc::new(p).unwrap_err().variable
+        };
+        assert_eq!(bad(|p| p.gamma = 0.0), "gamma");
+        assert_eq!(bad(|p| p.tau2 = -1.0), "tau2");
+        assert_eq!(bad(|p| p.tau3 = f64::NAN), "tau3");
+        assert_eq!(bad(|p| p.tau4 = 0.0), "tau4");
+        assert_eq!(bad(|p| p.hidden = 0), "hidden");
+        assert_eq!(bad(|p| p.gamma1 = -1.0), "Gamma1");
+        assert_eq!(bad(|p| p.gamma2 = f64::INFINITY), "Gamma2");
+        assert_eq!(bad(|p| p.alpha_max = 0.0), "alpha_max");
+        assert_eq!(bad(|p| p.gain_vartheta = -0.1), "gain_vartheta");
+        assert_eq!(bad(|p| p.init.omega = -1.0), "init_omega");
+        assert_eq!(bad(|p| p.n = 0), "n");
+        assert_eq!(
+            bad(|p| {
+                p.n = 2;
+                p.k_nom = vec![100.0, -3.0];
+            }),
+            "K_nom[1]"
+        );
+        assert_eq!(bad(|p| p.n = 2), "K_nom");
+        assert!(RnnDsc::new(RnnDscParams::paper(0.25, 0)).is_ok());
+        assert!(RnnDsc::new(RnnDscParams::for_joints(3, 50.0)).is_ok());
+    }
+
+    #[test]
+    fn non_finite_is_detected_and_state_untouched() {
+        // Non-finite input.
+        let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
+        let mut v = [0.0, 0.0, 0.0, f64::NAN, 0.0, 2.0, 0.0];
+        let mut u = [0.0];
+        assert_eq!(
+            c.output(&zero_inputs(0.0, &v), &mut u)
+                .unwrap_err()
+                .quantity,
+            "input dqf"
+        );
+        // Finite inputs and output, but the weight update overflows: advance must fail
+        // and leave the state as it was (no NaN/inf stored).
+        let mut c = RnnDsc::new(RnnDscParams {
+            gamma1: 1e300,
+            ..RnnDscParams::default()
+        })
+        .unwrap();
+        v = [1e15, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0];
+        let mut before = Vec::new();
+        c.write_state(&mut before);
+        c.output(&zero_inputs(0.0, &v), &mut u).unwrap();
+        assert!(u[0].is_finite());
+        let e = c.advance(1e-4).unwrap_err();
+        assert_eq!(e.quantity, "theta1");
+        let mut after = Vec::new();
+        c.write_state(&mut after);
+        assert_eq!(before[5 + 7..], after[5 + 7..]);
+        assert!(after.iter().all(|x| x.is_finite()));
+        // Overflowing output is reported by output itself.
+        v = [1e307, 1e307, 0.0, 0.0, -1e307, 0.0, 0.0];
+        assert!(c.output(&zero_inputs(0.0, &v), &mut u).is_err());
+        // bad step
+        assert_eq!(c.advance(f64::NAN).unwrap_err().quantity, "h");
+        assert_eq!(c.advance(-1.0).unwrap_err().quantity, "h");
+    }
+}

@@ -1,0 +1,103 @@
+//! First-order low-pass filters of the DSC steps (eqs. 24, 28, 31).
+
+/// Vector filter `tau x_d' + x_d = x_bar`, one entry per joint.
+///
+/// Integrated exactly over a step with the input held (zero-order hold):
+/// `x_d(t+h) = x_bar + (x_d(t) - x_bar) exp(-h/tau)`, stable for any `h/tau`.
+#[derive(Debug, Clone)]
+pub struct FirstOrderFilter {
+    tau: f64,
+    state: Vec<f64>,
+}
+
+impl FirstOrderFilter {
+    /// Filter of `n` channels with time constant `tau` (> 0), state zero.
+    pub fn new(n: usize, tau: f64) -> Self {
+        assert!(tau > 0.0, "filter time constant must be > 0");
+        Self {
+            tau,
+            state: vec![0.0; n],
+        }
+    }
+
+    /// Time constant.
+    pub fn tau(&self) -> f64 {
+        self.tau
+    }
+
+    /// Filter output x_d.
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// Mutable filter output (used for the initial condition `x_d(0) = x_bar(0)`).
+    pub fn state_mut(&mut self) -> &mut [f64] {
+        &mut self.state
+    }
+
+    /// `x_d' = (x_bar - x_d) / tau` for the given state `xd`.
+    pub fn derivative_at(&self, xd: &[f64], x_bar: &[f64], out: &mut [f64]) {
+        for ((o, &b), &s) in out.iter_mut().zip(x_bar).zip(xd) {
+            *o = (b - s) / self.tau;
+        }
+    }
+
+    /// Exact zero-order-hold step from state `xd` over `h`, written into `out`.
+    pub fn step_from(&self, xd: &[f64], x_bar: &[f64], h: f64, out: &mut [f64]) {
+        let decay = (-h / self.tau).exp();
+        for ((o, &b), &s) in out.iter_mut().zip(x_bar).zip(xd) {
+            *o = b + (s - b) * decay;
+        }
+    }
+
+    /// In-place exact step of the stored state over `h` with `x_bar` held.
+    pub fn advance(&mut self, x_bar: &[f64], h: f64) {
+        let decay = (-h / self.tau).exp();
+        for (s, &b) in self.state.iter_mut().zip(x_bar) {
+            *s = b + (*s - b) * decay;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn step_response_is_the_closed_form_exponential() {
+        let tau = 0.05;
+        let mut f = FirstOrderFilter::new(2, tau);
+        f.state_mut().copy_from_slice(&[0.0, 3.0]);
+        let x_bar = [1.0, -1.0];
+        let h = 1e-4;
+        for k in 1..=2000 {
+            f.advance(&x_bar, h);
+            let t = k as f64 * h;
+            let want0 = 1.0 - (-t / tau).exp();
+            let want1 = -1.0 + 4.0 * (-t / tau).exp();
+            assert!((f.state()[0] - want0).abs() < 1e-12, "k={k}");
+            assert!((f.state()[1] - want1).abs() < 1e-12, "k={k}");
+        }
+        // after 4 time constants: 1 - e^-4
+        assert!((f.state()[0] - (1.0 - (-4.0f64).exp())).abs() < 1e-12);
+    }
+
+    #[test]
+    fn derivative_is_input_minus_state_over_tau() {
+        let f = FirstOrderFilter::new(2, 0.5);
+        let mut d = [0.0; 2];
+        f.derivative_at(&[1.0, 2.0], &[3.0, 0.0], &mut d);
+        assert_eq!(d, [4.0, -4.0]);
+    }
+
+    #[test]
+    fn step_from_matches_advance_and_is_stable_for_large_h() {
+        let mut f = FirstOrderFilter::new(1, 1e-3);
+        f.state_mut()[0] = 5.0;
+        let mut out = [0.0];
+        f.step_from(&[5.0], &[1.0], 1.0, &mut out);
+        f.advance(&[1.0], 1.0);
+        assert_eq!(out[0], f.state()[0]);
+        assert!((out[0] - 1.0).abs() < 1e-12);
+    }
+}
