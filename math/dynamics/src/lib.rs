@@ -24,6 +24,26 @@
 //! * [`energy`] gives the stored energy, [`Rk4`] a fixed-step integrator.
 //!
 //! State layout: `x = [q(1..n), q'(1..n), qf(1..n), qf'(1..n)]`, length `4n`.
+//!
+//! ```
+//! use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
+//!
+//! let robot = Robot::paper_single_link();
+//! robot.validate().unwrap();
+//! let n = robot.n();
+//! let mut ws = Workspace::new(n);
+//! let mut rk4 = Rk4::new(4 * n);
+//! let mut x = vec![0.0; 4 * n];
+//! let (u, z) = ([1.0], [0.0]);
+//! let inp = Inputs { u: &u, tau_l: &z, tau_e: &z };
+//! let mut dx = vec![0.0; 4 * n];
+//! derivatives(&robot, &mut ws, &x, &inp, &mut dx);
+//! assert_eq!(dx[3], 1.0); // qf'' = u / J at rest
+//! for _ in 0..1000 {
+//!     rk4.step(&robot, &mut ws, &mut x, &inp, 1e-3);
+//! }
+//! assert!(x[0] > 0.0); // the motor torque has lifted the link
+//! ```
 
 mod aba;
 mod energy;

@@ -1,0 +1,53 @@
+//! Rough timing of `derivatives` and `Rk4::step` (not a rigorous benchmark):
+//! `cargo run --release -p flexjoint-dynamics --example bench_derivatives`.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use flexjoint_dynamics::*;
+
+fn main() {
+    for n in [1usize, 2, 7, 12, 32] {
+        let mut robot = if n == 1 {
+            Robot::paper_single_link()
+        } else {
+            Robot::two_link_preset()
+        };
+        let last = *robot.links.last().unwrap();
+        robot.links.resize(n, last);
+        let mut ws = Workspace::new(n);
+        let mut rk = Rk4::new(4 * n);
+        let mut x: Vec<f64> = (0..4 * n).map(|i| 0.01 * i as f64).collect();
+        let mut dx = vec![0.0; 4 * n];
+        let u = vec![0.1; n];
+        let z = vec![0.0; n];
+        let inp = Inputs {
+            u: &u,
+            tau_l: &z,
+            tau_e: &z,
+        };
+        let iters = 20_000_000 / (n + 4);
+        // warm-up
+        for _ in 0..iters / 10 {
+            derivatives(&robot, &mut ws, black_box(&x), &inp, &mut dx);
+        }
+        let t = Instant::now();
+        for i in 0..iters {
+            x[0] = 1e-9 * i as f64;
+            derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
+            black_box(&dx);
+        }
+        let per = t.elapsed().as_secs_f64() / iters as f64;
+        let t = Instant::now();
+        let steps = iters / 4;
+        for _ in 0..steps {
+            rk.step(&robot, &mut ws, black_box(&mut x), &inp, 1e-4);
+        }
+        let per_step = t.elapsed().as_secs_f64() / steps as f64;
+        println!(
+            "n = {n:2}: derivatives {:7.1} ns, Rk4::step {:7.1} ns",
+            per * 1e9,
+            per_step * 1e9
+        );
+    }
+}
