@@ -1,0 +1,705 @@
+//! One FMU instance: the model, its variable table, the state machine and
+//! the logger. Every fmi2 function's logic is a method here, on safe Rust
+//! slices; `abi` only turns C pointers into those slices.
+
+use crate::fsm::{Allowed, State};
+use crate::logging::{Category, Log};
+use crate::state_io::{StateReader, StateWriter};
+use crate::types::{EventInfo, FmuType, Status, FMI2_FALSE};
+use crate::{Model, StepOutcome, Table};
+use model_description::{BaseType, Causality, Initial, ScalarVariable, Variability};
+
+/// Marks live instances and snapshots, so that a stale or foreign pointer
+/// is reported instead of used (best effort: the standard makes such calls
+/// undefined).
+pub(crate) const INSTANCE_MAGIC: u64 = 0x464a_5249_4e53_5431; // "FJRINST1"
+pub(crate) const SNAPSHOT_MAGIC: u64 = 0x464a_5253_4e41_5031; // "FJRSNAP1"
+
+/// Serialized state header and format version.
+const SERIAL_MAGIC: &[u8; 4] = b"FJFS";
+const SERIAL_VERSION: u32 = 1;
+
+/// An FMU state taken by fmi2GetFMUstate.
+#[repr(C)]
+pub struct Snapshot<M> {
+    pub(crate) magic: u64,
+    model: M,
+    state: State,
+    time: f64,
+    earliest_time: f64,
+}
+
+/// One instance created by fmi2Instantiate.
+#[repr(C)]
+pub struct Instance<M: Model> {
+    pub(crate) magic: u64,
+    pub(crate) log: Log,
+    pub(crate) fatal: bool,
+    fmu_type: FmuType,
+    state: State,
+    model: M,
+    /// The model as loaded, for fmi2Reset.
+    initial: M,
+    table: Table<M::Tag>,
+    guid: String,
+    start_time: f64,
+    time: f64,
+    /// fmi2SetTime may not go before this (last completed integrator step,
+    /// or the last event).
+    earliest_time: f64,
+}
+
+fn effective_initial(v: &ScalarVariable) -> Option<Initial> {
+    v.initial.or(match v.causality {
+        Causality::Parameter => Some(Initial::Exact),
+        Causality::Output | Causality::Local | Causality::CalculatedParameter => {
+            if v.variability == Variability::Constant {
+                Some(Initial::Exact)
+            } else {
+                Some(Initial::Calculated)
+            }
+        }
+        Causality::Input | Causality::Independent => None,
+    })
+}
+
+impl<M: Model> Instance<M> {
+    pub(crate) fn new(
+        log: Log,
+        fmu_type: FmuType,
+        model: M,
+        table: Table<M::Tag>,
+        guid: String,
+    ) -> Self {
+        Instance {
+            magic: INSTANCE_MAGIC,
+            log,
+            fatal: false,
+            fmu_type,
+            state: State::Instantiated,
+            initial: model.clone(),
+            model,
+            table,
+            guid,
+            start_time: 0.0,
+            time: 0.0,
+            earliest_time: 0.0,
+        }
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Logs an error for `func`, enters the Error state, returns fmi2Error.
+    pub(crate) fn fail(&mut self, func: &str, msg: impl AsRef<str>) -> Status {
+        self.log.log(
+            Status::Error,
+            Category::Error,
+            &format!("{func}: {}", msg.as_ref()),
+        );
+        self.state = State::Error;
+        Status::Error
+    }
+
+    pub(crate) fn event(&self, msg: &str) {
+        self.log.log(Status::Ok, Category::Events, msg);
+    }
+
+    /// Checks that `func` may be called now.
+    pub(crate) fn guard(&mut self, func: &str, allowed: Allowed) -> Result<(), Status> {
+        if allowed.contains(self.state) {
+            Ok(())
+        } else {
+            let state = self.state;
+            Err(self.fail(func, format!("not allowed in state {state}")))
+        }
+    }
+
+    fn require(&mut self, func: &str, fmu_type: FmuType) -> Result<(), Status> {
+        if self.fmu_type == fmu_type {
+            Ok(())
+        } else {
+            let t = self.fmu_type;
+            Err(self.fail(
+                func,
+                format!("not available: the instance was created for {t:?}"),
+            ))
+        }
+    }
+
+    fn variable(&mut self, func: &str, vr: u32, ty: BaseType) -> Result<M::Tag, Status> {
+        let Some(v) = self.table.description.variables.get(vr as usize) else {
+            return Err(self.fail(func, format!("unknown value reference {vr}")));
+        };
+        let actual = v.kind.base_type();
+        if actual != ty {
+            let name = v.name.clone();
+            return Err(self.fail(
+                func,
+                format!("value reference {vr} ({name}) is a {actual:?} variable, not {ty:?}"),
+            ));
+        }
+        Ok(self.table.tags[vr as usize])
+    }
+
+    /// Whether the variable may be set in the current state (FMI 2.0,
+    /// section 2.2.7, the table of fmi2SetXXX per state).
+    fn settable(&self, v: &ScalarVariable) -> bool {
+        if v.variability == Variability::Constant {
+            return false;
+        }
+        let input = v.causality == Causality::Input;
+        let tunable_parameter =
+            v.causality == Causality::Parameter && v.variability == Variability::Tunable;
+        let initial = effective_initial(v);
+        match self.state {
+            State::Instantiated => {
+                input || matches!(initial, Some(Initial::Exact | Initial::Approx))
+            }
+            State::InitializationMode => input || initial == Some(Initial::Exact),
+            State::EventMode | State::StepComplete => input || tunable_parameter,
+            State::ContinuousTimeMode => input && v.variability == Variability::Continuous,
+            _ => false,
+        }
+    }
+
+    fn check_settable(&mut self, func: &str, vr: u32) -> Result<(), Status> {
+        let v = &self.table.description.variables[vr as usize];
+        if self.settable(v) {
+            Ok(())
+        } else {
+            let msg = format!(
+                "{} (causality {:?}, variability {:?}) cannot be set in state {}",
+                v.name, v.causality, v.variability, self.state
+            );
+            Err(self.fail(func, msg))
+        }
+    }
+
+    // ---- common functions -------------------------------------------------
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        const F: &str = "fmi2SetDebugLogging";
+        if let Err(s) = self.guard(F, Allowed::SET_DEBUG_LOGGING) {
+            return s;
+        }
+        match self.log.set(on, categories) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.fail(F, e),
+        }
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
+        const F: &str = "fmi2SetupExperiment";
+        if let Err(s) = self.guard(F, Allowed::SETUP_EXPERIMENT) {
+            return s;
+        }
+        if !start_time.is_finite() {
+            return self.fail(F, format!("startTime {start_time} is not finite"));
+        }
+        if let Some(stop) = stop_time {
+            if stop.is_nan() || stop < start_time {
+                return self.fail(
+                    F,
+                    format!("stopTime {stop} is before startTime {start_time}"),
+                );
+            }
+        }
+        self.start_time = start_time;
+        self.time = start_time;
+        self.earliest_time = start_time;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        const F: &str = "fmi2EnterInitializationMode";
+        if let Err(s) = self.guard(F, Allowed::ENTER_INITIALIZATION_MODE) {
+            return s;
+        }
+        self.time = self.start_time;
+        self.model.set_time(self.time);
+        self.state = State::InitializationMode;
+        Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        const F: &str = "fmi2ExitInitializationMode";
+        if let Err(s) = self.guard(F, Allowed::EXIT_INITIALIZATION_MODE) {
+            return s;
+        }
+        if let Err(e) = self.model.exit_initialization(self.start_time) {
+            return self.fail(F, e);
+        }
+        self.state = match self.fmu_type {
+            FmuType::ModelExchange => State::EventMode,
+            FmuType::CoSimulation => State::StepComplete,
+        };
+        self.event("initialization done");
+        Status::Ok
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        const F: &str = "fmi2Terminate";
+        if let Err(s) = self.guard(F, Allowed::TERMINATE) {
+            return s;
+        }
+        self.state = State::Terminated;
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Status {
+        const F: &str = "fmi2Reset";
+        if let Err(s) = self.guard(F, Allowed::RESET) {
+            return s;
+        }
+        self.model = self.initial.clone();
+        self.state = State::Instantiated;
+        self.start_time = 0.0;
+        self.time = 0.0;
+        self.earliest_time = 0.0;
+        self.event("reset to the instantiated state");
+        Status::Ok
+    }
+
+    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetReal";
+        if let Err(s) = self.guard(F, Allowed::GET_VALUES) {
+            return s;
+        }
+        for (r, o) in vr.iter().zip(out.iter_mut()) {
+            match self.variable(F, *r, BaseType::Real) {
+                Ok(tag) => *o = self.model.get_real(tag),
+                Err(s) => return s,
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Status {
+        const F: &str = "fmi2GetInteger";
+        if let Err(s) = self.guard(F, Allowed::GET_VALUES) {
+            return s;
+        }
+        for (r, o) in vr.iter().zip(out.iter_mut()) {
+            match self.variable(F, *r, BaseType::Integer) {
+                Ok(tag) => *o = self.model.get_integer(tag),
+                Err(s) => return s,
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Status {
+        const F: &str = "fmi2GetBoolean";
+        if let Err(s) = self.guard(F, Allowed::GET_VALUES) {
+            return s;
+        }
+        for (r, o) in vr.iter().zip(out.iter_mut()) {
+            match self.variable(F, *r, BaseType::Boolean) {
+                Ok(tag) => *o = self.model.get_boolean(tag),
+                Err(s) => return s,
+            }
+        }
+        Status::Ok
+    }
+
+    /// The project's FMUs have no String variables: any value reference is
+    /// an error (unknown, or of another type).
+    pub fn get_or_set_string(&mut self, func: &str, vr: &[u32], allowed: Allowed) -> Status {
+        if let Err(s) = self.guard(func, allowed) {
+            return s;
+        }
+        if let Some(&r) = vr.first() {
+            return match self.variable(func, r, BaseType::String) {
+                Ok(_) => unreachable!("no String variables"),
+                Err(s) => s,
+            };
+        }
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status {
+        const F: &str = "fmi2SetReal";
+        if let Err(s) = self.guard(F, Allowed::SET_VALUES) {
+            return s;
+        }
+        for (r, &x) in vr.iter().zip(values) {
+            let tag = match self.variable(F, *r, BaseType::Real) {
+                Ok(t) => t,
+                Err(s) => return s,
+            };
+            if let Err(s) = self.check_settable(F, *r) {
+                return s;
+            }
+            if !x.is_finite() {
+                let name = self.table.description.variables[*r as usize].name.clone();
+                return self.fail(F, format!("{name} = {x} is not finite"));
+            }
+            self.model.set_real(tag, x);
+        }
+        Status::Ok
+    }
+
+    pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status {
+        const F: &str = "fmi2SetInteger";
+        if let Err(s) = self.guard(F, Allowed::SET_VALUES) {
+            return s;
+        }
+        for (r, &x) in vr.iter().zip(values) {
+            let tag = match self.variable(F, *r, BaseType::Integer) {
+                Ok(t) => t,
+                Err(s) => return s,
+            };
+            if let Err(s) = self.check_settable(F, *r) {
+                return s;
+            }
+            self.model.set_integer(tag, x);
+        }
+        Status::Ok
+    }
+
+    pub fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Status {
+        const F: &str = "fmi2SetBoolean";
+        if let Err(s) = self.guard(F, Allowed::SET_VALUES) {
+            return s;
+        }
+        for (r, &x) in vr.iter().zip(values) {
+            let tag = match self.variable(F, *r, BaseType::Boolean) {
+                Ok(t) => t,
+                Err(s) => return s,
+            };
+            if let Err(s) = self.check_settable(F, *r) {
+                return s;
+            }
+            self.model.set_boolean(tag, x);
+        }
+        Status::Ok
+    }
+
+    // ---- FMU state ----------------------------------------------------------
+
+    pub fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            magic: SNAPSHOT_MAGIC,
+            model: self.model.clone(),
+            state: self.state,
+            time: self.time,
+            earliest_time: self.earliest_time,
+        }
+    }
+
+    /// Overwrites an existing snapshot in place (fmi2GetFMUstate with a
+    /// non-NULL state reuses it).
+    pub fn snapshot_into(&self, s: &mut Snapshot<M>) {
+        s.model.clone_from(&self.model);
+        s.state = self.state;
+        s.time = self.time;
+        s.earliest_time = self.earliest_time;
+    }
+
+    pub fn restore(&mut self, s: &Snapshot<M>) {
+        self.model.clone_from(&s.model);
+        self.state = s.state;
+        self.time = s.time;
+        self.earliest_time = s.earliest_time;
+    }
+
+    pub fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
+        let mut w = StateWriter::default();
+        w.bytes.extend_from_slice(SERIAL_MAGIC);
+        w.u32(SERIAL_VERSION);
+        w.bytes(self.guid.as_bytes());
+        w.u8(s.state as u8);
+        w.f64(s.time);
+        w.f64(s.earliest_time);
+        let mut body = StateWriter::default();
+        s.model.save(&mut body);
+        w.bytes(&body.bytes);
+        w.bytes
+    }
+
+    pub fn deserialize(&self, data: &[u8]) -> Result<Snapshot<M>, String> {
+        let mut r = StateReader::new(data);
+        let mut magic = [0u8; 4];
+        for b in magic.iter_mut() {
+            *b = r.u8()?;
+        }
+        if &magic != SERIAL_MAGIC {
+            return Err("not a serialized FMU state of this project (bad magic)".into());
+        }
+        let version = r.u32()?;
+        if version != SERIAL_VERSION {
+            return Err(format!(
+                "serialized state format version {version}, this binary reads {SERIAL_VERSION}"
+            ));
+        }
+        let guid = r.bytes()?;
+        if guid != self.guid.as_bytes() {
+            return Err(format!(
+                "serialized state belongs to FMU {}, not {}",
+                String::from_utf8_lossy(guid),
+                self.guid
+            ));
+        }
+        let state = State::from_u8(r.u8()?).ok_or("serialized state: invalid machine state")?;
+        let time = r.f64()?;
+        let earliest_time = r.f64()?;
+        let body = r.bytes()?;
+        if !r.is_empty() {
+            return Err("serialized state has trailing bytes".into());
+        }
+        let mut model = self.initial.clone();
+        let mut br = StateReader::new(body);
+        model.restore(&mut br)?;
+        if !br.is_empty() {
+            return Err("serialized model state has trailing bytes".into());
+        }
+        Ok(Snapshot {
+            magic: SNAPSHOT_MAGIC,
+            model,
+            state,
+            time,
+            earliest_time,
+        })
+    }
+
+    // ---- Model Exchange -----------------------------------------------------
+
+    pub fn enter_event_mode(&mut self) -> Status {
+        const F: &str = "fmi2EnterEventMode";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::ENTER_EVENT_MODE))
+        {
+            return s;
+        }
+        self.state = State::EventMode;
+        self.earliest_time = self.time;
+        Status::Ok
+    }
+
+    pub fn new_discrete_states(&mut self, info: &mut EventInfo) -> Status {
+        const F: &str = "fmi2NewDiscreteStates";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::NEW_DISCRETE_STATES))
+        {
+            return s;
+        }
+        info.new_discrete_states_needed = FMI2_FALSE;
+        info.terminate_simulation = FMI2_FALSE;
+        info.nominals_of_continuous_states_changed = FMI2_FALSE;
+        info.values_of_continuous_states_changed = FMI2_FALSE;
+        info.next_event_time_defined = FMI2_FALSE;
+        info.next_event_time = 0.0;
+        Status::Ok
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        const F: &str = "fmi2EnterContinuousTimeMode";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::ENTER_CONTINUOUS_TIME_MODE))
+        {
+            return s;
+        }
+        self.state = State::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    pub fn completed_integrator_step(&mut self) -> Status {
+        const F: &str = "fmi2CompletedIntegratorStep";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::COMPLETED_INTEGRATOR_STEP))
+        {
+            return s;
+        }
+        self.earliest_time = self.time;
+        Status::Ok
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Status {
+        const F: &str = "fmi2SetTime";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::SET_TIME))
+        {
+            return s;
+        }
+        if !t.is_finite() {
+            return self.fail(F, format!("time {t} is not finite"));
+        }
+        if t < self.earliest_time {
+            let e = self.earliest_time;
+            return self.fail(
+                F,
+                format!("time {t} is before the last completed integrator step or event at {e}"),
+            );
+        }
+        self.time = t;
+        self.model.set_time(t);
+        Status::Ok
+    }
+
+    fn check_nx(&mut self, func: &str, nx: usize) -> Result<(), Status> {
+        let n = self.model.n_states();
+        if nx == n {
+            Ok(())
+        } else {
+            Err(self.fail(
+                func,
+                format!("nx = {nx}, the model has {n} continuous states"),
+            ))
+        }
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        const F: &str = "fmi2SetContinuousStates";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::SET_CONTINUOUS_STATES))
+            .and_then(|_| self.check_nx(F, x.len()))
+        {
+            return s;
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return self.fail(F, format!("state {} = {} is not finite", i + 1, x[i]));
+        }
+        self.model.set_states(x);
+        Status::Ok
+    }
+
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetContinuousStates";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::GET_ME_VALUES))
+            .and_then(|_| self.check_nx(F, x.len()))
+        {
+            return s;
+        }
+        self.model.get_states(x);
+        Status::Ok
+    }
+
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetDerivatives";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::GET_ME_VALUES))
+            .and_then(|_| self.check_nx(F, dx.len()))
+        {
+            return s;
+        }
+        match self.model.get_derivatives(dx) {
+            Ok(()) => Status::Ok,
+            Err(e) => self.fail(F, e),
+        }
+    }
+
+    pub fn get_nominals(&mut self, x: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetNominalsOfContinuousStates";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::GET_NOMINALS))
+            .and_then(|_| self.check_nx(F, x.len()))
+        {
+            return s;
+        }
+        x.fill(1.0);
+        Status::Ok
+    }
+
+    pub fn get_event_indicators(&mut self, n: usize) -> Status {
+        const F: &str = "fmi2GetEventIndicators";
+        if let Err(s) = self
+            .require(F, FmuType::ModelExchange)
+            .and_then(|_| self.guard(F, Allowed::GET_ME_VALUES))
+        {
+            return s;
+        }
+        if n != 0 {
+            return self.fail(F, format!("ni = {n}, the model has no event indicators"));
+        }
+        Status::Ok
+    }
+
+    // ---- Co-Simulation ------------------------------------------------------
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        const F: &str = "fmi2DoStep";
+        if let Err(s) = self
+            .require(F, FmuType::CoSimulation)
+            .and_then(|_| self.guard(F, Allowed::DO_STEP))
+        {
+            return s;
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return self.fail(
+                F,
+                format!("communicationStepSize {h} must be positive and finite"),
+            );
+        }
+        if !t.is_finite() {
+            return self.fail(F, format!("currentCommunicationPoint {t} is not finite"));
+        }
+        let tol = 1e-9 * (1.0 + self.time.abs()) + 1e-3 * h;
+        if (t - self.time).abs() > tol {
+            let now = self.time;
+            return self.fail(
+                F,
+                format!("currentCommunicationPoint {t} does not match the FMU's time {now}"),
+            );
+        }
+        match self.model.do_step(t, h) {
+            StepOutcome::Ok => {
+                self.time = t + h;
+                Status::Ok
+            }
+            StepOutcome::Discard(msg) => {
+                self.log.log(
+                    Status::Discard,
+                    Category::Discard,
+                    &format!("{F}: step from t = {t} discarded: {msg}"),
+                );
+                self.state = State::StepFailed;
+                Status::Discard
+            }
+            StepOutcome::Error(msg) => self.fail(F, msg),
+        }
+    }
+
+    pub fn guard_cs(&mut self, func: &str, allowed: Allowed) -> Result<(), Status> {
+        self.require(func, FmuType::CoSimulation)?;
+        self.guard(func, allowed)
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    pub fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+
+    /// fmi2GetBooleanStatus(fmi2Terminated): a discarded step cannot be
+    /// retried from the same point with the same inputs.
+    pub fn terminated_status(&self) -> bool {
+        self.state == State::StepFailed
+    }
+
+    pub fn last_step_status(&self) -> Status {
+        if self.state == State::StepFailed {
+            Status::Discard
+        } else {
+            Status::Ok
+        }
+    }
+}

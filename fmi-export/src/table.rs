@@ -1,0 +1,125 @@
+//! Building a variable table: value references are assigned in order, so
+//! the table, the XML and the binary agree by construction.
+
+use crate::Table;
+use model_description::{
+    Capabilities, Causality, DefaultExperiment, Initial, ModelDescription, ModelStructure,
+    ScalarVariable, VarType, Variability, LOG_CATEGORIES,
+};
+
+/// Collects variables and their tags; `finish` adds the model-level data.
+pub struct TableBuilder<T> {
+    variables: Vec<ScalarVariable>,
+    tags: Vec<T>,
+}
+
+impl<T> Default for TableBuilder<T> {
+    fn default() -> Self {
+        TableBuilder {
+            variables: Vec::new(),
+            tags: Vec::new(),
+        }
+    }
+}
+
+/// Model-level data of a description.
+pub struct ModelInfo {
+    pub model_name: String,
+    pub model_identifier: String,
+    pub description: String,
+    pub capabilities: Capabilities,
+    pub default_experiment: Option<DefaultExperiment>,
+}
+
+impl<T> TableBuilder<T> {
+    /// Adds a variable; returns its 1-based index (for ModelStructure).
+    #[allow(clippy::too_many_arguments)]
+    pub fn add(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+        kind: VarType,
+        tag: T,
+    ) -> usize {
+        let value_reference = self.variables.len() as u32;
+        self.variables.push(ScalarVariable {
+            name: name.into(),
+            value_reference,
+            description: description.into(),
+            causality,
+            variability,
+            initial,
+            kind,
+        });
+        self.tags.push(tag);
+        self.variables.len()
+    }
+
+    /// A fixed Real parameter with a unit and start value.
+    pub fn parameter(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        unit: Option<&'static str>,
+        start: f64,
+        tag: T,
+    ) -> usize {
+        self.add(
+            name,
+            description,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            VarType::real(unit, Some(start)),
+            tag,
+        )
+    }
+
+    /// A continuous Real input with start value.
+    pub fn input(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        unit: Option<&'static str>,
+        start: f64,
+        tag: T,
+    ) -> usize {
+        self.add(
+            name,
+            description,
+            Causality::Input,
+            Variability::Continuous,
+            None,
+            VarType::real(unit, Some(start)),
+            tag,
+        )
+    }
+
+    pub fn finish(
+        self,
+        info: ModelInfo,
+        structure: ModelStructure,
+        generation_tool: &str,
+    ) -> Table<T> {
+        let description = ModelDescription {
+            model_name: info.model_name,
+            model_identifier: info.model_identifier,
+            description: info.description,
+            generation_tool: generation_tool.to_string(),
+            capabilities: info.capabilities,
+            units: model_description::standard_units(),
+            log_categories: LOG_CATEGORIES.to_vec(),
+            default_experiment: info.default_experiment,
+            variables: self.variables,
+            structure,
+        };
+        debug_assert_eq!(description.check(), Ok(()));
+        Table {
+            description,
+            tags: self.tags,
+        }
+    }
+}

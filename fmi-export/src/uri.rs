@@ -1,0 +1,80 @@
+//! `fmuResourceLocation` is a URI (FMI 2.0, 2.1.5): `file:///abs/path` or
+//! `file:/abs/path`, percent-encoded. Masters differ; this accepts both
+//! spellings and plain paths.
+
+use std::path::PathBuf;
+
+/// The local folder named by a resource location.
+pub fn resource_path(location: &str) -> Result<PathBuf, String> {
+    let rest = if let Some(r) = location.strip_prefix("file://") {
+        // file://host/path: only an empty host or localhost is local.
+        if let Some(r) = r.strip_prefix("localhost") {
+            r
+        } else if r.starts_with('/') {
+            r
+        } else {
+            return Err(format!(
+                "resource location '{location}' names a remote host; only local file URIs are supported"
+            ));
+        }
+    } else if let Some(r) = location.strip_prefix("file:") {
+        r
+    } else if location.contains("://") {
+        return Err(format!("resource location '{location}' is not a file URI"));
+    } else {
+        location
+    };
+    let decoded = percent_decode(rest)
+        .ok_or_else(|| format!("resource location '{location}' has an invalid percent escape"))?;
+    if decoded.is_empty() {
+        return Err("resource location is empty".to_string());
+    }
+    Ok(PathBuf::from(decoded))
+}
+
+fn percent_decode(s: &str) -> Option<String> {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' {
+            let hex = s.get(i + 1..i + 3)?;
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            out.push(b[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn accepts_the_spellings_masters_use() {
+        assert_eq!(
+            resource_path("file:///tmp/a%20b/resources").unwrap(),
+            PathBuf::from("/tmp/a b/resources")
+        );
+        assert_eq!(
+            resource_path("file:/tmp/x").unwrap(),
+            PathBuf::from("/tmp/x")
+        );
+        assert_eq!(
+            resource_path("file://localhost/tmp/x").unwrap(),
+            PathBuf::from("/tmp/x")
+        );
+        assert_eq!(resource_path("/tmp/x").unwrap(), PathBuf::from("/tmp/x"));
+    }
+
+    #[test]
+    fn rejects_what_is_not_local() {
+        assert!(resource_path("file://server/share").is_err());
+        assert!(resource_path("http://example.org/r").is_err());
+        assert!(resource_path("file:///tmp/%zz").is_err());
+        assert!(resource_path("").is_err());
+    }
+}

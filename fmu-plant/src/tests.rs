@@ -1,0 +1,149 @@
+use super::*;
+use model_description::{to_xml, Causality};
+
+/// The robot files `cargo xtask bundle` builds the two preset archives from.
+fn presets() -> Vec<RobotFile> {
+    [
+        include_str!("../../robots/paper-single-link.toml"),
+        include_str!("../../robots/two-link.toml"),
+    ]
+    .iter()
+    .map(|t| RobotFile::parse(t).unwrap())
+    .collect()
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-15 * a.abs().max(b.abs())
+}
+
+#[test]
+fn robot_files_are_the_contract_presets() {
+    for (file, preset) in presets()
+        .iter()
+        .zip([Robot::paper_single_link(), Robot::two_link_preset()])
+    {
+        let r = file.robot();
+        assert_eq!(r.n(), preset.n());
+        assert!(close(r.g, preset.g) && close(r.coulomb_velocity, preset.coulomb_velocity));
+        for (a, b) in r.links.iter().zip(&preset.links) {
+            for (x, y) in [
+                (a.m, b.m),
+                (a.l, b.l),
+                (a.lc, b.lc),
+                (a.inertia, b.inertia),
+                (a.k, b.k),
+                (a.j, b.j),
+                (a.b, b.b),
+                (a.fv, b.fv),
+                (a.fc, b.fc),
+            ] {
+                assert!(close(x, y), "{x} vs {y}");
+            }
+        }
+    }
+}
+
+#[test]
+fn tables_of_the_presets_are_consistent() {
+    for file in presets() {
+        let t = variables::table(&file);
+        t.description.check().unwrap();
+        let n = file.link.len();
+        // 4n states + 4n derivatives + 3n inputs + 9n link parameters + 3.
+        assert_eq!(t.description.variables.len(), 20 * n + 3);
+        assert_eq!(t.description.structure.derivatives.len(), 4 * n);
+        let outputs = t
+            .description
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .count();
+        assert_eq!(outputs, 4 * n);
+    }
+}
+
+#[test]
+fn contract_names_are_present() {
+    let t = variables::table(&presets()[1]);
+    let xml = to_xml(&t.description);
+    for name in [
+        "q[2]",
+        "dq[1]",
+        "qf[2]",
+        "dqf[1]",
+        "u[2]",
+        "tau_L[1]",
+        "tau_E[2]",
+        "m[1]",
+        "l[2]",
+        "lc[1]",
+        "I[2]",
+        "K[1]",
+        "J[2]",
+        "B[1]",
+        "Fv[2]",
+        "Fc[1]",
+        "g",
+        "der(dqf[2])",
+    ] {
+        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
+    }
+}
+
+#[test]
+fn start_values_come_from_the_robot_file() {
+    let file = &presets()[0];
+    let t = variables::table(file);
+    let i = t.description.index_of("I[1]").unwrap() - 1;
+    match t.description.variables[i].kind {
+        model_description::VarType::Real { start, .. } => assert_eq!(start, Some(0.09)),
+        _ => panic!("I[1] is not Real"),
+    }
+}
+
+#[test]
+fn guid_differs_between_presets_and_follows_parameters() {
+    let p = presets();
+    let g1 = variables::table(&p[0]).description.guid();
+    let g2 = variables::table(&p[1]).description.guid();
+    assert_ne!(g1, g2);
+    let mut changed = p[0].clone();
+    changed.link[0].K = 200.0;
+    assert_ne!(variables::table(&changed).description.guid(), g1);
+}
+
+#[test]
+fn robot_file_round_trips_and_rejects_unknown_keys() {
+    let f = &presets()[1];
+    let back = RobotFile::parse(&f.to_toml()).unwrap();
+    assert_eq!(&back, f);
+    let three = RobotFile::parse(include_str!("../../robots/three-link-coulomb.toml")).unwrap();
+    three.robot().validate().unwrap();
+    assert!(RobotFile::parse("g = 9.8\nlink = []\n").is_err());
+    let typo = f.to_toml().replacen("Fv", "Fvv", 1);
+    assert!(RobotFile::parse(&typo).unwrap_err().contains("Fvv"));
+}
+
+#[test]
+fn step_rolls_back_a_non_finite_state() {
+    let mut p = Plant::new(Robot::paper_single_link());
+    p.exit_initialization(0.0).unwrap();
+    p.set_real(PlantVar::U(0), 1e308);
+    let before = p.x.clone();
+    match p.do_step(0.0, 1.0) {
+        StepOutcome::Discard(msg) => assert!(msg.contains("non-finite"), "{msg}"),
+        other => panic!("expected Discard, got {other:?}"),
+    }
+    assert_eq!(p.x, before);
+}
+
+#[test]
+fn invalid_parameters_name_the_variable() {
+    let mut p = Plant::new(Robot::two_link_preset());
+    p.set_real(PlantVar::Link(LinkParam::Lc, 1), 1.0);
+    let e = p.exit_initialization(0.0).unwrap_err();
+    assert!(e.contains("lc[2]"), "{e}");
+    let mut p = Plant::new(Robot::paper_single_link());
+    p.set_real(PlantVar::MaxStep, 0.0);
+    assert!(p.exit_initialization(0.0).unwrap_err().contains("max_step"));
+}
