@@ -102,7 +102,10 @@ fn xml_has_schema_order_and_escapes() {
     assert!(pos.windows(2).all(|w| w[0] < w[1]), "{xml}");
     assert!(xml.contains("state &lt;&amp;&gt;"), "{xml}");
     assert!(xml.contains(r#"max="INF""#), "{xml}");
-    assert!(xml.contains(r#"<Unknown index="2" dependencies="1"/>"#), "{xml}");
+    assert!(
+        xml.contains(r#"<Unknown index="2" dependencies="1"/>"#),
+        "{xml}"
+    );
     assert!(xml.contains(r#"<Unknown index="2"/>"#), "{xml}");
     assert!(xml.contains(r#"canRunAsynchronuously="false""#));
     assert!(xml.contains(r#"<Integer start="3"/>"#), "{xml}");

@@ -221,7 +221,10 @@ struct XmlStructure {
     outputs: XmlUnknowns,
     #[serde(rename = "Derivatives", skip_serializing_if = "XmlUnknowns::is_empty")]
     derivatives: XmlUnknowns,
-    #[serde(rename = "InitialUnknowns", skip_serializing_if = "XmlUnknowns::is_empty")]
+    #[serde(
+        rename = "InitialUnknowns",
+        skip_serializing_if = "XmlUnknowns::is_empty"
+    )]
     initial_unknowns: XmlUnknowns,
 }
 
