@@ -1,1 +1,304 @@
-//! placeholder
+//! `RnnDscController*` and `CompositeController*`: the paper's RNN-based
+//! dynamic surface controller and the composite baseline as FMI 2.0
+//! Co-Simulation FMUs. One binary serves both; `resources/controller.toml`
+//! says which law and how many joints. The control laws live in `rnn-dsc`,
+//! the FMI plumbing in `fmi-export`; this is the thin adapter.
+
+pub mod params;
+mod variables;
+
+use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
+use params::{Law, ParamValues};
+use rnn_dsc::{CompositeController, ControllerInputs, NonFinite, RnnDsc, SineReference};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+pub use variables::CtrlVar;
+
+/// Name of the configuration inside the archive's `resources/`.
+pub const RESOURCE_FILE: &str = "controller.toml";
+
+/// `resources/controller.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerFile {
+    pub model_identifier: String,
+    /// "rnn-dsc" or "composite".
+    pub law: String,
+    /// Number of joints.
+    pub n: usize,
+    /// Start values of K_nom[i] (the robot's stiffness); default 100 N.m/rad.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub k_nom: Option<Vec<f64>>,
+}
+
+impl ControllerFile {
+    pub fn law(&self) -> Result<Law, String> {
+        match self.law.as_str() {
+            "rnn-dsc" => Ok(Law::RnnDsc),
+            "composite" => Ok(Law::Composite),
+            other => Err(format!(
+                "law = '{other}': expected 'rnn-dsc' or 'composite'"
+            )),
+        }
+    }
+}
+
+/// Measured-state and reference inputs, in this order, n each.
+pub const N_SIGNALS: usize = 7;
+
+/// The built control law (after initialization).
+#[derive(Clone)]
+enum Built {
+    None,
+    RnnDsc(Box<RnnDsc>),
+    Composite(CompositeController),
+}
+
+/// One controller instance.
+#[derive(Clone)]
+pub struct Controller {
+    params: ParamValues,
+    refs: Vec<SineReference>,
+    law: Built,
+    /// q, dq, qf, dqf, q_ref, dq_ref, ddq_ref (n each).
+    inputs: Vec<f64>,
+    /// q_d, dq_d, ddq_d in use.
+    reference: Vec<f64>,
+    u: Vec<f64>,
+    /// Whether `u` and `reference` belong to the current time and inputs.
+    outputs_valid: bool,
+    time: f64,
+}
+
+impl Controller {
+    pub fn new(law: Law, n: usize) -> Controller {
+        Controller {
+            params: ParamValues::defaults(law, n),
+            refs: Vec::new(),
+            law: Built::None,
+            inputs: vec![0.0; N_SIGNALS * n],
+            reference: vec![0.0; 3 * n],
+            u: vec![0.0; n],
+            outputs_valid: false,
+            time: 0.0,
+        }
+    }
+
+    fn n(&self) -> usize {
+        self.params.n
+    }
+
+    /// The reference q_d, dq_d, ddq_d at the current time.
+    fn update_reference(&mut self) {
+        let n = self.n();
+        if self.params.flag("external_reference") {
+            self.reference.copy_from_slice(&self.inputs[4 * n..7 * n]);
+        } else {
+            let (qd, rest) = self.reference.split_at_mut(n);
+            let (dqd, ddqd) = rest.split_at_mut(n);
+            SineReference::eval_all(&self.refs, self.time, qd, dqd, ddqd);
+        }
+    }
+
+    /// u for the current inputs (direct feedthrough), clipped to u_max.
+    fn update_outputs(&mut self) -> Result<(), NonFinite> {
+        if self.outputs_valid {
+            return Ok(());
+        }
+        self.update_reference();
+        let n = self.n();
+        let x = &self.inputs;
+        let inp = ControllerInputs {
+            t: self.time,
+            q: &x[0..n],
+            dq: &x[n..2 * n],
+            qf: &x[2 * n..3 * n],
+            dqf: &x[3 * n..4 * n],
+            q_d: &self.reference[0..n],
+            dq_d: &self.reference[n..2 * n],
+            ddq_d: &self.reference[2 * n..3 * n],
+        };
+        let r = match &mut self.law {
+            Built::None => {
+                self.u.fill(0.0);
+                Ok(())
+            }
+            Built::RnnDsc(c) => c.output(&inp, &mut self.u),
+            Built::Composite(c) => c.output(&inp, &mut self.u),
+        };
+        for (i, u) in self.u.iter_mut().enumerate() {
+            let lim = self.params.values[self.params.slot("u_max", i)];
+            *u = u.clamp(-lim, lim);
+        }
+        self.outputs_valid = r.is_ok();
+        r
+    }
+
+    fn save_values(&self, w: &mut StateWriter) {
+        w.f64s(&self.params.values);
+        w.f64s(&self.inputs);
+        w.f64(self.time);
+    }
+}
+
+impl Model for Controller {
+    type Tag = CtrlVar;
+
+    fn load(resources: &Path) -> Result<(Self, Table<CtrlVar>), String> {
+        let path = resources.join(RESOURCE_FILE);
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let file: ControllerFile =
+            toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let law = file.law()?;
+        if !(1..=64).contains(&file.n) {
+            return Err(format!(
+                "{}: n = {} must be in 1..=64",
+                path.display(),
+                file.n
+            ));
+        }
+        let mut c = Controller::new(law, file.n);
+        if let Some(k) = &file.k_nom {
+            if law != Law::RnnDsc || k.len() != file.n {
+                return Err(format!(
+                    "{}: k_nom needs law = 'rnn-dsc' and {} values",
+                    path.display(),
+                    file.n
+                ));
+            }
+            for (i, v) in k.iter().enumerate() {
+                let s = c.params.slot("K_nom", i);
+                c.params.values[s] = *v;
+            }
+        }
+        let table = variables::table(&file.model_identifier, &c.params);
+        Ok((c, table))
+    }
+
+    fn get_real(&mut self, tag: CtrlVar) -> f64 {
+        match tag {
+            CtrlVar::Input(k) => self.inputs[k],
+            CtrlVar::U(i) | CtrlVar::QD(i) | CtrlVar::E(i) => {
+                // A non-finite law output is reported by the next fmi2DoStep;
+                // the value read here is then the clipped last one.
+                let _ = self.update_outputs();
+                match tag {
+                    CtrlVar::U(_) => self.u[i],
+                    CtrlVar::QD(_) => self.reference[i],
+                    _ => self.inputs[i] - self.reference[i],
+                }
+            }
+            CtrlVar::Param(s) => self.params.values[s],
+        }
+    }
+
+    fn set_real(&mut self, tag: CtrlVar, v: f64) {
+        self.outputs_valid = false;
+        match tag {
+            CtrlVar::Input(k) => self.inputs[k] = v,
+            CtrlVar::Param(s) => self.params.values[s] = v,
+            _ => unreachable!("outputs are not settable"),
+        }
+    }
+
+    fn get_integer(&mut self, tag: CtrlVar) -> i32 {
+        match tag {
+            CtrlVar::Param(s) => self.params.values[s] as i32,
+            _ => unreachable!("only parameters are Integer"),
+        }
+    }
+
+    fn set_integer(&mut self, tag: CtrlVar, v: i32) {
+        self.set_real(tag, v as f64)
+    }
+
+    fn get_boolean(&mut self, tag: CtrlVar) -> bool {
+        match tag {
+            CtrlVar::Param(s) => self.params.values[s] != 0.0,
+            _ => unreachable!("only parameters are Boolean"),
+        }
+    }
+
+    fn set_boolean(&mut self, tag: CtrlVar, v: bool) {
+        self.set_real(tag, if v { 1.0 } else { 0.0 })
+    }
+
+    fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
+        self.params.validate_common().map_err(|e| e.to_string())?;
+        self.law = match self.params.law {
+            Law::RnnDsc => {
+                let p = self.params.rnn_dsc().map_err(|e| e.to_string())?;
+                Built::RnnDsc(Box::new(RnnDsc::new(p).map_err(|e| e.to_string())?))
+            }
+            Law::Composite => {
+                let p = self.params.composite().map_err(|e| e.to_string())?;
+                Built::Composite(CompositeController::new(p).map_err(|e| e.to_string())?)
+            }
+        };
+        self.refs = self.params.references();
+        self.time = start_time;
+        self.outputs_valid = false;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
+        self.time = t;
+        if let Err(e) = self.update_outputs() {
+            return StepOutcome::Discard(format!("the control law diverged: {e}"));
+        }
+        let r = match &mut self.law {
+            Built::None => Ok(()),
+            Built::RnnDsc(c) => c.advance(h),
+            Built::Composite(c) => c.advance(h),
+        };
+        if let Err(e) = r {
+            return StepOutcome::Discard(format!("the control law diverged: {e}"));
+        }
+        self.time = t + h;
+        self.outputs_valid = false;
+        StepOutcome::Ok
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        self.save_values(w);
+        let mut law = Vec::new();
+        match &self.law {
+            Built::None => w.u8(0),
+            Built::RnnDsc(c) => {
+                w.u8(1);
+                c.write_state(&mut law);
+            }
+            Built::Composite(c) => {
+                w.u8(2);
+                c.write_state(&mut law);
+            }
+        }
+        w.f64s(&law);
+    }
+
+    fn restore(&mut self, r: &mut StateReader) -> Result<(), String> {
+        r.f64s_into(&mut self.params.values)?;
+        r.f64s_into(&mut self.inputs)?;
+        self.time = r.f64()?;
+        let which = r.u8()?;
+        let law = r.f64_vec()?;
+        self.outputs_valid = false;
+        if which == 0 {
+            self.law = Built::None;
+            return Ok(());
+        }
+        // Rebuild the law from the restored parameters, then its state.
+        self.exit_initialization(self.time)?;
+        match (&mut self.law, which) {
+            (Built::RnnDsc(c), 1) => c.read_state(&law),
+            (Built::Composite(c), 2) => c.read_state(&law),
+            _ => Err("serialized controller state is for another control law".into()),
+        }
+    }
+}
+
+fmi_export::export_fmu!(Controller);
+
+#[cfg(test)]
+mod tests;

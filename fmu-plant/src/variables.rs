@@ -232,13 +232,12 @@ pub fn table(file: &RobotFile) -> Table<PlantVar> {
             dependencies: Some(vec![s]),
         })
         .collect();
-    let mut derivatives = Vec::with_capacity(4 * n);
-    for i in 0..n {
-        derivatives.push(Unknown {
+    let mut derivatives: Vec<Unknown> = (0..n)
+        .map(|i| Unknown {
             index: der_index[i],
             dependencies: Some(vec![dq(i)]),
-        });
-    }
+        })
+        .collect();
     // Link accelerations couple through M(q)^-1: every q, dq, qf, tau_L.
     let mut coupled: Vec<usize> = (0..n).flat_map(|j| [q(j), dq(j), qf(j)]).collect();
     coupled.extend(tau_l_index.iter().copied());

@@ -38,11 +38,58 @@ pub fn plant_archive(robot_file: &Path, id: &str) -> Result<Archive, String> {
     })
 }
 
+/// A controller archive: `law` is "rnn-dsc" or "composite".
+pub fn controller_archive(id: &str, law: &str, n: usize, k_nom: Option<Vec<f64>>) -> Archive {
+    let mut t = toml::Table::new();
+    t.insert("model_identifier".into(), id.into());
+    t.insert("law".into(), law.into());
+    t.insert("n".into(), (n as i64).into());
+    if let Some(k) = k_nom {
+        t.insert(
+            "k_nom".into(),
+            toml::Value::Array(k.into_iter().map(Into::into).collect()),
+        );
+    }
+    Archive {
+        id: id.into(),
+        package: "fmu-controller",
+        resources: vec![("controller.toml".into(), toml::to_string(&t).unwrap())],
+    }
+}
+
 fn default_archives() -> Result<Vec<Archive>, String> {
     let r = root().join("robots");
     Ok(vec![
         plant_archive(&r.join("paper-single-link.toml"), "FlexJointPlant")?,
         plant_archive(&r.join("two-link.toml"), "FlexJointPlant2")?,
+        controller_archive("RnnDscController", "rnn-dsc", 1, None),
+        controller_archive("RnnDscController2", "rnn-dsc", 2, None),
+        controller_archive("CompositeController", "composite", 1, None),
+    ])
+}
+
+/// The plant of a robot file plus both controllers for its joints:
+/// `ID`, `ID_RnnDsc`, `ID_Composite`.
+fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
+    let plant = plant_archive(file, id)?;
+    let table: toml::Table = plant.resources[0].1.parse().map_err(|e| format!("{e}"))?;
+    let links = table
+        .get("link")
+        .and_then(|l| l.as_array())
+        .ok_or_else(|| format!("{}: no [[link]] tables", file.display()))?;
+    let k_nom = links
+        .iter()
+        .map(|l| {
+            l.get("K")
+                .and_then(|k| k.as_float().or(k.as_integer().map(|i| i as f64)))
+        })
+        .collect::<Option<Vec<f64>>>()
+        .ok_or_else(|| format!("{}: every [[link]] needs a numeric K", file.display()))?;
+    let n = links.len();
+    Ok(vec![
+        plant,
+        controller_archive(&format!("{id}_RnnDsc"), "rnn-dsc", n, Some(k_nom)),
+        controller_archive(&format!("{id}_Composite"), "composite", n, None),
     ])
 }
 
@@ -72,7 +119,7 @@ pub fn bundle_cli(args: &[String]) -> Result<Vec<PathBuf>, String> {
                     "--name {id}: must be a C identifier (letters, digits, _)"
                 ));
             }
-            vec![plant_archive(Path::new(&file), &id)?]
+            robot_archives(Path::new(&file), &id)?
         }
         _ => return Err("bundle: --robot and --name go together".into()),
     };

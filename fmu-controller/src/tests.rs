@@ -1,0 +1,178 @@
+use super::*;
+use model_description::to_xml;
+
+fn table_for(law: Law, n: usize) -> Table<CtrlVar> {
+    let c = Controller::new(law, n);
+    variables::table("X", &c.params)
+}
+
+#[test]
+fn contract_names_are_present() {
+    let xml = to_xml(&table_for(Law::RnnDsc, 2).description);
+    for name in [
+        "q[2]",
+        "dq[1]",
+        "qf[2]",
+        "dqf[1]",
+        "q_ref[1]",
+        "dq_ref[2]",
+        "ddq_ref[1]",
+        "external_reference",
+        "ref_amplitude[1]",
+        "ref_omega[2]",
+        "ref_phase[1]",
+        "ref_offset[2]",
+        "u[1]",
+        "u[2]",
+        "q_d[1]",
+        "e[2]",
+        "gamma",
+        "tau2",
+        "tau3",
+        "tau4",
+        "Gamma1",
+        "Gamma2",
+        "hidden",
+        "seed",
+        "K_nom[2]",
+        "u_max[1]",
+        "command_filtered",
+    ] {
+        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
+    }
+    let xml = to_xml(&table_for(Law::Composite, 1).description);
+    for name in [
+        "law",
+        "inertia[1]",
+        "mgl[1]",
+        "damping[1]",
+        "omega_n[1]",
+        "zeta[1]",
+        "K_v[1]",
+    ] {
+        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
+    }
+}
+
+#[test]
+fn tables_are_consistent() {
+    for law in [Law::RnnDsc, Law::Composite] {
+        for n in [1, 2, 3] {
+            table_for(law, n).description.check().unwrap();
+        }
+    }
+}
+
+/// A closed loop on the paper's single link written here (semi-implicit
+/// Euler is enough to check the adapter's sequencing).
+fn closed_loop(c: &mut Controller, steps: usize) -> Vec<f64> {
+    let h = 1e-4;
+    let mut x = [0.0f64; 4];
+    let mut us = Vec::new();
+    for k in 0..steps {
+        let t = k as f64 * h;
+        for (j, v) in x.iter().enumerate() {
+            c.set_real(CtrlVar::Input(j), *v);
+        }
+        let u = c.get_real(CtrlVar::U(0));
+        us.push(u);
+        assert_eq!(c.do_step(t, h), StepOutcome::Ok);
+        let ddq = (100.0 * (x[2] - x[0]) - 0.98 * x[0].sin() - x[1]) / 0.1;
+        let ddqf = u - x[3] - 100.0 * (x[2] - x[0]);
+        x[1] += h * ddq;
+        x[3] += h * ddqf;
+        x[0] += h * x[1];
+        x[2] += h * x[3];
+    }
+    us
+}
+
+#[test]
+fn reading_u_twice_or_not_at_all_does_not_change_the_run() {
+    let mut a = Controller::new(Law::RnnDsc, 1);
+    a.exit_initialization(0.0).unwrap();
+    let mut b = a.clone();
+    let ua = closed_loop(&mut a, 200);
+    // b reads u twice per step.
+    let h = 1e-4;
+    let mut x = [0.0f64; 4];
+    for (k, &u_ref) in ua.iter().enumerate() {
+        for (j, v) in x.iter().enumerate() {
+            b.set_real(CtrlVar::Input(j), *v);
+        }
+        let _ = b.get_real(CtrlVar::U(0));
+        let u = b.get_real(CtrlVar::U(0));
+        assert_eq!(u.to_bits(), u_ref.to_bits());
+        assert_eq!(b.do_step(k as f64 * h, h), StepOutcome::Ok);
+        let ddq = (100.0 * (x[2] - x[0]) - 0.98 * x[0].sin() - x[1]) / 0.1;
+        let ddqf = u - x[3] - 100.0 * (x[2] - x[0]);
+        x[1] += h * ddq;
+        x[3] += h * ddqf;
+        x[0] += h * x[1];
+        x[2] += h * x[3];
+    }
+}
+
+#[test]
+fn save_restore_replays_bit_for_bit() {
+    let mut a = Controller::new(Law::RnnDsc, 1);
+    a.exit_initialization(0.0).unwrap();
+    closed_loop(&mut a, 50);
+    let mut w = StateWriter::default();
+    a.save(&mut w);
+    let mut b = Controller::new(Law::RnnDsc, 1);
+    b.restore(&mut StateReader::new(&w.bytes)).unwrap();
+    let mut a2 = a.clone();
+    for c in [&mut a2, &mut b] {
+        c.set_real(CtrlVar::Input(0), 0.01);
+    }
+    assert_eq!(
+        a2.get_real(CtrlVar::U(0)).to_bits(),
+        b.get_real(CtrlVar::U(0)).to_bits()
+    );
+    assert_eq!(a2.do_step(50e-4, 1e-4), StepOutcome::Ok);
+    assert_eq!(b.do_step(50e-4, 1e-4), StepOutcome::Ok);
+    assert_eq!(
+        a2.get_real(CtrlVar::U(0)).to_bits(),
+        b.get_real(CtrlVar::U(0)).to_bits()
+    );
+}
+
+#[test]
+fn u_is_clipped_to_u_max() {
+    let mut c = Controller::new(Law::Composite, 1);
+    let s = c.params.slot("u_max", 0);
+    c.set_real(CtrlVar::Param(s), 0.5);
+    c.exit_initialization(0.0).unwrap();
+    c.set_real(CtrlVar::Input(0), -1.0);
+    assert_eq!(c.get_real(CtrlVar::U(0)), 0.5);
+    c.set_real(CtrlVar::Input(0), 1.0);
+    assert_eq!(c.get_real(CtrlVar::U(0)), -0.5);
+}
+
+#[test]
+fn built_in_reference_and_error() {
+    let mut c = Controller::new(Law::Composite, 1);
+    c.exit_initialization(0.0).unwrap();
+    assert_eq!(c.do_step(0.0, 0.25), StepOutcome::Ok);
+    c.set_real(CtrlVar::Input(0), 0.1);
+    let qd = c.get_real(CtrlVar::QD(0));
+    assert_eq!(qd, (2.0f64 * 0.25).sin());
+    assert_eq!(c.get_real(CtrlVar::E(0)), 0.1 - qd);
+}
+
+#[test]
+fn invalid_parameters_name_the_variable() {
+    let mut c = Controller::new(Law::RnnDsc, 1);
+    let s = c.params.slot("tau3", 0);
+    c.set_real(CtrlVar::Param(s), -1.0);
+    assert!(c.exit_initialization(0.0).unwrap_err().contains("tau3"));
+    let mut c = Controller::new(Law::RnnDsc, 2);
+    let s = c.params.slot("u_max", 1);
+    c.set_real(CtrlVar::Param(s), 0.0);
+    assert!(c.exit_initialization(0.0).unwrap_err().contains("u_max[2]"));
+    let mut c = Controller::new(Law::Composite, 1);
+    let s = c.params.slot("law", 0);
+    c.set_integer(CtrlVar::Param(s), 7);
+    assert!(c.exit_initialization(0.0).unwrap_err().contains("law"));
+}

@@ -1,0 +1,226 @@
+//! The controllers' variable table (the contract's names and units).
+
+use crate::params::{Kind, Law, ParamValues};
+use crate::N_SIGNALS;
+use fmi_export::{ModelInfo, Table, TableBuilder, GENERATION_TOOL};
+use model_description::{
+    Capabilities, Causality, DefaultExperiment, Initial, ModelStructure, Unknown, VarType,
+    Variability,
+};
+
+/// Which controller quantity a value reference designates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CtrlVar {
+    /// Index into the inputs q, dq, qf, dqf, q_ref, dq_ref, ddq_ref (n each).
+    Input(usize),
+    U(usize),
+    QD(usize),
+    E(usize),
+    /// Slot in the parameter values.
+    Param(usize),
+}
+
+const SIGNALS: [(&str, &str, &str); N_SIGNALS] = [
+    ("q", "rad", "measured link angle"),
+    ("dq", "rad/s", "measured link velocity"),
+    ("qf", "rad", "measured motor angle (link side)"),
+    ("dqf", "rad/s", "measured motor velocity"),
+    (
+        "q_ref",
+        "rad",
+        "external reference angle (used when external_reference)",
+    ),
+    (
+        "dq_ref",
+        "rad/s",
+        "external reference velocity (used when external_reference)",
+    ),
+    (
+        "ddq_ref",
+        "rad/s2",
+        "external reference acceleration (used when external_reference)",
+    ),
+];
+
+fn display(unit: &str) -> Option<&'static str> {
+    match unit {
+        "rad" => Some("deg"),
+        "rad/s" => Some("deg/s"),
+        _ => None,
+    }
+}
+
+pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
+    let n = p.n;
+    let mut b = TableBuilder::default();
+    let mut input_index = vec![0; N_SIGNALS * n];
+    for (k, (name, unit, what)) in SIGNALS.iter().enumerate() {
+        for i in 0..n {
+            input_index[k * n + i] = b.add(
+                format!("{name}[{}]", i + 1),
+                format!("{what}, joint {}", i + 1),
+                Causality::Input,
+                Variability::Continuous,
+                None,
+                VarType::Real {
+                    unit: Some(unit),
+                    display_unit: display(unit),
+                    start: Some(0.0),
+                    min: None,
+                    max: None,
+                    derivative: None,
+                },
+                CtrlVar::Input(k * n + i),
+            );
+        }
+    }
+    let output = |b: &mut TableBuilder<CtrlVar>,
+                  name: &str,
+                  unit: &'static str,
+                  what: &str,
+                  i: usize,
+                  tag| {
+        b.add(
+            format!("{name}[{}]", i + 1),
+            format!("{what}, joint {}", i + 1),
+            Causality::Output,
+            Variability::Continuous,
+            Some(Initial::Calculated),
+            VarType::Real {
+                unit: Some(unit),
+                display_unit: display(unit),
+                start: None,
+                min: None,
+                max: None,
+                derivative: None,
+            },
+            tag,
+        )
+    };
+    let u_index: Vec<usize> = (0..n)
+        .map(|i| {
+            output(
+                &mut b,
+                "u",
+                "N.m",
+                "motor torque command (direct feedthrough)",
+                i,
+                CtrlVar::U(i),
+            )
+        })
+        .collect();
+    let qd_index: Vec<usize> = (0..n)
+        .map(|i| output(&mut b, "q_d", "rad", "reference in use", i, CtrlVar::QD(i)))
+        .collect();
+    let e_index: Vec<usize> = (0..n)
+        .map(|i| {
+            output(
+                &mut b,
+                "e",
+                "rad",
+                "tracking error q - q_d",
+                i,
+                CtrlVar::E(i),
+            )
+        })
+        .collect();
+
+    let mut slot = 0;
+    for d in p.defs() {
+        let count = if d.per_joint { n } else { 1 };
+        for i in 0..count {
+            let name = if d.per_joint {
+                format!("{}[{}]", d.name, i + 1)
+            } else {
+                d.name.to_string()
+            };
+            let v = p.values[slot];
+            let kind = match d.kind {
+                Kind::Real(unit) => VarType::real(unit, Some(v)),
+                Kind::Integer => VarType::Integer {
+                    start: Some(v as i32),
+                    min: None,
+                    max: None,
+                },
+                Kind::Boolean => VarType::Boolean {
+                    start: Some(v != 0.0),
+                },
+            };
+            b.add(
+                name,
+                d.description,
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+                kind,
+                CtrlVar::Param(slot),
+            );
+            slot += 1;
+        }
+    }
+
+    let q = |i: usize| input_index[i];
+    let q_ref = |i: usize| input_index[4 * n + i];
+    let mut outputs = Vec::new();
+    for &u in &u_index {
+        outputs.push(Unknown {
+            index: u,
+            dependencies: Some(input_index.clone()),
+        });
+    }
+    for (i, &d) in qd_index.iter().enumerate() {
+        outputs.push(Unknown {
+            index: d,
+            dependencies: Some(vec![q_ref(i)]),
+        });
+    }
+    for (i, &e) in e_index.iter().enumerate() {
+        outputs.push(Unknown {
+            index: e,
+            dependencies: Some(vec![q(i), q_ref(i)]),
+        });
+    }
+    let initial_unknowns = u_index
+        .iter()
+        .chain(&qd_index)
+        .chain(&e_index)
+        .map(|&index| Unknown {
+            index,
+            dependencies: None,
+        })
+        .collect();
+    let description = match p.law {
+        Law::RnnDsc => format!(
+            "RNN-based dynamic surface controller with embedded H-infinity term for {n} flexible joint(s) (two recurrent networks, DSC steps (22)-(34), robust term (39), adaptive laws (37)-(38))"
+        ),
+        Law::Composite => format!(
+            "Composite (singular-perturbation) controller u = u_s + K_v (dq - dqf) for {n} flexible joint(s), slow law PD + gravity or computed torque"
+        ),
+    };
+    b.finish(
+        ModelInfo {
+            model_name: model_identifier.to_string(),
+            model_identifier: model_identifier.to_string(),
+            description,
+            capabilities: Capabilities {
+                model_exchange: false,
+                co_simulation: true,
+                can_get_and_set_fmu_state: true,
+                can_serialize_fmu_state: true,
+                can_handle_variable_communication_step_size: true,
+            },
+            default_experiment: Some(DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 10.0,
+                tolerance: None,
+                step_size: 1e-4,
+            }),
+        },
+        ModelStructure {
+            outputs,
+            derivatives: vec![],
+            initial_unknowns,
+        },
+        GENERATION_TOOL,
+    )
+}
