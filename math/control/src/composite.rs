@@ -69,7 +69,7 @@ impl CompositeParams {
     pub fn single_link(law: SlowLaw) -> Self {
         let (wn, zeta, kv) = match law {
             SlowLaw::PdGravity => (10.0, 1.0, 20.0),
-            SlowLaw::ComputedTorque => (20.0, 1.0, 20.0),
+            SlowLaw::ComputedTorque => (10.0, 1.0, 20.0),
         };
         Self {
             n: 1,

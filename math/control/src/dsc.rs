@@ -68,6 +68,9 @@ pub struct RnnDscParams {
     pub gain_alpha: f64,
     /// Projection bound `|alpha_j| <= alpha_max` after each step; `f64::INFINITY` = none [`alpha_max`].
     pub alpha_max: f64,
+    /// Projection bound on each output's weight vector, `||omega_k|| <= omega_max`
+    /// (scaled back onto the ball after each step); `f64::INFINITY` = none [`omega_max`].
+    pub omega_max: f64,
     /// Half-widths of the uniform initial weights [`init_omega`, `init_vartheta`, `init_alpha`].
     pub init: InitScales,
     /// Seed of the weight initialisation (SplitMix64) [`seed`].
@@ -87,13 +90,14 @@ impl Default for RnnDscParams {
             tau3: 1e-3,
             tau4: 1e-3,
             hidden: 10,
-            gamma1: 1000.0,
-            gamma2: 1000.0,
+            gamma1: 500.0,
+            gamma2: 100.0,
             gain_omega: 1.0,
-            gain_vartheta: 0.01,
-            gain_alpha: 0.01,
+            gain_vartheta: 1e-3,
+            gain_alpha: 1e-3,
             alpha_max: 1.0,
-            init: InitScales::uniform(1.0),
+            omega_max: f64::INFINITY,
+            init: InitScales::uniform(0.1),
             seed: 0,
             filter_init: FilterInit::Paper,
         }
@@ -118,6 +122,7 @@ impl RnnDscParams {
             gain_vartheta: 1.0,
             gain_alpha: 1.0,
             alpha_max: f64::INFINITY,
+            omega_max: f64::INFINITY,
             init: InitScales::uniform(1.0),
             seed,
             filter_init: FilterInit::Paper,
@@ -155,6 +160,12 @@ impl RnnDscParams {
             return Err(ParamError::new(
                 "alpha_max",
                 format!("must be > 0 (or +inf), got {}", self.alpha_max),
+            ));
+        }
+        if self.omega_max.is_nan() || self.omega_max <= 0.0 {
+            return Err(ParamError::new(
+                "omega_max",
+                format!("must be > 0 (or +inf), got {}", self.omega_max),
             ));
         }
         non_negative("init_omega", self.init.omega)?;
@@ -337,13 +348,26 @@ impl RnnDsc {
         self.cache_valid = false;
     }
 
+    /// Projections: `|alpha_j| <= alpha_max`, `||omega_k|| <= omega_max`.
     fn project(&mut self) {
         let a = self.p.alpha_max;
-        if a.is_finite() {
-            for net in [&mut self.net1, &mut self.net2] {
+        let w = self.p.omega_max;
+        for net in [&mut self.net1, &mut self.net2] {
+            if a.is_finite() {
                 let r = net.alpha_range();
                 for x in &mut net.theta_mut()[r] {
                     *x = x.clamp(-a, a);
+                }
+            }
+            if w.is_finite() {
+                let n2 = net.n_hidden();
+                for k in 0..net.n_out() {
+                    let row = &mut net.theta_mut()[k * n2..(k + 1) * n2];
+                    let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
+                    if norm > w {
+                        let f = w / norm;
+                        row.iter_mut().for_each(|x| *x *= f);
+                    }
                 }
             }
         }
