@@ -679,7 +679,9 @@ fn section_composite(plant: SingleLink) {
 }
 
 fn section_two_link() {
-    println!("\n## G. Two-link flexible-joint arm, RnnDsc n = 2 (defaults per joint), q_d = 0.5 sin 2t, 0.5 sin(2t + 1)");
+    println!(
+        "\n## G. Two-link flexible-joint arm, RnnDsc n = 2, q_d = 0.5 sin 2t, 0.5 sin(2t + 1)"
+    );
     let refs = [
         SineReference {
             amplitude: 0.5,
@@ -698,13 +700,23 @@ fn section_two_link() {
         .map(|v| v.split(',').map(|x| x.parse().unwrap()).collect())
         .unwrap_or_else(|_| vec![500.0, 300.0, 100.0]);
     let tau_env = std::env::var("TWO_ARGS").is_ok();
-    for (tau, g1) in [(1e-3, 500.0), (1e-3, 100.0)]
+    for (tau, g1) in [(1e-3, 500.0), (1e-3, 100.0), (2.5e-4, 300.0)]
         .into_iter()
         .filter(|_| !tau_env)
-        .chain(g1s.iter().map(|&g| (2.5e-4, g)).filter(|_| !tau_env))
+        .chain(
+            g1s.iter()
+                .filter(|&&g| g != 300.0)
+                .map(|&g| (2.5e-4, g))
+                .filter(|_| !tau_env),
+        )
         .chain(g1s.iter().map(|&g| (f64::NAN, g)).filter(|_| tau_env))
     {
-        println!("Gamma1 = {g1}, tau2 = tau3 = tau4 = {tau}");
+        let tag = if tau == 2.5e-4 && g1 == 300.0 {
+            "  <- RnnDscParams::for_joints(2, 100.0)"
+        } else {
+            ""
+        };
+        println!("Gamma1 = {g1}, tau2 = tau3 = tau4 = {tau}{tag}");
         for gamma in [0.25, 0.2] {
             for seed in 0..5 {
                 let mut p = RnnDscParams {

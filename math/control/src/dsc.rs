@@ -129,13 +129,23 @@ impl RnnDscParams {
         }
     }
 
-    /// The defaults for `n` joints with the same nominal stiffness on each.
+    /// Recommended defaults for `n` joints with nominal stiffness `k_nom` on each.
+    ///
+    /// `n = 1` is [`RnnDscParams::default`] (with `K_nom = k_nom`). For `n >= 2` the
+    /// filters are faster (`tau = 2.5e-4`) and `Gamma1 = 300`: the light distal link
+    /// of the study's 2R arm makes `G1 = M^-1` about ten times larger than the
+    /// single link's `1/I`, and with `tau = 1e-3` the arm diverges (STUDY.md, G).
     pub fn for_joints(n: usize, k_nom: f64) -> Self {
-        Self {
+        let mut p = Self {
             n,
             k_nom: vec![k_nom; n],
             ..Self::default()
+        };
+        if n >= 2 {
+            (p.tau2, p.tau3, p.tau4) = (2.5e-4, 2.5e-4, 2.5e-4);
+            p.gamma1 = 300.0;
         }
+        p
     }
 
     /// Checks every parameter; the error names the FMU variable.
@@ -952,6 +962,8 @@ mod tests {
         assert_eq!(bad(|p| p.n = 2), "K_nom");
         assert!(RnnDsc::new(RnnDscParams::paper(0.25, 0)).is_ok());
         assert!(RnnDsc::new(RnnDscParams::for_joints(3, 50.0)).is_ok());
+        assert_eq!(RnnDscParams::for_joints(1, 100.0), RnnDscParams::default());
+        assert_eq!(RnnDscParams::for_joints(2, 100.0).tau3, 2.5e-4);
     }
 
     #[test]

@@ -1,0 +1,145 @@
+//! Short closed-loop regressions on the study's plants (the full study is `examples/study.rs`).
+
+#[path = "../examples/common/plants.rs"]
+mod plants;
+
+use plants::{SingleLink, TwoLink};
+use rnn_dsc::{
+    CompositeController, CompositeParams, ControllerInputs, RnnDsc, RnnDscParams, SineReference,
+    SlowLaw,
+};
+
+const H: f64 = 1e-4;
+
+/// Runs `steps` on the single link; returns (MSE, max |u| after 0.5 s).
+fn single(mut ctl: impl FnMut(&ControllerInputs, &mut [f64]), steps: usize) -> (f64, f64) {
+    let plant = SingleLink::paper();
+    let r = SineReference::default();
+    let mut x = [0.0; 4];
+    let (mut se, mut late) = (0.0, 0.0f64);
+    for k in 0..steps {
+        let t = k as f64 * H;
+        let (qd, dqd, ddqd) = r.eval(t);
+        se += (x[0] - qd).powi(2);
+        let inp = ControllerInputs {
+            t,
+            q: &[x[0]],
+            dq: &[x[1]],
+            qf: &[x[2]],
+            dqf: &[x[3]],
+            q_d: &[qd],
+            dq_d: &[dqd],
+            ddq_d: &[ddqd],
+        };
+        let mut u = [0.0];
+        ctl(&inp, &mut u);
+        if t > 0.5 {
+            late = late.max(u[0].abs());
+        }
+        plant.rk4(&mut x, u[0], H);
+    }
+    (se / steps as f64, late)
+}
+
+#[test]
+fn default_rnn_dsc_tracks_the_single_link() {
+    for gamma in [0.25, 0.2] {
+        let mut c = RnnDsc::new(RnnDscParams {
+            gamma,
+            ..RnnDscParams::default()
+        })
+        .unwrap();
+        let (mse, late) = single(
+            |inp, u| {
+                c.output(inp, u).unwrap();
+                c.advance(H).unwrap();
+            },
+            30_000,
+        );
+        // 3 s including the start transient; the 10 s study figures are lower.
+        assert!(mse < 6e-4, "gamma {gamma}: MSE {mse}");
+        assert!(late < 20.0, "gamma {gamma}: max |u| after 0.5 s = {late}");
+    }
+}
+
+#[test]
+fn printed_configuration_diverges() {
+    // Documented finding (STUDY.md, A): tau = 0.05, Gamma = 1000, U(-1,1) weights diverge.
+    let mut c = RnnDsc::new(RnnDscParams::paper(0.25, 0)).unwrap();
+    let mut failed = false;
+    single(
+        |inp, u| {
+            if failed {
+                u[0] = 0.0;
+                return;
+            }
+            let r = c.output(inp, u).and_then(|_| c.advance(H));
+            if r.is_err() || u[0].abs() > 1e6 {
+                failed = true;
+                u[0] = 0.0;
+            }
+        },
+        10_000,
+    );
+    assert!(
+        failed,
+        "the printed configuration unexpectedly stayed bounded for 1 s"
+    );
+}
+
+#[test]
+fn computed_torque_composite_tracks() {
+    let mut c =
+        CompositeController::new(CompositeParams::single_link(SlowLaw::ComputedTorque)).unwrap();
+    let (mse, late) = single(
+        |inp, u| {
+            c.output(inp, u).unwrap();
+            c.advance(H).unwrap();
+        },
+        30_000,
+    );
+    assert!(mse < 1e-3, "MSE {mse}"); // 3 s with the start transient
+    assert!(late < 10.0, "{late}");
+}
+
+#[test]
+fn two_joint_defaults_stay_bounded_on_the_2r_arm() {
+    let plant = TwoLink::default();
+    let refs = [
+        SineReference {
+            amplitude: 0.5,
+            ..SineReference::default()
+        },
+        SineReference {
+            amplitude: 0.5,
+            phase: 1.0,
+            ..SineReference::default()
+        },
+    ];
+    let mut c = RnnDsc::new(RnnDscParams::for_joints(2, 100.0)).unwrap();
+    let mut x = [0.0; 8];
+    let (mut qd, mut dqd, mut ddqd) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+    let mut se = 0.0;
+    let steps = 20_000;
+    for k in 0..steps {
+        let t = k as f64 * H;
+        SineReference::eval_all(&refs, t, &mut qd, &mut dqd, &mut ddqd);
+        se += (x[0] - qd[0]).powi(2) + (x[1] - qd[1]).powi(2);
+        let inp = ControllerInputs {
+            t,
+            q: &x[0..2],
+            dq: &x[2..4],
+            qf: &x[4..6],
+            dqf: &x[6..8],
+            q_d: &qd,
+            dq_d: &dqd,
+            ddq_d: &ddqd,
+        };
+        let mut u = [0.0; 2];
+        c.output(&inp, &mut u).unwrap();
+        c.advance(H).unwrap();
+        plant.rk4(&mut x, &u, H);
+    }
+    let mse = se / (2.0 * steps as f64);
+    assert!(mse < 1e-2, "two-joint MSE over 2 s: {mse}");
+}
