@@ -340,8 +340,11 @@ impl<M: Model> Instance<M> {
             if let Err(s) = self.check_settable(F, *r) {
                 return s;
             }
-            if !x.is_finite() {
-                let name = self.table.description.variables[*r as usize].name.clone();
+            // NaN is never a value; an infinite value only for parameters,
+            // whose range the model checks (e.g. an unlimited torque bound).
+            let v = &self.table.description.variables[*r as usize];
+            if x.is_nan() || (x.is_infinite() && v.causality != Causality::Parameter) {
+                let name = v.name.clone();
                 return self.fail(F, format!("{name} = {x} is not finite"));
             }
             self.model.set_real(tag, x);

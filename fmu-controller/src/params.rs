@@ -57,11 +57,11 @@ pub const COMMON: &[ParamDef] = &[
     real("ref_omega", "rad/s", true, "angular frequency of the built-in reference"),
     real("ref_phase", "rad", true, "phase of the built-in reference"),
     real("ref_offset", "rad", true, "offset of the built-in reference"),
-    real("u_max", "N.m", true, "torque limit: |u| <= u_max at every instant (the command is clipped)"),
+    real("u_max", "N.m", true, "torque limit: |u| <= u_max at every instant (the command is clipped; INF: no limit)"),
 ];
 
-/// Default torque limit: high enough not to act on the paper's runs.
-pub const DEFAULT_U_MAX: f64 = 1e6;
+/// Default torque limit: none (the paper's law is unlimited).
+pub const DEFAULT_U_MAX: f64 = f64::INFINITY;
 
 /// Parameters of the RNN-based DSC (names as in the contract).
 pub const RNN_DSC: &[ParamDef] = &[
@@ -74,8 +74,8 @@ pub const RNN_DSC: &[ParamDef] = &[
     number("gain_omega", false, "multiplier of Gamma_i on the output-layer weights omega (1 = as printed)"),
     number("gain_vartheta", false, "multiplier of Gamma_i on the input-to-hidden weights vartheta (1 = as printed)"),
     number("gain_alpha", false, "multiplier of Gamma_i on the self-feedback weights alpha (1 = as printed)"),
-    number("alpha_max", false, "projection bound |alpha_j| <= alpha_max on the self-feedback weights (1e300: none)"),
-    number("omega_max", false, "projection bound on the norm of each output's weight vector (1e300: none)"),
+    number("alpha_max", false, "projection bound |alpha_j| <= alpha_max on the self-feedback weights (INF: none)"),
+    number("omega_max", false, "projection bound on the norm of each output's weight vector (INF: none)"),
     number("init_omega", false, "initial output weights uniform in [-init_omega, init_omega]"),
     number("init_vartheta", false, "initial input-to-hidden weights uniform in [-init_vartheta, init_vartheta]"),
     number("init_alpha", false, "initial self-feedback weights uniform in [-init_alpha, init_alpha]"),
@@ -169,22 +169,6 @@ pub struct ParamValues {
     offsets: Vec<usize>,
 }
 
-fn infinite_as_large(x: f64) -> f64 {
-    if x.is_infinite() {
-        1e300_f64.copysign(x)
-    } else {
-        x
-    }
-}
-
-fn large_as_infinite(x: f64) -> f64 {
-    if x.abs() >= 1e300 {
-        f64::INFINITY.copysign(x)
-    } else {
-        x
-    }
-}
-
 impl ParamValues {
     /// The defaults of the math crate for `n` joints.
     pub fn defaults(law: Law, n: usize) -> ParamValues {
@@ -220,8 +204,8 @@ impl ParamValues {
                     ("gain_omega", d.gain_omega),
                     ("gain_vartheta", d.gain_vartheta),
                     ("gain_alpha", d.gain_alpha),
-                    ("alpha_max", infinite_as_large(d.alpha_max)),
-                    ("omega_max", infinite_as_large(d.omega_max)),
+                    ("alpha_max", d.alpha_max),
+                    ("omega_max", d.omega_max),
                     ("init_omega", d.init.omega),
                     ("init_vartheta", d.init.vartheta),
                     ("init_alpha", d.init.alpha),
@@ -324,10 +308,10 @@ impl ParamValues {
             }
         }
         for (i, v) in self.joints("u_max").iter().enumerate() {
-            if !(v.is_finite() && *v > 0.0) {
+            if v.is_nan() || *v <= 0.0 {
                 return Err(param_error(
                     format!("u_max[{}]", i + 1),
-                    format!("must be finite and > 0, got {v}"),
+                    format!("must be > 0 (INF: no limit), got {v}"),
                 ));
             }
         }
@@ -362,8 +346,8 @@ impl ParamValues {
             gain_omega: self.get("gain_omega"),
             gain_vartheta: self.get("gain_vartheta"),
             gain_alpha: self.get("gain_alpha"),
-            alpha_max: large_as_infinite(self.get("alpha_max")),
-            omega_max: large_as_infinite(self.get("omega_max")),
+            alpha_max: self.get("alpha_max"),
+            omega_max: self.get("omega_max"),
             init: InitScales {
                 omega: self.get("init_omega"),
                 vartheta: self.get("init_vartheta"),

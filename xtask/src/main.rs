@@ -3,6 +3,7 @@
 //!
 //!   cargo xtask bundle [--robot FILE.toml --name ID]
 //!   cargo xtask test
+//!   cargo xtask reproduce [--quick]
 //!   cargo xtask demo
 
 mod bundle;
@@ -42,7 +43,8 @@ fn venv_python() -> Result<PathBuf, String> {
 }
 
 fn usage() -> String {
-    "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | test | demo>".into()
+    "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | test | reproduce [--quick] | demo>"
+        .into()
 }
 
 fn main() -> ExitCode {
@@ -51,6 +53,7 @@ fn main() -> ExitCode {
         Some("bundle") => bundle::bundle_cli(&args[1..]).map(|_| ()),
         Some("test") => test(),
         Some("demo") => demo(),
+        Some("reproduce") => reproduce(&args[1..]),
         _ => Err(usage()),
     };
     match result {
@@ -84,4 +87,14 @@ fn demo() -> Result<(), String> {
     bundle::bundle_cli(&[])?;
     let py = venv_python()?;
     run(Command::new(py).arg("scripts/plant_demo.py"))
+}
+
+/// Builds the FMUs and reproduces the paper's single-link runs through
+/// fmpy: target/repro/ (results.json, CSV, PNG) and docs/reproduction.md.
+fn reproduce(args: &[String]) -> Result<(), String> {
+    bundle::bundle_cli(&[])?;
+    let py = venv_python()?;
+    let mut cmd = Command::new(py);
+    cmd.arg("scripts/reproduce.py").args(args);
+    run(&mut cmd)
 }

@@ -1,0 +1,214 @@
+"""Closed-loop co-simulation of a controller FMU and a plant FMU with fmpy.
+
+The contract's orchestration at each communication point t_k (step h):
+read plant outputs -> set controller inputs -> read u -> set plant u ->
+fmi2DoStep(t_k, h) on both. The loop calls fmpy's own ctypes entry points
+with preallocated buffers, so the Python orchestration adds little to
+fmpy's per-call cost.
+
+    from cosim import run_closed_loop
+    r = run_closed_loop("target/fmu/RnnDscController.fmu",
+                        "target/fmu/FlexJointPlant.fmu",
+                        controller_parameters={"gamma": 0.2})
+    r["mse"], r["t"], r["q"], r["u"]
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import shutil
+from dataclasses import dataclass
+from typing import Callable, Dict, Optional
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
+
+
+class FmuStepError(RuntimeError):
+    """A step returned fmi2Discard / fmi2Error; carries the FMU's log."""
+
+
+@dataclass
+class _Unit:
+    fmu: FMU2Slave
+    vrs: Dict[str, int]
+    types: Dict[str, str]
+    unzipdir: str
+    log: list
+
+
+def _open(path: str, name: str, parameters: Dict[str, float]) -> _Unit:
+    md = read_model_description(path)
+    unzipdir = extract(path)
+    log: list = []
+
+    def logger(_env, _inst, status, _cat, message):
+        log.append((status, message.decode("utf-8", "replace")))
+
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, \
+        fmi2CallbackFreeMemoryTYPE
+    from fmpy import calloc, free
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    fmu._log_callbacks = cb  # keep the ctypes callbacks alive
+    fmu.instantiate(callbacks=cb)
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    types = {v.name: v.type for v in md.modelVariables}
+    unit = _Unit(fmu, vrs, types, unzipdir, log)
+    fmu.setupExperiment(startTime=0.0)
+    for k, v in parameters.items():
+        _set(unit, k, v)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    return unit
+
+
+def _set(unit: _Unit, name: str, value) -> None:
+    if name not in unit.vrs:
+        raise KeyError(f"{name} is not a variable of this FMU")
+    vr = [unit.vrs[name]]
+    t = unit.types[name]
+    if t == "Real":
+        unit.fmu.setReal(vr, [float(value)])
+    elif t == "Integer":
+        unit.fmu.setInteger(vr, [int(value)])
+    elif t == "Boolean":
+        unit.fmu.setBoolean(vr, [bool(value)])
+    else:
+        raise TypeError(f"{name}: type {t} not supported")
+
+
+def _close(unit: _Unit) -> None:
+    try:
+        unit.fmu.terminate()
+    except Exception:
+        pass
+    unit.fmu.freeInstance()
+    shutil.rmtree(unit.unzipdir, ignore_errors=True)
+
+
+def _vr_array(unit: _Unit, names):
+    arr = (ctypes.c_uint * len(names))(*[unit.vrs[n] for n in names])
+    return arr
+
+
+def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float = 10.0,
+                    controller_parameters: Optional[Dict[str, float]] = None,
+                    plant_parameters: Optional[Dict[str, float]] = None,
+                    tau_l: Optional[Callable[[float], np.ndarray]] = None,
+                    record: bool = True, e_limit: float = 10.0) -> dict:
+    """Runs the closed loop for round(t_end / h) samples.
+
+    Returns a dict with t, q, q_d, e, u (arrays, n columns; only if record),
+    mse (mean of e^2 over all samples and joints), max_abs_e, max_abs_u,
+    max_abs_u_after_0_5s, discarded (an FMU refused a step), diverged
+    (discarded, or |e| > e_limit rad at some sample: the arm has lost the
+    reference for good), diverged_at, message.
+    """
+    ctrl = _open(controller, "controller", controller_parameters or {})
+    plnt = _open(plant, "plant", plant_parameters or {})
+    try:
+        n = sum(1 for k in plnt.vrs if k.startswith("u["))
+        states = [f"{s}[{i}]" for s in ("q", "dq", "qf", "dqf") for i in range(1, n + 1)]
+        vr_plant_x = _vr_array(plnt, states)
+        vr_ctrl_x = _vr_array(ctrl, states)
+        outs = [f"u[{i}]" for i in range(1, n + 1)] + [f"q_d[{i}]" for i in range(1, n + 1)]
+        vr_ctrl_out = _vr_array(ctrl, outs)
+        vr_plant_u = _vr_array(plnt, [f"u[{i}]" for i in range(1, n + 1)])
+        vr_plant_tl = _vr_array(plnt, [f"tau_L[{i}]" for i in range(1, n + 1)])
+        x = (ctypes.c_double * (4 * n))()
+        y = (ctypes.c_double * (2 * n))()
+        tl = (ctypes.c_double * n)()
+        nx, ny = ctypes.c_size_t(4 * n), ctypes.c_size_t(2 * n)
+        nn = ctypes.c_size_t(n)
+        f = plnt.fmu._functions
+        g = ctrl.fmu._functions
+        p_get, p_set, p_step = f["fmi2GetReal"], f["fmi2SetReal"], f["fmi2DoStep"]
+        c_get, c_set, c_step = g["fmi2GetReal"], g["fmi2SetReal"], g["fmi2DoStep"]
+        pc, cc = plnt.fmu.component, ctrl.fmu.component
+        steps = int(round(t_end / h))
+        t_arr = np.arange(steps) * h
+        if record:
+            q_log = np.empty((steps, n))
+            qd_log = np.empty((steps, n))
+            u_log = np.empty((steps, n))
+        sum_e2 = 0.0
+        max_u = 0.0
+        max_u_late = 0.0
+        max_e = 0.0
+        lost_at = None
+        late = int(math.ceil(0.5 / h - 1e-9))
+        diverged_at = None
+        message = ""
+        for k in range(steps):
+            t = k * h
+            if p_get(pc, vr_plant_x, nx, x) > WARNING:
+                diverged_at, message = t, "plant fmi2GetReal failed"
+                break
+            if c_set(cc, vr_ctrl_x, nx, x) > WARNING:
+                diverged_at, message = t, "controller fmi2SetReal failed"
+                break
+            if c_get(cc, vr_ctrl_out, ny, y) > WARNING:
+                diverged_at, message = t, "controller fmi2GetReal failed"
+                break
+            if p_set(pc, vr_plant_u, nn, y) > WARNING:
+                diverged_at, message = t, "plant fmi2SetReal(u) failed"
+                break
+            if tau_l is not None:
+                tl[:] = list(tau_l(t))
+                p_set(pc, vr_plant_tl, nn, tl)
+            for i in range(n):
+                e = x[i] - y[n + i]
+                sum_e2 += e * e
+                if abs(e) > max_e:
+                    max_e = abs(e)
+                    if max_e > e_limit and lost_at is None:
+                        lost_at = t
+                a = abs(y[i])
+                if a > max_u:
+                    max_u = a
+                if k >= late and a > max_u_late:
+                    max_u_late = a
+            if record:
+                q_log[k] = x[:n]
+                qd_log[k] = y[n:]
+                u_log[k] = y[:n]
+            sc = c_step(cc, ctypes.c_double(t), ctypes.c_double(h), 1)
+            sp = p_step(pc, ctypes.c_double(t), ctypes.c_double(h), 1)
+            if sc > WARNING or sp > WARNING:
+                diverged_at = t
+                logs = [m for _, m in ctrl.log + plnt.log]
+                message = logs[-1] if logs else f"fmi2DoStep status {sc}/{sp}"
+                break
+        done = steps if diverged_at is None else int(round(diverged_at / h)) + 1
+        discarded = diverged_at is not None
+        if not discarded and lost_at is not None:
+            message = f"|e| exceeded {e_limit} rad at t = {lost_at:.4f} s"
+        result = {
+            "samples": steps,
+            "dt": h,
+            "n": n,
+            "discarded": discarded,
+            "diverged": discarded or lost_at is not None,
+            "diverged_at": diverged_at if discarded else lost_at,
+            "message": message,
+            "mse": None if discarded else sum_e2 / (steps * n),
+            "max_abs_e": max_e,
+            "max_abs_u": max_u,
+            "max_abs_u_after_0_5s": max_u_late if done > late else None,
+        }
+        if record:
+            result.update(t=t_arr[:done], q=q_log[:done], q_d=qd_log[:done], u=u_log[:done],
+                          e=q_log[:done] - qd_log[:done])
+        return result
+    finally:
+        _close(ctrl)
+        _close(plnt)

@@ -1,0 +1,300 @@
+"""Reproduces the paper's single-link runs through fmpy with the archives
+in target/fmu/, as a user has them.
+
+Writes target/repro/results.json (schema in the contract), CSV series and
+PNG figures (the paper's Figs. 4-11), and the generated tables of
+docs/reproduction.md (between the GENERATED markers).
+
+    python scripts/reproduce.py [--quick]
+
+--quick runs fewer seeds (for a fast look); the committed report comes
+from the full run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import os
+import platform
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cosim import run_closed_loop  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FMU = os.path.join(ROOT, "target", "fmu")
+OUT = os.path.join(ROOT, "target", "repro")
+DOC = os.path.join(ROOT, "docs", "reproduction.md")
+
+H = 1e-4
+T_END = 10.0
+
+# The paper's printed configuration (section 5) in the FMU's parameter
+# names: tau2 = tau3 = tau4 = 0.05, Gamma1 = Gamma2 = 1000 on every weight,
+# 10 hidden neurons, weights random in [-1, 1], no projection.
+PRINTED = {
+    "tau2": 0.05, "tau3": 0.05, "tau4": 0.05,
+    "Gamma1": 1000.0, "Gamma2": 1000.0,
+    "gain_omega": 1.0, "gain_vartheta": 1.0, "gain_alpha": 1.0,
+    "alpha_max": math.inf, "omega_max": math.inf,
+    "init_omega": 1.0, "init_vartheta": 1.0, "init_alpha": 1.0,
+    "hidden": 10, "filter_init": 1,
+}
+
+PAPER_MSE = {"gamma=0.25": 3e-4, "gamma=0.2": 1e-4, "composite": 3.2e-3}
+
+
+def fmu(name: str) -> str:
+    path = os.path.join(FMU, name + ".fmu")
+    if not os.path.exists(path):
+        sys.exit(f"{path} is missing: run cargo xtask bundle first")
+    return path
+
+
+def json_value(v):
+    if isinstance(v, float) and not math.isfinite(v):
+        return "inf" if v > 0 else "-inf"
+    return v
+
+
+def case(name, controller, plant, parameters, seed=None, record=False, **kw):
+    p = dict(parameters)
+    if seed is not None:
+        p["seed"] = seed
+    t0 = time.perf_counter()
+    r = run_closed_loop(fmu(controller), fmu(plant), h=H, t_end=T_END,
+                        controller_parameters=p, record=record, **kw)
+    wall = time.perf_counter() - t0
+    entry = {
+        "name": name,
+        "controller": controller,
+        "plant": plant,
+        "parameters": {k: json_value(v) for k, v in p.items()},
+        "seed": seed,
+        "dt": H,
+        "samples": r["samples"],
+        "diverged": r["diverged"],
+        "discarded": r["discarded"],
+        "diverged_at": r["diverged_at"],
+        "message": r["message"],
+        "mse": r["mse"],
+        "max_abs_e": r["max_abs_e"],
+        "max_abs_u": r["max_abs_u"],
+        "max_abs_u_after_0_5s": r["max_abs_u_after_0_5s"],
+        "wall_s": wall,
+    }
+    print(f"{name:44s} mse={entry['mse']!s:24s} max|u|={entry['max_abs_u']:.4g} "
+          f"diverged={entry['diverged']} ({wall:.1f} s)", flush=True)
+    return entry, r
+
+
+def write_csv(name, r):
+    path = os.path.join(OUT, name + ".csv")
+    n = r["q"].shape[1]
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t"] + [f"{s}[{i}]" for s in ("q", "q_d", "e", "u") for i in range(1, n + 1)])
+        step = 10  # every 1 ms: 10 001 rows
+        for k in range(0, len(r["t"]), step):
+            w.writerow([f"{r['t'][k]:.4f}"] + [f"{v:.9g}" for v in
+                       np.r_[r["q"][k], r["q_d"][k], r["e"][k], r["u"][k]]])
+
+
+def figures(name, r, title, first_fig):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    t = r["t"]
+    specs = [("tracking", "q, q_d [rad]"), ("error", "e [rad]"), ("torque", "u [N.m]")]
+    paths = []
+    for j, (kind, ylabel) in enumerate(specs):
+        if kind == "torque" and first_fig is None:
+            continue
+        fig, ax = plt.subplots(figsize=(7, 3.2))
+        if kind == "tracking":
+            ax.plot(t, r["q_d"][:, 0], "k--", lw=1, label="q_d")
+            ax.plot(t, r["q"][:, 0], lw=1, label="q")
+            ax.legend(loc="upper right")
+        elif kind == "error":
+            ax.plot(t, r["e"][:, 0], lw=1)
+        else:
+            ax.plot(t, r["u"][:, 0], lw=1)
+            late = t >= 0.5
+            lim = 1.2 * np.max(np.abs(r["u"][late, 0])) if np.any(late) else None
+            if lim:
+                ax.set_ylim(-lim, lim)
+                ax.set_title("(y axis scaled to t >= 0.5 s; peak %.3g N.m at start)"
+                             % np.max(np.abs(r["u"][:, 0])), fontsize=8)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(ylabel)
+        fig.suptitle(f"{title}: {kind}", fontsize=10)
+        fig.tight_layout()
+        path = os.path.join(OUT, f"{name}_{kind}.png")
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        paths.append(path)
+    return paths
+
+
+def fmt(x, digits=3):
+    if x is None:
+        return "-"
+    if isinstance(x, float):
+        if not math.isfinite(x):
+            return "inf"
+        return f"{x:.{digits}g}"
+    return str(x)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="3 seeds instead of 10 (not for the report)")
+    args = ap.parse_args()
+    seeds = list(range(3 if args.quick else 10))
+    printed_seeds = list(range(2 if args.quick else 5))
+    os.makedirs(OUT, exist_ok=True)
+    cases = []
+    t_start = time.perf_counter()
+
+    # 1. The printed configuration.
+    for g in (0.25, 0.2):
+        for s in printed_seeds:
+            e, _ = case(f"printed_gamma{g}_seed{s}", "RnnDscController", "FlexJointPlant",
+                        dict(PRINTED, gamma=g), seed=s)
+            cases.append(e)
+
+    # 2. The FMU's defaults, only gamma (and the seed) changed.
+    series = {}
+    for g in (0.25, 0.2):
+        for s in seeds:
+            name = f"default_gamma{g}_seed{s}"
+            e, r = case(name, "RnnDscController", "FlexJointPlant", {"gamma": g}, seed=s,
+                        record=(s == 0))
+            cases.append(e)
+            if s == 0:
+                series[name] = r
+
+    # 3. The composite baseline, both slow laws, defaults of each (gains documented in docs/).
+    for law, label in ((1, "pd_gravity"), (2, "computed_torque")):
+        params = {"law": law}
+        if law == 1:
+            params.update(COMPOSITE_PD)
+        e, r = case(f"composite_{label}", "CompositeController", "FlexJointPlant", params,
+                    record=True)
+        cases.append(e)
+        series[f"composite_{label}"] = r
+
+    # 4. Two joints on the two-link arm.
+    two = {"ref_amplitude[1]": 0.5, "ref_amplitude[2]": 0.5, "ref_phase[2]": 1.0}
+    for g in (0.25, 0.2):
+        e, r = case(f"two_link_gamma{g}_seed0", "RnnDscController2", "FlexJointPlant2",
+                    dict(two, gamma=g), seed=0, record=(g == 0.2))
+        cases.append(e)
+        if g == 0.2:
+            series["two_link_gamma0.2_seed0"] = r
+
+    meta = {
+        "machine": f"{platform.machine()} {platform.processor() or ''} {os.cpu_count()} cores".strip(),
+        "python": platform.python_version(),
+        "seeds": seeds,
+        "wall_s": time.perf_counter() - t_start,
+        "quick": args.quick,
+    }
+    with open(os.path.join(OUT, "results.json"), "w") as f:
+        json.dump({"cases": cases, "meta": meta}, f, indent=1)
+
+    for name, r in series.items():
+        write_csv(name, r)
+    figures("default_gamma0.25_seed0", series["default_gamma0.25_seed0"], "RNN-DSC, gamma = 0.25 (Figs. 4-6)", 4)
+    figures("default_gamma0.2_seed0", series["default_gamma0.2_seed0"], "RNN-DSC, gamma = 0.2 (Figs. 7-9)", 7)
+    figures("composite_pd_gravity", series["composite_pd_gravity"], "composite, PD + gravity (Figs. 10-11)", 10)
+    figures("composite_computed_torque", series["composite_computed_torque"], "composite, computed torque", 10)
+    figures("two_link_gamma0.2_seed0", series["two_link_gamma0.2_seed0"], "RNN-DSC, two-link, joint 1", 0)
+
+    if not args.quick:
+        write_report(cases, meta)
+    print(f"wrote {OUT}/results.json ({len(cases)} cases, {meta['wall_s']:.0f} s)")
+
+
+def summary(cases, prefix):
+    sel = [c for c in cases if c["name"].startswith(prefix)]
+    ok = [c for c in sel if not c["diverged"]]
+    mses = [c["mse"] for c in ok]
+    return sel, ok, mses
+
+
+def write_report(cases, meta):
+    lines = ["<!-- GENERATED by scripts/reproduce.py: do not edit by hand -->", ""]
+    lines.append(f"Run: `cargo xtask reproduce` ({meta['machine']}, {meta['wall_s']:.0f} s for "
+                 f"{len(cases)} closed loops of {int(T_END / H)} samples each, h = {H} s).")
+    lines.append("")
+    lines.append("| configuration | gamma | seeds | stable | MSE median | MSE worst | paper | peak abs(u) [N.m] | max abs(u) after 0.5 s [N.m] |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
+    rows = [
+        ("printed (tau = 0.05, Gamma = 1000)", "printed_gamma0.25", 0.25, PAPER_MSE["gamma=0.25"]),
+        ("printed (tau = 0.05, Gamma = 1000)", "printed_gamma0.2", 0.2, PAPER_MSE["gamma=0.2"]),
+        ("FMU defaults", "default_gamma0.25", 0.25, PAPER_MSE["gamma=0.25"]),
+        ("FMU defaults", "default_gamma0.2", 0.2, PAPER_MSE["gamma=0.2"]),
+    ]
+    for label, prefix, g, paper in rows:
+        sel, ok, mses = summary(cases, prefix)
+        peak = max(c["max_abs_u"] for c in sel)
+        late = [c["max_abs_u_after_0_5s"] for c in sel if c["max_abs_u_after_0_5s"] is not None]
+        med = float(np.median(mses)) if len(ok) == len(sel) else None
+        worst = max(mses) if len(ok) == len(sel) else None
+        lines.append(f"| {label} | {g} | {len(sel)} | {len(ok)} of {len(sel)} | {fmt(med)} | {fmt(worst)} | "
+                     f"{paper} | {fmt(peak)} | {fmt(max(late) if late else None)} |")
+    for prefix, label in (("composite_pd_gravity", "composite, PD + gravity"),
+                          ("composite_computed_torque", "composite, computed torque")):
+        sel, ok, mses = summary(cases, prefix)
+        c = sel[0]
+        lines.append(f"| {label} | - | - | {len(ok)} of 1 | {fmt(c['mse'])} | {fmt(c['mse'])} | "
+                     f"{PAPER_MSE['composite']} | {fmt(c['max_abs_u'])} | {fmt(c['max_abs_u_after_0_5s'])} |")
+    for g in (0.25, 0.2):
+        sel, ok, mses = summary(cases, f"two_link_gamma{g}")
+        c = sel[0]
+        lines.append(f"| two-link arm, both joints (0.5 sin 2t, 0.5 sin(2t + 1)) | {g} | 1 | {len(ok)} of 1 | "
+                     f"{fmt(c['mse'])} | {fmt(c['mse'])} | - | {fmt(c['max_abs_u'])} | {fmt(c['max_abs_u_after_0_5s'])} |")
+    lines.append("")
+    lines.append("Per seed (FMU defaults):")
+    lines.append("")
+    lines.append("| seed | MSE gamma = 0.25 | MSE gamma = 0.2 | 0.2 better | peak abs(u) 0.25 / 0.2 |")
+    lines.append("|---|---|---|---|---|")
+    by = {c["name"]: c for c in cases}
+    for s in meta["seeds"]:
+        a, b = by[f"default_gamma0.25_seed{s}"], by[f"default_gamma0.2_seed{s}"]
+        better = (a["mse"] is not None and b["mse"] is not None and b["mse"] < a["mse"])
+        lines.append(f"| {s} | {fmt(a['mse'])} | {fmt(b['mse'])} | {'yes' if better else 'no'} | "
+                     f"{fmt(a['max_abs_u'])} / {fmt(b['max_abs_u'])} |")
+    lines.append("")
+    lines.append("Printed configuration, per run:")
+    lines.append("")
+    lines.append("| gamma | seed | diverged | how | MSE | peak abs(u) |")
+    lines.append("|---|---|---|---|---|---|")
+    for c in cases:
+        if c["name"].startswith("printed"):
+            lines.append(f"| {c['parameters']['gamma']} | {c['seed']} | {'yes' if c['diverged'] else 'no'} | "
+                         f"{c['message'] or '-'} | {fmt(c['mse'])} | {fmt(c['max_abs_u'])} |")
+    generated = "\n".join(lines)
+    begin, end = "<!-- BEGIN GENERATED -->", "<!-- END GENERATED -->"
+    text = open(DOC).read() if os.path.exists(DOC) else f"# Reproduction\n\n{begin}\n{end}\n"
+    if begin not in text or end not in text:
+        text += f"\n{begin}\n{end}\n"
+    head, rest = text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    with open(DOC, "w") as f:
+        f.write(head + begin + "\n" + generated + "\n" + end + tail)
+
+
+# Gains of the PD + gravity slow law used for the paper's comparison
+# (see docs/reproduction.md); the computed-torque law runs with the FMU's defaults.
+COMPOSITE_PD: dict = {}
+
+if __name__ == "__main__":
+    main()
