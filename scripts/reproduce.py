@@ -5,7 +5,7 @@ Writes target/repro/results.json (schema in the contract), CSV series and
 PNG figures (the paper's Figs. 4-11), and the generated tables of
 docs/reproduction.md (between the GENERATED markers).
 
-    python scripts/reproduce.py [--quick]
+    python scripts/reproduce.py [--quick] [--no-report]
 
 --quick runs fewer seeds (for a fast look); the committed report comes
 from the full run.
@@ -155,6 +155,7 @@ def fmt(x, digits=3):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="3 seeds instead of 10 (not for the report)")
+    ap.add_argument("--no-report", action="store_true", help="leave docs/reproduction.md alone")
     args = ap.parse_args()
     seeds = list(range(3 if args.quick else 10))
     printed_seeds = list(range(2 if args.quick else 5))
@@ -217,7 +218,7 @@ def main():
     figures("composite_computed_torque", series["composite_computed_torque"], "composite, computed torque", 10)
     figures("two_link_gamma0.2_seed0", series["two_link_gamma0.2_seed0"], "RNN-DSC, two-link, joint 1", 0)
 
-    if not args.quick:
+    if not (args.quick or args.no_report):
         write_report(cases, meta)
     print(f"wrote {OUT}/results.json ({len(cases)} cases, {meta['wall_s']:.0f} s)")
 

@@ -79,6 +79,8 @@ fn test() -> Result<(), String> {
     run(cargo().args(["test", "--workspace"]))?;
     bundle::bundle_cli(&[])?;
     let py = venv_python()?;
+    // The reproduction's acceptance tests read the results of a fresh run.
+    run(Command::new(&py).args(["scripts/reproduce.py", "--no-report"]))?;
     run(Command::new(py).args(["-m", "pytest", "-q", "tests/python"]))
 }
 

@@ -1,0 +1,224 @@
+"""The controller FMUs as a user drives them through fmpy: the control law
+at the first samples against a hand computation of the paper's DSC steps,
+direct feedthrough, seeds, and FMU state save/restore replaying a
+closed-loop run bit for bit."""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+
+from fmi_helpers import FMU_DIR, ROOT, Archive, LogCapture
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from cosim import run_closed_loop  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def rnn(tmp_path_factory) -> Archive:
+    return Archive.extract(FMU_DIR / "RnnDscController.fmu", tmp_path_factory.mktemp("rnn") / "u")
+
+
+@pytest.fixture(scope="module")
+def composite(tmp_path_factory) -> Archive:
+    return Archive.extract(FMU_DIR / "CompositeController.fmu", tmp_path_factory.mktemp("comp") / "u")
+
+
+@pytest.fixture(scope="module")
+def plant1(tmp_path_factory) -> Archive:
+    return Archive.extract(FMU_DIR / "FlexJointPlant.fmu", tmp_path_factory.mktemp("p1") / "u")
+
+
+def start(a: Archive, params: dict, log: LogCapture | None = None):
+    fmu = a.slave(log=log)
+    vr = a.vr
+    types = {v.name: v.type for v in a.md.modelVariables}
+    fmu.setupExperiment(startTime=0.0)
+    for k, v in params.items():
+        {"Real": lambda: fmu.setReal([vr[k]], [float(v)]),
+         "Integer": lambda: fmu.setInteger([vr[k]], [int(v)]),
+         "Boolean": lambda: fmu.setBoolean([vr[k]], [bool(v)])}[types[k]]()
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    return fmu
+
+
+# With Gamma1 = Gamma2 = 0 and all initial weights 0 the networks output 0
+# forever, so u is the DSC chain (22)-(34) with the robust terms (39) alone.
+NO_NETWORK = {"Gamma1": 0.0, "Gamma2": 0.0, "init_omega": 0.0, "init_vartheta": 0.0,
+              "init_alpha": 0.0}
+
+
+def dsc_by_hand(x, t, gamma, tau, K, xd_prev=None):
+    """The paper's four DSC steps for one joint, H1 = H2 = 0, q_d = sin 2t.
+
+    xd_prev None: the paper's start x_id(0) = x_bar_i(0); else the filter
+    outputs (x2d, x3d, x4d). Returns u, the x_bar and the x_d.
+    """
+    q, dq, qf, dqf = x
+    c = 0.5 + 1.0 / (2.0 * gamma ** 2)
+    qd, dqd = math.sin(2 * t), 2 * math.cos(2 * t)
+    s1 = q - qd
+    x2bar = -c * s1 + dqd                      # (23), v1 = -c s1
+    x2d = x2bar if xd_prev is None else xd_prev[0]
+    s2 = dq - x2d
+    x3bar = -c * s2 - s1                       # (27), v2 = -c s2 - s1, H1 = 0
+    x3d = x3bar if xd_prev is None else xd_prev[1]
+    dx3d = (x3bar - x3d) / tau                 # (28)
+    s3 = K * qf - x3d
+    x4bar = -c * s3 - s2 + dx3d                # (30), v3 = -c s3 - s2
+    x4d = x4bar if xd_prev is None else xd_prev[2]
+    s4 = K * dqf - x4d
+    u = -c * s4 - s3                           # (34), v4 = -c s4 - s3, H2 = 0
+    return u, (x2bar, x3bar, x4bar), (x2d, x3d, x4d)
+
+
+def set_state(fmu, a: Archive, x):
+    fmu.setReal([a.vr[n] for n in ("q[1]", "dq[1]", "qf[1]", "dqf[1]")], list(x))
+
+
+def test_first_sample_is_the_dsc_chain_by_hand(rnn):
+    gamma, tau = 0.25, 0.01
+    fmu = start(rnn, dict(NO_NETWORK, gamma=gamma, tau2=tau, tau3=tau, tau4=tau, filter_init=1))
+    x = (0.1, -0.2, 0.15, 0.3)
+    set_state(fmu, rnn, x)
+    (u,) = fmu.getReal([rnn.vr["u[1]"]])
+    expected, _, _ = dsc_by_hand(x, 0.0, gamma, tau, 100.0)
+    assert u == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    assert expected != 0.0
+
+
+def test_filters_follow_the_exact_first_order_response(rnn):
+    """filter_init = 2 starts the filters at the measured state, so after one
+    step the filter outputs are x_bar + (x(0) - x_bar) exp(-h / tau), and u at
+    the second sample follows from them by hand."""
+    gamma, tau, h, K = 0.2, 0.01, 1e-3, 100.0
+    fmu = start(rnn, dict(NO_NETWORK, gamma=gamma, tau2=tau, tau3=tau, tau4=tau, filter_init=2))
+    x = (0.1, -0.2, 0.15, 0.3)
+    set_state(fmu, rnn, x)
+    u0 = fmu.getReal([rnn.vr["u[1]"]])[0]
+    # First sample: x2d = dq, x3d = K qf, x4d = K dqf (measured start).
+    start_xd = (x[1], K * x[2], K * x[3])
+    u0_hand, xbar0, _ = dsc_by_hand(x, 0.0, gamma, tau, K, xd_prev=start_xd)
+    assert u0 == pytest.approx(u0_hand, rel=1e-12)
+    fmu.doStep(0.0, h)
+    decay = math.exp(-h / tau)
+    xd1 = tuple(b + (s - b) * decay for b, s in zip(xbar0, start_xd))
+    set_state(fmu, rnn, x)
+    u1 = fmu.getReal([rnn.vr["u[1]"]])[0]
+    u1_hand, _, _ = dsc_by_hand(x, h, gamma, tau, K, xd_prev=xd1)
+    assert u1 == pytest.approx(u1_hand, rel=1e-10)
+    assert abs(u1 - u0) > 1e-3  # the filters really moved
+
+
+def test_u_is_direct_feedthrough(rnn, composite):
+    for a in (rnn, composite):
+        fmu = start(a, {})
+        set_state(fmu, a, (0.0, 0.0, 0.0, 0.0))
+        u_a = fmu.getReal([a.vr["u[1]"]])[0]
+        set_state(fmu, a, (0.05, 0.0, 0.0, 0.0))
+        u_b = fmu.getReal([a.vr["u[1]"]])[0]
+        assert u_a != u_b, a.name
+        e = fmu.getReal([a.vr["e[1]"]])[0]
+        assert e == pytest.approx(0.05 - 0.0)
+
+
+def test_composite_law_by_hand(composite):
+    """Computed torque: u = (I+J)(q_d'' + 2 zeta wn e' + wn^2 e) + Mgl sin q + (Fv+B) q' + K_v (q' - qf')."""
+    p = {"law": 2, "inertia[1]": 1.1, "mgl[1]": 0.98, "damping[1]": 2.0, "omega_n[1]": 7.0,
+         "zeta[1]": 0.9, "K_v[1]": 25.0}
+    fmu = start(composite, p)
+    x = (0.3, -0.4, 0.2, 0.5)
+    set_state(fmu, composite, x)
+    u = fmu.getReal([composite.vr["u[1]"]])[0]
+    q, dq, qf, dqf = x
+    e, de = 0.0 - q, 2.0 - dq  # q_d = sin 0, dq_d = 2 cos 0, ddq_d = 0
+    hand = 1.1 * (0.0 + 2 * 0.9 * 7.0 * de + 49.0 * e) + 0.98 * math.sin(q) + 2.0 * dq + 25.0 * (dq - dqf)
+    assert u == pytest.approx(hand, rel=1e-13)
+    fmu.freeInstance()
+    p["law"] = 1
+    fmu = start(composite, p)
+    set_state(fmu, composite, x)
+    u = fmu.getReal([composite.vr["u[1]"]])[0]
+    hand = 0.98 * math.sin(q) + 1.1 * (49.0 * e + 2 * 0.9 * 7.0 * de) + 25.0 * (dq - dqf)
+    assert u == pytest.approx(hand, rel=1e-13)
+
+
+def closed_loop(ctrl, plant, a_ctrl: Archive, a_plant: Archive, steps: int, t0: float = 0.0, h: float = 1e-4):
+    states = a_plant.state_names()
+    vr_px = [a_plant.vr[s] for s in states]
+    vr_cx = [a_ctrl.vr[s] for s in states]
+    vr_u, vr_pu = [a_ctrl.vr["u[1]"]], [a_plant.vr["u[1]"]]
+    us = []
+    for k in range(steps):
+        t = t0 + k * h
+        ctrl.setReal(vr_cx, plant.getReal(vr_px))
+        u = ctrl.getReal(vr_u)
+        plant.setReal(vr_pu, u)
+        us.append(u[0])
+        ctrl.doStep(t, h)
+        plant.doStep(t, h)
+    return np.array(us)
+
+
+def test_state_save_restore_replays_the_closed_loop_bit_for_bit(rnn, plant1):
+    ctrl, plant = start(rnn, {"gamma": 0.2, "seed": 3}), start(plant1, {})
+    closed_loop(ctrl, plant, rnn, plant1, 1500)
+    sc, sp = ctrl.getFMUstate(), plant.getFMUstate()
+    blob_c = ctrl.serializeFMUstate(sc)
+    blob_p = plant.serializeFMUstate(sp)
+    first = closed_loop(ctrl, plant, rnn, plant1, 1500, t0=0.15)
+    ctrl.setFMUstate(sc)
+    plant.setFMUstate(sp)
+    again = closed_loop(ctrl, plant, rnn, plant1, 1500, t0=0.15)
+    assert np.array_equal(first, again)
+    # Into fresh instances, through the serialized bytes.
+    c2, p2 = start(rnn, {}), start(plant1, {})
+    c2.setFMUstate(c2.deSerializeFMUstate(blob_c))
+    p2.setFMUstate(p2.deSerializeFMUstate(blob_p))
+    fresh = closed_loop(c2, p2, rnn, plant1, 1500, t0=0.15)
+    assert np.array_equal(first, fresh)
+    # The weights really adapt over this window: the replay is not trivial.
+    assert np.ptp(first) > 0.1
+
+
+def test_serialized_state_of_another_fmu_is_refused(rnn, composite):
+    a, b = start(rnn, {}), start(composite, {})
+    blob = a.serializeFMUstate(a.getFMUstate())
+    with pytest.raises(FMICallException):
+        b.deSerializeFMUstate(blob)
+
+
+def test_seed_makes_the_run_reproducible(rnn, plant1):
+    def run(seed):
+        c, p = start(rnn, {"seed": seed}), start(plant1, {})
+        return closed_loop(c, p, rnn, plant1, 300)
+
+    assert np.array_equal(run(5), run(5))
+    assert not np.array_equal(run(5), run(6))
+
+
+def test_bad_parameters_are_refused_with_the_name(rnn):
+    for name, value in (("tau2", -1.0), ("hidden", 0), ("u_max[1]", 0.0), ("gamma", 0.0)):
+        log = LogCapture()
+        with pytest.raises(FMICallException):
+            start(rnn, {name: value}, log=log)
+        assert any(name in m for m in log.messages(3)), (name, log.text())
+
+
+def test_printed_configuration_never_returns_nan(rnn, plant1):
+    """The paper's printed values blow up; the FMUs say so instead of
+    returning NaN (the plant discards the step whose state overflows)."""
+    printed = {"tau2": 0.05, "tau3": 0.05, "tau4": 0.05, "Gamma1": 1000.0, "Gamma2": 1000.0,
+               "gain_omega": 1.0, "gain_vartheta": 1.0, "gain_alpha": 1.0, "alpha_max": math.inf,
+               "omega_max": math.inf, "init_omega": 1.0, "init_vartheta": 1.0, "init_alpha": 1.0,
+               "gamma": 0.25, "seed": 0}
+    r = run_closed_loop(str(rnn.path), str(plant1.path), t_end=10.0, controller_parameters=printed)
+    assert r["diverged"]
+    assert np.all(np.isfinite(r["u"])) and np.all(np.isfinite(r["q"]))
+    if r["discarded"]:
+        assert "non-finite" in r["message"]
