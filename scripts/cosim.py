@@ -111,7 +111,8 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
     mse (mean of e^2 over all samples and joints), max_abs_e, max_abs_u,
     max_abs_u_after_0_5s, discarded (an FMU refused a step), diverged
     (discarded, or |e| > e_limit rad at some sample: the arm has lost the
-    reference for good), diverged_at, message.
+    reference for good), diverged_at (the earlier of lost_at, the first
+    sample with |e| > e_limit, and discarded_at), message.
     """
     ctrl = _open(controller, "controller", controller_parameters or {})
     plnt = _open(plant, "plant", plant_parameters or {})
@@ -198,7 +199,9 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
             "n": n,
             "discarded": discarded,
             "diverged": discarded or lost_at is not None,
-            "diverged_at": diverged_at if discarded else lost_at,
+            "diverged_at": lost_at if lost_at is not None else diverged_at,
+            "lost_at": lost_at,
+            "discarded_at": diverged_at,
             "message": message,
             "mse": None if discarded else sum_e2 / (steps * n),
             "max_abs_e": max_e,

@@ -19,6 +19,7 @@ import json
 import math
 import os
 import platform
+import shutil
 import sys
 import time
 
@@ -82,6 +83,8 @@ def case(name, controller, plant, parameters, seed=None, record=False, **kw):
         "diverged": r["diverged"],
         "discarded": r["discarded"],
         "diverged_at": r["diverged_at"],
+        "lost_at": r["lost_at"],
+        "discarded_at": r["discarded_at"],
         "message": r["message"],
         "mse": r["mse"],
         "max_abs_e": r["max_abs_e"],
@@ -181,15 +184,13 @@ def main():
             if s == 0:
                 series[name] = r
 
-    # 3. The composite baseline, both slow laws, defaults of each (gains documented in docs/).
-    for law, label in ((1, "pd_gravity"), (2, "computed_torque")):
-        params = {"law": law}
-        if law == 1:
-            params.update(COMPOSITE_PD)
-        e, r = case(f"composite_{label}", "CompositeController", "FlexJointPlant", params,
-                    record=True)
+    # 3. The composite baseline, both slow laws: the FMU's defaults
+    # (wn = 10 rad/s, zeta = 1, K_v = 20 for either law), the PD gains
+    # nearest the paper's 0.0032, and the best computed-torque gains found.
+    for name, params in COMPOSITE_CASES:
+        e, r = case(name, "CompositeController", "FlexJointPlant", params, record=True)
         cases.append(e)
-        series[f"composite_{label}"] = r
+        series[name] = r
 
     # 4. Two joints on the two-link arm.
     two = {"ref_amplitude[1]": 0.5, "ref_amplitude[2]": 0.5, "ref_phase[2]": 1.0}
@@ -220,6 +221,11 @@ def main():
 
     if not (args.quick or args.no_report):
         write_report(cases, meta)
+        figdir = os.path.join(ROOT, "docs", "figures")
+        os.makedirs(figdir, exist_ok=True)
+        for png in sorted(os.listdir(OUT)):
+            if png.endswith(".png"):
+                shutil.copy(os.path.join(OUT, png), os.path.join(figdir, png))
     print(f"wrote {OUT}/results.json ({len(cases)} cases, {meta['wall_s']:.0f} s)")
 
 
@@ -238,10 +244,10 @@ def write_report(cases, meta):
     lines.append("| configuration | gamma | seeds | stable | MSE median | MSE worst | paper | peak abs(u) [N.m] | max abs(u) after 0.5 s [N.m] |")
     lines.append("|---|---|---|---|---|---|---|---|---|")
     rows = [
-        ("printed (tau = 0.05, Gamma = 1000)", "printed_gamma0.25", 0.25, PAPER_MSE["gamma=0.25"]),
-        ("printed (tau = 0.05, Gamma = 1000)", "printed_gamma0.2", 0.2, PAPER_MSE["gamma=0.2"]),
-        ("FMU defaults", "default_gamma0.25", 0.25, PAPER_MSE["gamma=0.25"]),
-        ("FMU defaults", "default_gamma0.2", 0.2, PAPER_MSE["gamma=0.2"]),
+        ("printed (tau = 0.05, Gamma = 1000)", "printed_gamma0.25_", 0.25, PAPER_MSE["gamma=0.25"]),
+        ("printed (tau = 0.05, Gamma = 1000)", "printed_gamma0.2_", 0.2, PAPER_MSE["gamma=0.2"]),
+        ("FMU defaults", "default_gamma0.25_", 0.25, PAPER_MSE["gamma=0.25"]),
+        ("FMU defaults", "default_gamma0.2_", 0.2, PAPER_MSE["gamma=0.2"]),
     ]
     for label, prefix, g, paper in rows:
         sel, ok, mses = summary(cases, prefix)
@@ -251,14 +257,17 @@ def write_report(cases, meta):
         worst = max(mses) if len(ok) == len(sel) else None
         lines.append(f"| {label} | {g} | {len(sel)} | {len(ok)} of {len(sel)} | {fmt(med)} | {fmt(worst)} | "
                      f"{paper} | {fmt(peak)} | {fmt(max(late) if late else None)} |")
-    for prefix, label in (("composite_pd_gravity", "composite, PD + gravity"),
-                          ("composite_computed_torque", "composite, computed torque")):
-        sel, ok, mses = summary(cases, prefix)
-        c = sel[0]
+    by = {c["name"]: c for c in cases}
+    for key, label in (("composite_pd_gravity", "composite, PD + gravity (defaults: wn 10, zeta 1, K_v 20)"),
+                       ("composite_pd_gravity_wn8", "composite, PD + gravity, wn 8"),
+                       ("composite_computed_torque", "composite, computed torque (defaults: wn 10, zeta 1, K_v 20)"),
+                       ("composite_computed_torque_wn15_kv30", "composite, computed torque, wn 15, K_v 30")):
+        c = by[key]
+        ok = [] if c["diverged"] else [c]
         lines.append(f"| {label} | - | - | {len(ok)} of 1 | {fmt(c['mse'])} | {fmt(c['mse'])} | "
                      f"{PAPER_MSE['composite']} | {fmt(c['max_abs_u'])} | {fmt(c['max_abs_u_after_0_5s'])} |")
     for g in (0.25, 0.2):
-        sel, ok, mses = summary(cases, f"two_link_gamma{g}")
+        sel, ok, mses = summary(cases, f"two_link_gamma{g}_")
         c = sel[0]
         lines.append(f"| two-link arm, both joints (0.5 sin 2t, 0.5 sin(2t + 1)) | {g} | 1 | {len(ok)} of 1 | "
                      f"{fmt(c['mse'])} | {fmt(c['mse'])} | - | {fmt(c['max_abs_u'])} | {fmt(c['max_abs_u_after_0_5s'])} |")
@@ -267,7 +276,6 @@ def write_report(cases, meta):
     lines.append("")
     lines.append("| seed | MSE gamma = 0.25 | MSE gamma = 0.2 | 0.2 better | peak abs(u) 0.25 / 0.2 |")
     lines.append("|---|---|---|---|---|")
-    by = {c["name"]: c for c in cases}
     for s in meta["seeds"]:
         a, b = by[f"default_gamma0.25_seed{s}"], by[f"default_gamma0.2_seed{s}"]
         better = (a["mse"] is not None and b["mse"] is not None and b["mse"] < a["mse"])
@@ -276,12 +284,13 @@ def write_report(cases, meta):
     lines.append("")
     lines.append("Printed configuration, per run:")
     lines.append("")
-    lines.append("| gamma | seed | diverged | how | MSE | peak abs(u) |")
-    lines.append("|---|---|---|---|---|---|")
+    lines.append("| gamma | seed | diverged | abs(e) > 10 rad from t [s] | step refused at t [s] | FMU message | peak abs(u) |")
+    lines.append("|---|---|---|---|---|---|---|")
     for c in cases:
         if c["name"].startswith("printed"):
             lines.append(f"| {c['parameters']['gamma']} | {c['seed']} | {'yes' if c['diverged'] else 'no'} | "
-                         f"{c['message'] or '-'} | {fmt(c['mse'])} | {fmt(c['max_abs_u'])} |")
+                         f"{fmt(c['lost_at'], 4)} | {fmt(c['discarded_at'], 5)} | {c['message'] or '-'} | "
+                         f"{fmt(c['max_abs_u'])} |")
     generated = "\n".join(lines)
     begin, end = "<!-- BEGIN GENERATED -->", "<!-- END GENERATED -->"
     text = open(DOC).read() if os.path.exists(DOC) else f"# Reproduction\n\n{begin}\n{end}\n"
@@ -293,9 +302,12 @@ def write_report(cases, meta):
         f.write(head + begin + "\n" + generated + "\n" + end + tail)
 
 
-# Gains of the PD + gravity slow law used for the paper's comparison
-# (see docs/reproduction.md); the computed-torque law runs with the FMU's defaults.
-COMPOSITE_PD: dict = {}
+COMPOSITE_CASES = [
+    ("composite_pd_gravity", {"law": 1}),
+    ("composite_pd_gravity_wn8", {"law": 1, "omega_n[1]": 8.0}),
+    ("composite_computed_torque", {"law": 2}),
+    ("composite_computed_torque_wn15_kv30", {"law": 2, "omega_n[1]": 15.0, "K_v[1]": 30.0}),
+]
 
 if __name__ == "__main__":
     main()
