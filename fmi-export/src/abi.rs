@@ -452,10 +452,10 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
             return s;
         }
         match snapshot::<M>(state) {
-            Some(s) => {
-                inst.restore(s);
-                Status::Ok
-            }
+            Some(s) => match inst.restore(s) {
+                Ok(()) => Status::Ok,
+                Err(e) => inst.fail(F, e),
+            },
             None => inst.fail(F, "FMUstate is NULL or not a state of this FMU"),
         }
     })

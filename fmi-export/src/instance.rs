@@ -23,6 +23,9 @@ const SERIAL_VERSION: u32 = 1;
 #[repr(C)]
 pub struct Snapshot<M> {
     pub(crate) magic: u64,
+    /// The interface the state was taken from: a Model Exchange state
+    /// cannot be continued by a Co-Simulation instance or vice versa.
+    fmu_type: FmuType,
     model: M,
     state: State,
     time: f64,
@@ -393,6 +396,7 @@ impl<M: Model> Instance<M> {
     pub fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
             magic: SNAPSHOT_MAGIC,
+            fmu_type: self.fmu_type,
             model: self.model.clone(),
             state: self.state,
             time: self.time,
@@ -403,17 +407,26 @@ impl<M: Model> Instance<M> {
     /// Overwrites an existing snapshot in place (fmi2GetFMUstate with a
     /// non-NULL state reuses it).
     pub fn snapshot_into(&self, s: &mut Snapshot<M>) {
+        s.fmu_type = self.fmu_type;
         s.model.clone_from(&self.model);
         s.state = self.state;
         s.time = self.time;
         s.earliest_time = self.earliest_time;
     }
 
-    pub fn restore(&mut self, s: &Snapshot<M>) {
+    /// fmi2SetFMUstate; refuses a state of the other interface.
+    pub fn restore(&mut self, s: &Snapshot<M>) -> Result<(), String> {
+        if s.fmu_type != self.fmu_type {
+            return Err(format!(
+                "the state was taken from a {:?} instance, this one is {:?}",
+                s.fmu_type, self.fmu_type
+            ));
+        }
         self.model.clone_from(&s.model);
         self.state = s.state;
         self.time = s.time;
         self.earliest_time = s.earliest_time;
+        Ok(())
     }
 
     pub fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
@@ -421,6 +434,7 @@ impl<M: Model> Instance<M> {
         w.bytes.extend_from_slice(SERIAL_MAGIC);
         w.u32(SERIAL_VERSION);
         w.bytes(self.guid.as_bytes());
+        w.u8(s.fmu_type as u8);
         w.u8(s.state as u8);
         w.f64(s.time);
         w.f64(s.earliest_time);
@@ -453,6 +467,17 @@ impl<M: Model> Instance<M> {
                 self.guid
             ));
         }
+        let fmu_type = match r.u8()? {
+            0 => FmuType::ModelExchange,
+            1 => FmuType::CoSimulation,
+            b => return Err(format!("serialized state: invalid interface byte {b}")),
+        };
+        if fmu_type != self.fmu_type {
+            return Err(format!(
+                "the serialized state was taken from a {fmu_type:?} instance, this one is {:?}",
+                self.fmu_type
+            ));
+        }
         let state = State::from_u8(r.u8()?).ok_or("serialized state: invalid machine state")?;
         let time = r.f64()?;
         let earliest_time = r.f64()?;
@@ -468,6 +493,7 @@ impl<M: Model> Instance<M> {
         }
         Ok(Snapshot {
             magic: SNAPSHOT_MAGIC,
+            fmu_type,
             model,
             state,
             time,
