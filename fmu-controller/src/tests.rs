@@ -64,8 +64,9 @@ fn tables_are_consistent() {
 }
 
 /// A closed loop on the paper's single link written here (semi-implicit
-/// Euler is enough to check the adapter's sequencing).
-fn closed_loop(c: &mut Controller, steps: usize) -> Vec<f64> {
+/// Euler is enough to check the adapter's sequencing); `reads` is how many
+/// times u is read per step (at least once).
+fn closed_loop(c: &mut Controller, steps: usize, reads: usize) -> Vec<f64> {
     let h = 1e-4;
     let mut x = [0.0f64; 4];
     let mut us = Vec::new();
@@ -74,7 +75,10 @@ fn closed_loop(c: &mut Controller, steps: usize) -> Vec<f64> {
         for (j, v) in x.iter().enumerate() {
             c.set_real(CtrlVar::Input(j), *v);
         }
-        let u = c.get_real(CtrlVar::U(0));
+        let mut u = f64::NAN;
+        for _ in 0..reads {
+            u = c.get_real(CtrlVar::U(0));
+        }
         us.push(u);
         assert_eq!(c.do_step(t, h), StepOutcome::Ok);
         let ddq = (100.0 * (x[2] - x[0]) - 0.98 * x[0].sin() - x[1]) / 0.1;
@@ -88,36 +92,24 @@ fn closed_loop(c: &mut Controller, steps: usize) -> Vec<f64> {
 }
 
 #[test]
-fn reading_u_twice_or_not_at_all_does_not_change_the_run() {
+fn reading_u_twice_does_not_change_the_run() {
     let mut a = Controller::new(Law::RnnDsc, 1);
     a.exit_initialization(0.0).unwrap();
     let mut b = a.clone();
-    let ua = closed_loop(&mut a, 200);
-    // b reads u twice per step.
-    let h = 1e-4;
-    let mut x = [0.0f64; 4];
-    for (k, &u_ref) in ua.iter().enumerate() {
-        for (j, v) in x.iter().enumerate() {
-            b.set_real(CtrlVar::Input(j), *v);
-        }
-        let _ = b.get_real(CtrlVar::U(0));
-        let u = b.get_real(CtrlVar::U(0));
-        assert_eq!(u.to_bits(), u_ref.to_bits());
-        assert_eq!(b.do_step(k as f64 * h, h), StepOutcome::Ok);
-        let ddq = (100.0 * (x[2] - x[0]) - 0.98 * x[0].sin() - x[1]) / 0.1;
-        let ddqf = u - x[3] - 100.0 * (x[2] - x[0]);
-        x[1] += h * ddq;
-        x[3] += h * ddqf;
-        x[0] += h * x[1];
-        x[2] += h * x[3];
+    let once = closed_loop(&mut a, 200, 1);
+    let twice = closed_loop(&mut b, 200, 2);
+    assert_eq!(once.len(), twice.len());
+    for (x, y) in once.iter().zip(&twice) {
+        assert_eq!(x.to_bits(), y.to_bits());
     }
+    assert!(once.iter().any(|u| u.abs() > 1.0));
 }
 
 #[test]
 fn save_restore_replays_bit_for_bit() {
     let mut a = Controller::new(Law::RnnDsc, 1);
     a.exit_initialization(0.0).unwrap();
-    closed_loop(&mut a, 50);
+    closed_loop(&mut a, 50, 1);
     let mut w = StateWriter::default();
     a.save(&mut w);
     let mut b = Controller::new(Law::RnnDsc, 1);
