@@ -1,0 +1,122 @@
+//! The batch mode behind `flexjoint-cosim --native`: a JSON list of cases
+//! in, a JSON list of results out (what `scripts/reproduce.py` uses to run
+//! its cases a second time through this master).
+//!
+//! Input: `{"cases": [{"name": "...", "controller": "path.fmu",
+//! "plant": "path.fmu", "h": 1e-4, "t_end": 10.0, "e_limit": 10.0,
+//! "controller_parameters": {"gamma": 0.25, "alpha_max": "inf"},
+//! "plant_parameters": {}}, ...]}` (h, t_end, e_limit and the parameter
+//! maps are optional; values are numbers, booleans or strings such as
+//! "inf", set in the order given).
+//!
+//! Output: `{"results": [{"name": ..., "samples", "dt", "n", "discarded",
+//! "diverged", "diverged_at", "lost_at", "discarded_at", "message", "mse",
+//! "max_abs_e", "max_abs_u", "max_abs_u_after_0_5s", "wall_s", "loop_s"},
+//! ...]}`, or for a case that could not be set up, `{"name", "error"}`.
+
+use crate::cosim::{run, Config, Outcome, Target};
+use crate::fmi::Value;
+use serde_json::{json, Map, Value as Json};
+
+fn value(v: &Json) -> Result<Value, String> {
+    match v {
+        Json::Number(x) => x
+            .as_f64()
+            .map(Value::Number)
+            .ok_or_else(|| format!("{x} is not a number")),
+        Json::Bool(b) => Ok(Value::Bool(*b)),
+        Json::String(s) => Ok(Value::Text(s.clone())),
+        other => Err(format!("{other}: expected a number, boolean or string")),
+    }
+}
+
+fn config(case: &Map<String, Json>) -> Result<Config, String> {
+    let path = |key: &str| {
+        case.get(key)
+            .and_then(Json::as_str)
+            .map(str::to_string)
+            .ok_or_else(|| format!("missing \"{key}\" (path of an archive)"))
+    };
+    let mut cfg = Config::new(path("controller")?, path("plant")?);
+    let num = |key: &str, default: f64| match case.get(key) {
+        None | Some(Json::Null) => Ok(default),
+        Some(v) => v
+            .as_f64()
+            .ok_or_else(|| format!("\"{key}\" must be a number")),
+    };
+    cfg.h = num("h", cfg.h)?;
+    cfg.t_end = num("t_end", cfg.t_end)?;
+    cfg.e_limit = num("e_limit", cfg.e_limit)?;
+    for (key, target) in [
+        ("controller_parameters", Target::Controller),
+        ("plant_parameters", Target::Plant),
+    ] {
+        match case.get(key) {
+            None | Some(Json::Null) => {}
+            Some(Json::Object(m)) => {
+                for (name, v) in m {
+                    cfg.settings.push((
+                        target,
+                        name.clone(),
+                        value(v).map_err(|e| format!("{name}: {e}"))?,
+                    ));
+                }
+            }
+            Some(_) => return Err(format!("\"{key}\" must be an object")),
+        }
+    }
+    Ok(cfg)
+}
+
+fn opt(x: Option<f64>) -> Json {
+    x.map_or(Json::Null, |v| json!(v))
+}
+
+/// The JSON record of an outcome (cosim.py's keys plus wall_s, loop_s).
+pub fn outcome_json(name: &str, o: &Outcome) -> Json {
+    json!({
+        "name": name,
+        "samples": o.samples,
+        "dt": o.dt,
+        "n": o.n,
+        "discarded": o.discarded,
+        "diverged": o.diverged,
+        "diverged_at": opt(o.diverged_at),
+        "lost_at": opt(o.lost_at),
+        "discarded_at": opt(o.discarded_at),
+        "message": o.message,
+        "mse": opt(o.mse),
+        "max_abs_e": o.max_abs_e,
+        "max_abs_u": o.max_abs_u,
+        "max_abs_u_after_0_5s": opt(o.max_abs_u_after_0_5s),
+        "wall_s": o.wall_s,
+        "loop_s": o.loop_s,
+    })
+}
+
+/// Runs every case of a batch document; a case that cannot be set up
+/// gives `{"name", "error"}` and the others still run.
+pub fn run_batch(input: &str) -> Result<Json, String> {
+    let doc: Json = serde_json::from_str(input).map_err(|e| format!("batch input: {e}"))?;
+    let cases = doc
+        .get("cases")
+        .and_then(Json::as_array)
+        .ok_or("batch input: expected {\"cases\": [...]}")?;
+    let mut results = Vec::with_capacity(cases.len());
+    for (i, case) in cases.iter().enumerate() {
+        let case = case
+            .as_object()
+            .ok_or_else(|| format!("case {i} is not an object"))?;
+        let name = case
+            .get("name")
+            .and_then(Json::as_str)
+            .map(str::to_string)
+            .unwrap_or_else(|| format!("case{i}"));
+        let r = config(case).and_then(|cfg| run(&cfg));
+        results.push(match r {
+            Ok(o) => outcome_json(&name, &o),
+            Err(e) => json!({"name": name, "error": e}),
+        });
+    }
+    Ok(json!({ "results": results }))
+}
