@@ -5,7 +5,7 @@
 //! C names.
 
 use crate::fsm::Allowed;
-use crate::instance::{Instance, Snapshot, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
+use crate::instance::{not_a_state, owner_tag, Instance};
 use crate::logging::{Category, Log};
 use crate::types::*;
 use crate::{resource_path, Model};
@@ -36,7 +36,8 @@ unsafe fn with<M: Model>(
         return Status::Error;
     }
     let inst = &mut *(c as *mut Instance<M>);
-    if inst.magic != INSTANCE_MAGIC {
+    if inst.magic != owner_tag::<M>() {
+        // Freed, or an instance of another FMU: nothing to log through.
         return Status::Error;
     }
     if inst.fatal {
@@ -47,7 +48,13 @@ unsafe fn with<M: Model>(
         );
         return Status::Fatal;
     }
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+    match catch_unwind(AssertUnwindSafe(|| {
+        if inst.inject_panic.as_deref() == Some(func) {
+            inst.inject_panic = None;
+            panic!("{func}: panic injected by fmiexport_debug_inject_panic (test hook)");
+        }
+        f(&mut *inst)
+    })) {
         Ok(s) => s,
         Err(p) => {
             inst.fatal = true;
@@ -61,33 +68,36 @@ unsafe fn with<M: Model>(
     }
 }
 
-/// A slice from a C array, or an error naming the NULL argument.
+/// Checks a C array's pointer and length: NULL with a non-zero length, or
+/// a length no array can have (more than isize::MAX bytes), is an error
+/// naming the argument.
+fn check_array<T>(p: *const T, n: usize, what: &str) -> Result<(), String> {
+    if n > 0 && p.is_null() {
+        Err(format!("{what} is NULL but its length is {n}"))
+    } else if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        Err(format!("{what} has an impossible length {n}"))
+    } else {
+        Ok(())
+    }
+}
+
+/// A slice from a C array, or an error naming the bad argument.
 unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    check_array(p, n, what)?;
     if n == 0 {
         Ok(&[])
-    } else if p.is_null() {
-        Err(format!("{what} is NULL but its length is {n}"))
     } else {
         Ok(std::slice::from_raw_parts(p, n))
     }
 }
 
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    check_array(p, n, what)?;
     if n == 0 {
         Ok(&mut [])
-    } else if p.is_null() {
-        Err(format!("{what} is NULL but its length is {n}"))
     } else {
         Ok(std::slice::from_raw_parts_mut(p, n))
     }
-}
-
-unsafe fn snapshot<'a, M: Model>(s: fmi2FMUstate) -> Option<&'a mut Snapshot<M>> {
-    if s.is_null() {
-        return None;
-    }
-    let snap = &mut *(s as *mut Snapshot<M>);
-    (snap.magic == SNAPSHOT_MAGIC).then_some(snap)
 }
 
 macro_rules! try_status {
@@ -118,12 +128,12 @@ pub unsafe fn instantiate<M: Model>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let result = catch_unwind(|| {
-        let (logger, env) = if functions.is_null() {
-            (None, std::ptr::null_mut())
-        } else {
-            ((*functions).logger, (*functions).component_environment)
-        };
+    let (logger, env) = if functions.is_null() {
+        (None, std::ptr::null_mut())
+    } else {
+        ((*functions).logger, (*functions).component_environment)
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
         let name = if instance_name.is_null() {
             CString::new("?").unwrap()
         } else {
@@ -202,8 +212,25 @@ pub unsafe fn instantiate<M: Model>(
         let inst = Instance::new(log, fmu_type, model, table, expected);
         inst.event("instantiated");
         Box::into_raw(Box::new(inst)) as fmi2Component
-    });
-    result.unwrap_or(std::ptr::null_mut())
+    }));
+    match result {
+        Ok(c) => c,
+        Err(p) => {
+            if logger.is_some() && !instance_name.is_null() {
+                let name =
+                    catch_unwind(|| CStr::from_ptr(instance_name).to_owned()).unwrap_or_default();
+                Log::new(logger, env, name, false).log(
+                    Status::Fatal,
+                    Category::Fatal,
+                    &format!(
+                        "fmi2Instantiate: internal error (panic): {}",
+                        panic_text(&*p)
+                    ),
+                );
+            }
+            std::ptr::null_mut()
+        }
+    }
 }
 
 /// # Safety
@@ -213,10 +240,11 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         return;
     }
     let inst = c as *mut Instance<M>;
-    if (*inst).magic != INSTANCE_MAGIC {
+    if (*inst).magic != owner_tag::<M>() {
         return;
     }
     (*inst).magic = 0;
+    // Dropping the instance frees the FMU states the master did not free.
     let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(inst))));
 }
 
@@ -231,7 +259,7 @@ pub unsafe fn set_debug_logging<M: Model>(
     const F: &str = "fmi2SetDebugLogging";
     with::<M>(c, F, |inst| {
         let cats = try_status!(inst, F, slice(categories, n, "categories"));
-        let mut names = Vec::with_capacity(n);
+        let mut names = Vec::new();
         for &p in cats {
             if p.is_null() {
                 return inst.fail(F, "a category name is NULL");
@@ -330,12 +358,7 @@ pub unsafe fn get_boolean<M: Model>(
     with::<M>(c, F, |inst| {
         let vr = try_status!(inst, F, slice(vr, n, "vr"));
         let out = try_status!(inst, F, slice_mut(value, n, "value"));
-        let mut b = vec![false; n];
-        let s = inst.get_boolean(vr, &mut b);
-        for (o, v) in out.iter_mut().zip(b) {
-            *o = v as fmi2Boolean;
-        }
-        s
+        inst.get_boolean(vr, out)
     })
 }
 
@@ -399,8 +422,7 @@ pub unsafe fn set_boolean<M: Model>(
     with::<M>(c, F, |inst| {
         let vr = try_status!(inst, F, slice(vr, n, "vr"));
         let v = try_status!(inst, F, slice(value, n, "value"));
-        let b: Vec<bool> = v.iter().map(|&x| x != 0).collect();
-        inst.set_boolean(vr, &b)
+        inst.set_boolean(vr, v)
     })
 }
 
@@ -429,15 +451,13 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
             return s;
         }
         if state.is_null() {
-            return inst.fail(F, "FMUstate is NULL");
+            return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
         }
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(inst.snapshot())) as fmi2FMUstate;
-        } else {
-            match snapshot::<M>(*state) {
-                Some(s) => inst.snapshot_into(s),
-                None => return inst.fail(F, "*FMUstate is not a state of this FMU"),
-            }
+            *state = inst.new_state() as fmi2FMUstate;
+        } else if !inst.snapshot_into(*state) {
+            let msg = not_a_state(*state);
+            return inst.fail(F, format!("*FMUstate to overwrite: {msg}"));
         }
         Status::Ok
     })
@@ -451,12 +471,9 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
         if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
             return s;
         }
-        match snapshot::<M>(state) {
-            Some(s) => match inst.restore(s) {
-                Ok(()) => Status::Ok,
-                Err(e) => inst.fail(F, e),
-            },
-            None => inst.fail(F, "FMUstate is NULL or not a state of this FMU"),
+        match inst.restore_from(state) {
+            Ok(()) => Status::Ok,
+            Err(e) => inst.fail(F, e),
         }
     })
 }
@@ -470,19 +487,17 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
             return s;
         }
         if state.is_null() {
-            return inst.fail(F, "FMUstate is NULL");
+            return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
         }
         if (*state).is_null() {
             return Status::Ok;
         }
-        match snapshot::<M>(*state) {
-            Some(s) => {
-                s.magic = 0;
-                drop(Box::from_raw(s as *mut Snapshot<M>));
-                *state = std::ptr::null_mut();
-                Status::Ok
-            }
-            None => inst.fail(F, "*FMUstate is not a state of this FMU"),
+        if inst.free_state(*state) {
+            *state = std::ptr::null_mut();
+            Status::Ok
+        } else {
+            let msg = not_a_state(*state);
+            inst.fail(F, msg)
         }
     })
 }
@@ -502,12 +517,12 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
         if size.is_null() {
             return inst.fail(F, "size is NULL");
         }
-        match snapshot::<M>(state) {
-            Some(s) => {
-                *size = inst.serialize(s).len();
+        match inst.serialize_at(state) {
+            Ok(data) => {
+                *size = data.len();
                 Status::Ok
             }
-            None => inst.fail(F, "FMUstate is NULL or not a state of this FMU"),
+            Err(e) => inst.fail(F, e),
         }
     })
 }
@@ -525,10 +540,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
         if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
             return s;
         }
-        let Some(s) = snapshot::<M>(state) else {
-            return inst.fail(F, "FMUstate is NULL or not a state of this FMU");
-        };
-        let data = inst.serialize(s);
+        let data = try_status!(inst, F, inst.serialize_at(state));
         if size < data.len() {
             return inst.fail(
                 F,
@@ -559,17 +571,37 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             return s;
         }
         if state.is_null() {
-            return inst.fail(F, "FMUstate is NULL");
+            return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
         }
         let data = try_status!(inst, F, slice(bytes as *const u8, size, "serializedState"));
         let snap = try_status!(inst, F, inst.deserialize(data));
-        if let Some(old) = snapshot::<M>(*state) {
-            *old = snap;
-        } else {
-            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+        // Into the given state if it is one of ours, else a new one (a
+        // foreign or stale *FMUstate is left alone, not freed).
+        if let Err(snap) = inst.replace_state(*state, snap) {
+            *state = inst.adopt_state(snap) as fmi2FMUstate;
         }
         Status::Ok
     })
+}
+
+/// Test hook, not part of FMI: the next call of the fmi2 function named
+/// `func` on instance `c` panics inside the layer's panic containment, so
+/// that a master-side test can check that every exported function turns a
+/// panic into fmi2Fatal and that the process survives. Returns 0 when
+/// armed, -1 for a NULL or unknown instance or name.
+///
+/// # Safety
+/// `c` must be NULL or a live instance of `M`; `func` NULL or a C string.
+pub unsafe fn debug_inject_panic<M: Model>(c: fmi2Component, func: *const c_char) -> i32 {
+    if c.is_null() || func.is_null() {
+        return -1;
+    }
+    let inst = &mut *(c as *mut Instance<M>);
+    if inst.magic != owner_tag::<M>() {
+        return -1;
+    }
+    inst.inject_panic = Some(CStr::from_ptr(func).to_string_lossy().into_owned());
+    0
 }
 
 /// # Safety
@@ -853,6 +885,14 @@ macro_rules! export_fmu_functions {
             #[no_mangle]
             pub unsafe extern "C" fn fmiexport_free_string(s: *mut c_char) {
                 abi::free_string(s)
+            }
+            /// Not part of FMI: test hook, see [`abi::debug_inject_panic`].
+            #[no_mangle]
+            pub unsafe extern "C" fn fmiexport_debug_inject_panic(
+                c: fmi2Component,
+                func: *const c_char,
+            ) -> i32 {
+                abi::debug_inject_panic::<$m>(c, func)
             }
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {

@@ -89,7 +89,10 @@ impl Allowed {
     pub const SET_VALUES: Allowed = Allowed(INST | INIT | EVENT | CONT | STEP_OK);
     pub const FMU_STATE: Allowed =
         Allowed(INST | INIT | EVENT | CONT | STEP_OK | STEP_FAILED | TERM | ERR);
-    pub const DIRECTIONAL_DERIVATIVE: Allowed = Allowed(INIT | EVENT | CONT | TERM | ERR);
+    /// ME: initialization, event, continuous-time, terminated, error; CS
+    /// adds stepComplete and stepFailed (the CS table of 4.2.4).
+    pub const DIRECTIONAL_DERIVATIVE: Allowed =
+        Allowed(INIT | EVENT | CONT | STEP_OK | STEP_FAILED | TERM | ERR);
     // Model Exchange
     pub const ENTER_EVENT_MODE: Allowed = Allowed(EVENT | CONT);
     pub const NEW_DISCRETE_STATES: Allowed = Allowed(EVENT);

@@ -9,20 +9,27 @@ use crate::types::{EventInfo, FmuType, Status, FMI2_FALSE};
 use crate::{Model, StepOutcome, Table};
 use model_description::{BaseType, Causality, Initial, ScalarVariable, Variability};
 
-/// Marks live instances and snapshots, so that a stale or foreign pointer
-/// is reported instead of used (best effort: the standard makes such calls
-/// undefined).
+/// Marks live instances, so that a stale or foreign pointer is reported
+/// instead of used (best effort: the standard makes such calls undefined).
+/// The value stored is this constant XOR an address unique to the model
+/// type in this binary ([`owner_tag`]), so that an instance of another FMU
+/// loaded in the same process (even one built from the same code) is
+/// refused too.
 pub(crate) const INSTANCE_MAGIC: u64 = 0x464a_5249_4e53_5431; // "FJRINST1"
-pub(crate) const SNAPSHOT_MAGIC: u64 = 0x464a_5253_4e41_5031; // "FJRSNAP1"
+
+/// An address unique to the model type `M` in this loaded binary.
+pub(crate) fn owner_tag<M: Model>() -> u64 {
+    INSTANCE_MAGIC ^ (owner_tag::<M> as *const () as usize as u64)
+}
 
 /// Serialized state header and format version.
 const SERIAL_MAGIC: &[u8; 4] = b"FJFS";
 const SERIAL_VERSION: u32 = 1;
 
-/// An FMU state taken by fmi2GetFMUstate.
-#[repr(C)]
+/// An FMU state taken by fmi2GetFMUstate or made by
+/// fmi2DeSerializeFMUstate. It is owned by the instance that made it (see
+/// `Instance::states`); the master holds only its address.
 pub struct Snapshot<M> {
-    pub(crate) magic: u64,
     /// The interface the state was taken from: a Model Exchange state
     /// cannot be continued by a Co-Simulation instance or vice versa.
     fmu_type: FmuType,
@@ -38,6 +45,14 @@ pub struct Instance<M: Model> {
     pub(crate) magic: u64,
     pub(crate) log: Log,
     pub(crate) fatal: bool,
+    /// Test hook (`fmiexport_debug_inject_panic`): the next call of this
+    /// function panics inside the layer's panic containment.
+    pub(crate) inject_panic: Option<String>,
+    /// The FMU states this instance handed out, not yet freed. A state
+    /// pointer from the master is looked up here, never dereferenced
+    /// blindly; fmi2FreeInstance frees what the master did not (FMI 2.0,
+    /// 2.1.5: it "frees all the allocated memory").
+    states: Vec<Box<Snapshot<M>>>,
     fmu_type: FmuType,
     state: State,
     model: M,
@@ -46,10 +61,26 @@ pub struct Instance<M: Model> {
     table: Table<M::Tag>,
     guid: String,
     start_time: f64,
+    /// fmi2SetupExperiment's stopTime, if defined: computing past it is an
+    /// error (FMI 2.0, 2.1.6).
+    stop_time: Option<f64>,
     time: f64,
     /// fmi2SetTime may not go before this (last completed integrator step,
     /// or the last event).
     earliest_time: f64,
+}
+
+/// The message for an FMU state pointer that is not one of this instance's.
+pub(crate) fn not_a_state(p: *const std::ffi::c_void) -> String {
+    if p.is_null() {
+        "FMUstate is NULL".to_string()
+    } else {
+        format!(
+            "FMUstate {p:p} is not a live state of this instance (freed, or from another \
+             instance: move states between instances with fmi2SerializeFMUstate and \
+             fmi2DeSerializeFMUstate)"
+        )
+    }
 }
 
 fn effective_initial(v: &ScalarVariable) -> Option<Initial> {
@@ -75,9 +106,11 @@ impl<M: Model> Instance<M> {
         guid: String,
     ) -> Self {
         Instance {
-            magic: INSTANCE_MAGIC,
+            magic: owner_tag::<M>(),
             log,
             fatal: false,
+            inject_panic: None,
+            states: Vec::new(),
             fmu_type,
             state: State::Instantiated,
             initial: model.clone(),
@@ -85,6 +118,7 @@ impl<M: Model> Instance<M> {
             table,
             guid,
             start_time: 0.0,
+            stop_time: None,
             time: 0.0,
             earliest_time: 0.0,
         }
@@ -131,10 +165,10 @@ impl<M: Model> Instance<M> {
         if self.fmu_type == fmu_type {
             Ok(())
         } else {
-            let t = self.fmu_type;
+            let (t, state) = (self.fmu_type, self.state);
             Err(self.fail(
                 func,
-                format!("not available: the instance was created for {t:?}"),
+                format!("not available: the instance was created for {t:?} (state {state})"),
             ))
         }
     }
@@ -218,9 +252,21 @@ impl<M: Model> Instance<M> {
             }
         }
         self.start_time = start_time;
+        self.stop_time = stop_time;
         self.time = start_time;
         self.earliest_time = start_time;
         Status::Ok
+    }
+
+    /// `Err(message)` when `t` is past the defined stopTime (with a
+    /// tolerance for the rounding of accumulated communication points).
+    fn check_stop_time(&self, t: f64, slack: f64) -> Result<(), String> {
+        match self.stop_time {
+            Some(stop) if t > stop + 1e-9 * (1.0 + stop.abs()) + slack => Err(format!(
+                "t = {t} is past the stopTime {stop} given to fmi2SetupExperiment"
+            )),
+            _ => Ok(()),
+        }
     }
 
     pub fn enter_initialization_mode(&mut self) -> Status {
@@ -267,6 +313,7 @@ impl<M: Model> Instance<M> {
         self.model = self.initial.clone();
         self.state = State::Instantiated;
         self.start_time = 0.0;
+        self.stop_time = None;
         self.time = 0.0;
         self.earliest_time = 0.0;
         self.event("reset to the instantiated state");
@@ -301,14 +348,16 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Status {
+    /// Values as `fmi2Boolean` (no copy through a temporary, whatever nvr
+    /// the master passes).
+    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [i32]) -> Status {
         const F: &str = "fmi2GetBoolean";
         if let Err(s) = self.guard(F, Allowed::GET_VALUES) {
             return s;
         }
         for (r, o) in vr.iter().zip(out.iter_mut()) {
             match self.variable(F, *r, BaseType::Boolean) {
-                Ok(tag) => *o = self.model.get_boolean(tag),
+                Ok(tag) => *o = self.model.get_boolean(tag) as i32,
                 Err(s) => return s,
             }
         }
@@ -373,7 +422,8 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    pub fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Status {
+    /// Values as `fmi2Boolean`: any non-zero value is true.
+    pub fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Status {
         const F: &str = "fmi2SetBoolean";
         if let Err(s) = self.guard(F, Allowed::SET_VALUES) {
             return s;
@@ -386,16 +436,15 @@ impl<M: Model> Instance<M> {
             if let Err(s) = self.check_settable(F, *r) {
                 return s;
             }
-            self.model.set_boolean(tag, x);
+            self.model.set_boolean(tag, x != 0);
         }
         Status::Ok
     }
 
     // ---- FMU state ----------------------------------------------------------
 
-    pub fn snapshot(&self) -> Snapshot<M> {
+    fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
-            magic: SNAPSHOT_MAGIC,
             fmu_type: self.fmu_type,
             model: self.model.clone(),
             state: self.state,
@@ -404,18 +453,93 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Overwrites an existing snapshot in place (fmi2GetFMUstate with a
-    /// non-NULL state reuses it).
-    pub fn snapshot_into(&self, s: &mut Snapshot<M>) {
-        s.fmu_type = self.fmu_type;
-        s.model.clone_from(&self.model);
-        s.state = self.state;
-        s.time = self.time;
-        s.earliest_time = self.earliest_time;
+    /// Takes ownership of a state and returns the address handed to the
+    /// master.
+    pub(crate) fn adopt_state(&mut self, s: Snapshot<M>) -> *mut Snapshot<M> {
+        let mut b = Box::new(s);
+        let p: *mut Snapshot<M> = &mut *b;
+        self.states.push(b);
+        p
     }
 
-    /// fmi2SetFMUstate; refuses a state of the other interface.
-    pub fn restore(&mut self, s: &Snapshot<M>) -> Result<(), String> {
+    /// fmi2GetFMUstate with *FMUstate = NULL: a new state.
+    pub(crate) fn new_state(&mut self) -> *mut Snapshot<M> {
+        let s = self.snapshot();
+        self.adopt_state(s)
+    }
+
+    /// Where the state behind a master's pointer is in `states`, if this
+    /// instance handed it out and it was not freed. Only addresses are
+    /// compared: a stale or foreign pointer is never dereferenced.
+    fn find_state(&self, p: *const std::ffi::c_void) -> Option<usize> {
+        self.states
+            .iter()
+            .position(|b| std::ptr::eq(&**b as *const Snapshot<M> as *const std::ffi::c_void, p))
+    }
+
+    /// fmi2SerializeFMUstate / fmi2SerializedFMUstateSize of the state at `p`.
+    pub(crate) fn serialize_at(&self, p: *const std::ffi::c_void) -> Result<Vec<u8>, String> {
+        let i = self.find_state(p).ok_or_else(|| not_a_state(p))?;
+        Ok(self.serialize(&self.states[i]))
+    }
+
+    /// fmi2DeSerializeFMUstate into an existing state of this instance;
+    /// false if `p` is not one (the caller then adopts a new one).
+    pub(crate) fn replace_state(
+        &mut self,
+        p: *const std::ffi::c_void,
+        s: Snapshot<M>,
+    ) -> Result<(), Snapshot<M>> {
+        match self.find_state(p) {
+            Some(i) => {
+                *self.states[i] = s;
+                Ok(())
+            }
+            None => Err(s),
+        }
+    }
+
+    /// fmi2FreeFMUstate: false if the pointer is not a live state of this
+    /// instance.
+    pub(crate) fn free_state(&mut self, p: *const std::ffi::c_void) -> bool {
+        match self.find_state(p) {
+            Some(i) => {
+                drop(self.states.swap_remove(i));
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// How many FMU states the master holds (for tests).
+    pub fn live_states(&self) -> usize {
+        self.states.len()
+    }
+
+    /// Overwrites an existing state in place (fmi2GetFMUstate with a
+    /// non-NULL state reuses it).
+    pub(crate) fn snapshot_into(&mut self, p: *const std::ffi::c_void) -> bool {
+        let (fmu_type, state, time, earliest) =
+            (self.fmu_type, self.state, self.time, self.earliest_time);
+        let Some(i) = self.find_state(p) else {
+            return false;
+        };
+        let s = &mut self.states[i];
+        s.fmu_type = fmu_type;
+        s.model.clone_from(&self.model);
+        s.state = state;
+        s.time = time;
+        s.earliest_time = earliest;
+        true
+    }
+
+    /// fmi2SetFMUstate with the state at `p`; refuses a pointer that is not
+    /// a live state of this instance and a state of the other interface.
+    pub(crate) fn restore_from(&mut self, p: *const std::ffi::c_void) -> Result<(), String> {
+        let Some(i) = self.find_state(p) else {
+            return Err(not_a_state(p));
+        };
+        let s = &self.states[i];
         if s.fmu_type != self.fmu_type {
             return Err(format!(
                 "the state was taken from a {:?} instance, this one is {:?}",
@@ -429,7 +553,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
+    fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
         let mut w = StateWriter::default();
         w.bytes.extend_from_slice(SERIAL_MAGIC);
         w.u32(SERIAL_VERSION);
@@ -444,7 +568,7 @@ impl<M: Model> Instance<M> {
         w.bytes
     }
 
-    pub fn deserialize(&self, data: &[u8]) -> Result<Snapshot<M>, String> {
+    pub(crate) fn deserialize(&self, data: &[u8]) -> Result<Snapshot<M>, String> {
         let mut r = StateReader::new(data);
         let mut magic = [0u8; 4];
         for b in magic.iter_mut() {
@@ -492,7 +616,6 @@ impl<M: Model> Instance<M> {
             return Err("serialized model state has trailing bytes".into());
         }
         Ok(Snapshot {
-            magic: SNAPSHOT_MAGIC,
             fmu_type,
             model,
             state,
@@ -510,6 +633,9 @@ impl<M: Model> Instance<M> {
             .and_then(|_| self.guard(F, Allowed::ENTER_EVENT_MODE))
         {
             return s;
+        }
+        if let Err(e) = self.check_stop_time(self.time, 0.0) {
+            return self.fail(F, e);
         }
         self.state = State::EventMode;
         self.earliest_time = self.time;
@@ -552,6 +678,11 @@ impl<M: Model> Instance<M> {
             .and_then(|_| self.guard(F, Allowed::COMPLETED_INTEGRATOR_STEP))
         {
             return s;
+        }
+        // An integrator may evaluate the derivatives past stopTime (CVODE
+        // does); completing a step there is computing past it.
+        if let Err(e) = self.check_stop_time(self.time, 0.0) {
+            return self.fail(F, e);
         }
         self.earliest_time = self.time;
         Status::Ok
@@ -688,6 +819,12 @@ impl<M: Model> Instance<M> {
             return self.fail(
                 F,
                 format!("currentCommunicationPoint {t} does not match the FMU's time {now}"),
+            );
+        }
+        if let Err(e) = self.check_stop_time(t + h, 1e-3 * h) {
+            return self.fail(
+                F,
+                format!("the step [{t}, {}] ends past stopTime: {e}", t + h),
             );
         }
         match self.model.do_step(t, h) {

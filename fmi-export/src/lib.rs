@@ -110,3 +110,6 @@ macro_rules! export_fmu {
         $crate::export_fmu_functions!($model);
     };
 }
+
+#[cfg(test)]
+mod tests;

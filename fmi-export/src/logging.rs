@@ -54,13 +54,23 @@ impl Log {
             self.enabled = [on; LOG_CATEGORIES.len()];
             return Ok(());
         }
+        // All names are checked before any is applied: a refused call
+        // changes nothing.
+        let mut enabled = self.enabled;
         for name in categories {
             let i = LOG_CATEGORIES
                 .iter()
                 .position(|(c, _)| c == name)
-                .ok_or_else(|| format!("fmi2SetDebugLogging: unknown log category '{name}'"))?;
-            self.enabled[i] = on;
+                .ok_or_else(|| {
+                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(c, _)| *c).collect();
+                    format!(
+                        "unknown log category '{name}' (the FMU declares {})",
+                        known.join(", ")
+                    )
+                })?;
+            enabled[i] = on;
         }
+        self.enabled = enabled;
         Ok(())
     }
 
