@@ -1,0 +1,323 @@
+//! The runner on the archives of `target/fmu/`, as a user has them: every
+//! archive in a closed loop, parameter overrides, CSV output, and agreement
+//! with an independent in-process loop.
+
+mod common;
+
+use common::inprocess;
+use flexjoint_cosim::{run, Config, Fmu, Target, Value};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn fmu_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .join("target")
+        .join("fmu")
+}
+
+/// A default archive; panics with the fix when it is missing.
+fn archive(name: &str) -> PathBuf {
+    let p = fmu_dir().join(format!("{name}.fmu"));
+    assert!(
+        p.exists(),
+        "{} is missing: run cargo xtask bundle first",
+        p.display()
+    );
+    p
+}
+
+/// The archives `cargo xtask bundle` builds by default.
+const DEFAULT: [&str; 5] = [
+    "FlexJointPlant",
+    "FlexJointPlant2",
+    "RnnDscController",
+    "RnnDscController2",
+    "CompositeController",
+];
+
+fn stem(p: &Path) -> &str {
+    p.file_stem().and_then(|s| s.to_str()).unwrap_or("")
+}
+
+fn all_archives() -> Vec<PathBuf> {
+    // The default set must be there; robot-file builds come on top.
+    for name in DEFAULT {
+        archive(name);
+    }
+    let mut v: Vec<PathBuf> = std::fs::read_dir(fmu_dir())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "fmu"))
+        .collect();
+    v.sort();
+    v
+}
+
+fn short(controller: &Path, plant: &Path, t_end: f64) -> Config {
+    let mut c = Config::new(controller, plant);
+    c.t_end = t_end;
+    c
+}
+
+/// Every archive, plant or controller, runs in a closed loop with every
+/// partner of the same number of joints.
+#[test]
+fn runs_every_archive_in_target_fmu() {
+    let mut plants = Vec::new();
+    let mut controllers = Vec::new();
+    for p in all_archives() {
+        let fmu = Fmu::load(&p).unwrap_or_else(|e| panic!("{e}"));
+        let md = &fmu.md;
+        assert!(md.co_simulation.is_some(), "{}: no CS", p.display());
+        if md.variable("der(q[1])").is_some() {
+            plants.push((p.clone(), md.count_indexed("u")));
+        } else {
+            assert!(md.variable("u[1]").is_some(), "{}: no u[1]", p.display());
+            controllers.push((p.clone(), md.count_indexed("u")));
+        }
+    }
+    assert!(plants.len() >= 2 && controllers.len() >= 3);
+    let mut used = std::collections::BTreeSet::new();
+    for (c, nc) in &controllers {
+        for (p, np) in &plants {
+            if nc != np {
+                continue;
+            }
+            let o = run(&short(c, p, 0.2)).unwrap_or_else(|e| panic!("{e}"));
+            let what = format!("{} + {}", c.display(), p.display());
+            assert_eq!(o.samples, 2000, "{what}");
+            assert_eq!(o.n, *np, "{what}");
+            let default_pair = DEFAULT.contains(&stem(c)) && DEFAULT.contains(&stem(p));
+            if default_pair {
+                assert!(!o.diverged, "{what}: {}", o.message);
+            } else if o.diverged {
+                // Robot-file builds keep the controllers' generic defaults,
+                // which need not be tuned for that robot: the runner must
+                // report the run, not fail.
+                eprintln!(
+                    "note: {what} diverges with default parameters: {}",
+                    o.message
+                );
+                assert!(!o.message.is_empty(), "{what}");
+            }
+            if let Some(mse) = o.mse {
+                assert!(mse > 0.0 && !mse.is_nan(), "{what}: mse {mse}");
+            } else {
+                assert!(o.discarded && o.discarded_at.is_some(), "{what}");
+            }
+            assert!(o.max_abs_u > 0.0 && o.max_abs_u.is_finite(), "{what}");
+            assert!(o.loop_s > 0.0 && o.wall_s >= o.loop_s, "{what}");
+            used.insert(c.clone());
+            used.insert(p.clone());
+        }
+    }
+    for p in all_archives() {
+        assert!(used.contains(&p), "{} found no partner", p.display());
+    }
+}
+
+#[test]
+fn parameter_overrides_reach_the_fmus() {
+    let (c, p) = (archive("RnnDscController"), archive("FlexJointPlant"));
+    let base = run(&short(&c, &p, 0.5).set(Target::Either, "gamma", Value::Number(0.2))).unwrap();
+    // A Real parameter of the controller, as text (the CLI's form).
+    let g25 =
+        run(&short(&c, &p, 0.5).set(Target::Either, "gamma", Value::Text("0.25".into()))).unwrap();
+    assert_ne!(base.mse, g25.mse);
+    // An Integer parameter.
+    let s3 = run(&short(&c, &p, 0.5).set(Target::Either, "seed", Value::Text("3".into()))).unwrap();
+    assert_ne!(base.mse, s3.mse);
+    // A plant start value (q[1] is also a controller input: prefix needed).
+    let mut cfg = short(&c, &p, 0.01).set(Target::Either, "plant.q[1]", Value::Text("0.3".into()));
+    cfg.record = true;
+    let o = run(&cfg).unwrap();
+    let s = o.series.unwrap();
+    assert_eq!(s.q[0], 0.3);
+    // A Boolean parameter: the external reference (inputs q_ref = 0).
+    let mut cfg = short(&c, &p, 0.01).set(
+        Target::Either,
+        "external_reference",
+        Value::Text("true".into()),
+    );
+    cfg.record = true;
+    let s = run(&cfg).unwrap().series.unwrap();
+    assert!(s.q_d.iter().all(|&q| q == 0.0));
+    // Infinity for a parameter that allows it.
+    run(&short(&c, &p, 0.01).set(Target::Controller, "u_max[1]", Value::Text("inf".into())))
+        .unwrap();
+    // A torque limit is honoured.
+    let lim = run(&short(&c, &p, 0.5).set(Target::Either, "u_max[1]", Value::Number(5.0))).unwrap();
+    assert!(lim.max_abs_u <= 5.0 && base.max_abs_u > 5.0);
+}
+
+#[test]
+fn setting_errors_name_the_variable() {
+    let (c, p) = (archive("RnnDscController"), archive("FlexJointPlant"));
+    let e = run(&short(&c, &p, 0.01).set(Target::Either, "q[1]", Value::Number(0.1))).unwrap_err();
+    assert!(e.contains("both FMUs") && e.contains("plant.q[1]"), "{e}");
+    let e =
+        run(&short(&c, &p, 0.01).set(Target::Either, "nonsense", Value::Number(1.0))).unwrap_err();
+    assert!(e.contains("nonsense"), "{e}");
+    let e =
+        run(&short(&c, &p, 0.01).set(Target::Either, "seed", Value::Text("x".into()))).unwrap_err();
+    assert!(e.contains("seed"), "{e}");
+    // An invalid value is refused by the FMU at initialization, with its message.
+    let e = run(&short(&c, &p, 0.01).set(Target::Plant, "m[1]", Value::Number(-1.0))).unwrap_err();
+    assert!(e.contains("m[1]"), "{e}");
+    let e = run(&short(&c, &fmu_dir().join("missing.fmu"), 0.01)).unwrap_err();
+    assert!(e.contains("missing.fmu"), "{e}");
+}
+
+#[test]
+fn a_refused_step_is_reported_not_an_error() {
+    // The paper's printed configuration diverges before 10 s for seed 0.
+    let (c, p) = (archive("RnnDscController"), archive("FlexJointPlant"));
+    let mut cfg = Config::new(&c, &p);
+    for (k, v) in [
+        ("tau2", 0.05),
+        ("tau3", 0.05),
+        ("tau4", 0.05),
+        ("Gamma1", 1000.0),
+        ("Gamma2", 1000.0),
+        ("gain_vartheta", 1.0),
+        ("gain_alpha", 1.0),
+        ("alpha_max", f64::INFINITY),
+        ("init_omega", 1.0),
+        ("init_vartheta", 1.0),
+        ("init_alpha", 1.0),
+        ("gamma", 0.25),
+    ] {
+        cfg = cfg.set(Target::Controller, k, Value::Number(v));
+    }
+    let o = run(&cfg).unwrap();
+    assert!(o.diverged, "{o:?}");
+    if o.discarded {
+        assert!(o.mse.is_none() && !o.message.is_empty());
+        assert!(o.discarded_at.unwrap() < 10.0);
+    }
+}
+
+#[test]
+fn csv_and_json_output_of_the_binary() {
+    let dir = std::env::temp_dir().join(format!("flexjoint-cosim-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("run.csv");
+    let bin = env!("CARGO_BIN_EXE_flexjoint-cosim");
+    let out = Command::new(bin)
+        .args(["--fmu-dir", fmu_dir().to_str().unwrap()])
+        .args([
+            "--controller",
+            "RnnDscController2",
+            "--plant",
+            "FlexJointPlant2",
+        ])
+        .args([
+            "--t-end",
+            "0.05",
+            "--set",
+            "gamma=0.25",
+            "--set",
+            "plant.q[2]=0.1",
+        ])
+        .arg("--csv")
+        .arg(&csv)
+        .args(["--csv-every", "10", "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t,q[1],q[2],q_d[1],q_d[2],e[1],e[2],u[1],u[2]"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 50);
+    assert_eq!(rows[0][0], 0.0);
+    assert_eq!(rows[0][2], 0.1);
+    assert!((rows[1][0] - 10.0 * 1e-4).abs() < 1e-15);
+    for r in &rows {
+        assert_eq!(r.len(), 9);
+        assert_eq!(r[5], r[1] - r[3]);
+        assert_eq!(r[6], r[2] - r[4]);
+    }
+    // The JSON result is the library's, for the same run.
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let cfg = Config::new(archive("RnnDscController2"), archive("FlexJointPlant2"))
+        .set(Target::Either, "gamma", Value::Text("0.25".into()))
+        .set(Target::Either, "plant.q[2]", Value::Text("0.1".into()));
+    let o = run(&Config { t_end: 0.05, ..cfg }).unwrap();
+    assert_eq!(json["samples"], 500);
+    assert_eq!(json["mse"].as_f64(), o.mse);
+    assert_eq!(json["max_abs_u"].as_f64(), Some(o.max_abs_u));
+    // A bad argument fails with a message.
+    let bad = Command::new(bin)
+        .args(["--controller", "nope", "--plant", "nope"])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("cargo xtask bundle"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn native_batch_mode() {
+    let c = archive("RnnDscController");
+    let p = archive("FlexJointPlant");
+    let doc = serde_json::json!({"cases": [
+        {"name": "a", "controller": c, "plant": p, "t_end": 0.05,
+         "controller_parameters": {"gamma": 0.2, "alpha_max": "inf", "seed": 2}},
+        {"name": "b", "controller": c, "plant": p, "t_end": 0.05,
+         "controller_parameters": {"no_such": 1}},
+    ]});
+    let out = flexjoint_cosim::native::run_batch(&doc.to_string()).unwrap();
+    let r = out["results"].as_array().unwrap();
+    assert_eq!(r.len(), 2);
+    assert_eq!(r[0]["name"], "a");
+    assert_eq!(r[0]["samples"], 500);
+    assert!(r[0]["mse"].as_f64().unwrap() > 0.0);
+    assert!(r[1]["error"].as_str().unwrap().contains("no_such"));
+}
+
+/// The FMI path gives exactly what the math gives when called directly:
+/// the paper's full 10 s run (n = 1) and 1 s of the two-link arm.
+#[test]
+fn agrees_with_an_independent_in_process_loop() {
+    for (n, c, p, t_end, gamma, seed) in [
+        (1, "RnnDscController", "FlexJointPlant", 10.0, 0.2, 0),
+        (1, "RnnDscController", "FlexJointPlant", 1.0, 0.25, 4),
+        (2, "RnnDscController2", "FlexJointPlant2", 1.0, 0.2, 0),
+    ] {
+        let cfg = Config::new(archive(c), archive(p))
+            .set(Target::Controller, "gamma", Value::Number(gamma))
+            .set(Target::Controller, "seed", Value::Number(seed as f64));
+        let fmi = run(&Config { t_end, ..cfg }).unwrap();
+        let robot = inprocess::robot(n);
+        let mut ctl = inprocess::controller(n, gamma, seed);
+        let steps = (t_end / 1e-4).round() as usize;
+        let direct = inprocess::run(&robot, &mut ctl, 1e-4, steps);
+        let mse = fmi.mse.unwrap();
+        let rel = (mse - direct.mse).abs() / direct.mse;
+        eprintln!(
+            "{c} gamma {gamma} seed {seed}: FMI mse {mse:e}, in process {:e}, rel {rel:e}",
+            direct.mse
+        );
+        assert!(
+            rel <= 1e-12,
+            "{c}: FMI mse {mse:e}, in process {:e} (rel {rel:e})",
+            direct.mse
+        );
+        assert!((fmi.max_abs_u - direct.max_abs_u).abs() <= 1e-9 * direct.max_abs_u);
+        assert!((fmi.max_abs_e - direct.max_abs_e).abs() <= 1e-9 * direct.max_abs_e);
+        let late = fmi.max_abs_u_after_0_5s.unwrap();
+        assert!((late - direct.max_abs_u_after_0_5s).abs() <= 1e-9 * late);
+    }
+}
