@@ -5,10 +5,12 @@ Writes target/repro/results.json (schema in the contract), CSV series and
 PNG figures (the paper's Figs. 4-11), and the generated tables of
 docs/reproduction.md (between the GENERATED markers).
 
-    python scripts/reproduce.py [--quick] [--no-report]
+    python scripts/reproduce.py [--quick] [--no-report] [--native BIN]
 
 --quick runs fewer seeds (for a fast look); the committed report comes
-from the full run.
+from the full run. --native BIN runs every case a second time through the
+native runner (flexjoint-cosim, `cargo xtask reproduce` passes it) and
+stores its numbers in each case's "native" entry, with the agreement.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ import math
 import os
 import platform
 import shutil
+import subprocess
 import sys
 import time
 
@@ -159,6 +162,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="3 seeds instead of 10 (not for the report)")
     ap.add_argument("--no-report", action="store_true", help="leave docs/reproduction.md alone")
+    ap.add_argument("--native", metavar="BIN", help="also run every case through this flexjoint-cosim binary")
     args = ap.parse_args()
     seeds = list(range(3 if args.quick else 10))
     printed_seeds = list(range(2 if args.quick else 5))
@@ -208,6 +212,8 @@ def main():
         "wall_s": time.perf_counter() - t_start,
         "quick": args.quick,
     }
+    if args.native:
+        meta["native"] = run_native(args.native, cases)
     with open(os.path.join(OUT, "results.json"), "w") as f:
         json.dump({"cases": cases, "meta": meta}, f, indent=1)
 
@@ -227,6 +233,49 @@ def main():
             if png.endswith(".png"):
                 shutil.copy(os.path.join(OUT, png), os.path.join(figdir, png))
     print(f"wrote {OUT}/results.json ({len(cases)} cases, {meta['wall_s']:.0f} s)")
+
+
+NATIVE_KEYS = ("diverged", "discarded", "diverged_at", "lost_at", "discarded_at", "message", "mse",
+               "max_abs_e", "max_abs_u", "max_abs_u_after_0_5s", "wall_s", "loop_s")
+
+
+def run_native(binary, cases):
+    """Runs the cases again through the native runner (one process, JSON
+    batch) and stores its numbers in case["native"]; both paths call the
+    same binaries in the same order, so they must agree to the bit."""
+    doc = {"cases": [{"name": c["name"], "controller": fmu(c["controller"]), "plant": fmu(c["plant"]),
+                      "h": H, "t_end": T_END, "controller_parameters": c["parameters"]} for c in cases]}
+    t0 = time.perf_counter()
+    out = subprocess.run([binary, "--native", "-"], input=json.dumps(doc), capture_output=True,
+                         text=True, check=True)
+    wall = time.perf_counter() - t0
+    results = {r["name"]: r for r in json.loads(out.stdout)["results"]}
+    worst, identical = 0.0, 0
+    for c in cases:
+        r = results[c["name"]]
+        if "error" in r:
+            sys.exit(f"native runner, case {c['name']}: {r['error']}")
+        nat = {k: r[k] for k in NATIVE_KEYS}
+        a, b = c["mse"], nat["mse"]
+        if a is None or b is None:
+            nat["mse_rel_diff"] = 0.0 if a is None and b is None else math.inf
+        else:
+            nat["mse_rel_diff"] = abs(a - b) / abs(a) if a != b else 0.0
+        same = all(c[k] == nat[k] for k in NATIVE_KEYS if k not in ("wall_s", "loop_s"))
+        nat["identical"] = same
+        identical += same
+        worst = max(worst, nat["mse_rel_diff"])
+        c["native"] = nat
+    fmpy_s = sum(c["wall_s"] for c in cases)
+    native_s = sum(c["native"]["wall_s"] for c in cases)
+    print(f"native runner: {len(cases)} cases in {wall:.1f} s ({native_s:.2f} s in the cases; fmpy "
+          f"{fmpy_s:.1f} s, {fmpy_s / native_s:.0f}x); identical results in {identical} of {len(cases)}, "
+          f"largest relative MSE difference {worst:.3g}", flush=True)
+    if worst > 1e-12:
+        print("WARNING: the native runner and fmpy disagree (see results.json, native.mse_rel_diff)",
+              file=sys.stderr)
+    return {"binary": binary, "wall_s": wall, "cases_wall_s": native_s, "fmpy_cases_wall_s": fmpy_s,
+            "identical": identical, "max_mse_rel_diff": worst}
 
 
 def summary(cases, prefix):

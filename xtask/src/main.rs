@@ -5,6 +5,8 @@
 //!   cargo xtask test
 //!   cargo xtask reproduce [--quick]
 //!   cargo xtask demo
+//!   cargo xtask cosim --controller FMU --plant FMU [--set NAME=VALUE ...]
+//!   cargo xtask bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind]
 
 mod bundle;
 
@@ -43,7 +45,9 @@ fn venv_python() -> Result<PathBuf, String> {
 }
 
 fn usage() -> String {
-    "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | test | reproduce [--quick] | demo>"
+    "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | test | reproduce [--quick] | demo \
+     | cosim ARGS (see cargo xtask cosim --help) \
+     | bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind]>"
         .into()
 }
 
@@ -54,6 +58,8 @@ fn main() -> ExitCode {
         Some("test") => test(),
         Some("demo") => demo(),
         Some("reproduce") => reproduce(&args[1..]),
+        Some("cosim") => cosim(&args[1..]),
+        Some("bench") => bench(&args[1..]),
         _ => Err(usage()),
     };
     match result {
@@ -96,7 +102,85 @@ fn demo() -> Result<(), String> {
 fn reproduce(args: &[String]) -> Result<(), String> {
     bundle::bundle_cli(&[])?;
     let py = venv_python()?;
+    // The same cases a second time through the native runner.
+    let native = build_runner()?;
     let mut cmd = Command::new(py);
-    cmd.arg("scripts/reproduce.py").args(args);
+    cmd.arg("scripts/reproduce.py")
+        .args(args)
+        .arg("--native")
+        .arg(native);
     run(&mut cmd)
+}
+
+/// Builds the native co-simulation runner; returns its path.
+fn build_runner() -> Result<PathBuf, String> {
+    run(cargo().args(["build", "--release", "--quiet", "-p", "flexjoint-cosim"]))?;
+    Ok(root().join("target/release/flexjoint-cosim"))
+}
+
+/// The native closed loop of two archives of target/fmu/ (names or paths).
+fn cosim(args: &[String]) -> Result<(), String> {
+    let bin = build_runner()?;
+    let fmu_dir = root().join("target/fmu");
+    let mut cmd = Command::new(bin);
+    cmd.arg("--fmu-dir").arg(fmu_dir).args(args);
+    // Relative paths (--csv, archives) are the caller's.
+    let status = cmd.status().map_err(|e| format!("flexjoint-cosim: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("flexjoint-cosim failed with {status}"))
+    }
+}
+
+/// Every benchmark of docs/performance.md: criterion (math, FMI calls,
+/// closed loops), the fmpy closed loop and per-call costs, callgrind
+/// instruction counts; the summary goes to target/bench/summary.md.
+fn bench(args: &[String]) -> Result<(), String> {
+    let has = |f: &str| args.iter().any(|a| a == f);
+    for a in args {
+        if !["--quick", "--no-criterion", "--no-fmpy", "--no-callgrind"].contains(&a.as_str()) {
+            return Err(format!("bench: unknown argument {a}"));
+        }
+    }
+    bundle::bundle_cli(&[])?;
+    build_runner()?;
+    if !has("--no-criterion") {
+        let mut cmd = cargo();
+        cmd.args([
+            "bench",
+            "-p",
+            "flexjoint-dynamics",
+            "-p",
+            "rnn-dsc",
+            "-p",
+            "flexjoint-cosim",
+        ]);
+        if has("--quick") {
+            cmd.env("FLEXJOINT_BENCH_QUICK", "1");
+        }
+        run(&mut cmd)?;
+    }
+    let py = venv_python()?;
+    let quick: &[&str] = if has("--quick") { &["--quick"] } else { &[] };
+    if !has("--no-fmpy") {
+        run(Command::new(&py)
+            .arg("runner/benches/fmpy_loop.py")
+            .args(quick))?;
+    }
+    if !has("--no-callgrind") {
+        run(cargo().args([
+            "build",
+            "--release",
+            "--quiet",
+            "-p",
+            "flexjoint-cosim",
+            "--example",
+            "steps",
+        ]))?;
+        run(Command::new(&py)
+            .arg("runner/benches/callgrind.py")
+            .args(quick))?;
+    }
+    run(Command::new(&py).arg("runner/benches/summary.py"))
 }
