@@ -438,7 +438,7 @@ pub unsafe fn set_string<M: Model>(
     with::<M>(c, F, |inst| {
         let vr = try_status!(inst, F, slice(vr, n, "vr"));
         let _ = try_status!(inst, F, slice(value, n, "value"));
-        inst.get_or_set_string(F, vr, Allowed::SET_VALUES)
+        inst.get_or_set_string(F, vr, Allowed::SET_DISCRETE_VALUES)
     })
 }
 

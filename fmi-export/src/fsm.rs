@@ -86,7 +86,12 @@ impl Allowed {
         Allowed(INST | INIT | EVENT | CONT | STEP_OK | STEP_FAILED | TERM | ERR);
     pub const GET_VALUES: Allowed =
         Allowed(INIT | EVENT | CONT | STEP_OK | STEP_FAILED | TERM | ERR);
+    /// fmi2SetReal: continuous-time mode only for continuous inputs (the
+    /// per-variable rule is `Instance::settable`).
     pub const SET_VALUES: Allowed = Allowed(INST | INIT | EVENT | CONT | STEP_OK);
+    /// fmi2SetInteger/Boolean/String: no continuous-time mode (only Real
+    /// variables can be continuous).
+    pub const SET_DISCRETE_VALUES: Allowed = Allowed(INST | INIT | EVENT | STEP_OK);
     pub const FMU_STATE: Allowed =
         Allowed(INST | INIT | EVENT | CONT | STEP_OK | STEP_FAILED | TERM | ERR);
     /// ME: initialization, event, continuous-time, terminated, error; CS
@@ -101,7 +106,8 @@ impl Allowed {
     pub const SET_TIME: Allowed = Allowed(EVENT | CONT);
     pub const SET_CONTINUOUS_STATES: Allowed = Allowed(CONT);
     pub const GET_ME_VALUES: Allowed = Allowed(INIT | EVENT | CONT | TERM | ERR);
-    pub const GET_NOMINALS: Allowed = Allowed(INST | EVENT | CONT | TERM | ERR);
+    /// Instantiated as in FMI 2.0; initialization mode added by 2.0.3.
+    pub const GET_NOMINALS: Allowed = Allowed(INST | INIT | EVENT | CONT | TERM | ERR);
     // Co-Simulation
     pub const SET_REAL_INPUT_DERIVATIVES: Allowed = Allowed(INST | INIT | STEP_OK);
     pub const GET_REAL_OUTPUT_DERIVATIVES: Allowed = Allowed(STEP_OK | STEP_FAILED | TERM | ERR);

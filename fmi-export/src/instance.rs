@@ -24,7 +24,8 @@ pub(crate) fn owner_tag<M: Model>() -> u64 {
 
 /// Serialized state header and format version.
 const SERIAL_MAGIC: &[u8; 4] = b"FJFS";
-const SERIAL_VERSION: u32 = 1;
+/// 2: start and stop time of the experiment added.
+const SERIAL_VERSION: u32 = 2;
 
 /// An FMU state taken by fmi2GetFMUstate or made by
 /// fmi2DeSerializeFMUstate. It is owned by the instance that made it (see
@@ -35,6 +36,8 @@ pub struct Snapshot<M> {
     fmu_type: FmuType,
     model: M,
     state: State,
+    start_time: f64,
+    stop_time: Option<f64>,
     time: f64,
     earliest_time: f64,
 }
@@ -406,7 +409,7 @@ impl<M: Model> Instance<M> {
 
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status {
         const F: &str = "fmi2SetInteger";
-        if let Err(s) = self.guard(F, Allowed::SET_VALUES) {
+        if let Err(s) = self.guard(F, Allowed::SET_DISCRETE_VALUES) {
             return s;
         }
         for (r, &x) in vr.iter().zip(values) {
@@ -425,7 +428,7 @@ impl<M: Model> Instance<M> {
     /// Values as `fmi2Boolean`: any non-zero value is true.
     pub fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Status {
         const F: &str = "fmi2SetBoolean";
-        if let Err(s) = self.guard(F, Allowed::SET_VALUES) {
+        if let Err(s) = self.guard(F, Allowed::SET_DISCRETE_VALUES) {
             return s;
         }
         for (r, &x) in vr.iter().zip(values) {
@@ -448,6 +451,8 @@ impl<M: Model> Instance<M> {
             fmu_type: self.fmu_type,
             model: self.model.clone(),
             state: self.state,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
             time: self.time,
             earliest_time: self.earliest_time,
         }
@@ -519,17 +524,17 @@ impl<M: Model> Instance<M> {
     /// Overwrites an existing state in place (fmi2GetFMUstate with a
     /// non-NULL state reuses it).
     pub(crate) fn snapshot_into(&mut self, p: *const std::ffi::c_void) -> bool {
-        let (fmu_type, state, time, earliest) =
-            (self.fmu_type, self.state, self.time, self.earliest_time);
         let Some(i) = self.find_state(p) else {
             return false;
         };
         let s = &mut self.states[i];
-        s.fmu_type = fmu_type;
+        s.fmu_type = self.fmu_type;
         s.model.clone_from(&self.model);
-        s.state = state;
-        s.time = time;
-        s.earliest_time = earliest;
+        s.state = self.state;
+        s.start_time = self.start_time;
+        s.stop_time = self.stop_time;
+        s.time = self.time;
+        s.earliest_time = self.earliest_time;
         true
     }
 
@@ -548,6 +553,8 @@ impl<M: Model> Instance<M> {
         }
         self.model.clone_from(&s.model);
         self.state = s.state;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
         self.time = s.time;
         self.earliest_time = s.earliest_time;
         Ok(())
@@ -560,6 +567,9 @@ impl<M: Model> Instance<M> {
         w.bytes(self.guid.as_bytes());
         w.u8(s.fmu_type as u8);
         w.u8(s.state as u8);
+        w.f64(s.start_time);
+        w.bool(s.stop_time.is_some());
+        w.f64(s.stop_time.unwrap_or(0.0));
         w.f64(s.time);
         w.f64(s.earliest_time);
         let mut body = StateWriter::default();
@@ -603,6 +613,10 @@ impl<M: Model> Instance<M> {
             ));
         }
         let state = State::from_u8(r.u8()?).ok_or("serialized state: invalid machine state")?;
+        let start_time = r.f64()?;
+        let stop_defined = r.bool()?;
+        let stop = r.f64()?;
+        let stop_time = stop_defined.then_some(stop);
         let time = r.f64()?;
         let earliest_time = r.f64()?;
         let body = r.bytes()?;
@@ -619,6 +633,8 @@ impl<M: Model> Instance<M> {
             fmu_type,
             model,
             state,
+            start_time,
+            stop_time,
             time,
             earliest_time,
         })
