@@ -604,16 +604,21 @@ pub unsafe fn debug_inject_panic<M: Model>(c: fmi2Component, func: *const c_char
     0
 }
 
+/// A function of a capability the FMUs do not have: fmi2Error with `why`
+/// where the standard allows the call, the usual interface and state
+/// errors elsewhere.
+///
 /// # Safety
 /// `c` must be NULL or a live instance of `M`.
 pub unsafe fn unsupported<M: Model>(
     c: fmi2Component,
     func: &str,
+    interface: Option<FmuType>,
     allowed: Allowed,
     why: &str,
 ) -> Status {
     with::<M>(c, func, |inst| {
-        if let Err(s) = inst.guard(func, allowed) {
+        if let Err(s) = inst.guard_for(func, interface, allowed) {
             return s;
         }
         inst.fail(func, why)
@@ -1083,6 +1088,7 @@ macro_rules! export_fmu_functions {
                 abi::unsupported::<$m>(
                     c,
                     "fmi2GetDirectionalDerivative",
+                    None,
                     Allowed::DIRECTIONAL_DERIVATIVE,
                     "not supported (providesDirectionalDerivative=\"false\")",
                 )
@@ -1166,6 +1172,7 @@ macro_rules! export_fmu_functions {
                 abi::unsupported::<$m>(
                     c,
                     "fmi2SetRealInputDerivatives",
+                    Some(FmuType::CoSimulation),
                     Allowed::SET_REAL_INPUT_DERIVATIVES,
                     "not supported (canInterpolateInputs=\"false\")",
                 )
@@ -1181,6 +1188,7 @@ macro_rules! export_fmu_functions {
                 abi::unsupported::<$m>(
                     c,
                     "fmi2GetRealOutputDerivatives",
+                    Some(FmuType::CoSimulation),
                     Allowed::GET_REAL_OUTPUT_DERIVATIVES,
                     "not supported (maxOutputDerivativeOrder=\"0\")",
                 )
@@ -1199,6 +1207,7 @@ macro_rules! export_fmu_functions {
                 abi::unsupported::<$m>(
                     c,
                     "fmi2CancelStep",
+                    Some(FmuType::CoSimulation),
                     Allowed::CANCEL_STEP,
                     "no asynchronous step to cancel",
                 )

@@ -861,6 +861,19 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The interface check (if `interface` is given), then the state check.
+    pub(crate) fn guard_for(
+        &mut self,
+        func: &str,
+        interface: Option<FmuType>,
+        allowed: Allowed,
+    ) -> Result<(), Status> {
+        if let Some(t) = interface {
+            self.require(func, t)?;
+        }
+        self.guard(func, allowed)
+    }
+
     pub fn guard_cs(&mut self, func: &str, allowed: Allowed) -> Result<(), Status> {
         self.require(func, FmuType::CoSimulation)?;
         self.guard(func, allowed)
