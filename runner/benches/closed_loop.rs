@@ -1,1 +1,87 @@
-fn main() {}
+//! The paper's closed loop, 100 000 steps of 1e-4 s (RnnDscController on
+//! FlexJointPlant, gamma = 0.2): in process without FMI, and through FMI
+//! by the native runner (the loop alone, and the whole run with
+//! unpacking and loading). The fmpy path is `runner/benches/fmpy_loop.py`.
+//!
+//!   cargo xtask bundle && cargo bench -p flexjoint-cosim --bench closed_loop
+
+#[path = "../tests/common/inprocess.rs"]
+mod inprocess;
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use flexjoint_cosim::{run, run_loop, Config, Fmu, Instance, Target, Value};
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+const STEPS: usize = 100_000;
+
+fn archive(name: &str) -> PathBuf {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../target/fmu")
+        .join(format!("{name}.fmu"));
+    assert!(
+        p.exists(),
+        "{} is missing: run cargo xtask bundle first",
+        p.display()
+    );
+    p
+}
+
+fn init(inst: &mut Instance, settings: &[(&str, f64)]) {
+    inst.setup_experiment(0.0).unwrap();
+    for (k, v) in settings {
+        inst.set_by_name(k, &Value::Number(*v)).unwrap();
+    }
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+}
+
+fn closed_loop(c: &mut Criterion) {
+    let quick = std::env::var_os("FLEXJOINT_BENCH_QUICK").is_some();
+    let mut g = c.benchmark_group("closed_loop_100k");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(if quick { 100 } else { 500 }))
+        .measurement_time(Duration::from_secs(if quick { 2 } else { 5 }));
+
+    let robot = inprocess::robot(1);
+    let fresh = inprocess::controller(1, 0.2, 0);
+    g.bench_function("inprocess", |b| {
+        b.iter_batched_ref(
+            || fresh.clone(),
+            |ctl| black_box(inprocess::run(&robot, ctl, 1e-4, STEPS)),
+            criterion::BatchSize::PerIteration,
+        )
+    });
+
+    let (cp, pp) = (archive("RnnDscController"), archive("FlexJointPlant"));
+    let cf = Fmu::load(&cp).unwrap();
+    let pf = Fmu::load(&pp).unwrap();
+    let cfg = Config::new(&cp, &pp);
+    g.bench_function("native_fmi_loop", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for _ in 0..iters {
+                let mut ctl = cf.instantiate("controller", false).unwrap();
+                let mut plant = pf.instantiate("plant", false).unwrap();
+                init(&mut ctl, &[("gamma", 0.2)]);
+                init(&mut plant, &[]);
+                let t = Instant::now();
+                let o = run_loop(&mut ctl, &mut plant, &cfg).unwrap();
+                total += t.elapsed();
+                assert!(!o.diverged);
+                black_box(o);
+            }
+            total
+        })
+    });
+    let full = cfg
+        .clone()
+        .set(Target::Controller, "gamma", Value::Number(0.2));
+    g.bench_function("native_fmi_run_with_loading", |b| {
+        b.iter(|| black_box(run(&full).unwrap()))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, closed_loop);
+criterion_main!(benches);

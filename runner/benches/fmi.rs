@@ -1,1 +1,289 @@
-fn main() {}
+//! The cost of the FMI layer: single fmi2GetReal / fmi2SetReal /
+//! fmi2DoStep calls through the C ABI of the archives in target/fmu/, and
+//! one controller update (set inputs, get u, do step) through the ABI,
+//! each next to the same work called in process.
+//!
+//!   cargo xtask bundle && cargo bench -p flexjoint-cosim --bench fmi
+
+#[path = "../tests/common/inprocess.rs"]
+mod inprocess;
+
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use flexjoint_cosim::{Fmu, Instance, Value};
+use flexjoint_dynamics::{Inputs, Rk4, Workspace};
+use rnn_dsc::{ControllerInputs, RnnDsc, SineReference};
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+const H: f64 = 1e-4;
+const EPISODE: usize = 100_000;
+const ROWS: usize = 10_000;
+
+fn config() -> Criterion {
+    let quick = std::env::var_os("FLEXJOINT_BENCH_QUICK").is_some();
+    let c = Criterion::default().noise_threshold(0.03);
+    if quick {
+        c.warm_up_time(Duration::from_millis(200))
+            .measurement_time(Duration::from_millis(500))
+            .sample_size(20)
+    } else {
+        c.warm_up_time(Duration::from_secs(1))
+            .measurement_time(Duration::from_secs(3))
+            .sample_size(50)
+    }
+}
+
+fn archive(name: &str) -> PathBuf {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../target/fmu")
+        .join(format!("{name}.fmu"));
+    assert!(
+        p.exists(),
+        "{} is missing: run cargo xtask bundle first",
+        p.display()
+    );
+    p
+}
+
+fn init(inst: &mut Instance, settings: &[(&str, f64)]) {
+    inst.setup_experiment(0.0).unwrap();
+    for (k, v) in settings {
+        inst.set_by_name(k, &Value::Number(*v)).unwrap();
+    }
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+}
+
+fn names(prefixes: &[&str], n: usize) -> Vec<String> {
+    prefixes
+        .iter()
+        .flat_map(|s| (1..=n).map(move |i| format!("{s}[{i}]")))
+        .collect()
+}
+
+/// Measured states near a tracked sin(2t), 4n per row (q, dq, qf, dqf).
+fn rows(n: usize) -> Vec<f64> {
+    let r = SineReference::default();
+    let mut v = Vec::with_capacity(ROWS * 4 * n);
+    for k in 0..ROWS {
+        let t = k as f64 * H;
+        let (qd, dqd, _) = r.eval(t);
+        let mut row = vec![0.0; 4 * n];
+        for i in 0..n {
+            let p = 3.0 * t + i as f64;
+            row[i] = qd + 0.01 * p.sin();
+            row[n + i] = dqd + 0.03 * p.cos();
+            row[2 * n + i] = row[i] + 0.001;
+            row[3 * n + i] = row[n + i];
+        }
+        v.extend_from_slice(&row);
+    }
+    v
+}
+
+fn calls(c: &mut Criterion) {
+    let mut g = c.benchmark_group("fmi_call");
+    for (plant, n) in [("FlexJointPlant", 1usize), ("FlexJointPlant2", 2)] {
+        let fmu = Fmu::load(archive(plant)).unwrap();
+        let mut p = fmu.instantiate("plant", false).unwrap();
+        init(&mut p, &[]);
+        let vr_x = p.vrs(&names(&["q", "dq", "qf", "dqf"], n)).unwrap();
+        let vr_u = p.vrs(&names(&["u"], n)).unwrap();
+        let mut x = vec![0.0; 4 * n];
+        let u = vec![0.1; n];
+        p.set_real(&vr_u, &u).unwrap();
+        g.bench_function(BenchmarkId::new("plant_GetReal_x", n), |b| {
+            b.iter(|| {
+                let s = p.get_real_raw(black_box(&vr_x), &mut x);
+                black_box((s, &x));
+            })
+        });
+        g.bench_function(BenchmarkId::new("plant_SetReal_u", n), |b| {
+            b.iter(|| black_box(p.set_real_raw(black_box(&vr_u), black_box(&u))))
+        });
+        let mut t = 0.0;
+        g.bench_function(BenchmarkId::new("plant_DoStep", n), |b| {
+            b.iter(|| {
+                let s = p.do_step_raw(t, H);
+                t += H;
+                black_box(s);
+            })
+        });
+        // The same work in process: a copy of the state, a store of u,
+        // one RK4 step.
+        let robot = inprocess::robot(n);
+        let mut ws = Workspace::new(n);
+        let mut rk = Rk4::new(4 * n);
+        let mut xs = vec![0.0; 4 * n];
+        let mut us = vec![0.0; n];
+        let z = vec![0.0; n];
+        g.bench_function(BenchmarkId::new("inprocess_copy_x", n), |b| {
+            b.iter(|| {
+                x.copy_from_slice(black_box(&xs));
+                black_box(&x);
+            })
+        });
+        g.bench_function(BenchmarkId::new("inprocess_store_u", n), |b| {
+            b.iter(|| {
+                us.copy_from_slice(black_box(&u));
+                black_box(&us);
+            })
+        });
+        g.bench_function(BenchmarkId::new("inprocess_rk4_step", n), |b| {
+            b.iter(|| {
+                let inp = Inputs {
+                    u: &u,
+                    tau_l: &z,
+                    tau_e: &z,
+                };
+                rk.step(&robot, &mut ws, black_box(&mut xs), black_box(&inp), H);
+            })
+        });
+    }
+    // Controller: set the measured state, read u and q_d (the first read
+    // after a set computes the law; a second read is served from cache).
+    let fmu = Fmu::load(archive("RnnDscController")).unwrap();
+    let mut ctl = fmu.instantiate("controller", false).unwrap();
+    init(&mut ctl, &[]);
+    let vr_in = ctl.vrs(&names(&["q", "dq", "qf", "dqf"], 1)).unwrap();
+    let vr_out = ctl.vrs(&names(&["u", "q_d"], 1)).unwrap();
+    let x = [0.01, 0.02, 0.011, 0.02];
+    let mut y = [0.0; 2];
+    g.bench_function(BenchmarkId::new("controller_SetReal_x", 1), |b| {
+        b.iter(|| black_box(ctl.set_real_raw(black_box(&vr_in), black_box(&x))))
+    });
+    ctl.get_real_raw(&vr_out, &mut y);
+    g.bench_function(BenchmarkId::new("controller_GetReal_u_cached", 1), |b| {
+        b.iter(|| {
+            let s = ctl.get_real_raw(black_box(&vr_out), &mut y);
+            black_box((s, &y));
+        })
+    });
+    g.finish();
+}
+
+/// `iters` controller updates through the ABI; re-initialized every EPISODE
+/// updates outside the timing.
+fn abi_updates(iters: u64, n: usize, data: &[f64], st: &mut AbiState) -> Duration {
+    let mut total = Duration::ZERO;
+    let mut left = iters as usize;
+    let mut y = vec![0.0; 2 * n];
+    while left > 0 {
+        if st.k >= EPISODE {
+            st.ctl.reset().unwrap();
+            init(&mut st.ctl, &st.settings);
+            st.k = 0;
+        }
+        let batch = left.min(EPISODE - st.k);
+        let start = Instant::now();
+        for j in st.k..st.k + batch {
+            let r = (j % ROWS) * 4 * n;
+            st.ctl.set_real_raw(&st.vr_in, &data[r..r + 4 * n]);
+            st.ctl.get_real_raw(&st.vr_out, &mut y);
+            let s = st.ctl.do_step_raw(j as f64 * H, H);
+            debug_assert!(s.is_ok());
+        }
+        total += start.elapsed();
+        black_box(&y);
+        st.k += batch;
+        left -= batch;
+    }
+    total
+}
+
+struct AbiState {
+    ctl: Instance,
+    settings: Vec<(&'static str, f64)>,
+    vr_in: Vec<u32>,
+    vr_out: Vec<u32>,
+    k: usize,
+}
+
+/// The same updates in process: the reference, output, advance.
+fn inproc_updates(
+    iters: u64,
+    n: usize,
+    data: &[f64],
+    fresh: &RnnDsc,
+    ctl: &mut RnnDsc,
+    k: &mut usize,
+) -> Duration {
+    let refs = vec![SineReference::default(); n];
+    let (mut qd, mut dqd, mut ddqd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut u = vec![0.0; n];
+    let mut total = Duration::ZERO;
+    let mut left = iters as usize;
+    while left > 0 {
+        if *k >= EPISODE {
+            ctl.clone_from(fresh);
+            *k = 0;
+        }
+        let batch = left.min(EPISODE - *k);
+        let start = Instant::now();
+        for j in *k..*k + batch {
+            let t = j as f64 * H;
+            let r = (j % ROWS) * 4 * n;
+            let x = &data[r..r + 4 * n];
+            SineReference::eval_all(&refs, t, &mut qd, &mut dqd, &mut ddqd);
+            let inp = ControllerInputs {
+                t,
+                q: &x[0..n],
+                dq: &x[n..2 * n],
+                qf: &x[2 * n..3 * n],
+                dqf: &x[3 * n..4 * n],
+                q_d: &qd,
+                dq_d: &dqd,
+                ddq_d: &ddqd,
+            };
+            ctl.output(black_box(&inp), &mut u).unwrap();
+            ctl.advance(H).unwrap();
+        }
+        total += start.elapsed();
+        black_box(&u);
+        *k += batch;
+        left -= batch;
+    }
+    total
+}
+
+fn controller_update(c: &mut Criterion) {
+    let mut g = c.benchmark_group("controller_update_fmi");
+    for (name, n) in [("RnnDscController", 1usize), ("RnnDscController2", 2)] {
+        for hidden in [10usize, 32] {
+            let label = format!("n{n}_h{hidden}");
+            let data = rows(n);
+            let fmu = Fmu::load(archive(name)).unwrap();
+            let settings = vec![("hidden", hidden as f64)];
+            let mut ctl = fmu.instantiate("controller", false).unwrap();
+            init(&mut ctl, &settings);
+            let mut st = AbiState {
+                vr_in: ctl.vrs(&names(&["q", "dq", "qf", "dqf"], n)).unwrap(),
+                vr_out: ctl.vrs(&names(&["u", "q_d"], n)).unwrap(),
+                ctl,
+                settings,
+                k: 0,
+            };
+            g.bench_function(BenchmarkId::new("abi", &label), |b| {
+                b.iter_custom(|iters| abi_updates(iters, n, &data, &mut st))
+            });
+            let fresh = {
+                let mut p = rnn_dsc::RnnDscParams::for_joints(n, 100.0);
+                p.hidden = hidden;
+                RnnDsc::new(p).unwrap()
+            };
+            let mut ctl = fresh.clone();
+            let mut k = 0;
+            g.bench_function(BenchmarkId::new("inprocess", &label), |b| {
+                b.iter_custom(|iters| inproc_updates(iters, n, &data, &fresh, &mut ctl, &mut k))
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = config();
+    targets = calls, controller_update
+}
+criterion_main!(benches);

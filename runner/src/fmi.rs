@@ -168,6 +168,7 @@ struct Functions {
     enter_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
     exit_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
     terminate: unsafe extern "C" fn(Component) -> c_int,
+    reset: unsafe extern "C" fn(Component) -> c_int,
     get_real: unsafe extern "C" fn(Component, *const Vr, usize, *mut f64) -> c_int,
     set_real: unsafe extern "C" fn(Component, *const Vr, usize, *const f64) -> c_int,
     get_integer: unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> c_int,
@@ -361,6 +362,7 @@ unsafe fn resolve(lib: &libloading::Library) -> Result<Functions, String> {
         enter_initialization_mode: sym!(b"fmi2EnterInitializationMode"),
         exit_initialization_mode: sym!(b"fmi2ExitInitializationMode"),
         terminate: sym!(b"fmi2Terminate"),
+        reset: sym!(b"fmi2Reset"),
         get_real: sym!(b"fmi2GetReal"),
         set_real: sym!(b"fmi2SetReal"),
         get_integer: sym!(b"fmi2GetInteger"),
@@ -464,6 +466,13 @@ impl Instance {
     pub fn terminate(&mut self) -> Result<(), FmiError> {
         let s = unsafe { (self.loaded.functions.terminate)(self.c) };
         self.check("fmi2Terminate", s)
+    }
+
+    /// fmi2Reset: back to the instantiated state (set-up again with
+    /// `setup_experiment` and the initialization calls).
+    pub fn reset(&mut self) -> Result<(), FmiError> {
+        let s = unsafe { (self.loaded.functions.reset)(self.c) };
+        self.check("fmi2Reset", s)
     }
 
     /// fmi2GetReal; the status as returned (the hot path does no more).

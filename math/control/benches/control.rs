@@ -1,0 +1,182 @@
+//! Controller cost: one recurrent-network iteration (forward pass +
+//! Jacobian-transpose product + weight update + commit) and one full
+//! controller update (`RnnDsc::output` + `advance`, what one fmi2DoStep of
+//! the controller FMU does) for n = 1, 2, 7 joints and 10, 32 hidden neurons.
+//!
+//!   cargo bench -p rnn-dsc        (FLEXJOINT_BENCH_QUICK=1: shorter)
+
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use rnn_dsc::{
+    CompositeController, CompositeParams, ControllerInputs, InitScales, RecurrentNet, RnnDsc,
+    RnnDscParams, SineReference, SlowLaw, SplitMix64,
+};
+use std::time::{Duration, Instant};
+
+const H: f64 = 1e-4;
+/// The controller is rebuilt every this many updates (10 s of the paper's
+/// run), outside the timing, so that long benchmark runs stay in the
+/// regime of a real run.
+const EPISODE: usize = 100_000;
+/// Distinct input rows replayed (cyclically).
+const ROWS: usize = 10_000;
+
+fn config() -> Criterion {
+    let quick = std::env::var_os("FLEXJOINT_BENCH_QUICK").is_some();
+    let c = Criterion::default().noise_threshold(0.03);
+    if quick {
+        c.warm_up_time(Duration::from_millis(200))
+            .measurement_time(Duration::from_millis(500))
+            .sample_size(20)
+    } else {
+        c.warm_up_time(Duration::from_secs(1))
+            .measurement_time(Duration::from_secs(3))
+            .sample_size(50)
+    }
+}
+
+/// Measured-state and reference rows near a tracked sin(2t): q = q_d +
+/// 0.01 sin(3t + i), motor side slightly ahead; `7n` values per row in the
+/// order q, dq, qf, dqf, q_d, dq_d, ddq_d.
+fn rows(n: usize) -> Vec<f64> {
+    let r = SineReference::default();
+    let mut v = Vec::with_capacity(ROWS * 7 * n);
+    for k in 0..ROWS {
+        let t = k as f64 * H;
+        let (qd, dqd, ddqd) = r.eval(t);
+        let mut row = vec![0.0; 7 * n];
+        for i in 0..n {
+            let p = 3.0 * t + i as f64;
+            row[i] = qd + 0.01 * p.sin();
+            row[n + i] = dqd + 0.03 * p.cos();
+            row[2 * n + i] = row[i] + 0.001;
+            row[3 * n + i] = row[n + i];
+            row[4 * n + i] = qd;
+            row[5 * n + i] = dqd;
+            row[6 * n + i] = ddqd;
+        }
+        v.extend_from_slice(&row);
+    }
+    v
+}
+
+fn inputs(row: &[f64], n: usize, t: f64) -> ControllerInputs<'_> {
+    let s = |k: usize| &row[k * n..(k + 1) * n];
+    ControllerInputs {
+        t,
+        q: s(0),
+        dq: s(1),
+        qf: s(2),
+        dqf: s(3),
+        q_d: s(4),
+        dq_d: s(5),
+        ddq_d: s(6),
+    }
+}
+
+/// `iters` controller updates driven by the replayed rows; returns the
+/// time spent in the updates only.
+fn updates(
+    iters: u64,
+    n: usize,
+    data: &[f64],
+    fresh: &RnnDsc,
+    ctl: &mut RnnDsc,
+    k: &mut usize,
+) -> Duration {
+    let mut u = vec![0.0; n];
+    let mut total = Duration::ZERO;
+    let mut left = iters as usize;
+    while left > 0 {
+        if *k >= EPISODE {
+            ctl.clone_from(fresh);
+            *k = 0;
+        }
+        let batch = left.min(EPISODE - *k);
+        let start = Instant::now();
+        for j in *k..*k + batch {
+            let r = (j % ROWS) * 7 * n;
+            let inp = inputs(&data[r..r + 7 * n], n, j as f64 * H);
+            ctl.output(black_box(&inp), &mut u).unwrap();
+            ctl.advance(H).unwrap();
+        }
+        total += start.elapsed();
+        black_box(&u);
+        *k += batch;
+        left -= batch;
+    }
+    total
+}
+
+fn control(c: &mut Criterion) {
+    // One network iteration, both shapes of the controller's networks:
+    // net1 has 3n inputs, net2 5n, both n outputs.
+    let mut g = c.benchmark_group("rnn_iteration");
+    for n in [1usize, 2, 7] {
+        for hidden in [10usize, 32] {
+            for (label, n_in) in [("net1", 3 * n), ("net2", 5 * n)] {
+                let mut net = RecurrentNet::new(n_in, hidden, n);
+                net.init_random(&mut SplitMix64::new(1), InitScales::uniform(0.1));
+                let rate = vec![500.0; net.n_params()];
+                let mut grad = vec![0.0; net.n_params()];
+                let chi: Vec<f64> = (0..n_in).map(|i| 0.1 * i as f64 - 0.3).collect();
+                let s: Vec<f64> = (0..n).map(|i| 0.01 * (i as f64 + 1.0)).collect();
+                let mut y = vec![0.0; n];
+                let id = BenchmarkId::new(label, format!("n{n}_h{hidden}"));
+                g.bench_function(id, |b| {
+                    b.iter(|| {
+                        net.forward(black_box(&chi), &mut y);
+                        net.jacobian_transpose_mul(black_box(&s), &mut grad);
+                        for ((th, r), g) in net.theta_mut().iter_mut().zip(&rate).zip(&grad) {
+                            *th += H * r * g;
+                        }
+                        net.commit();
+                        black_box(&y);
+                    })
+                });
+            }
+        }
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("controller_update");
+    for n in [1usize, 2, 7] {
+        for hidden in [10usize, 32] {
+            let data = rows(n);
+            let fresh = RnnDsc::new(RnnDscParams {
+                hidden,
+                ..RnnDscParams::for_joints(n, 100.0)
+            })
+            .unwrap();
+            let mut ctl = fresh.clone();
+            let mut k = 0usize;
+            g.bench_function(
+                BenchmarkId::new("rnn_dsc", format!("n{n}_h{hidden}")),
+                |b| b.iter_custom(|iters| updates(iters, n, &data, &fresh, &mut ctl, &mut k)),
+            );
+        }
+    }
+    // The composite baseline (n = 1), for scale.
+    let data = rows(1);
+    let mut comp =
+        CompositeController::new(CompositeParams::single_link(SlowLaw::ComputedTorque)).unwrap();
+    let mut u = [0.0];
+    let mut j = 0usize;
+    g.bench_function(BenchmarkId::new("composite", "n1"), |b| {
+        b.iter(|| {
+            let r = (j % ROWS) * 7;
+            let inp = inputs(&data[r..r + 7], 1, j as f64 * H);
+            comp.output(black_box(&inp), &mut u).unwrap();
+            comp.advance(H).unwrap();
+            j += 1;
+            black_box(&u);
+        })
+    });
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = config();
+    targets = control
+}
+criterion_main!(benches);

@@ -1,0 +1,114 @@
+//! Plant cost: the right-hand side (`derivatives`, what fmi2GetDerivatives
+//! evaluates) for n = 1 ... 32 links, and one Co-Simulation step of
+//! 1e-4 s (one RK4 step, four right-hand sides).
+//!
+//!   cargo bench -p flexjoint-dynamics        (FLEXJOINT_BENCH_QUICK=1: shorter)
+
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use flexjoint_dynamics::{derivatives, Inputs, Link, Rk4, Robot, Workspace};
+use std::time::Duration;
+
+pub const SIZES: [usize; 7] = [1, 2, 4, 7, 12, 20, 32];
+
+/// An n-link chain: the paper's link for n = 1, else links of the two-link
+/// preset's proportions getting lighter towards the tip.
+pub fn chain(n: usize) -> Robot {
+    if n == 1 {
+        return Robot::paper_single_link();
+    }
+    let links = (0..n)
+        .map(|i| {
+            let m = 2.0 / (1.0 + i as f64);
+            let l = 0.35 / (1.0 + 0.1 * i as f64);
+            Link {
+                m,
+                l,
+                lc: l / 2.0,
+                inertia: m * l * l / 12.0,
+                k: 100.0,
+                j: 1.0,
+                b: 1.0,
+                fv: 1.0,
+                fc: 0.0,
+            }
+        })
+        .collect();
+    let r = Robot::new(links, 9.8);
+    r.validate().unwrap();
+    r
+}
+
+/// A state away from rest (all terms non-zero).
+pub fn state(n: usize) -> Vec<f64> {
+    (0..4 * n).map(|i| 0.1 + 0.013 * i as f64).collect()
+}
+
+fn config() -> Criterion {
+    let quick = std::env::var_os("FLEXJOINT_BENCH_QUICK").is_some();
+    let c = Criterion::default().noise_threshold(0.03);
+    if quick {
+        c.warm_up_time(Duration::from_millis(200))
+            .measurement_time(Duration::from_millis(500))
+            .sample_size(20)
+    } else {
+        c.warm_up_time(Duration::from_secs(1))
+            .measurement_time(Duration::from_secs(3))
+            .sample_size(50)
+    }
+}
+
+fn plant(c: &mut Criterion) {
+    let mut g = c.benchmark_group("plant_derivatives");
+    for n in SIZES {
+        let robot = chain(n);
+        let mut ws = Workspace::new(n);
+        let x = state(n);
+        let mut dx = vec![0.0; 4 * n];
+        let u = vec![0.1; n];
+        let z = vec![0.0; n];
+        let inp = Inputs {
+            u: &u,
+            tau_l: &z,
+            tau_e: &z,
+        };
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| {
+                derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
+                black_box(&dx);
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("plant_cs_step_1e-4");
+    for n in SIZES {
+        let robot = chain(n);
+        let mut ws = Workspace::new(n);
+        let mut rk = Rk4::new(4 * n);
+        let x0 = state(n);
+        let mut x = x0.clone();
+        let u = vec![0.1; n];
+        let z = vec![0.0; n];
+        let inp = Inputs {
+            u: &u,
+            tau_l: &z,
+            tau_e: &z,
+        };
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| {
+                // From the same state each time (the cost does not depend on it).
+                x.copy_from_slice(&x0);
+                rk.step(&robot, &mut ws, black_box(&mut x), black_box(&inp), 1e-4);
+                black_box(&x);
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = config();
+    targets = plant
+}
+criterion_main!(benches);

@@ -1,0 +1,200 @@
+//! A fixed amount of one kind of work, for instruction counting under
+//! callgrind (`runner/benches/callgrind.py` runs it twice with different
+//! step counts and takes the difference, which removes loading and set-up):
+//!
+//!   steps inprocess STEPS      the paper's closed loop without FMI
+//!   steps native STEPS         the same loop through FMI (the runner)
+//!   steps ctrl-abi STEPS       controller updates through the C ABI (set x, get u, do step)
+//!   steps ctrl-inproc STEPS    the same updates in process (reference, output, advance)
+//!   steps plant-abi STEPS      plant fmi2DoStep of 1e-4 s (n = 1)
+//!   steps plant-inproc STEPS   one RK4 step of 1e-4 s in process (n = 1)
+//!   steps deriv N STEPS        plant right-hand side for an N-link chain
+//!
+//! Archives are read from target/fmu/ (FLEXJOINT_FMU_DIR overrides).
+
+#[path = "../tests/common/inprocess.rs"]
+mod inprocess;
+
+use flexjoint_cosim::{run_loop, Config, Fmu, Instance, Value};
+use flexjoint_dynamics::{derivatives, Inputs, Link, Rk4, Robot, Workspace};
+use rnn_dsc::{ControllerInputs, SineReference};
+use std::hint::black_box;
+use std::path::PathBuf;
+
+const H: f64 = 1e-4;
+
+fn archive(name: &str) -> PathBuf {
+    let dir = std::env::var_os("FLEXJOINT_FMU_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu"));
+    let p = dir.join(format!("{name}.fmu"));
+    assert!(
+        p.exists(),
+        "{} is missing: run cargo xtask bundle first",
+        p.display()
+    );
+    p
+}
+
+fn init(inst: &mut Instance, settings: &[(&str, f64)]) {
+    inst.setup_experiment(0.0).unwrap();
+    for (k, v) in settings {
+        inst.set_by_name(k, &Value::Number(*v)).unwrap();
+    }
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+}
+
+fn state_row(t: f64) -> [f64; 4] {
+    let (qd, dqd, _) = SineReference::default().eval(t);
+    let p = 3.0 * t;
+    let q = qd + 0.01 * p.sin();
+    let dq = dqd + 0.03 * p.cos();
+    [q, dq, q + 0.001, dq]
+}
+
+/// The chain of the dynamics benchmark.
+fn chain(n: usize) -> Robot {
+    if n == 1 {
+        return Robot::paper_single_link();
+    }
+    let links = (0..n)
+        .map(|i| {
+            let m = 2.0 / (1.0 + i as f64);
+            let l = 0.35 / (1.0 + 0.1 * i as f64);
+            Link {
+                m,
+                l,
+                lc: l / 2.0,
+                inertia: m * l * l / 12.0,
+                k: 100.0,
+                j: 1.0,
+                b: 1.0,
+                fv: 1.0,
+                fc: 0.0,
+            }
+        })
+        .collect();
+    Robot::new(links, 9.8)
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mode = args.first().map(String::as_str).unwrap_or("");
+    let num = |i: usize| -> usize {
+        args.get(i).and_then(|s| s.parse().ok()).unwrap_or_else(|| {
+            eprintln!("usage: steps MODE [N] STEPS (see the source)");
+            std::process::exit(2)
+        })
+    };
+    match mode {
+        "inprocess" => {
+            let steps = num(1);
+            let robot = inprocess::robot(1);
+            let mut ctl = inprocess::controller(1, 0.2, 0);
+            black_box(inprocess::run(&robot, &mut ctl, H, steps));
+        }
+        "native" => {
+            let steps = num(1);
+            let (cp, pp) = (archive("RnnDscController"), archive("FlexJointPlant"));
+            let (cf, pf) = (Fmu::load(&cp).unwrap(), Fmu::load(&pp).unwrap());
+            let mut c = cf.instantiate("controller", false).unwrap();
+            let mut p = pf.instantiate("plant", false).unwrap();
+            init(&mut c, &[("gamma", 0.2)]);
+            init(&mut p, &[]);
+            let mut cfg = Config::new(&cp, &pp);
+            cfg.t_end = steps as f64 * H;
+            black_box(run_loop(&mut c, &mut p, &cfg).unwrap());
+        }
+        "ctrl-abi" => {
+            let steps = num(1);
+            let cf = Fmu::load(archive("RnnDscController")).unwrap();
+            let mut c = cf.instantiate("controller", false).unwrap();
+            init(&mut c, &[]);
+            let vr_in = c.vrs(&["q[1]", "dq[1]", "qf[1]", "dqf[1]"]).unwrap();
+            let vr_out = c.vrs(&["u[1]", "q_d[1]"]).unwrap();
+            let mut y = [0.0; 2];
+            for k in 0..steps {
+                let t = k as f64 * H;
+                let x = state_row(t);
+                c.set_real_raw(&vr_in, &x);
+                c.get_real_raw(&vr_out, &mut y);
+                assert!(c.do_step_raw(t, H).is_ok());
+            }
+            black_box(y);
+        }
+        "ctrl-inproc" => {
+            let steps = num(1);
+            let mut ctl = inprocess::controller(1, 0.2, 0);
+            let r = SineReference::default();
+            let mut u = [0.0];
+            for k in 0..steps {
+                let t = k as f64 * H;
+                let x = state_row(t);
+                let (qd, dqd, ddqd) = r.eval(t);
+                let inp = ControllerInputs {
+                    t,
+                    q: &x[0..1],
+                    dq: &x[1..2],
+                    qf: &x[2..3],
+                    dqf: &x[3..4],
+                    q_d: &[qd],
+                    dq_d: &[dqd],
+                    ddq_d: &[ddqd],
+                };
+                ctl.output(black_box(&inp), &mut u).unwrap();
+                ctl.advance(H).unwrap();
+            }
+            black_box(u);
+        }
+        "plant-abi" => {
+            let steps = num(1);
+            let pf = Fmu::load(archive("FlexJointPlant")).unwrap();
+            let mut p = pf.instantiate("plant", false).unwrap();
+            init(&mut p, &[("u[1]", 0.1)]);
+            for k in 0..steps {
+                assert!(p.do_step_raw(k as f64 * H, H).is_ok());
+            }
+        }
+        "plant-inproc" => {
+            let steps = num(1);
+            let robot = Robot::paper_single_link();
+            let mut ws = Workspace::new(1);
+            let mut rk = Rk4::new(4);
+            let mut x = [0.0; 4];
+            let (u, z) = ([0.1], [0.0]);
+            let inp = Inputs {
+                u: &u,
+                tau_l: &z,
+                tau_e: &z,
+            };
+            for _ in 0..steps {
+                rk.step(&robot, &mut ws, black_box(&mut x), &inp, H);
+            }
+            black_box(x);
+        }
+        "deriv" => {
+            let n = num(1);
+            let steps = num(2);
+            let robot = chain(n);
+            let mut ws = Workspace::new(n);
+            let x: Vec<f64> = (0..4 * n).map(|i| 0.1 + 0.013 * i as f64).collect();
+            let mut dx = vec![0.0; 4 * n];
+            let u = vec![0.1; n];
+            let z = vec![0.0; n];
+            let inp = Inputs {
+                u: &u,
+                tau_l: &z,
+                tau_e: &z,
+            };
+            for _ in 0..steps {
+                derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
+                black_box(&dx);
+            }
+        }
+        _ => {
+            eprintln!("usage: steps MODE [N] STEPS (see the source)");
+            std::process::exit(2)
+        }
+    }
+}
