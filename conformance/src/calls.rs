@@ -52,8 +52,13 @@ pub fn real_output(inst: &Instance) -> Vr {
 /// fmi2GetString pass nvr = 0 (valid for any FMU: what is left is the
 /// state check).
 pub fn call_valid(inst: &Instance, f: F, ctx: &mut Ctx) -> Status {
-    let a = inst.api();
-    let c = inst.c;
+    call_with(inst.api(), inst.c, inst, f, ctx)
+}
+
+/// [`call_valid`] through the functions `a` (possibly another FMU's) on
+/// component `c` (possibly NULL or another FMU's instance); the arguments
+/// are those valid for `inst`.
+pub fn call_with(a: &Api, c: Component, inst: &Instance, f: F, ctx: &mut Ctx) -> Status {
     let nx = inst.fmu.md.n_states;
     let vin = [real_input(inst)];
     let vout = [real_output(inst)];

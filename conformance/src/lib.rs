@@ -10,6 +10,7 @@
 
 pub mod archive;
 pub mod calls;
+pub mod cases;
 pub mod drive;
 pub mod fmi;
 pub mod instance;

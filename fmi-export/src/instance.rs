@@ -329,10 +329,23 @@ impl<M: Model> Instance<M> {
             return s;
         }
         for (r, o) in vr.iter().zip(out.iter_mut()) {
-            match self.variable(F, *r, BaseType::Real) {
-                Ok(tag) => *o = self.model.get_real(tag),
+            let tag = match self.variable(F, *r, BaseType::Real) {
+                Ok(tag) => tag,
                 Err(s) => return s,
+            };
+            let x = self.model.get_real(tag);
+            // Never a silently wrong number: a value the model could not
+            // compute (only parameters may be infinite) is an error.
+            let v = &self.table.description.variables[*r as usize];
+            if x.is_nan() || (x.is_infinite() && v.causality != Causality::Parameter) {
+                let msg = format!(
+                    "{} = {x} is non-finite: the model cannot compute it for the current \
+                     inputs and state (t = {})",
+                    v.name, self.time
+                );
+                return self.fail(F, msg);
             }
+            *o = x;
         }
         Status::Ok
     }
