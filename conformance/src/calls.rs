@@ -57,7 +57,9 @@ pub fn call_valid(inst: &Instance, f: F, ctx: &mut Ctx) -> Status {
 
 /// [`call_valid`] through the functions `a` (possibly another FMU's) on
 /// component `c` (possibly NULL or another FMU's instance); the arguments
-/// are those valid for `inst`.
+/// are those valid for `inst`. `c` is opaque here: passing hostile
+/// components to the FMU is the point.
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
 pub fn call_with(a: &Api, c: Component, inst: &Instance, f: F, ctx: &mut Ctx) -> Status {
     let nx = inst.fmu.md.n_states;
     let vin = [real_input(inst)];
