@@ -17,6 +17,7 @@ pub mod instance;
 pub mod oracle;
 pub mod reference;
 pub mod rng;
+pub mod sequence;
 
 pub use archive::{ModelDescription, Variable, ARCHIVES};
 pub use fmi::Fmu;
