@@ -76,7 +76,9 @@ pub fn call_with(a: &Api, c: Component, inst: &Instance, f: F, ctx: &mut Ctx) ->
             F::ExitInitializationMode => (a.fmi2ExitInitializationMode)(c),
             F::Terminate => (a.fmi2Terminate)(c),
             F::Reset => (a.fmi2Reset)(c),
-            F::GetReal => (a.fmi2GetReal)(c, vout.as_ptr(), 1, r.as_mut_ptr()),
+            // An input: defined in every state (an output may not be, e.g. a
+            // controller's u after the step that diverged).
+            F::GetReal => (a.fmi2GetReal)(c, vin.as_ptr(), 1, r.as_mut_ptr()),
             F::GetInteger => (a.fmi2GetInteger)(c, std::ptr::null(), 0, std::ptr::null_mut()),
             F::GetBoolean => (a.fmi2GetBoolean)(c, std::ptr::null(), 0, std::ptr::null_mut()),
             F::GetString => (a.fmi2GetString)(c, std::ptr::null(), 0, std::ptr::null_mut()),
