@@ -71,7 +71,8 @@ fn main() -> ExitCode {
     }
 }
 
-/// Every test: Rust (unit, integration), lints, the FMUs, pytest with fmpy.
+/// Every test: Rust (unit, integration), lints, the FMUs, the FMI
+/// conformance harness and its valgrind leak check, pytest with fmpy.
 fn test() -> Result<(), String> {
     run(cargo().args(["fmt", "--all", "--", "--check"]))?;
     run(cargo().args([
@@ -82,8 +83,100 @@ fn test() -> Result<(), String> {
         "-D",
         "warnings",
     ]))?;
-    run(cargo().args(["test", "--workspace"]))?;
+    // The archives first: the conformance harness (conformance/) and the
+    // other integration tests load target/fmu/*.fmu as a master would.
     bundle::bundle_cli(&[])?;
+    run(cargo().args(["test", "--workspace"]))?;
+    // Leak check: 1000 instantiate/initialize/step/FMU-state/free cycles
+    // per FMU and interface under valgrind memcheck, on the archives'
+    // release binaries; one valgrind process per FMU, all at once.
+    let has_valgrind = Command::new("valgrind")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !has_valgrind {
+        let is_root = Command::new("id")
+            .arg("-u")
+            .output()
+            .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0");
+        if !is_root {
+            return Err(
+                "valgrind is missing: install it (Debian: apt-get install valgrind)".into(),
+            );
+        }
+        run(Command::new("apt-get").arg("update"))?;
+        run(Command::new("apt-get")
+            .args(["install", "-y", "--no-install-recommends", "valgrind"])
+            .env("DEBIAN_FRONTEND", "noninteractive"))?;
+    }
+    run(cargo().args([
+        "build",
+        "--quiet",
+        "-p",
+        "fmi-conformance",
+        "--bin",
+        "leak_cycles",
+    ]))?;
+    let leak_bin = root().join("target/debug/leak_cycles");
+    let listed = Command::new(&leak_bin)
+        .arg("--list")
+        .output()
+        .map_err(|e| format!("{}: {e}", leak_bin.display()))?;
+    let logs = root().join("target/conformance/valgrind");
+    std::fs::create_dir_all(&logs).map_err(|e| format!("{}: {e}", logs.display()))?;
+    let started = std::time::Instant::now();
+    let mut children = Vec::new();
+    for id in String::from_utf8_lossy(&listed.stdout).lines() {
+        let log = logs.join(format!("{id}.log"));
+        let file = std::fs::File::create(&log).map_err(|e| format!("{}: {e}", log.display()))?;
+        let err = file.try_clone().map_err(|e| e.to_string())?;
+        let mut cmd = Command::new("valgrind");
+        cmd.args([
+            "--leak-check=full",
+            "--show-leak-kinds=definite",
+            "--errors-for-leak-kinds=definite",
+            "--error-exitcode=1",
+        ])
+        .arg(&leak_bin)
+        .args(["--cycles", "1000", "--fmu", id])
+        .current_dir(root())
+        .stdout(file)
+        .stderr(err);
+        eprintln!("xtask: {cmd:?} > {}", log.display());
+        let child = cmd.spawn().map_err(|e| format!("valgrind: {e}"))?;
+        children.push((id.to_string(), log, child));
+    }
+    let mut failed = Vec::new();
+    for (id, log, mut child) in children {
+        let status = child.wait().map_err(|e| e.to_string())?;
+        let text = std::fs::read_to_string(&log).unwrap_or_default();
+        let line = |key: &str| {
+            text.lines()
+                .find(|l| l.contains(key))
+                .map(|l| l.trim().to_string())
+                .unwrap_or_default()
+        };
+        eprintln!(
+            "xtask: valgrind {id}: {} | {} | {}",
+            line("leak_cycles:"),
+            line("definitely lost:"),
+            line("ERROR SUMMARY:")
+        );
+        if !status.success() {
+            eprintln!("{text}");
+            failed.push(id);
+        }
+    }
+    eprintln!(
+        "xtask: valgrind leak check took {:.0} s",
+        started.elapsed().as_secs_f64()
+    );
+    if !failed.is_empty() {
+        return Err(format!(
+            "valgrind: definitely-lost bytes or memory errors in {failed:?} (logs in {})",
+            logs.display()
+        ));
+    }
     let py = venv_python()?;
     // The reproduction's acceptance tests read the results of a fresh run.
     run(Command::new(&py).args(["scripts/reproduce.py", "--no-report"]))?;
