@@ -40,7 +40,7 @@ fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
         .filter(|v| v.causality == "parameter" && v.ty == BaseType::Real)
         .next()
         .unwrap();
-    let inst = Instance::with_logging(fmu, kind, &format!("leak{i}"), i % 10 == 0);
+    let inst = Instance::with_logging(fmu, kind, &format!("leak{i}"), i.is_multiple_of(10));
     check("fmi2SetupExperiment", inst.setup(0.0, Some(1.0)), OK)?;
     check(
         "fmi2SetReal parameter",
