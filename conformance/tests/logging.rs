@@ -23,7 +23,7 @@ fn provoke_error(inst: &Instance) -> i32 {
 
 #[test]
 fn categories_filtering_and_escaping() {
-    std::env::set_var("RUST_BACKTRACE", "0");
+    quiet_panics();
     let mut cases = Cases::default();
     for (fmu, kind) in targets() {
         let id = format!("{} {}", fmu.id, kind.short());

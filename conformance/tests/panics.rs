@@ -13,7 +13,7 @@ use fmi_conformance::*;
 
 #[test]
 fn a_panic_in_any_function_is_fatal_and_contained() {
-    std::env::set_var("RUST_BACKTRACE", "0");
+    quiet_panics();
     let mut cases = Cases::default();
     for (fmu, kind) in targets() {
         let id = format!("{} {}", fmu.id, kind.short());

@@ -38,7 +38,7 @@ fn seed_for(id: &str, kind: Kind) -> u64 {
 }
 
 fn run_fmu(id: &str) {
-    std::env::set_var("RUST_BACKTRACE", "0");
+    quiet_panics();
     let fmu = Fmu::get(id);
     let kinds: Vec<Kind> = [Kind::ModelExchange, Kind::CoSimulation]
         .into_iter()

@@ -22,7 +22,7 @@ fn expected_next(f: F, kind: Kind, s: St, status: i32) -> St {
 
 #[test]
 fn every_function_in_every_state() {
-    std::env::set_var("RUST_BACKTRACE", "0");
+    quiet_panics();
     let mut cases = 0;
     let mut allowed_cases = 0;
     let mut failures = Vec::new();
