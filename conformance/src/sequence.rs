@@ -37,6 +37,7 @@ const ALL: usize = 5;
 #[derive(Debug, Clone, Copy)]
 struct Snap {
     st: St,
+    wild: bool,
     time: f64,
     earliest: f64,
     start: f64,
@@ -51,6 +52,9 @@ pub struct Model {
     earliest: f64,
     start: f64,
     stop: Option<f64>,
+    /// Inputs were set so large that the model cannot compute its outputs
+    /// (see [`diverge`]): fmi2GetReal may then be fmi2Error ("non-finite").
+    wild: bool,
     log: [bool; 6],
     handles: Vec<(FmuState, Snap)>,
     /// Addresses of freed states (possibly reused by the allocator).
@@ -68,6 +72,7 @@ impl Model {
             earliest: 0.0,
             start: 0.0,
             stop: None,
+            wild: false,
             log: [logging_on, true, true, true, true, logging_on],
             handles: Vec::new(),
             stale: Vec::new(),
@@ -79,6 +84,7 @@ impl Model {
     fn snap(&self) -> Snap {
         Snap {
             st: self.st,
+            wild: self.wild,
             time: self.time,
             earliest: self.earliest,
             start: self.start,
@@ -88,6 +94,7 @@ impl Model {
 
     fn restore(&mut self, s: Snap) {
         self.st = s.st;
+        self.wild = s.wild;
         self.time = s.time;
         self.earliest = s.earliest;
         self.start = s.start;
@@ -110,6 +117,7 @@ impl Model {
     /// What a successful fmi2Reset does to the model.
     pub fn reset_applied(&mut self) {
         self.st = St::Instantiated;
+        self.wild = false;
         self.start = 0.0;
         self.stop = None;
         self.time = 0.0;
@@ -304,6 +312,13 @@ pub fn random_call(
         }
         return Ok(format!("{}(NULL)", f.c_name()));
     }
+    if kind == Kind::CoSimulation
+        && m.st == St::StepComplete
+        && m.armed.is_none()
+        && rng.chance(0.04)
+    {
+        return diverge(inst, m, stats);
+    }
     if m.st != St::Fatal && m.armed.is_none() && rng.chance(0.003) {
         let target = *rng.pick(&F::ALL);
         if inst.inject_panic(&target.c_name()) != 0 {
@@ -365,6 +380,7 @@ pub fn random_call(
                     m.stop = None;
                     m.time = 0.0;
                     m.earliest = 0.0;
+                    m.wild = false;
                 });
             }
             F::SetDebugLogging => {
@@ -479,6 +495,18 @@ pub fn random_call(
                         },
                     ),
                 };
+                if f == F::GetReal && m.wild {
+                    // The model may not be able to compute an output now.
+                    legal_statuses = &[OK, ERROR];
+                    let said = inst
+                        .log
+                        .all()
+                        .iter()
+                        .any(|r| r.message.contains("non-finite"));
+                    if status == ERROR && allowed && valid && !said && m.logs(ERROR_CAT) {
+                        return Err(format!("{desc}: fmi2Error without a non-finite message"));
+                    }
+                }
                 if status == OK && f == F::GetReal {
                     for (k, &v) in vr.iter().zip(&r) {
                         let var = &vars.all[*k as usize];
@@ -975,4 +1003,57 @@ fn pick_state(m: &Model, rng: &mut Rng) -> FmuState {
         _ if !m.handles.is_empty() => m.handles[rng.below(m.handles.len())].0,
         _ => null_mut(),
     }
+}
+
+/// A step that the model cannot complete, as a hostile or unlucky master
+/// causes it: every Real input at 1e308 (legal: inputs are settable in
+/// StepComplete), then a 1 s step, which must end in fmi2Discard (or, if
+/// the model copes, fmi2OK); past the stop time it is fmi2Error.
+fn diverge(inst: &Instance, m: &mut Model, stats: &mut Stats) -> Result<String, String> {
+    let inputs: Vec<Vr> = inst
+        .fmu
+        .md
+        .filter(|v| v.causality == "input" && v.ty == BaseType::Real)
+        .map(|v| v.vr)
+        .collect();
+    stats.calls += 2;
+    let s = inst.set_real(&inputs, &vec![1e308; inputs.len()]);
+    if s != OK {
+        return Err(format!(
+            "diverge: fmi2SetReal(inputs = 1e308) in StepComplete -> {}",
+            status_name(s)
+        ));
+    }
+    m.wild = true;
+    let (t, h) = (m.time, 1.0);
+    let s = inst.do_step(t, h);
+    let records = inst.log.take();
+    let trace = format!(
+        "diverge: inputs 1e308, fmi2DoStep({t}, {h}) -> {}",
+        status_name(s)
+    );
+    if m.past_stop(t + h, 1e-3 * h) {
+        if s != ERROR {
+            return Err(format!("{trace}: expected fmi2Error (past stopTime)"));
+        }
+        stats.refused += 1;
+        m.st = St::Error;
+        return Ok(trace);
+    }
+    match s {
+        OK => m.time = t + h,
+        DISCARD => {
+            stats.discards += 1;
+            m.st = St::StepFailed;
+            let said = records
+                .iter()
+                .any(|r| r.status == DISCARD && r.category == "logStatusDiscard");
+            if m.logs(2) != said {
+                return Err(format!("{trace}: discard message logged: {said}"));
+            }
+        }
+        _ => return Err(format!("{trace}: expected fmi2OK or fmi2Discard")),
+    }
+    stats.legal += 2;
+    Ok(trace)
 }
