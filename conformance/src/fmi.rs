@@ -263,11 +263,18 @@ impl Fmu {
     }
 }
 
-/// The running executable's name (a test binary's stem), so that test
-/// binaries running one after another do not extract over each other.
+/// The running executable's name without cargo's hash suffix (a test
+/// binary's name), so that test binaries do not extract over each other
+/// and rebuilt ones reuse their folder.
 fn process_tag() -> String {
-    std::env::current_exe()
+    let stem = std::env::current_exe()
         .ok()
         .and_then(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
-        .unwrap_or_else(|| format!("pid{}", std::process::id()))
+        .unwrap_or_else(|| format!("pid{}", std::process::id()));
+    match stem.rsplit_once('-') {
+        Some((name, hash)) if hash.len() == 16 && hash.bytes().all(|b| b.is_ascii_hexdigit()) => {
+            name.to_string()
+        }
+        _ => stem,
+    }
 }
