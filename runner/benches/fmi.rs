@@ -281,9 +281,68 @@ fn controller_update(c: &mut Criterion) {
     g.finish();
 }
 
+/// The machine's scalar floating-point throughput, for the arithmetic
+/// floor of docs/performance.md: 12 independent chains of x = x a + b
+/// (a multiply and an add, no FMA: what rustc emits for the x86-64
+/// baseline), 2400 flops per iteration; one exp and one sin_cos
+/// (glibc's libm, as the FMUs call them).
+fn machine(c: &mut Criterion) {
+    let mut g = c.benchmark_group("machine");
+    // Scalar instructions written out (the compiler packs an array of
+    // chains into SSE2 pairs): 12 chains, 100 rounds of mulsd + addsd.
+    #[cfg(target_arch = "x86_64")]
+    g.bench_function("scalar_mul_add_2400_flops", |bch| {
+        bch.iter(|| {
+            let (a, b) = (black_box(0.999_999_9f64), black_box(1e-7f64));
+            let mut x = [
+                1.0f64, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7, 1.8, 1.9, 2.0, 2.1,
+            ];
+            unsafe {
+                std::arch::asm!(
+                    "mov {n}, 100",
+                    "2:",
+                    "mulsd {x0}, {a}", "mulsd {x1}, {a}", "mulsd {x2}, {a}", "mulsd {x3}, {a}",
+                    "mulsd {x4}, {a}", "mulsd {x5}, {a}", "mulsd {x6}, {a}", "mulsd {x7}, {a}",
+                    "mulsd {x8}, {a}", "mulsd {x9}, {a}", "mulsd {x10}, {a}", "mulsd {x11}, {a}",
+                    "addsd {x0}, {b}", "addsd {x1}, {b}", "addsd {x2}, {b}", "addsd {x3}, {b}",
+                    "addsd {x4}, {b}", "addsd {x5}, {b}", "addsd {x6}, {b}", "addsd {x7}, {b}",
+                    "addsd {x8}, {b}", "addsd {x9}, {b}", "addsd {x10}, {b}", "addsd {x11}, {b}",
+                    "dec {n}",
+                    "jnz 2b",
+                    n = out(reg) _,
+                    a = in(xmm_reg) a,
+                    b = in(xmm_reg) b,
+                    x0 = inout(xmm_reg) x[0], x1 = inout(xmm_reg) x[1],
+                    x2 = inout(xmm_reg) x[2], x3 = inout(xmm_reg) x[3],
+                    x4 = inout(xmm_reg) x[4], x5 = inout(xmm_reg) x[5],
+                    x6 = inout(xmm_reg) x[6], x7 = inout(xmm_reg) x[7],
+                    x8 = inout(xmm_reg) x[8], x9 = inout(xmm_reg) x[9],
+                    x10 = inout(xmm_reg) x[10], x11 = inout(xmm_reg) x[11],
+                    options(nomem, nostack),
+                );
+            }
+            black_box(x)
+        })
+    });
+    let mut t = 0.1f64;
+    g.bench_function("exp", |bch| {
+        bch.iter(|| {
+            t += 1e-9;
+            black_box(black_box(-t).exp())
+        })
+    });
+    g.bench_function("sin_cos", |bch| {
+        bch.iter(|| {
+            t += 1e-9;
+            black_box(black_box(t).sin_cos())
+        })
+    });
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = config();
-    targets = calls, controller_update
+    targets = calls, controller_update, machine
 }
 criterion_main!(benches);
