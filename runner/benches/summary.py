@@ -96,6 +96,14 @@ def main():
     lines.append("")
     summary = {"criterion_median_ns": {k: v[0] for k, v in c.items()}}
 
+    fl = c.get("machine/scalar_mul_add_2400_flops", (None,))[0]
+    if fl:
+        ex = c.get("machine/exp", (None,))[0]
+        sc = c.get("machine/sin_cos", (None,))[0]
+        summary["scalar_gflops"] = 2400 / fl
+        lines.append(f"Scalar throughput: {2400 / fl:.2f} GFLOP/s (mulsd + addsd chains); exp {fmt_ns(ex)}, "
+                     f"sin_cos {fmt_ns(sc)} (libm).")
+        lines.append("")
     sizes = [1, 2, 4, 7, 12, 20, 32]
     der = [c.get(f"plant_derivatives/{n}", (None,))[0] for n in sizes]
     targets = []
