@@ -101,20 +101,89 @@ impl CompositeParams {
 
 const COMPOSITE_STATE_TAG: f64 = 2_024_002.0;
 
-/// Composite controller `u = u_s + K_v (q' - q_f')` with a rigid-model slow law.
+/// Torque limit and anti-windup of [`CompositeController`]; one entry per joint.
 ///
-/// Static in the plant state: it has no internal dynamics, so `advance` only
-/// checks the step and the state vector holds just a header.
+/// With `k_i > 0` the slow law gets an integral term `u_I`,
+/// `u_I' = inertia k_i e + (u - u_unsat) / t_t` (back-calculation anti-windup,
+/// Astrom & Hagglund), where `u = sat_{u_max}(u_unsat)`. With `k_i = 0` there is
+/// no integrator and the law is static (the limit is then a plain clip).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompositeLimits {
+    /// Torque limit (N m); `f64::INFINITY` = none [`u_max[i]`].
+    pub u_max: Vec<f64>,
+    /// Integral gain of the slow loop (1/s^3, scaled by `inertia`) [`K_i[i]`].
+    pub k_i: Vec<f64>,
+    /// Back-calculation (tracking) time constant (s) [`T_t[i]`].
+    pub t_t: Vec<f64>,
+}
+
+impl CompositeLimits {
+    /// No limit, no integrator: the law of [`CompositeController::new`].
+    pub fn none(n: usize) -> Self {
+        Self {
+            u_max: vec![f64::INFINITY; n],
+            k_i: vec![0.0; n],
+            t_t: vec![0.01; n],
+        }
+    }
+
+    /// Checks sizes and signs; the error names the FMU variable.
+    pub fn validate(&self, n: usize) -> Result<(), ParamError> {
+        per_joint("K_i", &self.k_i, n, crate::non_negative)?;
+        per_joint("T_t", &self.t_t, n, positive)?;
+        if self.u_max.len() != n {
+            return Err(ParamError::new("u_max", format!("needs {n} entries")));
+        }
+        for (i, v) in self.u_max.iter().enumerate() {
+            if v.is_nan() || *v <= 0.0 {
+                return Err(ParamError::new(
+                    format!("u_max[{i}]"),
+                    format!("must be > 0 (or +inf), got {v}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Composite controller `u = sat(u_s + u_I + K_v (q' - q_f'))` with a rigid-model slow law.
+///
+/// Without an integrator (`k_i = 0`, the default of [`CompositeController::new`])
+/// it is static in the plant state; with one, `u_I` is its only state, advanced
+/// by `advance` with the back-calculation anti-windup of [`CompositeLimits`].
 #[derive(Debug, Clone)]
 pub struct CompositeController {
     p: CompositeParams,
+    lim: CompositeLimits,
+    /// Integral term u_I per joint.
+    u_i: Vec<f64>,
+    /// Held at the last output: e, u, u_unsat.
+    held: Vec<f64>,
+    t_in: f64,
 }
 
 impl CompositeController {
-    /// Validates `params` and builds the controller.
+    /// Validates `params` and builds the controller (no limit, no integrator).
     pub fn new(params: CompositeParams) -> Result<Self, ParamError> {
+        let n = params.n;
+        Self::with_limits(params, CompositeLimits::none(n))
+    }
+
+    /// The controller with a torque limit and the integral term with anti-windup.
+    pub fn with_limits(
+        params: CompositeParams,
+        limits: CompositeLimits,
+    ) -> Result<Self, ParamError> {
         params.validate()?;
-        Ok(Self { p: params })
+        limits.validate(params.n)?;
+        let n = params.n;
+        Ok(Self {
+            p: params,
+            lim: limits,
+            u_i: vec![0.0; n],
+            held: vec![0.0; 3 * n],
+            t_in: 0.0,
+        })
     }
 
     /// Parameters.
@@ -122,26 +191,41 @@ impl CompositeController {
         &self.p
     }
 
+    /// Limit and anti-windup settings.
+    pub fn limits(&self) -> &CompositeLimits {
+        &self.lim
+    }
+
+    /// Integral terms u_I.
+    pub fn integral(&self) -> &[f64] {
+        &self.u_i
+    }
+
     /// Number of joints.
     pub fn n(&self) -> usize {
         self.p.n
     }
 
-    /// Back to the initial state (nothing to do: the law is static).
-    pub fn reset(&mut self) {}
+    /// Back to the initial state (integral terms zero).
+    pub fn reset(&mut self) {
+        self.u_i.fill(0.0);
+        self.held.fill(0.0);
+        self.t_in = 0.0;
+    }
 
     /// Computes `u` from the current inputs (direct feedthrough).
     pub fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
         check_inputs(inp, self.p.n)?;
         let p = &self.p;
-        for i in 0..p.n {
+        let n = p.n;
+        for i in 0..n {
             let e = inp.q_d[i] - inp.q[i];
             let de = inp.dq_d[i] - inp.dq[i];
             let wn = p.omega_n[i];
             let kp = wn * wn;
             let kd = 2.0 * p.zeta[i] * wn;
             let grav = p.mgl[i] * inp.q[i].sin();
-            let us = match p.law {
+            let mut us = match p.law {
                 SlowLaw::PdGravity => grav + p.inertia[i] * (kp * e + kd * de),
                 SlowLaw::ComputedTorque => {
                     p.inertia[i] * (inp.ddq_d[i] + kd * de + kp * e)
@@ -149,12 +233,22 @@ impl CompositeController {
                         + p.damping[i] * inp.dq[i]
                 }
             };
-            u[i] = us + p.k_v[i] * (inp.dq[i] - inp.dqf[i]);
+            if self.lim.k_i[i] > 0.0 {
+                us += self.u_i[i];
+            }
+            let unsat = us + p.k_v[i] * (inp.dq[i] - inp.dqf[i]);
+            let lim = self.lim.u_max[i];
+            u[i] = unsat.clamp(-lim, lim);
+            self.held[i] = e;
+            self.held[n + i] = u[i];
+            self.held[2 * n + i] = unsat;
         }
-        check_finite(&u[..p.n], "u", inp.t)
+        self.t_in = inp.t;
+        check_finite(&u[..n], "u", inp.t)
     }
 
-    /// Advances over `h` (no internal state; rejects a non-finite or negative `h`).
+    /// Advances the integral terms over `h` (exactly while saturated, where the
+    /// back-calculation makes u_I a first-order lag; by Euler otherwise).
     pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
         if !(h.is_finite() && h >= 0.0) {
             return Err(NonFinite {
@@ -163,25 +257,54 @@ impl CompositeController {
                 t: f64::NAN,
             });
         }
+        let n = self.p.n;
+        let mut next = self.u_i.clone();
+        for i in 0..n {
+            let ki = self.lim.k_i[i];
+            if ki <= 0.0 {
+                continue;
+            }
+            let (e, u, unsat) = (self.held[i], self.held[n + i], self.held[2 * n + i]);
+            let drive = self.p.inertia[i] * ki * e;
+            if u != unsat {
+                // u_I' = drive + (u - (rest + u_I)) / t_t, rest = unsat - u_I
+                let tt = self.lim.t_t[i];
+                let rest = unsat - self.u_i[i];
+                let target = tt * drive + u - rest;
+                let a = (-h / tt).exp();
+                next[i] = self.u_i[i] * a + target * (1.0 - a);
+            } else {
+                next[i] = self.u_i[i] + h * drive;
+            }
+        }
+        check_finite(&next, "u_I", self.t_in)?;
+        self.u_i = next;
         Ok(())
     }
 
-    /// Serialises the (trivial) state.
+    /// Serialises the state (header and integral terms).
     pub fn write_state(&self, out: &mut Vec<f64>) {
         out.clear();
         out.push(COMPOSITE_STATE_TAG);
         out.push(self.p.n as f64);
+        out.extend_from_slice(&self.u_i);
+        out.extend_from_slice(&self.held);
+        out.push(self.t_in);
     }
 
     /// Restores a state written by [`CompositeController::write_state`].
     pub fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
-        if s.len() != 2 || s[0] != COMPOSITE_STATE_TAG || s[1] != self.p.n as f64 {
+        let n = self.p.n;
+        if s.len() != 3 + 4 * n || s[0] != COMPOSITE_STATE_TAG || s[1] != n as f64 {
             return Err(format!(
                 "not a CompositeController state for n = {} (len {})",
                 self.p.n,
                 s.len()
             ));
         }
+        self.u_i.copy_from_slice(&s[2..2 + n]);
+        self.held.copy_from_slice(&s[2 + n..2 + 4 * n]);
+        self.t_in = s[2 + 4 * n];
         Ok(())
     }
 }
@@ -248,6 +371,65 @@ mod tests {
         p.inertia = vec![1.0, 2.0];
         assert_eq!(CompositeController::new(p).unwrap_err().variable, "inertia");
         assert_eq!(SlowLaw::from_code(3).unwrap_err().variable, "law");
+    }
+
+    #[test]
+    fn limit_clips_and_back_calculation_unwinds_the_integrator() {
+        let mut lim = CompositeLimits::none(1);
+        lim.u_max = vec![5.0];
+        lim.k_i = vec![100.0];
+        lim.t_t = vec![0.02];
+        let mut c = CompositeController::with_limits(params(SlowLaw::PdGravity), lim).unwrap();
+        let mut u = [0.0];
+        // Far from the reference: saturated. Without anti-windup u_I would grow like
+        // inertia k_i e t; with it, u_I settles at t_t drive + u - rest.
+        let mut v = V;
+        v[4][0] = 3.0; // q_d = 3, e = 2.8
+        for _ in 0..20_000 {
+            c.output(&inputs(&v), &mut u).unwrap();
+            assert_eq!(u[0], 5.0);
+            c.advance(1e-4).unwrap();
+        }
+        c.output(&inputs(&v), &mut u).unwrap();
+        let rest = c.held[2] - c.integral()[0];
+        let want = 0.02 * 1.1 * 100.0 * 2.8 + 5.0 - rest;
+        assert!(
+            (c.integral()[0] - want).abs() < 1e-9,
+            "{} vs {want}",
+            c.integral()[0]
+        );
+        // Unsaturated: pure integration.
+        let mut c = CompositeController::with_limits(
+            params(SlowLaw::PdGravity),
+            CompositeLimits {
+                u_max: vec![f64::INFINITY],
+                k_i: vec![10.0],
+                t_t: vec![0.02],
+            },
+        )
+        .unwrap();
+        c.output(&inputs(&V), &mut u).unwrap();
+        c.advance(1e-3).unwrap();
+        assert!((c.integral()[0] - 1e-3 * 1.1 * 10.0 * 0.1).abs() < 1e-15);
+        let mut s = Vec::new();
+        c.write_state(&mut s);
+        let mut d = c.clone();
+        d.reset();
+        d.read_state(&s).unwrap();
+        assert_eq!(d.integral(), c.integral());
+    }
+
+    #[test]
+    fn without_integrator_the_limit_is_a_clip_of_the_unlimited_law() {
+        let mut a = CompositeController::new(params(SlowLaw::ComputedTorque)).unwrap();
+        let mut lim = CompositeLimits::none(1);
+        lim.u_max = vec![1.0];
+        let mut b = CompositeController::with_limits(params(SlowLaw::ComputedTorque), lim).unwrap();
+        let (mut ua, mut ub) = ([0.0], [0.0]);
+        a.output(&inputs(&V), &mut ua).unwrap();
+        b.output(&inputs(&V), &mut ub).unwrap();
+        assert!(ua[0] > 1.0);
+        assert_eq!(ub[0], 1.0);
     }
 
     #[test]

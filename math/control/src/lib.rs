@@ -11,6 +11,8 @@
 // Index loops over several per-joint arrays read more clearly than zipped iterators.
 #![allow(clippy::needless_range_loop)]
 
+mod cf_dsc;
+mod command_filter;
 mod composite;
 mod dsc;
 mod filter;
@@ -18,14 +20,18 @@ mod hinf;
 mod reference;
 mod rng;
 mod rnn;
+mod start;
 
-pub use composite::{CompositeController, CompositeParams, SlowLaw};
+pub use cf_dsc::{CfRnnDsc, CfRnnDscParams, CfSignals};
+pub use command_filter::CommandFilter;
+pub use composite::{CompositeController, CompositeLimits, CompositeParams, SlowLaw};
 pub use dsc::{DscSignals, FilterInit, HOracle, RnnDsc, RnnDscParams};
 pub use filter::FirstOrderFilter;
 pub use hinf::HInfinityTerm;
 pub use reference::SineReference;
 pub use rng::SplitMix64;
 pub use rnn::{InitScales, RecurrentNet};
+pub use start::{NominalJoint, StartParams, StartPlan};
 
 use std::fmt;
 

@@ -1,0 +1,635 @@
+//! Closed-loop study of the torque-limited controllers (STUDY.md, section H).
+//!
+//! `cargo run --release -p rnn-dsc --example limits` prints every table of section H.
+//! `cargo run --release -p rnn-dsc --example limits -- explore key=value ...` runs one
+//! configuration on seeds 0..seeds-1 at gamma 0.25 and 0.2 (keys: see `set`).
+
+#[path = "common/plants.rs"]
+mod plants;
+
+use plants::SingleLink;
+use rnn_dsc::{
+    CfRnnDsc, CfRnnDscParams, CompositeController, CompositeLimits, CompositeParams,
+    ControllerInputs, NominalJoint, NonFinite, RnnDsc, RnnDscParams, SineReference, SlowLaw,
+    StartParams, StartPlan,
+};
+
+const H: f64 = 1e-4;
+const STEPS: usize = 100_000;
+/// scripts/floor.py, u_max = 50 N m, nominal plant, 10 s.
+const FLOOR_50: f64 = 7.0835e-5;
+
+trait Ctl {
+    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite>;
+    fn adv(&mut self, h: f64) -> Result<(), NonFinite>;
+}
+
+impl Ctl for CfRnnDsc {
+    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        self.output(inp, u)
+    }
+    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
+        self.advance(h)
+    }
+}
+
+impl Ctl for RnnDsc {
+    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        self.output(inp, u)
+    }
+    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
+        self.advance(h)
+    }
+}
+
+impl Ctl for CompositeController {
+    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        self.output(inp, u)
+    }
+    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
+        self.advance(h)
+    }
+}
+
+/// How the controller's reference starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Start {
+    /// q_d itself.
+    None,
+    /// The planned start (StartPlan).
+    Shaped(StartParams),
+    /// q_cmd = (1 - exp(-t/T))^3 q_d (with derivatives): a smooth exponential start.
+    Exponential(f64),
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Plant {
+    p: SingleLink,
+    /// Load step tau_L (N m) at t = 5 s.
+    load: f64,
+}
+
+impl Plant {
+    fn nominal() -> Self {
+        Self {
+            p: SingleLink::paper(),
+            load: 0.0,
+        }
+    }
+    fn rk4(&self, x: &mut [f64; 4], u: f64, t: f64) {
+        let tl = if t >= 5.0 - 1e-12 { self.load } else { 0.0 };
+        let f = |x: &[f64; 4]| {
+            let mut d = self.p.deriv(x, u);
+            d[1] -= tl / self.p.i;
+            d
+        };
+        let add = |a: &[f64; 4], b: &[f64; 4], s: f64| {
+            let mut r = [0.0; 4];
+            for i in 0..4 {
+                r[i] = a[i] + s * b[i];
+            }
+            r
+        };
+        let k1 = f(x);
+        let k2 = f(&add(x, &k1, H / 2.0));
+        let k3 = f(&add(x, &k2, H / 2.0));
+        let k4 = f(&add(x, &k3, H));
+        for i in 0..4 {
+            x[i] += H / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Outcome {
+    mse: f64,
+    /// MSE of the controller's own reference against q_d (the start's cost).
+    mse_ref: f64,
+    /// Contributions to the MSE from [0, 0.5 s), [0.5, 2 s), [2 s, 10 s).
+    split: [f64; 3],
+    peak: f64,
+    after_05: f64,
+    after_1: f64,
+    diverged: Option<f64>,
+}
+
+fn sim(plant: Plant, ctl: &mut dyn Ctl, start: Start, u_max: f64) -> Outcome {
+    let r = SineReference::default();
+    let mut x = [0.0; 4];
+    let mut plan: Option<StartPlan> = None;
+    let (mut se, mut se_ref, mut peak, mut a05, mut a1) = (0.0, 0.0, 0.0f64, 0.0f64, 0.0f64);
+    let mut split = [0.0; 3];
+    for k in 0..STEPS {
+        let t = k as f64 * H;
+        let (qd, dqd, ddqd) = r.eval(t);
+        let (mut qc, mut dqc, mut ddqc) = ([qd], [dqd], [ddqd]);
+        match start {
+            Start::None => {}
+            Start::Shaped(sp) => {
+                if plan.is_none() {
+                    plan = Some(
+                        StartPlan::new(
+                            &[NominalJoint::paper()],
+                            &[r],
+                            &[u_max],
+                            sp,
+                            t,
+                            &[x[0]],
+                            &[x[1]],
+                            &[x[2]],
+                            &[x[3]],
+                        )
+                        .unwrap(),
+                    );
+                }
+                plan.as_ref().unwrap().eval(t, &mut qc, &mut dqc, &mut ddqc);
+            }
+            Start::Exponential(tc) => {
+                let e = (-t / tc).exp();
+                let b = (1.0 - e).powi(3);
+                let db = 3.0 * (1.0 - e).powi(2) * e / tc;
+                let ddb =
+                    6.0 * (1.0 - e) * e * e / (tc * tc) - 3.0 * (1.0 - e).powi(2) * e / (tc * tc);
+                qc[0] = b * qd;
+                dqc[0] = db * qd + b * dqd;
+                ddqc[0] = ddb * qd + 2.0 * db * dqd + b * ddqd;
+            }
+        }
+        let e = x[0] - qd;
+        se += e * e;
+        split[if t < 0.5 {
+            0
+        } else if t < 2.0 {
+            1
+        } else {
+            2
+        }] += e * e / STEPS as f64;
+        se_ref += (qc[0] - qd).powi(2);
+        let inp = ControllerInputs {
+            t,
+            q: &[x[0]],
+            dq: &[x[1]],
+            qf: &[x[2]],
+            dqf: &[x[3]],
+            q_d: &qc,
+            dq_d: &dqc,
+            ddq_d: &ddqc,
+        };
+        let mut u = [0.0];
+        let ok = ctl.out(&inp, &mut u).and_then(|_| ctl.adv(H));
+        u[0] = u[0].clamp(-u_max, u_max);
+        if ok.is_err() || x[0].abs() > 100.0 || e.abs() > 10.0 {
+            return Outcome {
+                mse: f64::INFINITY,
+                mse_ref: f64::INFINITY,
+                split,
+                peak,
+                after_05: a05,
+                after_1: a1,
+                diverged: Some(t),
+            };
+        }
+        let a = u[0].abs();
+        peak = peak.max(a);
+        if t >= 0.5 {
+            a05 = a05.max(a);
+        }
+        if t >= 1.0 {
+            a1 = a1.max(a);
+        }
+        plant.rk4(&mut x, u[0], t);
+    }
+    Outcome {
+        mse: se / STEPS as f64,
+        mse_ref: se_ref / STEPS as f64,
+        split,
+        peak,
+        after_05: a05,
+        after_1: a1,
+        diverged: None,
+    }
+}
+
+/// One configuration of the study.
+#[derive(Debug, Clone)]
+struct Config {
+    law: Law,
+    cf: CfRnnDscParams,
+    composite: CompositeParams,
+    climits: CompositeLimits,
+    start: Start,
+    u_max: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Law {
+    Cf,
+    Paper,
+    Composite,
+}
+
+impl Config {
+    fn cf_default() -> Self {
+        let cf = CfRnnDscParams::single_link(50.0);
+        Self {
+            law: Law::Cf,
+            cf,
+            composite: CompositeParams::single_link(SlowLaw::ComputedTorque),
+            climits: CompositeLimits {
+                u_max: vec![50.0],
+                ..CompositeLimits::none(1)
+            },
+            start: Start::Shaped(StartParams::default()),
+            u_max: 50.0,
+        }
+    }
+
+    fn run(&self, plant: Plant, gamma: f64, seed: u64) -> Outcome {
+        match self.law {
+            Law::Cf => {
+                let mut p = self.cf.clone();
+                p.base.gamma = gamma;
+                p.base.seed = seed;
+                p.u_max = vec![self.u_max];
+                let mut c = CfRnnDsc::new(p).unwrap();
+                sim(plant, &mut c, self.start, self.u_max)
+            }
+            Law::Paper => {
+                let p = RnnDscParams {
+                    gamma,
+                    seed,
+                    ..RnnDscParams::default()
+                };
+                let mut c = RnnDsc::new(p).unwrap();
+                sim(plant, &mut c, self.start, self.u_max)
+            }
+            Law::Composite => {
+                let mut l = self.climits.clone();
+                l.u_max = vec![self.u_max];
+                let mut c = CompositeController::with_limits(self.composite.clone(), l).unwrap();
+                sim(plant, &mut c, self.start, self.u_max)
+            }
+        }
+    }
+}
+
+struct Summary(Vec<Outcome>);
+
+impl Summary {
+    fn run(cfg: &Config, plant: Plant, gamma: f64, seeds: u64) -> Self {
+        Self((0..seeds).map(|s| cfg.run(plant, gamma, s)).collect())
+    }
+    fn line(&self) -> String {
+        let ok: Vec<&Outcome> = self.0.iter().filter(|o| o.diverged.is_none()).collect();
+        if ok.is_empty() {
+            let t: Vec<String> = self
+                .0
+                .iter()
+                .map(|o| format!("{:.2}", o.diverged.unwrap()))
+                .collect();
+            return format!("all {} diverged (at {} s)", self.0.len(), t.join(" "));
+        }
+        let mut m: Vec<f64> = ok.iter().map(|o| o.mse).collect();
+        m.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        let worst = m[m.len() - 1];
+        let f = |g: fn(&Outcome) -> f64| self.0.iter().map(g).fold(0.0, f64::max);
+        format!(
+            "stable {:>2}/{:<2} MSE med {:.3e} worst {:.3e} ({:.2}x floor) | ref {:.2e} | split {:.1e} {:.1e} {:.1e} | peak {:.1} | >0.5s {:.1} | >1s {:.1}",
+            ok.len(),
+            self.0.len(),
+            m[m.len() / 2],
+            worst,
+            worst / FLOOR_50,
+            ok[0].mse_ref,
+            ok[0].split[0],
+            ok[0].split[1],
+            ok[0].split[2],
+            f(|o| o.peak),
+            f(|o| o.after_05),
+            f(|o| o.after_1),
+        )
+    }
+}
+
+fn set(cfg: &mut Config, key: &str, v: &str) {
+    let f = || v.parse::<f64>().expect("number");
+    let sp = |cfg: &mut Config| match cfg.start {
+        Start::Shaped(s) => s,
+        _ => StartParams::default(),
+    };
+    match key {
+        "law" => {
+            cfg.law = match v {
+                "cf" => Law::Cf,
+                "paper" => Law::Paper,
+                "composite" => Law::Composite,
+                _ => panic!("law = cf | paper | composite"),
+            }
+        }
+        "u_max" => cfg.u_max = f(),
+        "Gamma1" => cfg.cf.base.gamma1 = f(),
+        "Gamma2" => cfg.cf.base.gamma2 = f(),
+        "gain_omega" => cfg.cf.base.gain_omega = f(),
+        "gain_hidden" => {
+            cfg.cf.base.gain_vartheta = f();
+            cfg.cf.base.gain_alpha = f();
+        }
+        "init" => cfg.cf.base.init = rnn_dsc::InitScales::uniform(f()),
+        "omega" => cfg.cf.omega = f(),
+        "zeta" => cfg.cf.zeta = f(),
+        "g1" => cfg.cf.g1 = vec![f()],
+        "g2" => cfg.cf.g2 = vec![f()],
+        "rate4" => cfg.cf.rate4 = f(),
+        "kappa" => cfg.cf.kappa = f(),
+        "cross" => cfg.cf.cross_compensated = f() != 0.0,
+        "adapt_compensated" => cfg.cf.adapt_compensated = f() != 0.0,
+        "filter_init" => {
+            cfg.cf.base.filter_init = rnn_dsc::FilterInit::from_code(f() as i32).unwrap()
+        }
+        "start" => {
+            cfg.start = match v {
+                "none" => Start::None,
+                "shaped" => Start::Shaped(StartParams::default()),
+                _ => Start::Exponential(v.trim_start_matches("exp").parse().expect("expT")),
+            }
+        }
+        "start_time" => {
+            cfg.start = Start::Shaped(StartParams {
+                time: f(),
+                ..sp(cfg)
+            })
+        }
+        "margin" => {
+            cfg.start = Start::Shaped(StartParams {
+                margin: f(),
+                ..sp(cfg)
+            })
+        }
+        "piece" => {
+            cfg.start = Start::Shaped(StartParams {
+                piece: f(),
+                ..sp(cfg)
+            })
+        }
+        "smooth" => {
+            cfg.start = Start::Shaped(StartParams {
+                smoothing: f(),
+                ..sp(cfg)
+            })
+        }
+        "wn" => cfg.composite.omega_n = vec![f()],
+        "czeta" => cfg.composite.zeta = vec![f()],
+        "K_v" => cfg.composite.k_v = vec![f()],
+        "claw" => cfg.composite.law = SlowLaw::from_code(f() as i32).unwrap(),
+        "K_i" => cfg.climits.k_i = vec![f()],
+        "T_t" => cfg.climits.t_t = vec![f()],
+        _ => panic!("unknown key {key}"),
+    }
+}
+
+fn variant(name: &str) -> Plant {
+    let mut p = Plant::nominal();
+    let (what, f) = name.split_at(name.find('x').unwrap_or(name.len()));
+    let f: f64 = f.trim_start_matches('x').parse().unwrap_or(1.0);
+    match what {
+        "nominal" => {}
+        "K" => p.p.k *= f,
+        "Mgl" => p.p.mgl *= f,
+        "J" => p.p.j *= f,
+        "I" => p.p.i *= f,
+        "load" => p.load = f,
+        _ => panic!("plant variant K|Mgl|J|I|load x factor, got {name}"),
+    }
+    p
+}
+
+const VARIANTS: [&str; 9] = [
+    "nominal", "Kx0.5", "Kx1.5", "Mglx0.5", "Mglx1.5", "Jx0.5", "Jx1.5", "Ix0.5", "Ix1.5",
+];
+
+/// Prints the command-filtered loop's signals every `every` seconds (diagnostics).
+fn trace(cfg: &Config, plant: Plant, gamma: f64, seed: u64, every: f64, until: f64) {
+    let mut p = cfg.cf.clone();
+    p.base.gamma = gamma;
+    p.base.seed = seed;
+    p.u_max = vec![cfg.u_max];
+    let mut c = CfRnnDsc::new(p).unwrap();
+    let r = SineReference::default();
+    let sp = match cfg.start {
+        Start::Shaped(s) => s,
+        _ => StartParams::default(),
+    };
+    let plan = StartPlan::new(
+        &[NominalJoint::paper()],
+        &[r],
+        &[cfg.u_max],
+        sp,
+        0.0,
+        &[0.0],
+        &[0.0],
+        &[0.0],
+        &[0.0],
+    )
+    .unwrap();
+    let mut x = [0.0; 4];
+    let stride = (every / H).round() as usize;
+    println!("t e e_cmd u u0 plan_u xi1 xi2 xi3 xi4 v2 v4 H1 H2");
+    for k in 0..((until / H) as usize) {
+        let t = k as f64 * H;
+        let (qd, _, _) = r.eval(t);
+        let (mut qc, mut dqc, mut ddqc) = ([0.0], [0.0], [0.0]);
+        plan.eval(t, &mut qc, &mut dqc, &mut ddqc);
+        let inp = ControllerInputs {
+            t,
+            q: &[x[0]],
+            dq: &[x[1]],
+            qf: &[x[2]],
+            dqf: &[x[3]],
+            q_d: &qc,
+            dq_d: &dqc,
+            ddq_d: &ddqc,
+        };
+        let mut u = [0.0];
+        c.output(&inp, &mut u).unwrap();
+        if k % stride == 0 {
+            let s = c.signals();
+            println!(
+                "{t:.4} {:.3e} {:.3e} {:.2} {:.2} {:.2} {:.3e} {:.3e} {:.3e} {:.3e} {:.3e} {:.3e} {:.3} {:.3}",
+                x[0] - qd, x[0] - qc[0], u[0], s.u0[0], plan.input(0, t), s.xi[0][0], s.xi[1][0], s.xi[2][0], s.xi[3][0], s.v[1][0], s.v[3][0], s.h_hat[0][0], s.h_hat[1][0]
+            );
+        }
+        c.advance(H).unwrap();
+        plant.rk4(&mut x, u[0], t);
+    }
+}
+
+fn explore(args: &[String]) {
+    let mut cfg = Config::cf_default();
+    let mut seeds = 5;
+    let mut plant = Plant::nominal();
+    let mut gammas = vec![0.25, 0.2];
+    let mut robust = false;
+    for a in args {
+        let (k, v) = a.split_once('=').expect("key=value");
+        match k {
+            "seeds" => seeds = v.parse().unwrap(),
+            "plant" => plant = variant(v),
+            "gamma" => gammas = vec![v.parse().unwrap()],
+            "robust" => robust = v == "1",
+            "trace" => {
+                let (every, until) = v.split_once(',').unwrap_or((v, "10"));
+                trace(
+                    &cfg,
+                    plant,
+                    gammas[0],
+                    0,
+                    every.parse().unwrap(),
+                    until.parse().unwrap(),
+                );
+                return;
+            }
+            _ => set(&mut cfg, k, v),
+        }
+    }
+    println!("{cfg:?}");
+    if robust {
+        for g in &gammas {
+            for v in VARIANTS.iter().chain(&["loadx5"]) {
+                println!(
+                    "gamma {g:<4} {v:<8} {}",
+                    Summary::run(&cfg, variant(v), *g, seeds).line()
+                );
+            }
+        }
+        return;
+    }
+    for g in gammas {
+        println!(
+            "gamma {g:<4} {}",
+            Summary::run(&cfg, plant, g, seeds).line()
+        );
+    }
+}
+
+/// Random search over the variant's gains (development aid; not part of STUDY.md's tables).
+fn search(args: &[String]) {
+    let mut n = 40;
+    let mut seed = 1;
+    let mut base = Config::cf_default();
+    for a in args {
+        let (k, v) = a.split_once('=').expect("key=value");
+        match k {
+            "n" => n = v.parse().unwrap(),
+            "seed" => seed = v.parse().unwrap(),
+            _ => set(&mut base, k, v),
+        }
+    }
+    let mut rng = rnn_dsc::SplitMix64::new(seed);
+    let mut logu = |lo: f64, hi: f64| (lo.ln() + rng.next_f64() * (hi.ln() - lo.ln())).exp();
+    for _ in 0..n {
+        let mut c = base.clone();
+        c.cf.base.gamma1 = logu(1500.0, 3500.0);
+        c.cf.base.gamma2 = logu(3000.0, 20000.0);
+        c.cf.kappa = logu(8.0, 12.0);
+        c.cf.omega = logu(4000.0, 8000.0);
+        c.cf.zeta = logu(0.6, 1.0);
+        let sm = logu(3e-12, 1e-10);
+        let mg = 0.85 + 0.1 * logu(1.0, 2.0).ln() / 2f64.ln();
+        c.start = Start::Shaped(StartParams {
+            smoothing: sm,
+            margin: mg,
+            ..StartParams::default()
+        });
+        let mut worst = 0.0f64;
+        let mut nominal = [0.0; 2];
+        let mut which = "";
+        for (gi, g) in [0.25, 0.2].iter().enumerate() {
+            for v in VARIANTS.iter().chain(&["loadx5"]) {
+                let s = Summary::run(&c, variant(v), *g, 2);
+                let w = s.0.iter().map(|o| o.mse).fold(0.0, f64::max) / FLOOR_50;
+                if *v == "nominal" {
+                    nominal[gi] = w * FLOOR_50;
+                }
+                if w > worst {
+                    worst = w;
+                    which = v;
+                }
+            }
+        }
+        println!(
+            "worst {worst:8.2}x ({which:<7}) nominal {:.3e} {:.3e} | Gamma1={:.0} Gamma2={:.0} kappa={:.2} omega={:.0} zeta={:.2} smooth={sm:.1e} margin={mg:.3}",
+            nominal[0], nominal[1], c.cf.base.gamma1, c.cf.base.gamma2, c.cf.kappa, c.cf.omega, c.cf.zeta
+        );
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("search") {
+        search(&args[1..]);
+        return;
+    }
+    if args.first().map(String::as_str) == Some("explore") {
+        explore(&args[1..]);
+        return;
+    }
+    full();
+}
+
+fn full() {
+    let nominal = Plant::nominal();
+    let cfg = Config::cf_default();
+    println!("H1. Command-filtered RNN-DSC, defaults, u_max = 50 N m, seeds 0..19 (floor {FLOOR_50:.4e})");
+    for g in [0.25, 0.2] {
+        println!(
+            "  gamma {g:<4} {}",
+            Summary::run(&cfg, nominal, g, 20).line()
+        );
+    }
+    println!("H2. Ablations (seeds 0..9)");
+    let rows: Vec<(&str, Vec<(&str, &str)>)> = vec![
+        ("adapt on raw z2, z4", vec![("adapt_compensated", "0")]),
+        ("no start shaping", vec![("start", "none")]),
+        ("exponential start T = 0.05", vec![("start", "exp0.05")]),
+        ("exponential start T = 0.1", vec![("start", "exp0.1")]),
+        ("margin 1.0", vec![("margin", "1.0")]),
+        ("margin 0.8", vec![("margin", "0.8")]),
+        ("start_time 0.3", vec![("start_time", "0.3")]),
+        ("cf_omega 2000", vec![("omega", "2000")]),
+        ("cf_omega 10000", vec![("omega", "10000")]),
+        ("cf_zeta 1.0", vec![("zeta", "1.0")]),
+        ("cf_Gamma1 500", vec![("Gamma1", "500")]),
+        ("cf_Gamma1 1000", vec![("Gamma1", "1000")]),
+        ("cf_Gamma1 4000", vec![("Gamma1", "4000")]),
+        ("cf_Gamma2 1000", vec![("Gamma2", "1000")]),
+        (
+            "paper DSC (defaults), clipped, shaped start",
+            vec![("law", "paper")],
+        ),
+        (
+            "paper DSC (defaults), clipped, no shaping",
+            vec![("law", "paper"), ("start", "none")],
+        ),
+    ];
+    for (label, kv) in rows {
+        let mut c = cfg.clone();
+        for (k, v) in kv {
+            set(&mut c, k, v);
+        }
+        for g in [0.25, 0.2] {
+            println!(
+                "  {label:<44} gamma {g:<4} {}",
+                Summary::run(&c, nominal, g, 10).line()
+            );
+        }
+    }
+    println!("H3. Robustness (defaults, seeds 0..4)");
+    for g in [0.25, 0.2] {
+        for v in VARIANTS.iter().chain(&["loadx5"]) {
+            println!(
+                "  gamma {g:<4} {v:<8} {}",
+                Summary::run(&cfg, variant(v), g, 5).line()
+            );
+        }
+    }
+}

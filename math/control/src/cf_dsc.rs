@@ -1,0 +1,797 @@
+//! Command-filtered RNN-DSC: the paper's networks, robust term and gradient
+//! adaptation inside command-filtered backstepping (Farrell, Polycarpou,
+//! Sharma & Dong, "Command filtered backstepping", IEEE TAC 54(6), 2009),
+//! with the torque limit as the last filter.
+
+use crate::command_filter::CommandFilter;
+use crate::dsc::{FilterInit, RnnDscParams};
+use crate::hinf::HInfinityTerm;
+use crate::rng::SplitMix64;
+use crate::rnn::RecurrentNet;
+use crate::{check_finite, check_inputs, positive, ControllerInputs, NonFinite, ParamError};
+
+/// Parameters of [`CfRnnDsc`]. FMU variable names in brackets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CfRnnDscParams {
+    /// Networks, gamma, adaptation gains, projections, initial weights, seed,
+    /// K_nom and the filter start, as in the paper's DSC; `tau2..tau4` are not used.
+    /// `base.gamma1`, `base.gamma2` are the variant's own gains [`cf_Gamma1`, `cf_Gamma2`].
+    pub base: RnnDscParams,
+    /// Natural frequency of the three command filters (rad/s) [`cf_omega`].
+    pub omega: f64,
+    /// Damping ratio of the command filters [`cf_zeta`].
+    pub zeta: f64,
+    /// Torque limit per joint (N m), the last filter: `u = sat(u0)` [`u_max[i]`].
+    pub u_max: Vec<f64>,
+    /// Nominal `G1` per joint (1 / link inertia about the joint) used by the
+    /// compensating signal xi2 [`1 / nom_I[i]`].
+    pub g1: Vec<f64>,
+    /// Nominal `G2` per joint (`K_nom / J`) used by xi4 [`K_nom[i] / nom_J[i]`].
+    pub g2: Vec<f64>,
+    /// Decay rate kappa of the compensating signals (1/s): the rate at which the
+    /// tracking error caused by the filters and the limit is removed; `alpha_i`
+    /// then uses `-c v_i - kappa xi_i` (kappa = c: Farrell's `-c z_i`) [`cf_kappa`].
+    /// NaN = c.
+    pub kappa: f64,
+    /// Rate limit of the last command filter, `|x4c'| <= rate4` (N m/rad rad/s^2,
+    /// i.e. K_nom times the motor acceleration); infinite = none [`cf_rate4`].
+    pub rate4: f64,
+    /// true: Farrell's form, the cross terms of (39) on the compensated errors
+    /// (`alpha2 = -c z2 - v1 - H1hat`, ...); false: (39) entirely on the raw errors
+    /// (`alpha2 = -c z2 - z1 - H1hat`, ...) with the xi system carrying the same
+    /// cross coupling [`cf_cross_compensated`].
+    pub cross_compensated: bool,
+    /// true: the networks adapt on the compensated errors `v2`, `v4` (the design);
+    /// false: on the raw `z2`, `z4` (for the study only) [`cf_adapt_compensated`].
+    pub adapt_compensated: bool,
+}
+
+impl CfRnnDscParams {
+    /// Single-link defaults of the command-filtered variant (see STUDY.md, section H).
+    pub fn single_link(u_max: f64) -> Self {
+        let base = RnnDscParams {
+            gamma1: 2000.0,
+            gamma2: 100.0,
+            ..RnnDscParams::default()
+        };
+        Self {
+            base,
+            omega: 5000.0,
+            zeta: 0.7,
+            u_max: vec![u_max],
+            g1: vec![1.0 / 0.1],
+            g2: vec![100.0 / 1.0],
+            kappa: f64::NAN,
+            rate4: f64::INFINITY,
+            cross_compensated: true,
+            adapt_compensated: true,
+        }
+    }
+
+    /// Checks every parameter; the error names the FMU variable.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.base.validate()?;
+        positive("cf_omega", self.omega)?;
+        positive("cf_zeta", self.zeta)?;
+        if self.rate4.is_nan() || self.rate4 <= 0.0 {
+            return Err(ParamError::new(
+                "cf_rate4",
+                format!("must be > 0 (or +inf), got {}", self.rate4),
+            ));
+        }
+        let n = self.base.n;
+        if self.u_max.len() != n {
+            return Err(ParamError::new("u_max", format!("needs {n} entries")));
+        }
+        for (i, v) in self.u_max.iter().enumerate() {
+            if v.is_nan() || *v <= 0.0 {
+                return Err(ParamError::new(
+                    format!("u_max[{i}]"),
+                    format!("must be > 0 (or +inf), got {v}"),
+                ));
+            }
+        }
+        crate::per_joint("nom_I (1/G1)", &self.g1, n, positive)?;
+        crate::per_joint("nom_J (K_nom/G2)", &self.g2, n, positive)?;
+        Ok(())
+    }
+}
+
+/// Signals of the last `output` call (n-vectors).
+#[derive(Debug, Clone)]
+pub struct CfSignals {
+    /// Raw tracking errors z1..z4 (z1 = q - q_c, z2 = q' - x2c, z3 = K qf - x3c, z4 = K qf' - x4c).
+    pub z: [Vec<f64>; 4],
+    /// Compensated errors v_i = z_i - xi_i.
+    pub v: [Vec<f64>; 4],
+    /// Compensating signals xi1..xi4 at this point.
+    pub xi: [Vec<f64>; 4],
+    /// Raw virtual controls alpha1..alpha3 (inputs of the command filters).
+    pub alpha: [Vec<f64>; 3],
+    /// Command-filter outputs x2c, x3c, x4c and derivatives.
+    pub x_c: [Vec<f64>; 3],
+    pub dx_c: [Vec<f64>; 3],
+    /// Network outputs H1hat, H2hat.
+    pub h_hat: [Vec<f64>; 2],
+    /// Unlimited command u0 and the applied (limited) u.
+    pub u0: Vec<f64>,
+    pub u: Vec<f64>,
+}
+
+impl CfSignals {
+    fn new(n: usize) -> Self {
+        let z = || vec![0.0; n];
+        Self {
+            z: [z(), z(), z(), z()],
+            v: [z(), z(), z(), z()],
+            xi: [z(), z(), z(), z()],
+            alpha: [z(), z(), z()],
+            x_c: [z(), z(), z()],
+            dx_c: [z(), z(), z()],
+            h_hat: [z(), z()],
+            u0: z(),
+            u: z(),
+        }
+    }
+}
+
+const CF_STATE_TAG: f64 = 2_024_003.0;
+
+/// The command-filtered RNN-DSC.
+///
+/// With `c = 1/2 + 1/(2 gamma^2)` (eq. 39), per joint, `x1 = q`, `x2 = q'`,
+/// `x3 = K_nom qf`, `x4 = K_nom qf'`, the reference `q_c` (with `q_c'`) and
+/// `v_i = z_i - xi_i`:
+///
+/// ```text
+/// z1 = x1 - q_c      alpha1 = -c z1 + q_c'                 -> filter -> x2c, x2c'
+/// z2 = x2 - x2c      alpha2 = -c z2 - v1 - H1hat(chi1)     -> filter -> x3c, x3c'
+/// z3 = x3 - x3c      alpha3 = -c z3 - v2 + x3c'            -> filter -> x4c, x4c'
+/// z4 = x4 - x4c      u0     = -c z4 - v3 - H2hat(chi2),    u = sat_{u_max}(u0)
+///
+/// xi1' = -c xi1 + (x2c - alpha1) + xi2
+/// xi2' = G1 (-c xi2 + (x3c - alpha2) + xi3)
+/// xi3' = -c xi3 + (x4c - alpha3) + xi4
+/// xi4' = G2 (-c xi4 + (u - u0))
+///
+/// theta1' = Gamma1 (dH1/dtheta1)^T v2,   theta2' = Gamma2 (dH2/dtheta2)^T v4
+/// ```
+///
+/// Each filter is `x_c'' = omega^2 (alpha - x_c) - 2 zeta omega x_c'`. With
+/// exact `G1`, `G2` the compensated errors obey the paper's error system (36)
+/// with the filter errors removed: `v1' = -c v1 + v2`,
+/// `v2' = G1 (-c v2 - v1 + v3 + dH1/dtheta1 theta1~ + eps1)`,
+/// `v3' = -c v3 - v2 + v4`, `v4' = G2 (-c v4 - v3 + dH2/dtheta2 theta2~ + eps2)`,
+/// so the paper's Lyapunov function (42) in `v` and the gradient laws (37)-(38)
+/// on `v2`, `v4` carry over; the saturation error `u - u0` only drives xi.
+///
+/// Discretisation (one control update per `advance(h)`): the filters exactly
+/// (ZOH), each xi by its exact exponential with the other terms held, the
+/// weights by forward Euler, one recurrent iteration of each network.
+#[derive(Debug, Clone)]
+pub struct CfRnnDsc {
+    p: CfRnnDscParams,
+    c: f64,
+    f: [CommandFilter; 3],
+    xi: [Vec<f64>; 4],
+    net1: RecurrentNet,
+    net2: RecurrentNet,
+    rate1: Vec<f64>,
+    rate2: Vec<f64>,
+    initialized: bool,
+    t_in: f64,
+    inputs: Vec<f64>,
+    cache_valid: bool,
+    sig: CfSignals,
+    chi1: Vec<f64>,
+    chi2: Vec<f64>,
+    g1: Vec<f64>,
+    g2: Vec<f64>,
+    new_pos: Vec<f64>,
+    new_vel: Vec<f64>,
+}
+
+impl CfRnnDsc {
+    /// Validates `params` and builds the controller (weights drawn from the seed).
+    pub fn new(params: CfRnnDscParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        let b = &params.base;
+        let n = b.n;
+        let net1 = RecurrentNet::new(3 * n, b.hidden, n);
+        let net2 = RecurrentNet::new(5 * n, b.hidden, n);
+        let rates = |net: &RecurrentNet, g: f64| {
+            let mut r = vec![0.0; net.n_params()];
+            r[net.omega_range()].fill(g * b.gain_omega);
+            r[net.vartheta_range()].fill(g * b.gain_vartheta);
+            r[net.alpha_range()].fill(g * b.gain_alpha);
+            r
+        };
+        let rate1 = rates(&net1, b.gamma1);
+        let rate2 = rates(&net2, b.gamma2);
+        let (p1, p2) = (net1.n_params(), net2.n_params());
+        let z = || vec![0.0; n];
+        let mut c = Self {
+            c: HInfinityTerm::new(b.gamma).gain(),
+            f: [
+                CommandFilter::new(n, params.omega, params.zeta),
+                CommandFilter::new(n, params.omega, params.zeta),
+                if params.rate4.is_finite() {
+                    CommandFilter::new(n, params.omega, params.zeta).with_rate_limit(params.rate4)
+                } else {
+                    CommandFilter::new(n, params.omega, params.zeta)
+                },
+            ],
+            xi: [z(), z(), z(), z()],
+            net1,
+            net2,
+            rate1,
+            rate2,
+            initialized: false,
+            t_in: 0.0,
+            inputs: vec![0.0; 7 * n],
+            cache_valid: false,
+            sig: CfSignals::new(n),
+            chi1: vec![0.0; 3 * n],
+            chi2: vec![0.0; 5 * n],
+            g1: vec![0.0; p1],
+            g2: vec![0.0; p2],
+            new_pos: z(),
+            new_vel: z(),
+            p: params,
+        };
+        c.reset();
+        Ok(c)
+    }
+
+    /// The decay rate of the compensating signals in use (kappa, or c if NaN).
+    pub fn kappa(&self) -> f64 {
+        if self.p.kappa.is_nan() {
+            self.c
+        } else {
+            self.p.kappa
+        }
+    }
+
+    /// Parameters.
+    pub fn params(&self) -> &CfRnnDscParams {
+        &self.p
+    }
+
+    /// Signals of the last `output` call.
+    pub fn signals(&self) -> &CfSignals {
+        &self.sig
+    }
+
+    /// Network 1 (approximates H1).
+    pub fn net1(&self) -> &RecurrentNet {
+        &self.net1
+    }
+
+    /// Network 2 (approximates H2).
+    pub fn net2(&self) -> &RecurrentNet {
+        &self.net2
+    }
+
+    /// Back to the initial state: weights redrawn from the seed, filters and xi zero.
+    pub fn reset(&mut self) {
+        let mut rng = SplitMix64::new(self.p.base.seed);
+        self.net1.init_random(&mut rng, self.p.base.init);
+        self.net2.init_random(&mut rng, self.p.base.init);
+        self.project();
+        for f in &mut self.f {
+            let (a, b) = f.state_mut();
+            a.fill(0.0);
+            b.fill(0.0);
+        }
+        for x in &mut self.xi {
+            x.fill(0.0);
+        }
+        self.initialized = false;
+        self.t_in = 0.0;
+        self.inputs.fill(0.0);
+        self.cache_valid = false;
+    }
+
+    fn project(&mut self) {
+        let a = self.p.base.alpha_max;
+        let w = self.p.base.omega_max;
+        for net in [&mut self.net1, &mut self.net2] {
+            if a.is_finite() {
+                let r = net.alpha_range();
+                for x in &mut net.theta_mut()[r] {
+                    *x = x.clamp(-a, a);
+                }
+            }
+            if w.is_finite() {
+                let n2 = net.n_hidden();
+                for k in 0..net.n_out() {
+                    let row = &mut net.theta_mut()[k * n2..(k + 1) * n2];
+                    let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
+                    if norm > w {
+                        let f = w / norm;
+                        row.iter_mut().for_each(|x| *x *= f);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Computes the limited `u` at the current communication point (direct feedthrough).
+    /// The persistent state is not changed.
+    pub fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        let n = self.p.base.n;
+        assert_eq!(u.len(), n, "u must have one entry per joint");
+        check_inputs(inp, n)?;
+        self.t_in = inp.t;
+        for (k, x) in [inp.q, inp.dq, inp.qf, inp.dqf, inp.q_d, inp.dq_d, inp.ddq_d]
+            .iter()
+            .enumerate()
+        {
+            self.inputs[k * n..(k + 1) * n].copy_from_slice(x);
+        }
+        self.compute(inp);
+        u.copy_from_slice(&self.sig.u);
+        check_finite(&self.sig.u0, "u0", inp.t)?;
+        check_finite(u, "u", inp.t)
+    }
+
+    fn compute(&mut self, inp: &ControllerInputs) {
+        let n = self.p.base.n;
+        let c = self.c;
+        let kappa = self.kappa();
+        let init = !self.initialized;
+        let paper_init = self.p.base.filter_init == FilterInit::Paper;
+        let k = &self.p.base.k_nom;
+        let sig = &mut self.sig;
+        for m in 0..4 {
+            sig.xi[m].copy_from_slice(&self.xi[m]);
+        }
+        // Step 1.
+        for i in 0..n {
+            sig.z[0][i] = inp.q[i] - inp.q_d[i];
+            sig.v[0][i] = sig.z[0][i] - sig.xi[0][i];
+            sig.alpha[0][i] = -c * sig.v[0][i] - kappa * sig.xi[0][i] + inp.dq_d[i];
+        }
+        filter_output(
+            &mut self.f[0],
+            init,
+            paper_init,
+            &sig.alpha[0],
+            inp.dq,
+            &mut sig.x_c[0],
+            &mut sig.dx_c[0],
+        );
+        // Step 2.
+        for i in 0..n {
+            sig.z[1][i] = inp.dq[i] - sig.x_c[0][i];
+            sig.v[1][i] = sig.z[1][i] - sig.xi[1][i];
+            self.chi1[i] = inp.q[i];
+            self.chi1[n + i] = inp.dq[i];
+            self.chi1[2 * n + i] = inp.q_d[i];
+        }
+        self.net1.forward(&self.chi1, &mut sig.h_hat[0]);
+        for i in 0..n {
+            let cross = if self.p.cross_compensated {
+                sig.v[0][i]
+            } else {
+                sig.z[0][i]
+            };
+            sig.alpha[1][i] = -c * sig.v[1][i] - kappa * sig.xi[1][i] - cross - sig.h_hat[0][i];
+        }
+        let x3: Vec<f64> = (0..n).map(|i| k[i] * inp.qf[i]).collect();
+        filter_output(
+            &mut self.f[1],
+            init,
+            paper_init,
+            &sig.alpha[1],
+            &x3,
+            &mut sig.x_c[1],
+            &mut sig.dx_c[1],
+        );
+        // Step 3.
+        for i in 0..n {
+            sig.z[2][i] = x3[i] - sig.x_c[1][i];
+            sig.v[2][i] = sig.z[2][i] - sig.xi[2][i];
+            let cross = if self.p.cross_compensated {
+                sig.v[1][i]
+            } else {
+                sig.z[1][i]
+            };
+            sig.alpha[2][i] = -c * sig.v[2][i] - kappa * sig.xi[2][i] - cross + sig.dx_c[1][i];
+        }
+        let x4: Vec<f64> = (0..n).map(|i| k[i] * inp.dqf[i]).collect();
+        filter_output(
+            &mut self.f[2],
+            init,
+            paper_init,
+            &sig.alpha[2],
+            &x4,
+            &mut sig.x_c[2],
+            &mut sig.dx_c[2],
+        );
+        // Step 4.
+        for i in 0..n {
+            sig.z[3][i] = x4[i] - sig.x_c[2][i];
+            sig.v[3][i] = sig.z[3][i] - sig.xi[3][i];
+            self.chi2[i] = inp.q[i];
+            self.chi2[n + i] = inp.dq[i];
+            self.chi2[2 * n + i] = inp.qf[i];
+            self.chi2[3 * n + i] = inp.dqf[i];
+            self.chi2[4 * n + i] = inp.q_d[i];
+        }
+        self.net2.forward(&self.chi2, &mut sig.h_hat[1]);
+        for i in 0..n {
+            let cross = if self.p.cross_compensated {
+                sig.v[2][i]
+            } else {
+                sig.z[2][i]
+            };
+            sig.u0[i] = -c * sig.v[3][i] - kappa * sig.xi[3][i] - cross - sig.h_hat[1][i];
+            let lim = self.p.u_max[i];
+            sig.u[i] = sig.u0[i].clamp(-lim, lim);
+        }
+        self.cache_valid = true;
+    }
+
+    /// Integrates the internal state over `h` from the values of the last `output`
+    /// (recomputed from the held inputs if needed). On a non-finite result nothing changes.
+    pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        let t = self.t_in;
+        if !(h.is_finite() && h >= 0.0) {
+            return Err(NonFinite {
+                quantity: "h",
+                index: 0,
+                t,
+            });
+        }
+        if h == 0.0 {
+            return Ok(());
+        }
+        if !self.cache_valid {
+            self.recompute_from_held_inputs();
+        }
+        check_finite(&self.sig.u0, "u0", t)?;
+        let n = self.p.base.n;
+        let kappa = self.kappa();
+        // Compensating signals (exact exponential of each, the coupling held).
+        let mut new_xi = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        for i in 0..n {
+            let s = &self.sig;
+            let rate = [1.0, self.p.g1[i], 1.0, self.p.g2[i]];
+            let mut drive = [
+                s.x_c[0][i] - s.alpha[0][i] + s.xi[1][i],
+                s.x_c[1][i] - s.alpha[1][i] + s.xi[2][i],
+                s.x_c[2][i] - s.alpha[2][i] + s.xi[3][i],
+                s.u[i] - s.u0[i],
+            ];
+            if !self.p.cross_compensated {
+                for m in 1..4 {
+                    drive[m] -= s.xi[m - 1][i];
+                }
+            }
+            for m in 0..4 {
+                let e = (-rate[m] * kappa * h).exp();
+                new_xi[m][i] = s.xi[m][i] * e + drive[m] / kappa * (1.0 - e);
+            }
+        }
+        for (m, x) in new_xi.iter().enumerate() {
+            check_finite(x, ["xi1", "xi2", "xi3", "xi4"][m], t)?;
+        }
+        // Command filters.
+        let mut new_f = [
+            (vec![0.0; n], vec![0.0; n]),
+            (vec![0.0; n], vec![0.0; n]),
+            (vec![0.0; n], vec![0.0; n]),
+        ];
+        for m in 0..3 {
+            // start from the (initialised) values used at this point
+            let (pos, vel) = self.f[m].state_mut();
+            pos.copy_from_slice(&self.sig.x_c[m]);
+            vel.copy_from_slice(&self.sig.dx_c[m]);
+            self.f[m].step_from(&self.sig.alpha[m], h, &mut self.new_pos, &mut self.new_vel);
+            check_finite(&self.new_pos, ["x2c", "x3c", "x4c"][m], t)?;
+            check_finite(&self.new_vel, ["dx2c", "dx3c", "dx4c"][m], t)?;
+            new_f[m].0.copy_from_slice(&self.new_pos);
+            new_f[m].1.copy_from_slice(&self.new_vel);
+        }
+        // Adaptive laws (37)-(38) on the compensated (or raw) errors, forward Euler.
+        let (e2, e4) = if self.p.adapt_compensated {
+            (&self.sig.v[1], &self.sig.v[3])
+        } else {
+            (&self.sig.z[1], &self.sig.z[3])
+        };
+        self.net1.jacobian_transpose_mul(e2, &mut self.g1);
+        self.net2.jacobian_transpose_mul(e4, &mut self.g2);
+        for (g, (th, r)) in self
+            .g1
+            .iter_mut()
+            .zip(self.net1.theta().iter().zip(&self.rate1))
+        {
+            *g = th + h * r * *g;
+        }
+        for (g, (th, r)) in self
+            .g2
+            .iter_mut()
+            .zip(self.net2.theta().iter().zip(&self.rate2))
+        {
+            *g = th + h * r * *g;
+        }
+        check_finite(&self.g1, "theta1", t)?;
+        check_finite(&self.g2, "theta2", t)?;
+        check_finite(self.net1.hidden_output(), "hidden1", t)?;
+        check_finite(self.net2.hidden_output(), "hidden2", t)?;
+        // Commit.
+        for m in 0..3 {
+            let (pos, vel) = self.f[m].state_mut();
+            pos.copy_from_slice(&new_f[m].0);
+            vel.copy_from_slice(&new_f[m].1);
+        }
+        self.xi = new_xi;
+        self.net1.theta_mut().copy_from_slice(&self.g1);
+        self.net2.theta_mut().copy_from_slice(&self.g2);
+        self.net1.commit();
+        self.net2.commit();
+        self.project();
+        self.initialized = true;
+        self.cache_valid = false;
+        Ok(())
+    }
+
+    fn recompute_from_held_inputs(&mut self) {
+        let n = self.p.base.n;
+        let buf = std::mem::take(&mut self.inputs);
+        {
+            let sl = |k: usize| &buf[k * n..(k + 1) * n];
+            let inp = ControllerInputs {
+                t: self.t_in,
+                q: sl(0),
+                dq: sl(1),
+                qf: sl(2),
+                dqf: sl(3),
+                q_d: sl(4),
+                dq_d: sl(5),
+                ddq_d: sl(6),
+            };
+            self.compute(&inp);
+        }
+        self.inputs = buf;
+    }
+
+    fn state_len(&self) -> usize {
+        let n = self.p.base.n;
+        5 + 7 * n
+            + 6 * n
+            + 4 * n
+            + self.net1.n_params()
+            + self.net2.n_params()
+            + 2 * self.p.base.hidden
+    }
+
+    /// Serialises the complete internal state.
+    pub fn write_state(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.reserve(self.state_len());
+        out.push(CF_STATE_TAG);
+        out.push(self.p.base.n as f64);
+        out.push(self.p.base.hidden as f64);
+        out.push(if self.initialized { 1.0 } else { 0.0 });
+        out.push(self.t_in);
+        out.extend_from_slice(&self.inputs);
+        for f in &self.f {
+            out.extend_from_slice(f.value());
+            out.extend_from_slice(f.derivative());
+        }
+        for x in &self.xi {
+            out.extend_from_slice(x);
+        }
+        out.extend_from_slice(self.net1.theta());
+        out.extend_from_slice(self.net1.hidden_state());
+        out.extend_from_slice(self.net2.theta());
+        out.extend_from_slice(self.net2.hidden_state());
+    }
+
+    /// Restores a state written by [`CfRnnDsc::write_state`] for the same dimensions.
+    pub fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
+        let n = self.p.base.n;
+        if s.len() != self.state_len()
+            || s[0] != CF_STATE_TAG
+            || s[1] != n as f64
+            || s[2] != self.p.base.hidden as f64
+        {
+            return Err(format!(
+                "not a command-filtered RnnDsc state for n = {n}, hidden = {} (expected {} values, got {})",
+                self.p.base.hidden,
+                self.state_len(),
+                s.len()
+            ));
+        }
+        let mut pos = 3;
+        let mut take = |len: usize| {
+            let r = &s[pos..pos + len];
+            pos += len;
+            r
+        };
+        self.initialized = take(1)[0] != 0.0;
+        self.t_in = take(1)[0];
+        self.inputs.copy_from_slice(take(7 * n));
+        for f in &mut self.f {
+            let (a, b) = f.state_mut();
+            a.copy_from_slice(take(n));
+            b.copy_from_slice(take(n));
+        }
+        for x in &mut self.xi {
+            x.copy_from_slice(take(n));
+        }
+        let (p1, p2, n2) = (
+            self.net1.n_params(),
+            self.net2.n_params(),
+            self.p.base.hidden,
+        );
+        self.net1.theta_mut().copy_from_slice(take(p1));
+        self.net1.hidden_state_mut().copy_from_slice(take(n2));
+        self.net2.theta_mut().copy_from_slice(take(p2));
+        self.net2.hidden_state_mut().copy_from_slice(take(n2));
+        self.cache_valid = false;
+        Ok(())
+    }
+}
+
+/// Filter output at this point: the stored state, or at the first sample the
+/// paper-style start `x_c = alpha, x_c' = 0` (or the measured state).
+fn filter_output(
+    f: &mut CommandFilter,
+    init: bool,
+    paper_init: bool,
+    alpha: &[f64],
+    measured: &[f64],
+    x: &mut [f64],
+    dx: &mut [f64],
+) {
+    for i in 0..x.len() {
+        if init {
+            x[i] = if paper_init { alpha[i] } else { measured[i] };
+            dx[i] = 0.0;
+        } else {
+            x[i] = f.value()[i];
+            dx[i] = f.derivative()[i];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rnn::InitScales;
+
+    fn inputs(t: f64, v: &[f64; 7]) -> ControllerInputs<'_> {
+        ControllerInputs {
+            t,
+            q: std::slice::from_ref(&v[0]),
+            dq: std::slice::from_ref(&v[1]),
+            qf: std::slice::from_ref(&v[2]),
+            dqf: std::slice::from_ref(&v[3]),
+            q_d: std::slice::from_ref(&v[4]),
+            dq_d: std::slice::from_ref(&v[5]),
+            ddq_d: std::slice::from_ref(&v[6]),
+        }
+    }
+
+    fn no_network(u_max: f64) -> CfRnnDscParams {
+        let mut p = CfRnnDscParams::single_link(u_max);
+        p.base.gamma = 1.0; // c = 1
+        p.base.init = InitScales::uniform(0.0);
+        p.base.gamma1 = 0.0;
+        p.base.gamma2 = 0.0;
+        p
+    }
+
+    #[test]
+    fn first_output_is_the_chain_by_hand() {
+        let mut c = CfRnnDsc::new(no_network(f64::INFINITY)).unwrap();
+        let v = [0.1, 0.2, 0.01, 0.03, 0.0, 2.0, 0.0];
+        let mut u = [0.0];
+        c.output(&inputs(0.0, &v), &mut u).unwrap();
+        // xi = 0, so v_i = z_i; filters start at alpha with zero derivative.
+        let z1 = 0.1;
+        let a1 = -z1 + 2.0;
+        let z2 = 0.2 - a1;
+        let a2 = -z2 - z1;
+        let z3 = 100.0 * 0.01 - a2;
+        let a3 = -z3 - z2;
+        let z4 = 100.0 * 0.03 - a3;
+        let want = -z4 - z3;
+        assert!((u[0] - want).abs() < 1e-12, "{} vs {want}", u[0]);
+    }
+
+    #[test]
+    fn the_limit_is_the_last_filter_and_drives_xi4() {
+        let mut c = CfRnnDsc::new(no_network(0.05)).unwrap();
+        let v = [0.1, 0.2, 0.01, 0.03, 0.0, 2.0, 0.0];
+        let mut u = [0.0];
+        c.output(&inputs(0.0, &v), &mut u).unwrap();
+        let u0 = c.signals().u0[0];
+        assert!((u0 + 0.1).abs() < 1e-12, "{u0}");
+        assert_eq!(u[0], -0.05);
+        c.advance(1e-4).unwrap();
+        c.output(&inputs(1e-4, &v), &mut u).unwrap();
+        // xi4' = G2 (-c xi4 + (u - u0)), c = 1, G2 = 100: exact exponential over h
+        let e = (-100.0f64 * 1e-4).exp();
+        let want = (-0.05 - u0) * (1.0 - e);
+        assert!((c.signals().xi[3][0] - want).abs() < 1e-12);
+    }
+
+    #[test]
+    fn without_saturation_xi_stays_zero_when_filters_are_exact() {
+        // At a fixed point where alpha is constant and the filter has reached it, xi remains 0.
+        let mut c = CfRnnDsc::new(no_network(f64::INFINITY)).unwrap();
+        let v = [0.0; 7];
+        let mut u = [0.0];
+        for k in 0..100 {
+            c.output(&inputs(k as f64 * 1e-4, &v), &mut u).unwrap();
+            c.advance(1e-4).unwrap();
+        }
+        for m in 0..4 {
+            assert_eq!(c.signals().xi[m][0], 0.0);
+        }
+        assert_eq!(u[0], 0.0);
+    }
+
+    #[test]
+    fn save_restore_replays_bit_for_bit() {
+        let mut c = CfRnnDsc::new(CfRnnDscParams::single_link(50.0)).unwrap();
+        let mut x = [0.0f64; 4];
+        let step = |c: &mut CfRnnDsc, x: &mut [f64; 4], k: usize| -> f64 {
+            let t = k as f64 * 1e-4;
+            let v = [
+                x[0],
+                x[1],
+                x[2],
+                x[3],
+                (2.0 * t).sin(),
+                2.0 * (2.0 * t).cos(),
+                0.0,
+            ];
+            let mut u = [0.0];
+            c.output(&inputs(t, &v), &mut u).unwrap();
+            c.advance(1e-4).unwrap();
+            let ddq = (100.0 * (x[2] - x[0]) - 0.98 * x[0].sin() - x[1]) / 0.1;
+            let ddqf = (u[0] - x[3] - 100.0 * (x[2] - x[0])) / 1.0;
+            x[1] += 1e-4 * ddq;
+            x[3] += 1e-4 * ddqf;
+            x[0] += 1e-4 * x[1];
+            x[2] += 1e-4 * x[3];
+            u[0]
+        };
+        for k in 0..2000 {
+            let u = step(&mut c, &mut x, k);
+            assert!(u.abs() <= 50.0);
+        }
+        let mut saved = Vec::new();
+        c.write_state(&mut saved);
+        let x0 = x;
+        let a: Vec<f64> = (2000..3000).map(|k| step(&mut c, &mut x, k)).collect();
+        let mut d = CfRnnDsc::new(CfRnnDscParams {
+            base: RnnDscParams {
+                seed: 7,
+                ..CfRnnDscParams::single_link(50.0).base
+            },
+            ..CfRnnDscParams::single_link(50.0)
+        })
+        .unwrap();
+        d.read_state(&saved).unwrap();
+        let mut x = x0;
+        let b: Vec<f64> = (2000..3000).map(|k| step(&mut d, &mut x, k)).collect();
+        assert_eq!(a, b);
+        assert!(d.read_state(&saved[1..]).is_err());
+    }
+
+    #[test]
+    fn validation_names_the_variable() {
+        let mut p = CfRnnDscParams::single_link(50.0);
+        p.omega = 0.0;
+        assert_eq!(CfRnnDsc::new(p).unwrap_err().variable, "cf_omega");
+        let mut p = CfRnnDscParams::single_link(50.0);
+        p.u_max = vec![-1.0];
+        assert_eq!(CfRnnDsc::new(p).unwrap_err().variable, "u_max[0]");
+    }
+}

@@ -1,0 +1,759 @@
+//! A start the actuator can follow: the built-in reference begins where the
+//! robot is and joins the requested sine within a set time.
+//!
+//! For each joint, at the first sample `t0` (measured state `x0`), the
+//! planner takes the nominal single-joint model, linearised at `q0`
+//! (state `x = [q, q', qf, qf']`):
+//!
+//! ```text
+//! I q''  = K (qf - q) - Mgl (sin q0 + cos q0 (q - q0)) - Fv q'
+//! J qf'' = u - B qf' - K (qf - q)
+//! ```
+//!
+//! and chooses the input, piecewise constant over `piece` seconds on
+//! `[t0, t0 + time)` with `|u| <= margin * u_max`, that minimises
+//!
+//! ```text
+//! sum_k (q(t_k) - q_d(t_k))^2  +  W sum_m ((x_m(T) - x_d,m(T)) / sigma_m)^2  +  eps |u / (margin u_max)|^2
+//! ```
+//!
+//! with the samples `t_k` five per piece, `x_d(T)` the state on the requested
+//! trajectory at `T = t0 + time` (q_d, q_d' and the motor angle and velocity
+//! the nominal model needs there), `sigma = (1, 1, 1, 1)`, `W` = 1e3 x the
+//! number of samples and `eps` = 1e-9 x the mean diagonal of the quadratic
+//! term (uniqueness only: the cost rises by less than 1e-3 relative). The
+//! bounded least-squares problem is solved by a primal-dual interior-point
+//! method (dense, a few hundred variables).
+//!
+//! The shaped reference `q_cmd` is the nominal model's response to that
+//! input, evaluated exactly (matrix exponential) at any `t < T`; for `t >= T`
+//! it is the requested `q_d` plus the small terminal residual
+//! `r0 + r1 (t - T)` faded out by a quintic over `time / 5`, so `q_cmd` is
+//! continuously differentiable and equal to `q_d` from `T + time / 5` on.
+
+use crate::SineReference;
+
+/// Nominal single-joint flexible model used to plan the start.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NominalJoint {
+    /// Link inertia about the joint (kg m^2).
+    pub inertia: f64,
+    /// Motor inertia (kg m^2).
+    pub j: f64,
+    /// Joint stiffness (N m/rad).
+    pub k: f64,
+    /// Gravity coefficient Mgl (N m).
+    pub mgl: f64,
+    /// Link-side viscous friction (N m s/rad).
+    pub fv: f64,
+    /// Motor-side viscous damping (N m s/rad).
+    pub b: f64,
+}
+
+impl NominalJoint {
+    /// The paper's single link (section 5): I = 0.1 about the joint, J = 1, K = 100,
+    /// Mgl = 0.98, B1 = B2 = 1.
+    pub fn paper() -> Self {
+        Self {
+            inertia: 0.1,
+            j: 1.0,
+            k: 100.0,
+            mgl: 0.98,
+            fv: 1.0,
+            b: 1.0,
+        }
+    }
+
+    fn validate(&self, i: usize) -> Result<(), crate::ParamError> {
+        crate::positive(&format!("nom_I[{i}]"), self.inertia)?;
+        crate::positive(&format!("nom_J[{i}]"), self.j)?;
+        crate::positive(&format!("nom_K[{i}]"), self.k)?;
+        crate::non_negative(&format!("nom_Mgl[{i}]"), self.mgl)?;
+        crate::non_negative(&format!("nom_Fv[{i}]"), self.fv)?;
+        crate::non_negative(&format!("nom_B[{i}]"), self.b)?;
+        Ok(())
+    }
+}
+
+/// Settings of the start shaping.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StartParams {
+    /// Time after the first sample by which the shaped reference has joined q_d (s).
+    pub time: f64,
+    /// Fraction of u_max the plan may use on the nominal model (0 < margin <= 1).
+    pub margin: f64,
+    /// Length of the plan's constant-input pieces (s).
+    pub piece: f64,
+    /// Weight rho of the torque rate in the plan's cost, `int e^2 dt + rho int u'^2 dt`
+    /// (rad^2 s^2 / (N m)^2); 0 = the bounded least-squares optimum (bang-bang).
+    pub smoothing: f64,
+}
+
+impl Default for StartParams {
+    fn default() -> Self {
+        Self {
+            time: 0.5,
+            margin: 0.9,
+            piece: 5e-3,
+            smoothing: 0.0,
+        }
+    }
+}
+
+impl StartParams {
+    /// Checks the settings; the error names the FMU variable.
+    pub fn validate(&self) -> Result<(), crate::ParamError> {
+        crate::positive("start_time", self.time)?;
+        crate::positive("start_piece", self.piece)?;
+        crate::non_negative("start_smoothing", self.smoothing)?;
+        if !(self.margin > 0.0 && self.margin <= 1.0) {
+            return Err(crate::ParamError::new(
+                "start_margin",
+                format!("must be in (0, 1], got {}", self.margin),
+            ));
+        }
+        let pieces = (self.time / self.piece).round();
+        if !(1.0..=2000.0).contains(&pieces)
+            || (pieces * self.piece - self.time).abs() > 1e-9 * self.time
+        {
+            return Err(crate::ParamError::new(
+                "start_piece",
+                format!(
+                    "start_time / start_piece must be a whole number in 1..=2000, got {}",
+                    self.time / self.piece
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    fn pieces(&self) -> usize {
+        (self.time / self.piece).round() as usize
+    }
+}
+
+type M6 = [[f64; 6]; 6];
+
+fn matmul(a: &M6, b: &M6) -> M6 {
+    let mut c = [[0.0; 6]; 6];
+    for i in 0..6 {
+        for k in 0..6 {
+            let aik = a[i][k];
+            if aik != 0.0 {
+                for j in 0..6 {
+                    c[i][j] += aik * b[k][j];
+                }
+            }
+        }
+    }
+    c
+}
+
+fn matvec(a: &M6, z: &[f64; 6]) -> [f64; 6] {
+    let mut r = [0.0; 6];
+    for i in 0..6 {
+        r[i] = (0..6).map(|j| a[i][j] * z[j]).sum();
+    }
+    r
+}
+
+/// `exp(m s)` by scaling and squaring with a degree-16 Taylor polynomial.
+fn expm(m: &M6, s: f64) -> M6 {
+    let norm = m
+        .iter()
+        .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0, f64::max)
+        * s.abs();
+    let squarings = if norm > 0.25 {
+        (norm / 0.25).log2().ceil() as i32
+    } else {
+        0
+    };
+    let scale = s / 2f64.powi(squarings);
+    let mut a = *m;
+    for r in a.iter_mut() {
+        for x in r.iter_mut() {
+            *x *= scale;
+        }
+    }
+    let mut result = [[0.0; 6]; 6];
+    let mut term = [[0.0; 6]; 6];
+    for i in 0..6 {
+        result[i][i] = 1.0;
+        term[i][i] = 1.0;
+    }
+    for k in 1..=16 {
+        term = matmul(&term, &a);
+        let f = 1.0 / k as f64;
+        for r in term.iter_mut() {
+            for x in r.iter_mut() {
+                *x *= f;
+            }
+        }
+        for i in 0..6 {
+            for j in 0..6 {
+                result[i][j] += term[i][j];
+            }
+        }
+    }
+    for _ in 0..squarings {
+        result = matmul(&result, &result);
+    }
+    result
+}
+
+/// Derivatives 0..=4 of `offset + a sin(w t + phase)`.
+fn sine_derivatives(r: &SineReference, t: f64) -> [f64; 5] {
+    let (s, c) = (r.omega * t + r.phase).sin_cos();
+    let (a, w) = (r.amplitude, r.omega);
+    [
+        r.offset + a * s,
+        a * w * c,
+        -a * w * w * s,
+        -a * w * w * w * c,
+        a * w * w * w * w * s,
+    ]
+}
+
+/// Solves `min 1/2 u^T H u - f^T u` over `|u_i| <= 1` (H symmetric positive definite,
+/// row-major n x n) by a primal-dual interior-point method (Mehrotra predictor-corrector).
+pub(crate) fn box_qp(h: &[f64], f: &[f64], n: usize) -> Vec<f64> {
+    let mut u = vec![0.0; n];
+    let mut zl = vec![1.0; n];
+    let mut zu = vec![1.0; n];
+    let mut chol = vec![0.0; n * n];
+    let mut rhs = vec![0.0; n];
+    let (mut du, mut dzl, mut dzu) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let scale = (0..n).map(|i| h[i * n + i]).fold(0.0, f64::max).max(1e-300);
+    for _iter in 0..200 {
+        // residuals
+        let sl: Vec<f64> = u.iter().map(|x| x + 1.0).collect();
+        let su: Vec<f64> = u.iter().map(|x| 1.0 - x).collect();
+        let mut rd = vec![0.0; n];
+        for i in 0..n {
+            let hu: f64 = (0..n).map(|j| h[i * n + j] * u[j]).sum();
+            rd[i] = hu - f[i] - zl[i] + zu[i];
+        }
+        let mu = (0..n).map(|i| zl[i] * sl[i] + zu[i] * su[i]).sum::<f64>() / (2 * n) as f64;
+        let rd_norm = rd.iter().map(|x| x.abs()).fold(0.0, f64::max);
+        if mu < 1e-14 * scale && rd_norm < 1e-11 * scale {
+            break;
+        }
+        // factor H + D
+        for i in 0..n {
+            for j in 0..n {
+                chol[i * n + j] = h[i * n + j];
+            }
+            chol[i * n + i] += zl[i] / sl[i] + zu[i] / su[i];
+        }
+        cholesky(&mut chol, n);
+        let solve = |sig_mu: f64,
+                     corr: Option<(&[f64], &[f64], &[f64])>,
+                     rhs: &mut [f64],
+                     du: &mut [f64],
+                     dzl: &mut [f64],
+                     dzu: &mut [f64]| {
+            // complementarity targets: zl sl + dzl sl + zl dsl (+ dsl dzl) = sig_mu
+            for i in 0..n {
+                let (cl, cu) = match corr {
+                    Some((d, dl, dv)) => (-d[i] * dl[i], d[i] * dv[i]),
+                    None => (0.0, 0.0),
+                };
+                let tl = sig_mu - zl[i] * sl[i] + cl;
+                let tu = sig_mu - zu[i] * su[i] + cu;
+                rhs[i] = -rd[i] + tl / sl[i] - tu / su[i];
+            }
+            chol_solve(&chol, n, rhs, du);
+            for i in 0..n {
+                let (cl, cu) = match corr {
+                    Some((d, dl, dv)) => (-d[i] * dl[i], d[i] * dv[i]),
+                    None => (0.0, 0.0),
+                };
+                dzl[i] = (sig_mu - zl[i] * sl[i] + cl - zl[i] * du[i]) / sl[i];
+                dzu[i] = (sig_mu - zu[i] * su[i] + cu + zu[i] * du[i]) / su[i];
+            }
+        };
+        // predictor (affine)
+        solve(0.0, None, &mut rhs, &mut du, &mut dzl, &mut dzu);
+        let (ap, ad) = step_lengths(&u, &zl, &zu, &du, &dzl, &dzu, 1.0);
+        let mut mu_aff = 0.0;
+        for i in 0..n {
+            mu_aff += (zl[i] + ad * dzl[i]) * (sl[i] + ap * du[i])
+                + (zu[i] + ad * dzu[i]) * (su[i] - ap * du[i]);
+        }
+        mu_aff /= (2 * n) as f64;
+        let sigma = (mu_aff / mu).powi(3).clamp(0.0, 1.0);
+        let (pdu, pdzl, pdzu) = (du.clone(), dzl.clone(), dzu.clone());
+        solve(
+            sigma * mu,
+            Some((&pdu, &pdzl, &pdzu)),
+            &mut rhs,
+            &mut du,
+            &mut dzl,
+            &mut dzu,
+        );
+        let (ap, ad) = step_lengths(&u, &zl, &zu, &du, &dzl, &dzu, 0.995);
+        for i in 0..n {
+            u[i] = (u[i] + ap * du[i]).clamp(-1.0 + 1e-15, 1.0 - 1e-15);
+            zl[i] = (zl[i] + ad * dzl[i]).max(1e-300);
+            zu[i] = (zu[i] + ad * dzu[i]).max(1e-300);
+        }
+    }
+    u
+}
+
+fn step_lengths(
+    u: &[f64],
+    zl: &[f64],
+    zu: &[f64],
+    du: &[f64],
+    dzl: &[f64],
+    dzu: &[f64],
+    frac: f64,
+) -> (f64, f64) {
+    let (mut ap, mut ad) = (1.0f64, 1.0f64);
+    for i in 0..u.len() {
+        // sl = u + 1 >= 0, su = 1 - u >= 0
+        if du[i] < 0.0 {
+            ap = ap.min(-frac * (u[i] + 1.0) / du[i]);
+        }
+        if du[i] > 0.0 {
+            ap = ap.min(frac * (1.0 - u[i]) / du[i]);
+        }
+        if dzl[i] < 0.0 {
+            ad = ad.min(-frac * zl[i] / dzl[i]);
+        }
+        if dzu[i] < 0.0 {
+            ad = ad.min(-frac * zu[i] / dzu[i]);
+        }
+    }
+    (ap, ad)
+}
+
+/// In-place lower Cholesky factor of a symmetric positive definite n x n matrix.
+fn cholesky(a: &mut [f64], n: usize) {
+    for j in 0..n {
+        let mut d = a[j * n + j];
+        for k in 0..j {
+            d -= a[j * n + k] * a[j * n + k];
+        }
+        let d = d.max(1e-300).sqrt();
+        a[j * n + j] = d;
+        for i in j + 1..n {
+            let mut s = a[i * n + j];
+            for k in 0..j {
+                s -= a[i * n + k] * a[j * n + k];
+            }
+            a[i * n + j] = s / d;
+        }
+    }
+}
+
+fn chol_solve(l: &[f64], n: usize, b: &[f64], x: &mut [f64]) {
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i * n + k] * x[k];
+        }
+        x[i] = s / l[i * n + i];
+    }
+    for i in (0..n).rev() {
+        let mut s = x[i];
+        for k in i + 1..n {
+            s -= l[k * n + i] * x[k];
+        }
+        x[i] = s / l[i * n + i];
+    }
+}
+
+/// The plan of one joint.
+#[derive(Debug, Clone)]
+struct JointPlan {
+    /// Augmented dynamics of z = [q, q', qf, qf', 1, u].
+    m: M6,
+    reference: SineReference,
+    /// Piece inputs (N m).
+    u: Vec<f64>,
+    /// z at the start of each piece (u entry = that piece's input).
+    z: Vec<[f64; 6]>,
+    /// Terminal residual of q and q' against q_d at T.
+    r0: f64,
+    r1: f64,
+}
+
+/// Shaped start references for all joints (see the module documentation).
+#[derive(Debug, Clone)]
+pub struct StartPlan {
+    params: StartParams,
+    t0: f64,
+    joints: Vec<JointPlan>,
+}
+
+impl StartPlan {
+    /// Plans the start of every joint from the measured state at `t0`.
+    ///
+    /// `u_max[i]` must be finite (the limit the plan keeps `margin` below).
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        nominal: &[NominalJoint],
+        refs: &[SineReference],
+        u_max: &[f64],
+        params: StartParams,
+        t0: f64,
+        q: &[f64],
+        dq: &[f64],
+        qf: &[f64],
+        dqf: &[f64],
+    ) -> Result<Self, crate::ParamError> {
+        params.validate()?;
+        let n = nominal.len();
+        assert!(refs.len() == n && u_max.len() == n && q.len() == n);
+        let mut joints = Vec::with_capacity(n);
+        for i in 0..n {
+            nominal[i].validate(i)?;
+            if !(u_max[i].is_finite() && u_max[i] > 0.0) {
+                return Err(crate::ParamError::new(
+                    format!("u_max[{i}]"),
+                    "start shaping needs a finite limit",
+                ));
+            }
+            joints.push(plan_joint(
+                &nominal[i],
+                &refs[i],
+                params.margin * u_max[i],
+                &params,
+                t0,
+                [q[i], dq[i], qf[i], dqf[i]],
+            ));
+        }
+        Ok(Self { params, t0, joints })
+    }
+
+    /// Settings.
+    pub fn params(&self) -> &StartParams {
+        &self.params
+    }
+
+    /// Time of the first sample the plan starts from.
+    pub fn t0(&self) -> f64 {
+        self.t0
+    }
+
+    /// The planned nominal input of joint `i` at `t` (0 after the plan).
+    pub fn input(&self, i: usize, t: f64) -> f64 {
+        let tau = t - self.t0;
+        if tau < 0.0 || tau >= self.params.time {
+            return 0.0;
+        }
+        let k = ((tau / self.params.piece) as usize).min(self.joints[i].u.len() - 1);
+        self.joints[i].u[k]
+    }
+
+    /// Shaped reference `q_cmd`, `q_cmd'`, `q_cmd''` of every joint at `t`.
+    pub fn eval(&self, t: f64, q: &mut [f64], dq: &mut [f64], ddq: &mut [f64]) {
+        let p = &self.params;
+        let tau = (t - self.t0).max(0.0);
+        for (i, jp) in self.joints.iter().enumerate() {
+            if tau < p.time {
+                let k = ((tau / p.piece) as usize).min(jp.u.len() - 1);
+                let s = tau - k as f64 * p.piece;
+                let z = matvec(&expm(&jp.m, s), &jp.z[k]);
+                let dz = matvec(&jp.m, &z);
+                q[i] = z[0];
+                dq[i] = z[1];
+                ddq[i] = dz[1];
+            } else {
+                let d = sine_derivatives(&jp.reference, t);
+                let tb = p.time / 5.0;
+                let x = (tau - p.time) / tb;
+                let (w, dw, ddw) = if x >= 1.0 {
+                    (0.0, 0.0, 0.0)
+                } else {
+                    // w = 1 - (10 x^3 - 15 x^4 + 6 x^5)
+                    (
+                        1.0 - x * x * x * (10.0 - 15.0 * x + 6.0 * x * x),
+                        -30.0 * x * x * (1.0 - x) * (1.0 - x) / tb,
+                        -60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (tb * tb),
+                    )
+                };
+                let s = tau - p.time;
+                let r = jp.r0 + jp.r1 * s;
+                q[i] = d[0] + w * r;
+                dq[i] = d[1] + dw * r + w * jp.r1;
+                ddq[i] = d[2] + ddw * r + 2.0 * dw * jp.r1;
+            }
+        }
+    }
+
+    /// Time from which `q_cmd = q_d` exactly.
+    pub fn joined_at(&self) -> f64 {
+        self.t0 + 1.2 * self.params.time
+    }
+
+    /// Largest planned |u| of joint `i`.
+    pub fn peak_input(&self, i: usize) -> f64 {
+        self.joints[i].u.iter().fold(0.0, |a, b| a.max(b.abs()))
+    }
+}
+
+fn plan_joint(
+    nom: &NominalJoint,
+    reference: &SineReference,
+    limit: f64,
+    p: &StartParams,
+    t0: f64,
+    x0: [f64; 4],
+) -> JointPlan {
+    let (i, j, k) = (nom.inertia, nom.j, nom.k);
+    let (sq0, cq0) = x0[0].sin_cos();
+    let mut m = [[0.0; 6]; 6];
+    m[0][1] = 1.0;
+    m[1][0] = -(k + nom.mgl * cq0) / i;
+    m[1][1] = -nom.fv / i;
+    m[1][2] = k / i;
+    m[1][4] = -nom.mgl * (sq0 - x0[0] * cq0) / i;
+    m[2][3] = 1.0;
+    m[3][0] = k / j;
+    m[3][2] = -k / j;
+    m[3][3] = -nom.b / j;
+    m[3][5] = 1.0 / j;
+
+    let pieces = p.pieces();
+    const SUB: usize = 5;
+    let rows = pieces * SUB;
+    let hs = p.piece / SUB as f64;
+    let phi_s = expm(&m, hs);
+    // Free response (input 0) and unit-piece response at the samples.
+    let mut free = vec![[0.0; 6]; rows + 1];
+    let mut z = [x0[0], x0[1], x0[2], x0[3], 1.0, 0.0];
+    for row in free.iter_mut() {
+        *row = z;
+        z = matvec(&phi_s, &z);
+    }
+    let mut unit = vec![[0.0; 6]; rows + 1];
+    let mut z = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    for (r, row) in unit.iter_mut().enumerate() {
+        if r == SUB {
+            z[5] = 0.0;
+        }
+        *row = z;
+        z = matvec(&phi_s, &z);
+    }
+    // Least squares in the scaled input w = u / limit.
+    let qd: Vec<f64> = (0..rows)
+        .map(|r| sine_derivatives(reference, t0 + r as f64 * hs)[0])
+        .collect();
+    let t_end = t0 + p.time;
+    let d = sine_derivatives(reference, t_end);
+    // State on the requested trajectory at T, by the nominal model's inverse dynamics.
+    let grav = |q: f64| nom.mgl * (sq0 + cq0 * (q - x0[0]));
+    let qf_d = d[0] + (i * d[2] + nom.fv * d[1] + grav(d[0])) / k;
+    let dqf_d = d[1] + (i * d[3] + nom.fv * d[2] + nom.mgl * cq0 * d[1]) / k;
+    let x_d = [d[0], d[1], qf_d, dqf_d];
+    let w_term = 1e3 * rows as f64;
+    let mut hmat = vec![0.0; pieces * pieces];
+    let mut f = vec![0.0; pieces];
+    let g = |row: usize, col: usize| -> f64 {
+        let s = col * SUB;
+        if row >= s {
+            unit[row - s][0] * limit
+        } else {
+            0.0
+        }
+    };
+    for a in 0..pieces {
+        for b in a..pieces {
+            let mut s = 0.0;
+            for r in (b * SUB)..rows {
+                s += g(r, a) * g(r, b);
+            }
+            for m_ in 0..4 {
+                s += w_term * unit[rows - a * SUB][m_] * unit[rows - b * SUB][m_] * limit * limit;
+            }
+            hmat[a * pieces + b] = s;
+            hmat[b * pieces + a] = s;
+        }
+        let mut s = 0.0;
+        for r in (a * SUB)..rows {
+            s += g(r, a) * (qd[r] - free[r][0]);
+        }
+        for m_ in 0..4 {
+            s += w_term * unit[rows - a * SUB][m_] * limit * (x_d[m_] - free[rows][m_]);
+        }
+        f[a] = s;
+    }
+    // Torque-rate penalty rho int u'^2 dt ~ rho / piece sum (u_j - u_{j-1})^2, divided by
+    // the sample spacing like the tracking term; u_{-1} = the spring torque at the start.
+    let wr = p.smoothing / (p.piece * hs) * limit * limit;
+    if wr > 0.0 {
+        let u_prev = k * (x0[2] - x0[0]) / limit;
+        for a in 0..pieces {
+            hmat[a * pieces + a] += if a + 1 < pieces { 2.0 * wr } else { wr };
+            if a + 1 < pieces {
+                hmat[a * pieces + a + 1] -= wr;
+                hmat[(a + 1) * pieces + a] -= wr;
+            }
+        }
+        f[0] += wr * u_prev;
+    }
+    let mean_diag = (0..pieces).map(|a| hmat[a * pieces + a]).sum::<f64>() / pieces as f64;
+    for a in 0..pieces {
+        hmat[a * pieces + a] += 1e-9 * mean_diag;
+    }
+    let w = box_qp(&hmat, &f, pieces);
+    let u: Vec<f64> = w.iter().map(|x| x * limit).collect();
+    // States at the piece boundaries, exactly.
+    let phi_p = expm(&m, p.piece);
+    let mut zs = Vec::with_capacity(pieces + 1);
+    let mut z = [x0[0], x0[1], x0[2], x0[3], 1.0, 0.0];
+    for &uk in &u {
+        z[5] = uk;
+        zs.push(z);
+        z = matvec(&phi_p, &z);
+    }
+    z[5] = 0.0;
+    zs.push(z);
+    let r0 = z[0] - d[0];
+    let r1 = z[1] - d[1];
+    JointPlan {
+        m,
+        reference: *reference,
+        u,
+        z: zs,
+        r0,
+        r1,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn expm_matches_known_rotation_and_decay() {
+        let mut m = [[0.0; 6]; 6];
+        m[0][1] = 1.0;
+        m[1][0] = -4.0; // x'' = -4 x: cos 2t
+        m[2][2] = -3.0;
+        let e = expm(&m, 0.7);
+        assert!((e[0][0] - (1.4f64).cos()).abs() < 1e-13);
+        assert!((e[0][1] - (1.4f64).sin() / 2.0).abs() < 1e-13);
+        assert!((e[2][2] - (-2.1f64).exp()).abs() < 1e-13);
+        let e = expm(&m, 50.0);
+        assert!((e[0][0] - (100.0f64).cos()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn box_qp_matches_hand_solutions() {
+        // min 1/2 (u0^2 + u1^2) - 2 u0 + 0.5 u1: u0 = 2 -> clipped to 1; u1 = -0.5
+        let u = box_qp(&[1.0, 0.0, 0.0, 1.0], &[2.0, -0.5], 2);
+        assert!(
+            (u[0] - 1.0).abs() < 1e-9 && (u[1] + 0.5).abs() < 1e-9,
+            "{u:?}"
+        );
+        // coupled: H = [[2, 1], [1, 2]], f = [3, -3]: unconstrained u = [3, -3]; optimum at the corner
+        let u = box_qp(&[2.0, 1.0, 1.0, 2.0], &[3.0, -3.0], 2);
+        assert!(
+            (u[0] - 1.0).abs() < 1e-9 && (u[1] + 1.0).abs() < 1e-9,
+            "{u:?}"
+        );
+        // coupled with one bound active: H = [[1, 0.9], [0.9, 1]], f = [2, 0]
+        // u0 = 1 active, then u1 = -0.9 (interior)
+        let u = box_qp(&[1.0, 0.9, 0.9, 1.0], &[2.0, 0.0], 2);
+        assert!(
+            (u[0] - 1.0).abs() < 1e-9 && (u[1] + 0.9).abs() < 1e-8,
+            "{u:?}"
+        );
+    }
+
+    fn nominal_plan(u_max: f64) -> StartPlan {
+        StartPlan::new(
+            &[NominalJoint::paper()],
+            &[SineReference::default()],
+            &[u_max],
+            StartParams::default(),
+            0.0,
+            &[0.0],
+            &[0.0],
+            &[0.0],
+            &[0.0],
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn plan_starts_at_rest_respects_the_margin_and_joins_q_d() {
+        let plan = nominal_plan(50.0);
+        assert!(plan.peak_input(0) <= 45.0 + 1e-9);
+        assert!(plan.peak_input(0) > 44.0, "the catch-up uses the budget");
+        let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
+        plan.eval(0.0, &mut q, &mut dq, &mut ddq);
+        assert_eq!((q[0], dq[0]), (0.0, 0.0));
+        // continuity at the plan's end and at the end of the fade
+        for &t in &[0.5, 0.6] {
+            let (mut a, mut da, mut b, mut db) = ([0.0], [0.0], [0.0], [0.0]);
+            plan.eval(t - 1e-9, &mut a, &mut da, &mut ddq);
+            plan.eval(t + 1e-9, &mut b, &mut db, &mut ddq);
+            assert!(
+                (a[0] - b[0]).abs() < 1e-7,
+                "q jump at {t}: {} {}",
+                a[0],
+                b[0]
+            );
+            assert!((da[0] - db[0]).abs() < 1e-5, "q' jump at {t}");
+        }
+        plan.eval(0.5, &mut q, &mut dq, &mut ddq);
+        assert!((q[0] - 1.0f64.sin()).abs() < 1e-4, "joined: {}", q[0]);
+        plan.eval(0.7, &mut q, &mut dq, &mut ddq);
+        assert_eq!(q[0], (1.4f64).sin());
+        assert_eq!(dq[0], 2.0 * (1.4f64).cos());
+    }
+
+    #[test]
+    fn plan_cost_is_close_to_the_bounded_least_squares_optimum() {
+        // scripts/floor.py: floor(45 N m) = 8.10e-5 over 10 s; the plan's own
+        // deviation from q_d must be within 1 % of it.
+        let plan = nominal_plan(50.0);
+        let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
+        let mut se = 0.0;
+        for k in 0..100_000 {
+            let t = k as f64 * 1e-4;
+            plan.eval(t, &mut q, &mut dq, &mut ddq);
+            se += (q[0] - (2.0 * t).sin()).powi(2);
+        }
+        let mse = se / 1e5;
+        assert!(mse > 8.0e-5 && mse < 8.2e-5, "plan MSE {mse:e}");
+    }
+
+    #[test]
+    fn derivatives_are_consistent() {
+        let plan = nominal_plan(50.0);
+        let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
+        let (mut qp, mut dqp, mut qm, mut dqm) = ([0.0], [0.0], [0.0], [0.0]);
+        for &t in &[0.0123, 0.2, 0.47, 0.55, 0.58] {
+            let e = 1e-7;
+            plan.eval(t, &mut q, &mut dq, &mut ddq);
+            plan.eval(t + e, &mut qp, &mut dqp, &mut [0.0]);
+            plan.eval(t - e, &mut qm, &mut dqm, &mut [0.0]);
+            assert!(((qp[0] - qm[0]) / (2.0 * e) - dq[0]).abs() < 1e-5, "t {t}");
+            assert!(
+                ((dqp[0] - dqm[0]) / (2.0 * e) - ddq[0]).abs() < 1e-3 * (1.0 + ddq[0].abs()),
+                "t {t}"
+            );
+        }
+    }
+
+    #[test]
+    fn validation_names_the_variable() {
+        let bad = StartParams {
+            margin: 1.5,
+            ..StartParams::default()
+        };
+        assert_eq!(bad.validate().unwrap_err().variable, "start_margin");
+        let bad = StartParams {
+            piece: 0.3,
+            ..StartParams::default()
+        };
+        assert_eq!(bad.validate().unwrap_err().variable, "start_piece");
+    }
+}
