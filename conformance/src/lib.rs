@@ -66,13 +66,3 @@ pub fn check_records(fmu: &Fmu, records: &[Record]) -> Vec<String> {
         })
         .collect()
 }
-
-/// Sets RUST_BACKTRACE=0 once per process, before the first FMU call of a
-/// test: the tests make the FMUs panic hundreds of times (on purpose) and
-/// each panic is reported on stderr by the FMU's own Rust runtime, which
-/// would otherwise print and symbolize a backtrace every time. (The FMU
-/// caches the setting at its first panic.)
-pub fn quiet_panics() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| std::env::set_var("RUST_BACKTRACE", "0"));
-}

@@ -28,7 +28,6 @@ fn vars(fmu: &Fmu, f: impl Fn(&Variable) -> bool) -> Vec<Variable> {
 
 #[test]
 fn null_and_foreign_instances() {
-    quiet_panics();
     let mut cases = Cases::default();
     for (fmu, kind) in targets() {
         let (inst, t) = drive(fmu, kind, running(kind), "null").unwrap();
@@ -93,7 +92,6 @@ fn null_and_foreign_instances() {
 
 #[test]
 fn arrays_value_references_types_and_causality() {
-    quiet_panics();
     let mut cases = Cases::default();
     for (fmu, kind) in targets() {
         let id = format!("{} {}", fmu.id, kind.short());
@@ -498,7 +496,6 @@ fn arrays_value_references_types_and_causality() {
 
 #[test]
 fn step_sizes_times_and_model_exchange_arguments() {
-    quiet_panics();
     let mut cases = Cases::default();
     for (fmu, kind) in targets() {
         let id = format!("{} {}", fmu.id, kind.short());
@@ -874,7 +871,6 @@ fn step_sizes_times_and_model_exchange_arguments() {
 
 #[test]
 fn fmu_state_arguments() {
-    quiet_panics();
     let mut cases = Cases::default();
     let blob_of = |id: &str| {
         let (i, _) = drive(Fmu::get(id), Kind::CoSimulation, St::StepComplete, "blob").unwrap();
@@ -1091,7 +1087,6 @@ fn instantiate(
 
 #[test]
 fn instantiate_arguments() {
-    quiet_panics();
     let mut cases = Cases::default();
     let base = archive::work_dir().join("instantiate-cases");
     let _ = std::fs::remove_dir_all(&base);

@@ -23,7 +23,6 @@ fn provoke_error(inst: &Instance) -> i32 {
 
 #[test]
 fn categories_filtering_and_escaping() {
-    quiet_panics();
     let mut cases = Cases::default();
     for (fmu, kind) in targets() {
         let id = format!("{} {}", fmu.id, kind.short());

@@ -13,7 +13,6 @@ use fmi_conformance::*;
 
 #[test]
 fn a_panic_in_any_function_is_fatal_and_contained() {
-    quiet_panics();
     let mut cases = Cases::default();
     for (fmu, kind) in targets() {
         let id = format!("{} {}", fmu.id, kind.short());

@@ -38,7 +38,6 @@ fn seed_for(id: &str, kind: Kind) -> u64 {
 }
 
 fn run_fmu(id: &str) {
-    quiet_panics();
     let fmu = Fmu::get(id);
     let kinds: Vec<Kind> = [Kind::ModelExchange, Kind::CoSimulation]
         .into_iter()

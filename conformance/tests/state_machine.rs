@@ -22,7 +22,6 @@ fn expected_next(f: F, kind: Kind, s: St, status: i32) -> St {
 
 #[test]
 fn every_function_in_every_state() {
-    quiet_panics();
     let mut cases = 0;
     let mut allowed_cases = 0;
     let mut failures = Vec::new();

@@ -51,7 +51,11 @@ unsafe fn with<M: Model>(
     match catch_unwind(AssertUnwindSafe(|| {
         if inst.inject_panic.as_deref() == Some(func) {
             inst.inject_panic = None;
-            panic!("{func}: panic injected by fmiexport_debug_inject_panic (test hook)");
+            // Unwinds exactly like a panic, without the panic hook's report
+            // on stderr (tests inject thousands).
+            std::panic::resume_unwind(Box::new(format!(
+                "{func}: panic injected by fmiexport_debug_inject_panic (test hook)"
+            )));
         }
         f(&mut *inst)
     })) {

@@ -169,7 +169,6 @@ fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    std::env::set_var("RUST_BACKTRACE", "0");
     let mut cycles = 1000usize;
     let mut only: Option<String> = None;
     let args: Vec<String> = std::env::args().skip(1).collect();
