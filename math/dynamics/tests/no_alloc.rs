@@ -1,8 +1,9 @@
 //! `derivatives` and `Rk4::step` must not allocate after construction.
-//! A counting global allocator; this binary holds a single test so no other
-//! test thread allocates concurrently.
+//! A counting global allocator that counts only on the measuring thread
+//! (the test harness's own threads may allocate at any time).
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use flexjoint_dynamics::*;
@@ -11,16 +12,27 @@ struct Counting;
 
 static ALLOCS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Set on the thread whose allocations are counted.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if COUNTING.with(Cell::get) {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         System.alloc(layout)
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         System.dealloc(ptr, layout)
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         System.realloc(ptr, layout, new_size)
     }
 }
@@ -47,10 +59,12 @@ fn hot_path_does_not_allocate() {
             tau_e: &z,
         };
         let before = ALLOCS.load(Ordering::SeqCst);
+        COUNTING.with(|c| c.set(true));
         for _ in 0..100 {
             derivatives(&robot, &mut ws, &x, &inp, &mut dx);
             rk.step(&robot, &mut ws, &mut x, &inp, 1e-3);
         }
+        COUNTING.with(|c| c.set(false));
         let after = ALLOCS.load(Ordering::SeqCst);
         assert_eq!(after - before, 0, "n={n}: hot path allocated");
         assert!(x.iter().all(|v| v.is_finite()));
