@@ -9,7 +9,9 @@ mod variables;
 
 use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
 use params::{Law, ParamValues};
-use rnn_dsc::{CompositeController, ControllerInputs, NonFinite, RnnDsc, SineReference};
+use rnn_dsc::{
+    CfRnnDsc, CompositeController, ControllerInputs, NonFinite, RnnDsc, SineReference, StartPlan,
+};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 pub use variables::CtrlVar;
@@ -51,7 +53,8 @@ pub const N_SIGNALS: usize = 7;
 enum Built {
     None,
     RnnDsc(Box<RnnDsc>),
-    Composite(CompositeController),
+    CfRnnDsc(Box<CfRnnDsc>),
+    Composite(Box<CompositeController>),
 }
 
 /// One controller instance.
@@ -62,8 +65,15 @@ pub struct Controller {
     law: Built,
     /// q, dq, qf, dqf, q_ref, dq_ref, ddq_ref (n each).
     inputs: Vec<f64>,
-    /// q_d, dq_d, ddq_d in use.
+    /// q_d, dq_d, ddq_d: the requested trajectory.
     reference: Vec<f64>,
+    /// q_cmd, dq_cmd, ddq_cmd: the reference the law tracks (the shaped start, else q_d).
+    command: Vec<f64>,
+    /// The start plan (with start shaping) and whether it is fixed (after the first step).
+    plan: Option<StartPlan>,
+    plan_fixed: bool,
+    /// Whether the law tracks a planned start (ParamValues::start_shaping, fixed at initialization).
+    shaping: bool,
     u: Vec<f64>,
     /// Whether `u` and `reference` belong to the current time and inputs.
     outputs_valid: bool,
@@ -78,6 +88,10 @@ impl Controller {
             law: Built::None,
             inputs: vec![0.0; N_SIGNALS * n],
             reference: vec![0.0; 3 * n],
+            command: vec![0.0; 3 * n],
+            plan: None,
+            plan_fixed: false,
+            shaping: false,
             u: vec![0.0; n],
             outputs_valid: false,
             time: 0.0,
@@ -100,12 +114,49 @@ impl Controller {
         }
     }
 
-    /// u for the current inputs (direct feedthrough), clipped to u_max.
+    /// The reference the law tracks: the planned start (planned from the measured
+    /// state at the first sample; until the first step it is replanned whenever the
+    /// inputs change), else the requested trajectory.
+    fn update_command(&mut self) -> Result<(), String> {
+        if matches!(self.law, Built::None) || !self.shaping {
+            self.command.copy_from_slice(&self.reference);
+            return Ok(());
+        }
+        let n = self.n();
+        if !self.plan_fixed {
+            let x = &self.inputs;
+            let plan = StartPlan::new(
+                &self.params.nominal(),
+                &self.refs,
+                &self.params.joints("u_max"),
+                self.params.start_params(),
+                self.time,
+                &x[0..n],
+                &x[n..2 * n],
+                &x[2 * n..3 * n],
+                &x[3 * n..4 * n],
+            )
+            .map_err(|e| e.to_string())?;
+            self.plan = Some(plan);
+        }
+        let plan = self.plan.as_ref().expect("planned");
+        let (q, rest) = self.command.split_at_mut(n);
+        let (dq, ddq) = rest.split_at_mut(n);
+        plan.eval(self.time, q, dq, ddq);
+        Ok(())
+    }
+
+    /// u for the current inputs (direct feedthrough), within u_max.
     fn update_outputs(&mut self) -> Result<(), NonFinite> {
         if self.outputs_valid {
             return Ok(());
         }
         self.update_reference();
+        if self.update_command().is_err() {
+            // Parameters are validated at initialization; a plan cannot fail afterwards
+            // except on non-finite inputs, which fmi2SetReal refuses.
+            self.command.copy_from_slice(&self.reference);
+        }
         let n = self.n();
         let x = &self.inputs;
         let inp = ControllerInputs {
@@ -114,9 +165,9 @@ impl Controller {
             dq: &x[n..2 * n],
             qf: &x[2 * n..3 * n],
             dqf: &x[3 * n..4 * n],
-            q_d: &self.reference[0..n],
-            dq_d: &self.reference[n..2 * n],
-            ddq_d: &self.reference[2 * n..3 * n],
+            q_d: &self.command[0..n],
+            dq_d: &self.command[n..2 * n],
+            ddq_d: &self.command[2 * n..3 * n],
         };
         let r = match &mut self.law {
             Built::None => {
@@ -124,6 +175,7 @@ impl Controller {
                 Ok(())
             }
             Built::RnnDsc(c) => c.output(&inp, &mut self.u),
+            Built::CfRnnDsc(c) => c.output(&inp, &mut self.u),
             Built::Composite(c) => c.output(&inp, &mut self.u),
         };
         for (i, u) in self.u.iter_mut().enumerate() {
@@ -138,6 +190,13 @@ impl Controller {
         w.f64s(&self.params.values);
         w.f64s(&self.inputs);
         w.f64(self.time);
+        // The plan is rebuilt from where it started: [fixed, t0, q, dq, qf, dqf].
+        let mut plan = vec![if self.plan_fixed { 1.0 } else { 0.0 }];
+        if let (true, Some(p)) = (self.plan_fixed, &self.plan) {
+            plan.push(p.t0());
+            plan.extend_from_slice(p.start_state());
+        }
+        w.f64s(&plan);
     }
 }
 
@@ -179,13 +238,14 @@ impl Model for Controller {
     fn get_real(&mut self, tag: CtrlVar) -> f64 {
         match tag {
             CtrlVar::Input(k) => self.inputs[k],
-            CtrlVar::U(i) | CtrlVar::QD(i) | CtrlVar::E(i) => {
+            CtrlVar::U(i) | CtrlVar::QD(i) | CtrlVar::E(i) | CtrlVar::QCmd(i) => {
                 // A non-finite law output is reported by the next fmi2DoStep;
                 // the value read here is then the clipped last one.
                 let _ = self.update_outputs();
                 match tag {
                     CtrlVar::U(_) => self.u[i],
                     CtrlVar::QD(_) => self.reference[i],
+                    CtrlVar::QCmd(_) => self.command[i],
                     _ => self.inputs[i] - self.reference[i],
                 }
             }
@@ -227,17 +287,44 @@ impl Model for Controller {
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
         self.params.validate_common().map_err(|e| e.to_string())?;
         self.law = match self.params.law {
+            Law::RnnDsc if self.params.flag("command_filtered") => {
+                let p = self.params.cf_rnn_dsc().map_err(|e| e.to_string())?;
+                Built::CfRnnDsc(Box::new(CfRnnDsc::new(p).map_err(|e| e.to_string())?))
+            }
             Law::RnnDsc => {
                 let p = self.params.rnn_dsc().map_err(|e| e.to_string())?;
                 Built::RnnDsc(Box::new(RnnDsc::new(p).map_err(|e| e.to_string())?))
             }
             Law::Composite => {
                 let p = self.params.composite().map_err(|e| e.to_string())?;
-                Built::Composite(CompositeController::new(p).map_err(|e| e.to_string())?)
+                let l = self.params.composite_limits();
+                Built::Composite(Box::new(
+                    CompositeController::with_limits(p, l).map_err(|e| e.to_string())?,
+                ))
             }
         };
+        self.shaping = self.params.start_shaping();
+        if self.shaping {
+            // Validate the plan's settings and nominal model now (named errors).
+            let n = self.n();
+            let z = vec![0.0; n];
+            StartPlan::new(
+                &self.params.nominal(),
+                &self.params.references(),
+                &self.params.joints("u_max"),
+                self.params.start_params(),
+                start_time,
+                &z,
+                &z,
+                &z,
+                &z,
+            )
+            .map_err(|e| e.to_string())?;
+        }
         self.refs = self.params.references();
         self.time = start_time;
+        self.plan = None;
+        self.plan_fixed = false;
         self.outputs_valid = false;
         Ok(())
     }
@@ -250,10 +337,14 @@ impl Model for Controller {
         let r = match &mut self.law {
             Built::None => Ok(()),
             Built::RnnDsc(c) => c.advance(h),
+            Built::CfRnnDsc(c) => c.advance(h),
             Built::Composite(c) => c.advance(h),
         };
         if let Err(e) = r {
             return StepOutcome::Discard(format!("the control law diverged: {e}"));
+        }
+        if self.plan.is_some() {
+            self.plan_fixed = true;
         }
         self.time = t + h;
         self.outputs_valid = false;
@@ -269,6 +360,10 @@ impl Model for Controller {
                 w.u8(1);
                 c.write_state(&mut law);
             }
+            Built::CfRnnDsc(c) => {
+                w.u8(3);
+                c.write_state(&mut law);
+            }
             Built::Composite(c) => {
                 w.u8(2);
                 c.write_state(&mut law);
@@ -281,6 +376,7 @@ impl Model for Controller {
         r.f64s_into(&mut self.params.values)?;
         r.f64s_into(&mut self.inputs)?;
         self.time = r.f64()?;
+        let plan = r.f64_vec()?;
         let which = r.u8()?;
         let law = r.f64_vec()?;
         self.outputs_valid = false;
@@ -290,9 +386,31 @@ impl Model for Controller {
         }
         // Rebuild the law from the restored parameters, then its state.
         self.exit_initialization(self.time)?;
+        let n = self.n();
+        if plan.first() == Some(&1.0) {
+            if plan.len() != 2 + 4 * n {
+                return Err("serialized start plan has the wrong size".into());
+            }
+            let x = &plan[2..];
+            let p = StartPlan::new(
+                &self.params.nominal(),
+                &self.refs,
+                &self.params.joints("u_max"),
+                self.params.start_params(),
+                plan[1],
+                &x[0..n],
+                &x[n..2 * n],
+                &x[2 * n..3 * n],
+                &x[3 * n..4 * n],
+            )
+            .map_err(|e| e.to_string())?;
+            self.plan = Some(p);
+            self.plan_fixed = true;
+        }
         match (&mut self.law, which) {
             (Built::RnnDsc(c), 1) => c.read_state(&law),
             (Built::Composite(c), 2) => c.read_state(&law),
+            (Built::CfRnnDsc(c), 3) => c.read_state(&law),
             _ => Err("serialized controller state is for another control law".into()),
         }
     }

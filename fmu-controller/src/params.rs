@@ -2,6 +2,7 @@
 //! control law, from which the variable table, the stored values and the
 //! math crate's parameter structs are all derived.
 
+use rnn_dsc::{CfRnnDscParams, CompositeLimits, NominalJoint, StartParams};
 use rnn_dsc::{CompositeParams, InitScales, RnnDscParams, SineReference, SlowLaw};
 use rnn_dsc::{FilterInit, ParamError};
 
@@ -57,7 +58,23 @@ pub const COMMON: &[ParamDef] = &[
     real("ref_omega", "rad/s", true, "angular frequency of the built-in reference"),
     real("ref_phase", "rad", true, "phase of the built-in reference"),
     real("ref_offset", "rad", true, "offset of the built-in reference"),
-    real("u_max", "N.m", true, "torque limit: |u| <= u_max at every instant (the command is clipped; INF: no limit)"),
+    real("u_max", "N.m", true, "torque limit: |u| <= u_max at every instant (INF: no limit). RnnDsc with command_filtered = false and the composite law without K_i clip the command; the command-filtered law saturates inside its chain (the limit is its last filter); the composite's integrator has back-calculation anti-windup"),
+    ParamDef {
+        name: "start_shaping",
+        description: "shaped start (default true for RnnDsc, false for the composite law; used when every u_max is finite, the built-in reference is in use and, for RnnDsc, command_filtered = true): the law tracks q_cmd, the nominal model's best start from the measured state at the first sample under |u| <= start_margin u_max, joined to q_d by t0 + 1.2 start_time; q_d and e stay the requested trajectory",
+        kind: Kind::Boolean,
+        per_joint: false,
+    },
+    real("start_time", "s", false, "time after the first sample within which the planned start joins q_d (then a quintic fade of the small residual over start_time / 5)"),
+    number("start_margin", false, "fraction of u_max the start plan may use on the nominal model (0 < start_margin <= 1)"),
+    real("start_piece", "s", false, "length of the start plan's constant-torque pieces (start_time / start_piece a whole number <= 2000)"),
+    number("start_smoothing", false, "weight rho of the torque rate in the plan's cost int (q - q_d)^2 dt + rho int (du/dt)^2 dt, in rad2.s2/(N.m)2 (0: the bang-bang bounded least-squares optimum)"),
+    real("nom_I", "kg.m2", true, "nominal model: link inertia about the joint (start plan; the command-filtered law's compensating signal xi2 uses G1 = 1/nom_I)"),
+    real("nom_J", "kg.m2", true, "nominal model: motor inertia (start plan; the command-filtered law's xi4 uses G2 = K_nom/nom_J)"),
+    real("nom_K", "N.m/rad", true, "nominal model: joint stiffness (start plan)"),
+    real("nom_Mgl", "N.m", true, "nominal model: gravity coefficient m g lc (start plan; linearised at the start angle)"),
+    real("nom_Fv", "N.m.s/rad", true, "nominal model: link-side viscous friction (start plan)"),
+    real("nom_B", "N.m.s/rad", true, "nominal model: motor-side viscous damping (start plan)"),
 ];
 
 /// Default torque limit: none (the paper's law is unlimited).
@@ -99,7 +116,21 @@ pub const RNN_DSC: &[ParamDef] = &[
     },
     ParamDef {
         name: "command_filtered",
-        description: "false: the paper's DSC with first-order filters; true: command-filtered variant (not in this version)",
+        description: "false: the paper's DSC with first-order filters (tau2..tau4, Gamma1, Gamma2; u is clipped to u_max); true: the command-filtered variant (Farrell et al. 2009): second-order command filters (cf_omega, cf_zeta), compensating signals xi, the limit u_max as the last filter, the networks adapting on the compensated errors with cf_Gamma1, cf_Gamma2, and the shaped start",
+        kind: Kind::Boolean,
+        per_joint: false,
+    },
+    real("cf_omega", "rad/s", false, "command-filtered variant: natural frequency of the three second-order command filters"),
+    number("cf_zeta", false, "command-filtered variant: damping ratio of the command filters"),
+    real("cf_kappa", "1/s", false, "command-filtered variant: decay rate of the compensating signals xi (the rate at which the error caused by the filters and the limit is removed); the virtual controls use -c v_i - cf_kappa xi_i"),
+    number("cf_Gamma1", false, "command-filtered variant: adaptation gain of network 1 (replaces Gamma1; gain_* multipliers, projections and initial weights are shared)"),
+    number("cf_Gamma2", false, "command-filtered variant: adaptation gain of network 2 (replaces Gamma2)"),
+    number("cf_gain_vartheta", false, "command-filtered variant: multiplier of cf_Gamma_i on the input-to-hidden weights (replaces gain_vartheta; 0: the hidden layers keep their initial weights)"),
+    number("cf_gain_alpha", false, "command-filtered variant: multiplier of cf_Gamma_i on the self-feedback weights (replaces gain_alpha)"),
+    number("cf_rate4", false, "command-filtered variant: rate limit |x4c'| <= cf_rate4 of the last command filter (N.m/rad.rad/s2, K_nom times the motor acceleration; INF: none)"),
+    ParamDef {
+        name: "cf_adapt_compensated",
+        description: "command-filtered variant: true (the design) adapts the networks on the compensated errors v2, v4; false on the raw z2, z4 (for studies: it winds up under saturation)",
         kind: Kind::Boolean,
         per_joint: false,
     },
@@ -139,6 +170,17 @@ pub const COMPOSITE: &[ParamDef] = &[
         "N.m.s/rad",
         true,
         "fast-loop gain of u = u_s + K_v (dq - dqf)",
+    ),
+    number(
+        "K_i",
+        true,
+        "integral gain of the slow loop, u_I' = inertia K_i e + (u - u_unsat) / T_t (0: no integrator, the law is static)",
+    ),
+    real(
+        "T_t",
+        "s",
+        true,
+        "back-calculation (anti-windup) time constant of the integral term",
     ),
 ];
 
@@ -191,6 +233,26 @@ impl ParamValues {
         p.set_all("ref_phase", r.phase);
         p.set_all("ref_offset", r.offset);
         p.set_all("u_max", DEFAULT_U_MAX);
+        let sp = StartParams::default();
+        // The composite law's rigid-model feedforward cannot follow the planned start
+        // (STUDY.md, H): off by default there.
+        p.set_all("start_shaping", if law == Law::RnnDsc { 1.0 } else { 0.0 });
+        p.set_all("start_time", sp.time);
+        p.set_all("start_margin", sp.margin);
+        p.set_all("start_piece", sp.piece);
+        p.set_all("start_smoothing", sp.smoothing);
+        for (i, nj) in NominalJoint::for_joints(n).iter().enumerate() {
+            for (name, v) in [
+                ("nom_I", nj.inertia),
+                ("nom_J", nj.j),
+                ("nom_K", nj.k),
+                ("nom_Mgl", nj.mgl),
+                ("nom_Fv", nj.fv),
+                ("nom_B", nj.b),
+            ] {
+                *p.slot_mut(name, i) = v;
+            }
+        }
         match law {
             Law::RnnDsc => {
                 let d = RnnDscParams::for_joints(n, 100.0);
@@ -218,6 +280,23 @@ impl ParamValues {
                 for (i, k) in d.k_nom.iter().enumerate() {
                     *p.slot_mut("K_nom", i) = *k;
                 }
+                let cf = CfRnnDscParams::for_joints(n, 100.0, f64::INFINITY);
+                for (name, v) in [
+                    ("cf_omega", cf.omega),
+                    ("cf_zeta", cf.zeta),
+                    ("cf_kappa", cf.kappa),
+                    ("cf_Gamma1", cf.base.gamma1),
+                    ("cf_Gamma2", cf.base.gamma2),
+                    ("cf_gain_vartheta", cf.base.gain_vartheta),
+                    ("cf_gain_alpha", cf.base.gain_alpha),
+                    ("cf_rate4", cf.rate4),
+                    (
+                        "cf_adapt_compensated",
+                        f64::from(u8::from(cf.adapt_compensated)),
+                    ),
+                ] {
+                    p.set_all(name, v);
+                }
             }
             Law::Composite => {
                 let d = CompositeParams::single_link(SlowLaw::ComputedTorque);
@@ -232,6 +311,9 @@ impl ParamValues {
                 ] {
                     p.set_all(name, v);
                 }
+                let l = CompositeLimits::none(1);
+                p.set_all("K_i", l.k_i[0]);
+                p.set_all("T_t", l.t_t[0]);
             }
         }
         p
@@ -315,22 +397,40 @@ impl ParamValues {
                 ));
             }
         }
+        for (name, strict) in [
+            ("nom_I", true),
+            ("nom_J", true),
+            ("nom_K", true),
+            ("nom_Mgl", false),
+            ("nom_Fv", false),
+            ("nom_B", false),
+        ] {
+            for (i, v) in self.joints(name).iter().enumerate() {
+                if !v.is_finite() || *v < 0.0 || (strict && *v == 0.0) {
+                    let want = if strict { "> 0" } else { ">= 0" };
+                    return Err(param_error(
+                        format!("{name}[{}]", i + 1),
+                        format!("must be finite and {want}, got {v}"),
+                    ));
+                }
+            }
+        }
+        self.start_params().validate()?;
         Ok(())
     }
 
+    /// The paper's DSC parameters (command_filtered = false).
     pub fn rnn_dsc(&self) -> Result<RnnDscParams, ParamError> {
+        self.rnn_dsc_base()
+    }
+
+    fn rnn_dsc_base(&self) -> Result<RnnDscParams, ParamError> {
         let int = |name: &str| -> Result<i64, ParamError> { Ok(self.get(name) as i64) };
         let hidden = int("hidden")?;
         if !(1..=1000).contains(&hidden) {
             return Err(param_error(
                 "hidden",
                 format!("must be in 1..=1000, got {hidden}"),
-            ));
-        }
-        if self.flag("command_filtered") {
-            return Err(param_error(
-                "command_filtered",
-                "the command-filtered variant is not available in this version; set it to false",
             ));
         }
         Ok(RnnDscParams {
@@ -356,6 +456,72 @@ impl ParamValues {
             seed: self.get("seed") as i64 as u64,
             filter_init: FilterInit::from_code(int("filter_init")? as i32)?,
         })
+    }
+
+    /// The command-filtered variant's parameters (when `command_filtered`).
+    pub fn cf_rnn_dsc(&self) -> Result<CfRnnDscParams, ParamError> {
+        let mut base = self.rnn_dsc_base()?;
+        base.gamma1 = self.get("cf_Gamma1");
+        base.gamma2 = self.get("cf_Gamma2");
+        base.gain_vartheta = self.get("cf_gain_vartheta");
+        base.gain_alpha = self.get("cf_gain_alpha");
+        let nom = self.nominal();
+        Ok(CfRnnDscParams {
+            omega: self.get("cf_omega"),
+            zeta: self.get("cf_zeta"),
+            kappa: self.get("cf_kappa"),
+            rate4: self.get("cf_rate4"),
+            u_max: self.joints("u_max"),
+            g1: nom.iter().map(|j| 1.0 / j.inertia).collect(),
+            g2: nom.iter().zip(&base.k_nom).map(|(j, k)| k / j.j).collect(),
+            adapt_compensated: self.flag("cf_adapt_compensated"),
+            base,
+        })
+    }
+
+    /// The nominal single-joint models of the start plan.
+    pub fn nominal(&self) -> Vec<NominalJoint> {
+        (0..self.n)
+            .map(|i| NominalJoint {
+                inertia: self.values[self.slot("nom_I", i)],
+                j: self.values[self.slot("nom_J", i)],
+                k: self.values[self.slot("nom_K", i)],
+                mgl: self.values[self.slot("nom_Mgl", i)],
+                fv: self.values[self.slot("nom_Fv", i)],
+                b: self.values[self.slot("nom_B", i)],
+            })
+            .collect()
+    }
+
+    /// The start plan's settings.
+    pub fn start_params(&self) -> StartParams {
+        StartParams {
+            time: self.get("start_time"),
+            margin: self.get("start_margin"),
+            piece: self.get("start_piece"),
+            smoothing: self.get("start_smoothing"),
+        }
+    }
+
+    /// Whether the law tracks a planned start instead of q_d: start_shaping, every
+    /// u_max finite, the built-in reference, and (RnnDsc) command_filtered.
+    pub fn start_shaping(&self) -> bool {
+        self.flag("start_shaping")
+            && !self.flag("external_reference")
+            && self.joints("u_max").iter().all(|u| u.is_finite())
+            && match self.law {
+                Law::RnnDsc => self.flag("command_filtered"),
+                Law::Composite => true,
+            }
+    }
+
+    /// Limit and anti-windup of the composite law.
+    pub fn composite_limits(&self) -> CompositeLimits {
+        CompositeLimits {
+            u_max: self.joints("u_max"),
+            k_i: self.joints("K_i"),
+            t_t: self.joints("T_t"),
+        }
     }
 
     pub fn composite(&self) -> Result<CompositeParams, ParamError> {

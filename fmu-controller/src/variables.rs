@@ -16,6 +16,8 @@ pub enum CtrlVar {
     U(usize),
     QD(usize),
     E(usize),
+    /// The reference the law tracks (the shaped start, else q_d).
+    QCmd(usize),
     /// Slot in the parameter values.
     Param(usize),
 }
@@ -124,6 +126,18 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
             )
         })
         .collect();
+    let qcmd_index: Vec<usize> = (0..n)
+        .map(|i| {
+            output(
+                &mut b,
+                "q_cmd",
+                "rad",
+                "reference the law tracks: the shaped start (start_shaping), else q_d",
+                i,
+                CtrlVar::QCmd(i),
+            )
+        })
+        .collect();
 
     let mut slot = 0;
     for d in p.defs() {
@@ -180,10 +194,18 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
             dependencies: Some(vec![q(i), q_ref(i)]),
         });
     }
+    for &c in &qcmd_index {
+        // The plan starts from the measured state at the first sample.
+        outputs.push(Unknown {
+            index: c,
+            dependencies: Some(input_index.clone()),
+        });
+    }
     let initial_unknowns = u_index
         .iter()
         .chain(&qd_index)
         .chain(&e_index)
+        .chain(&qcmd_index)
         .map(|&index| Unknown {
             index,
             dependencies: None,

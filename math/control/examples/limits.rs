@@ -341,7 +341,6 @@ fn set(cfg: &mut Config, key: &str, v: &str) {
         "g2" => cfg.cf.g2 = vec![f()],
         "rate4" => cfg.cf.rate4 = f(),
         "kappa" => cfg.cf.kappa = f(),
-        "cross" => cfg.cf.cross_compensated = f() != 0.0,
         "adapt_compensated" => cfg.cf.adapt_compensated = f() != 0.0,
         "filter_init" => {
             cfg.cf.base.filter_init = rnn_dsc::FilterInit::from_code(f() as i32).unwrap()

@@ -31,16 +31,11 @@ pub struct CfRnnDscParams {
     /// Decay rate kappa of the compensating signals (1/s): the rate at which the
     /// tracking error caused by the filters and the limit is removed; `alpha_i`
     /// then uses `-c v_i - kappa xi_i` (kappa = c: Farrell's `-c z_i`) [`cf_kappa`].
-    /// NaN = c.
+    /// NaN = c (Farrell's original form).
     pub kappa: f64,
     /// Rate limit of the last command filter, `|x4c'| <= rate4` (N m/rad rad/s^2,
     /// i.e. K_nom times the motor acceleration); infinite = none [`cf_rate4`].
     pub rate4: f64,
-    /// true: Farrell's form, the cross terms of (39) on the compensated errors
-    /// (`alpha2 = -c z2 - v1 - H1hat`, ...); false: (39) entirely on the raw errors
-    /// (`alpha2 = -c z2 - z1 - H1hat`, ...) with the xi system carrying the same
-    /// cross coupling [`cf_cross_compensated`].
-    pub cross_compensated: bool,
     /// true: the networks adapt on the compensated errors `v2`, `v4` (the design);
     /// false: on the raw `z2`, `z4` (for the study only) [`cf_adapt_compensated`].
     pub adapt_compensated: bool,
@@ -48,22 +43,38 @@ pub struct CfRnnDscParams {
 
 impl CfRnnDscParams {
     /// Single-link defaults of the command-filtered variant (see STUDY.md, section H).
+    ///
+    /// The networks, their initial weights, gamma, the projection and the filter
+    /// start are those of [`RnnDscParams::default`]; the variant's own values are
+    /// the adaptation gains `Gamma1 = 3000`, `Gamma2 = 5000` on the output layers with
+    /// the hidden-layer multipliers 0 (see STUDY.md, H: hidden-layer adaptation at
+    /// these gains saturates the hidden units of network 2 after a load step),
+    /// command filters at 6000 rad/s with damping 0.8, kappa = 10 1/s, and the
+    /// nominal G1 = 1/0.1, G2 = 100/1 of the paper's robot.
     pub fn single_link(u_max: f64) -> Self {
+        Self::for_joints(1, 100.0, u_max)
+    }
+
+    /// Defaults for `n` joints with nominal stiffness `k_nom` and limit `u_max` on each;
+    /// G1, G2 from [`crate::NominalJoint::for_joints`].
+    pub fn for_joints(n: usize, k_nom: f64, u_max: f64) -> Self {
         let base = RnnDscParams {
-            gamma1: 2000.0,
-            gamma2: 100.0,
-            ..RnnDscParams::default()
+            gamma1: 3000.0,
+            gamma2: 5000.0,
+            gain_vartheta: 0.0,
+            gain_alpha: 0.0,
+            ..RnnDscParams::for_joints(n, k_nom)
         };
+        let nom = crate::NominalJoint::for_joints(n);
         Self {
             base,
-            omega: 5000.0,
-            zeta: 0.7,
-            u_max: vec![u_max],
-            g1: vec![1.0 / 0.1],
-            g2: vec![100.0 / 1.0],
-            kappa: f64::NAN,
+            omega: 6000.0,
+            zeta: 0.8,
+            u_max: vec![u_max; n],
+            g1: nom.iter().map(|j| 1.0 / j.inertia).collect(),
+            g2: nom.iter().map(|j| k_nom / j.j).collect(),
+            kappa: 10.0,
             rate4: f64::INFINITY,
-            cross_compensated: true,
             adapt_compensated: true,
         }
     }
@@ -73,6 +84,9 @@ impl CfRnnDscParams {
         self.base.validate()?;
         positive("cf_omega", self.omega)?;
         positive("cf_zeta", self.zeta)?;
+        if !self.kappa.is_nan() {
+            positive("cf_kappa", self.kappa)?;
+        }
         if self.rate4.is_nan() || self.rate4 <= 0.0 {
             return Err(ParamError::new(
                 "cf_rate4",
@@ -187,8 +201,9 @@ pub struct CfRnnDsc {
     chi2: Vec<f64>,
     g1: Vec<f64>,
     g2: Vec<f64>,
-    new_pos: Vec<f64>,
-    new_vel: Vec<f64>,
+    new_xi: [Vec<f64>; 4],
+    new_pos: [Vec<f64>; 3],
+    new_vel: [Vec<f64>; 3],
 }
 
 impl CfRnnDsc {
@@ -235,8 +250,9 @@ impl CfRnnDsc {
             chi2: vec![0.0; 5 * n],
             g1: vec![0.0; p1],
             g2: vec![0.0; p2],
-            new_pos: z(),
-            new_vel: z(),
+            new_xi: [z(), z(), z(), z()],
+            new_pos: [z(), z(), z()],
+            new_vel: [z(), z(), z()],
             p: params,
         };
         c.reset();
@@ -346,22 +362,22 @@ impl CfRnnDsc {
         for m in 0..4 {
             sig.xi[m].copy_from_slice(&self.xi[m]);
         }
-        // Step 1.
+        // Step 1: z1 = q - q_c, alpha1 = -c v1 - kappa xi1 + q_c'.
         for i in 0..n {
             sig.z[0][i] = inp.q[i] - inp.q_d[i];
             sig.v[0][i] = sig.z[0][i] - sig.xi[0][i];
             sig.alpha[0][i] = -c * sig.v[0][i] - kappa * sig.xi[0][i] + inp.dq_d[i];
         }
         filter_output(
-            &mut self.f[0],
+            &self.f[0],
             init,
             paper_init,
             &sig.alpha[0],
-            inp.dq,
+            |i| inp.dq[i],
             &mut sig.x_c[0],
             &mut sig.dx_c[0],
         );
-        // Step 2.
+        // Step 2: z2 = q' - x2c, alpha2 = -c v2 - kappa xi2 - v1 - H1hat.
         for i in 0..n {
             sig.z[1][i] = inp.dq[i] - sig.x_c[0][i];
             sig.v[1][i] = sig.z[1][i] - sig.xi[1][i];
@@ -371,47 +387,37 @@ impl CfRnnDsc {
         }
         self.net1.forward(&self.chi1, &mut sig.h_hat[0]);
         for i in 0..n {
-            let cross = if self.p.cross_compensated {
-                sig.v[0][i]
-            } else {
-                sig.z[0][i]
-            };
-            sig.alpha[1][i] = -c * sig.v[1][i] - kappa * sig.xi[1][i] - cross - sig.h_hat[0][i];
+            sig.alpha[1][i] =
+                -c * sig.v[1][i] - kappa * sig.xi[1][i] - sig.v[0][i] - sig.h_hat[0][i];
         }
-        let x3: Vec<f64> = (0..n).map(|i| k[i] * inp.qf[i]).collect();
         filter_output(
-            &mut self.f[1],
+            &self.f[1],
             init,
             paper_init,
             &sig.alpha[1],
-            &x3,
+            |i| k[i] * inp.qf[i],
             &mut sig.x_c[1],
             &mut sig.dx_c[1],
         );
-        // Step 3.
+        // Step 3: z3 = K qf - x3c, alpha3 = -c v3 - kappa xi3 - v2 + x3c'.
         for i in 0..n {
-            sig.z[2][i] = x3[i] - sig.x_c[1][i];
+            sig.z[2][i] = k[i] * inp.qf[i] - sig.x_c[1][i];
             sig.v[2][i] = sig.z[2][i] - sig.xi[2][i];
-            let cross = if self.p.cross_compensated {
-                sig.v[1][i]
-            } else {
-                sig.z[1][i]
-            };
-            sig.alpha[2][i] = -c * sig.v[2][i] - kappa * sig.xi[2][i] - cross + sig.dx_c[1][i];
+            sig.alpha[2][i] =
+                -c * sig.v[2][i] - kappa * sig.xi[2][i] - sig.v[1][i] + sig.dx_c[1][i];
         }
-        let x4: Vec<f64> = (0..n).map(|i| k[i] * inp.dqf[i]).collect();
         filter_output(
-            &mut self.f[2],
+            &self.f[2],
             init,
             paper_init,
             &sig.alpha[2],
-            &x4,
+            |i| k[i] * inp.dqf[i],
             &mut sig.x_c[2],
             &mut sig.dx_c[2],
         );
-        // Step 4.
+        // Step 4: z4 = K qf' - x4c, u0 = -c v4 - kappa xi4 - v3 - H2hat, u = sat(u0).
         for i in 0..n {
-            sig.z[3][i] = x4[i] - sig.x_c[2][i];
+            sig.z[3][i] = k[i] * inp.dqf[i] - sig.x_c[2][i];
             sig.v[3][i] = sig.z[3][i] - sig.xi[3][i];
             self.chi2[i] = inp.q[i];
             self.chi2[n + i] = inp.dq[i];
@@ -421,12 +427,7 @@ impl CfRnnDsc {
         }
         self.net2.forward(&self.chi2, &mut sig.h_hat[1]);
         for i in 0..n {
-            let cross = if self.p.cross_compensated {
-                sig.v[2][i]
-            } else {
-                sig.z[2][i]
-            };
-            sig.u0[i] = -c * sig.v[3][i] - kappa * sig.xi[3][i] - cross - sig.h_hat[1][i];
+            sig.u0[i] = -c * sig.v[3][i] - kappa * sig.xi[3][i] - sig.v[2][i] - sig.h_hat[1][i];
             let lim = self.p.u_max[i];
             sig.u[i] = sig.u0[i].clamp(-lim, lim);
         }
@@ -454,45 +455,35 @@ impl CfRnnDsc {
         let n = self.p.base.n;
         let kappa = self.kappa();
         // Compensating signals (exact exponential of each, the coupling held).
-        let mut new_xi = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         for i in 0..n {
             let s = &self.sig;
             let rate = [1.0, self.p.g1[i], 1.0, self.p.g2[i]];
-            let mut drive = [
+            let drive = [
                 s.x_c[0][i] - s.alpha[0][i] + s.xi[1][i],
                 s.x_c[1][i] - s.alpha[1][i] + s.xi[2][i],
                 s.x_c[2][i] - s.alpha[2][i] + s.xi[3][i],
                 s.u[i] - s.u0[i],
             ];
-            if !self.p.cross_compensated {
-                for m in 1..4 {
-                    drive[m] -= s.xi[m - 1][i];
-                }
-            }
             for m in 0..4 {
                 let e = (-rate[m] * kappa * h).exp();
-                new_xi[m][i] = s.xi[m][i] * e + drive[m] / kappa * (1.0 - e);
+                self.new_xi[m][i] = s.xi[m][i] * e + drive[m] / kappa * (1.0 - e);
             }
         }
-        for (m, x) in new_xi.iter().enumerate() {
+        for (m, x) in self.new_xi.iter().enumerate() {
             check_finite(x, ["xi1", "xi2", "xi3", "xi4"][m], t)?;
         }
-        // Command filters.
-        let mut new_f = [
-            (vec![0.0; n], vec![0.0; n]),
-            (vec![0.0; n], vec![0.0; n]),
-            (vec![0.0; n], vec![0.0; n]),
-        ];
+        // Command filters, from the (initialised) values used at this point.
         for m in 0..3 {
-            // start from the (initialised) values used at this point
-            let (pos, vel) = self.f[m].state_mut();
-            pos.copy_from_slice(&self.sig.x_c[m]);
-            vel.copy_from_slice(&self.sig.dx_c[m]);
-            self.f[m].step_from(&self.sig.alpha[m], h, &mut self.new_pos, &mut self.new_vel);
-            check_finite(&self.new_pos, ["x2c", "x3c", "x4c"][m], t)?;
-            check_finite(&self.new_vel, ["dx2c", "dx3c", "dx4c"][m], t)?;
-            new_f[m].0.copy_from_slice(&self.new_pos);
-            new_f[m].1.copy_from_slice(&self.new_vel);
+            self.f[m].step_from_state(
+                &self.sig.x_c[m],
+                &self.sig.dx_c[m],
+                &self.sig.alpha[m],
+                h,
+                &mut self.new_pos[m],
+                &mut self.new_vel[m],
+            );
+            check_finite(&self.new_pos[m], ["x2c", "x3c", "x4c"][m], t)?;
+            check_finite(&self.new_vel[m], ["dx2c", "dx3c", "dx4c"][m], t)?;
         }
         // Adaptive laws (37)-(38) on the compensated (or raw) errors, forward Euler.
         let (e2, e4) = if self.p.adapt_compensated {
@@ -523,10 +514,12 @@ impl CfRnnDsc {
         // Commit.
         for m in 0..3 {
             let (pos, vel) = self.f[m].state_mut();
-            pos.copy_from_slice(&new_f[m].0);
-            vel.copy_from_slice(&new_f[m].1);
+            pos.copy_from_slice(&self.new_pos[m]);
+            vel.copy_from_slice(&self.new_vel[m]);
         }
-        self.xi = new_xi;
+        for m in 0..4 {
+            self.xi[m].copy_from_slice(&self.new_xi[m]);
+        }
         self.net1.theta_mut().copy_from_slice(&self.g1);
         self.net2.theta_mut().copy_from_slice(&self.g2);
         self.net1.commit();
@@ -639,17 +632,17 @@ impl CfRnnDsc {
 /// Filter output at this point: the stored state, or at the first sample the
 /// paper-style start `x_c = alpha, x_c' = 0` (or the measured state).
 fn filter_output(
-    f: &mut CommandFilter,
+    f: &CommandFilter,
     init: bool,
     paper_init: bool,
     alpha: &[f64],
-    measured: &[f64],
+    measured: impl Fn(usize) -> f64,
     x: &mut [f64],
     dx: &mut [f64],
 ) {
     for i in 0..x.len() {
         if init {
-            x[i] = if paper_init { alpha[i] } else { measured[i] };
+            x[i] = if paper_init { alpha[i] } else { measured(i) };
             dx[i] = 0.0;
         } else {
             x[i] = f.value()[i];
@@ -682,6 +675,7 @@ mod tests {
         p.base.init = InitScales::uniform(0.0);
         p.base.gamma1 = 0.0;
         p.base.gamma2 = 0.0;
+        p.kappa = f64::NAN; // kappa = c = 1
         p
     }
 

@@ -115,6 +115,21 @@ impl CommandFilter {
 
     /// Next state after `h` with `alpha` held, from the current state, into `pos`, `vel`.
     pub fn step_from(&mut self, alpha: &[f64], h: f64, pos: &mut [f64], vel: &mut [f64]) {
+        let (x0, v0) = (self.pos.clone(), self.vel.clone());
+        self.step_from_state(&x0, &v0, alpha, h, pos, vel);
+    }
+
+    /// Next state after `h` with `alpha` held, from the state `(x0, v0)`, into `pos`, `vel`
+    /// (the stored state is not changed; only the cached discretisation is).
+    pub fn step_from_state(
+        &mut self,
+        x0: &[f64],
+        v0: &[f64],
+        alpha: &[f64],
+        h: f64,
+        pos: &mut [f64],
+        vel: &mut [f64],
+    ) {
         if h != self.cache_h {
             let (phi, gam) = Self::discretise(self.omega, self.zeta, h);
             self.phi = phi;
@@ -123,11 +138,11 @@ impl CommandFilter {
         }
         let (p, g) = (self.phi, self.gam);
         if self.rate.is_finite() {
-            self.step_rate_limited(alpha, h, pos, vel);
+            self.step_rate_limited(x0, v0, alpha, h, pos, vel);
             return;
         }
-        for i in 0..self.pos.len() {
-            let (x, v) = (self.pos[i], self.vel[i]);
+        for i in 0..x0.len() {
+            let (x, v) = (x0[i], v0[i]);
             pos[i] = p[0][0] * x + p[0][1] * v + g[0] * alpha[i];
             vel[i] = p[1][0] * x + p[1][1] * v + g[1] * alpha[i];
         }
@@ -136,14 +151,22 @@ impl CommandFilter {
     /// Rate-limited step: 8 substeps; in each, the linear filter's exact step if the
     /// rate demand `omega / (2 zeta) (alpha - x_c)` is within the limit at its start,
     /// else the exact solution of `x_c'' = 2 zeta omega (+-rate - x_c')`.
-    fn step_rate_limited(&self, alpha: &[f64], h: f64, pos: &mut [f64], vel: &mut [f64]) {
+    fn step_rate_limited(
+        &self,
+        x0: &[f64],
+        v0: &[f64],
+        alpha: &[f64],
+        h: f64,
+        pos: &mut [f64],
+        vel: &mut [f64],
+    ) {
         const SUB: usize = 8;
         let hs = h / SUB as f64;
         let (phi, gam) = Self::discretise(self.omega, self.zeta, hs);
         let a = 2.0 * self.zeta * self.omega;
         let e = (-a * hs).exp();
-        for i in 0..self.pos.len() {
-            let (mut x, mut v) = (self.pos[i], self.vel[i]);
+        for i in 0..x0.len() {
+            let (mut x, mut v) = (x0[i], v0[i]);
             for _ in 0..SUB {
                 let demand = self.omega / (2.0 * self.zeta) * (alpha[i] - x);
                 if demand.abs() <= self.rate {

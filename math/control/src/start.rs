@@ -64,6 +64,37 @@ impl NominalJoint {
         }
     }
 
+    /// Defaults for `n` joints: the paper's single link for `n = 1`; for `n >= 2` the
+    /// two-link preset of the contract (m = (2, 0.85) kg, l = (0.35, 0.31) m, lc = l/2,
+    /// I = m l^2/12, K = 100, J = 1, B = Fv = 1) at q = 0, each joint seen alone:
+    /// inertia `1 / (M(0)^-1)_ii` (0.1075, 0.00961 kg m^2) and gravity stiffness
+    /// `dG_i/dq_i` (6.35, 1.29 N m); joints beyond the second repeat the second.
+    pub fn for_joints(n: usize) -> Vec<Self> {
+        if n == 1 {
+            return vec![Self::paper()];
+        }
+        let (m1, m2, l1, l2) = (2.0, 0.85, 0.35, 0.31);
+        let (c1, c2, g) = (l1 / 2.0, l2 / 2.0, 9.8);
+        let (i1, i2) = (m1 * l1 * l1 / 12.0, m2 * l2 * l2 / 12.0);
+        let m11 = i1 + i2 + m1 * c1 * c1 + m2 * (l1 * l1 + c2 * c2 + 2.0 * l1 * c2);
+        let m12 = i2 + m2 * (c2 * c2 + l1 * c2);
+        let m22 = i2 + m2 * c2 * c2;
+        let det = m11 * m22 - m12 * m12;
+        let joint = |inertia: f64, mgl: f64| Self {
+            inertia,
+            j: 1.0,
+            k: 100.0,
+            mgl,
+            fv: 1.0,
+            b: 1.0,
+        };
+        let first = joint(det / m22, (m1 * c1 + m2 * l1 + m2 * c2) * g);
+        let second = joint(det / m11, m2 * c2 * g);
+        (0..n)
+            .map(|i| if i == 0 { first } else { second })
+            .collect()
+    }
+
     fn validate(&self, i: usize) -> Result<(), crate::ParamError> {
         crate::positive(&format!("nom_I[{i}]"), self.inertia)?;
         crate::positive(&format!("nom_J[{i}]"), self.j)?;
@@ -95,7 +126,7 @@ impl Default for StartParams {
             time: 0.5,
             margin: 0.9,
             piece: 5e-3,
-            smoothing: 0.0,
+            smoothing: 1e-11,
         }
     }
 }
@@ -386,6 +417,8 @@ struct JointPlan {
 pub struct StartPlan {
     params: StartParams,
     t0: f64,
+    /// The state the plan started from: q, dq, qf, dqf (n each).
+    x0: Vec<f64>,
     joints: Vec<JointPlan>,
 }
 
@@ -426,7 +459,13 @@ impl StartPlan {
                 [q[i], dq[i], qf[i], dqf[i]],
             ));
         }
-        Ok(Self { params, t0, joints })
+        let x0 = [q, dq, qf, dqf].concat();
+        Ok(Self {
+            params,
+            t0,
+            x0,
+            joints,
+        })
     }
 
     /// Settings.
@@ -437,6 +476,11 @@ impl StartPlan {
     /// Time of the first sample the plan starts from.
     pub fn t0(&self) -> f64 {
         self.t0
+    }
+
+    /// The measured state the plan started from: q, dq, qf, dqf (n each).
+    pub fn start_state(&self) -> &[f64] {
+        &self.x0
     }
 
     /// The planned nominal input of joint `i` at `t` (0 after the plan).
