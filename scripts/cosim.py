@@ -109,7 +109,7 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
 
     Returns a dict with t, q, q_d, e, u (arrays, n columns; only if record),
     mse (mean of e^2 over all samples and joints), max_abs_e, max_abs_u,
-    max_abs_u_after_0_5s, max_abs_u_after_1s, discarded (an FMU refused a step), diverged
+    max_abs_u_after_0_5s, max_abs_u_after_1s, max_abs_u_after_6s, discarded (an FMU refused a step), diverged
     (discarded, or |e| > e_limit rad at some sample: the arm has lost the
     reference for good), diverged_at (the earlier of lost_at, the first
     sample with |e| > e_limit, and discarded_at), message.
@@ -145,10 +145,12 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
         max_u = 0.0
         max_u_late = 0.0
         max_u_1s = 0.0
+        max_u_6s = 0.0
         max_e = 0.0
         lost_at = None
         late = int(math.ceil(0.5 / h - 1e-9))
         late_1s = int(math.ceil(1.0 / h - 1e-9))
+        late_6s = int(math.ceil(6.0 / h - 1e-9))
         diverged_at = None
         message = ""
         for k in range(steps):
@@ -182,6 +184,8 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
                     max_u_late = a
                 if k >= late_1s and a > max_u_1s:
                     max_u_1s = a
+                if k >= late_6s and a > max_u_6s:
+                    max_u_6s = a
             if record:
                 q_log[k] = x[:n]
                 qd_log[k] = y[n:]
@@ -212,6 +216,7 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
             "max_abs_u": max_u,
             "max_abs_u_after_0_5s": max_u_late if done > late else None,
             "max_abs_u_after_1s": max_u_1s if done > late_1s else None,
+            "max_abs_u_after_6s": max_u_6s if done > late_6s else None,
         }
         if record:
             result.update(t=t_arr[:done], q=q_log[:done], q_d=qd_log[:done], u=u_log[:done],

@@ -169,11 +169,66 @@ def floor(u_max: float, p: dict | None = None, h: float = 1e-4, t_end: float = 1
     return out
 
 
+def load_step_extra(u_max: float, step: float = 5.0, t_step: float = 5.0, p: dict | None = None,
+                    h: float = 1e-4, t_end: float = 10.0, piece: float = 1e-3, pre: float = 0.3,
+                    post: float = 0.7, ref: dict | None = None) -> dict:
+    """The floor's increase from a link-side load step tau_L = `step` at `t_step`.
+
+    By superposition on the linear model, the best run with the step is the
+    best run without it (which tracks q_d exactly long before t_step) plus the
+    best correction du of the step's response r_L, with the nominal tracking
+    torque u_d(t) (inverse dynamics of q_d) leaving |u_d + du| <= u_max. The
+    correction may start `pre` seconds before the step (a controller that knows
+    it is coming) and is costed until `post` after it (the error has decayed to
+    nothing by then).
+    """
+    p = dict(NOMINAL, **(p or {}))
+    ref = ref or {}
+    m = int(round(piece / h))
+    k0 = int(round((t_step - pre) / h))
+    rows = int(round((pre + post) / h))
+    cols = rows // m
+    ad, bd = zoh(p, h)
+    # Load enters the link equation: I q'' = ... - tau_L.
+    a, _ = system(p)
+    mm = np.zeros((5, 5))
+    mm[:4, :4] = a
+    mm[1, 4] = -1.0 / p["I"]
+    bl = expm(mm * h)[:4, 4]
+    x = np.zeros(4)
+    r_load = np.empty(rows)
+    for k in range(rows):
+        r_load[k] = x[0]
+        x = ad @ x + bl * (step if (k0 + k) * h >= t_step - 1e-12 else 0.0)
+    x = np.zeros(4)
+    resp = np.empty(rows)
+    for k in range(rows):
+        resp[k] = x[0]
+        x = ad @ x + bd * (1.0 if k < m else 0.0)
+    g = np.zeros((rows, cols))
+    for c in range(cols):
+        g[c * m:, c] = resp[: rows - c * m]
+    t = (k0 + np.arange(rows)) * h
+    _, ud = feedforward(t, p, ref)
+    # Tracking the load also needs the static load torque (through the spring).
+    lo = np.array([np.max(-u_max - ud[c * m:(c + 1) * m]) for c in range(cols)])
+    hi = np.array([np.min(u_max - ud[c * m:(c + 1) * m]) for c in range(cols)])
+    r = lsq_linear(g, -r_load, bounds=(lo, hi), method="bvls", tol=1e-12)
+    extra = float(np.sum((g @ r.x + r_load) ** 2)) / int(round(t_end / h))
+    return {"step": step, "t_step": t_step, "extra_mse": extra, "uncorrected_extra_mse":
+            float(np.sum(r_load ** 2)) / int(round(t_end / h)), "solver_status": int(r.status)}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--u-max", type=float, default=50.0)
     ap.add_argument("--study", action="store_true", help="convergence in piece length and horizon")
+    ap.add_argument("--load", action="store_true", help="the floor's increase from a 5 N.m load step at 5 s")
     args = ap.parse_args()
+    if args.load:
+        json.dump(load_step_extra(args.u_max), sys.stdout, indent=1)
+        print()
+        return
     if args.study:
         for piece, horizon in ((2e-3, 1.0), (1e-3, 1.0), (5e-4, 1.0), (5e-4, 0.5), (5e-4, 2.0),
                                (2e-4, 0.5), (1e-4, 0.4)):

@@ -214,6 +214,10 @@ def main():
     }
     if args.native:
         meta["native"] = run_native(args.native, cases)
+    # 5. The torque-limited runs (scripts/reproduce_limits.py: fmpy only; its cases,
+    # meta["limits"] and the LIMITS GENERATED block of docs/reproduction.md).
+    import reproduce_limits
+    meta["limits"] = reproduce_limits.run(cases, quick=args.quick, report=not (args.quick or args.no_report))
     with open(os.path.join(OUT, "results.json"), "w") as f:
         json.dump({"cases": cases, "meta": meta}, f, indent=1)
 

@@ -61,7 +61,7 @@ pub const COMMON: &[ParamDef] = &[
     real("u_max", "N.m", true, "torque limit: |u| <= u_max at every instant (INF: no limit). RnnDsc with command_filtered = false and the composite law without K_i clip the command; the command-filtered law saturates inside its chain (the limit is its last filter); the composite's integrator has back-calculation anti-windup"),
     ParamDef {
         name: "start_shaping",
-        description: "shaped start (default true for RnnDsc, false for the composite law; used when every u_max is finite, the built-in reference is in use and, for RnnDsc, command_filtered = true): the law tracks q_cmd, the nominal model's best start from the measured state at the first sample under |u| <= start_margin u_max, joined to q_d by t0 + 1.2 start_time; q_d and e stay the requested trajectory",
+        description: "shaped start (default true for the single-joint RnnDsc, false for the composite law and n >= 2; used when every u_max is finite, the built-in reference is in use and, for RnnDsc, command_filtered = true): the law tracks q_cmd, the nominal model's best start from the measured state at the first sample under |u| <= start_margin u_max, joined to q_d by t0 + 1.2 start_time; q_d and e stay the requested trajectory",
         kind: Kind::Boolean,
         per_joint: false,
     },
@@ -234,9 +234,17 @@ impl ParamValues {
         p.set_all("ref_offset", r.offset);
         p.set_all("u_max", DEFAULT_U_MAX);
         let sp = StartParams::default();
-        // The composite law's rigid-model feedforward cannot follow the planned start
-        // (STUDY.md, H): off by default there.
-        p.set_all("start_shaping", if law == Law::RnnDsc { 1.0 } else { 0.0 });
+        // The composite law's rigid-model feedforward cannot follow the planned start,
+        // and on a coupled arm the per-joint plan misleads the command-filtered law
+        // (STUDY.md, H): on by default only for the single-link RnnDsc.
+        p.set_all(
+            "start_shaping",
+            if law == Law::RnnDsc && n == 1 {
+                1.0
+            } else {
+                0.0
+            },
+        );
         p.set_all("start_time", sp.time);
         p.set_all("start_margin", sp.margin);
         p.set_all("start_piece", sp.piece);

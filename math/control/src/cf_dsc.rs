@@ -56,11 +56,19 @@ impl CfRnnDscParams {
     }
 
     /// Defaults for `n` joints with nominal stiffness `k_nom` and limit `u_max` on each;
-    /// G1, G2 from [`crate::NominalJoint::for_joints`].
+    /// G1, G2 from [`crate::NominalJoint::for_joints`]. For `n >= 2` the adaptation
+    /// gains are `Gamma1 = 300`, `Gamma2 = 100` (as the paper's DSC for the 2R arm,
+    /// [`RnnDscParams::for_joints`]): with the single-link gains joint 2 of the arm
+    /// (light distal link) falls into a saturated oscillation (STUDY.md, H5).
     pub fn for_joints(n: usize, k_nom: f64, u_max: f64) -> Self {
+        let (gamma1, gamma2) = if n >= 2 {
+            (300.0, 100.0)
+        } else {
+            (3000.0, 5000.0)
+        };
         let base = RnnDscParams {
-            gamma1: 3000.0,
-            gamma2: 5000.0,
+            gamma1,
+            gamma2,
             gain_vartheta: 0.0,
             gain_alpha: 0.0,
             ..RnnDscParams::for_joints(n, k_nom)

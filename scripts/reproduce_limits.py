@@ -1,0 +1,437 @@
+"""The torque-limited runs: the command-filtered RNN-DSC and the composite
+baseline at u_max = 50 N.m, through fmpy with the archives in target/fmu/,
+measured against the physical floor of scripts/floor.py.
+
+Called by scripts/reproduce.py at the end (its cases go into the same
+target/repro/results.json, its meta under meta["limits"], its tables between
+the LIMITS GENERATED markers of docs/reproduction.md); standalone it reruns
+only these cases and replaces them in an existing results.json:
+
+    python scripts/reproduce_limits.py [--quick] [--no-report]
+
+Every controller parameter not listed in a case is the archive's default.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from cosim import run_closed_loop  # noqa: E402
+import floor as floor_mod  # noqa: E402
+
+ROOT = os.path.dirname(HERE)
+FMU = os.path.join(ROOT, "target", "fmu")
+OUT = os.path.join(ROOT, "target", "repro")
+DOC = os.path.join(ROOT, "docs", "reproduction.md")
+BEGIN, END = "<!-- BEGIN LIMITS GENERATED -->", "<!-- END LIMITS GENERATED -->"
+
+H = 1e-4
+T_END = 10.0
+U_MAX = 50.0
+GAMMAS = (0.25, 0.2)
+# Acceptance of the issue: MSE against the requested sin 2t, each seed.
+TARGET = {0.25: 1.2e-4, 0.2: 1.0e-4}
+LATE_TORQUE = 20.0   # N.m: no limit cycle = |u| below this after 1 s
+ROBUST_RATIO = 4.0   # robustness runs within this multiple of the floor
+LOAD = 5.0           # N.m, tau_L step at 5 s
+
+CF = {"u_max[1]": U_MAX, "command_filtered": True}
+# The composite baseline tuned at the same limit (STUDY.md, H4): computed torque,
+# wn = 15 rad/s, zeta = 1, K_v = 30, an integral term K_i = 300 with
+# back-calculation anti-windup T_t = 0.1 s, no start shaping (it tracks q_d).
+COMPOSITE_TUNED = {"u_max[1]": U_MAX, "law": 2, "omega_n[1]": 15.0, "zeta[1]": 1.0,
+                   "K_v[1]": 30.0, "K_i[1]": 300.0, "T_t[1]": 0.1}
+COMPOSITE_DEFAULT = {"u_max[1]": U_MAX}
+
+# Plant variants: FMU parameters of FlexJointPlant.fmu, and the same plant in
+# floor.py's terms. The paper's I = 0.1 is about the joint; the FMU's I[1] is
+# about the centre of mass (0.09, plus m lc^2 = 0.01), so I x f means
+# I[1] = 0.1 f - 0.01. Mgl = m g lc is scaled through g (m and lc also set
+# the inertia).
+VARIANTS = [
+    ("nominal", {}, {}),
+    ("K x0.5", {"K[1]": 50.0}, {"K": 50.0}),
+    ("K x1.5", {"K[1]": 150.0}, {"K": 150.0}),
+    ("Mgl x0.5", {"g": 4.9}, {"Mgl": 0.49}),
+    ("Mgl x1.5", {"g": 14.7}, {"Mgl": 1.47}),
+    ("J x0.5", {"J[1]": 0.5}, {"J": 0.5}),
+    ("J x1.5", {"J[1]": 1.5}, {"J": 1.5}),
+    ("I x0.5", {"I[1]": 0.04}, {"I": 0.05}),
+    ("I x1.5", {"I[1]": 0.14}, {"I": 0.15}),
+    ("tau_L 5 N.m at 5 s", {}, None),
+]
+
+
+def slug(s: str) -> str:
+    return s.replace(" N.m", "Nm").replace(" ", "_")
+
+
+def fmu(name: str) -> str:
+    path = os.path.join(FMU, name + ".fmu")
+    if not os.path.exists(path):
+        sys.exit(f"{path} is missing: run cargo xtask bundle first")
+    return path
+
+
+def load_step(t):
+    return (LOAD if t >= 5.0 - 1e-12 else 0.0,)
+
+
+def json_value(v):
+    if isinstance(v, float) and not math.isfinite(v):
+        return "inf" if v > 0 else "-inf"
+    return v
+
+
+def run_case(name, controller, plant, parameters, seed=None, plant_parameters=None, load=False,
+             record=False, group="", variant="nominal", floor=None, own_floor=None):
+    p = dict(parameters)
+    if seed is not None:
+        p["seed"] = seed
+    t0 = time.perf_counter()
+    r = run_closed_loop(fmu(controller), fmu(plant), h=H, t_end=T_END, controller_parameters=p,
+                        plant_parameters=plant_parameters or {}, tau_l=load_step if load else None,
+                        record=record)
+    wall = time.perf_counter() - t0
+    e = {
+        "name": name,
+        "controller": controller,
+        "plant": plant,
+        "parameters": {k: json_value(v) for k, v in p.items()},
+        "plant_parameters": plant_parameters or {},
+        "load_step": {"tau_L": LOAD, "t": 5.0} if load else None,
+        "seed": seed,
+        "dt": H,
+        "samples": r["samples"],
+        "diverged": r["diverged"],
+        "discarded": r["discarded"],
+        "diverged_at": r["diverged_at"],
+        "lost_at": r["lost_at"],
+        "discarded_at": r["discarded_at"],
+        "message": r["message"],
+        "mse": r["mse"],
+        "max_abs_e": r["max_abs_e"],
+        "max_abs_u": r["max_abs_u"],
+        "max_abs_u_after_0_5s": r["max_abs_u_after_0_5s"],
+        "max_abs_u_after_1s": r["max_abs_u_after_1s"],
+        "max_abs_u_after_6s": r["max_abs_u_after_6s"],
+        "limits": {"group": group, "variant": variant, "u_max": U_MAX, "floor": floor,
+                   "own_floor": own_floor,
+                   "ratio": None if r["mse"] is None or floor is None else r["mse"] / floor,
+                   "own_ratio": None if r["mse"] is None or own_floor is None else r["mse"] / own_floor},
+        "wall_s": wall,
+    }
+    print(f"{name:52s} mse={e['mse']!s:24s} max|u|={e['max_abs_u']:.4g} "
+          f"|u|>1s={e['max_abs_u_after_1s']!s:.6s} diverged={e['diverged']} ({wall:.1f} s)", flush=True)
+    return e, r
+
+
+def floors():
+    """The nominal floor (with its achievable check), every variant's own floor,
+    and the load step's increase (anticipated and reacted-to)."""
+    t0 = time.perf_counter()
+    nominal = floor_mod.floor(U_MAX, piece=1e-3, horizon=0.5, check=True)
+    own = {"nominal": nominal["mse"]}
+    for label, _, fp in VARIANTS[1:]:
+        if fp is None:
+            continue
+        own[label] = floor_mod.floor(U_MAX, fp, piece=1e-3, horizon=0.5, check=False)["mse"]
+    ant = floor_mod.load_step_extra(U_MAX, LOAD, 5.0, pre=0.3)
+    react = floor_mod.load_step_extra(U_MAX, LOAD, 5.0, pre=1e-3)
+    own["tau_L 5 N.m at 5 s"] = nominal["mse"] + react["extra_mse"]
+    print(f"floor {nominal['mse']:.4e} (achievable {nominal['achievable_mse']:.4e}); "
+          f"load step +{ant['extra_mse']:.2e} anticipated, +{react['extra_mse']:.2e} reacting "
+          f"({time.perf_counter() - t0:.0f} s)", flush=True)
+    return {"nominal": nominal, "own": own, "load_anticipated": ant, "load_reacting": react,
+            "method": "scripts/floor.py: bounded least squares (scipy lsq_linear, BVLS) over "
+                      "inputs held 1 ms, first 0.5 s, samples every 1e-4 s, linearised plant, from rest"}
+
+
+def run(cases: list, quick: bool = False, report: bool = True) -> dict:
+    """Runs every limited case, appends them to `cases`, writes the report block."""
+    t_start = time.perf_counter()
+    seeds = list(range(3 if quick else 20))
+    rseeds = list(range(1 if quick else 5))
+    fl = floors()
+    f0 = fl["nominal"]["mse"]
+    own = fl["own"]
+    mine = []
+    series = {}
+
+    # 1. Acceptance: command-filtered, u_max = 50, defaults, only gamma and seed changed.
+    for g in GAMMAS:
+        for s in seeds:
+            name = f"limit_cf_gamma{g}_seed{s}"
+            e, r = run_case(name, "RnnDscController", "FlexJointPlant", dict(CF, gamma=g), seed=s,
+                            record=(s == 0), group="cf", floor=f0, own_floor=f0)
+            mine.append(e)
+            if s == 0:
+                series[name] = r
+
+    # 2. Robustness: plant variants and the load step, 5 seeds, both gammas; the
+    # composite baseline (deterministic: one run) at its defaults and tuned.
+    for label, pp, _ in VARIANTS[1:]:
+        load = label.startswith("tau_L")
+        for g in GAMMAS:
+            for s in rseeds:
+                e, _ = run_case(f"limit_robust_cf_gamma{g}_{slug(label)}_seed{s}", "RnnDscController",
+                                "FlexJointPlant", dict(CF, gamma=g), seed=s, plant_parameters=pp,
+                                load=load, group="cf_robust", variant=label, floor=f0,
+                                own_floor=own[label])
+                mine.append(e)
+    for label, pp, _ in VARIANTS:
+        load = label.startswith("tau_L")
+        for which, params in (("default", COMPOSITE_DEFAULT), ("tuned", COMPOSITE_TUNED)):
+            e, r = run_case(f"limit_composite_{which}_{slug(label)}", "CompositeController",
+                            "FlexJointPlant", params, plant_parameters=pp, load=load,
+                            record=(label == "nominal" and which == "tuned"),
+                            group=f"composite_{which}", variant=label, floor=f0, own_floor=own[label])
+            mine.append(e)
+            if label == "nominal" and which == "tuned":
+                series["limit_composite_tuned_nominal"] = r
+
+    # 3. Ablations (what the design's parts buy), nominal plant.
+    ablations = [
+        ("paper DSC (command_filtered = false), clipped", "paper_clipped",
+         {"u_max[1]": U_MAX}, rseeds),
+        ("command-filtered, networks adapting on raw z2, z4", "raw_adaptation",
+         dict(CF, cf_adapt_compensated=False), rseeds),
+        ("command-filtered, no start shaping", "no_shaping", dict(CF, start_shaping=False), [0]),
+        ("command-filtered, bang-bang plan (start_smoothing = 0)", "bang_bang_plan",
+         dict(CF, start_smoothing=0.0), [0]),
+        ("command-filtered, hidden layers adapting (cf_gain_vartheta = cf_gain_alpha = 1e-3), load step",
+         "hidden_adapting_load", dict(CF, cf_gain_vartheta=1e-3, cf_gain_alpha=1e-3), rseeds),
+    ]
+    for label, key, params, sd in ablations:
+        load = key.endswith("_load")
+        for g in GAMMAS:
+            for s in sd:
+                e, _ = run_case(f"limit_ablation_{key}_gamma{g}_seed{s}", "RnnDscController",
+                                "FlexJointPlant", dict(params, gamma=g), seed=s, group=f"ablation_{key}",
+                                variant=label, floor=f0, load=load,
+                                own_floor=own["tau_L 5 N.m at 5 s"] if load else f0)
+                mine.append(e)
+    e, _ = run_case("limit_ablation_composite_tuned_shaped", "CompositeController", "FlexJointPlant",
+                    dict(COMPOSITE_TUNED, start_shaping=True), group="ablation_composite_shaped",
+                    variant="composite tuned, with start shaping", floor=f0, own_floor=f0)
+    mine.append(e)
+    e, _ = run_case("limit_ablation_composite_tuned_load_no_antiwindup", "CompositeController",
+                    "FlexJointPlant", dict(COMPOSITE_TUNED, **{"T_t[1]": 1e6}), load=True,
+                    group="ablation_composite_no_antiwindup",
+                    variant="composite tuned, T_t = 1e6 s (no anti-windup), load step", floor=f0,
+                    own_floor=own["tau_L 5 N.m at 5 s"])
+    mine.append(e)
+
+    # 4. Two joints with the limit on FlexJointPlant2 (archive defaults: no start
+    # shaping for n >= 2), and the command-filtered law with the per-joint plan.
+    two = {"ref_amplitude[1]": 0.5, "ref_amplitude[2]": 0.5, "ref_phase[2]": 1.0,
+           "u_max[1]": U_MAX, "u_max[2]": U_MAX}
+    for key, extra in (("cf", {"command_filtered": True}), ("paper", {"command_filtered": False}),
+                       ("cf_shaped", {"command_filtered": True, "start_shaping": True})):
+        for g in GAMMAS:
+            e, _ = run_case(f"limit_two_link_{key}_gamma{g}_seed0", "RnnDscController2",
+                            "FlexJointPlant2", dict(two, gamma=g, **extra), seed=0,
+                            group=f"two_link_{key}")
+            mine.append(e)
+
+    figures(series)
+    cases.extend(mine)
+    meta = {"u_max": U_MAX, "floor": fl, "seeds": seeds, "robust_seeds": rseeds, "quick": quick,
+            "composite_tuned": COMPOSITE_TUNED, "wall_s": time.perf_counter() - t_start,
+            "targets": {str(k): v for k, v in TARGET.items()}, "late_torque": LATE_TORQUE,
+            "robust_ratio": ROBUST_RATIO}
+    if report:
+        write_report(mine, meta)
+    print(f"limits: {len(mine)} closed loops, {meta['wall_s']:.0f} s", flush=True)
+    return meta
+
+
+def figures(series):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    for name, title in (("limit_cf_gamma0.2_seed0", "command-filtered RNN-DSC, u_max = 50 N.m, gamma = 0.2"),
+                        ("limit_composite_tuned_nominal", "composite, tuned at u_max = 50 N.m")):
+        r = series.get(name)
+        if r is None:
+            continue
+        t = r["t"]
+        fig, ax = plt.subplots(3, 1, figsize=(7, 7), sharex=False)
+        first = t < 1.0
+        ax[0].plot(t[first], r["q_d"][first, 0], "k--", lw=1, label="q_d (requested)")
+        ax[0].plot(t[first], r["q"][first, 0], lw=1, label="q")
+        ax[0].set_ylabel("rad")
+        ax[0].legend(loc="lower right", fontsize=8)
+        ax[1].plot(t, r["e"][:, 0], lw=0.8)
+        ax[1].set_ylabel("e = q - q_d [rad]")
+        ax[2].plot(t[first], r["u"][first, 0], lw=0.8)
+        ax[2].set_ylabel("u [N.m] (first 1 s)")
+        for a in ax:
+            a.set_xlabel("t [s]")
+        fig.suptitle(title, fontsize=10)
+        fig.tight_layout()
+        fig.savefig(os.path.join(OUT, f"{name}.png"), dpi=100)
+        plt.close(fig)
+
+
+def fmt(x, digits=3):
+    if x is None:
+        return "-"
+    if isinstance(x, float):
+        if not math.isfinite(x):
+            return "inf"
+        return f"{x:.{digits}g}"
+    return str(x)
+
+
+def stats(sel):
+    ok = [c for c in sel if not c["diverged"]]
+    mses = [c["mse"] for c in ok]
+    all_ok = len(ok) == len(sel)
+    return {
+        "n": len(sel), "stable": len(ok),
+        "median": float(np.median(mses)) if mses and all_ok else None,
+        "worst": max(mses) if mses and all_ok else None,
+        "peak": max(c["max_abs_u"] for c in sel),
+        "late": max((c["max_abs_u_after_1s"] or 0.0) for c in sel),
+        "last": max((c["max_abs_u_after_6s"] or 0.0) for c in sel),
+    }
+
+
+def write_report(cases, meta):
+    fl = meta["floor"]
+    f0 = fl["nominal"]["mse"]
+    L = ["<!-- GENERATED by scripts/reproduce_limits.py: do not edit by hand -->", ""]
+    L.append(f"Run: `cargo xtask reproduce` ({platform.machine()}, {meta['wall_s']:.0f} s for {len(cases)} closed "
+             f"loops of {int(T_END / H)} samples through fmpy). u_max = {U_MAX:g} N.m, q_d = sin 2t, from rest.")
+    L.append("")
+    L.append(f"**Floor** (nominal linearised plant, |u| <= {U_MAX:g} N.m, 10 s): MSE **{f0:.3e}**; the optimal "
+             f"input continued by the model's own tracking reaches {fl['nominal']['achievable_mse']:.3e} over "
+             f"the 10 s (so the floor is attained). Every ratio below is MSE / {f0:.3e}.")
+    L.append("")
+    L.append("Acceptance (defaults of `RnnDscController.fmu`, only `u_max[1] = 50`, `command_filtered = true`, "
+             "`gamma` and `seed` set):")
+    L.append("")
+    L.append("| variant | gamma | seeds | stable | MSE median | MSE worst | worst / floor | target | seeds meeting it "
+             "| peak abs(u) [N.m] | max abs(u) after 1 s [N.m] |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|")
+    for g in GAMMAS:
+        sel = [c for c in cases if c["limits"]["group"] == "cf" and c["parameters"]["gamma"] == g]
+        st = stats(sel)
+        meet = sum(1 for c in sel if not c["diverged"] and c["mse"] <= TARGET[g]
+                   and c["max_abs_u"] <= U_MAX and (c["max_abs_u_after_1s"] or 0) < LATE_TORQUE)
+        L.append(f"| command-filtered RNN-DSC | {g} | {st['n']} | {st['stable']} of {st['n']} | {fmt(st['median'])} | "
+                 f"{fmt(st['worst'])} | {fmt(st['worst'] / f0 if st['worst'] else None)} | <= {TARGET[g]:g} | "
+                 f"{meet} of {st['n']} | {fmt(st['peak'], 4)} | {fmt(st['late'])} |")
+    for which, label in (("default", "composite, FMU defaults (wn 10, K_v 20, no integrator)"),
+                         ("tuned", "composite, tuned at the limit (wn 15, K_v 30, K_i 300, T_t 0.1)")):
+        c = next(c for c in cases if c["limits"]["group"] == f"composite_{which}" and c["limits"]["variant"] == "nominal")
+        L.append(f"| {label} | - | 1 | {0 if c['diverged'] else 1} of 1 | {fmt(c['mse'])} | {fmt(c['mse'])} | "
+                 f"{fmt(c['mse'] / f0 if c['mse'] else None)} | - | - | {fmt(c['max_abs_u'], 4)} | "
+                 f"{fmt(c['max_abs_u_after_1s'])} |")
+    L.append("")
+    L.append(f"Robustness (plant changed, controller at its defaults; command-filtered: {len(meta['robust_seeds'])} "
+             f"seeds per gamma; composite: one run). Worst MSE, its ratio to the floor, and to the changed plant's "
+             f"own floor (its best possible MSE under the same limit; for the load step: a controller that reacts "
+             f"at the step, {fl['load_reacting']['extra_mse']:.2g} above the nominal floor; one that anticipates it "
+             f"loses only {fl['load_anticipated']['extra_mse']:.1g}):")
+    L.append("")
+    L.append("| plant | own floor | CF gamma 0.25: worst (ratio, own) | CF gamma 0.2: worst (ratio, own) | CF stable "
+             "| CF max abs(u): peak / after 1 s / after 6 s [N.m] | composite defaults: MSE (ratio) | composite tuned: MSE (ratio) |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    for label, _, _ in VARIANTS:
+        own = fl["own"][label]
+        row = [label, f"{own:.3g}"]
+        stable, n, peak, late, last = 0, 0, 0.0, 0.0, 0.0
+        for g in GAMMAS:
+            grp = "cf" if label == "nominal" else "cf_robust"
+            sel = [c for c in cases if c["limits"]["group"] == grp and c["limits"]["variant"] == label
+                   and c["parameters"]["gamma"] == g]
+            if label == "nominal":
+                sel = sel[:len(meta["robust_seeds"])]
+            st = stats(sel)
+            stable += st["stable"]
+            n += st["n"]
+            peak = max(peak, st["peak"])
+            late = max(late, st["late"])
+            last = max(last, st["last"])
+            w = st["worst"]
+            row.append(f"{fmt(w)} ({fmt(w / f0 if w else None)}x, {fmt(w / own if w else None)}x)")
+        row.append(f"{stable} of {n}")
+        row.append(f"{fmt(peak, 4)} / {fmt(late)} / {fmt(last)}")
+        for which in ("default", "tuned"):
+            c = next(c for c in cases if c["limits"]["group"] == f"composite_{which}" and c["limits"]["variant"] == label)
+            row.append(f"{fmt(c['mse'])} ({fmt(c['mse'] / f0 if c['mse'] else None)}x)" + (" diverged" if c["diverged"] else ""))
+        L.append("| " + " | ".join(row) + " |")
+    L.append("")
+    L.append("Ablations (nominal plant, u_max = 50 N.m):")
+    L.append("")
+    L.append("| configuration | gamma | seeds | stable | MSE worst | worst / floor | peak abs(u) | max abs(u) after 1 s |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    groups = []
+    for c in cases:
+        gname = c["limits"]["group"]
+        if gname.startswith("ablation") and gname not in groups:
+            groups.append(gname)
+    for gname in groups:
+        sel_all = [c for c in cases if c["limits"]["group"] == gname]
+        gams = sorted({c["parameters"].get("gamma") for c in sel_all}, key=lambda x: -(x or 0))
+        for g in gams:
+            sel = [c for c in sel_all if c["parameters"].get("gamma") == g]
+            ok = [c for c in sel if not c["diverged"]]
+            worst = max(c["mse"] for c in ok) if len(ok) == len(sel) else None
+            mses = [c["mse"] for c in ok]
+            wtxt = fmt(worst) if worst is not None else (f"{len(sel) - len(ok)} diverged" + (f"; others up to {fmt(max(mses))}" if mses else ""))
+            L.append(f"| {sel[0]['limits']['variant']} | {fmt(g)} | {len(sel)} | {len(ok)} of {len(sel)} | {wtxt} | "
+                     f"{fmt(worst / f0 if worst else None)} | {fmt(max(c['max_abs_u'] for c in sel), 4)} | "
+                     f"{fmt(max((c['max_abs_u_after_1s'] or 0) for c in sel))} |")
+    L.append("")
+    L.append("Two joints (`RnnDscController2.fmu` on `FlexJointPlant2.fmu`, u_max[1] = u_max[2] = 50 N.m, "
+             "q_d = 0.5 sin 2t, 0.5 sin(2t + 1)):")
+    L.append("")
+    L.append("| law | gamma | diverged | MSE (both joints) | peak abs(u) [N.m] | max abs(u) after 1 s [N.m] |")
+    L.append("|---|---|---|---|---|---|")
+    for grp, label in (("two_link_cf", "command-filtered (archive defaults: no start shaping)"),
+                       ("two_link_cf_shaped", "command-filtered with start_shaping = true (per-joint plan)"),
+                       ("two_link_paper", "paper DSC (command_filtered = false), clipped")):
+        for c in [c for c in cases if c["limits"]["group"] == grp]:
+            L.append(f"| {label} | {c['parameters']['gamma']} | {'yes' if c['diverged'] else 'no'} | {fmt(c['mse'])} | "
+                     f"{fmt(c['max_abs_u'], 4)} | {fmt(c['max_abs_u_after_1s'])} |")
+    generated = "\n".join(L)
+    text = open(DOC).read() if os.path.exists(DOC) else "# Reproduction\n"
+    if BEGIN not in text or END not in text:
+        text += f"\n{BEGIN}\n{END}\n"
+    head, rest = text.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    with open(DOC, "w") as f:
+        f.write(head + BEGIN + "\n" + generated + "\n" + END + tail)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="3 seeds / 1 robustness seed (not for the report)")
+    ap.add_argument("--no-report", action="store_true", help="leave docs/reproduction.md alone")
+    args = ap.parse_args()
+    os.makedirs(OUT, exist_ok=True)
+    path = os.path.join(OUT, "results.json")
+    data = json.load(open(path)) if os.path.exists(path) else {"cases": [], "meta": {}}
+    cases = [c for c in data["cases"] if not c["name"].startswith("limit_")]
+    data["meta"]["limits"] = run(cases, quick=args.quick, report=not (args.quick or args.no_report))
+    data["cases"] = cases
+    with open(path, "w") as f:
+        json.dump(data, f, indent=1)
+    print(f"wrote {path} ({len(cases)} cases)")
+
+
+if __name__ == "__main__":
+    main()

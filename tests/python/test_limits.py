@@ -1,0 +1,269 @@
+"""The torque-limited controllers as a user drives them through fmpy: the
+limit u_max at every sample (command-filtered and paper DSC, composite, two
+joints), the requested trajectory in q_d and e with the shaped start in
+q_cmd, FMU state replay with a start plan, parameter checks; then the issue's
+acceptance (20 seeds, robustness, composite at the same limit, the floor) on
+the limited cases that `cargo xtask reproduce` (and `cargo xtask test`)
+writes to target/repro/results.json."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+
+from fmi_helpers import FMU_DIR, ROOT, Archive, LogCapture
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from cosim import run_closed_loop  # noqa: E402
+
+RESULTS = ROOT / "target" / "repro" / "results.json"
+U_MAX = 50.0
+CF = {"u_max[1]": U_MAX, "command_filtered": True}
+TARGET = {0.25: 1.2e-4, 0.2: 1.0e-4}
+FLOOR = 7.08e-5  # scripts/floor.py, checked below against the run's own computation
+
+
+def path(name: str) -> str:
+    p = FMU_DIR / f"{name}.fmu"
+    if not p.is_file():
+        pytest.fail(f"{p} is missing: run cargo xtask bundle first", pytrace=False)
+    return str(p)
+
+
+@pytest.fixture(scope="module")
+def rnn(tmp_path_factory) -> Archive:
+    return Archive.extract(FMU_DIR / "RnnDscController.fmu", tmp_path_factory.mktemp("rnn") / "u")
+
+
+@pytest.fixture(scope="module")
+def plant1(tmp_path_factory) -> Archive:
+    return Archive.extract(FMU_DIR / "FlexJointPlant.fmu", tmp_path_factory.mktemp("p1") / "u")
+
+
+def start(a: Archive, params: dict, log: LogCapture | None = None):
+    fmu = a.slave(log=log)
+    types = {v.name: v.type for v in a.md.modelVariables}
+    fmu.setupExperiment(startTime=0.0)
+    for k, v in params.items():
+        {"Real": lambda: fmu.setReal([a.vr[k]], [float(v)]),
+         "Integer": lambda: fmu.setInteger([a.vr[k]], [int(v)]),
+         "Boolean": lambda: fmu.setBoolean([a.vr[k]], [bool(v)])}[types[k]]()
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    return fmu
+
+
+# --- the limit, through fmpy, at every sample -------------------------------------------
+
+@pytest.mark.parametrize("gamma", [0.25, 0.2])
+def test_command_filtered_respects_the_limit_at_every_sample(gamma):
+    r = run_closed_loop(path("RnnDscController"), path("FlexJointPlant"), t_end=2.0,
+                        controller_parameters=dict(CF, gamma=gamma, seed=1))
+    assert not r["diverged"], r["message"]
+    assert np.max(np.abs(r["u"])) <= U_MAX
+    assert r["max_abs_u"] == pytest.approx(U_MAX)  # the start uses the budget
+    assert r["max_abs_u_after_1s"] < 20.0           # and then tracks without a limit cycle
+
+
+@pytest.mark.parametrize("controller,params,limit", [
+    ("RnnDscController", {"u_max[1]": 5.0}, 5.0),                               # paper's DSC, clipped
+    ("RnnDscController", {"u_max[1]": 5.0, "command_filtered": True}, 5.0),
+    ("CompositeController", {"u_max[1]": 5.0}, 5.0),                            # static law, clipped
+    ("CompositeController", {"u_max[1]": 5.0, "K_i[1]": 300.0, "T_t[1]": 0.1}, 5.0),
+])
+def test_every_law_respects_a_tight_limit(controller, params, limit):
+    r = run_closed_loop(path(controller), path("FlexJointPlant"), t_end=1.0, controller_parameters=params)
+    assert not r["discarded"], r["message"]
+    assert np.max(np.abs(r["u"])) <= limit
+    assert np.any(np.abs(r["u"]) == limit)
+
+
+@pytest.mark.parametrize("cf", [True, False])
+def test_two_link_controller_respects_the_limit_on_both_joints(cf):
+    params = {"ref_amplitude[1]": 0.5, "ref_amplitude[2]": 0.5, "ref_phase[2]": 1.0,
+              "u_max[1]": U_MAX, "u_max[2]": U_MAX, "command_filtered": cf, "gamma": 0.2}
+    r = run_closed_loop(path("RnnDscController2"), path("FlexJointPlant2"), t_end=2.0,
+                        controller_parameters=params)
+    assert not r["discarded"], r["message"]
+    assert np.max(np.abs(r["u"])) <= U_MAX
+    if cf:
+        assert not r["diverged"] and r["max_abs_u_after_1s"] < 20.0
+
+
+# --- the requested trajectory and the shaped start ---------------------------------------
+
+def test_q_d_and_e_stay_the_requested_trajectory_while_q_cmd_is_shaped(rnn, plant1):
+    ctrl, plant = start(rnn, dict(CF, gamma=0.2)), start(plant1, {})
+    states = ["q[1]", "dq[1]", "qf[1]", "dqf[1]"]
+    h = 1e-4
+    for k in range(7000):
+        t = k * h
+        x = plant.getReal([plant1.vr[s] for s in states])
+        ctrl.setReal([rnn.vr[s] for s in states], x)
+        u, qd, e, qc = ctrl.getReal([rnn.vr[n] for n in ("u[1]", "q_d[1]", "e[1]", "q_cmd[1]")])
+        assert qd == pytest.approx(math.sin(2 * t), abs=1e-12)
+        assert e == pytest.approx(x[0] - qd, abs=1e-15)
+        if k == 0:
+            assert qc == 0.0  # the start is where the robot is
+        if k == 1000:
+            assert qd - qc > 0.05  # at 0.1 s the shaped start is still catching up
+        if t >= 0.61:
+            assert qc == qd  # joined: start_time 0.5 s plus the fade of start_time / 5
+        assert abs(u) <= U_MAX
+        plant.setReal([plant1.vr["u[1]"]], [u])
+        ctrl.doStep(t, h)
+        plant.doStep(t, h)
+
+
+def test_the_plan_starts_from_the_measured_state(rnn):
+    fmu = start(rnn, dict(CF, gamma=0.2))
+    fmu.setReal([rnn.vr[s] for s in ("q[1]", "dq[1]", "qf[1]", "dqf[1]")], [0.3, 0.0, 0.31, 0.0])
+    qc, qd = fmu.getReal([rnn.vr["q_cmd[1]"], rnn.vr["q_d[1]"]])
+    assert qc == pytest.approx(0.3, abs=1e-12) and qd == 0.0
+    # Without the limit (or with the paper's DSC) the law tracks q_d itself.
+    fmu = start(rnn, {"command_filtered": True})
+    fmu.setReal([rnn.vr["q[1]"]], [0.3])
+    assert fmu.getReal([rnn.vr["q_cmd[1]"]])[0] == 0.0
+    fmu = start(rnn, {"u_max[1]": U_MAX})
+    fmu.setReal([rnn.vr["q[1]"]], [0.3])
+    assert fmu.getReal([rnn.vr["q_cmd[1]"]])[0] == 0.0
+
+
+def closed_loop(ctrl, plant, a_ctrl, a_plant, steps, t0=0.0, h=1e-4):
+    states = a_plant.state_names()
+    vr_px = [a_plant.vr[s] for s in states]
+    vr_cx = [a_ctrl.vr[s] for s in states]
+    us = []
+    for k in range(steps):
+        t = t0 + k * h
+        ctrl.setReal(vr_cx, plant.getReal(vr_px))
+        u = ctrl.getReal([a_ctrl.vr["u[1]"]])
+        plant.setReal([a_plant.vr["u[1]"]], u)
+        us.append(u[0])
+        ctrl.doStep(t, h)
+        plant.doStep(t, h)
+    return np.array(us)
+
+
+def test_state_save_restore_replays_the_limited_loop_bit_for_bit(rnn, plant1):
+    """The start plan is rebuilt from the saved start state on restore."""
+    params = dict(CF, gamma=0.2, seed=4)
+    ctrl, plant = start(rnn, params), start(plant1, {})
+    closed_loop(ctrl, plant, rnn, plant1, 1000)
+    sc, sp = ctrl.getFMUstate(), plant.getFMUstate()
+    blob_c, blob_p = ctrl.serializeFMUstate(sc), plant.serializeFMUstate(sp)
+    first = closed_loop(ctrl, plant, rnn, plant1, 2000, t0=0.1)
+    ctrl.setFMUstate(sc)
+    plant.setFMUstate(sp)
+    again = closed_loop(ctrl, plant, rnn, plant1, 2000, t0=0.1)
+    assert np.array_equal(first, again)
+    c2, p2 = start(rnn, params), start(plant1, {})
+    c2.setFMUstate(c2.deSerializeFMUstate(blob_c))
+    p2.setFMUstate(p2.deSerializeFMUstate(blob_p))
+    assert np.array_equal(first, closed_loop(c2, p2, rnn, plant1, 2000, t0=0.1))
+    assert np.max(np.abs(first)) == U_MAX  # the replayed window is saturated at times
+
+
+@pytest.mark.parametrize("name,value", [("start_margin", 1.5), ("start_piece", 0.3), ("nom_I[1]", 0.0),
+                                        ("cf_omega", 0.0), ("cf_kappa", -1.0), ("start_smoothing", -1.0)])
+def test_bad_limit_parameters_are_refused_with_the_name(rnn, name, value):
+    log = LogCapture()
+    with pytest.raises(FMICallException):
+        start(rnn, dict(CF, **{name: value}), log=log)
+    assert any(name.split("[")[0] in m for m in log.messages(3)), (name, log.text())
+
+
+# --- the acceptance, on the results of cargo xtask reproduce ------------------------------
+
+@pytest.fixture(scope="module")
+def limits():
+    if not RESULTS.is_file():
+        pytest.fail(f"{RESULTS} is missing: run cargo xtask reproduce (or cargo xtask test)", pytrace=False)
+    newest_fmu = max(p.stat().st_mtime for p in FMU_DIR.glob("*.fmu"))
+    if RESULTS.stat().st_mtime < newest_fmu:
+        pytest.fail(f"{RESULTS} is older than the archives: rerun the reproduction", pytrace=False)
+    data = json.loads(RESULTS.read_text())
+    meta = data["meta"].get("limits")
+    assert meta is not None, "results.json has no limited runs: rerun the reproduction"
+    assert not meta["quick"], "the limited runs come from a --quick run"
+    cases = {c["name"]: c for c in data["cases"] if c["name"].startswith("limit_")}
+    return cases, meta
+
+
+def test_the_floor(limits):
+    _, meta = limits
+    f = meta["floor"]["nominal"]
+    assert f["mse"] == pytest.approx(FLOOR, rel=0.01)
+    # the optimum over the first 0.5 s, continued by tracking, is reached over 10 s
+    assert f["achievable_mse"] == pytest.approx(f["mse"], rel=1e-3)
+    assert f["solver_status"] > 0
+
+
+@pytest.mark.parametrize("gamma", [0.25, 0.2])
+@pytest.mark.parametrize("seed", range(20))
+def test_command_filtered_meets_the_acceptance_for_every_seed(limits, gamma, seed):
+    cases, _ = limits
+    c = cases[f"limit_cf_gamma{gamma}_seed{seed}"]
+    assert c["parameters"] == {"u_max[1]": U_MAX, "command_filtered": True, "gamma": gamma, "seed": seed}
+    assert not c["diverged"], c["message"]
+    assert c["max_abs_u"] <= U_MAX
+    assert c["mse"] <= TARGET[gamma], c["mse"]
+    assert c["max_abs_u_after_1s"] < 20.0
+
+
+def robust(cases, prefix):
+    sel = [c for n, c in cases.items() if n.startswith(prefix)]
+    assert sel, prefix
+    return sel
+
+
+def test_robustness_runs_are_stable_and_within_4x_the_floor(limits):
+    cases, meta = limits
+    f0 = meta["floor"]["nominal"]["mse"]
+    sel = robust(cases, "limit_robust_cf_")
+    variants = {c["limits"]["variant"] for c in sel}
+    assert len(variants) == 9  # K, Mgl, J, I at 0.5x and 1.5x, the load step
+    assert len(sel) == 9 * 2 * 5
+    for c in sel:
+        assert not c["diverged"], (c["name"], c["message"])
+        assert c["max_abs_u"] <= U_MAX
+        assert c["mse"] <= 4.0 * f0, (c["name"], c["mse"] / f0)
+        # no limit cycle once the start (and the load step's transient) is over
+        assert c["max_abs_u_after_6s"] < 20.0, c["name"]
+
+
+def test_composite_baseline_runs_at_the_same_limit(limits):
+    cases, _ = limits
+    for which in ("default", "tuned"):
+        sel = robust(cases, f"limit_composite_{which}_")
+        assert len(sel) == 10
+        for c in sel:
+            assert c["parameters"]["u_max[1]"] == U_MAX
+            assert c["max_abs_u"] <= U_MAX
+            assert not c["diverged"], c["name"]
+
+
+def test_the_design_choices_matter(limits):
+    """Ablations: the paper's DSC clipped and the networks adapting on the raw
+    errors cycle or diverge; no start shaping costs several times the floor."""
+    cases, meta = limits
+    f0 = meta["floor"]["nominal"]["mse"]
+    for key in ("paper_clipped", "raw_adaptation"):
+        for c in robust(cases, f"limit_ablation_{key}_"):
+            assert c["diverged"] or c["mse"] > 10 * f0 or c["max_abs_u_after_1s"] >= 20.0, c["name"]
+    for c in robust(cases, "limit_ablation_no_shaping_"):
+        assert c["mse"] > 3 * f0
+
+
+def test_two_link_runs_within_the_limit(limits):
+    cases, _ = limits
+    sel = robust(cases, "limit_two_link_")
+    for c in sel:
+        assert c["max_abs_u"] <= U_MAX, c["name"]
+    for c in robust(cases, "limit_two_link_cf_gamma"):
+        assert not c["diverged"] and c["max_abs_u_after_1s"] < 20.0, c["name"]
