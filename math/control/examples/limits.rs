@@ -7,7 +7,7 @@
 #[path = "common/plants.rs"]
 mod plants;
 
-use plants::SingleLink;
+use plants::{SingleLink, TwoLink};
 use rnn_dsc::{
     CfRnnDsc, CfRnnDscParams, CompositeController, CompositeLimits, CompositeParams,
     ControllerInputs, NominalJoint, NonFinite, RnnDsc, RnnDscParams, SineReference, SlowLaw,
@@ -510,6 +510,99 @@ fn explore(args: &[String]) {
     }
 }
 
+/// The command-filtered law on the two-link arm (q_d = 0.5 sin 2t, 0.5 sin(2t + 1)), u_max on both joints.
+fn two_link(args: &[String]) {
+    let mut cfg = Config::cf_default();
+    let mut gammas = vec![0.25, 0.2];
+    let mut shaped = true;
+    let mut every = 0.0;
+    let mut nom = NominalJoint::for_joints(2);
+    for a in args {
+        let (k, v) = a.split_once('=').expect("key=value");
+        match k {
+            "nomI1" => nom[0].inertia = v.parse().unwrap(),
+            "nomI2" => nom[1].inertia = v.parse().unwrap(),
+            "gamma" => gammas = vec![v.parse().unwrap()],
+            "shaped" => shaped = v == "1",
+            "trace" => every = v.parse().unwrap(),
+            _ => set(&mut cfg, k, v),
+        }
+    }
+    let refs = [
+        SineReference {
+            amplitude: 0.5,
+            ..SineReference::default()
+        },
+        SineReference {
+            amplitude: 0.5,
+            phase: 1.0,
+            ..SineReference::default()
+        },
+    ];
+    let plant = TwoLink::default();
+    for g in gammas {
+        let mut p = CfRnnDscParams::for_joints(2, 100.0, cfg.u_max);
+        p.base.gamma = g;
+        p.base.gamma1 = cfg.cf.base.gamma1;
+        p.base.gamma2 = cfg.cf.base.gamma2;
+        p.omega = cfg.cf.omega;
+        p.zeta = cfg.cf.zeta;
+        p.kappa = cfg.cf.kappa;
+        if cfg.cf.g1.len() == 2 {
+            p.g1 = cfg.cf.g1.clone();
+        }
+        let mut c = CfRnnDsc::new(p).unwrap();
+        let sp = match cfg.start {
+            Start::Shaped(s) => s,
+            _ => StartParams::default(),
+        };
+        let z = [0.0; 2];
+        let plan = StartPlan::new(&nom, &refs, &[cfg.u_max; 2], sp, 0.0, &z, &z, &z, &z).unwrap();
+        let mut x = [0.0; 8];
+        let (mut se, mut peak, mut late) = (0.0, 0.0f64, 0.0f64);
+        let (mut qd, mut dqd, mut ddqd) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        let mut diverged = None;
+        for k in 0..STEPS {
+            let t = k as f64 * H;
+            SineReference::eval_all(&refs, t, &mut qd, &mut dqd, &mut ddqd);
+            let (mut qc, mut dqc, mut ddqc) = (qd, dqd, ddqd);
+            if shaped {
+                plan.eval(t, &mut qc, &mut dqc, &mut ddqc);
+            }
+            se += (x[0] - qd[0]).powi(2) + (x[1] - qd[1]).powi(2);
+            let inp = ControllerInputs {
+                t,
+                q: &x[0..2],
+                dq: &x[2..4],
+                qf: &x[4..6],
+                dqf: &x[6..8],
+                q_d: &qc,
+                dq_d: &dqc,
+                ddq_d: &ddqc,
+            };
+            let mut u = [0.0; 2];
+            if c.output(&inp, &mut u).and_then(|_| c.advance(H)).is_err() || x[0].abs() > 100.0 {
+                diverged = Some(t);
+                break;
+            }
+            let a = u[0].abs().max(u[1].abs());
+            peak = peak.max(a);
+            if t >= 1.0 {
+                late = late.max(a);
+            }
+            if every > 0.0 && k % ((every / H) as usize) == 0 {
+                let s = c.signals();
+                println!("{t:.3} e {:.3e} {:.3e} u {:.1} {:.1} u0 {:.1} {:.1} H1 {:.2} {:.2} H2 {:.2} {:.2}", x[0] - qd[0], x[1] - qd[1], u[0], u[1], s.u0[0], s.u0[1], s.h_hat[0][0], s.h_hat[0][1], s.h_hat[1][0], s.h_hat[1][1]);
+            }
+            plant.rk4(&mut x, &u, H);
+        }
+        println!(
+            "gamma {g}: MSE {:.3e} peak {peak:.1} after 1 s {late:.1} diverged {diverged:?}",
+            se / (2.0 * STEPS as f64)
+        );
+    }
+}
+
 /// Random search over the variant's gains (development aid; not part of STUDY.md's tables).
 fn search(args: &[String]) {
     let mut n = 40;
@@ -564,6 +657,10 @@ fn search(args: &[String]) {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("two") {
+        two_link(&args[1..]);
+        return;
+    }
     if args.first().map(String::as_str) == Some("search") {
         search(&args[1..]);
         return;
@@ -578,46 +675,73 @@ fn main() {
 fn full() {
     let nominal = Plant::nominal();
     let cfg = Config::cf_default();
-    println!("H1. Command-filtered RNN-DSC, defaults, u_max = 50 N m, seeds 0..19 (floor {FLOOR_50:.4e})");
+    println!(
+        "H1. Command-filtered RNN-DSC, defaults, u_max = 50 N m, seeds 0..19 (floor {FLOOR_50:.4e})"
+    );
     for g in [0.25, 0.2] {
         println!(
             "  gamma {g:<4} {}",
             Summary::run(&cfg, nominal, g, 20).line()
         );
     }
-    println!("H2. Ablations (seeds 0..9)");
+    println!("H2. One change from the defaults (seeds 0..9; robust = worst ratio over the 9 variants, seeds 0..1)");
     let rows: Vec<(&str, Vec<(&str, &str)>)> = vec![
-        ("adapt on raw z2, z4", vec![("adapt_compensated", "0")]),
-        ("no start shaping", vec![("start", "none")]),
-        ("exponential start T = 0.05", vec![("start", "exp0.05")]),
-        ("exponential start T = 0.1", vec![("start", "exp0.1")]),
-        ("margin 1.0", vec![("margin", "1.0")]),
-        ("margin 0.8", vec![("margin", "0.8")]),
-        ("start_time 0.3", vec![("start_time", "0.3")]),
-        ("cf_omega 2000", vec![("omega", "2000")]),
-        ("cf_omega 10000", vec![("omega", "10000")]),
-        ("cf_zeta 1.0", vec![("zeta", "1.0")]),
-        ("cf_Gamma1 500", vec![("Gamma1", "500")]),
-        ("cf_Gamma1 1000", vec![("Gamma1", "1000")]),
-        ("cf_Gamma1 4000", vec![("Gamma1", "4000")]),
-        ("cf_Gamma2 1000", vec![("Gamma2", "1000")]),
+        ("defaults", vec![]),
         (
-            "paper DSC (defaults), clipped, shaped start",
+            "networks adapt on raw z2, z4",
+            vec![("adapt_compensated", "0")],
+        ),
+        (
+            "paper DSC (RnnDscParams::default), clipped",
             vec![("law", "paper")],
         ),
+        ("no start shaping (q_d from rest)", vec![("start", "none")]),
+        ("exponential start, T = 0.05 s", vec![("start", "exp0.05")]),
+        ("exponential start, T = 0.1 s", vec![("start", "exp0.1")]),
+        ("bang-bang plan (start_smoothing 0)", vec![("smooth", "0")]),
+        ("start_smoothing 1e-10", vec![("smooth", "1e-10")]),
+        ("start_margin 1.0", vec![("margin", "1.0")]),
+        ("start_margin 0.8", vec![("margin", "0.8")]),
+        ("start_time 0.3", vec![("start_time", "0.3")]),
+        ("kappa = c (Farrell's -c z_i)", vec![("kappa", "NaN")]),
+        ("cf_kappa 5", vec![("kappa", "5")]),
+        ("cf_kappa 20", vec![("kappa", "20")]),
+        ("cf_omega 3000", vec![("omega", "3000")]),
+        ("cf_omega 12000", vec![("omega", "12000")]),
+        ("cf_zeta 0.7", vec![("zeta", "0.7")]),
+        ("cf_Gamma1 1500", vec![("Gamma1", "1500")]),
+        ("cf_Gamma2 1000", vec![("Gamma2", "1000")]),
+        ("cf_Gamma2 20000", vec![("Gamma2", "20000")]),
         (
-            "paper DSC (defaults), clipped, no shaping",
-            vec![("law", "paper"), ("start", "none")],
+            "hidden layers adapting (gain 1e-3)",
+            vec![("gain_hidden", "1e-3")],
         ),
+        (
+            "hidden layers adapting (gain 1e-4)",
+            vec![("gain_hidden", "1e-4")],
+        ),
+        ("rate limit |x4c'| <= 5e3", vec![("rate4", "5e3")]),
     ];
     for (label, kv) in rows {
         let mut c = cfg.clone();
         for (k, v) in kv {
             set(&mut c, k, v);
         }
+        let mut robust = 0.0f64;
+        let mut which = "";
+        for g in [0.25, 0.2] {
+            for v in VARIANTS.iter().chain(&["loadx5"]) {
+                let s = Summary::run(&c, variant(v), g, 2);
+                let w = s.0.iter().map(|o| o.mse).fold(0.0, f64::max) / FLOOR_50;
+                if w > robust {
+                    robust = w;
+                    which = v;
+                }
+            }
+        }
         for g in [0.25, 0.2] {
             println!(
-                "  {label:<44} gamma {g:<4} {}",
+                "  {label:<44} gamma {g:<4} {} | robust {robust:.3}x ({which})",
                 Summary::run(&c, nominal, g, 10).line()
             );
         }
@@ -628,6 +752,63 @@ fn full() {
             println!(
                 "  gamma {g:<4} {v:<8} {}",
                 Summary::run(&cfg, variant(v), g, 5).line()
+            );
+        }
+    }
+    println!("H4. Composite baseline at u_max = 50 N m (one run each; gamma unused)");
+    let comp: Vec<(&str, Vec<(&str, &str)>)> = vec![
+        (
+            "defaults (wn 10, zeta 1, K_v 20), q_d",
+            vec![("start", "none")],
+        ),
+        ("defaults, shaped start", vec![]),
+        (
+            "wn 15, K_v 30, q_d",
+            vec![("start", "none"), ("wn", "15"), ("K_v", "30")],
+        ),
+        (
+            "wn 15, K_v 30, K_i 300, T_t 0.1, q_d (tuned)",
+            vec![
+                ("start", "none"),
+                ("wn", "15"),
+                ("K_v", "30"),
+                ("K_i", "300"),
+                ("T_t", "0.1"),
+            ],
+        ),
+        (
+            "tuned, without anti-windup (T_t 1e6)",
+            vec![
+                ("start", "none"),
+                ("wn", "15"),
+                ("K_v", "30"),
+                ("K_i", "300"),
+                ("T_t", "1e6"),
+            ],
+        ),
+        (
+            "tuned, shaped start",
+            vec![("wn", "15"), ("K_v", "30"), ("K_i", "300"), ("T_t", "0.1")],
+        ),
+        (
+            "wn 18, K_v 40, q_d",
+            vec![("start", "none"), ("wn", "18"), ("K_v", "40")],
+        ),
+        (
+            "wn 20, K_v 30, q_d",
+            vec![("start", "none"), ("wn", "20"), ("K_v", "30")],
+        ),
+    ];
+    for (label, kv) in comp {
+        let mut c = cfg.clone();
+        c.law = Law::Composite;
+        for (k, v) in kv {
+            set(&mut c, k, v);
+        }
+        for v in VARIANTS.iter().chain(&["loadx5"]) {
+            println!(
+                "  {label:<46} {v:<8} {}",
+                Summary::run(&c, variant(v), 0.2, 1).line()
             );
         }
     }
