@@ -19,6 +19,7 @@ import json
 import math
 import os
 import platform
+import shutil
 import sys
 import time
 
@@ -252,6 +253,12 @@ def run(cases: list, quick: bool = False, report: bool = True) -> dict:
             "robust_ratio": ROBUST_RATIO}
     if report:
         write_report(mine, meta)
+        figdir = os.path.join(ROOT, "docs", "figures")
+        os.makedirs(figdir, exist_ok=True)
+        for name in series:
+            png = os.path.join(OUT, f"{name}.png")
+            if os.path.exists(png):
+                shutil.copy(png, os.path.join(figdir, f"{name}.png"))
     print(f"limits: {len(mine)} closed loops, {meta['wall_s']:.0f} s", flush=True)
     return meta
 
@@ -395,6 +402,9 @@ def write_report(cases, meta):
             L.append(f"| {sel[0]['limits']['variant']} | {fmt(g)} | {len(sel)} | {len(ok)} of {len(sel)} | {wtxt} | "
                      f"{fmt(worst / f0 if worst else None)} | {fmt(max(c['max_abs_u'] for c in sel), 4)} | "
                      f"{fmt(max((c['max_abs_u_after_1s'] or 0) for c in sel))} |")
+    L.append("")
+    L.append("Figures (seed 0): `docs/figures/limit_cf_gamma0.2_seed0.png` (q, q_d and u over the first second, "
+             "e over 10 s), `docs/figures/limit_composite_tuned_nominal.png` (the tuned composite).")
     L.append("")
     L.append("Two joints (`RnnDscController2.fmu` on `FlexJointPlant2.fmu`, u_max[1] = u_max[2] = 50 N.m, "
              "q_d = 0.5 sin 2t, 0.5 sin(2t + 1)):")

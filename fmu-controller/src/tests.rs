@@ -168,3 +168,71 @@ fn invalid_parameters_name_the_variable() {
     c.set_integer(CtrlVar::Param(s), 7);
     assert!(c.exit_initialization(0.0).unwrap_err().contains("law"));
 }
+
+#[test]
+fn command_filtered_law_with_a_limit_and_the_shaped_start() {
+    let mut c = Controller::new(Law::RnnDsc, 1);
+    for (name, v) in [("u_max", 50.0), ("command_filtered", 1.0)] {
+        let s = c.params.slot(name, 0);
+        c.set_real(CtrlVar::Param(s), v);
+    }
+    c.exit_initialization(0.0).unwrap();
+    assert!(matches!(c.law, Built::CfRnnDsc(_)));
+    let us = closed_loop(&mut c, 3000, 1);
+    assert!(us.iter().all(|u| u.abs() <= 50.0));
+    assert!(us.iter().any(|u| u.abs() == 50.0));
+    // At 0.3 s the law tracks the plan, the outputs report the requested sine.
+    let qd = c.get_real(CtrlVar::QD(0));
+    let qc = c.get_real(CtrlVar::QCmd(0));
+    assert_eq!(qd, (2.0f64 * 0.3).sin());
+    assert!(
+        (qc - qd).abs() > 1e-6 && (qc - qd).abs() < 0.05,
+        "{qc} vs {qd}"
+    );
+    // Save/restore rebuilds the plan from its start state.
+    let mut w = StateWriter::default();
+    c.save(&mut w);
+    let mut d = Controller::new(Law::RnnDsc, 1);
+    d.restore(&mut StateReader::new(&w.bytes)).unwrap();
+    assert_eq!(d.get_real(CtrlVar::QCmd(0)).to_bits(), qc.to_bits());
+    assert_eq!(
+        d.get_real(CtrlVar::U(0)).to_bits(),
+        c.get_real(CtrlVar::U(0)).to_bits()
+    );
+}
+
+#[test]
+fn start_shaping_defaults_and_inactive_cases() {
+    let flag = |law, n| Controller::new(law, n).params.flag("start_shaping");
+    assert!(flag(Law::RnnDsc, 1));
+    assert!(!flag(Law::RnnDsc, 2));
+    assert!(!flag(Law::Composite, 1));
+    // Defaults (u_max = INF) or the paper's DSC: q_cmd is q_d.
+    for cf in [0.0, 1.0] {
+        let mut c = Controller::new(Law::RnnDsc, 1);
+        let s = c.params.slot("command_filtered", 0);
+        c.set_real(CtrlVar::Param(s), cf);
+        c.exit_initialization(0.0).unwrap();
+        c.set_real(CtrlVar::Input(0), 0.2);
+        assert_eq!(c.get_real(CtrlVar::QCmd(0)), c.get_real(CtrlVar::QD(0)));
+    }
+    let xml = to_xml(&table_for(Law::RnnDsc, 1).description);
+    for name in [
+        "q_cmd[1]",
+        "cf_omega",
+        "cf_zeta",
+        "cf_kappa",
+        "cf_Gamma1",
+        "cf_Gamma2",
+        "start_shaping",
+        "start_time",
+        "start_margin",
+        "nom_I[1]",
+    ] {
+        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
+    }
+    let xml = to_xml(&table_for(Law::Composite, 1).description);
+    for name in ["K_i[1]", "T_t[1]", "q_cmd[1]"] {
+        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
+    }
+}

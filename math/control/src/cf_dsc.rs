@@ -17,27 +17,27 @@ pub struct CfRnnDscParams {
     /// K_nom and the filter start, as in the paper's DSC; `tau2..tau4` are not used.
     /// `base.gamma1`, `base.gamma2` are the variant's own gains [`cf_Gamma1`, `cf_Gamma2`].
     pub base: RnnDscParams,
-    /// Natural frequency of the three command filters (rad/s) [`cf_omega`].
+    /// Natural frequency of the three command filters (rad/s) (FMU: `cf_omega`).
     pub omega: f64,
-    /// Damping ratio of the command filters [`cf_zeta`].
+    /// Damping ratio of the command filters (FMU: `cf_zeta`).
     pub zeta: f64,
-    /// Torque limit per joint (N m), the last filter: `u = sat(u0)` [`u_max[i]`].
+    /// Torque limit per joint (N m), the last filter: `u = sat(u0)` (FMU: `u_max[i]`).
     pub u_max: Vec<f64>,
     /// Nominal `G1` per joint (1 / link inertia about the joint) used by the
-    /// compensating signal xi2 [`1 / nom_I[i]`].
+    /// compensating signal xi2 (FMU: `1 / nom_I[i]`).
     pub g1: Vec<f64>,
-    /// Nominal `G2` per joint (`K_nom / J`) used by xi4 [`K_nom[i] / nom_J[i]`].
+    /// Nominal `G2` per joint (`K_nom / J`) used by xi4 (FMU: `K_nom[i] / nom_J[i]`).
     pub g2: Vec<f64>,
     /// Decay rate kappa of the compensating signals (1/s): the rate at which the
     /// tracking error caused by the filters and the limit is removed; `alpha_i`
-    /// then uses `-c v_i - kappa xi_i` (kappa = c: Farrell's `-c z_i`) [`cf_kappa`].
+    /// then uses `-c v_i - kappa xi_i` (kappa = c: Farrell's `-c z_i`) (FMU: `cf_kappa`).
     /// NaN = c (Farrell's original form).
     pub kappa: f64,
     /// Rate limit of the last command filter, `|x4c'| <= rate4` (N m/rad rad/s^2,
-    /// i.e. K_nom times the motor acceleration); infinite = none [`cf_rate4`].
+    /// i.e. K_nom times the motor acceleration); infinite = none (FMU: `cf_rate4`).
     pub rate4: f64,
     /// true: the networks adapt on the compensated errors `v2`, `v4` (the design);
-    /// false: on the raw `z2`, `z4` (for the study only) [`cf_adapt_compensated`].
+    /// false: on the raw `z2`, `z4` (for the study only) (FMU: `cf_adapt_compensated`).
     pub adapt_compensated: bool,
 }
 

@@ -1,6 +1,11 @@
 //! Robust dynamic surface control of flexible-joint robots with recurrent
 //! neural networks (RNN-DSC), plus a singular-perturbation composite baseline.
 //!
+//! For a torque limit: [`CfRnnDsc`], the command-filtered variant (second-order
+//! [`CommandFilter`]s, compensating signals, the limit as the last filter), with a
+//! [`StartPlan`] that the actuator can follow, and [`CompositeController::with_limits`]
+//! (saturation with back-calculation anti-windup).
+//!
 //! Both controllers share the co-simulation timing contract used by the FMU:
 //! at a communication point `t_k` the master passes the measured state and the
 //! reference in [`ControllerInputs`]; `output` computes `u_k` from the current

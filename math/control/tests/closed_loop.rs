@@ -143,3 +143,62 @@ fn two_joint_defaults_stay_bounded_on_the_2r_arm() {
     let mse = se / (2.0 * steps as f64);
     assert!(mse < 1e-2, "two-joint MSE over 2 s: {mse}");
 }
+
+/// The command-filtered law with the planned start at u_max = 50 N m, 10 s:
+/// the acceptance in-process (the FMU runs are in tests/python/test_limits.py).
+#[test]
+fn command_filtered_respects_the_limit_and_tracks_near_the_floor() {
+    use rnn_dsc::{CfRnnDsc, CfRnnDscParams, NominalJoint, StartParams, StartPlan};
+    let plant = SingleLink::paper();
+    let r = SineReference::default();
+    for (gamma, target) in [(0.25, 1.2e-4), (0.2, 1.0e-4)] {
+        let mut p = CfRnnDscParams::single_link(50.0);
+        p.base.gamma = gamma;
+        let mut c = CfRnnDsc::new(p).unwrap();
+        let z = [0.0];
+        let plan = StartPlan::new(
+            &[NominalJoint::paper()],
+            &[r],
+            &[50.0],
+            StartParams::default(),
+            0.0,
+            &z,
+            &z,
+            &z,
+            &z,
+        )
+        .unwrap();
+        let mut x = [0.0; 4];
+        let (mut se, mut peak, mut late) = (0.0, 0.0f64, 0.0f64);
+        let steps = 100_000;
+        for k in 0..steps {
+            let t = k as f64 * H;
+            let (qd, _, _) = r.eval(t);
+            se += (x[0] - qd).powi(2);
+            let (mut qc, mut dqc, mut ddqc) = ([0.0], [0.0], [0.0]);
+            plan.eval(t, &mut qc, &mut dqc, &mut ddqc);
+            let inp = ControllerInputs {
+                t,
+                q: &[x[0]],
+                dq: &[x[1]],
+                qf: &[x[2]],
+                dqf: &[x[3]],
+                q_d: &qc,
+                dq_d: &dqc,
+                ddq_d: &ddqc,
+            };
+            let mut u = [0.0];
+            c.output(&inp, &mut u).unwrap();
+            c.advance(H).unwrap();
+            peak = peak.max(u[0].abs());
+            if t >= 1.0 {
+                late = late.max(u[0].abs());
+            }
+            plant.rk4(&mut x, u[0], H);
+        }
+        let mse = se / steps as f64;
+        assert!(peak <= 50.0, "gamma {gamma}: peak {peak}");
+        assert!(mse <= target, "gamma {gamma}: MSE {mse}");
+        assert!(late < 20.0, "gamma {gamma}: |u| after 1 s {late}");
+    }
+}
