@@ -260,6 +260,7 @@ def run_native(binary, cases):
         if "error" in r:
             sys.exit(f"native runner, case {c['name']}: {r['error']}")
         nat = {k: r[k] for k in NATIVE_KEYS}
+        nat["load_s"] = r.get("load_s")  # archives are loaded once per batch
         a, b = c["mse"], nat["mse"]
         if a is None or b is None:
             nat["mse_rel_diff"] = 0.0 if a is None and b is None else math.inf

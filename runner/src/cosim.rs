@@ -176,6 +176,18 @@ pub fn run(cfg: &Config) -> Result<Outcome, String> {
     let t0 = Instant::now();
     let cf = Fmu::load(&cfg.controller)?;
     let pf = Fmu::load(&cfg.plant)?;
+    let mut out = run_with(&cf, &pf, cfg)?;
+    drop(cf);
+    drop(pf);
+    out.wall_s = t0.elapsed().as_secs_f64();
+    Ok(out)
+}
+
+/// Like [`run`] with archives already loaded (`cfg.controller` and
+/// `cfg.plant` are not read): instantiation, settings, initialization,
+/// the loop, freeing; `wall_s` covers these.
+pub fn run_with(cf: &Fmu, pf: &Fmu, cfg: &Config) -> Result<Outcome, String> {
+    let t0 = Instant::now();
     let mut ctrl = cf.instantiate("controller", cfg.echo_log)?;
     let mut plant = pf.instantiate("plant", cfg.echo_log)?;
     let mut cs = Vec::new();
@@ -199,8 +211,6 @@ pub fn run(cfg: &Config) -> Result<Outcome, String> {
     let _ = plant.terminate();
     drop(ctrl);
     drop(plant);
-    drop(cf);
-    drop(pf);
     out.wall_s = t0.elapsed().as_secs_f64();
     Ok(out)
 }

@@ -11,12 +11,18 @@
 //!
 //! Output: `{"results": [{"name": ..., "samples", "dt", "n", "discarded",
 //! "diverged", "diverged_at", "lost_at", "discarded_at", "message", "mse",
-//! "max_abs_e", "max_abs_u", "max_abs_u_after_0_5s", "wall_s", "loop_s"},
+//! "max_abs_e", "max_abs_u", "max_abs_u_after_0_5s", "wall_s", "loop_s",
+//! "load_s"},
 //! ...]}`, or for a case that could not be set up, `{"name", "error"}`.
 
-use crate::cosim::{run, Config, Outcome, Target};
+use crate::cosim::{run_with, Config, Outcome, Target};
+use crate::fmi::Fmu;
 use crate::fmi::Value;
 use serde_json::{json, Map, Value as Json};
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::rc::Rc;
+use std::time::Instant;
 
 fn value(v: &Json) -> Result<Value, String> {
     match v {
@@ -95,7 +101,10 @@ pub fn outcome_json(name: &str, o: &Outcome) -> Json {
 }
 
 /// Runs every case of a batch document; a case that cannot be set up
-/// gives `{"name", "error"}` and the others still run.
+/// gives `{"name", "error"}` and the others still run. Each archive is
+/// unpacked and loaded once for the whole batch (every case gets fresh
+/// instances); a case's `load_s` is the loading it triggered, `wall_s`
+/// covers that plus instantiation, the loop and freeing.
 pub fn run_batch(input: &str) -> Result<Json, String> {
     let doc: Json = serde_json::from_str(input).map_err(|e| format!("batch input: {e}"))?;
     let cases = doc
@@ -103,6 +112,15 @@ pub fn run_batch(input: &str) -> Result<Json, String> {
         .and_then(Json::as_array)
         .ok_or("batch input: expected {\"cases\": [...]}")?;
     let mut results = Vec::with_capacity(cases.len());
+    let mut loaded: HashMap<PathBuf, Rc<Fmu>> = HashMap::new();
+    let mut load = |p: &PathBuf| -> Result<Rc<Fmu>, String> {
+        if let Some(f) = loaded.get(p) {
+            return Ok(f.clone());
+        }
+        let f = Rc::new(Fmu::load(p)?);
+        loaded.insert(p.clone(), f.clone());
+        Ok(f)
+    };
     for (i, case) in cases.iter().enumerate() {
         let case = case
             .as_object()
@@ -112,9 +130,20 @@ pub fn run_batch(input: &str) -> Result<Json, String> {
             .and_then(Json::as_str)
             .map(str::to_string)
             .unwrap_or_else(|| format!("case{i}"));
-        let r = config(case).and_then(|cfg| run(&cfg));
+        let t0 = Instant::now();
+        let r = config(case).and_then(|cfg| {
+            let cf = load(&cfg.controller)?;
+            let pf = load(&cfg.plant)?;
+            let load_s = t0.elapsed().as_secs_f64();
+            run_with(&cf, &pf, &cfg).map(|o| (o, load_s))
+        });
         results.push(match r {
-            Ok(o) => outcome_json(&name, &o),
+            Ok((o, load_s)) => {
+                let mut j = outcome_json(&name, &o);
+                j["load_s"] = json!(load_s);
+                j["wall_s"] = json!(t0.elapsed().as_secs_f64());
+                j
+            }
             Err(e) => json!({"name": name, "error": e}),
         });
     }
