@@ -136,9 +136,16 @@ def main():
             return time.perf_counter() - t0
         return once
 
-    loop_s, loop_all = median_of(loop(False), runs)
+    # The loop and its calls alone alternate, so that a change of load
+    # between them biases neither; the ratio is the median of the pairs'.
+    loop_all, calls_all = [], []
+    for _ in range(runs):
+        loop_all.append(loop(False)())
+        calls_all.append(calls_only(cp, pp, STEPS))
+    loop_s = statistics.median(loop_all)
+    calls_step = statistics.median(calls_all)
+    pair_ratio = statistics.median(a / STEPS / b for a, b in zip(loop_all, calls_all))
     loop_rec_s, _ = median_of(loop(True), runs)
-    calls_step, calls_all = median_of(lambda: calls_only(cp, pp, STEPS), runs)
     pc = [per_call(pp, 200_000 if not args.quick else 50_000) for _ in range(runs)]
     per = {k: statistics.median(d[k] for d in pc) for k in pc[0]}
     nat = [native(cp, pp) for _ in range(runs)]
@@ -157,7 +164,8 @@ def main():
         "calls_only_all": calls_all,
         "per_call_s": per,
         "native_loop_s": nat_loop,
-        "ratio_loop_over_calls_only": loop_s / STEPS / calls_step,
+        "ratio_loop_over_calls_only": pair_ratio,
+        "ratio_pairs": [a / STEPS / b for a, b in zip(loop_all, calls_all)],
         "ratio_calls_only_over_6_raw_calls_plus_native": (
             calls_step / (6 * per["raw_ctypes"] + nat_loop / STEPS) if nat_loop else None),
     }
