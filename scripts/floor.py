@@ -26,7 +26,7 @@ run, which is an upper bound; the two agree when the horizon is long enough
 (the catch-up takes ~0.1 s). `python scripts/floor.py --study` prints the
 convergence in piece length and horizon.
 
-    python scripts/floor.py [--u-max 50] [--study]
+    python scripts/floor.py [--u-max 50] [--study | --load | --batch < spec.json]
 """
 
 from __future__ import annotations
@@ -219,12 +219,35 @@ def load_step_extra(u_max: float, step: float = 5.0, t_step: float = 5.0, p: dic
             float(np.sum(r_load ** 2)) / int(round(t_end / h)), "solver_status": int(r.status)}
 
 
+def batch(spec: dict) -> dict:
+    """The floors scripts/reproduce_limits.py reports: the nominal one with its
+    achievable check, each changed plant's own floor, and the load step's
+    increase (anticipated: correction from 0.2 s before; reacting: from the step)."""
+    u_max = spec["u_max"]
+    t0 = time.perf_counter()
+    nominal = floor(u_max, piece=1e-3, horizon=0.5, check=True)
+    own = {"nominal": nominal["mse"]}
+    for label, p in spec.get("plants", {}).items():
+        own[label] = floor(u_max, p, piece=1e-3, horizon=0.5, check=False)["mse"]
+    out = {"nominal": nominal, "own": own}
+    if "load" in spec:
+        step, t_step = spec["load"]["step"], spec["load"]["t"]
+        out["load_anticipated"] = load_step_extra(u_max, step, t_step, pre=0.2, post=0.4)
+        out["load_reacting"] = load_step_extra(u_max, step, t_step, pre=0.0, post=0.4)
+    out["wall_s"] = time.perf_counter() - t0
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--u-max", type=float, default=50.0)
     ap.add_argument("--study", action="store_true", help="convergence in piece length and horizon")
     ap.add_argument("--load", action="store_true", help="the floor's increase from a 5 N.m load step at 5 s")
+    ap.add_argument("--batch", action="store_true", help="read a batch spec (JSON) on stdin, write the floors")
     args = ap.parse_args()
+    if args.batch:
+        json.dump(batch(json.load(sys.stdin)), sys.stdout)
+        return
     if args.load:
         json.dump(load_step_extra(args.u_max), sys.stdout, indent=1)
         print()

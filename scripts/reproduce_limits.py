@@ -20,6 +20,7 @@ import math
 import os
 import platform
 import shutil
+import subprocess
 import sys
 import time
 
@@ -28,7 +29,6 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from cosim import run_closed_loop  # noqa: E402
-import floor as floor_mod  # noqa: E402
 
 ROOT = os.path.dirname(HERE)
 FMU = os.path.join(ROOT, "target", "fmu")
@@ -139,23 +139,23 @@ def run_case(name, controller, plant, parameters, seed=None, plant_parameters=No
 
 def floors():
     """The nominal floor (with its achievable check), every variant's own floor,
-    and the load step's increase (anticipated and reacted-to)."""
-    t0 = time.perf_counter()
-    nominal = floor_mod.floor(U_MAX, piece=1e-3, horizon=0.5, check=True)
-    own = {"nominal": nominal["mse"]}
-    for label, _, fp in VARIANTS[1:]:
-        if fp is None:
-            continue
-        own[label] = floor_mod.floor(U_MAX, fp, piece=1e-3, horizon=0.5, check=False)["mse"]
-    ant = floor_mod.load_step_extra(U_MAX, LOAD, 5.0, pre=0.3)
-    react = floor_mod.load_step_extra(U_MAX, LOAD, 5.0, pre=1e-3)
-    own["tau_L 5 N.m at 5 s"] = nominal["mse"] + react["extra_mse"]
+    and the load step's increase (anticipated and reacted-to), computed by
+    scripts/floor.py in a subprocess with single-threaded BLAS (threads only
+    slow these small problems down on a shared machine)."""
+    spec = {"u_max": U_MAX, "plants": {label: fp for label, _, fp in VARIANTS[1:] if fp is not None},
+            "load": {"step": LOAD, "t": 5.0}}
+    env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    out = subprocess.run([sys.executable, os.path.join(HERE, "floor.py"), "--batch"], input=json.dumps(spec),
+                         capture_output=True, text=True, check=True, env=env)
+    fl = json.loads(out.stdout)
+    nominal, ant, react = fl["nominal"], fl["load_anticipated"], fl["load_reacting"]
+    fl["own"]["tau_L 5 N.m at 5 s"] = nominal["mse"] + react["extra_mse"]
     print(f"floor {nominal['mse']:.4e} (achievable {nominal['achievable_mse']:.4e}); "
           f"load step +{ant['extra_mse']:.2e} anticipated, +{react['extra_mse']:.2e} reacting "
-          f"({time.perf_counter() - t0:.0f} s)", flush=True)
-    return {"nominal": nominal, "own": own, "load_anticipated": ant, "load_reacting": react,
-            "method": "scripts/floor.py: bounded least squares (scipy lsq_linear, BVLS) over "
-                      "inputs held 1 ms, first 0.5 s, samples every 1e-4 s, linearised plant, from rest"}
+          f"({fl['wall_s']:.0f} s)", flush=True)
+    fl["method"] = ("scripts/floor.py: bounded least squares (scipy lsq_linear, BVLS) over inputs held 1 ms, "
+                    "first 0.5 s, samples every 1e-4 s, linearised plant, from rest")
+    return fl
 
 
 def run(cases: list, quick: bool = False, report: bool = True) -> dict:
