@@ -249,7 +249,8 @@ def main():
         json.dump(batch(json.load(sys.stdin)), sys.stdout)
         return
     if args.load:
-        json.dump(load_step_extra(args.u_max), sys.stdout, indent=1)
+        json.dump({"anticipated": load_step_extra(args.u_max, pre=0.2, post=0.4),
+                   "reacting": load_step_extra(args.u_max, pre=0.0, post=0.4)}, sys.stdout, indent=1)
         print()
         return
     if args.study:
