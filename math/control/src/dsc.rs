@@ -362,25 +362,8 @@ impl RnnDsc {
     fn project(&mut self) {
         let a = self.p.alpha_max;
         let w = self.p.omega_max;
-        for net in [&mut self.net1, &mut self.net2] {
-            if a.is_finite() {
-                let r = net.alpha_range();
-                for x in &mut net.theta_mut()[r] {
-                    *x = x.clamp(-a, a);
-                }
-            }
-            if w.is_finite() {
-                let n2 = net.n_hidden();
-                for k in 0..net.n_out() {
-                    let row = &mut net.theta_mut()[k * n2..(k + 1) * n2];
-                    let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
-                    if norm > w {
-                        let f = w / norm;
-                        row.iter_mut().for_each(|x| *x *= f);
-                    }
-                }
-            }
-        }
+        self.net1.project(a, w);
+        self.net2.project(a, w);
     }
 
     /// Computes `u` at the current communication point (direct feedthrough).

@@ -68,6 +68,29 @@ pub struct RecurrentNet {
 }
 
 impl RecurrentNet {
+    /// Projections after an adaptation step: `|alpha_j| <= alpha_max` and
+    /// `||omega_k|| <= omega_max` (scaled back onto the ball); an infinite
+    /// bound is no projection.
+    pub fn project(&mut self, alpha_max: f64, omega_max: f64) {
+        if alpha_max.is_finite() {
+            let r = self.alpha_range();
+            for x in &mut self.theta_mut()[r] {
+                *x = x.clamp(-alpha_max, alpha_max);
+            }
+        }
+        if omega_max.is_finite() {
+            let n2 = self.n_hidden();
+            for k in 0..self.n_out() {
+                let row = &mut self.theta_mut()[k * n2..(k + 1) * n2];
+                let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if norm > omega_max {
+                    let f = omega_max / norm;
+                    row.iter_mut().for_each(|x| *x *= f);
+                }
+            }
+        }
+    }
+
     /// Network with all weights and the hidden state zero.
     pub fn new(n_in: usize, n_hidden: usize, n_out: usize) -> Self {
         let p = n_out * n_hidden + n_hidden * n_in + n_hidden;
