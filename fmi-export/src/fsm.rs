@@ -87,7 +87,7 @@ impl Allowed {
     pub const GET_VALUES: Allowed =
         Allowed(INIT | EVENT | CONT | STEP_OK | STEP_FAILED | TERM | ERR);
     /// fmi2SetReal: continuous-time mode only for continuous inputs (the
-    /// per-variable rule is `Instance::settable`).
+    /// per-variable rule is `settable_in` in instance.rs).
     pub const SET_VALUES: Allowed = Allowed(INST | INIT | EVENT | CONT | STEP_OK);
     /// fmi2SetInteger/Boolean/String: no continuous-time mode (only Real
     /// variables can be continuous).

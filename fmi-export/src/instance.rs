@@ -62,6 +62,8 @@ pub struct Instance<M: Model> {
     /// The model as loaded, for fmi2Reset.
     initial: M,
     table: Table<M::Tag>,
+    /// One [`Access`] per value reference, from `table`.
+    access: Vec<Access>,
     guid: String,
     start_time: f64,
     /// fmi2SetupExperiment's stopTime, if defined: computing past it is an
@@ -100,6 +102,85 @@ fn effective_initial(v: &ScalarVariable) -> Option<Initial> {
     })
 }
 
+/// Whether `v` may be set by fmi2SetXXX in `state` (FMI 2.0, section
+/// 2.2.7, the table of fmi2SetXXX per state).
+fn settable_in(v: &ScalarVariable, state: State) -> bool {
+    if v.variability == Variability::Constant {
+        return false;
+    }
+    let input = v.causality == Causality::Input;
+    let tunable_parameter =
+        v.causality == Causality::Parameter && v.variability == Variability::Tunable;
+    let initial = effective_initial(v);
+    match state {
+        State::Instantiated => input || matches!(initial, Some(Initial::Exact | Initial::Approx)),
+        State::InitializationMode => input || initial == Some(Initial::Exact),
+        State::EventMode | State::StepComplete => input || tunable_parameter,
+        State::ContinuousTimeMode => input && v.variability == Variability::Continuous,
+        _ => false,
+    }
+}
+
+/// What fmi2GetXXX/fmi2SetXXX check per value, for one variable, in one
+/// word computed at instantiation, so that the per-value checks of the step
+/// path are a load and two tests instead of a walk through the
+/// `ScalarVariable` (whose strings and enums are only read to word an error).
+/// Bits 0-7: the [`State`]s in which the variable may be set ([`settable_in`],
+/// same bit per state as `State`); bits 8-9: the base type; bit 10: the
+/// value may be infinite (parameters, e.g. an unlimited bound).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+struct Access(u16);
+
+impl Access {
+    const TYPE_SHIFT: u16 = 8;
+    const MAY_BE_INFINITE: u16 = 1 << 10;
+    const ALL_STATES: [State; 8] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::EventMode,
+        State::ContinuousTimeMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ];
+
+    fn of(v: &ScalarVariable) -> Access {
+        let states = Self::ALL_STATES
+            .iter()
+            .filter(|&&s| settable_in(v, s))
+            .fold(0, |m, s| m | s.bit());
+        let infinite = if v.causality == Causality::Parameter {
+            Self::MAY_BE_INFINITE
+        } else {
+            0
+        };
+        Access(states | (Self::type_code(v.kind.base_type()) << Self::TYPE_SHIFT) | infinite)
+    }
+
+    fn type_code(t: BaseType) -> u16 {
+        match t {
+            BaseType::Real => 0,
+            BaseType::Integer => 1,
+            BaseType::Boolean => 2,
+            BaseType::String => 3,
+        }
+    }
+
+    fn is(self, t: BaseType) -> bool {
+        (self.0 >> Self::TYPE_SHIFT) & 3 == Self::type_code(t)
+    }
+
+    fn settable_in(self, state: State) -> bool {
+        self.0 & state.bit() != 0
+    }
+
+    /// NaN never; infinity only where the variable allows it.
+    fn admits(self, x: f64) -> bool {
+        !x.is_nan() && (x.is_finite() || self.0 & Self::MAY_BE_INFINITE != 0)
+    }
+}
+
 impl<M: Model> Instance<M> {
     pub(crate) fn new(
         log: Log,
@@ -118,6 +199,7 @@ impl<M: Model> Instance<M> {
             state: State::Instantiated,
             initial: model.clone(),
             model,
+            access: table.description.variables.iter().map(Access::of).collect(),
             table,
             guid,
             start_time: 0.0,
@@ -176,53 +258,52 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The tag of `vr` if it is a `ty` variable; otherwise logs why.
+    #[inline]
     fn variable(&mut self, func: &str, vr: u32, ty: BaseType) -> Result<M::Tag, Status> {
+        match self.access.get(vr as usize) {
+            Some(a) if a.is(ty) => Ok(self.table.tags[vr as usize]),
+            _ => Err(self.wrong_variable(func, vr, ty)),
+        }
+    }
+
+    #[cold]
+    fn wrong_variable(&mut self, func: &str, vr: u32, ty: BaseType) -> Status {
         let Some(v) = self.table.description.variables.get(vr as usize) else {
-            return Err(self.fail(func, format!("unknown value reference {vr}")));
+            return self.fail(func, format!("unknown value reference {vr}"));
         };
-        let actual = v.kind.base_type();
-        if actual != ty {
-            let name = v.name.clone();
-            return Err(self.fail(
-                func,
-                format!("value reference {vr} ({name}) is a {actual:?} variable, not {ty:?}"),
-            ));
-        }
-        Ok(self.table.tags[vr as usize])
+        let (actual, name) = (v.kind.base_type(), v.name.clone());
+        self.fail(
+            func,
+            format!("value reference {vr} ({name}) is a {actual:?} variable, not {ty:?}"),
+        )
     }
 
-    /// Whether the variable may be set in the current state (FMI 2.0,
-    /// section 2.2.7, the table of fmi2SetXXX per state).
-    fn settable(&self, v: &ScalarVariable) -> bool {
-        if v.variability == Variability::Constant {
-            return false;
-        }
-        let input = v.causality == Causality::Input;
-        let tunable_parameter =
-            v.causality == Causality::Parameter && v.variability == Variability::Tunable;
-        let initial = effective_initial(v);
-        match self.state {
-            State::Instantiated => {
-                input || matches!(initial, Some(Initial::Exact | Initial::Approx))
-            }
-            State::InitializationMode => input || initial == Some(Initial::Exact),
-            State::EventMode | State::StepComplete => input || tunable_parameter,
-            State::ContinuousTimeMode => input && v.variability == Variability::Continuous,
-            _ => false,
-        }
-    }
-
+    /// `vr` (already checked by `variable`) may be set in the current state.
+    #[inline]
     fn check_settable(&mut self, func: &str, vr: u32) -> Result<(), Status> {
-        let v = &self.table.description.variables[vr as usize];
-        if self.settable(v) {
+        if self.access[vr as usize].settable_in(self.state) {
             Ok(())
         } else {
-            let msg = format!(
-                "{} (causality {:?}, variability {:?}) cannot be set in state {}",
-                v.name, v.causality, v.variability, self.state
-            );
-            Err(self.fail(func, msg))
+            Err(self.not_settable(func, vr))
         }
+    }
+
+    #[cold]
+    fn not_settable(&mut self, func: &str, vr: u32) -> Status {
+        let v = &self.table.description.variables[vr as usize];
+        let msg = format!(
+            "{} (causality {:?}, variability {:?}) cannot be set in state {}",
+            v.name, v.causality, v.variability, self.state
+        );
+        self.fail(func, msg)
+    }
+
+    /// `x` is an acceptable value of `vr`: never NaN, infinite only for
+    /// parameters (whose range the model checks).
+    #[inline]
+    fn admits(&self, vr: u32, x: f64) -> bool {
+        self.access[vr as usize].admits(x)
     }
 
     // ---- common functions -------------------------------------------------
@@ -336,8 +417,8 @@ impl<M: Model> Instance<M> {
             let x = self.model.get_real(tag);
             // Never a silently wrong number: a value the model could not
             // compute (only parameters may be infinite) is an error.
-            let v = &self.table.description.variables[*r as usize];
-            if x.is_nan() || (x.is_infinite() && v.causality != Causality::Parameter) {
+            if !self.admits(*r, x) {
+                let v = &self.table.description.variables[*r as usize];
                 let msg = format!(
                     "{} = {x} is non-finite: the model cannot compute it for the current \
                      inputs and state (t = {})",
@@ -410,9 +491,8 @@ impl<M: Model> Instance<M> {
             }
             // NaN is never a value; an infinite value only for parameters,
             // whose range the model checks (e.g. an unlimited torque bound).
-            let v = &self.table.description.variables[*r as usize];
-            if x.is_nan() || (x.is_infinite() && v.causality != Causality::Parameter) {
-                let name = v.name.clone();
+            if !self.admits(*r, x) {
+                let name = self.table.description.variables[*r as usize].name.clone();
                 return self.fail(F, format!("{name} = {x} is not finite"));
             }
             self.model.set_real(tag, x);
@@ -909,5 +989,148 @@ impl<M: Model> Instance<M> {
         } else {
             Status::Ok
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use model_description::VarType;
+
+    fn var(
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+        kind: VarType,
+    ) -> ScalarVariable {
+        ScalarVariable {
+            name: "v".into(),
+            value_reference: 0,
+            description: String::new(),
+            causality,
+            variability,
+            initial,
+            kind,
+        }
+    }
+
+    /// The word computed at instantiation answers every question exactly as
+    /// the rule on the `ScalarVariable` does, for every combination the
+    /// description can hold.
+    #[test]
+    fn access_word_agrees_with_the_variable() {
+        use Causality::*;
+        use Variability::*;
+        let kinds = [
+            VarType::real(None, Some(0.0)),
+            VarType::Integer {
+                start: Some(0),
+                min: None,
+                max: None,
+            },
+            VarType::Boolean { start: Some(false) },
+        ];
+        let types = [
+            BaseType::Real,
+            BaseType::Integer,
+            BaseType::Boolean,
+            BaseType::String,
+        ];
+        let mut cases = 0;
+        for c in [
+            Parameter,
+            CalculatedParameter,
+            Input,
+            Output,
+            Local,
+            Independent,
+        ] {
+            for va in [Constant, Fixed, Tunable, Discrete, Continuous] {
+                for init in [
+                    None,
+                    Some(Initial::Exact),
+                    Some(Initial::Approx),
+                    Some(Initial::Calculated),
+                ] {
+                    for kind in &kinds {
+                        let v = var(c, va, init, kind.clone());
+                        let a = Access::of(&v);
+                        for t in types {
+                            assert_eq!(a.is(t), t == v.kind.base_type(), "{v:?} {t:?}");
+                        }
+                        for s in Access::ALL_STATES {
+                            assert_eq!(a.settable_in(s), settable_in(&v, s), "{v:?} in {s}");
+                        }
+                        assert_eq!(a.admits(f64::INFINITY), c == Parameter);
+                        assert_eq!(a.admits(f64::NEG_INFINITY), c == Parameter);
+                        assert!(!a.admits(f64::NAN) && a.admits(-1.5) && a.admits(0.0));
+                        cases += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(cases, 6 * 5 * 4 * 3);
+    }
+
+    /// A few rows of the standard's fmi2SetXXX table (FMI 2.0, 2.2.7 and
+    /// 3.2.3), written out by hand.
+    #[test]
+    fn access_word_follows_the_standard_table() {
+        use State::*;
+        let set_in = |v: &ScalarVariable| -> Vec<State> {
+            Access::ALL_STATES
+                .into_iter()
+                .filter(|&s| Access::of(v).settable_in(s))
+                .collect()
+        };
+        let r = || VarType::real(None, Some(0.0));
+        // A continuous input: everywhere values may be set at all.
+        let u = var(Causality::Input, Variability::Continuous, None, r());
+        assert_eq!(
+            set_in(&u),
+            [
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                StepComplete
+            ]
+        );
+        // A fixed parameter: before initialization ends only.
+        let p = var(
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            r(),
+        );
+        assert_eq!(set_in(&p), [Instantiated, InitializationMode]);
+        // A tunable parameter: also between steps and in event mode.
+        let t = var(
+            Causality::Parameter,
+            Variability::Tunable,
+            Some(Initial::Exact),
+            r(),
+        );
+        assert_eq!(
+            set_in(&t),
+            [Instantiated, InitializationMode, EventMode, StepComplete]
+        );
+        // An output (initial calculated) and a constant: never.
+        assert!(set_in(&var(Causality::Output, Variability::Continuous, None, r())).is_empty());
+        assert!(set_in(&var(
+            Causality::Parameter,
+            Variability::Constant,
+            Some(Initial::Exact),
+            r()
+        ))
+        .is_empty());
+        // A state with initial = exact (e.g. q[1]): its start value only.
+        let x = var(
+            Causality::Local,
+            Variability::Continuous,
+            Some(Initial::Exact),
+            r(),
+        );
+        assert_eq!(set_in(&x), [Instantiated, InitializationMode]);
     }
 }
