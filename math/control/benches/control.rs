@@ -117,7 +117,7 @@ fn control(c: &mut Criterion) {
                 let mut net = RecurrentNet::new(n_in, hidden, n);
                 net.init_random(&mut SplitMix64::new(1), InitScales::uniform(0.1));
                 let rate = vec![500.0; net.n_params()];
-                let mut grad = vec![0.0; net.n_params()];
+                let mut next = vec![0.0; net.n_params()];
                 let chi: Vec<f64> = (0..n_in).map(|i| 0.1 * i as f64 - 0.3).collect();
                 let s: Vec<f64> = (0..n).map(|i| 0.01 * (i as f64 + 1.0)).collect();
                 let mut y = vec![0.0; n];
@@ -125,10 +125,8 @@ fn control(c: &mut Criterion) {
                 g.bench_function(id, |b| {
                     b.iter(|| {
                         net.forward(black_box(&chi), &mut y);
-                        net.jacobian_transpose_mul(black_box(&s), &mut grad);
-                        for ((th, r), g) in net.theta_mut().iter_mut().zip(&rate).zip(&grad) {
-                            *th += H * r * g;
-                        }
+                        assert!(net.adapted_into(black_box(&s), H, &rate, &mut next));
+                        net.swap_theta(&mut next);
                         net.commit();
                         black_box(&y);
                     })

@@ -482,24 +482,12 @@ impl CfRnnDsc {
         } else {
             (&self.sig.z[1], &self.sig.z[3])
         };
-        self.net1.jacobian_transpose_mul(e2, &mut self.g1);
-        self.net2.jacobian_transpose_mul(e4, &mut self.g2);
-        for (g, (th, r)) in self
-            .g1
-            .iter_mut()
-            .zip(self.net1.theta().iter().zip(&self.rate1))
-        {
-            *g = th + h * r * *g;
+        if !self.net1.adapted_into(e2, h, &self.rate1, &mut self.g1) {
+            check_finite(&self.g1, "theta1", t)?;
         }
-        for (g, (th, r)) in self
-            .g2
-            .iter_mut()
-            .zip(self.net2.theta().iter().zip(&self.rate2))
-        {
-            *g = th + h * r * *g;
+        if !self.net2.adapted_into(e4, h, &self.rate2, &mut self.g2) {
+            check_finite(&self.g2, "theta2", t)?;
         }
-        check_finite(&self.g1, "theta1", t)?;
-        check_finite(&self.g2, "theta2", t)?;
         check_finite(self.net1.hidden_output(), "hidden1", t)?;
         check_finite(self.net2.hidden_output(), "hidden2", t)?;
         // Commit.
@@ -511,8 +499,8 @@ impl CfRnnDsc {
         for m in 0..4 {
             self.xi[m].copy_from_slice(&self.new_xi[m]);
         }
-        self.net1.theta_mut().copy_from_slice(&self.g1);
-        self.net2.theta_mut().copy_from_slice(&self.g2);
+        self.net1.swap_theta(&mut self.g1);
+        self.net2.swap_theta(&mut self.g2);
         self.net1.commit();
         self.net2.commit();
         self.project();

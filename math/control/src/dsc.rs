@@ -535,8 +535,8 @@ impl RnnDsc {
         }
         check_finite(&self.u, "u", t)?;
         // Filters: exact ZOH step from the (initialised) filter values.
-        let filters = [&self.f2, &self.f3, &self.f4];
-        for (m, f) in filters.iter().enumerate() {
+        let filters = [&mut self.f2, &mut self.f3, &mut self.f4];
+        for (m, f) in filters.into_iter().enumerate() {
             f.step_from(&self.sig.x_d[m], &self.sig.x_bar[m], h, &mut self.new_xd[m]);
         }
         check_finite(&self.new_xd[0], "x2d", t)?;
@@ -545,26 +545,19 @@ impl RnnDsc {
         let adapt = !self.cache_oracle;
         if adapt {
             // Adaptive laws (37)-(38), forward Euler: theta += h Gamma (dH/dtheta)^T s.
-            self.net1
-                .jacobian_transpose_mul(&self.sig.s[1], &mut self.g1);
-            self.net2
-                .jacobian_transpose_mul(&self.sig.s[3], &mut self.g2);
-            for (g, (th, r)) in self
-                .g1
-                .iter_mut()
-                .zip(self.net1.theta().iter().zip(&self.rate1))
+            // Into scratch vectors, committed below only if everything is finite.
+            if !self
+                .net1
+                .adapted_into(&self.sig.s[1], h, &self.rate1, &mut self.g1)
             {
-                *g = th + h * r * *g;
+                check_finite(&self.g1, "theta1", t)?;
             }
-            for (g, (th, r)) in self
-                .g2
-                .iter_mut()
-                .zip(self.net2.theta().iter().zip(&self.rate2))
+            if !self
+                .net2
+                .adapted_into(&self.sig.s[3], h, &self.rate2, &mut self.g2)
             {
-                *g = th + h * r * *g;
+                check_finite(&self.g2, "theta2", t)?;
             }
-            check_finite(&self.g1, "theta1", t)?;
-            check_finite(&self.g2, "theta2", t)?;
             check_finite(self.net1.hidden_output(), "hidden1", t)?;
             check_finite(self.net2.hidden_output(), "hidden2", t)?;
         }
@@ -573,8 +566,8 @@ impl RnnDsc {
         self.f3.state_mut().copy_from_slice(&self.new_xd[1]);
         self.f4.state_mut().copy_from_slice(&self.new_xd[2]);
         if adapt {
-            self.net1.theta_mut().copy_from_slice(&self.g1);
-            self.net2.theta_mut().copy_from_slice(&self.g2);
+            self.net1.swap_theta(&mut self.g1);
+            self.net2.swap_theta(&mut self.g2);
             self.net1.commit();
             self.net2.commit();
             self.project();

@@ -8,6 +8,10 @@
 pub struct FirstOrderFilter {
     tau: f64,
     state: Vec<f64>,
+    /// `(h, exp(-h/tau))` of the last step: the controller steps with one
+    /// fixed h, so the exponential is computed once, not on every step.
+    /// Not part of the state (a function of h and tau).
+    decay: (f64, f64),
 }
 
 impl FirstOrderFilter {
@@ -17,6 +21,7 @@ impl FirstOrderFilter {
         Self {
             tau,
             state: vec![0.0; n],
+            decay: (0.0, 1.0),
         }
     }
 
@@ -42,9 +47,17 @@ impl FirstOrderFilter {
         }
     }
 
+    /// `exp(-h/tau)`, cached for the last `h` (the same bits as computing it).
+    fn decay(&mut self, h: f64) -> f64 {
+        if h.to_bits() != self.decay.0.to_bits() {
+            self.decay = (h, (-h / self.tau).exp());
+        }
+        self.decay.1
+    }
+
     /// Exact zero-order-hold step from state `xd` over `h`, written into `out`.
-    pub fn step_from(&self, xd: &[f64], x_bar: &[f64], h: f64, out: &mut [f64]) {
-        let decay = (-h / self.tau).exp();
+    pub fn step_from(&mut self, xd: &[f64], x_bar: &[f64], h: f64, out: &mut [f64]) {
+        let decay = self.decay(h);
         for ((o, &b), &s) in out.iter_mut().zip(x_bar).zip(xd) {
             *o = b + (s - b) * decay;
         }
@@ -52,7 +65,7 @@ impl FirstOrderFilter {
 
     /// In-place exact step of the stored state over `h` with `x_bar` held.
     pub fn advance(&mut self, x_bar: &[f64], h: f64) {
-        let decay = (-h / self.tau).exp();
+        let decay = self.decay(h);
         for (s, &b) in self.state.iter_mut().zip(x_bar) {
             *s = b + (*s - b) * decay;
         }
@@ -99,5 +112,21 @@ mod tests {
         f.advance(&[1.0], 1.0);
         assert_eq!(out[0], f.state()[0]);
         assert!((out[0] - 1.0).abs() < 1e-12);
+    }
+
+    /// The cached decay follows the step size: alternating h gives each
+    /// step the closed form exp(-h/tau) of its own h, including h = 0.
+    #[test]
+    fn decay_follows_a_changing_step_size() {
+        let tau = 0.02;
+        let mut f = FirstOrderFilter::new(1, tau);
+        let mut x = 1.0;
+        let mut out = [0.0];
+        for &h in &[1e-4, 1e-4, 3e-3, 0.0, 1e-4, 0.5, 3e-3] {
+            f.step_from(&[x], &[0.0], h, &mut out);
+            let want = x * (-h / tau).exp();
+            assert_eq!(out[0], want, "h = {h}");
+            x = out[0];
+        }
     }
 }

@@ -229,6 +229,70 @@ impl RecurrentNet {
         }
     }
 
+    /// One forward-Euler step of the adaptive laws (37)-(38) written into
+    /// `out`: `out = theta + h rate (dY/dtheta)^T s` at the last forward pass,
+    /// element by element with the same operations in the same order as
+    /// [`Self::jacobian_transpose_mul`] followed by that update (so the result
+    /// is bit for bit the same), in one pass without the intermediate vector.
+    /// Returns whether every entry of `out` is finite; the caller commits
+    /// `out` with [`Self::swap_theta`] only then.
+    pub fn adapted_into(&self, s: &[f64], h: f64, rate: &[f64], out: &mut [f64]) -> bool {
+        let p = self.theta.len();
+        assert_eq!(s.len(), self.n_out);
+        assert_eq!(rate.len(), p);
+        assert_eq!(out.len(), p);
+        let (n1, n2) = (self.n_in, self.n_hidden);
+        let (a, b) = (self.vartheta_range().start, self.alpha_range().start);
+        let (th_om, th_rest) = self.theta.split_at(a);
+        let (th_vt, th_al) = th_rest.split_at(b - a);
+        let (r_om, r_rest) = rate.split_at(a);
+        let (r_vt, r_al) = r_rest.split_at(b - a);
+        let (o_om, o_rest) = out.split_at_mut(a);
+        let (o_vt, o_al) = o_rest.split_at_mut(b - a);
+        // A running `&=` of is_finite: one integer AND per entry, no branch.
+        let mut finite = true;
+        // omega_jk: dY_k/d omega_jk = O2_j.
+        for (((o_row, th_row), r_row), &sk) in o_om
+            .chunks_exact_mut(n2)
+            .zip(th_om.chunks_exact(n2))
+            .zip(r_om.chunks_exact(n2))
+            .zip(s)
+        {
+            for (((o, &th), &r), &o2) in o_row.iter_mut().zip(th_row).zip(r_row).zip(&self.o2) {
+                *o = th + h * r * (o2 * sk);
+                finite &= o.is_finite();
+            }
+        }
+        // vartheta_ij and alpha_j: through sigmoid'(net_j) sum_k omega_jk s_k.
+        for (j, ((o_row, th_row), r_row)) in o_vt
+            .chunks_exact_mut(n1)
+            .zip(th_vt.chunks_exact(n1))
+            .zip(r_vt.chunks_exact(n1))
+            .enumerate()
+        {
+            let mut g = 0.0;
+            for (k, &sk) in s.iter().enumerate() {
+                g += th_om[k * n2 + j] * sk;
+            }
+            g *= self.o2[j] * (1.0 - self.o2[j]);
+            for (((o, &th), &r), &o1) in o_row.iter_mut().zip(th_row).zip(r_row).zip(&self.o1) {
+                *o = th + h * r * (g * o1);
+                finite &= o.is_finite();
+            }
+            o_al[j] = th_al[j] + h * r_al[j] * (g * self.hidden_prev[j]);
+            finite &= o_al[j].is_finite();
+        }
+        finite
+    }
+
+    /// Makes `theta` (of the same length, e.g. filled by
+    /// [`Self::adapted_into`]) the parameter vector and hands the old one
+    /// back in it: a commit without a copy.
+    pub fn swap_theta(&mut self, theta: &mut Vec<f64>) {
+        assert_eq!(theta.len(), self.theta.len());
+        std::mem::swap(&mut self.theta, theta);
+    }
+
     /// Full Jacobian `dY/dtheta` (eqs. 17-20), row-major `n3 x P`, at the last forward pass.
     pub fn jacobian(&self, out: &mut [f64]) {
         let p = self.theta.len();
@@ -339,6 +403,67 @@ mod tests {
             let want = jac[i] * s[0] + jac[p + i] * s[1];
             assert!((g[i] - want).abs() < 1e-14);
         }
+    }
+
+    /// The one-pass update is theta + h rate (J^T s) bit for bit, with J
+    /// the full Jacobian of eqs. (17)-(20) (checked against finite
+    /// differences above), for every block and per-parameter rates.
+    #[test]
+    fn adapted_into_is_the_euler_step_of_the_adaptive_law() {
+        let chi = [0.3, -1.2, 0.8, 2.0, -0.4];
+        let mut net = random_net(7);
+        let p = net.n_params();
+        let mut y = [0.0; 2];
+        net.forward(&chi, &mut y);
+        let s = [0.7, -1.9];
+        let rate: Vec<f64> = (0..p).map(|i| 10.0 + 37.0 * i as f64).collect();
+        let h = 1e-4;
+        let mut g = vec![0.0; p];
+        net.jacobian_transpose_mul(&s, &mut g);
+        let want: Vec<f64> = (0..p)
+            .map(|i| net.theta()[i] + h * rate[i] * g[i])
+            .collect();
+        let mut jac = vec![0.0; 2 * p];
+        net.jacobian(&mut jac);
+        let mut out = vec![f64::NAN; p];
+        assert!(net.adapted_into(&s, h, &rate, &mut out));
+        for i in 0..p {
+            assert_eq!(out[i].to_bits(), want[i].to_bits(), "parameter {i}");
+            let from_jac = net.theta()[i] + h * rate[i] * (jac[i] * s[0] + jac[p + i] * s[1]);
+            assert!(
+                (out[i] - from_jac).abs() <= 1e-15 * from_jac.abs().max(1.0),
+                "parameter {i}"
+            );
+        }
+        // Commit by swapping: the new vector is theta, the old one comes back.
+        let old = net.theta().to_vec();
+        net.swap_theta(&mut out);
+        assert_eq!(net.theta(), &want[..]);
+        assert_eq!(out, old);
+    }
+
+    /// An overflowing update is reported in any block, and theta is not touched.
+    #[test]
+    fn adapted_into_reports_a_non_finite_entry_in_each_block() {
+        let mut net = random_net(9);
+        let mut y = [0.0; 2];
+        net.forward(&[0.1, 0.2, 0.3, 0.4, 0.5], &mut y);
+        let p = net.n_params();
+        let before = net.theta().to_vec();
+        for range in [net.omega_range(), net.vartheta_range(), net.alpha_range()] {
+            for idx in [range.start, range.end - 1] {
+                let mut rate = vec![1.0; p];
+                rate[idx] = f64::MAX;
+                let mut out = vec![0.0; p];
+                assert!(
+                    !net.adapted_into(&[1e300, -1e300], 1.0, &rate, &mut out),
+                    "{idx}"
+                );
+                assert!(!out[idx].is_finite());
+                assert_eq!(out.iter().filter(|v| !v.is_finite()).count(), 1, "{idx}");
+            }
+        }
+        assert_eq!(net.theta(), &before[..]);
     }
 
     #[test]
