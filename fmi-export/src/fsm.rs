@@ -20,24 +20,24 @@ pub enum State {
 }
 
 impl State {
+    /// Every state, in the order of their bits.
+    pub const ALL: [State; 8] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::EventMode,
+        State::ContinuousTimeMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ];
+
     pub fn bit(self) -> u16 {
         self as u16
     }
 
     pub fn from_u8(b: u8) -> Option<State> {
-        use State::*;
-        [
-            Instantiated,
-            InitializationMode,
-            EventMode,
-            ContinuousTimeMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-        ]
-        .into_iter()
-        .find(|s| *s as u8 == b)
+        State::ALL.into_iter().find(|s| *s as u8 == b)
     }
 }
 
@@ -122,16 +122,8 @@ mod tests {
 
     #[test]
     fn from_u8_inverts_the_discriminant() {
-        for s in [
-            State::Instantiated,
-            State::InitializationMode,
-            State::EventMode,
-            State::ContinuousTimeMode,
-            State::StepComplete,
-            State::StepFailed,
-            State::Terminated,
-            State::Error,
-        ] {
+        for (i, s) in State::ALL.into_iter().enumerate() {
+            assert_eq!(s as u8, 1 << i);
             assert_eq!(State::from_u8(s as u8), Some(s));
         }
         assert_eq!(State::from_u8(3), None);

@@ -134,19 +134,9 @@ struct Access(u16);
 impl Access {
     const TYPE_SHIFT: u16 = 8;
     const MAY_BE_INFINITE: u16 = 1 << 10;
-    const ALL_STATES: [State; 8] = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::EventMode,
-        State::ContinuousTimeMode,
-        State::StepComplete,
-        State::StepFailed,
-        State::Terminated,
-        State::Error,
-    ];
 
     fn of(v: &ScalarVariable) -> Access {
-        let states = Self::ALL_STATES
+        let states = State::ALL
             .iter()
             .filter(|&&s| settable_in(v, s))
             .fold(0, |m, s| m | s.bit());
@@ -1058,7 +1048,7 @@ mod tests {
                         for t in types {
                             assert_eq!(a.is(t), t == v.kind.base_type(), "{v:?} {t:?}");
                         }
-                        for s in Access::ALL_STATES {
+                        for s in State::ALL {
                             assert_eq!(a.settable_in(s), settable_in(&v, s), "{v:?} in {s}");
                         }
                         assert_eq!(a.admits(f64::INFINITY), c == Parameter);
@@ -1078,7 +1068,7 @@ mod tests {
     fn access_word_follows_the_standard_table() {
         use State::*;
         let set_in = |v: &ScalarVariable| -> Vec<State> {
-            Access::ALL_STATES
+            State::ALL
                 .into_iter()
                 .filter(|&s| Access::of(v).settable_in(s))
                 .collect()
