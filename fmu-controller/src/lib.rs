@@ -31,6 +31,12 @@ pub struct ControllerFile {
     /// Start values of K_nom[i] (the robot's stiffness); default 100 N.m/rad.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub k_nom: Option<Vec<f64>>,
+    /// `[defaults]`: start values of parameters, replacing the math crate's defaults
+    /// (`cargo xtask bundle --robot` derives them from the robot file). Keys are
+    /// parameter names of the law (or the common ones); per-joint parameters take an
+    /// array of n numbers, others a number (Integer: a whole number, Boolean: true/false).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub defaults: Option<toml::Table>,
 }
 
 impl ControllerFile {
@@ -231,6 +237,11 @@ impl Model for Controller {
                 c.params.values[s] = *v;
             }
         }
+        if let Some(d) = &file.defaults {
+            c.params
+                .apply_defaults(d)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+        }
         let table = variables::table(&file.model_identifier, &c.params);
         Ok((c, table))
     }
@@ -420,3 +431,6 @@ fmi_export::export_fmu!(Controller);
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod robot_defaults_tests;

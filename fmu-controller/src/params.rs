@@ -327,6 +327,65 @@ impl ParamValues {
         p
     }
 
+    /// Applies the `[defaults]` table of `controller.toml`: every key must be a
+    /// parameter of this law, per-joint ones an array of `n` values. The result is then
+    /// validated like at initialization, so a bad value fails at instantiation with the
+    /// key named (`defaults.KEY: ...`).
+    pub fn apply_defaults(&mut self, table: &toml::Table) -> Result<(), String> {
+        let n = self.n;
+        for (key, value) in table {
+            let Some(def) = self.defs().find(|d| d.name == key) else {
+                return Err(format!(
+                    "defaults.{key}: not a parameter of the {} law",
+                    match self.law {
+                        Law::RnnDsc => "rnn-dsc",
+                        Law::Composite => "composite",
+                    }
+                ));
+            };
+            let one = |v: &toml::Value| -> Result<f64, String> {
+                match (def.kind, v) {
+                    (Kind::Boolean, toml::Value::Boolean(b)) => Ok(f64::from(u8::from(*b))),
+                    (Kind::Boolean, _) => Err("must be true or false".into()),
+                    (Kind::Integer, toml::Value::Integer(i)) => Ok(*i as f64),
+                    (Kind::Integer, _) => Err("must be a whole number".into()),
+                    (Kind::Real(_), toml::Value::Float(x)) => Ok(*x),
+                    (Kind::Real(_), toml::Value::Integer(i)) => Ok(*i as f64),
+                    (Kind::Real(_), _) => Err("must be a number".into()),
+                }
+            };
+            let values: Vec<f64> = if def.per_joint {
+                let Some(a) = value.as_array() else {
+                    return Err(format!(
+                        "defaults.{key}: needs an array of {n} values (one per joint)"
+                    ));
+                };
+                if a.len() != n {
+                    return Err(format!(
+                        "defaults.{key}: needs {n} values (one per joint), got {}",
+                        a.len()
+                    ));
+                }
+                a.iter()
+                    .enumerate()
+                    .map(|(i, v)| one(v).map_err(|e| format!("defaults.{key}[{}]: {e}", i + 1)))
+                    .collect::<Result<_, _>>()?
+            } else {
+                vec![one(value).map_err(|e| format!("defaults.{key}: {e}"))?]
+            };
+            if let Some(v) = values.iter().find(|v| v.is_nan()) {
+                return Err(format!("defaults.{key}: must not be {v}"));
+            }
+            let (o, _) = self.index_of(key);
+            self.values[o..o + values.len()].copy_from_slice(&values);
+        }
+        let checked = self.validate_common().and_then(|()| match self.law {
+            Law::RnnDsc => self.rnn_dsc().and_then(|p| p.validate()),
+            Law::Composite => self.composite().and_then(|p| p.validate()),
+        });
+        checked.map_err(|e| format!("[defaults] gives an invalid parameter set: {e}"))
+    }
+
     /// All definitions in storage order.
     pub fn defs(&self) -> impl Iterator<Item = &'static ParamDef> {
         COMMON.iter().chain(self.law.defs())

@@ -5,6 +5,8 @@
 //! binary serves.
 
 use crate::{cargo, root, run};
+use flexjoint_dynamics::{Link, Robot};
+use fmu_plant::config::RobotFile;
 use std::ffi::{c_char, CStr, CString};
 use std::fs;
 use std::io::Write;
@@ -38,17 +40,25 @@ pub fn plant_archive(robot_file: &Path, id: &str) -> Result<Archive, String> {
     })
 }
 
-/// A controller archive: `law` is "rnn-dsc" or "composite".
-pub fn controller_archive(id: &str, law: &str, n: usize, k_nom: Option<Vec<f64>>) -> Archive {
+/// A controller archive: `law` is "rnn-dsc" or "composite". `defaults` (a
+/// `[defaults]` table of parameter start values) replaces the controller's
+/// built-in defaults; the default archives have none.
+pub fn controller_archive(
+    id: &str,
+    law: &str,
+    n: usize,
+    k_nom: Option<Vec<f64>>,
+    defaults: Option<toml::Table>,
+) -> Archive {
     let mut t = toml::Table::new();
     t.insert("model_identifier".into(), id.into());
     t.insert("law".into(), law.into());
     t.insert("n".into(), (n as i64).into());
     if let Some(k) = k_nom {
-        t.insert(
-            "k_nom".into(),
-            toml::Value::Array(k.into_iter().map(Into::into).collect()),
-        );
+        t.insert("k_nom".into(), floats(&k));
+    }
+    if let Some(d) = defaults {
+        t.insert("defaults".into(), toml::Value::Table(d));
     }
     Archive {
         id: id.into(),
@@ -57,39 +67,142 @@ pub fn controller_archive(id: &str, law: &str, n: usize, k_nom: Option<Vec<f64>>
     }
 }
 
+fn floats(v: &[f64]) -> toml::Value {
+    toml::Value::Array(v.iter().map(|x| (*x).into()).collect())
+}
+
+/// The example robot file that `cargo xtask bundle` also builds (FlexJointPlant3*).
+pub const THREE_LINK_FILE: &str = "robots/three-link-coulomb.toml";
+
 fn default_archives() -> Result<Vec<Archive>, String> {
     let r = root().join("robots");
-    Ok(vec![
+    let mut v = vec![
         plant_archive(&r.join("paper-single-link.toml"), "FlexJointPlant")?,
         plant_archive(&r.join("two-link.toml"), "FlexJointPlant2")?,
-        controller_archive("RnnDscController", "rnn-dsc", 1, None),
-        controller_archive("RnnDscController2", "rnn-dsc", 2, None),
-        controller_archive("CompositeController", "composite", 1, None),
-    ])
+        controller_archive("RnnDscController", "rnn-dsc", 1, None, None),
+        controller_archive("RnnDscController2", "rnn-dsc", 2, None, None),
+        controller_archive("CompositeController", "composite", 1, None, None),
+    ];
+    // The robot-file example, so that its closed loop is tested on every build
+    // (runner/tests/robot_file.rs).
+    v.extend(robot_archives(
+        &root().join(THREE_LINK_FILE),
+        "FlexJointPlant3",
+    )?);
+    Ok(v)
+}
+
+/// Amplitude of the built-in reference of a --robot build, on every joint:
+/// 0.5 rad (the two-link's), not the single link's 1 rad (STUDY.md, I).
+pub const ROBOT_REF_AMPLITUDE: f64 = 0.5;
+
+/// Per-joint defaults derived from a robot file (STUDY.md, I; the same formulas as
+/// math/control/examples/multi_link.rs), from the link-side model at q = 0 (hanging
+/// straight down): the mass matrix M(0) of the dynamics crate (the plant's own CRBA),
+/// and the gravity stiffness Mgl_i = dG_i/dq_i at 0 = g sum_(j >= i) m_j d_ij, with
+/// d_ij = l_i + ... + l_(j-1) + lc_j the distance from joint i to the centre of mass of
+/// link j (the links are collinear at q = 0).
+#[derive(Debug, Clone, PartialEq)]
+struct RobotDefaults {
+    /// M_ii(0).
+    m_diag: Vec<f64>,
+    /// 1 / (M(0)^-1)_ii: the inertia joint i feels with the other joints free.
+    m_eff: Vec<f64>,
+    mgl: Vec<f64>,
+}
+
+impl RobotDefaults {
+    fn new(robot: &Robot) -> RobotDefaults {
+        let (n, links) = (robot.n(), &robot.links);
+        let m = flexjoint_dynamics::mass_matrix(robot, &vec![0.0; n]);
+        let inv = m
+            .clone()
+            .cholesky()
+            .expect("M(0) is positive definite for a validated robot")
+            .inverse();
+        let d = |i: usize, j: usize| links[i..j].iter().map(|x| x.l).sum::<f64>() + links[j].lc;
+        RobotDefaults {
+            m_diag: (0..n).map(|i| m[(i, i)]).collect(),
+            m_eff: (0..n).map(|i| 1.0 / inv[(i, i)]).collect(),
+            mgl: (0..n)
+                .map(|i| robot.g * (i..n).map(|j| links[j].m * d(i, j)).sum::<f64>())
+                .collect(),
+        }
+    }
+
+    /// `[defaults]` of the RnnDsc archive. K_nom_i = min(K_i, sqrt(10 J_i K_i / m_eff,i)):
+    /// the loop gains G1 = K_i / (m_eff,i K_nom_i) and G2 = K_nom_i / J_i in the paper
+    /// robot's ratio G2 / G1 = 10 (there K_nom = K = 100), never above the file's K.
+    fn rnn_dsc(&self, links: &[Link]) -> (Vec<f64>, toml::Table) {
+        let k_nom = links
+            .iter()
+            .zip(&self.m_eff)
+            .map(|(l, m)| (10.0 * l.j * l.k / m).sqrt().min(l.k))
+            .collect();
+        let mut t = toml::Table::new();
+        t.insert(
+            "ref_amplitude".into(),
+            floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]),
+        );
+        (k_nom, t)
+    }
+
+    /// `[defaults]` of the composite archive: the slow model M_ii(0) + J_i, Mgl_i,
+    /// Fv_i + B_i, and the single link's gains rescaled to each joint's elastic mode
+    /// w_e,i = sqrt(K_i (1/M_ii(0) + 1/J_i)): omega_n = 0.3 w_e, K_v = 0.6 J w_e
+    /// (on the paper robot, w_e = 33.2 rad/s: omega_n = 9.95, K_v = 19.9).
+    fn composite(&self, links: &[Link]) -> toml::Table {
+        let we: Vec<f64> = links
+            .iter()
+            .zip(&self.m_diag)
+            .map(|(l, m)| (l.k * (1.0 / m + 1.0 / l.j)).sqrt())
+            .collect();
+        let mut t = toml::Table::new();
+        let per = |f: &dyn Fn(usize) -> f64| floats(&(0..links.len()).map(f).collect::<Vec<_>>());
+        t.insert("inertia".into(), per(&|i| self.m_diag[i] + links[i].j));
+        t.insert("mgl".into(), floats(&self.mgl));
+        t.insert("damping".into(), per(&|i| links[i].fv + links[i].b));
+        t.insert("omega_n".into(), per(&|i| 0.3 * we[i]));
+        t.insert("K_v".into(), per(&|i| 0.6 * links[i].j * we[i]));
+        t.insert(
+            "ref_amplitude".into(),
+            floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]),
+        );
+        t
+    }
 }
 
 /// The plant of a robot file plus both controllers for its joints:
-/// `ID`, `ID_RnnDsc`, `ID_Composite`.
+/// `ID`, `ID_RnnDsc`, `ID_Composite`, with defaults derived from the file
+/// ([`RobotDefaults`]). The file is read by the plant's own parser and checked
+/// like at instantiation, so a bad file fails here with the variable named.
 fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
     let plant = plant_archive(file, id)?;
-    let table: toml::Table = plant.resources[0].1.parse().map_err(|e| format!("{e}"))?;
-    let links = table
-        .get("link")
-        .and_then(|l| l.as_array())
-        .ok_or_else(|| format!("{}: no [[link]] tables", file.display()))?;
-    let k_nom = links
-        .iter()
-        .map(|l| {
-            l.get("K")
-                .and_then(|k| k.as_float().or(k.as_integer().map(|i| i as f64)))
-        })
-        .collect::<Option<Vec<f64>>>()
-        .ok_or_else(|| format!("{}: every [[link]] needs a numeric K", file.display()))?;
-    let n = links.len();
+    let robot = RobotFile::parse(&plant.resources[0].1)
+        .map_err(|e| format!("{}: {e}", file.display()))?
+        .robot();
+    robot
+        .validate()
+        .map_err(|e| format!("{}: {e}", file.display()))?;
+    let d = RobotDefaults::new(&robot);
+    let (k_nom, rnn) = d.rnn_dsc(&robot.links);
+    let n = robot.n();
     Ok(vec![
         plant,
-        controller_archive(&format!("{id}_RnnDsc"), "rnn-dsc", n, Some(k_nom)),
-        controller_archive(&format!("{id}_Composite"), "composite", n, None),
+        controller_archive(
+            &format!("{id}_RnnDsc"),
+            "rnn-dsc",
+            n,
+            Some(k_nom),
+            Some(rnn),
+        ),
+        controller_archive(
+            &format!("{id}_Composite"),
+            "composite",
+            n,
+            None,
+            Some(d.composite(&robot.links)),
+        ),
     ])
 }
 
@@ -210,5 +323,101 @@ fn model_description(lib: &Path, resources: &Path) -> Result<String, String> {
             Some(e) => Err(format!("{}: {e}", resources.display())),
             None => Ok(text),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper_link() -> Link {
+        Robot::paper_single_link().links[0]
+    }
+
+    #[test]
+    fn robot_defaults_of_the_paper_robot_are_its_nominal_model() {
+        let robot = Robot::paper_single_link();
+        let d = RobotDefaults::new(&robot);
+        assert!((d.m_diag[0] - 0.1).abs() < 1e-15 && (d.m_eff[0] - 0.1).abs() < 1e-15);
+        assert!((d.mgl[0] - 0.98).abs() < 1e-15);
+        let (k, _) = d.rnn_dsc(&robot.links);
+        assert!((k[0] - 100.0).abs() < 1e-9, "{k:?}");
+        let c = d.composite(&robot.links);
+        let first = |key: &str| c[key].as_array().unwrap()[0].as_float().unwrap();
+        assert!((first("inertia") - 1.1).abs() < 1e-12);
+        assert!((first("damping") - 2.0).abs() < 1e-15);
+        assert!((first("omega_n") - 9.95).abs() < 0.01);
+        assert!((first("K_v") - 19.9).abs() < 0.01);
+    }
+
+    #[test]
+    fn robot_defaults_of_the_two_link_match_the_closed_form() {
+        // M(0) of the planar 2R arm (STUDY.md, G; NominalJoint::for_joints(2)).
+        let rod = |m: f64, l: f64| Link {
+            m,
+            l,
+            lc: l / 2.0,
+            inertia: m * l * l / 12.0,
+            ..paper_link()
+        };
+        let d = RobotDefaults::new(&Robot::new(vec![rod(2.0, 0.35), rod(0.85, 0.31)], 9.8));
+        let nom = [
+            (2.0 * 0.175 + 0.85 * 0.35 + 0.85 * 0.155) * 9.8,
+            0.85 * 0.155 * 9.8,
+        ];
+        let (i1, i2) = (2.0 * 0.35f64.powi(2) / 12.0, 0.85 * 0.31f64.powi(2) / 12.0);
+        let m11 = i1
+            + i2
+            + 2.0 * 0.175f64.powi(2)
+            + 0.85 * (0.35f64.powi(2) + 0.155f64.powi(2) + 2.0 * 0.35 * 0.155);
+        let m12 = i2 + 0.85 * (0.155f64.powi(2) + 0.35 * 0.155);
+        let m22 = i2 + 0.85 * 0.155f64.powi(2);
+        let det = m11 * m22 - m12 * m12;
+        for (a, b) in d.mgl.iter().zip(nom) {
+            assert!((a - b).abs() < 1e-12, "{a} {b}");
+        }
+        assert!((d.m_diag[0] - m11).abs() < 1e-12 && (d.m_diag[1] - m22).abs() < 1e-12);
+        assert!((d.m_eff[0] - det / m22).abs() < 1e-12 && (d.m_eff[1] - det / m11).abs() < 1e-12);
+    }
+
+    /// The closed-form gravity stiffness is the slope of the plant's own
+    /// gravity torque G(q) at q = 0 (central differences), for the shipped
+    /// three-link example.
+    #[test]
+    fn gravity_stiffness_is_the_slope_of_the_plants_gravity_torque() {
+        let text = fs::read_to_string(root().join(THREE_LINK_FILE)).unwrap();
+        let robot = RobotFile::parse(&text).unwrap().robot();
+        let d = RobotDefaults::new(&robot);
+        let eps = 1e-6;
+        for i in 0..robot.n() {
+            let mut q = vec![0.0; robot.n()];
+            q[i] = eps;
+            let gp = flexjoint_dynamics::gravity_vector(&robot, &q)[i];
+            q[i] = -eps;
+            let gm = flexjoint_dynamics::gravity_vector(&robot, &q)[i];
+            let slope = (gp - gm) / (2.0 * eps);
+            assert!(
+                (slope - d.mgl[i]).abs() < 1e-7 * d.mgl[i],
+                "joint {}: {slope} vs {}",
+                i + 1,
+                d.mgl[i]
+            );
+        }
+    }
+
+    /// A robot file the plant would refuse is refused by the bundler, naming it.
+    #[test]
+    fn a_bad_robot_file_is_refused_with_the_variable_named() {
+        let dir = std::env::temp_dir().join(format!("xtask-robot-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let text = fs::read_to_string(root().join(THREE_LINK_FILE)).unwrap();
+        let bad = dir.join("bad.toml");
+        fs::write(&bad, text.replacen("K = 300.0", "K = -300.0", 1)).unwrap();
+        let e = robot_archives(&bad, "Bad").err().unwrap();
+        assert!(e.contains("K[2]"), "{e}");
+        fs::write(&bad, text.replacen("Fv = 0.4", "Fvv = 0.4", 1)).unwrap();
+        let e = robot_archives(&bad, "Bad").err().unwrap();
+        assert!(e.contains("Fvv"), "{e}");
+        let _ = fs::remove_dir_all(&dir);
     }
 }

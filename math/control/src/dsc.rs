@@ -135,6 +135,11 @@ impl RnnDscParams {
     /// filters are faster (`tau = 2.5e-4`) and `Gamma1 = 300`: the light distal link
     /// of the study's 2R arm makes `G1 = M^-1` about ten times larger than the
     /// single link's `1/I`, and with `tau = 1e-3` the arm diverges (STUDY.md, G).
+    /// For `n >= 3` also `gamma = 0.25` and `tau = 1e-4` (STUDY.md, I): on the
+    /// three-link example the motor loop's gain `c K_nom / J` (c = 13 at gamma 0.2)
+    /// reaches the stability limit of the 1e-4 s sampling, and every setting at
+    /// gamma 0.2 diverges within 0.05 s. These values assume a per-joint `K_nom`
+    /// chosen for the robot (`cargo xtask bundle --robot` writes one into the archive).
     pub fn for_joints(n: usize, k_nom: f64) -> Self {
         let mut p = Self {
             n,
@@ -144,6 +149,10 @@ impl RnnDscParams {
         if n >= 2 {
             (p.tau2, p.tau3, p.tau4) = (2.5e-4, 2.5e-4, 2.5e-4);
             p.gamma1 = 300.0;
+        }
+        if n >= 3 {
+            (p.tau2, p.tau3, p.tau4) = (1e-4, 1e-4, 1e-4);
+            p.gamma = 0.25;
         }
         p
     }

@@ -1,0 +1,92 @@
+//! A robot-file build tracks out of the box: `cargo xtask bundle` also builds
+//! the example `robots/three-link-coulomb.toml` as FlexJointPlant3.fmu with
+//! FlexJointPlant3_RnnDsc.fmu and FlexJointPlant3_Composite.fmu, whose
+//! defaults (resources/controller.toml, `[defaults]`) come from the file.
+//! Both controllers, with nothing set, track the arm for 10 s.
+//!
+//! The bounds come from math/control/STUDY.md, section I (the same loop in
+//! process, `cargo run --release -p rnn-dsc --example multi_link`), seeds 0..4:
+//! worst MSE per joint 7.1e-5 / 3.5e-4 / 1.8e-4 and max |u| after 0.5 s 10.0 N.m
+//! for the RnnDsc; 8.8e-5 / 9.1e-5 / 2.0e-6 and 10.3 N.m for the composite. The
+//! FMU loop reproduces the in-process numbers to 3 digits (seed 0: 1.95e-4 and
+//! 6.02e-5 over all joints), so the bounds leave about 1.4x (RnnDsc, 5e-4) and
+//! 2.2x (composite, 2e-4) above the worst joint: enough for a platform's
+//! rounding, not for a regression. What they exclude, from the same study: the
+//! previous defaults (RnnDsc lost within 0.05 s; composite 8.2e-3 on joint 1),
+//! K_nom = K of the file (9.2e-4 on joint 1, 39 N.m of chatter after 0.5 s),
+//! the composite with the paper robot's nominal model on every joint at this
+//! reference (joint 1 above 1e-3).
+
+use flexjoint_cosim::{run, Config};
+use std::path::{Path, PathBuf};
+
+fn archive(name: &str) -> PathBuf {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .join("target/fmu")
+        .join(format!("{name}.fmu"));
+    assert!(
+        p.exists(),
+        "{} is missing: run cargo xtask bundle first (it builds the three-link example too)",
+        p.display()
+    );
+    p
+}
+
+/// Runs the controller's defaults on the three-link arm for 10 s; returns
+/// the MSE per joint and max |u| after 0.5 s.
+fn track(controller: &str) -> (Vec<f64>, f64) {
+    let mut cfg = Config::new(archive(controller), archive("FlexJointPlant3"));
+    cfg.record = true;
+    let o = run(&cfg).unwrap_or_else(|e| panic!("{controller}: {e}"));
+    assert!(
+        !o.diverged,
+        "{controller}: diverged at {:?}: {} (a FlexJointPlant3 archive from before the \
+         robot-file defaults? rerun cargo xtask bundle)",
+        o.lost_at, o.message
+    );
+    assert_eq!((o.n, o.samples), (3, 100_000), "{controller}");
+    let s = o.series.expect("recorded");
+    let mut se = [0.0; 3];
+    for (q, qd) in s.q.chunks(3).zip(s.q_d.chunks(3)) {
+        for i in 0..3 {
+            se[i] += (q[i] - qd[i]).powi(2);
+        }
+    }
+    let mse: Vec<f64> = se.iter().map(|x| x / s.t.len() as f64).collect();
+    // The runner's overall MSE is the mean over the joints.
+    let all = mse.iter().sum::<f64>() / 3.0;
+    let reported = o.mse.expect("not discarded");
+    assert!(
+        (all - reported).abs() <= 1e-9 * reported,
+        "{all} vs {reported}"
+    );
+    (mse, o.max_abs_u_after_0_5s.expect("run past 0.5 s"))
+}
+
+fn check(controller: &str, mse_bound: f64, late_bound: f64) {
+    let (mse, late) = track(controller);
+    eprintln!("{controller}: MSE per joint {mse:?}, max |u| after 0.5 s {late:.2} N.m");
+    for (i, m) in mse.iter().enumerate() {
+        assert!(
+            m.is_finite() && *m > 0.0 && *m < mse_bound,
+            "{controller}: joint {} MSE {m:.3e} (bound {mse_bound:.1e})",
+            i + 1
+        );
+    }
+    assert!(
+        late < late_bound,
+        "{controller}: max |u| after 0.5 s = {late:.1} N.m (bound {late_bound})"
+    );
+}
+
+#[test]
+fn generated_rnn_dsc_tracks_the_three_link_arm_with_its_defaults() {
+    check("FlexJointPlant3_RnnDsc", 5e-4, 30.0);
+}
+
+#[test]
+fn generated_composite_tracks_the_three_link_arm_with_its_defaults() {
+    check("FlexJointPlant3_Composite", 2e-4, 30.0);
+}
