@@ -28,13 +28,17 @@ fn archive(name: &str) -> PathBuf {
     p
 }
 
-/// The archives `cargo xtask bundle` builds by default.
-const DEFAULT: [&str; 5] = [
+/// The archives `cargo xtask bundle` builds by default (the last three from
+/// the robot-file example, with defaults derived from the file).
+const DEFAULT: [&str; 8] = [
     "FlexJointPlant",
     "FlexJointPlant2",
     "RnnDscController",
     "RnnDscController2",
     "CompositeController",
+    "FlexJointPlant3",
+    "FlexJointPlant3_RnnDsc",
+    "FlexJointPlant3_Composite",
 ];
 
 fn stem(p: &Path) -> &str {
@@ -93,9 +97,9 @@ fn runs_every_archive_in_target_fmu() {
             if default_pair {
                 assert!(!o.diverged, "{what}: {}", o.message);
             } else if o.diverged {
-                // Robot-file builds keep the controllers' generic defaults,
-                // which need not be tuned for that robot: the runner must
-                // report the run, not fail.
+                // Other robot-file builds (`--robot`) derive their defaults
+                // from the file, which is no guarantee for every robot: the
+                // runner must report the run, not fail.
                 eprintln!(
                     "note: {what} diverges with default parameters: {}",
                     o.message

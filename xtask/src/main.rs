@@ -6,7 +6,7 @@
 //!   cargo xtask reproduce [--quick]
 //!   cargo xtask demo
 //!   cargo xtask cosim --controller FMU --plant FMU [--set NAME=VALUE ...]
-//!   cargo xtask bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind]
+//!   cargo xtask bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind] [--no-wall]
 
 mod bundle;
 
@@ -47,7 +47,7 @@ fn venv_python() -> Result<PathBuf, String> {
 fn usage() -> String {
     "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | test | reproduce [--quick] | demo \
      | cosim ARGS (see cargo xtask cosim --help) \
-     | bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind]>"
+     | bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind] [--no-wall]>"
         .into()
 }
 
@@ -232,7 +232,15 @@ fn cosim(args: &[String]) -> Result<(), String> {
 fn bench(args: &[String]) -> Result<(), String> {
     let has = |f: &str| args.iter().any(|a| a == f);
     for a in args {
-        if !["--quick", "--no-criterion", "--no-fmpy", "--no-callgrind"].contains(&a.as_str()) {
+        if ![
+            "--quick",
+            "--no-criterion",
+            "--no-fmpy",
+            "--no-callgrind",
+            "--no-wall",
+        ]
+        .contains(&a.as_str())
+        {
             return Err(format!("bench: unknown argument {a}"));
         }
     }
@@ -261,7 +269,7 @@ fn bench(args: &[String]) -> Result<(), String> {
             .arg("runner/benches/fmpy_loop.py")
             .args(quick))?;
     }
-    if !has("--no-callgrind") {
+    if !has("--no-callgrind") || !has("--no-wall") {
         run(cargo().args([
             "build",
             "--release",
@@ -271,8 +279,15 @@ fn bench(args: &[String]) -> Result<(), String> {
             "--example",
             "steps",
         ]))?;
+    }
+    if !has("--no-callgrind") {
         run(Command::new(&py)
             .arg("runner/benches/callgrind.py")
+            .args(quick))?;
+    }
+    if !has("--no-wall") {
+        run(Command::new(&py)
+            .arg("runner/benches/wall_runs.py")
             .args(quick))?;
     }
     run(Command::new(&py).arg("runner/benches/summary.py"))
