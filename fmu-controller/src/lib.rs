@@ -165,16 +165,14 @@ impl Controller {
         }
         let n = self.n();
         let x = &self.inputs;
-        let inp = ControllerInputs {
-            t: self.time,
-            q: &x[0..n],
-            dq: &x[n..2 * n],
-            qf: &x[2 * n..3 * n],
-            dqf: &x[3 * n..4 * n],
-            q_d: &self.command[0..n],
-            dq_d: &self.command[n..2 * n],
-            ddq_d: &self.command[2 * n..3 * n],
-        };
+        let c = &self.command;
+        let inp = ControllerInputs::from_state(
+            self.time,
+            &x[0..4 * n],
+            &c[0..n],
+            &c[n..2 * n],
+            &c[2 * n..3 * n],
+        );
         let r = match &mut self.law {
             Built::None => {
                 self.u.fill(0.0);

@@ -225,16 +225,7 @@ fn inproc_updates(
             let r = (j % ROWS) * 4 * n;
             let x = &data[r..r + 4 * n];
             SineReference::eval_all(&refs, t, &mut qd, &mut dqd, &mut ddqd);
-            let inp = ControllerInputs {
-                t,
-                q: &x[0..n],
-                dq: &x[n..2 * n],
-                qf: &x[2 * n..3 * n],
-                dqf: &x[3 * n..4 * n],
-                q_d: &qd,
-                dq_d: &dqd,
-                ddq_d: &ddqd,
-            };
+            let inp = ControllerInputs::from_state(t, x, &qd, &dqd, &ddqd);
             ctl.output(black_box(&inp), &mut u).unwrap();
             ctl.advance(H).unwrap();
         }

@@ -132,16 +132,8 @@ fn main() {
                 let t = k as f64 * H;
                 let x = state_row(t);
                 let (qd, dqd, ddqd) = r.eval(t);
-                let inp = ControllerInputs {
-                    t,
-                    q: &x[0..1],
-                    dq: &x[1..2],
-                    qf: &x[2..3],
-                    dqf: &x[3..4],
-                    q_d: &[qd],
-                    dq_d: &[dqd],
-                    ddq_d: &[ddqd],
-                };
+                let (qd, dqd, ddqd) = ([qd], [dqd], [ddqd]);
+                let inp = ControllerInputs::from_state(t, &x, &qd, &dqd, &ddqd);
                 ctl.output(black_box(&inp), &mut u).unwrap();
                 ctl.advance(H).unwrap();
             }

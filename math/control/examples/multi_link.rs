@@ -218,16 +218,7 @@ fn run(robot: &Robot, refs: &[SineReference], ctl: &mut Ctl, t_end: f64) -> Run 
             bad |= e.abs() > 10.0;
         }
         if !bad {
-            let inp = ControllerInputs {
-                t,
-                q: &x[0..n],
-                dq: &x[n..2 * n],
-                qf: &x[2 * n..3 * n],
-                dqf: &x[3 * n..4 * n],
-                q_d: &qd,
-                dq_d: &dqd,
-                ddq_d: &ddqd,
-            };
+            let inp = ControllerInputs::from_state(t, &x, &qd, &dqd, &ddqd);
             bad = ctl.out(&inp, &mut u).is_err() || ctl.adv(H).is_err();
         }
         let umax = u.iter().fold(0.0f64, |a, v| a.max(v.abs()));

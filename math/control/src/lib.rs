@@ -61,6 +61,32 @@ pub struct ControllerInputs<'a> {
     pub ddq_d: &'a [f64],
 }
 
+impl<'a> ControllerInputs<'a> {
+    /// The inputs from a plant state stacked as the plant FMU's states are,
+    /// `x = [q, q', q_f, q_f']` (n joints each, n = `q_d.len()`), and the
+    /// reference.
+    pub fn from_state(
+        t: f64,
+        x: &'a [f64],
+        q_d: &'a [f64],
+        dq_d: &'a [f64],
+        ddq_d: &'a [f64],
+    ) -> Self {
+        let n = q_d.len();
+        assert_eq!(x.len(), 4 * n, "x must hold [q, dq, qf, dqf] of {n} joints");
+        Self {
+            t,
+            q: &x[0..n],
+            dq: &x[n..2 * n],
+            qf: &x[2 * n..3 * n],
+            dqf: &x[3 * n..4 * n],
+            q_d,
+            dq_d,
+            ddq_d,
+        }
+    }
+}
+
 /// Invalid parameter; `variable` is the FMU parameter name (e.g. `"tau2"`, `"K_nom[1]"`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamError {
@@ -185,4 +211,29 @@ pub(crate) fn check_inputs(inp: &ControllerInputs, n: usize) -> Result<(), NonFi
         });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ControllerInputs;
+
+    #[test]
+    fn inputs_from_a_stacked_state_take_the_plants_layout() {
+        let x = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0];
+        let (qd, dqd, ddqd) = ([0.1, 0.2], [0.3, 0.4], [0.5, 0.6]);
+        let i = ControllerInputs::from_state(2.5, &x, &qd, &dqd, &ddqd);
+        assert_eq!(i.t, 2.5);
+        assert_eq!(
+            (i.q, i.dq, i.qf, i.dqf),
+            (&x[0..2], &x[2..4], &x[4..6], &x[6..8])
+        );
+        assert_eq!((i.q_d, i.dq_d, i.ddq_d), (&qd[..], &dqd[..], &ddqd[..]));
+    }
+
+    #[test]
+    #[should_panic(expected = "x must hold [q, dq, qf, dqf] of 2 joints")]
+    fn a_state_of_the_wrong_length_is_refused() {
+        let z = [0.0; 2];
+        ControllerInputs::from_state(0.0, &[0.0; 6], &z, &z, &z);
+    }
 }

@@ -55,16 +55,7 @@ pub fn run(robot: &Robot, ctl: &mut RnnDsc, h: f64, steps: usize) -> InProcess {
         let t = k as f64 * h;
         // The controller FMU's clock: the start time, then t_(k-1) + h.
         SineReference::eval_all(&refs, t_ctrl, &mut qd, &mut dqd, &mut ddqd);
-        let inp = ControllerInputs {
-            t: t_ctrl,
-            q: &x[0..n],
-            dq: &x[n..2 * n],
-            qf: &x[2 * n..3 * n],
-            dqf: &x[3 * n..4 * n],
-            q_d: &qd,
-            dq_d: &dqd,
-            ddq_d: &ddqd,
-        };
+        let inp = ControllerInputs::from_state(t_ctrl, &x, &qd, &dqd, &ddqd);
         ctl.output(&inp, &mut u).expect("finite output");
         for i in 0..n {
             let e = x[i] - qd[i];
