@@ -38,6 +38,30 @@ pub struct Config {
     pub record: bool,
     /// Print the FMUs' log messages to stderr.
     pub echo_log: bool,
+    /// A load torque step on the plant's `tau_L` inputs (as `scripts/cosim.py`'s `tau_l`).
+    pub load_step: Option<LoadStep>,
+}
+
+/// The external load torque `tau_L[i] = tau_l` on every joint from `t` on
+/// (0 before), set at every communication point after `u` (the orchestration
+/// of `scripts/reproduce_limits.py`'s load-step cases).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadStep {
+    /// Time of the step (s); the sample at t_k >= t - 1e-12 already carries it.
+    pub t: f64,
+    /// Torque on each joint (N.m).
+    pub tau_l: f64,
+}
+
+impl LoadStep {
+    /// The load at sample time `t`.
+    pub fn at(&self, t: f64) -> f64 {
+        if t >= self.t - 1e-12 {
+            self.tau_l
+        } else {
+            0.0
+        }
+    }
 }
 
 impl Config {
@@ -52,6 +76,7 @@ impl Config {
             e_limit: 10.0,
             record: false,
             echo_log: false,
+            load_step: None,
         }
     }
 
@@ -124,6 +149,10 @@ pub struct Outcome {
     pub max_abs_e: f64,
     pub max_abs_u: f64,
     pub max_abs_u_after_0_5s: Option<f64>,
+    /// Max |u| from t = 1 s on (None if the run stopped before).
+    pub max_abs_u_after_1s: Option<f64>,
+    /// Max |u| from t = 6 s on (None if the run stopped before).
+    pub max_abs_u_after_6s: Option<f64>,
     /// Whole run: unpacking, loading, instantiation, loop, freeing.
     pub wall_s: f64,
     /// The stepping loop alone.
@@ -237,6 +266,16 @@ pub fn run_loop(
         .collect();
     let vr_ctrl_out = ctrl.vrs(&outs)?;
     let vr_plant_u = plant.vrs(&outs[..n])?;
+    let mut load = match cfg.load_step {
+        None => None,
+        Some(ls) => {
+            if !ls.t.is_finite() || !ls.tau_l.is_finite() {
+                return Err(format!("load step {ls:?} must be finite"));
+            }
+            let names: Vec<String> = (1..=n).map(|i| format!("tau_L[{i}]")).collect();
+            Some((ls, plant.vrs(&names)?, vec![0.0; n]))
+        }
+    };
     let h = cfg.h;
     if !(h.is_finite() && h > 0.0 && cfg.t_end.is_finite() && cfg.t_end > 0.0) {
         return Err(format!("step {h} and stop time {} must be > 0", cfg.t_end));
@@ -254,9 +293,12 @@ pub fn run_loop(
     let mut sum_e2 = 0.0;
     let mut max_u: f64 = 0.0;
     let mut max_u_late: f64 = 0.0;
+    let (mut max_u_1s, mut max_u_6s): (f64, f64) = (0.0, 0.0);
     let mut max_e: f64 = 0.0;
     let mut lost_at = None;
     let late = (0.5 / h - 1e-9).ceil() as usize;
+    let late_1s = (1.0 / h - 1e-9).ceil() as usize;
+    let late_6s = (6.0 / h - 1e-9).ceil() as usize;
     let mut diverged_at = None;
     let mut message = String::new();
     let t_loop = Instant::now();
@@ -278,6 +320,13 @@ pub fn run_loop(
             (diverged_at, message) = (Some(t), "plant fmi2SetReal(u) failed".into());
             break;
         }
+        if let Some((ls, vr, tl)) = load.as_mut() {
+            tl.fill(ls.at(t));
+            if !plant.set_real_raw(vr, tl).is_ok() {
+                (diverged_at, message) = (Some(t), "plant fmi2SetReal(tau_L) failed".into());
+                break;
+            }
+        }
         for i in 0..n {
             let e = x[i] - y[n + i];
             sum_e2 += e * e;
@@ -293,6 +342,12 @@ pub fn run_loop(
             }
             if k >= late && a > max_u_late {
                 max_u_late = a;
+            }
+            if k >= late_1s && a > max_u_1s {
+                max_u_1s = a;
+            }
+            if k >= late_6s && a > max_u_6s {
+                max_u_6s = a;
             }
         }
         if let Some(s) = series.as_mut() {
@@ -322,7 +377,7 @@ pub fn run_loop(
     let discarded = diverged_at.is_some();
     if !discarded {
         if let Some(t) = lost_at {
-            message = format!("|e| exceeded {} rad at t = {t:.4} s", cfg.e_limit);
+            message = format!("|e| exceeded {:?} rad at t = {t:.4} s", cfg.e_limit);
         }
     }
     if let Some(s) = series.as_mut() {
@@ -345,6 +400,8 @@ pub fn run_loop(
         max_abs_e: max_e,
         max_abs_u: max_u,
         max_abs_u_after_0_5s: (done > late).then_some(max_u_late),
+        max_abs_u_after_1s: (done > late_1s).then_some(max_u_1s),
+        max_abs_u_after_6s: (done > late_6s).then_some(max_u_6s),
         wall_s: 0.0,
         loop_s,
         series,

@@ -22,6 +22,6 @@ pub mod fmi;
 pub mod md;
 pub mod native;
 
-pub use cosim::{run, run_loop, run_with, Config, Outcome, Series, Target};
+pub use cosim::{run, run_loop, run_with, Config, LoadStep, Outcome, Series, Target};
 pub use fmi::{FmiError, Fmu, Instance, Status, Value};
 pub use md::{ModelDescription, VarType, Variable};

@@ -1,7 +1,7 @@
 //! `flexjoint-cosim`: run a controller FMU and a plant FMU in closed loop.
 
 use flexjoint_cosim::native::{outcome_json, run_batch};
-use flexjoint_cosim::{run, Config, Fmu, Target, Value};
+use flexjoint_cosim::{run, Config, Fmu, LoadStep, Target, Value};
 use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -24,6 +24,7 @@ options:
   --csv FILE         write t, q[i], q_d[i], e[i], u[i] of the samples
   --csv-every N      every N-th sample only (default 1)
   --e-limit RAD      |e| beyond this counts as diverged (default 10)
+  --load-step T:TAU  external load tau_L[i] = TAU N.m on every joint from t = T s
   --json             print the result as JSON instead of a summary
   --log              echo the FMUs' log messages to stderr";
 
@@ -78,6 +79,7 @@ fn main_() -> Result<(), String> {
     let (mut as_json, mut echo) = (false, false);
     let mut native: Option<String> = None;
     let mut list_fmu = None;
+    let mut load_step = None;
     while let Some(a) = args.next() {
         match a.as_str() {
             "-h" | "--help" => {
@@ -107,6 +109,20 @@ fn main_() -> Result<(), String> {
                 if csv_every == 0 {
                     return Err("--csv-every must be >= 1".into());
                 }
+            }
+            "--load-step" => {
+                let s = args.next().ok_or("--load-step needs T:TAU")?;
+                let (t, tau) = s
+                    .split_once(':')
+                    .ok_or_else(|| format!("--load-step {s}: expected T:TAU, e.g. 5:5.0"))?;
+                let (t, tau_l) = (
+                    number("--load-step T", Some(t.to_string()))?,
+                    number("--load-step TAU", Some(tau.to_string()))?,
+                );
+                if !(t.is_finite() && tau_l.is_finite()) {
+                    return Err(format!("--load-step {s}: T and TAU must be finite"));
+                }
+                load_step = Some(LoadStep { t, tau_l });
             }
             "--json" => as_json = true,
             "--log" => echo = true,
@@ -141,6 +157,7 @@ fn main_() -> Result<(), String> {
     cfg.settings = settings;
     cfg.record = csv.is_some();
     cfg.echo_log = echo;
+    cfg.load_step = load_step;
     let o = run(&cfg)?;
     if let (Some(path), Some(series)) = (&csv, &o.series) {
         let f = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;

@@ -5,17 +5,19 @@
 //! Input: `{"cases": [{"name": "...", "controller": "path.fmu",
 //! "plant": "path.fmu", "h": 1e-4, "t_end": 10.0, "e_limit": 10.0,
 //! "controller_parameters": {"gamma": 0.25, "alpha_max": "inf"},
-//! "plant_parameters": {}}, ...]}` (h, t_end, e_limit and the parameter
-//! maps are optional; values are numbers, booleans or strings such as
-//! "inf", set in the order given).
+//! "plant_parameters": {}, "load_step": {"tau_L": 5.0, "t": 5.0}}, ...]}`
+//! (h, t_end, e_limit, the parameter maps and load_step are optional;
+//! values are numbers, booleans or strings such as "inf", set in the order
+//! given; load_step: tau_L on every joint from t on, as
+//! `scripts/reproduce_limits.py`).
 //!
 //! Output: `{"results": [{"name": ..., "samples", "dt", "n", "discarded",
 //! "diverged", "diverged_at", "lost_at", "discarded_at", "message", "mse",
-//! "max_abs_e", "max_abs_u", "max_abs_u_after_0_5s", "wall_s", "loop_s",
-//! "load_s"},
+//! "max_abs_e", "max_abs_u", "max_abs_u_after_0_5s", "max_abs_u_after_1s",
+//! "max_abs_u_after_6s", "wall_s", "loop_s", "load_s"},
 //! ...]}`, or for a case that could not be set up, `{"name", "error"}`.
 
-use crate::cosim::{run_with, Config, Outcome, Target};
+use crate::cosim::{run_with, Config, LoadStep, Outcome, Target};
 use crate::fmi::Fmu;
 use crate::fmi::Value;
 use serde_json::{json, Map, Value as Json};
@@ -53,6 +55,21 @@ fn config(case: &Map<String, Json>) -> Result<Config, String> {
     cfg.h = num("h", cfg.h)?;
     cfg.t_end = num("t_end", cfg.t_end)?;
     cfg.e_limit = num("e_limit", cfg.e_limit)?;
+    cfg.load_step = match case.get("load_step") {
+        None | Some(Json::Null) => None,
+        Some(Json::Object(m)) => {
+            let get = |k: &str| {
+                m.get(k)
+                    .and_then(Json::as_f64)
+                    .ok_or_else(|| format!("\"load_step\" needs a number \"{k}\""))
+            };
+            Some(LoadStep {
+                t: get("t")?,
+                tau_l: get("tau_L")?,
+            })
+        }
+        Some(_) => return Err("\"load_step\" must be an object {\"tau_L\", \"t\"}".into()),
+    };
     for (key, target) in [
         ("controller_parameters", Target::Controller),
         ("plant_parameters", Target::Plant),
@@ -95,6 +112,8 @@ pub fn outcome_json(name: &str, o: &Outcome) -> Json {
         "max_abs_e": o.max_abs_e,
         "max_abs_u": o.max_abs_u,
         "max_abs_u_after_0_5s": opt(o.max_abs_u_after_0_5s),
+        "max_abs_u_after_1s": opt(o.max_abs_u_after_1s),
+        "max_abs_u_after_6s": opt(o.max_abs_u_after_6s),
         "wall_s": o.wall_s,
         "loop_s": o.loop_s,
     })

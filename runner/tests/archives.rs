@@ -325,3 +325,64 @@ fn agrees_with_an_independent_in_process_loop() {
         assert!((late - direct.max_abs_u_after_0_5s).abs() <= 1e-9 * late);
     }
 }
+
+/// A load step (`--load-step`, the batch's `load_step`) reaches the plant's
+/// tau_L inputs at the right sample: the FMI loop agrees with the in-process
+/// loop that adds the same torque to the plant model directly, and the load
+/// changes the run.
+#[test]
+fn a_load_step_reaches_the_plant() {
+    use flexjoint_cosim::LoadStep;
+    let (t_end, gamma) = (6.0, 0.2);
+    let steps = (t_end / 1e-4_f64).round() as usize;
+    let base = Config::new(archive("RnnDscController"), archive("FlexJointPlant")).set(
+        Target::Controller,
+        "gamma",
+        Value::Number(gamma),
+    );
+    let loaded = Config {
+        t_end,
+        load_step: Some(LoadStep { t: 2.0, tau_l: 5.0 }),
+        ..base.clone()
+    };
+    let fmi = run(&loaded).unwrap();
+    let mut ctl = inprocess::controller(1, gamma, 0);
+    let direct = inprocess::run_with_load(
+        &inprocess::robot(1),
+        &mut ctl,
+        1e-4,
+        steps,
+        Some((2.0, 5.0)),
+    );
+    let mse = fmi.mse.unwrap();
+    assert!(
+        (mse - direct.mse).abs() <= 1e-12 * direct.mse,
+        "{mse:e} vs {:e}",
+        direct.mse
+    );
+    assert!((fmi.max_abs_u - direct.max_abs_u).abs() <= 1e-9 * direct.max_abs_u);
+    let unloaded = run(&Config { t_end, ..base }).unwrap();
+    let free = unloaded.mse.unwrap();
+    // The start transient dominates both MSEs; the load moves it by ~1.5 %.
+    assert!(
+        (mse - free).abs() > 1e-3 * free,
+        "the load must show in the error: {mse:e} vs {free:e}"
+    );
+    // Holding 5 N.m against the link needs |u| near Mgl + 5 after the step.
+    let late = fmi.max_abs_u_after_1s.unwrap();
+    assert!(
+        late > 5.0 && late > unloaded.max_abs_u_after_1s.unwrap(),
+        "{late}"
+    );
+    // 60 000 samples end at t = 5.9999 s: nothing from 6 s on.
+    assert_eq!(fmi.max_abs_u_after_6s, None);
+    // A bad load step is a set-up error naming it, not a run.
+    let bad = Config {
+        load_step: Some(LoadStep {
+            t: f64::NAN,
+            tau_l: 1.0,
+        }),
+        ..loaded
+    };
+    assert!(run(&bad).unwrap_err().contains("load step"));
+}

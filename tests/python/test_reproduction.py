@@ -71,3 +71,23 @@ def test_two_link_controller_tracks_without_diverging(cases):
         c = cases[f"two_link_gamma{g}_seed0"]
         assert not c["diverged"], c["message"]
         assert c["mse"] < 1e-2
+
+
+def test_the_native_runner_agrees_with_fmpy_on_every_case(cases):
+    """`cargo xtask reproduce` and `cargo xtask test` run every case a second
+    time through the native runner (flexjoint-cosim --native), load-step and
+    plant-variant cases included; both masters drive the same binaries in the
+    same order, so every reported number must be the same to the bit."""
+    missing = [n for n, c in cases.items() if "native" not in c]
+    assert not missing, f"{len(missing)} cases without a native run, e.g. {missing[:3]}"
+    keys = ("diverged", "discarded", "diverged_at", "lost_at", "discarded_at", "message", "mse",
+            "max_abs_e", "max_abs_u", "max_abs_u_after_0_5s", "max_abs_u_after_1s", "max_abs_u_after_6s")
+    loads = 0
+    for name, c in cases.items():
+        nat = c["native"]
+        for k in keys:
+            if k in c:
+                assert nat[k] == c[k], f"{name}: {k} fmpy {c[k]!r} native {nat[k]!r}"
+        assert nat["identical"] and nat["mse_rel_diff"] == 0.0, name
+        loads += c.get("load_step") is not None
+    assert loads >= 10, "the load-step cases must be among them"

@@ -178,8 +178,12 @@ fn test() -> Result<(), String> {
         ));
     }
     let py = venv_python()?;
-    // The reproduction's acceptance tests read the results of a fresh run.
-    run(Command::new(&py).args(["scripts/reproduce.py", "--no-report"]))?;
+    // The reproduction's acceptance tests read the results of a fresh run,
+    // every case through fmpy and through the native runner.
+    let native = build_runner()?;
+    run(Command::new(&py)
+        .args(["scripts/reproduce.py", "--no-report", "--native"])
+        .arg(native))?;
     run(Command::new(py).args(["-m", "pytest", "-q", "tests/python"]))
 }
 

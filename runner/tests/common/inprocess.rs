@@ -40,7 +40,20 @@ pub fn controller(n: usize, gamma: f64, seed: u64) -> RnnDsc {
 /// Runs `steps` samples of step `h` with the built-in reference sin(2t)
 /// on every joint.
 pub fn run(robot: &Robot, ctl: &mut RnnDsc, h: f64, steps: usize) -> InProcess {
+    run_with_load(robot, ctl, h, steps, None)
+}
+
+/// [`run`] with an external load `tau_L = tau` on every joint from sample
+/// time `t_step` on (`load = Some((t_step, tau))`), held over each step.
+pub fn run_with_load(
+    robot: &Robot,
+    ctl: &mut RnnDsc,
+    h: f64,
+    steps: usize,
+    load: Option<(f64, f64)>,
+) -> InProcess {
     let n = robot.n();
+    let mut tau_l = vec![0.0; n];
     let refs = vec![SineReference::default(); n];
     let mut ws = Workspace::new(n);
     let mut rk4 = Rk4::new(4 * n);
@@ -69,9 +82,12 @@ pub fn run(robot: &Robot, ctl: &mut RnnDsc, h: f64, steps: usize) -> InProcess {
         }
         ctl.advance(h).expect("finite step");
         t_ctrl = t + h;
+        if let Some((t_step, tau)) = load {
+            tau_l.fill(if t >= t_step - 1e-12 { tau } else { 0.0 });
+        }
         let inputs = Inputs {
             u: &u,
-            tau_l: &zero,
+            tau_l: &tau_l,
             tau_e: &zero,
         };
         rk4.step(robot, &mut ws, &mut x, &inputs, h);
