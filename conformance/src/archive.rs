@@ -6,13 +6,18 @@ use quick_xml::Reader;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-/// The archives of `cargo xtask bundle` (the contract's five FMUs).
-pub const ARCHIVES: [&str; 5] = [
+/// The archives of `cargo xtask bundle`: the contract's five FMUs and the
+/// robot-file example (three links; its controllers carry a `[defaults]`
+/// table read at fmi2Instantiate).
+pub const ARCHIVES: [&str; 8] = [
     "FlexJointPlant",
     "FlexJointPlant2",
     "RnnDscController",
     "RnnDscController2",
     "CompositeController",
+    "FlexJointPlant3",
+    "FlexJointPlant3_RnnDsc",
+    "FlexJointPlant3_Composite",
 ];
 
 pub const MISSING_HINT: &str = "run cargo xtask bundle first";

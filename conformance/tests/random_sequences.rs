@@ -213,3 +213,18 @@ fn random_sequences_rnn_dsc_controller2() {
 fn random_sequences_composite_controller() {
     run_fmu("CompositeController");
 }
+
+#[test]
+fn random_sequences_flex_joint_plant3() {
+    run_fmu("FlexJointPlant3");
+}
+
+#[test]
+fn random_sequences_flex_joint_plant3_rnn_dsc() {
+    run_fmu("FlexJointPlant3_RnnDsc");
+}
+
+#[test]
+fn random_sequences_flex_joint_plant3_composite() {
+    run_fmu("FlexJointPlant3_Composite");
+}
