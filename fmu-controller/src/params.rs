@@ -135,6 +135,7 @@ pub const RNN_DSC: &[ParamDef] = &[
         per_joint: false,
     },
     real("K_nom", "N.m/rad", true, "nominal joint stiffness of the state map x3 = K_nom qf, x4 = K_nom dqf"),
+    number("gain_s2", true, "multiplier of the H-infinity gain c on the s2 surface of this joint, v2 = -c gain_s2 s2 - s1 (1 = the paper's law; robot-file builds lower it where G2/G1 < 10, math/control/STUDY.md I6)"),
 ];
 
 /// Parameters of the composite (singular-perturbation) baseline.
@@ -288,6 +289,7 @@ impl ParamValues {
                 for (i, k) in d.k_nom.iter().enumerate() {
                     *p.slot_mut("K_nom", i) = *k;
                 }
+                p.set_all("gain_s2", 1.0);
                 let cf = CfRnnDscParams::for_joints(n, 100.0, f64::INFINITY);
                 for (name, v) in [
                     ("cf_omega", cf.omega),
@@ -522,6 +524,7 @@ impl ParamValues {
             },
             seed: self.get("seed") as i64 as u64,
             filter_init: FilterInit::from_code(int("filter_init")? as i32)?,
+            gain_s2: self.joints("gain_s2"),
         })
     }
 

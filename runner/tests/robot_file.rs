@@ -17,7 +17,7 @@
 //! the composite with the paper robot's nominal model on every joint at this
 //! reference (joint 1 above 1e-3).
 
-use flexjoint_cosim::{run, Config};
+use flexjoint_cosim::{run, Config, Fmu, Target, Value};
 use std::path::{Path, PathBuf};
 
 fn archive(name: &str) -> PathBuf {
@@ -37,7 +37,15 @@ fn archive(name: &str) -> PathBuf {
 /// Runs the controller's defaults on the three-link arm for 10 s; returns
 /// the MSE per joint and max |u| after 0.5 s.
 fn track(controller: &str) -> (Vec<f64>, f64) {
+    track_on(controller, &[])
+}
+
+/// [`track`] on the arm with plant parameters overridden.
+fn track_on(controller: &str, plant: &[(String, f64)]) -> (Vec<f64>, f64) {
     let mut cfg = Config::new(archive(controller), archive("FlexJointPlant3"));
+    for (name, v) in plant {
+        cfg = cfg.set(Target::Plant, name, Value::Number(*v));
+    }
     cfg.record = true;
     let o = run(&cfg).unwrap_or_else(|e| panic!("{controller}: {e}"));
     assert!(
@@ -89,4 +97,43 @@ fn generated_rnn_dsc_tracks_the_three_link_arm_with_its_defaults() {
 #[test]
 fn generated_composite_tracks_the_three_link_arm_with_its_defaults() {
     check("FlexJointPlant3_Composite", 2e-4, 30.0);
+}
+
+/// The robot file's value of a plant parameter, times `f`, for every joint.
+fn scaled(names: &[&str], f: f64) -> Vec<(String, f64)> {
+    let fmu = Fmu::load(archive("FlexJointPlant3")).unwrap();
+    let mut out = Vec::new();
+    for name in names {
+        for i in 1..=3 {
+            let var = format!("{name}[{i}]");
+            let start: f64 = fmu
+                .md
+                .variable(&var)
+                .and_then(|v| v.start.as_deref())
+                .unwrap_or_else(|| panic!("{var}: no start value"))
+                .parse()
+                .unwrap();
+            out.push((var, f * start));
+        }
+    }
+    out
+}
+
+/// The RNN-DSC defaults of a robot-file build keep a margin (STUDY.md, I6):
+/// the arm 25 % stiffer or 20 % lighter still tracks, at the nominal bounds.
+/// Without the per-joint s2 gain (gain_s2 = 1 on joint 3) both are lost
+/// within 0.06 s.
+#[test]
+fn generated_rnn_dsc_tracks_a_stiffer_and_a_lighter_arm() {
+    for (what, plant) in [
+        ("K x1.25", scaled(&["K"], 1.25)),
+        ("m, I x0.8", scaled(&["m", "I"], 0.8)),
+    ] {
+        let (mse, late) = track_on("FlexJointPlant3_RnnDsc", &plant);
+        eprintln!("{what}: MSE per joint {mse:?}, max |u| after 0.5 s {late:.2} N.m");
+        for (i, m) in mse.iter().enumerate() {
+            assert!(*m < 5e-4, "{what}: joint {} MSE {m:.3e}", i + 1);
+        }
+        assert!(late < 30.0, "{what}: max |u| after 0.5 s = {late:.1} N.m");
+    }
 }

@@ -133,17 +133,35 @@ impl RobotDefaults {
     /// `[defaults]` of the RnnDsc archive. K_nom_i = min(K_i, sqrt(10 J_i K_i / m_eff,i)):
     /// the loop gains G1 = K_i / (m_eff,i K_nom_i) and G2 = K_nom_i / J_i in the paper
     /// robot's ratio G2 / G1 = 10 (there K_nom = K = 100), never above the file's K.
+    /// Where the cap at K leaves G2 / G1 < 10, the s2 gain is lowered instead,
+    /// gain_s2_i = min(1, G2_i / (10 G1_i)) = min(1, K_nom,i^2 m_eff,i / (10 J_i K_i)),
+    /// which keeps c4 G2 / (c2 G1) at 10 (STUDY.md, I6; 1 on the paper robot).
     fn rnn_dsc(&self, links: &[Link]) -> (Vec<f64>, toml::Table) {
-        let k_nom = links
+        let k_nom: Vec<f64> = links
             .iter()
             .zip(&self.m_eff)
             .map(|(l, m)| (10.0 * l.j * l.k / m).sqrt().min(l.k))
+            .collect();
+        let gain_s2: Vec<f64> = links
+            .iter()
+            .zip(&self.m_eff)
+            .zip(&k_nom)
+            // Not capped: G2 / G1 = 10 by construction, exactly 1. Capped at K:
+            // G2 / (10 G1) = K m_eff / (10 J).
+            .map(|((l, m), &kn)| {
+                if kn < l.k {
+                    1.0
+                } else {
+                    (l.k * m / (10.0 * l.j)).min(1.0)
+                }
+            })
             .collect();
         let mut t = toml::Table::new();
         t.insert(
             "ref_amplitude".into(),
             floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]),
         );
+        t.insert("gain_s2".into(), floats(&gain_s2));
         (k_nom, t)
     }
 
@@ -340,8 +358,10 @@ mod tests {
         let d = RobotDefaults::new(&robot);
         assert!((d.m_diag[0] - 0.1).abs() < 1e-15 && (d.m_eff[0] - 0.1).abs() < 1e-15);
         assert!((d.mgl[0] - 0.98).abs() < 1e-15);
-        let (k, _) = d.rnn_dsc(&robot.links);
+        let (k, rnn) = d.rnn_dsc(&robot.links);
         assert!((k[0] - 100.0).abs() < 1e-9, "{k:?}");
+        let g = rnn["gain_s2"].as_array().unwrap()[0].as_float().unwrap();
+        assert!((g - 1.0).abs() < 1e-12, "{g}");
         let c = d.composite(&robot.links);
         let first = |key: &str| c[key].as_array().unwrap()[0].as_float().unwrap();
         assert!((first("inertia") - 1.1).abs() < 1e-12);
@@ -419,5 +439,42 @@ mod tests {
         let e = robot_archives(&bad, "Bad").err().unwrap();
         assert!(e.contains("Fvv"), "{e}");
         let _ = fs::remove_dir_all(&dir);
+    }
+
+    /// The three-link example: K_nom from the loop-gain rule, capped at K on
+    /// joint 3, where gain_s2 takes over; G2 / (10 G1) by hand from M(0).
+    #[test]
+    fn three_link_rnn_dsc_defaults_keep_the_loop_gain_ratio() {
+        let text = fs::read_to_string(root().join(THREE_LINK_FILE)).unwrap();
+        let robot = RobotFile::parse(&text).unwrap().robot();
+        let d = RobotDefaults::new(&robot);
+        let (k_nom, rnn) = d.rnn_dsc(&robot.links);
+        let g: Vec<f64> = rnn["gain_s2"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_float().unwrap())
+            .collect();
+        for (i, l) in robot.links.iter().enumerate() {
+            let (g1, g2) = (l.k / (d.m_eff[i] * k_nom[i]), k_nom[i] / l.j);
+            if k_nom[i] < l.k {
+                assert!(
+                    (g2 / g1 - 10.0).abs() < 1e-9,
+                    "joint {}: G2/G1 = {}",
+                    i + 1,
+                    g2 / g1
+                );
+                assert_eq!(g[i], 1.0, "joint {}", i + 1);
+            } else {
+                assert!(
+                    (g[i] - g2 / (10.0 * g1)).abs() < 1e-12 && g[i] < 1.0,
+                    "joint {}",
+                    i + 1
+                );
+            }
+        }
+        // Joint 3 of the example is the capped one (K_nom = K = 150).
+        assert_eq!(k_nom[2], 150.0);
+        assert!((g[2] - 0.446).abs() < 1e-3, "{}", g[2]);
     }
 }

@@ -378,8 +378,10 @@ impl CfRnnDsc {
         }
         self.net1.forward(&self.chi1, &mut sig.h_hat[0]);
         for i in 0..n {
+            // The s2 gain per joint (RnnDscParams::gain_s2; 1 = the paper's c).
+            let c2 = c * self.p.base.gain_s2.get(i).copied().unwrap_or(1.0);
             sig.alpha[1][i] =
-                -c * sig.v[1][i] - kappa * sig.xi[1][i] - sig.v[0][i] - sig.h_hat[0][i];
+                -c2 * sig.v[1][i] - kappa * sig.xi[1][i] - sig.v[0][i] - sig.h_hat[0][i];
         }
         filter_output(
             &self.f[1],

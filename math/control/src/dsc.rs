@@ -77,6 +77,12 @@ pub struct RnnDscParams {
     pub seed: u64,
     /// Initial condition of the DSC filters [`filter_init`].
     pub filter_init: FilterInit,
+    /// Per-joint multiplier of the H-infinity gain c on the s2 surface (step 2):
+    /// `v2_i = -c gain_s2_i s2_i - s1_i` [`gain_s2[i]`]. Empty = 1 on every joint,
+    /// the paper's law. Robot-file builds lower it on joints whose loop gains
+    /// `G1 = K / (m_eff K_nom)`, `G2 = K_nom / J` have `G2 / G1 < 10`, which keeps
+    /// `c4 G2 / (c2 G1)` at the paper robot's 10 (STUDY.md, I6).
+    pub gain_s2: Vec<f64>,
 }
 
 impl Default for RnnDscParams {
@@ -100,6 +106,7 @@ impl Default for RnnDscParams {
             init: InitScales::uniform(0.1),
             seed: 0,
             filter_init: FilterInit::Paper,
+            gain_s2: Vec::new(),
         }
     }
 }
@@ -126,6 +133,7 @@ impl RnnDscParams {
             init: InitScales::uniform(1.0),
             seed,
             filter_init: FilterInit::Paper,
+            gain_s2: Vec::new(),
         }
     }
 
@@ -190,6 +198,9 @@ impl RnnDscParams {
         non_negative("init_omega", self.init.omega)?;
         non_negative("init_vartheta", self.init.vartheta)?;
         non_negative("init_alpha", self.init.alpha)?;
+        if !self.gain_s2.is_empty() {
+            crate::per_joint("gain_s2", &self.gain_s2, self.n, positive)?;
+        }
         Ok(())
     }
 }
@@ -446,7 +457,7 @@ impl RnnDsc {
         }
         {
             let (a, b) = sig.s.split_at(1);
-            hinf.stage(&b[0], Some(&a[0]), &mut sig.v[1]);
+            hinf.stage_scaled(&b[0], Some(&a[0]), &self.p.gain_s2, &mut sig.v[1]);
         }
         for i in 0..n {
             self.chi1[i] = inp.q[i];
@@ -748,6 +759,68 @@ mod tests {
         let want = -s4 - s3;
         assert!((u[0] - want).abs() < 1e-12, "{} vs {want}", u[0]);
         assert_eq!(c.signals().x_d_dot[1][0], 0.0);
+    }
+
+    /// gain_s2 scales c on the s2 surface only: the hand computation above
+    /// with v2 = -0.5 c s2 - s1; an empty vector and 1 give the same bits.
+    #[test]
+    fn gain_s2_scales_the_second_surface_only() {
+        let p = RnnDscParams {
+            gamma: 1.0,
+            init: InitScales::uniform(0.0),
+            gain_s2: vec![0.5],
+            ..RnnDscParams::default()
+        };
+        let mut c = RnnDsc::new(p.clone()).unwrap();
+        let v = [0.1, 0.2, 0.01, 0.03, 0.0, 2.0, 0.0];
+        let mut u = [0.0];
+        c.output(&zero_inputs(0.0, &v), &mut u).unwrap();
+        let s1 = 0.1;
+        let x2bar = -s1 + 2.0;
+        let s2 = 0.2 - x2bar;
+        let x3bar = -0.5 * s2 - s1;
+        let s3 = 100.0 * 0.01 - x3bar;
+        let x4bar = -s3 - s2;
+        let s4 = 100.0 * 0.03 - x4bar;
+        let want = -s4 - s3;
+        assert!((u[0] - want).abs() < 1e-12, "{} vs {want}", u[0]);
+        let run = |g: Vec<f64>| {
+            let mut c = RnnDsc::new(RnnDscParams {
+                gain_s2: g,
+                ..RnnDscParams::default()
+            })
+            .unwrap();
+            let mut u = [0.0];
+            let mut out = Vec::new();
+            for k in 0..200 {
+                let t = k as f64 * 1e-4;
+                let x = [
+                    0.1 * t.sin(),
+                    0.1 * t.cos(),
+                    0.01,
+                    0.02,
+                    t.sin(),
+                    t.cos(),
+                    -t.sin(),
+                ];
+                c.output(&zero_inputs(t, &x), &mut u).unwrap();
+                c.advance(1e-4).unwrap();
+                out.push(u[0].to_bits());
+            }
+            out
+        };
+        assert_eq!(run(Vec::new()), run(vec![1.0]));
+        assert_ne!(run(Vec::new()), run(vec![0.9]));
+        // Validation names the parameter.
+        for bad in [vec![0.0], vec![f64::NAN], vec![1.0, 1.0]] {
+            let e = RnnDscParams {
+                gain_s2: bad.clone(),
+                ..RnnDscParams::default()
+            }
+            .validate()
+            .unwrap_err();
+            assert!(e.variable.starts_with("gain_s2"), "{bad:?}: {e:?}");
+        }
     }
 
     #[test]

@@ -37,6 +37,25 @@ impl HInfinityTerm {
         }
     }
 
+    /// One stage with the gain scaled per joint: `v_i = -(c scale_k) s_i - s_prev`;
+    /// an empty `scale` is [`Self::stage`] (for `scale_k = 1` the two give the
+    /// same bits).
+    pub fn stage_scaled(
+        &self,
+        s_i: &[f64],
+        s_prev: Option<&[f64]>,
+        scale: &[f64],
+        v_i: &mut [f64],
+    ) {
+        if scale.is_empty() {
+            return self.stage(s_i, s_prev, v_i);
+        }
+        assert_eq!(scale.len(), s_i.len());
+        for (k, ((v, &s), &g)) in v_i.iter_mut().zip(s_i).zip(scale).enumerate() {
+            *v = -(self.c * g) * s - s_prev.map_or(0.0, |p| p[k]);
+        }
+    }
+
     /// Whole vector: `s` and `v` stacked `[s1; ...; sm]`, each block of length `n`.
     pub fn apply(&self, n: usize, s: &[f64], v: &mut [f64]) {
         assert_eq!(s.len(), v.len());
@@ -81,6 +100,23 @@ mod tests {
         let mut v = [0.0; 8];
         h.apply(2, &s, &mut v);
         assert_eq!(v, [-1.0, -10.0, -3.0, -30.0, -5.0, -50.0, -7.0, -70.0]);
+    }
+
+    #[test]
+    fn scaled_stage_multiplies_c_per_joint() {
+        let h = HInfinityTerm::new(0.25); // c = 8.5
+        let (s, prev) = ([1.0, -2.0], [0.5, 0.25]);
+        let mut v = [0.0; 2];
+        h.stage_scaled(&s, Some(&prev), &[0.5, 2.0], &mut v);
+        assert_eq!(v, [-4.25 - 0.5, 34.0 - 0.25]);
+        // Scale 1 and no scale: the same bits as stage().
+        let mut w = [0.0; 2];
+        let s = [0.123_456_789, -9.87];
+        h.stage(&s, Some(&prev), &mut w);
+        h.stage_scaled(&s, Some(&prev), &[1.0, 1.0], &mut v);
+        assert_eq!(v.map(f64::to_bits), w.map(f64::to_bits));
+        h.stage_scaled(&s, Some(&prev), &[], &mut v);
+        assert_eq!(v.map(f64::to_bits), w.map(f64::to_bits));
     }
 
     #[test]
