@@ -5,36 +5,18 @@
 //!
 //!   cargo xtask bundle && cargo bench -p flexjoint-cosim --bench closed_loop
 
+#[path = "../tests/common/archives.rs"]
+mod archives;
 #[path = "../tests/common/inprocess.rs"]
 mod inprocess;
 
+use archives::{archive, init};
+
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use flexjoint_cosim::{run, run_loop, Config, Fmu, Instance, Target, Value};
-use std::path::PathBuf;
+use flexjoint_cosim::{run, run_loop, Config, Fmu, Target, Value};
 use std::time::{Duration, Instant};
 
 const STEPS: usize = 100_000;
-
-fn archive(name: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../target/fmu")
-        .join(format!("{name}.fmu"));
-    assert!(
-        p.exists(),
-        "{} is missing: run cargo xtask bundle first",
-        p.display()
-    );
-    p
-}
-
-fn init(inst: &mut Instance, settings: &[(&str, f64)]) {
-    inst.setup_experiment(0.0).unwrap();
-    for (k, v) in settings {
-        inst.set_by_name(k, &Value::Number(*v)).unwrap();
-    }
-    inst.enter_initialization_mode().unwrap();
-    inst.exit_initialization_mode().unwrap();
-}
 
 fn closed_loop(c: &mut Criterion) {
     let quick = std::env::var_os("FLEXJOINT_BENCH_QUICK").is_some();

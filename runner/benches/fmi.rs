@@ -5,14 +5,17 @@
 //!
 //!   cargo xtask bundle && cargo bench -p flexjoint-cosim --bench fmi
 
+#[path = "../tests/common/archives.rs"]
+mod archives;
 #[path = "../tests/common/inprocess.rs"]
 mod inprocess;
 
+use archives::{archive, init};
+
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
-use flexjoint_cosim::{Fmu, Instance, Value};
+use flexjoint_cosim::{Fmu, Instance};
 use flexjoint_dynamics::{Inputs, Rk4, Workspace};
 use rnn_dsc::{ControllerInputs, RnnDsc, SineReference};
-use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 const H: f64 = 1e-4;
@@ -31,27 +34,6 @@ fn config() -> Criterion {
             .measurement_time(Duration::from_secs(3))
             .sample_size(50)
     }
-}
-
-fn archive(name: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../target/fmu")
-        .join(format!("{name}.fmu"));
-    assert!(
-        p.exists(),
-        "{} is missing: run cargo xtask bundle first",
-        p.display()
-    );
-    p
-}
-
-fn init(inst: &mut Instance, settings: &[(&str, f64)]) {
-    inst.setup_experiment(0.0).unwrap();
-    for (k, v) in settings {
-        inst.set_by_name(k, &Value::Number(*v)).unwrap();
-    }
-    inst.enter_initialization_mode().unwrap();
-    inst.exit_initialization_mode().unwrap();
 }
 
 fn names(prefixes: &[&str], n: usize) -> Vec<String> {

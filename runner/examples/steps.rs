@@ -12,38 +12,19 @@
 //!
 //! Archives are read from target/fmu/ (FLEXJOINT_FMU_DIR overrides).
 
+#[path = "../tests/common/archives.rs"]
+mod archives;
 #[path = "../tests/common/inprocess.rs"]
 mod inprocess;
 
-use flexjoint_cosim::{run_loop, Config, Fmu, Instance, Value};
-use flexjoint_dynamics::{derivatives, Inputs, Link, Rk4, Robot, Workspace};
+use archives::{archive, init};
+
+use flexjoint_cosim::{run_loop, Config, Fmu};
+use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 use rnn_dsc::{ControllerInputs, SineReference};
 use std::hint::black_box;
-use std::path::PathBuf;
 
 const H: f64 = 1e-4;
-
-fn archive(name: &str) -> PathBuf {
-    let dir = std::env::var_os("FLEXJOINT_FMU_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu"));
-    let p = dir.join(format!("{name}.fmu"));
-    assert!(
-        p.exists(),
-        "{} is missing: run cargo xtask bundle first",
-        p.display()
-    );
-    p
-}
-
-fn init(inst: &mut Instance, settings: &[(&str, f64)]) {
-    inst.setup_experiment(0.0).unwrap();
-    for (k, v) in settings {
-        inst.set_by_name(k, &Value::Number(*v)).unwrap();
-    }
-    inst.enter_initialization_mode().unwrap();
-    inst.exit_initialization_mode().unwrap();
-}
 
 fn state_row(t: f64) -> [f64; 4] {
     let (qd, dqd, _) = SineReference::default().eval(t);
@@ -51,31 +32,6 @@ fn state_row(t: f64) -> [f64; 4] {
     let q = qd + 0.01 * p.sin();
     let dq = dqd + 0.03 * p.cos();
     [q, dq, q + 0.001, dq]
-}
-
-/// The chain of the dynamics benchmark.
-fn chain(n: usize) -> Robot {
-    if n == 1 {
-        return Robot::paper_single_link();
-    }
-    let links = (0..n)
-        .map(|i| {
-            let m = 2.0 / (1.0 + i as f64);
-            let l = 0.35 / (1.0 + 0.1 * i as f64);
-            Link {
-                m,
-                l,
-                lc: l / 2.0,
-                inertia: m * l * l / 12.0,
-                k: 100.0,
-                j: 1.0,
-                b: 1.0,
-                fv: 1.0,
-                fc: 0.0,
-            }
-        })
-        .collect();
-    Robot::new(links, 9.8)
 }
 
 fn main() {
@@ -168,7 +124,7 @@ fn main() {
         "deriv" => {
             let n = num(1);
             let steps = num(2);
-            let robot = chain(n);
+            let robot = Robot::benchmark_chain(n);
             let mut ws = Workspace::new(n);
             let x: Vec<f64> = (0..4 * n).map(|i| 0.1 + 0.013 * i as f64).collect();
             let mut dx = vec![0.0; 4 * n];

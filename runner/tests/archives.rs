@@ -4,29 +4,11 @@
 
 mod common;
 
+use common::archives::{archive, fmu_dir};
 use common::inprocess;
 use flexjoint_cosim::{run, Config, Fmu, Target, Value};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-fn fmu_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .join("target")
-        .join("fmu")
-}
-
-/// A default archive; panics with the fix when it is missing.
-fn archive(name: &str) -> PathBuf {
-    let p = fmu_dir().join(format!("{name}.fmu"));
-    assert!(
-        p.exists(),
-        "{} is missing: run cargo xtask bundle first",
-        p.display()
-    );
-    p
-}
 
 /// The archives `cargo xtask bundle` builds by default (the last three from
 /// the robot-file example, with defaults derived from the file).

@@ -17,22 +17,11 @@
 //! the composite with the paper robot's nominal model on every joint at this
 //! reference (joint 1 above 1e-3).
 
-use flexjoint_cosim::{run, Config, Fmu, Target, Value};
-use std::path::{Path, PathBuf};
+#[path = "common/archives.rs"]
+mod archives;
 
-fn archive(name: &str) -> PathBuf {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .join("target/fmu")
-        .join(format!("{name}.fmu"));
-    assert!(
-        p.exists(),
-        "{} is missing: run cargo xtask bundle first (it builds the three-link example too)",
-        p.display()
-    );
-    p
-}
+use archives::archive;
+use flexjoint_cosim::{run, Config, Fmu, Target, Value};
 
 /// Runs the controller's defaults on the three-link arm for 10 s; returns
 /// the MSE per joint and max |u| after 0.5 s.

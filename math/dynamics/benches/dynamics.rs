@@ -5,38 +5,10 @@
 //!   cargo bench -p flexjoint-dynamics        (FLEXJOINT_BENCH_QUICK=1: shorter)
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
-use flexjoint_dynamics::{derivatives, Inputs, Link, Rk4, Robot, Workspace};
+use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 use std::time::Duration;
 
 pub const SIZES: [usize; 7] = [1, 2, 4, 7, 12, 20, 32];
-
-/// An n-link chain: the paper's link for n = 1, else links of the two-link
-/// preset's proportions getting lighter towards the tip.
-pub fn chain(n: usize) -> Robot {
-    if n == 1 {
-        return Robot::paper_single_link();
-    }
-    let links = (0..n)
-        .map(|i| {
-            let m = 2.0 / (1.0 + i as f64);
-            let l = 0.35 / (1.0 + 0.1 * i as f64);
-            Link {
-                m,
-                l,
-                lc: l / 2.0,
-                inertia: m * l * l / 12.0,
-                k: 100.0,
-                j: 1.0,
-                b: 1.0,
-                fv: 1.0,
-                fc: 0.0,
-            }
-        })
-        .collect();
-    let r = Robot::new(links, 9.8);
-    r.validate().unwrap();
-    r
-}
 
 /// A state away from rest (all terms non-zero).
 pub fn state(n: usize) -> Vec<f64> {
@@ -60,7 +32,7 @@ fn config() -> Criterion {
 fn plant(c: &mut Criterion) {
     let mut g = c.benchmark_group("plant_derivatives");
     for n in SIZES {
-        let robot = chain(n);
+        let robot = Robot::benchmark_chain(n);
         let mut ws = Workspace::new(n);
         let x = state(n);
         let mut dx = vec![0.0; 4 * n];
@@ -82,7 +54,7 @@ fn plant(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("plant_cs_step_1e-4");
     for n in SIZES {
-        let robot = chain(n);
+        let robot = Robot::benchmark_chain(n);
         let mut ws = Workspace::new(n);
         let mut rk = Rk4::new(4 * n);
         let x0 = state(n);

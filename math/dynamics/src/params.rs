@@ -99,6 +99,35 @@ impl Robot {
         )
     }
 
+    /// The n-link chain of the performance figures (docs/performance.md): the
+    /// paper's link for n = 1, else uniform rods getting lighter and shorter
+    /// towards the tip, m_i = 2 / (1 + i), l_i = 0.35 / (1 + 0.1 i) (i = 0 at
+    /// the base; the two-link preset's proportions), lc = l/2, I = m l^2/12,
+    /// K = 100, J = 1, B = 1, Fv = 1, Fc = 0, g = 9.8.
+    pub fn benchmark_chain(n: usize) -> Robot {
+        if n == 1 {
+            return Robot::paper_single_link();
+        }
+        let links = (0..n)
+            .map(|i| {
+                let m = 2.0 / (1.0 + i as f64);
+                let l = 0.35 / (1.0 + 0.1 * i as f64);
+                Link {
+                    m,
+                    l,
+                    lc: l / 2.0,
+                    inertia: m * l * l / 12.0,
+                    k: 100.0,
+                    j: 1.0,
+                    b: 1.0,
+                    fv: 1.0,
+                    fc: 0.0,
+                }
+            })
+            .collect();
+        Robot::new(links, 9.8)
+    }
+
     /// A two-link arm: m = (2, 0.85), l = (0.35, 0.31), lc = l/2, I = m l^2/12
     /// (uniform rods), K = 100, J = 1, B = 1, Fv = 1, Fc = 0, g = 9.8.
     pub fn two_link_preset() -> Robot {

@@ -126,3 +126,19 @@ fn first_invalid_parameter_is_reported() {
     r.g = f64::NAN;
     expect_err(&r, "K[2]");
 }
+
+/// The benchmark chain is a valid robot for every size the figures use,
+/// the paper's link for n = 1, and lighter and shorter towards the tip.
+#[test]
+fn benchmark_chain_is_valid_and_tapers() {
+    assert_eq!(Robot::benchmark_chain(1), Robot::paper_single_link());
+    for n in [2, 4, 7, 12, 20, 32] {
+        let r = Robot::benchmark_chain(n);
+        assert_eq!(r.n(), n);
+        r.validate().unwrap();
+        for w in r.links.windows(2) {
+            assert!(w[1].m < w[0].m && w[1].l < w[0].l);
+        }
+        assert_eq!((r.links[0].m, r.links[0].l), (2.0, 0.35));
+    }
+}

@@ -1,2 +1,3 @@
-//! Shared by the tests and the benchmarks.
+//! Shared by the tests, the benchmarks and the examples.
+pub mod archives;
 pub mod inprocess;
