@@ -10,6 +10,9 @@ mod archives;
 #[path = "../tests/common/inprocess.rs"]
 mod inprocess;
 
+#[path = "../../bench-support/criterion_config.rs"]
+mod criterion_config;
+
 use archives::{archive, init};
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -19,7 +22,7 @@ use std::time::{Duration, Instant};
 const STEPS: usize = 100_000;
 
 fn closed_loop(c: &mut Criterion) {
-    let quick = std::env::var_os("FLEXJOINT_BENCH_QUICK").is_some();
+    let quick = criterion_config::quick();
     let mut g = c.benchmark_group("closed_loop_100k");
     g.sample_size(10)
         .warm_up_time(Duration::from_millis(if quick { 100 } else { 500 }))

@@ -10,7 +10,11 @@ mod archives;
 #[path = "../tests/common/inprocess.rs"]
 mod inprocess;
 
+#[path = "../../bench-support/criterion_config.rs"]
+mod criterion_config;
+
 use archives::{archive, init};
+use criterion_config::config;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use flexjoint_cosim::{Fmu, Instance};
@@ -21,20 +25,6 @@ use std::time::{Duration, Instant};
 const H: f64 = 1e-4;
 const EPISODE: usize = 100_000;
 const ROWS: usize = 10_000;
-
-fn config() -> Criterion {
-    let quick = std::env::var_os("FLEXJOINT_BENCH_QUICK").is_some();
-    let c = Criterion::default().noise_threshold(0.03);
-    if quick {
-        c.warm_up_time(Duration::from_millis(200))
-            .measurement_time(Duration::from_millis(500))
-            .sample_size(20)
-    } else {
-        c.warm_up_time(Duration::from_secs(1))
-            .measurement_time(Duration::from_secs(3))
-            .sample_size(50)
-    }
-}
 
 fn names(prefixes: &[&str], n: usize) -> Vec<String> {
     prefixes

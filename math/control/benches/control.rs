@@ -5,7 +5,11 @@
 //!
 //!   cargo bench -p rnn-dsc        (FLEXJOINT_BENCH_QUICK=1: shorter)
 
+#[path = "../../../bench-support/criterion_config.rs"]
+mod criterion_config;
+
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion_config::config;
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, InitScales, RecurrentNet, RnnDsc,
     RnnDscParams, SineReference, SlowLaw, SplitMix64,
@@ -19,20 +23,6 @@ const H: f64 = 1e-4;
 const EPISODE: usize = 100_000;
 /// Distinct input rows replayed (cyclically).
 const ROWS: usize = 10_000;
-
-fn config() -> Criterion {
-    let quick = std::env::var_os("FLEXJOINT_BENCH_QUICK").is_some();
-    let c = Criterion::default().noise_threshold(0.03);
-    if quick {
-        c.warm_up_time(Duration::from_millis(200))
-            .measurement_time(Duration::from_millis(500))
-            .sample_size(20)
-    } else {
-        c.warm_up_time(Duration::from_secs(1))
-            .measurement_time(Duration::from_secs(3))
-            .sample_size(50)
-    }
-}
 
 /// Measured-state and reference rows near a tracked sin(2t): q = q_d +
 /// 0.01 sin(3t + i), motor side slightly ahead; `7n` values per row in the

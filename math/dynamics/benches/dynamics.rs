@@ -4,29 +4,18 @@
 //!
 //!   cargo bench -p flexjoint-dynamics        (FLEXJOINT_BENCH_QUICK=1: shorter)
 
+#[path = "../../../bench-support/criterion_config.rs"]
+mod criterion_config;
+
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion_config::config;
 use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
-use std::time::Duration;
 
 pub const SIZES: [usize; 7] = [1, 2, 4, 7, 12, 20, 32];
 
 /// A state away from rest (all terms non-zero).
 pub fn state(n: usize) -> Vec<f64> {
     (0..4 * n).map(|i| 0.1 + 0.013 * i as f64).collect()
-}
-
-fn config() -> Criterion {
-    let quick = std::env::var_os("FLEXJOINT_BENCH_QUICK").is_some();
-    let c = Criterion::default().noise_threshold(0.03);
-    if quick {
-        c.warm_up_time(Duration::from_millis(200))
-            .measurement_time(Duration::from_millis(500))
-            .sample_size(20)
-    } else {
-        c.warm_up_time(Duration::from_secs(1))
-            .measurement_time(Duration::from_secs(3))
-            .sample_size(50)
-    }
 }
 
 fn plant(c: &mut Criterion) {
