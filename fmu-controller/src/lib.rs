@@ -8,9 +8,10 @@ pub mod params;
 mod variables;
 
 use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
-use params::{Law, ParamValues};
+use params::{fmu_message, Law, ParamValues};
 use rnn_dsc::{
-    CfRnnDsc, CompositeController, ControllerInputs, NonFinite, RnnDsc, SineReference, StartPlan,
+    CfRnnDsc, CompositeController, ControlLaw, ControllerInputs, NonFinite, RnnDsc, SineReference,
+    StartPlan,
 };
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -54,13 +55,13 @@ impl ControllerFile {
 /// Measured-state and reference inputs, in this order, n each.
 pub const N_SIGNALS: usize = 7;
 
-/// The built control law (after initialization).
-#[derive(Clone)]
-enum Built {
-    None,
-    RnnDsc(Box<RnnDsc>),
-    CfRnnDsc(Box<CfRnnDsc>),
-    Composite(Box<CompositeController>),
+/// Which control law an instance runs (fixed at initialization from the parameters);
+/// its code tags the serialized FMU state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum LawKind {
+    RnnDsc = 1,
+    Composite = 2,
+    CfRnnDsc = 3,
 }
 
 /// One controller instance.
@@ -68,7 +69,9 @@ enum Built {
 pub struct Controller {
     params: ParamValues,
     refs: Vec<SineReference>,
-    law: Built,
+    /// The control law, built at initialization; it owns the torque limit.
+    law: Option<Box<dyn ControlLaw>>,
+    kind: Option<LawKind>,
     /// q, dq, qf, dqf, q_ref, dq_ref, ddq_ref (n each).
     inputs: Vec<f64>,
     /// q_d, dq_d, ddq_d: the requested trajectory.
@@ -91,7 +94,8 @@ impl Controller {
         Controller {
             params: ParamValues::defaults(law, n),
             refs: Vec::new(),
-            law: Built::None,
+            law: None,
+            kind: None,
             inputs: vec![0.0; N_SIGNALS * n],
             reference: vec![0.0; 3 * n],
             command: vec![0.0; 3 * n],
@@ -124,7 +128,7 @@ impl Controller {
     /// state at the first sample; until the first step it is replanned whenever the
     /// inputs change), else the requested trajectory.
     fn update_command(&mut self) -> Result<(), String> {
-        if matches!(self.law, Built::None) || !self.shaping {
+        if self.law.is_none() || !self.shaping {
             self.command.copy_from_slice(&self.reference);
             return Ok(());
         }
@@ -142,7 +146,7 @@ impl Controller {
                 &x[2 * n..3 * n],
                 &x[3 * n..4 * n],
             )
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| fmu_message(&e))?;
             self.plan = Some(plan);
         }
         let plan = self.plan.as_ref().expect("planned");
@@ -174,18 +178,12 @@ impl Controller {
             &c[2 * n..3 * n],
         );
         let r = match &mut self.law {
-            Built::None => {
+            None => {
                 self.u.fill(0.0);
                 Ok(())
             }
-            Built::RnnDsc(c) => c.output(&inp, &mut self.u),
-            Built::CfRnnDsc(c) => c.output(&inp, &mut self.u),
-            Built::Composite(c) => c.output(&inp, &mut self.u),
+            Some(law) => law.output(&inp, &mut self.u),
         };
-        for (i, u) in self.u.iter_mut().enumerate() {
-            let lim = self.params.values[self.params.slot("u_max", i)];
-            *u = u.clamp(-lim, lim);
-        }
         self.outputs_valid = r.is_ok();
         r
     }
@@ -294,24 +292,28 @@ impl Model for Controller {
     }
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
-        self.params.validate_common().map_err(|e| e.to_string())?;
-        self.law = match self.params.law {
+        self.params.validate_common().map_err(|e| fmu_message(&e))?;
+        let (kind, law): (LawKind, Box<dyn ControlLaw>) = match self.params.law {
             Law::RnnDsc if self.params.flag("command_filtered") => {
-                let p = self.params.cf_rnn_dsc().map_err(|e| e.to_string())?;
-                Built::CfRnnDsc(Box::new(CfRnnDsc::new(p).map_err(|e| e.to_string())?))
+                let p = self.params.cf_rnn_dsc().map_err(|e| fmu_message(&e))?;
+                let law = CfRnnDsc::new(p).map_err(|e| fmu_message(&e))?;
+                (LawKind::CfRnnDsc, Box::new(law))
             }
             Law::RnnDsc => {
-                let p = self.params.rnn_dsc().map_err(|e| e.to_string())?;
-                Built::RnnDsc(Box::new(RnnDsc::new(p).map_err(|e| e.to_string())?))
+                let p = self.params.rnn_dsc().map_err(|e| fmu_message(&e))?;
+                let law = RnnDsc::with_limit(p, self.params.joints("u_max"))
+                    .map_err(|e| fmu_message(&e))?;
+                (LawKind::RnnDsc, Box::new(law))
             }
             Law::Composite => {
-                let p = self.params.composite().map_err(|e| e.to_string())?;
+                let p = self.params.composite().map_err(|e| fmu_message(&e))?;
                 let l = self.params.composite_limits();
-                Built::Composite(Box::new(
-                    CompositeController::with_limits(p, l).map_err(|e| e.to_string())?,
-                ))
+                let law = CompositeController::with_limits(p, l).map_err(|e| fmu_message(&e))?;
+                (LawKind::Composite, Box::new(law))
             }
         };
+        self.law = Some(law);
+        self.kind = Some(kind);
         self.shaping = self.params.start_shaping();
         if self.shaping {
             // Validate the plan's settings and nominal model now (named errors).
@@ -328,7 +330,7 @@ impl Model for Controller {
                 &z,
                 &z,
             )
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| fmu_message(&e))?;
         }
         self.refs = self.params.references();
         self.time = start_time;
@@ -344,10 +346,8 @@ impl Model for Controller {
             return StepOutcome::Discard(format!("the control law diverged: {e}"));
         }
         let r = match &mut self.law {
-            Built::None => Ok(()),
-            Built::RnnDsc(c) => c.advance(h),
-            Built::CfRnnDsc(c) => c.advance(h),
-            Built::Composite(c) => c.advance(h),
+            None => Ok(()),
+            Some(law) => law.advance(h),
         };
         if let Err(e) = r {
             return StepOutcome::Discard(format!("the control law diverged: {e}"));
@@ -363,20 +363,9 @@ impl Model for Controller {
     fn save(&self, w: &mut StateWriter) {
         self.save_values(w);
         let mut law = Vec::new();
-        match &self.law {
-            Built::None => w.u8(0),
-            Built::RnnDsc(c) => {
-                w.u8(1);
-                c.write_state(&mut law);
-            }
-            Built::CfRnnDsc(c) => {
-                w.u8(3);
-                c.write_state(&mut law);
-            }
-            Built::Composite(c) => {
-                w.u8(2);
-                c.write_state(&mut law);
-            }
+        w.u8(self.kind.map_or(0, |k| k as u8));
+        if let Some(l) = &self.law {
+            l.write_state(&mut law);
         }
         w.f64s(&law);
     }
@@ -390,7 +379,8 @@ impl Model for Controller {
         let law = r.f64_vec()?;
         self.outputs_valid = false;
         if which == 0 {
-            self.law = Built::None;
+            self.law = None;
+            self.kind = None;
             return Ok(());
         }
         // Rebuild the law from the restored parameters, then its state.
@@ -412,14 +402,12 @@ impl Model for Controller {
                 &x[2 * n..3 * n],
                 &x[3 * n..4 * n],
             )
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| fmu_message(&e))?;
             self.plan = Some(p);
             self.plan_fixed = true;
         }
-        match (&mut self.law, which) {
-            (Built::RnnDsc(c), 1) => c.read_state(&law),
-            (Built::Composite(c), 2) => c.read_state(&law),
-            (Built::CfRnnDsc(c), 3) => c.read_state(&law),
+        match (&mut self.law, self.kind) {
+            (Some(l), Some(k)) if k as u8 == which => l.read_state(&law),
             _ => Err("serialized controller state is for another control law".into()),
         }
     }

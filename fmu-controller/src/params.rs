@@ -385,7 +385,12 @@ impl ParamValues {
             Law::RnnDsc => self.rnn_dsc().and_then(|p| p.validate()),
             Law::Composite => self.composite().and_then(|p| p.validate()),
         });
-        checked.map_err(|e| format!("[defaults] gives an invalid parameter set: {e}"))
+        checked.map_err(|e| {
+            format!(
+                "[defaults] gives an invalid parameter set: {}",
+                fmu_message(&e)
+            )
+        })
     }
 
     /// All definitions in storage order.
@@ -451,8 +456,9 @@ impl ParamValues {
         for name in ["ref_amplitude", "ref_omega", "ref_phase", "ref_offset"] {
             for (i, v) in self.joints(name).iter().enumerate() {
                 if !v.is_finite() {
-                    return Err(param_error(
-                        format!("{name}[{}]", i + 1),
+                    return Err(ParamError::joint(
+                        name,
+                        i,
                         format!("must be finite, got {v}"),
                     ));
                 }
@@ -460,8 +466,9 @@ impl ParamValues {
         }
         for (i, v) in self.joints("u_max").iter().enumerate() {
             if v.is_nan() || *v <= 0.0 {
-                return Err(param_error(
-                    format!("u_max[{}]", i + 1),
+                return Err(ParamError::joint(
+                    "u_max",
+                    i,
                     format!("must be > 0 (INF: no limit), got {v}"),
                 ));
             }
@@ -477,8 +484,9 @@ impl ParamValues {
             for (i, v) in self.joints(name).iter().enumerate() {
                 if !v.is_finite() || *v < 0.0 || (strict && *v == 0.0) {
                     let want = if strict { "> 0" } else { ">= 0" };
-                    return Err(param_error(
-                        format!("{name}[{}]", i + 1),
+                    return Err(ParamError::joint(
+                        name,
+                        i,
                         format!("must be finite and {want}, got {v}"),
                     ));
                 }
@@ -497,7 +505,7 @@ impl ParamValues {
         let int = |name: &str| -> Result<i64, ParamError> { Ok(self.get(name) as i64) };
         let hidden = int("hidden")?;
         if !(1..=1000).contains(&hidden) {
-            return Err(param_error(
+            return Err(ParamError::new(
                 "hidden",
                 format!("must be in 1..=1000, got {hidden}"),
             ));
@@ -608,9 +616,11 @@ impl ParamValues {
     }
 }
 
-fn param_error(variable: impl Into<String>, reason: impl Into<String>) -> ParamError {
-    ParamError {
-        variable: variable.into(),
-        reason: reason.into(),
+/// The message of a parameter error in the FMU's terms: per-joint parameters
+/// are the variables `name[1]` ... `name[n]`.
+pub fn fmu_message(e: &ParamError) -> String {
+    match e.joint {
+        Some(i) => format!("invalid parameter {}[{}]: {}", e.variable, i + 1, e.reason),
+        None => format!("invalid parameter {}: {}", e.variable, e.reason),
     }
 }

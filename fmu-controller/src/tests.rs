@@ -177,7 +177,7 @@ fn command_filtered_law_with_a_limit_and_the_shaped_start() {
         c.set_real(CtrlVar::Param(s), v);
     }
     c.exit_initialization(0.0).unwrap();
-    assert!(matches!(c.law, Built::CfRnnDsc(_)));
+    assert_eq!(c.kind, Some(LawKind::CfRnnDsc));
     let us = closed_loop(&mut c, 3000, 1);
     assert!(us.iter().all(|u| u.abs() <= 50.0));
     assert!(us.iter().any(|u| u.abs() == 50.0));

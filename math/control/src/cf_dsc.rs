@@ -5,10 +5,13 @@
 
 use crate::command_filter::CommandFilter;
 use crate::dsc::{FilterInit, RnnDscParams};
+use crate::dsc_parts::{filter_start, head_len, read_head, write_head, AdaptiveNets, HeldInputs};
 use crate::hinf::HInfinityTerm;
-use crate::rng::SplitMix64;
+use crate::law::{apply_torque_limit, check_torque_limit, control_law_by_inherent_methods};
 use crate::rnn::RecurrentNet;
-use crate::{check_finite, check_inputs, positive, ControllerInputs, NonFinite, ParamError};
+use crate::{
+    check_finite, check_inputs, check_step, positive, ControllerInputs, NonFinite, ParamError,
+};
 
 /// Parameters of [`CfRnnDsc`]. FMU variable names in brackets.
 #[derive(Debug, Clone, PartialEq)]
@@ -102,19 +105,9 @@ impl CfRnnDscParams {
             ));
         }
         let n = self.base.n;
-        if self.u_max.len() != n {
-            return Err(ParamError::new("u_max", format!("needs {n} entries")));
-        }
-        for (i, v) in self.u_max.iter().enumerate() {
-            if v.is_nan() || *v <= 0.0 {
-                return Err(ParamError::new(
-                    format!("u_max[{i}]"),
-                    format!("must be > 0 (or +inf), got {v}"),
-                ));
-            }
-        }
-        crate::per_joint("nom_I (1/G1)", &self.g1, n, positive)?;
-        crate::per_joint("nom_J (K_nom/G2)", &self.g2, n, positive)?;
+        check_torque_limit(&self.u_max, n)?;
+        crate::per_joint("nom_I", &self.g1, n, positive)?;
+        crate::per_joint("nom_J", &self.g2, n, positive)?;
         Ok(())
     }
 }
@@ -196,19 +189,11 @@ pub struct CfRnnDsc {
     c: f64,
     f: [CommandFilter; 3],
     xi: [Vec<f64>; 4],
-    net1: RecurrentNet,
-    net2: RecurrentNet,
-    rate1: Vec<f64>,
-    rate2: Vec<f64>,
+    nets: AdaptiveNets,
     initialized: bool,
-    t_in: f64,
-    inputs: Vec<f64>,
+    held: HeldInputs,
     cache_valid: bool,
     sig: CfSignals,
-    chi1: Vec<f64>,
-    chi2: Vec<f64>,
-    g1: Vec<f64>,
-    g2: Vec<f64>,
     new_xi: [Vec<f64>; 4],
     new_pos: [Vec<f64>; 3],
     new_vel: [Vec<f64>; 3],
@@ -220,18 +205,6 @@ impl CfRnnDsc {
         params.validate()?;
         let b = &params.base;
         let n = b.n;
-        let net1 = RecurrentNet::new(3 * n, b.hidden, n);
-        let net2 = RecurrentNet::new(5 * n, b.hidden, n);
-        let rates = |net: &RecurrentNet, g: f64| {
-            let mut r = vec![0.0; net.n_params()];
-            r[net.omega_range()].fill(g * b.gain_omega);
-            r[net.vartheta_range()].fill(g * b.gain_vartheta);
-            r[net.alpha_range()].fill(g * b.gain_alpha);
-            r
-        };
-        let rate1 = rates(&net1, b.gamma1);
-        let rate2 = rates(&net2, b.gamma2);
-        let (p1, p2) = (net1.n_params(), net2.n_params());
         let z = || vec![0.0; n];
         let mut c = Self {
             c: HInfinityTerm::new(b.gamma).gain(),
@@ -245,19 +218,11 @@ impl CfRnnDsc {
                 },
             ],
             xi: [z(), z(), z(), z()],
-            net1,
-            net2,
-            rate1,
-            rate2,
+            nets: AdaptiveNets::new(b),
             initialized: false,
-            t_in: 0.0,
-            inputs: vec![0.0; 7 * n],
+            held: HeldInputs::new(n),
             cache_valid: false,
             sig: CfSignals::new(n),
-            chi1: vec![0.0; 3 * n],
-            chi2: vec![0.0; 5 * n],
-            g1: vec![0.0; p1],
-            g2: vec![0.0; p2],
             new_xi: [z(), z(), z(), z()],
             new_pos: [z(), z(), z()],
             new_vel: [z(), z(), z()],
@@ -276,6 +241,11 @@ impl CfRnnDsc {
         }
     }
 
+    /// Number of joints.
+    pub fn n(&self) -> usize {
+        self.p.base.n
+    }
+
     /// Parameters.
     pub fn params(&self) -> &CfRnnDscParams {
         &self.p
@@ -288,20 +258,17 @@ impl CfRnnDsc {
 
     /// Network 1 (approximates H1).
     pub fn net1(&self) -> &RecurrentNet {
-        &self.net1
+        &self.nets.net1
     }
 
     /// Network 2 (approximates H2).
     pub fn net2(&self) -> &RecurrentNet {
-        &self.net2
+        &self.nets.net2
     }
 
     /// Back to the initial state: weights redrawn from the seed, filters and xi zero.
     pub fn reset(&mut self) {
-        let mut rng = SplitMix64::new(self.p.base.seed);
-        self.net1.init_random(&mut rng, self.p.base.init);
-        self.net2.init_random(&mut rng, self.p.base.init);
-        self.project();
+        self.nets.reset();
         for f in &mut self.f {
             let (a, b) = f.state_mut();
             a.fill(0.0);
@@ -311,16 +278,8 @@ impl CfRnnDsc {
             x.fill(0.0);
         }
         self.initialized = false;
-        self.t_in = 0.0;
-        self.inputs.fill(0.0);
+        self.held.clear();
         self.cache_valid = false;
-    }
-
-    fn project(&mut self) {
-        let a = self.p.base.alpha_max;
-        let w = self.p.base.omega_max;
-        self.net1.project(a, w);
-        self.net2.project(a, w);
     }
 
     /// Computes the limited `u` at the current communication point (direct feedthrough).
@@ -329,13 +288,7 @@ impl CfRnnDsc {
         let n = self.p.base.n;
         assert_eq!(u.len(), n, "u must have one entry per joint");
         check_inputs(inp, n)?;
-        self.t_in = inp.t;
-        for (k, x) in [inp.q, inp.dq, inp.qf, inp.dqf, inp.q_d, inp.dq_d, inp.ddq_d]
-            .iter()
-            .enumerate()
-        {
-            self.inputs[k * n..(k + 1) * n].copy_from_slice(x);
-        }
+        self.held.store(inp);
         self.compute(inp);
         u.copy_from_slice(&self.sig.u);
         check_finite(&self.sig.u0, "u0", inp.t)?;
@@ -346,8 +299,8 @@ impl CfRnnDsc {
         let n = self.p.base.n;
         let c = self.c;
         let kappa = self.kappa();
-        let init = !self.initialized;
-        let paper_init = self.p.base.filter_init == FilterInit::Paper;
+        let init = self.initialized;
+        let start = self.p.base.filter_init;
         let k = &self.p.base.k_nom;
         let sig = &mut self.sig;
         for m in 0..4 {
@@ -362,7 +315,7 @@ impl CfRnnDsc {
         filter_output(
             &self.f[0],
             init,
-            paper_init,
+            start,
             &sig.alpha[0],
             |i| inp.dq[i],
             &mut sig.x_c[0],
@@ -372,11 +325,8 @@ impl CfRnnDsc {
         for i in 0..n {
             sig.z[1][i] = inp.dq[i] - sig.x_c[0][i];
             sig.v[1][i] = sig.z[1][i] - sig.xi[1][i];
-            self.chi1[i] = inp.q[i];
-            self.chi1[n + i] = inp.dq[i];
-            self.chi1[2 * n + i] = inp.q_d[i];
         }
-        self.net1.forward(&self.chi1, &mut sig.h_hat[0]);
+        self.nets.h1(inp, &mut sig.h_hat[0]);
         for i in 0..n {
             // The s2 gain per joint (RnnDscParams::gain_s2; 1 = the paper's c).
             let c2 = c * self.p.base.gain_s2.get(i).copied().unwrap_or(1.0);
@@ -386,7 +336,7 @@ impl CfRnnDsc {
         filter_output(
             &self.f[1],
             init,
-            paper_init,
+            start,
             &sig.alpha[1],
             |i| k[i] * inp.qf[i],
             &mut sig.x_c[1],
@@ -402,7 +352,7 @@ impl CfRnnDsc {
         filter_output(
             &self.f[2],
             init,
-            paper_init,
+            start,
             &sig.alpha[2],
             |i| k[i] * inp.dqf[i],
             &mut sig.x_c[2],
@@ -412,37 +362,28 @@ impl CfRnnDsc {
         for i in 0..n {
             sig.z[3][i] = k[i] * inp.dqf[i] - sig.x_c[2][i];
             sig.v[3][i] = sig.z[3][i] - sig.xi[3][i];
-            self.chi2[i] = inp.q[i];
-            self.chi2[n + i] = inp.dq[i];
-            self.chi2[2 * n + i] = inp.qf[i];
-            self.chi2[3 * n + i] = inp.dqf[i];
-            self.chi2[4 * n + i] = inp.q_d[i];
         }
-        self.net2.forward(&self.chi2, &mut sig.h_hat[1]);
+        self.nets.h2(inp, &mut sig.h_hat[1]);
         for i in 0..n {
             sig.u0[i] = -c * sig.v[3][i] - kappa * sig.xi[3][i] - sig.v[2][i] - sig.h_hat[1][i];
-            let lim = self.p.u_max[i];
-            sig.u[i] = sig.u0[i].clamp(-lim, lim);
         }
+        sig.u.copy_from_slice(&sig.u0);
+        apply_torque_limit(&self.p.u_max, &mut sig.u);
         self.cache_valid = true;
     }
 
     /// Integrates the internal state over `h` from the values of the last `output`
     /// (recomputed from the held inputs if needed). On a non-finite result nothing changes.
     pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
-        let t = self.t_in;
-        if !(h.is_finite() && h >= 0.0) {
-            return Err(NonFinite {
-                quantity: "h",
-                index: 0,
-                t,
-            });
-        }
+        let t = self.held.t();
+        check_step(h, t)?;
         if h == 0.0 {
             return Ok(());
         }
         if !self.cache_valid {
-            self.recompute_from_held_inputs();
+            let held = std::mem::take(&mut self.held);
+            self.compute(&held.inputs());
+            self.held = held;
         }
         check_finite(&self.sig.u0, "u0", t)?;
         let n = self.p.base.n;
@@ -484,14 +425,7 @@ impl CfRnnDsc {
         } else {
             (&self.sig.z[1], &self.sig.z[3])
         };
-        if !self.net1.adapted_into(e2, h, &self.rate1, &mut self.g1) {
-            check_finite(&self.g1, "theta1", t)?;
-        }
-        if !self.net2.adapted_into(e4, h, &self.rate2, &mut self.g2) {
-            check_finite(&self.g2, "theta2", t)?;
-        }
-        check_finite(self.net1.hidden_output(), "hidden1", t)?;
-        check_finite(self.net2.hidden_output(), "hidden2", t)?;
+        self.nets.adapt(e2, e4, h, t)?;
         // Commit.
         for m in 0..3 {
             let (pos, vel) = self.f[m].state_mut();
@@ -501,56 +435,28 @@ impl CfRnnDsc {
         for m in 0..4 {
             self.xi[m].copy_from_slice(&self.new_xi[m]);
         }
-        self.net1.swap_theta(&mut self.g1);
-        self.net2.swap_theta(&mut self.g2);
-        self.net1.commit();
-        self.net2.commit();
-        self.project();
+        self.nets.commit();
         self.initialized = true;
         self.cache_valid = false;
         Ok(())
     }
 
-    fn recompute_from_held_inputs(&mut self) {
-        let n = self.p.base.n;
-        let buf = std::mem::take(&mut self.inputs);
-        {
-            let sl = |k: usize| &buf[k * n..(k + 1) * n];
-            let inp = ControllerInputs {
-                t: self.t_in,
-                q: sl(0),
-                dq: sl(1),
-                qf: sl(2),
-                dqf: sl(3),
-                q_d: sl(4),
-                dq_d: sl(5),
-                ddq_d: sl(6),
-            };
-            self.compute(&inp);
-        }
-        self.inputs = buf;
-    }
-
     fn state_len(&self) -> usize {
         let n = self.p.base.n;
-        5 + 7 * n
-            + 6 * n
-            + 4 * n
-            + self.net1.n_params()
-            + self.net2.n_params()
-            + 2 * self.p.base.hidden
+        head_len(n) + 6 * n + 4 * n + self.nets.state_len()
     }
 
     /// Serialises the complete internal state.
     pub fn write_state(&self, out: &mut Vec<f64>) {
         out.clear();
         out.reserve(self.state_len());
-        out.push(CF_STATE_TAG);
-        out.push(self.p.base.n as f64);
-        out.push(self.p.base.hidden as f64);
-        out.push(if self.initialized { 1.0 } else { 0.0 });
-        out.push(self.t_in);
-        out.extend_from_slice(&self.inputs);
+        write_head(
+            out,
+            CF_STATE_TAG,
+            self.p.base.hidden,
+            self.initialized,
+            &self.held,
+        );
         for f in &self.f {
             out.extend_from_slice(f.value());
             out.extend_from_slice(f.derivative());
@@ -558,77 +464,52 @@ impl CfRnnDsc {
         for x in &self.xi {
             out.extend_from_slice(x);
         }
-        out.extend_from_slice(self.net1.theta());
-        out.extend_from_slice(self.net1.hidden_state());
-        out.extend_from_slice(self.net2.theta());
-        out.extend_from_slice(self.net2.hidden_state());
+        self.nets.write(out);
     }
 
     /// Restores a state written by [`CfRnnDsc::write_state`] for the same dimensions.
     pub fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
         let n = self.p.base.n;
-        if s.len() != self.state_len()
-            || s[0] != CF_STATE_TAG
-            || s[1] != n as f64
-            || s[2] != self.p.base.hidden as f64
-        {
-            return Err(format!(
-                "not a command-filtered RnnDsc state for n = {n}, hidden = {} (expected {} values, got {})",
-                self.p.base.hidden,
-                self.state_len(),
-                s.len()
-            ));
-        }
-        let mut pos = 3;
-        let mut take = |len: usize| {
-            let r = &s[pos..pos + len];
-            pos += len;
-            r
-        };
-        self.initialized = take(1)[0] != 0.0;
-        self.t_in = take(1)[0];
-        self.inputs.copy_from_slice(take(7 * n));
+        let mut r = read_head(
+            s,
+            CF_STATE_TAG,
+            "a command-filtered RnnDsc",
+            self.p.base.hidden,
+            self.state_len(),
+            &mut self.initialized,
+            &mut self.held,
+        )?;
         for f in &mut self.f {
             let (a, b) = f.state_mut();
-            a.copy_from_slice(take(n));
-            b.copy_from_slice(take(n));
+            a.copy_from_slice(r.take(n));
+            b.copy_from_slice(r.take(n));
         }
         for x in &mut self.xi {
-            x.copy_from_slice(take(n));
+            x.copy_from_slice(r.take(n));
         }
-        let (p1, p2, n2) = (
-            self.net1.n_params(),
-            self.net2.n_params(),
-            self.p.base.hidden,
-        );
-        self.net1.theta_mut().copy_from_slice(take(p1));
-        self.net1.hidden_state_mut().copy_from_slice(take(n2));
-        self.net2.theta_mut().copy_from_slice(take(p2));
-        self.net2.hidden_state_mut().copy_from_slice(take(n2));
+        self.nets.read(&mut r);
         self.cache_valid = false;
         Ok(())
     }
 }
 
+control_law_by_inherent_methods!(CfRnnDsc);
+
 /// Filter output at this point: the stored state, or at the first sample the
-/// paper-style start `x_c = alpha, x_c' = 0` (or the measured state).
+/// start of `FilterInit` with zero derivative (`x_c = alpha` as in the paper,
+/// or the measured state).
 fn filter_output(
     f: &CommandFilter,
-    init: bool,
-    paper_init: bool,
+    initialized: bool,
+    start: FilterInit,
     alpha: &[f64],
     measured: impl Fn(usize) -> f64,
     x: &mut [f64],
     dx: &mut [f64],
 ) {
     for i in 0..x.len() {
-        if init {
-            x[i] = if paper_init { alpha[i] } else { measured(i) };
-            dx[i] = 0.0;
-        } else {
-            x[i] = f.value()[i];
-            dx[i] = f.derivative()[i];
-        }
+        x[i] = filter_start(initialized, start, f.value()[i], alpha[i], measured(i));
+        dx[i] = if initialized { f.derivative()[i] } else { 0.0 };
     }
 }
 
@@ -767,6 +648,7 @@ mod tests {
         assert_eq!(CfRnnDsc::new(p).unwrap_err().variable, "cf_omega");
         let mut p = CfRnnDscParams::single_link(50.0);
         p.u_max = vec![-1.0];
-        assert_eq!(CfRnnDsc::new(p).unwrap_err().variable, "u_max[0]");
+        let e = CfRnnDsc::new(p).unwrap_err();
+        assert_eq!((e.variable, e.joint), ("u_max", Some(0)));
     }
 }

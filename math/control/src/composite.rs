@@ -1,7 +1,9 @@
 //! Singular-perturbation composite controller (baseline of the paper's section 5).
 
+use crate::law::{check_torque_limit, control_law_by_inherent_methods};
 use crate::{
-    check_finite, check_inputs, per_joint, positive, ControllerInputs, NonFinite, ParamError,
+    check_finite, check_inputs, check_step, per_joint, positive, ControllerInputs, NonFinite,
+    ParamError,
 };
 
 /// Slow (rigid-model) control law of the composite controller.
@@ -88,7 +90,7 @@ impl CompositeParams {
         if self.n == 0 {
             return Err(ParamError::new("n", "must be >= 1"));
         }
-        let nn = |name: &str, v: f64| crate::non_negative(name, v);
+        let nn = crate::non_negative;
         per_joint("inertia", &self.inertia, self.n, positive)?;
         per_joint("mgl", &self.mgl, self.n, nn)?;
         per_joint("damping", &self.damping, self.n, nn)?;
@@ -131,17 +133,7 @@ impl CompositeLimits {
     pub fn validate(&self, n: usize) -> Result<(), ParamError> {
         per_joint("K_i", &self.k_i, n, crate::non_negative)?;
         per_joint("T_t", &self.t_t, n, positive)?;
-        if self.u_max.len() != n {
-            return Err(ParamError::new("u_max", format!("needs {n} entries")));
-        }
-        for (i, v) in self.u_max.iter().enumerate() {
-            if v.is_nan() || *v <= 0.0 {
-                return Err(ParamError::new(
-                    format!("u_max[{i}]"),
-                    format!("must be > 0 (or +inf), got {v}"),
-                ));
-            }
-        }
+        check_torque_limit(&self.u_max, n)?;
         Ok(())
     }
 }
@@ -250,13 +242,7 @@ impl CompositeController {
     /// Advances the integral terms over `h` (exactly while saturated, where the
     /// back-calculation makes u_I a first-order lag; by Euler otherwise).
     pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
-        if !(h.is_finite() && h >= 0.0) {
-            return Err(NonFinite {
-                quantity: "h",
-                index: 0,
-                t: f64::NAN,
-            });
-        }
+        check_step(h, f64::NAN)?;
         let n = self.p.n;
         let mut next = self.u_i.clone();
         for i in 0..n {
@@ -308,6 +294,8 @@ impl CompositeController {
         Ok(())
     }
 }
+
+control_law_by_inherent_methods!(CompositeController);
 
 #[cfg(test)]
 mod tests {
@@ -366,7 +354,8 @@ mod tests {
     fn validation_names_the_variable() {
         let mut p = params(SlowLaw::PdGravity);
         p.k_v = vec![-1.0];
-        assert_eq!(CompositeController::new(p).unwrap_err().variable, "K_v[0]");
+        let e = CompositeController::new(p).unwrap_err();
+        assert_eq!((e.variable, e.joint), ("K_v", Some(0)));
         let mut p = params(SlowLaw::PdGravity);
         p.inertia = vec![1.0, 2.0];
         assert_eq!(CompositeController::new(p).unwrap_err().variable, "inertia");

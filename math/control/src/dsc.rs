@@ -1,11 +1,13 @@
 //! RNN-based dynamic surface controller (section 4, eqs. 22-39).
 
+use crate::dsc_parts::{filter_start, head_len, read_head, write_head, AdaptiveNets, HeldInputs};
 use crate::filter::FirstOrderFilter;
 use crate::hinf::HInfinityTerm;
-use crate::rng::SplitMix64;
+use crate::law::{apply_torque_limit, check_torque_limit, control_law_by_inherent_methods};
 use crate::rnn::{InitScales, RecurrentNet};
 use crate::{
-    check_finite, check_inputs, non_negative, positive, ControllerInputs, NonFinite, ParamError,
+    check_finite, check_inputs, check_step, non_negative, positive, ControllerInputs, NonFinite,
+    ParamError,
 };
 
 /// Initial condition of the three DSC filters.
@@ -236,9 +238,11 @@ impl DscSignals {
     }
 }
 
-/// Replaces the two networks by known functions (for studies with an exact model).
+/// Replaces the two networks by known functions (studies with an exact model;
+/// public with the `study-hooks` feature).
 ///
 /// `h1` is called after `s2` and `x2d'` are known, `h2` after `x4d'`.
+#[cfg_attr(not(feature = "study-hooks"), allow(dead_code))]
 pub trait HOracle {
     /// `H1(chi1)` of eq. (25).
     fn h1(&mut self, inp: &ControllerInputs, sig: &DscSignals, out: &mut [f64]);
@@ -265,6 +269,8 @@ const RNN_DSC_STATE_TAG: f64 = 2_024_001.0;
 /// filters exactly (zero-order hold), the weights by one forward-Euler step
 /// (then the alpha projection), and the networks' hidden states by one
 /// recurrent iteration (`O2(N-1) <- O2(N)`, so one iteration per communication step).
+///
+/// The law itself has no torque limit; [`RnnDsc::with_limit`] clips its output.
 #[derive(Debug, Clone)]
 pub struct RnnDsc {
     p: RnnDscParams,
@@ -272,65 +278,47 @@ pub struct RnnDsc {
     f2: FirstOrderFilter,
     f3: FirstOrderFilter,
     f4: FirstOrderFilter,
-    net1: RecurrentNet,
-    net2: RecurrentNet,
-    /// Per-parameter adaptation gains (Gamma_i times the block multiplier).
-    rate1: Vec<f64>,
-    rate2: Vec<f64>,
+    nets: AdaptiveNets,
+    /// Torque limit per joint (`+inf`: none), applied to the output.
+    u_max: Vec<f64>,
     initialized: bool,
-    /// Held inputs: t then q, dq, qf, dqf, q_d, dq_d, ddq_d (n each).
-    t_in: f64,
-    inputs: Vec<f64>,
+    held: HeldInputs,
     // --- cache of the last output() ---
     cache_valid: bool,
     cache_oracle: bool,
     sig: DscSignals,
-    chi1: Vec<f64>,
-    chi2: Vec<f64>,
+    /// The law's torque before the limit.
     u: Vec<f64>,
     // --- scratch for advance() ---
-    g1: Vec<f64>,
-    g2: Vec<f64>,
     new_xd: [Vec<f64>; 3],
 }
 
 impl RnnDsc {
     /// Validates `params` and builds the controller in its initial state.
     pub fn new(params: RnnDscParams) -> Result<Self, ParamError> {
+        let n = params.n;
+        Self::with_limit(params, vec![f64::INFINITY; n])
+    }
+
+    /// The controller with its output clipped to `|u_i| <= u_max[i]`
+    /// (`+inf`: no limit on that joint).
+    pub fn with_limit(params: RnnDscParams, u_max: Vec<f64>) -> Result<Self, ParamError> {
         params.validate()?;
         let n = params.n;
-        let net1 = RecurrentNet::new(3 * n, params.hidden, n);
-        let net2 = RecurrentNet::new(5 * n, params.hidden, n);
-        let rates = |net: &RecurrentNet, g: f64| {
-            let mut r = vec![0.0; net.n_params()];
-            r[net.omega_range()].fill(g * params.gain_omega);
-            r[net.vartheta_range()].fill(g * params.gain_vartheta);
-            r[net.alpha_range()].fill(g * params.gain_alpha);
-            r
-        };
-        let rate1 = rates(&net1, params.gamma1);
-        let rate2 = rates(&net2, params.gamma2);
-        let (p1, p2) = (net1.n_params(), net2.n_params());
+        check_torque_limit(&u_max, n)?;
         let mut c = Self {
             hinf: HInfinityTerm::new(params.gamma),
             f2: FirstOrderFilter::new(n, params.tau2),
             f3: FirstOrderFilter::new(n, params.tau3),
             f4: FirstOrderFilter::new(n, params.tau4),
-            net1,
-            net2,
-            rate1,
-            rate2,
+            nets: AdaptiveNets::new(&params),
+            u_max,
             initialized: false,
-            t_in: 0.0,
-            inputs: vec![0.0; 7 * n],
+            held: HeldInputs::new(n),
             cache_valid: false,
             cache_oracle: false,
             sig: DscSignals::new(n),
-            chi1: vec![0.0; 3 * n],
-            chi2: vec![0.0; 5 * n],
             u: vec![0.0; n],
-            g1: vec![0.0; p1],
-            g2: vec![0.0; p2],
             new_xd: [vec![0.0; n], vec![0.0; n], vec![0.0; n]],
             p: params,
         };
@@ -350,12 +338,12 @@ impl RnnDsc {
 
     /// Network 1 (approximates H1).
     pub fn net1(&self) -> &RecurrentNet {
-        &self.net1
+        &self.nets.net1
     }
 
     /// Network 2 (approximates H2).
     pub fn net2(&self) -> &RecurrentNet {
-        &self.net2
+        &self.nets.net2
     }
 
     /// Signals of the last `output` call.
@@ -365,25 +353,13 @@ impl RnnDsc {
 
     /// Back to the initial state: weights redrawn from `seed`, filters uninitialised, inputs zero.
     pub fn reset(&mut self) {
-        let mut rng = SplitMix64::new(self.p.seed);
-        self.net1.init_random(&mut rng, self.p.init);
-        self.net2.init_random(&mut rng, self.p.init);
-        self.project();
+        self.nets.reset();
         self.f2.state_mut().fill(0.0);
         self.f3.state_mut().fill(0.0);
         self.f4.state_mut().fill(0.0);
         self.initialized = false;
-        self.t_in = 0.0;
-        self.inputs.fill(0.0);
+        self.held.clear();
         self.cache_valid = false;
-    }
-
-    /// Projections: `|alpha_j| <= alpha_max`, `||omega_k|| <= omega_max`.
-    fn project(&mut self) {
-        let a = self.p.alpha_max;
-        let w = self.p.omega_max;
-        self.net1.project(a, w);
-        self.net2.project(a, w);
     }
 
     /// Computes `u` at the current communication point (direct feedthrough).
@@ -396,6 +372,7 @@ impl RnnDsc {
 
     /// Like [`RnnDsc::output`] but with `H1`, `H2` supplied by `oracle` instead of the
     /// networks; the following `advance` then does not adapt the weights.
+    #[cfg(feature = "study-hooks")]
     pub fn output_with_oracle(
         &mut self,
         inp: &ControllerInputs,
@@ -414,23 +391,19 @@ impl RnnDsc {
         let n = self.p.n;
         assert_eq!(u.len(), n, "u must have one entry per joint");
         check_inputs(inp, n)?;
-        self.t_in = inp.t;
-        for (k, x) in [inp.q, inp.dq, inp.qf, inp.dqf, inp.q_d, inp.dq_d, inp.ddq_d]
-            .iter()
-            .enumerate()
-        {
-            self.inputs[k * n..(k + 1) * n].copy_from_slice(x);
-        }
+        self.held.store(inp);
         self.compute(inp, oracle);
         u.copy_from_slice(&self.u);
-        check_finite(u, "u", inp.t)
+        let finite = check_finite(u, "u", inp.t);
+        apply_torque_limit(&self.u_max, u);
+        finite
     }
 
     /// Evaluates the four DSC steps into the cache.
     fn compute(&mut self, inp: &ControllerInputs, mut oracle: Option<&mut dyn HOracle>) {
         let n = self.p.n;
-        let init = !self.initialized;
-        let paper_init = self.p.filter_init == FilterInit::Paper;
+        let init = self.initialized;
+        let start = self.p.filter_init;
         let sig = &mut self.sig;
         let k = &self.p.k_nom;
         let hinf = self.hinf;
@@ -442,11 +415,8 @@ impl RnnDsc {
         hinf.stage(&sig.s[0], None, &mut sig.v[0]);
         for i in 0..n {
             sig.x_bar[0][i] = sig.v[0][i] + inp.dq_d[i];
-            sig.x_d[0][i] = match (init, paper_init) {
-                (false, _) => self.f2.state()[i],
-                (true, true) => sig.x_bar[0][i],
-                (true, false) => inp.dq[i],
-            };
+            sig.x_d[0][i] =
+                filter_start(init, start, self.f2.state()[i], sig.x_bar[0][i], inp.dq[i]);
         }
         self.f2
             .derivative_at(&sig.x_d[0], &sig.x_bar[0], &mut sig.x_d_dot[0]);
@@ -459,26 +429,23 @@ impl RnnDsc {
             let (a, b) = sig.s.split_at(1);
             hinf.stage_scaled(&b[0], Some(&a[0]), &self.p.gain_s2, &mut sig.v[1]);
         }
-        for i in 0..n {
-            self.chi1[i] = inp.q[i];
-            self.chi1[n + i] = inp.dq[i];
-            self.chi1[2 * n + i] = inp.q_d[i];
-        }
         match oracle.as_deref_mut() {
             Some(o) => {
                 let mut h = std::mem::take(&mut sig.h_hat[0]);
                 o.h1(inp, sig, &mut h);
                 sig.h_hat[0] = h;
             }
-            None => self.net1.forward(&self.chi1, &mut sig.h_hat[0]),
+            None => self.nets.h1(inp, &mut sig.h_hat[0]),
         }
         for i in 0..n {
             sig.x_bar[1][i] = sig.v[1][i] - sig.h_hat[0][i];
-            sig.x_d[1][i] = match (init, paper_init) {
-                (false, _) => self.f3.state()[i],
-                (true, true) => sig.x_bar[1][i],
-                (true, false) => k[i] * inp.qf[i],
-            };
+            sig.x_d[1][i] = filter_start(
+                init,
+                start,
+                self.f3.state()[i],
+                sig.x_bar[1][i],
+                k[i] * inp.qf[i],
+            );
         }
         self.f3
             .derivative_at(&sig.x_d[1], &sig.x_bar[1], &mut sig.x_d_dot[1]);
@@ -493,11 +460,13 @@ impl RnnDsc {
         }
         for i in 0..n {
             sig.x_bar[2][i] = sig.v[2][i] + sig.x_d_dot[1][i];
-            sig.x_d[2][i] = match (init, paper_init) {
-                (false, _) => self.f4.state()[i],
-                (true, true) => sig.x_bar[2][i],
-                (true, false) => k[i] * inp.dqf[i],
-            };
+            sig.x_d[2][i] = filter_start(
+                init,
+                start,
+                self.f4.state()[i],
+                sig.x_bar[2][i],
+                k[i] * inp.dqf[i],
+            );
         }
         self.f4
             .derivative_at(&sig.x_d[2], &sig.x_bar[2], &mut sig.x_d_dot[2]);
@@ -510,13 +479,6 @@ impl RnnDsc {
             let (a, b) = sig.s.split_at(3);
             hinf.stage(&b[0], Some(&a[2]), &mut sig.v[3]);
         }
-        for i in 0..n {
-            self.chi2[i] = inp.q[i];
-            self.chi2[n + i] = inp.dq[i];
-            self.chi2[2 * n + i] = inp.qf[i];
-            self.chi2[3 * n + i] = inp.dqf[i];
-            self.chi2[4 * n + i] = inp.q_d[i];
-        }
         let oracle_used = oracle.is_some();
         match oracle {
             Some(o) => {
@@ -524,7 +486,7 @@ impl RnnDsc {
                 o.h2(inp, sig, &mut h);
                 sig.h_hat[1] = h;
             }
-            None => self.net2.forward(&self.chi2, &mut sig.h_hat[1]),
+            None => self.nets.h2(inp, &mut sig.h_hat[1]),
         }
         for i in 0..n {
             self.u[i] = sig.v[3][i] - sig.h_hat[1][i];
@@ -539,19 +501,15 @@ impl RnnDsc {
     /// since the last `advance` or `read_state`). On a non-finite result nothing is
     /// changed and the offending quantity is returned.
     pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
-        let t = self.t_in;
-        if !(h.is_finite() && h >= 0.0) {
-            return Err(NonFinite {
-                quantity: "h",
-                index: 0,
-                t,
-            });
-        }
+        let t = self.held.t();
+        check_step(h, t)?;
         if h == 0.0 {
             return Ok(());
         }
         if !self.cache_valid {
-            self.recompute_from_held_inputs();
+            let held = std::mem::take(&mut self.held);
+            self.compute(&held.inputs(), None);
+            self.held = held;
         }
         check_finite(&self.u, "u", t)?;
         // Filters: exact ZOH step from the (initialised) filter values.
@@ -564,119 +522,63 @@ impl RnnDsc {
         check_finite(&self.new_xd[2], "x4d", t)?;
         let adapt = !self.cache_oracle;
         if adapt {
-            // Adaptive laws (37)-(38), forward Euler: theta += h Gamma (dH/dtheta)^T s.
-            // Into scratch vectors, committed below only if everything is finite.
-            if !self
-                .net1
-                .adapted_into(&self.sig.s[1], h, &self.rate1, &mut self.g1)
-            {
-                check_finite(&self.g1, "theta1", t)?;
-            }
-            if !self
-                .net2
-                .adapted_into(&self.sig.s[3], h, &self.rate2, &mut self.g2)
-            {
-                check_finite(&self.g2, "theta2", t)?;
-            }
-            check_finite(self.net1.hidden_output(), "hidden1", t)?;
-            check_finite(self.net2.hidden_output(), "hidden2", t)?;
+            self.nets.adapt(&self.sig.s[1], &self.sig.s[3], h, t)?;
         }
         // Commit.
         self.f2.state_mut().copy_from_slice(&self.new_xd[0]);
         self.f3.state_mut().copy_from_slice(&self.new_xd[1]);
         self.f4.state_mut().copy_from_slice(&self.new_xd[2]);
         if adapt {
-            self.net1.swap_theta(&mut self.g1);
-            self.net2.swap_theta(&mut self.g2);
-            self.net1.commit();
-            self.net2.commit();
-            self.project();
+            self.nets.commit();
         }
         self.initialized = true;
         self.cache_valid = false;
         Ok(())
     }
 
-    fn recompute_from_held_inputs(&mut self) {
-        let n = self.p.n;
-        let buf = std::mem::take(&mut self.inputs);
-        {
-            let sl = |k: usize| &buf[k * n..(k + 1) * n];
-            let inp = ControllerInputs {
-                t: self.t_in,
-                q: sl(0),
-                dq: sl(1),
-                qf: sl(2),
-                dqf: sl(3),
-                q_d: sl(4),
-                dq_d: sl(5),
-                ddq_d: sl(6),
-            };
-            self.compute(&inp, None);
-        }
-        self.inputs = buf;
-    }
-
     fn state_len(&self) -> usize {
-        let n = self.p.n;
-        5 + 7 * n + 3 * n + self.net1.n_params() + self.net2.n_params() + 2 * self.p.hidden
+        head_len(self.p.n) + 3 * self.p.n + self.nets.state_len()
     }
 
     /// Serialises the complete internal state (header, held inputs, filters, weights, hidden states).
     pub fn write_state(&self, out: &mut Vec<f64>) {
         out.clear();
         out.reserve(self.state_len());
-        out.push(RNN_DSC_STATE_TAG);
-        out.push(self.p.n as f64);
-        out.push(self.p.hidden as f64);
-        out.push(if self.initialized { 1.0 } else { 0.0 });
-        out.push(self.t_in);
-        out.extend_from_slice(&self.inputs);
+        write_head(
+            out,
+            RNN_DSC_STATE_TAG,
+            self.p.hidden,
+            self.initialized,
+            &self.held,
+        );
         out.extend_from_slice(self.f2.state());
         out.extend_from_slice(self.f3.state());
         out.extend_from_slice(self.f4.state());
-        out.extend_from_slice(self.net1.theta());
-        out.extend_from_slice(self.net1.hidden_state());
-        out.extend_from_slice(self.net2.theta());
-        out.extend_from_slice(self.net2.hidden_state());
+        self.nets.write(out);
     }
 
     /// Restores a state written by [`RnnDsc::write_state`] for the same dimensions.
     pub fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
         let n = self.p.n;
-        if s.len() != self.state_len()
-            || s[0] != RNN_DSC_STATE_TAG
-            || s[1] != n as f64
-            || s[2] != self.p.hidden as f64
-        {
-            return Err(format!(
-                "not an RnnDsc state for n = {n}, hidden = {} (expected {} values, got {})",
-                self.p.hidden,
-                self.state_len(),
-                s.len()
-            ));
-        }
-        let mut pos = 3;
-        let mut take = |len: usize| {
-            let r = &s[pos..pos + len];
-            pos += len;
-            r
-        };
-        self.initialized = take(1)[0] != 0.0;
-        self.t_in = take(1)[0];
-        self.inputs.copy_from_slice(take(7 * n));
-        self.f2.state_mut().copy_from_slice(take(n));
-        self.f3.state_mut().copy_from_slice(take(n));
-        self.f4.state_mut().copy_from_slice(take(n));
-        let (p1, p2, n2) = (self.net1.n_params(), self.net2.n_params(), self.p.hidden);
-        self.net1.theta_mut().copy_from_slice(take(p1));
-        self.net1.hidden_state_mut().copy_from_slice(take(n2));
-        self.net2.theta_mut().copy_from_slice(take(p2));
-        self.net2.hidden_state_mut().copy_from_slice(take(n2));
+        let mut r = read_head(
+            s,
+            RNN_DSC_STATE_TAG,
+            "an RnnDsc",
+            self.p.hidden,
+            self.state_len(),
+            &mut self.initialized,
+            &mut self.held,
+        )?;
+        self.f2.state_mut().copy_from_slice(r.take(n));
+        self.f3.state_mut().copy_from_slice(r.take(n));
+        self.f4.state_mut().copy_from_slice(r.take(n));
+        self.nets.read(&mut r);
         self.cache_valid = false;
         Ok(())
     }
 }
+
+control_law_by_inherent_methods!(RnnDsc);
 
 #[cfg(test)]
 mod tests {
@@ -1010,13 +912,13 @@ mod tests {
         assert_eq!(bad(|p| p.gain_vartheta = -0.1), "gain_vartheta");
         assert_eq!(bad(|p| p.init.omega = -1.0), "init_omega");
         assert_eq!(bad(|p| p.n = 0), "n");
-        assert_eq!(
-            bad(|p| {
-                p.n = 2;
-                p.k_nom = vec![100.0, -3.0];
-            }),
-            "K_nom[1]"
-        );
+        let p = RnnDscParams {
+            n: 2,
+            k_nom: vec![100.0, -3.0],
+            ..RnnDscParams::default()
+        };
+        let e = RnnDsc::new(p).unwrap_err();
+        assert_eq!((e.variable, e.joint), ("K_nom", Some(1)));
         assert_eq!(bad(|p| p.n = 2), "K_nom");
         assert!(RnnDsc::new(RnnDscParams::paper(0.25, 0)).is_ok());
         assert!(RnnDsc::new(RnnDscParams::for_joints(3, 50.0)).is_ok());

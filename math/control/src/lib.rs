@@ -6,12 +6,16 @@
 //! [`StartPlan`] that the actuator can follow, and [`CompositeController::with_limits`]
 //! (saturation with back-calculation anti-windup).
 //!
-//! Both controllers share the co-simulation timing contract used by the FMU:
-//! at a communication point `t_k` the master passes the measured state and the
-//! reference in [`ControllerInputs`]; `output` computes `u_k` from the current
-//! internal state and these inputs (direct feedthrough, no delay) without
-//! changing the persistent state; `advance(h)` then integrates the internal
-//! states from `t_k` to `t_k + h` with the inputs held at their `t_k` values.
+//! Every law implements [`ControlLaw`], the co-simulation timing contract used
+//! by the FMU: at a communication point `t_k` the master passes the measured
+//! state and the reference in [`ControllerInputs`]; `output` computes `u_k` from
+//! the current internal state and these inputs (direct feedthrough, no delay)
+//! without changing the persistent state; `advance(h)` then integrates the
+//! internal states from `t_k` to `t_k + h` with the inputs held at their `t_k` values.
+//!
+//! Features: `study-hooks` makes [`RnnDsc`]'s exact-model variant public
+//! (`HOracle`, `RnnDsc::output_with_oracle`), which the studies use to compare
+//! the networks with the true nonlinearities; the FMUs do not use it.
 
 // Index loops over several per-joint arrays read more clearly than zipped iterators.
 #![allow(clippy::needless_range_loop)]
@@ -20,8 +24,10 @@ mod cf_dsc;
 mod command_filter;
 mod composite;
 mod dsc;
+mod dsc_parts;
 mod filter;
 mod hinf;
+mod law;
 mod reference;
 mod rng;
 mod rnn;
@@ -30,9 +36,12 @@ mod start;
 pub use cf_dsc::{CfRnnDsc, CfRnnDscParams, CfSignals};
 pub use command_filter::CommandFilter;
 pub use composite::{CompositeController, CompositeLimits, CompositeParams, SlowLaw};
-pub use dsc::{DscSignals, FilterInit, HOracle, RnnDsc, RnnDscParams};
+#[cfg(feature = "study-hooks")]
+pub use dsc::HOracle;
+pub use dsc::{DscSignals, FilterInit, RnnDsc, RnnDscParams};
 pub use filter::FirstOrderFilter;
 pub use hinf::HInfinityTerm;
+pub use law::{CloneLaw, ControlLaw};
 pub use reference::SineReference;
 pub use rng::SplitMix64;
 pub use rnn::{InitScales, RecurrentNet};
@@ -87,27 +96,61 @@ impl<'a> ControllerInputs<'a> {
     }
 }
 
-/// Invalid parameter; `variable` is the FMU parameter name (e.g. `"tau2"`, `"K_nom[1]"`).
+/// Invalid parameter: its name, the joint for a per-joint parameter, and why.
+///
+/// `variable` is the parameter's name as the FMUs spell it without an index
+/// (e.g. `"tau2"`, `"K_nom"`); `joint` is the 0-based joint index of a
+/// per-joint entry, so the FMU's variable is `K_nom[joint + 1]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamError {
-    /// FMU parameter name.
-    pub variable: String,
+    /// Parameter name.
+    pub variable: &'static str,
+    /// 0-based joint index of a per-joint entry; `None` for a scalar or for the
+    /// whole vector (e.g. a wrong length).
+    pub joint: Option<usize>,
     /// Human-readable reason.
     pub reason: String,
 }
 
 impl ParamError {
-    pub(crate) fn new(variable: impl Into<String>, reason: impl Into<String>) -> Self {
+    /// An error of parameter `variable` as a whole.
+    pub fn new(variable: &'static str, reason: impl Into<String>) -> Self {
         Self {
-            variable: variable.into(),
+            variable,
+            joint: None,
             reason: reason.into(),
+        }
+    }
+
+    /// An error of entry `joint` (0-based) of the per-joint parameter `variable`.
+    pub fn joint(variable: &'static str, joint: usize, reason: impl Into<String>) -> Self {
+        Self {
+            joint: Some(joint),
+            ..Self::new(variable, reason)
+        }
+    }
+
+    /// The same error for entry `joint` of a per-joint parameter.
+    pub fn at_joint(self, joint: usize) -> Self {
+        Self {
+            joint: Some(joint),
+            ..self
         }
     }
 }
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid parameter {}: {}", self.variable, self.reason)
+        match self.joint {
+            Some(i) => write!(
+                f,
+                "invalid parameter {} of joint {} (index {i}): {}",
+                self.variable,
+                i + 1,
+                self.reason
+            ),
+            None => write!(f, "invalid parameter {}: {}", self.variable, self.reason),
+        }
     }
 }
 
@@ -145,8 +188,21 @@ pub(crate) fn check_finite(x: &[f64], quantity: &'static str, t: f64) -> Result<
     }
 }
 
+/// Checks the step size of `advance`: finite and `>= 0`.
+pub(crate) fn check_step(h: f64, t: f64) -> Result<(), NonFinite> {
+    if h.is_finite() && h >= 0.0 {
+        Ok(())
+    } else {
+        Err(NonFinite {
+            quantity: "h",
+            index: 0,
+            t,
+        })
+    }
+}
+
 /// Validates a finite, strictly positive scalar parameter.
-pub(crate) fn positive(name: &str, v: f64) -> Result<(), ParamError> {
+pub(crate) fn positive(name: &'static str, v: f64) -> Result<(), ParamError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
@@ -158,7 +214,7 @@ pub(crate) fn positive(name: &str, v: f64) -> Result<(), ParamError> {
 }
 
 /// Validates a finite, non-negative scalar parameter.
-pub(crate) fn non_negative(name: &str, v: f64) -> Result<(), ParamError> {
+pub(crate) fn non_negative(name: &'static str, v: f64) -> Result<(), ParamError> {
     if v.is_finite() && v >= 0.0 {
         Ok(())
     } else {
@@ -171,10 +227,10 @@ pub(crate) fn non_negative(name: &str, v: f64) -> Result<(), ParamError> {
 
 /// Validates a per-joint vector: length `n`, each entry checked by `f`.
 pub(crate) fn per_joint(
-    name: &str,
+    name: &'static str,
     v: &[f64],
     n: usize,
-    f: fn(&str, f64) -> Result<(), ParamError>,
+    f: fn(&'static str, f64) -> Result<(), ParamError>,
 ) -> Result<(), ParamError> {
     if v.len() != n {
         return Err(ParamError::new(
@@ -183,7 +239,7 @@ pub(crate) fn per_joint(
         ));
     }
     for (i, &x) in v.iter().enumerate() {
-        f(&format!("{name}[{i}]"), x)?;
+        f(name, x).map_err(|e| e.at_joint(i))?;
     }
     Ok(())
 }

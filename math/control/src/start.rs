@@ -96,12 +96,12 @@ impl NominalJoint {
     }
 
     fn validate(&self, i: usize) -> Result<(), crate::ParamError> {
-        crate::positive(&format!("nom_I[{i}]"), self.inertia)?;
-        crate::positive(&format!("nom_J[{i}]"), self.j)?;
-        crate::positive(&format!("nom_K[{i}]"), self.k)?;
-        crate::non_negative(&format!("nom_Mgl[{i}]"), self.mgl)?;
-        crate::non_negative(&format!("nom_Fv[{i}]"), self.fv)?;
-        crate::non_negative(&format!("nom_B[{i}]"), self.b)?;
+        crate::positive("nom_I", self.inertia).map_err(|e| e.at_joint(i))?;
+        crate::positive("nom_J", self.j).map_err(|e| e.at_joint(i))?;
+        crate::positive("nom_K", self.k).map_err(|e| e.at_joint(i))?;
+        crate::non_negative("nom_Mgl", self.mgl).map_err(|e| e.at_joint(i))?;
+        crate::non_negative("nom_Fv", self.fv).map_err(|e| e.at_joint(i))?;
+        crate::non_negative("nom_B", self.b).map_err(|e| e.at_joint(i))?;
         Ok(())
     }
 }
@@ -445,8 +445,9 @@ impl StartPlan {
         for i in 0..n {
             nominal[i].validate(i)?;
             if !(u_max[i].is_finite() && u_max[i] > 0.0) {
-                return Err(crate::ParamError::new(
-                    format!("u_max[{i}]"),
+                return Err(crate::ParamError::joint(
+                    "u_max",
+                    i,
                     "start shaping needs a finite limit",
                 ));
             }

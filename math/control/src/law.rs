@@ -1,0 +1,111 @@
+//! What the co-simulation loop needs from a control law, and the torque limit.
+
+use crate::{ControllerInputs, NonFinite, ParamError};
+
+/// A control law at the co-simulation interface.
+///
+/// At a communication point `t_k` the loop calls [`ControlLaw::output`] with
+/// the measured state and the reference: the law computes `u_k` from its
+/// internal state and these inputs (direct feedthrough) and holds the inputs,
+/// without changing its persistent state, so `output` may be called again with
+/// other inputs. [`ControlLaw::advance`] then integrates the internal state from
+/// `t_k` to `t_k + h` with the inputs held at their `t_k` values. A law that
+/// has a torque limit applies it itself: `u` from `output` is the torque to apply.
+pub trait ControlLaw: CloneLaw + Send {
+    /// Number of joints.
+    fn n(&self) -> usize;
+
+    /// `u` (one entry per joint) for `inp`; the inputs are held for `advance`.
+    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite>;
+
+    /// Integrates the internal state over `h` from the held inputs; on a
+    /// non-finite result nothing changes.
+    fn advance(&mut self, h: f64) -> Result<(), NonFinite>;
+
+    /// Back to the state after construction.
+    fn reset(&mut self);
+
+    /// The complete internal state as numbers (replaces `out`'s content).
+    fn write_state(&self, out: &mut Vec<f64>);
+
+    /// Restores a state written by `write_state` of a law of the same kind
+    /// and dimensions; anything else is refused with a message.
+    fn read_state(&mut self, s: &[f64]) -> Result<(), String>;
+}
+
+/// A boxed copy of a control law (for `Box<dyn ControlLaw>: Clone`).
+pub trait CloneLaw {
+    /// A copy of `self` in a box.
+    fn clone_law(&self) -> Box<dyn ControlLaw>;
+}
+
+impl<T: ControlLaw + Clone + 'static> CloneLaw for T {
+    fn clone_law(&self) -> Box<dyn ControlLaw> {
+        Box::new(self.clone())
+    }
+}
+
+impl Clone for Box<dyn ControlLaw> {
+    fn clone(&self) -> Self {
+        self.clone_law()
+    }
+}
+
+/// Implements [`ControlLaw`] by the law's inherent methods of the same names.
+macro_rules! control_law_by_inherent_methods {
+    ($law:ty) => {
+        impl $crate::ControlLaw for $law {
+            fn n(&self) -> usize {
+                <$law>::n(self)
+            }
+            fn output(
+                &mut self,
+                inp: &$crate::ControllerInputs,
+                u: &mut [f64],
+            ) -> Result<(), $crate::NonFinite> {
+                <$law>::output(self, inp, u)
+            }
+            fn advance(&mut self, h: f64) -> Result<(), $crate::NonFinite> {
+                <$law>::advance(self, h)
+            }
+            fn reset(&mut self) {
+                <$law>::reset(self)
+            }
+            fn write_state(&self, out: &mut Vec<f64>) {
+                <$law>::write_state(self, out)
+            }
+            fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
+                <$law>::read_state(self, s)
+            }
+        }
+    };
+}
+pub(crate) use control_law_by_inherent_methods;
+
+/// Checks a per-joint torque limit: `n` entries, each `> 0` or `+inf` (no limit).
+pub(crate) fn check_torque_limit(u_max: &[f64], n: usize) -> Result<(), ParamError> {
+    if u_max.len() != n {
+        return Err(ParamError::new(
+            "u_max",
+            format!("needs {n} entries (one per joint), got {}", u_max.len()),
+        ));
+    }
+    for (i, v) in u_max.iter().enumerate() {
+        if v.is_nan() || *v <= 0.0 {
+            return Err(ParamError::joint(
+                "u_max",
+                i,
+                format!("must be > 0 (or +inf), got {v}"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// `|u_i| <= u_max_i` by clipping.
+#[inline]
+pub(crate) fn apply_torque_limit(u_max: &[f64], u: &mut [f64]) {
+    for (u, &lim) in u.iter_mut().zip(u_max) {
+        *u = u.clamp(-lim, lim);
+    }
+}
