@@ -8,7 +8,7 @@ pub mod params;
 mod variables;
 
 use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
-use params::{fmu_message, Law, ParamValues};
+use params::{fmu_message, Law, ParamValues, Value};
 use rnn_dsc::{
     CfRnnDsc, CompositeController, ControlLaw, ControllerInputs, NonFinite, RnnDsc, SineReference,
     StartPlan,
@@ -115,7 +115,7 @@ impl Controller {
     /// The reference q_d, dq_d, ddq_d at the current time.
     fn update_reference(&mut self) {
         let n = self.n();
-        if self.params.flag("external_reference") {
+        if self.params.settings.external_reference {
             self.reference.copy_from_slice(&self.inputs[4 * n..7 * n]);
         } else {
             let (qd, rest) = self.reference.split_at_mut(n);
@@ -135,11 +135,12 @@ impl Controller {
         let n = self.n();
         if !self.plan_fixed {
             let x = &self.inputs;
+            let s = &self.params.settings;
             let plan = StartPlan::new(
-                &self.params.nominal(),
+                &s.nominal,
                 &self.refs,
-                &self.params.joints("u_max"),
-                self.params.start_params(),
+                &s.u_max,
+                s.start,
                 self.time,
                 &x[0..n],
                 &x[n..2 * n],
@@ -189,7 +190,7 @@ impl Controller {
     }
 
     fn save_values(&self, w: &mut StateWriter) {
-        w.f64s(&self.params.values);
+        w.f64s(&self.params.values());
         w.f64s(&self.inputs);
         w.f64(self.time);
         // The plan is rebuilt from where it started: [fixed, t0, q, dq, qf, dqf].
@@ -228,10 +229,7 @@ impl Model for Controller {
                     file.n
                 ));
             }
-            for (i, v) in k.iter().enumerate() {
-                let s = c.params.slot("K_nom", i);
-                c.params.values[s] = *v;
-            }
+            c.params.settings.rnn.k_nom.clone_from(k);
         }
         if let Some(d) = &file.defaults {
             c.params
@@ -256,7 +254,7 @@ impl Model for Controller {
                     _ => self.inputs[i] - self.reference[i],
                 }
             }
-            CtrlVar::Param(s) => self.params.values[s],
+            CtrlVar::Param(s) => self.params.value(s).as_f64(),
         }
     }
 
@@ -264,44 +262,58 @@ impl Model for Controller {
         self.outputs_valid = false;
         match tag {
             CtrlVar::Input(k) => self.inputs[k] = v,
-            CtrlVar::Param(s) => self.params.values[s] = v,
+            CtrlVar::Param(s) => self.params.set(s, Value::Real(v)),
             _ => unreachable!("outputs are not settable"),
         }
     }
 
     fn get_integer(&mut self, tag: CtrlVar) -> i32 {
         match tag {
-            CtrlVar::Param(s) => self.params.values[s] as i32,
+            CtrlVar::Param(s) => match self.params.value(s) {
+                Value::Integer(i) => i,
+                _ => unreachable!("only Integer parameters are read as Integer"),
+            },
             _ => unreachable!("only parameters are Integer"),
         }
     }
 
     fn set_integer(&mut self, tag: CtrlVar, v: i32) {
-        self.set_real(tag, v as f64)
+        self.outputs_valid = false;
+        match tag {
+            CtrlVar::Param(s) => self.params.set(s, Value::Integer(v)),
+            _ => unreachable!("only parameters are Integer"),
+        }
     }
 
     fn get_boolean(&mut self, tag: CtrlVar) -> bool {
         match tag {
-            CtrlVar::Param(s) => self.params.values[s] != 0.0,
+            CtrlVar::Param(s) => match self.params.value(s) {
+                Value::Boolean(b) => b,
+                _ => unreachable!("only Boolean parameters are read as Boolean"),
+            },
             _ => unreachable!("only parameters are Boolean"),
         }
     }
 
     fn set_boolean(&mut self, tag: CtrlVar, v: bool) {
-        self.set_real(tag, if v { 1.0 } else { 0.0 })
+        self.outputs_valid = false;
+        match tag {
+            CtrlVar::Param(s) => self.params.set(s, Value::Boolean(v)),
+            _ => unreachable!("only parameters are Boolean"),
+        }
     }
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
-        self.params.validate_common().map_err(|e| fmu_message(&e))?;
+        self.params.validate().map_err(|e| fmu_message(&e))?;
         let (kind, law): (LawKind, Box<dyn ControlLaw>) = match self.params.law {
-            Law::RnnDsc if self.params.flag("command_filtered") => {
+            Law::RnnDsc if self.params.settings.command_filtered => {
                 let p = self.params.cf_rnn_dsc().map_err(|e| fmu_message(&e))?;
                 let law = CfRnnDsc::new(p).map_err(|e| fmu_message(&e))?;
                 (LawKind::CfRnnDsc, Box::new(law))
             }
             Law::RnnDsc => {
                 let p = self.params.rnn_dsc().map_err(|e| fmu_message(&e))?;
-                let law = RnnDsc::with_limit(p, self.params.joints("u_max"))
+                let law = RnnDsc::with_limit(p, self.params.settings.u_max.clone())
                     .map_err(|e| fmu_message(&e))?;
                 (LawKind::RnnDsc, Box::new(law))
             }
@@ -319,20 +331,13 @@ impl Model for Controller {
             // Validate the plan's settings and nominal model now (named errors).
             let n = self.n();
             let z = vec![0.0; n];
+            let s = &self.params.settings;
             StartPlan::new(
-                &self.params.nominal(),
-                &self.params.references(),
-                &self.params.joints("u_max"),
-                self.params.start_params(),
-                start_time,
-                &z,
-                &z,
-                &z,
-                &z,
+                &s.nominal, &s.refs, &s.u_max, s.start, start_time, &z, &z, &z, &z,
             )
             .map_err(|e| fmu_message(&e))?;
         }
-        self.refs = self.params.references();
+        self.refs = self.params.settings.refs.clone();
         self.time = start_time;
         self.plan = None;
         self.plan_fixed = false;
@@ -371,7 +376,7 @@ impl Model for Controller {
     }
 
     fn restore(&mut self, r: &mut StateReader) -> Result<(), String> {
-        r.f64s_into(&mut self.params.values)?;
+        self.params.set_values(&r.f64_vec()?)?;
         r.f64s_into(&mut self.inputs)?;
         self.time = r.f64()?;
         let plan = r.f64_vec()?;
@@ -391,11 +396,12 @@ impl Model for Controller {
                 return Err("serialized start plan has the wrong size".into());
             }
             let x = &plan[2..];
+            let s = &self.params.settings;
             let p = StartPlan::new(
-                &self.params.nominal(),
+                &s.nominal,
                 &self.refs,
-                &self.params.joints("u_max"),
-                self.params.start_params(),
+                &s.u_max,
+                s.start,
                 plan[1],
                 &x[0..n],
                 &x[n..2 * n],

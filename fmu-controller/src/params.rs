@@ -1,13 +1,66 @@
-//! The controllers' parameters as FMU variables: one definition list per
-//! control law, from which the variable table, the stored values and the
-//! math crate's parameter structs are all derived.
+//! The controllers' parameters as FMU variables. Each parameter is declared
+//! once, in [`COMMON`], [`RNN_DSC`] or [`COMPOSITE`]: its name, FMI type and
+//! unit, range check, and the field of [`Settings`] it sets. The defaults are
+//! the math crate's (the fields of [`Settings::defaults`]); the variable table,
+//! the values get/set through FMI, the `[defaults]` of `controller.toml` and
+//! the math crate's parameter structs all go through these declarations.
 
 use rnn_dsc::{CfRnnDscParams, CompositeLimits, NominalJoint, StartParams};
-use rnn_dsc::{CompositeParams, InitScales, RnnDscParams, SineReference, SlowLaw};
+use rnn_dsc::{CompositeParams, RnnDscParams, SineReference, SlowLaw};
 use rnn_dsc::{FilterInit, ParamError};
 
-/// FMI base type of a parameter; values are stored as f64 (exact for
-/// the i32 and Boolean values FMI carries).
+/// Every controller parameter's value, typed, in the structs of the math crate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    pub external_reference: bool,
+    /// The built-in reference per joint.
+    pub refs: Vec<SineReference>,
+    /// Torque limit per joint (`+inf`: none).
+    pub u_max: Vec<f64>,
+    pub start_shaping: bool,
+    pub start: StartParams,
+    /// Nominal single-joint models (start plan; G1, G2 of the command-filtered law).
+    pub nominal: Vec<NominalJoint>,
+    /// The paper's DSC; `hidden`, `seed` and `filter_init` are taken from the
+    /// FMU's Integers below when the law is built.
+    pub rnn: RnnDscParams,
+    pub hidden: i32,
+    pub seed: i32,
+    pub filter_init: i32,
+    pub command_filtered: bool,
+    /// The command-filtered variant's own values (its `base` holds only the
+    /// adaptation gains `cf_Gamma1`, `cf_Gamma2`, `cf_gain_vartheta`, `cf_gain_alpha`).
+    pub cf: CfRnnDscParams,
+    /// The composite law; its slow law is the Integer `law` below.
+    pub composite: CompositeParams,
+    pub law: i32,
+    pub limits: CompositeLimits,
+}
+
+/// How the FMU carries a parameter and where its value lives in [`Settings`]
+/// (`i` is the joint of a per-joint parameter, 0 otherwise).
+#[derive(Clone, Copy)]
+pub enum Access {
+    Real {
+        unit: Option<&'static str>,
+        get: fn(&Settings, usize) -> f64,
+        set: fn(&mut Settings, usize, f64),
+        check: Check,
+    },
+    Integer {
+        get: fn(&Settings) -> i32,
+        set: fn(&mut Settings, i32),
+        /// Allowed range (inclusive) and what the values mean.
+        range: (i32, i32),
+        meaning: &'static str,
+    },
+    Boolean {
+        get: fn(&Settings) -> bool,
+        set: fn(&mut Settings, bool),
+    },
+}
+
+/// FMI base type of a parameter.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
     Real(Option<&'static str>),
@@ -15,66 +68,154 @@ pub enum Kind {
     Boolean,
 }
 
+/// Range of a Real parameter, checked at initialization.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Check {
+    /// Any value (checked with other parameters by the math crate).
+    Any,
+    Finite,
+    Positive,
+    NonNegative,
+    /// `> 0` or `+inf` (none).
+    PositiveOrInf,
+    /// `> 0`, or NaN for the law's own choice.
+    PositiveOrNan,
+    /// In `(0, 1]`.
+    Fraction,
+}
+
+impl Check {
+    fn reason(self, v: f64) -> Option<String> {
+        let ok = match self {
+            Check::Any => true,
+            Check::Finite => v.is_finite(),
+            Check::Positive => v.is_finite() && v > 0.0,
+            Check::NonNegative => v.is_finite() && v >= 0.0,
+            Check::PositiveOrInf => v > 0.0,
+            Check::PositiveOrNan => v.is_nan() || (v.is_finite() && v > 0.0),
+            Check::Fraction => v > 0.0 && v <= 1.0,
+        };
+        let want = match self {
+            Check::Any => "",
+            Check::Finite => "must be finite",
+            Check::Positive => "must be finite and > 0",
+            Check::NonNegative => "must be finite and >= 0",
+            Check::PositiveOrInf => "must be > 0 (INF: none)",
+            Check::PositiveOrNan => "must be finite and > 0 (NaN: the gain c)",
+            Check::Fraction => "must be in (0, 1]",
+        };
+        (!ok).then(|| format!("{want}, got {v}"))
+    }
+}
+
 /// One parameter (per joint if `per_joint`: `name[1]` ... `name[n]`).
 pub struct ParamDef {
     pub name: &'static str,
     pub description: &'static str,
-    pub kind: Kind,
     pub per_joint: bool,
+    pub access: Access,
 }
 
-const fn real(
-    name: &'static str,
-    unit: &'static str,
-    per_joint: bool,
-    description: &'static str,
-) -> ParamDef {
-    ParamDef {
-        name,
-        description,
-        kind: Kind::Real(Some(unit)),
-        per_joint,
+impl ParamDef {
+    pub fn kind(&self) -> Kind {
+        match self.access {
+            Access::Real { unit, .. } => Kind::Real(unit),
+            Access::Integer { .. } => Kind::Integer,
+            Access::Boolean { .. } => Kind::Boolean,
+        }
     }
 }
 
-const fn number(name: &'static str, per_joint: bool, description: &'static str) -> ParamDef {
-    ParamDef {
-        name,
-        description,
-        kind: Kind::Real(None),
-        per_joint,
-    }
+/// A scalar Real parameter stored at `$field` of [`Settings`].
+macro_rules! real {
+    ($name:literal, $unit:expr, $check:ident, $($field:ident).+, $what:literal) => {
+        ParamDef {
+            name: $name,
+            description: $what,
+            per_joint: false,
+            access: Access::Real {
+                unit: $unit,
+                get: |s, _| s.$($field).+,
+                set: |s, _, v| s.$($field).+ = v,
+                check: Check::$check,
+            },
+        }
+    };
 }
 
-/// Parameters every controller has: the built-in reference and the limit.
+/// A per-joint Real parameter: `$vec[i]` (`$vec[i].$field` for a vector of structs).
+macro_rules! joint {
+    ($name:literal, $unit:expr, $check:ident, $($vec:ident).+ [] $(. $field:ident)?, $what:literal) => {
+        ParamDef {
+            name: $name,
+            description: $what,
+            per_joint: true,
+            access: Access::Real {
+                unit: $unit,
+                get: |s, i| s.$($vec).+[i]$(.$field)?,
+                set: |s, i, v| s.$($vec).+[i]$(.$field)? = v,
+                check: Check::$check,
+            },
+        }
+    };
+}
+
+macro_rules! integer {
+    ($name:literal, $field:ident, $range:expr, $meaning:literal, $what:literal) => {
+        ParamDef {
+            name: $name,
+            description: $what,
+            per_joint: false,
+            access: Access::Integer {
+                get: |s| s.$field,
+                set: |s, v| s.$field = v,
+                range: $range,
+                meaning: $meaning,
+            },
+        }
+    };
+}
+
+macro_rules! boolean {
+    ($name:literal, $($field:ident).+, $what:literal) => {
+        ParamDef {
+            name: $name,
+            description: $what,
+            per_joint: false,
+            access: Access::Boolean {
+                get: |s| s.$($field).+,
+                set: |s, v| s.$($field).+ = v,
+            },
+        }
+    };
+}
+
+const RAD: Option<&str> = Some("rad");
+const SEC: Option<&str> = Some("s");
+const NM: Option<&str> = Some("N.m");
+const KGM2: Option<&str> = Some("kg.m2");
+const NMS: Option<&str> = Some("N.m.s/rad");
+const NMRAD: Option<&str> = Some("N.m/rad");
+
+/// Parameters every controller has: the built-in reference, the limit, the start plan.
 pub const COMMON: &[ParamDef] = &[
-    ParamDef {
-        name: "external_reference",
-        description: "false: built-in q_d = ref_offset + ref_amplitude sin(ref_omega t + ref_phase); true: q_ref, dq_ref, ddq_ref inputs",
-        kind: Kind::Boolean,
-        per_joint: false,
-    },
-    real("ref_amplitude", "rad", true, "amplitude of the built-in reference"),
-    real("ref_omega", "rad/s", true, "angular frequency of the built-in reference"),
-    real("ref_phase", "rad", true, "phase of the built-in reference"),
-    real("ref_offset", "rad", true, "offset of the built-in reference"),
-    real("u_max", "N.m", true, "torque limit: |u| <= u_max at every instant (INF: no limit). RnnDsc with command_filtered = false and the composite law without K_i clip the command; the command-filtered law saturates inside its chain (the limit is its last filter); the composite's integrator has back-calculation anti-windup"),
-    ParamDef {
-        name: "start_shaping",
-        description: "shaped start (default true for the single-joint RnnDsc, false for the composite law and n >= 2; used when every u_max is finite, the built-in reference is in use and, for RnnDsc, command_filtered = true): the law tracks q_cmd, the nominal model's best start from the measured state at the first sample under |u| <= start_margin u_max, joined to q_d by t0 + 1.2 start_time; q_d and e stay the requested trajectory",
-        kind: Kind::Boolean,
-        per_joint: false,
-    },
-    real("start_time", "s", false, "time after the first sample within which the planned start joins q_d (then a quintic fade of the small residual over start_time / 5)"),
-    number("start_margin", false, "fraction of u_max the start plan may use on the nominal model (0 < start_margin <= 1)"),
-    real("start_piece", "s", false, "length of the start plan's constant-torque pieces (start_time / start_piece a whole number <= 2000)"),
-    number("start_smoothing", false, "weight rho of the torque rate in the plan's cost int (q - q_d)^2 dt + rho int (du/dt)^2 dt, in rad2.s2/(N.m)2 (0: the bang-bang bounded least-squares optimum)"),
-    real("nom_I", "kg.m2", true, "nominal model: link inertia about the joint (start plan; the command-filtered law's compensating signal xi2 uses G1 = 1/nom_I)"),
-    real("nom_J", "kg.m2", true, "nominal model: motor inertia (start plan; the command-filtered law's xi4 uses G2 = K_nom/nom_J)"),
-    real("nom_K", "N.m/rad", true, "nominal model: joint stiffness (start plan)"),
-    real("nom_Mgl", "N.m", true, "nominal model: gravity coefficient m g lc (start plan; linearised at the start angle)"),
-    real("nom_Fv", "N.m.s/rad", true, "nominal model: link-side viscous friction (start plan)"),
-    real("nom_B", "N.m.s/rad", true, "nominal model: motor-side viscous damping (start plan)"),
+    boolean!("external_reference", external_reference, "false: built-in q_d = ref_offset + ref_amplitude sin(ref_omega t + ref_phase); true: q_ref, dq_ref, ddq_ref inputs"),
+    joint!("ref_amplitude", RAD, Finite, refs[].amplitude, "amplitude of the built-in reference"),
+    joint!("ref_omega", Some("rad/s"), Finite, refs[].omega, "angular frequency of the built-in reference"),
+    joint!("ref_phase", RAD, Finite, refs[].phase, "phase of the built-in reference"),
+    joint!("ref_offset", RAD, Finite, refs[].offset, "offset of the built-in reference"),
+    joint!("u_max", NM, PositiveOrInf, u_max[], "torque limit: |u| <= u_max at every instant (INF: no limit). RnnDsc with command_filtered = false and the composite law without K_i clip the command; the command-filtered law saturates inside its chain (the limit is its last filter); the composite's integrator has back-calculation anti-windup"),
+    boolean!("start_shaping", start_shaping, "shaped start (default true for the single-joint RnnDsc, false for the composite law and n >= 2; used when every u_max is finite, the built-in reference is in use and, for RnnDsc, command_filtered = true): the law tracks q_cmd, the nominal model's best start from the measured state at the first sample under |u| <= start_margin u_max, joined to q_d by t0 + 1.2 start_time; q_d and e stay the requested trajectory"),
+    real!("start_time", SEC, Positive, start.time, "time after the first sample within which the planned start joins q_d (then a quintic fade of the small residual over start_time / 5)"),
+    real!("start_margin", None, Fraction, start.margin, "fraction of u_max the start plan may use on the nominal model (0 < start_margin <= 1)"),
+    real!("start_piece", SEC, Positive, start.piece, "length of the start plan's constant-torque pieces (start_time / start_piece a whole number <= 2000)"),
+    real!("start_smoothing", None, NonNegative, start.smoothing, "weight rho of the torque rate in the plan's cost int (q - q_d)^2 dt + rho int (du/dt)^2 dt, in rad2.s2/(N.m)2 (0: the bang-bang bounded least-squares optimum)"),
+    joint!("nom_I", KGM2, Positive, nominal[].inertia, "nominal model: link inertia about the joint (start plan; the command-filtered law's compensating signal xi2 uses G1 = 1/nom_I)"),
+    joint!("nom_J", KGM2, Positive, nominal[].j, "nominal model: motor inertia (start plan; the command-filtered law's xi4 uses G2 = K_nom/nom_J)"),
+    joint!("nom_K", NMRAD, Positive, nominal[].k, "nominal model: joint stiffness (start plan)"),
+    joint!("nom_Mgl", NM, NonNegative, nominal[].mgl, "nominal model: gravity coefficient m g lc (start plan; linearised at the start angle)"),
+    joint!("nom_Fv", NMS, NonNegative, nominal[].fv, "nominal model: link-side viscous friction (start plan)"),
+    joint!("nom_B", NMS, NonNegative, nominal[].b, "nominal model: motor-side viscous damping (start plan)"),
 ];
 
 /// Default torque limit: none (the paper's law is unlimited).
@@ -82,107 +223,54 @@ pub const DEFAULT_U_MAX: f64 = f64::INFINITY;
 
 /// Parameters of the RNN-based DSC (names as in the contract).
 pub const RNN_DSC: &[ParamDef] = &[
-    number("gamma", false, "H-infinity attenuation level; v = -(1/2 + 1/(2 gamma^2) + Lambda) s, eq. (39)"),
-    real("tau2", "s", false, "time constant of the first DSC filter, eq. (24)"),
-    real("tau3", "s", false, "time constant of the second DSC filter, eq. (28)"),
-    real("tau4", "s", false, "time constant of the third DSC filter, eq. (31)"),
-    number("Gamma1", false, "adaptation gain of network 1, eq. (37)"),
-    number("Gamma2", false, "adaptation gain of network 2, eq. (38)"),
-    number("gain_omega", false, "multiplier of Gamma_i on the output-layer weights omega (1 = as printed)"),
-    number("gain_vartheta", false, "multiplier of Gamma_i on the input-to-hidden weights vartheta (1 = as printed)"),
-    number("gain_alpha", false, "multiplier of Gamma_i on the self-feedback weights alpha (1 = as printed)"),
-    number("alpha_max", false, "projection bound |alpha_j| <= alpha_max on the self-feedback weights (INF: none)"),
-    number("omega_max", false, "projection bound on the norm of each output's weight vector (INF: none)"),
-    number("init_omega", false, "initial output weights uniform in [-init_omega, init_omega]"),
-    number("init_vartheta", false, "initial input-to-hidden weights uniform in [-init_vartheta, init_vartheta]"),
-    number("init_alpha", false, "initial self-feedback weights uniform in [-init_alpha, init_alpha]"),
-    ParamDef {
-        name: "hidden",
-        description: "hidden neurons per network (n2)",
-        kind: Kind::Integer,
-        per_joint: false,
-    },
-    ParamDef {
-        name: "seed",
-        description: "seed of the random initial weights (SplitMix64)",
-        kind: Kind::Integer,
-        per_joint: false,
-    },
-    ParamDef {
-        name: "filter_init",
-        description: "DSC filter start: 1 = x_id(0) = x_bar_i(0) as in the paper, 2 = the measured state",
-        kind: Kind::Integer,
-        per_joint: false,
-    },
-    ParamDef {
-        name: "command_filtered",
-        description: "false: the paper's DSC with first-order filters (tau2..tau4, Gamma1, Gamma2; u is clipped to u_max); true: the command-filtered variant (Farrell et al. 2009): second-order command filters (cf_omega, cf_zeta), compensating signals xi, the limit u_max as the last filter, the networks adapting on the compensated errors with cf_Gamma1, cf_Gamma2, and the shaped start",
-        kind: Kind::Boolean,
-        per_joint: false,
-    },
-    real("cf_omega", "rad/s", false, "command-filtered variant: natural frequency of the three second-order command filters"),
-    number("cf_zeta", false, "command-filtered variant: damping ratio of the command filters"),
-    real("cf_kappa", "1/s", false, "command-filtered variant: decay rate of the compensating signals xi (the rate at which the error caused by the filters and the limit is removed); the virtual controls use -c v_i - cf_kappa xi_i"),
-    number("cf_Gamma1", false, "command-filtered variant: adaptation gain of network 1 (replaces Gamma1; gain_* multipliers, projections and initial weights are shared)"),
-    number("cf_Gamma2", false, "command-filtered variant: adaptation gain of network 2 (replaces Gamma2)"),
-    number("cf_gain_vartheta", false, "command-filtered variant: multiplier of cf_Gamma_i on the input-to-hidden weights (replaces gain_vartheta; 0: the hidden layers keep their initial weights)"),
-    number("cf_gain_alpha", false, "command-filtered variant: multiplier of cf_Gamma_i on the self-feedback weights (replaces gain_alpha)"),
-    number("cf_rate4", false, "command-filtered variant: rate limit |x4c'| <= cf_rate4 of the last command filter (N.m/rad.rad/s2, K_nom times the motor acceleration; INF: none)"),
-    ParamDef {
-        name: "cf_adapt_compensated",
-        description: "command-filtered variant: true (the design) adapts the networks on the compensated errors v2, v4; false on the raw z2, z4 (for studies: it winds up under saturation)",
-        kind: Kind::Boolean,
-        per_joint: false,
-    },
-    real("K_nom", "N.m/rad", true, "nominal joint stiffness of the state map x3 = K_nom qf, x4 = K_nom dqf"),
-    number("gain_s2", true, "multiplier of the H-infinity gain c on the s2 surface of this joint, v2 = -c gain_s2 s2 - s1 (1 = the paper's law; robot-file builds lower it where G2/G1 < 10, math/control/STUDY.md I6)"),
+    real!("gamma", None, Positive, rnn.gamma, "H-infinity attenuation level; v = -(1/2 + 1/(2 gamma^2) + Lambda) s, eq. (39)"),
+    real!("tau2", SEC, Positive, rnn.tau2, "time constant of the first DSC filter, eq. (24)"),
+    real!("tau3", SEC, Positive, rnn.tau3, "time constant of the second DSC filter, eq. (28)"),
+    real!("tau4", SEC, Positive, rnn.tau4, "time constant of the third DSC filter, eq. (31)"),
+    real!("Gamma1", None, NonNegative, rnn.gamma1, "adaptation gain of network 1, eq. (37)"),
+    real!("Gamma2", None, NonNegative, rnn.gamma2, "adaptation gain of network 2, eq. (38)"),
+    real!("gain_omega", None, NonNegative, rnn.gain_omega, "multiplier of Gamma_i on the output-layer weights omega (1 = as printed)"),
+    real!("gain_vartheta", None, NonNegative, rnn.gain_vartheta, "multiplier of Gamma_i on the input-to-hidden weights vartheta (1 = as printed)"),
+    real!("gain_alpha", None, NonNegative, rnn.gain_alpha, "multiplier of Gamma_i on the self-feedback weights alpha (1 = as printed)"),
+    real!("alpha_max", None, PositiveOrInf, rnn.alpha_max, "projection bound |alpha_j| <= alpha_max on the self-feedback weights (INF: none)"),
+    real!("omega_max", None, PositiveOrInf, rnn.omega_max, "projection bound on the norm of each output's weight vector (INF: none)"),
+    real!("init_omega", None, NonNegative, rnn.init.omega, "initial output weights uniform in [-init_omega, init_omega]"),
+    real!("init_vartheta", None, NonNegative, rnn.init.vartheta, "initial input-to-hidden weights uniform in [-init_vartheta, init_vartheta]"),
+    real!("init_alpha", None, NonNegative, rnn.init.alpha, "initial self-feedback weights uniform in [-init_alpha, init_alpha]"),
+    integer!("hidden", hidden, (1, 1000), "", "hidden neurons per network (n2)"),
+    integer!("seed", seed, (i32::MIN, i32::MAX), "", "seed of the random initial weights (SplitMix64)"),
+    integer!("filter_init", filter_init, (1, 2), " (paper) or 2 (measured)", "DSC filter start: 1 = x_id(0) = x_bar_i(0) as in the paper, 2 = the measured state"),
+    boolean!("command_filtered", command_filtered, "false: the paper's DSC with first-order filters (tau2..tau4, Gamma1, Gamma2; u is clipped to u_max); true: the command-filtered variant (Farrell et al. 2009): second-order command filters (cf_omega, cf_zeta), compensating signals xi, the limit u_max as the last filter, the networks adapting on the compensated errors with cf_Gamma1, cf_Gamma2, and the shaped start"),
+    real!("cf_omega", Some("rad/s"), Positive, cf.omega, "command-filtered variant: natural frequency of the three second-order command filters"),
+    real!("cf_zeta", None, Positive, cf.zeta, "command-filtered variant: damping ratio of the command filters"),
+    real!("cf_kappa", Some("1/s"), PositiveOrNan, cf.kappa, "command-filtered variant: decay rate of the compensating signals xi (the rate at which the error caused by the filters and the limit is removed); the virtual controls use -c v_i - cf_kappa xi_i"),
+    real!("cf_Gamma1", None, NonNegative, cf.base.gamma1, "command-filtered variant: adaptation gain of network 1 (replaces Gamma1; gain_* multipliers, projections and initial weights are shared)"),
+    real!("cf_Gamma2", None, NonNegative, cf.base.gamma2, "command-filtered variant: adaptation gain of network 2 (replaces Gamma2)"),
+    real!("cf_gain_vartheta", None, NonNegative, cf.base.gain_vartheta, "command-filtered variant: multiplier of cf_Gamma_i on the input-to-hidden weights (replaces gain_vartheta; 0: the hidden layers keep their initial weights)"),
+    real!("cf_gain_alpha", None, NonNegative, cf.base.gain_alpha, "command-filtered variant: multiplier of cf_Gamma_i on the self-feedback weights (replaces gain_alpha)"),
+    real!("cf_rate4", None, PositiveOrInf, cf.rate4, "command-filtered variant: rate limit |x4c'| <= cf_rate4 of the last command filter (N.m/rad.rad/s2, K_nom times the motor acceleration; INF: none)"),
+    boolean!("cf_adapt_compensated", cf.adapt_compensated, "command-filtered variant: true (the design) adapts the networks on the compensated errors v2, v4; false on the raw z2, z4 (for studies: it winds up under saturation)"),
+    joint!("K_nom", NMRAD, Positive, rnn.k_nom[], "nominal joint stiffness of the state map x3 = K_nom qf, x4 = K_nom dqf"),
+    joint!("gain_s2", None, Positive, rnn.gain_s2[], "multiplier of the H-infinity gain c on the s2 surface of this joint, v2 = -c gain_s2 s2 - s1 (1 = the paper's law; robot-file builds lower it where G2/G1 < 10, docs/STUDY.md)"),
 ];
 
 /// Parameters of the composite (singular-perturbation) baseline.
 pub const COMPOSITE: &[ParamDef] = &[
-    ParamDef {
-        name: "law",
-        description: "slow law: 1 = PD plus gravity compensation, 2 = computed torque",
-        kind: Kind::Integer,
-        per_joint: false,
-    },
-    real(
-        "inertia",
-        "kg.m2",
-        true,
-        "nominal rigid inertia I + J of the slow model",
+    integer!(
+        "law",
+        law,
+        (1, 2),
+        " (PD+gravity) or 2 (computed torque)",
+        "slow law: 1 = PD plus gravity compensation, 2 = computed torque"
     ),
-    real(
-        "mgl",
-        "N.m",
-        true,
-        "nominal gravity coefficient Mgl of the slow model",
-    ),
-    real(
-        "damping",
-        "N.m.s/rad",
-        true,
-        "nominal viscous damping Fv + B of the slow model",
-    ),
-    real("omega_n", "1/s", true, "slow-loop natural frequency"),
-    number("zeta", true, "slow-loop damping ratio"),
-    real(
-        "K_v",
-        "N.m.s/rad",
-        true,
-        "fast-loop gain of u = u_s + K_v (dq - dqf)",
-    ),
-    number(
-        "K_i",
-        true,
-        "integral gain of the slow loop, u_I' = inertia K_i e + (u - u_unsat) / T_t (0: no integrator, the law is static)",
-    ),
-    real(
-        "T_t",
-        "s",
-        true,
-        "back-calculation (anti-windup) time constant of the integral term",
-    ),
+    joint!("inertia", KGM2, Positive, composite.inertia[], "nominal rigid inertia I + J of the slow model"),
+    joint!("mgl", NM, NonNegative, composite.mgl[], "nominal gravity coefficient Mgl of the slow model"),
+    joint!("damping", NMS, NonNegative, composite.damping[], "nominal viscous damping Fv + B of the slow model"),
+    joint!("omega_n", Some("1/s"), Positive, composite.omega_n[], "slow-loop natural frequency"),
+    joint!("zeta", None, Positive, composite.zeta[], "slow-loop damping ratio"),
+    joint!("K_v", NMS, NonNegative, composite.k_v[], "fast-loop gain of u = u_s + K_v (dq - dqf)"),
+    joint!("K_i", None, NonNegative, limits.k_i[], "integral gain of the slow loop, u_I' = inertia K_i e + (u - u_unsat) / T_t (0: no integrator, the law is static)"),
+    joint!("T_t", SEC, Positive, limits.t_t[], "back-calculation (anti-windup) time constant of the integral term"),
 ];
 
 /// Which control law an FMU carries.
@@ -199,134 +287,203 @@ impl Law {
             Law::Composite => COMPOSITE,
         }
     }
+
+    fn name(self) -> &'static str {
+        match self {
+            Law::RnnDsc => "rnn-dsc",
+            Law::Composite => "composite",
+        }
+    }
 }
 
-/// Parameter values, stored flat: `COMMON` then the law's list, per-joint
-/// entries expanded.
+impl Settings {
+    /// The math crate's defaults for `n` joints.
+    pub fn defaults(law: Law, n: usize) -> Settings {
+        let rnn = RnnDscParams {
+            gain_s2: vec![1.0; n],
+            ..RnnDscParams::for_joints(n, 100.0)
+        };
+        let cf = CfRnnDscParams::for_joints(n, 100.0, DEFAULT_U_MAX);
+        let c = CompositeParams::single_link(SlowLaw::ComputedTorque);
+        let each = |v: &[f64]| vec![v[0]; n];
+        Settings {
+            external_reference: false,
+            refs: vec![SineReference::default(); n],
+            u_max: vec![DEFAULT_U_MAX; n],
+            // The composite law's rigid-model feedforward cannot follow the planned start,
+            // and on a coupled arm the per-joint plan misleads the command-filtered law:
+            // on by default only for the single-link RnnDsc.
+            start_shaping: law == Law::RnnDsc && n == 1,
+            start: StartParams::default(),
+            nominal: NominalJoint::for_joints(n),
+            hidden: rnn.hidden as i32,
+            seed: rnn.seed as i32,
+            filter_init: rnn.filter_init.code(),
+            rnn,
+            command_filtered: false,
+            cf,
+            law: c.law.code(),
+            composite: CompositeParams {
+                n,
+                inertia: each(&c.inertia),
+                mgl: each(&c.mgl),
+                damping: each(&c.damping),
+                omega_n: each(&c.omega_n),
+                zeta: each(&c.zeta),
+                k_v: each(&c.k_v),
+                ..c
+            },
+            limits: CompositeLimits::none(n),
+        }
+    }
+}
+
+/// A parameter's value in its FMI type.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl Value {
+    /// The value as a number (exact for Integers and Booleans).
+    pub fn as_f64(self) -> f64 {
+        match self {
+            Value::Real(v) => v,
+            Value::Integer(i) => f64::from(i),
+            Value::Boolean(b) => f64::from(u8::from(b)),
+        }
+    }
+}
+
+/// The parameters of one controller: their values and the list of FMU
+/// variables (definition and joint of each, in table order).
 #[derive(Debug, Clone)]
 pub struct ParamValues {
     pub n: usize,
     pub law: Law,
-    pub values: Vec<f64>,
-    /// Start of each definition's values (COMMON then the law's).
-    offsets: Vec<usize>,
+    pub settings: Settings,
+    /// Per FMU parameter variable: index into [`ParamValues::defs`] and joint.
+    entries: Vec<(usize, usize)>,
 }
 
 impl ParamValues {
     /// The defaults of the math crate for `n` joints.
     pub fn defaults(law: Law, n: usize) -> ParamValues {
-        let defs = COMMON.iter().chain(law.defs());
-        let mut offsets = Vec::new();
-        let mut len = 0;
-        for d in defs {
-            offsets.push(len);
-            len += if d.per_joint { n } else { 1 };
+        let mut entries = Vec::new();
+        for (d, def) in COMMON.iter().chain(law.defs()).enumerate() {
+            let count = if def.per_joint { n } else { 1 };
+            entries.extend((0..count).map(|i| (d, i)));
         }
-        let mut p = ParamValues {
+        ParamValues {
             n,
             law,
-            values: vec![0.0; len],
-            offsets,
-        };
-        let r = SineReference::default();
-        p.set_all("ref_amplitude", r.amplitude);
-        p.set_all("ref_omega", r.omega);
-        p.set_all("ref_phase", r.phase);
-        p.set_all("ref_offset", r.offset);
-        p.set_all("u_max", DEFAULT_U_MAX);
-        let sp = StartParams::default();
-        // The composite law's rigid-model feedforward cannot follow the planned start,
-        // and on a coupled arm the per-joint plan misleads the command-filtered law
-        // (STUDY.md, H): on by default only for the single-link RnnDsc.
-        p.set_all(
-            "start_shaping",
-            if law == Law::RnnDsc && n == 1 {
-                1.0
-            } else {
-                0.0
-            },
-        );
-        p.set_all("start_time", sp.time);
-        p.set_all("start_margin", sp.margin);
-        p.set_all("start_piece", sp.piece);
-        p.set_all("start_smoothing", sp.smoothing);
-        for (i, nj) in NominalJoint::for_joints(n).iter().enumerate() {
-            for (name, v) in [
-                ("nom_I", nj.inertia),
-                ("nom_J", nj.j),
-                ("nom_K", nj.k),
-                ("nom_Mgl", nj.mgl),
-                ("nom_Fv", nj.fv),
-                ("nom_B", nj.b),
-            ] {
-                *p.slot_mut(name, i) = v;
-            }
+            settings: Settings::defaults(law, n),
+            entries,
         }
-        match law {
-            Law::RnnDsc => {
-                let d = RnnDscParams::for_joints(n, 100.0);
-                for (name, v) in [
-                    ("gamma", d.gamma),
-                    ("tau2", d.tau2),
-                    ("tau3", d.tau3),
-                    ("tau4", d.tau4),
-                    ("Gamma1", d.gamma1),
-                    ("Gamma2", d.gamma2),
-                    ("gain_omega", d.gain_omega),
-                    ("gain_vartheta", d.gain_vartheta),
-                    ("gain_alpha", d.gain_alpha),
-                    ("alpha_max", d.alpha_max),
-                    ("omega_max", d.omega_max),
-                    ("init_omega", d.init.omega),
-                    ("init_vartheta", d.init.vartheta),
-                    ("init_alpha", d.init.alpha),
-                    ("hidden", d.hidden as f64),
-                    ("seed", d.seed as f64),
-                    ("filter_init", d.filter_init.code() as f64),
-                ] {
-                    p.set_all(name, v);
-                }
-                for (i, k) in d.k_nom.iter().enumerate() {
-                    *p.slot_mut("K_nom", i) = *k;
-                }
-                p.set_all("gain_s2", 1.0);
-                let cf = CfRnnDscParams::for_joints(n, 100.0, f64::INFINITY);
-                for (name, v) in [
-                    ("cf_omega", cf.omega),
-                    ("cf_zeta", cf.zeta),
-                    ("cf_kappa", cf.kappa),
-                    ("cf_Gamma1", cf.base.gamma1),
-                    ("cf_Gamma2", cf.base.gamma2),
-                    ("cf_gain_vartheta", cf.base.gain_vartheta),
-                    ("cf_gain_alpha", cf.base.gain_alpha),
-                    ("cf_rate4", cf.rate4),
-                    (
-                        "cf_adapt_compensated",
-                        f64::from(u8::from(cf.adapt_compensated)),
-                    ),
-                ] {
-                    p.set_all(name, v);
-                }
-            }
-            Law::Composite => {
-                let d = CompositeParams::single_link(SlowLaw::ComputedTorque);
-                p.set_all("law", d.law.code() as f64);
-                for (name, v) in [
-                    ("inertia", d.inertia[0]),
-                    ("mgl", d.mgl[0]),
-                    ("damping", d.damping[0]),
-                    ("omega_n", d.omega_n[0]),
-                    ("zeta", d.zeta[0]),
-                    ("K_v", d.k_v[0]),
-                ] {
-                    p.set_all(name, v);
-                }
-                let l = CompositeLimits::none(1);
-                p.set_all("K_i", l.k_i[0]);
-                p.set_all("T_t", l.t_t[0]);
-            }
+    }
+
+    /// All definitions in storage order.
+    pub fn defs(&self) -> impl Iterator<Item = &'static ParamDef> {
+        COMMON.iter().chain(self.law.defs())
+    }
+
+    fn def(&self, d: usize) -> &'static ParamDef {
+        let common = COMMON.len();
+        if d < common {
+            &COMMON[d]
+        } else {
+            &self.law.defs()[d - common]
         }
-        p
+    }
+
+    /// Number of parameter variables.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    /// Definition and joint of parameter variable `slot`.
+    pub fn entry(&self, slot: usize) -> (&'static ParamDef, usize) {
+        let (d, i) = self.entries[slot];
+        (self.def(d), i)
+    }
+
+    /// The value of parameter variable `slot`.
+    pub fn value(&self, slot: usize) -> Value {
+        let (def, i) = self.entry(slot);
+        let s = &self.settings;
+        match def.access {
+            Access::Real { get, .. } => Value::Real(get(s, i)),
+            Access::Integer { get, .. } => Value::Integer(get(s)),
+            Access::Boolean { get, .. } => Value::Boolean(get(s)),
+        }
+    }
+
+    /// Sets parameter variable `slot`; a value of another type than the
+    /// variable's is converted (the FMI layer only passes the variable's own type).
+    pub fn set(&mut self, slot: usize, v: Value) {
+        let (def, i) = self.entry(slot);
+        let s = &mut self.settings;
+        match def.access {
+            Access::Real { set, .. } => set(s, i, v.as_f64()),
+            Access::Integer { set, .. } => set(s, v.as_f64() as i32),
+            Access::Boolean { set, .. } => set(s, v.as_f64() != 0.0),
+        }
+    }
+
+    /// Every value as a number, in variable order (the serialized FMU state).
+    pub fn values(&self) -> Vec<f64> {
+        (0..self.len()).map(|s| self.value(s).as_f64()).collect()
+    }
+
+    /// Inverse of [`ParamValues::values`].
+    pub fn set_values(&mut self, v: &[f64]) -> Result<(), String> {
+        if v.len() != self.len() {
+            return Err(format!(
+                "serialized parameters: {} values, expected {}",
+                v.len(),
+                self.len()
+            ));
+        }
+        for (s, &x) in v.iter().enumerate() {
+            self.set(s, Value::Real(x));
+        }
+        Ok(())
+    }
+
+    /// Slot of parameter `name` (joint `i` if per joint); for tests and
+    /// `controller.toml`, not for the step path.
+    pub fn slot(&self, name: &str, i: usize) -> usize {
+        let d = self
+            .defs()
+            .position(|d| d.name == name)
+            .unwrap_or_else(|| panic!("no parameter {name}"));
+        self.entries
+            .iter()
+            .position(|&(e, j)| e == d && (j == i || !self.def(d).per_joint))
+            .expect("slot")
+    }
+
+    /// Value of the scalar `name` (or joint 1) as a number.
+    pub fn get(&self, name: &str) -> f64 {
+        self.value(self.slot(name, 0)).as_f64()
+    }
+
+    /// Values of the per-joint `name`.
+    pub fn joints(&self, name: &str) -> Vec<f64> {
+        (0..self.n)
+            .map(|i| self.value(self.slot(name, i)).as_f64())
+            .collect()
+    }
+
+    /// Value of the Boolean `name`.
+    pub fn flag(&self, name: &str) -> bool {
+        self.get(name) != 0.0
     }
 
     /// Applies the `[defaults]` table of `controller.toml`: every key must be a
@@ -339,24 +496,26 @@ impl ParamValues {
             let Some(def) = self.defs().find(|d| d.name == key) else {
                 return Err(format!(
                     "defaults.{key}: not a parameter of the {} law",
-                    match self.law {
-                        Law::RnnDsc => "rnn-dsc",
-                        Law::Composite => "composite",
-                    }
+                    self.law.name()
                 ));
             };
-            let one = |v: &toml::Value| -> Result<f64, String> {
-                match (def.kind, v) {
-                    (Kind::Boolean, toml::Value::Boolean(b)) => Ok(f64::from(u8::from(*b))),
+            let one = |v: &toml::Value| -> Result<Value, String> {
+                match (def.kind(), v) {
+                    (Kind::Boolean, toml::Value::Boolean(b)) => Ok(Value::Boolean(*b)),
                     (Kind::Boolean, _) => Err("must be true or false".into()),
-                    (Kind::Integer, toml::Value::Integer(i)) => Ok(*i as f64),
+                    (Kind::Integer, toml::Value::Integer(i)) => i32::try_from(*i)
+                        .map(Value::Integer)
+                        .map_err(|_| format!("must fit a 32-bit Integer, got {i}")),
                     (Kind::Integer, _) => Err("must be a whole number".into()),
-                    (Kind::Real(_), toml::Value::Float(x)) => Ok(*x),
-                    (Kind::Real(_), toml::Value::Integer(i)) => Ok(*i as f64),
+                    (Kind::Real(_), toml::Value::Float(x)) if x.is_nan() => {
+                        Err(format!("must not be {x}"))
+                    }
+                    (Kind::Real(_), toml::Value::Float(x)) => Ok(Value::Real(*x)),
+                    (Kind::Real(_), toml::Value::Integer(i)) => Ok(Value::Real(*i as f64)),
                     (Kind::Real(_), _) => Err("must be a number".into()),
                 }
             };
-            let values: Vec<f64> = if def.per_joint {
+            let values: Vec<Value> = if def.per_joint {
                 let Some(a) = value.as_array() else {
                     return Err(format!(
                         "defaults.{key}: needs an array of {n} values (one per joint)"
@@ -375,13 +534,12 @@ impl ParamValues {
             } else {
                 vec![one(value).map_err(|e| format!("defaults.{key}: {e}"))?]
             };
-            if let Some(v) = values.iter().find(|v| v.is_nan()) {
-                return Err(format!("defaults.{key}: must not be {v}"));
+            for (i, v) in values.into_iter().enumerate() {
+                let s = self.slot(key, i);
+                self.set(s, v);
             }
-            let (o, _) = self.index_of(key);
-            self.values[o..o + values.len()].copy_from_slice(&values);
         }
-        let checked = self.validate_common().and_then(|()| match self.law {
+        let checked = self.validate().and_then(|()| match self.law {
             Law::RnnDsc => self.rnn_dsc().and_then(|p| p.validate()),
             Law::Composite => self.composite().and_then(|p| p.validate()),
         });
@@ -393,202 +551,84 @@ impl ParamValues {
         })
     }
 
-    /// All definitions in storage order.
-    pub fn defs(&self) -> impl Iterator<Item = &'static ParamDef> {
-        COMMON.iter().chain(self.law.defs())
-    }
-
-    fn index_of(&self, name: &str) -> (usize, &'static ParamDef) {
-        self.defs()
-            .enumerate()
-            .find(|(_, d)| d.name == name)
-            .map(|(i, d)| (self.offsets[i], d))
-            .unwrap_or_else(|| panic!("no parameter {name}"))
-    }
-
-    /// Slot of `name` (joint `i` if per joint).
-    pub fn slot(&self, name: &str, i: usize) -> usize {
-        let (o, d) = self.index_of(name);
-        if d.per_joint {
-            o + i
-        } else {
-            o
-        }
-    }
-
-    fn slot_mut(&mut self, name: &str, i: usize) -> &mut f64 {
-        let s = self.slot(name, i);
-        &mut self.values[s]
-    }
-
-    fn set_all(&mut self, name: &str, v: f64) {
-        let (o, d) = self.index_of(name);
-        let len = if d.per_joint { self.n } else { 1 };
-        self.values[o..o + len].fill(v);
-    }
-
-    pub fn get(&self, name: &str) -> f64 {
-        self.values[self.slot(name, 0)]
-    }
-
-    pub fn joints(&self, name: &str) -> Vec<f64> {
-        let (o, _) = self.index_of(name);
-        self.values[o..o + self.n].to_vec()
-    }
-
-    pub fn flag(&self, name: &str) -> bool {
-        self.get(name) != 0.0
-    }
-
-    pub fn references(&self) -> Vec<SineReference> {
-        (0..self.n)
-            .map(|i| SineReference {
-                amplitude: self.values[self.slot("ref_amplitude", i)],
-                omega: self.values[self.slot("ref_omega", i)],
-                phase: self.values[self.slot("ref_phase", i)],
-                offset: self.values[self.slot("ref_offset", i)],
-            })
-            .collect()
-    }
-
-    /// Checks the common parameters; names the variable.
-    pub fn validate_common(&self) -> Result<(), ParamError> {
-        for name in ["ref_amplitude", "ref_omega", "ref_phase", "ref_offset"] {
-            for (i, v) in self.joints(name).iter().enumerate() {
-                if !v.is_finite() {
-                    return Err(ParamError::joint(
-                        name,
-                        i,
-                        format!("must be finite, got {v}"),
-                    ));
-                }
+    /// Checks every parameter's range (the table's checks) and the start
+    /// plan's settings; the error names the parameter and joint.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for slot in 0..self.len() {
+            let (def, i) = self.entry(slot);
+            let reason = match (def.access, self.value(slot)) {
+                (Access::Real { check, .. }, Value::Real(v)) => check.reason(v),
+                (
+                    Access::Integer {
+                        range: (lo, hi),
+                        meaning,
+                        ..
+                    },
+                    Value::Integer(v),
+                ) if !(lo..=hi).contains(&v) => Some(if meaning.is_empty() {
+                    format!("must be in {lo}..={hi}, got {v}")
+                } else {
+                    format!("must be {lo}{meaning}, got {v}")
+                }),
+                _ => None,
+            };
+            if let Some(reason) = reason {
+                return Err(if def.per_joint {
+                    ParamError::joint(def.name, i, reason)
+                } else {
+                    ParamError::new(def.name, reason)
+                });
             }
         }
-        for (i, v) in self.joints("u_max").iter().enumerate() {
-            if v.is_nan() || *v <= 0.0 {
-                return Err(ParamError::joint(
-                    "u_max",
-                    i,
-                    format!("must be > 0 (INF: no limit), got {v}"),
-                ));
-            }
-        }
-        for (name, strict) in [
-            ("nom_I", true),
-            ("nom_J", true),
-            ("nom_K", true),
-            ("nom_Mgl", false),
-            ("nom_Fv", false),
-            ("nom_B", false),
-        ] {
-            for (i, v) in self.joints(name).iter().enumerate() {
-                if !v.is_finite() || *v < 0.0 || (strict && *v == 0.0) {
-                    let want = if strict { "> 0" } else { ">= 0" };
-                    return Err(ParamError::joint(
-                        name,
-                        i,
-                        format!("must be finite and {want}, got {v}"),
-                    ));
-                }
-            }
-        }
-        self.start_params().validate()?;
-        Ok(())
+        self.settings.start.validate()
     }
 
     /// The paper's DSC parameters (command_filtered = false).
     pub fn rnn_dsc(&self) -> Result<RnnDscParams, ParamError> {
-        self.rnn_dsc_base()
-    }
-
-    fn rnn_dsc_base(&self) -> Result<RnnDscParams, ParamError> {
-        let int = |name: &str| -> Result<i64, ParamError> { Ok(self.get(name) as i64) };
-        let hidden = int("hidden")?;
-        if !(1..=1000).contains(&hidden) {
-            return Err(ParamError::new(
-                "hidden",
-                format!("must be in 1..=1000, got {hidden}"),
-            ));
-        }
+        let s = &self.settings;
         Ok(RnnDscParams {
             n: self.n,
-            k_nom: self.joints("K_nom"),
-            gamma: self.get("gamma"),
-            tau2: self.get("tau2"),
-            tau3: self.get("tau3"),
-            tau4: self.get("tau4"),
-            hidden: hidden as usize,
-            gamma1: self.get("Gamma1"),
-            gamma2: self.get("Gamma2"),
-            gain_omega: self.get("gain_omega"),
-            gain_vartheta: self.get("gain_vartheta"),
-            gain_alpha: self.get("gain_alpha"),
-            alpha_max: self.get("alpha_max"),
-            omega_max: self.get("omega_max"),
-            init: InitScales {
-                omega: self.get("init_omega"),
-                vartheta: self.get("init_vartheta"),
-                alpha: self.get("init_alpha"),
-            },
-            seed: self.get("seed") as i64 as u64,
-            filter_init: FilterInit::from_code(int("filter_init")? as i32)?,
-            gain_s2: self.joints("gain_s2"),
+            hidden: s.hidden.max(0) as usize,
+            seed: i64::from(s.seed) as u64,
+            filter_init: FilterInit::from_code(s.filter_init)?,
+            ..s.rnn.clone()
         })
     }
 
     /// The command-filtered variant's parameters (when `command_filtered`).
     pub fn cf_rnn_dsc(&self) -> Result<CfRnnDscParams, ParamError> {
-        let mut base = self.rnn_dsc_base()?;
-        base.gamma1 = self.get("cf_Gamma1");
-        base.gamma2 = self.get("cf_Gamma2");
-        base.gain_vartheta = self.get("cf_gain_vartheta");
-        base.gain_alpha = self.get("cf_gain_alpha");
-        let nom = self.nominal();
+        let s = &self.settings;
+        let gains = &s.cf.base;
+        let base = RnnDscParams {
+            gamma1: gains.gamma1,
+            gamma2: gains.gamma2,
+            gain_vartheta: gains.gain_vartheta,
+            gain_alpha: gains.gain_alpha,
+            ..self.rnn_dsc()?
+        };
         Ok(CfRnnDscParams {
-            omega: self.get("cf_omega"),
-            zeta: self.get("cf_zeta"),
-            kappa: self.get("cf_kappa"),
-            rate4: self.get("cf_rate4"),
-            u_max: self.joints("u_max"),
-            g1: nom.iter().map(|j| 1.0 / j.inertia).collect(),
-            g2: nom.iter().zip(&base.k_nom).map(|(j, k)| k / j.j).collect(),
-            adapt_compensated: self.flag("cf_adapt_compensated"),
+            u_max: s.u_max.clone(),
+            g1: s.nominal.iter().map(|j| 1.0 / j.inertia).collect(),
+            g2: s
+                .nominal
+                .iter()
+                .zip(&base.k_nom)
+                .map(|(j, k)| k / j.j)
+                .collect(),
             base,
+            ..s.cf.clone()
         })
-    }
-
-    /// The nominal single-joint models of the start plan.
-    pub fn nominal(&self) -> Vec<NominalJoint> {
-        (0..self.n)
-            .map(|i| NominalJoint {
-                inertia: self.values[self.slot("nom_I", i)],
-                j: self.values[self.slot("nom_J", i)],
-                k: self.values[self.slot("nom_K", i)],
-                mgl: self.values[self.slot("nom_Mgl", i)],
-                fv: self.values[self.slot("nom_Fv", i)],
-                b: self.values[self.slot("nom_B", i)],
-            })
-            .collect()
-    }
-
-    /// The start plan's settings.
-    pub fn start_params(&self) -> StartParams {
-        StartParams {
-            time: self.get("start_time"),
-            margin: self.get("start_margin"),
-            piece: self.get("start_piece"),
-            smoothing: self.get("start_smoothing"),
-        }
     }
 
     /// Whether the law tracks a planned start instead of q_d: start_shaping, every
     /// u_max finite, the built-in reference, and (RnnDsc) command_filtered.
     pub fn start_shaping(&self) -> bool {
-        self.flag("start_shaping")
-            && !self.flag("external_reference")
-            && self.joints("u_max").iter().all(|u| u.is_finite())
+        let s = &self.settings;
+        s.start_shaping
+            && !s.external_reference
+            && s.u_max.iter().all(|u| u.is_finite())
             && match self.law {
-                Law::RnnDsc => self.flag("command_filtered"),
+                Law::RnnDsc => s.command_filtered,
                 Law::Composite => true,
             }
     }
@@ -596,22 +636,15 @@ impl ParamValues {
     /// Limit and anti-windup of the composite law.
     pub fn composite_limits(&self) -> CompositeLimits {
         CompositeLimits {
-            u_max: self.joints("u_max"),
-            k_i: self.joints("K_i"),
-            t_t: self.joints("T_t"),
+            u_max: self.settings.u_max.clone(),
+            ..self.settings.limits.clone()
         }
     }
 
     pub fn composite(&self) -> Result<CompositeParams, ParamError> {
         Ok(CompositeParams {
-            n: self.n,
-            law: SlowLaw::from_code(self.get("law") as i32)?,
-            inertia: self.joints("inertia"),
-            mgl: self.joints("mgl"),
-            damping: self.joints("damping"),
-            omega_n: self.joints("omega_n"),
-            zeta: self.joints("zeta"),
-            k_v: self.joints("K_v"),
+            law: SlowLaw::from_code(self.settings.law)?,
+            ..self.settings.composite.clone()
         })
     }
 }

@@ -94,7 +94,7 @@ fn no_defaults_table_leaves_the_archives_bit_identical() {
         let c = load(text).unwrap();
         let d = ParamValues::defaults(law, n);
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-        assert_eq!(bits(&c.params.values), bits(&d.values), "{text}");
+        assert_eq!(bits(&c.params.values()), bits(&d.values()), "{text}");
     }
 }
 

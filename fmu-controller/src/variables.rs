@@ -1,6 +1,6 @@
 //! The controllers' variable table (the contract's names and units).
 
-use crate::params::{Kind, Law, ParamValues};
+use crate::params::{Kind, Law, ParamValues, Value};
 use crate::N_SIGNALS;
 use fmi_export::{ModelInfo, Table, TableBuilder, GENERATION_TOOL};
 use model_description::{
@@ -139,38 +139,32 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
         })
         .collect();
 
-    let mut slot = 0;
-    for d in p.defs() {
-        let count = if d.per_joint { n } else { 1 };
-        for i in 0..count {
-            let name = if d.per_joint {
-                format!("{}[{}]", d.name, i + 1)
-            } else {
-                d.name.to_string()
-            };
-            let v = p.values[slot];
-            let kind = match d.kind {
-                Kind::Real(unit) => VarType::real(unit, Some(v)),
-                Kind::Integer => VarType::Integer {
-                    start: Some(v as i32),
-                    min: None,
-                    max: None,
-                },
-                Kind::Boolean => VarType::Boolean {
-                    start: Some(v != 0.0),
-                },
-            };
-            b.add(
-                name,
-                d.description,
-                Causality::Parameter,
-                Variability::Fixed,
-                Some(Initial::Exact),
-                kind,
-                CtrlVar::Param(slot),
-            );
-            slot += 1;
-        }
+    for slot in 0..p.len() {
+        let (d, i) = p.entry(slot);
+        let name = if d.per_joint {
+            format!("{}[{}]", d.name, i + 1)
+        } else {
+            d.name.to_string()
+        };
+        let kind = match (d.kind(), p.value(slot)) {
+            (Kind::Real(unit), Value::Real(v)) => VarType::real(unit, Some(v)),
+            (Kind::Integer, Value::Integer(v)) => VarType::Integer {
+                start: Some(v),
+                min: None,
+                max: None,
+            },
+            (Kind::Boolean, Value::Boolean(v)) => VarType::Boolean { start: Some(v) },
+            (k, v) => unreachable!("{}: value {v:?} of a {k:?} parameter", d.name),
+        };
+        b.add(
+            name,
+            d.description,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            kind,
+            CtrlVar::Param(slot),
+        );
     }
 
     let q = |i: usize| input_index[i];
