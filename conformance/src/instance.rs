@@ -152,26 +152,12 @@ pub unsafe extern "C" fn record_logger(
 /// Messages logged with a NULL componentEnvironment.
 pub static NULL_ENV: Mutex<Vec<Record>> = Mutex::new(Vec::new());
 
-unsafe extern "C" fn harness_calloc(n: usize, size: usize) -> *mut c_void {
-    extern "C" {
-        fn calloc(n: usize, size: usize) -> *mut c_void;
-    }
-    calloc(n, size)
-}
-
-unsafe extern "C" fn harness_free(p: *mut c_void) {
-    extern "C" {
-        fn free(p: *mut c_void);
-    }
-    free(p)
-}
-
 /// Callbacks whose environment is `sink`.
 pub fn callbacks(sink: &LogSink) -> CallbackFunctions {
     CallbackFunctions {
-        logger: Some(record_logger),
-        allocate_memory: Some(harness_calloc),
-        free_memory: Some(harness_free),
+        logger: Some(fmi2_sys::variadic_logger(record_logger)),
+        allocate_memory: Some(fmi2_sys::libc_calloc),
+        free_memory: Some(fmi2_sys::libc_free),
         step_finished: None,
         component_environment: sink as *const LogSink as *mut c_void,
     }

@@ -4,10 +4,10 @@
 
 use crate::fsm::{Allowed, State};
 use crate::logging::{Category, Log};
-use crate::state_io::{StateReader, StateWriter};
-use crate::types::{EventInfo, FmuType, Status, FMI2_FALSE};
-use crate::{Model, StepOutcome, Table};
-use model_description::{BaseType, Causality, Initial, ScalarVariable, Variability};
+use crate::state_io::Snapshot;
+use crate::types::{fmi2False, EventInfo, FmuType, Status};
+use crate::{resource_path, Model, StepOutcome, Table};
+use model_description::{BaseType, Causality, Initial, ScalarVariable, VarType, Variability};
 
 /// Marks live instances, so that a stale or foreign pointer is reported
 /// instead of used (best effort: the standard makes such calls undefined).
@@ -22,24 +22,31 @@ pub(crate) fn owner_tag<M: Model>() -> u64 {
     INSTANCE_MAGIC ^ (owner_tag::<M> as *const () as usize as u64)
 }
 
-/// Serialized state header and format version.
-const SERIAL_MAGIC: &[u8; 4] = b"FJFS";
-/// 2: start and stop time of the experiment added.
-const SERIAL_VERSION: u32 = 2;
+/// Where one run of an instance is: the machine state, the experiment
+/// fmi2SetupExperiment set up, and the times. An FMU state saves and
+/// restores it whole (with the model).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Run {
+    pub state: State,
+    pub start_time: f64,
+    /// fmi2SetupExperiment's stopTime, if defined: computing past it is an
+    /// error (FMI 2.0, 2.1.6).
+    pub stop_time: Option<f64>,
+    pub time: f64,
+    /// fmi2SetTime may not go before this (last completed integrator step,
+    /// or the last event).
+    pub earliest_time: f64,
+}
 
-/// An FMU state taken by fmi2GetFMUstate or made by
-/// fmi2DeSerializeFMUstate. It is owned by the instance that made it (see
-/// `Instance::states`); the master holds only its address.
-pub struct Snapshot<M> {
-    /// The interface the state was taken from: a Model Exchange state
-    /// cannot be continued by a Co-Simulation instance or vice versa.
-    fmu_type: FmuType,
-    model: M,
-    state: State,
-    start_time: f64,
-    stop_time: Option<f64>,
-    time: f64,
-    earliest_time: f64,
+impl Run {
+    /// As fmi2Instantiate and fmi2Reset leave it.
+    pub const INSTANTIATED: Run = Run {
+        state: State::Instantiated,
+        start_time: 0.0,
+        stop_time: None,
+        time: 0.0,
+        earliest_time: 0.0,
+    };
 }
 
 /// One instance created by fmi2Instantiate.
@@ -50,14 +57,15 @@ pub struct Instance<M: Model> {
     pub(crate) fatal: bool,
     /// Test hook (`fmiexport_debug_inject_panic`): the next call of this
     /// function panics inside the layer's panic containment.
-    pub(crate) inject_panic: Option<String>,
+    #[doc(hidden)]
+    pub inject_panic: Option<String>,
     /// The FMU states this instance handed out, not yet freed. A state
     /// pointer from the master is looked up here, never dereferenced
     /// blindly; fmi2FreeInstance frees what the master did not (FMI 2.0,
     /// 2.1.5: it "frees all the allocated memory").
     states: Vec<Box<Snapshot<M>>>,
     fmu_type: FmuType,
-    state: State,
+    run: Run,
     model: M,
     /// The model as loaded, for fmi2Reset.
     initial: M,
@@ -65,18 +73,10 @@ pub struct Instance<M: Model> {
     /// One [`Access`] per value reference, from `table`.
     access: Vec<Access>,
     guid: String,
-    start_time: f64,
-    /// fmi2SetupExperiment's stopTime, if defined: computing past it is an
-    /// error (FMI 2.0, 2.1.6).
-    stop_time: Option<f64>,
-    time: f64,
-    /// fmi2SetTime may not go before this (last completed integrator step,
-    /// or the last event).
-    earliest_time: f64,
 }
 
 /// The message for an FMU state pointer that is not one of this instance's.
-pub(crate) fn not_a_state(p: *const std::ffi::c_void) -> String {
+pub fn not_a_state(p: *const std::ffi::c_void) -> String {
     if p.is_null() {
         "FMUstate is NULL".to_string()
     } else {
@@ -127,13 +127,16 @@ fn settable_in(v: &ScalarVariable, state: State) -> bool {
 /// `ScalarVariable` (whose strings and enums are only read to word an error).
 /// Bits 0-7: the [`State`]s in which the variable may be set ([`settable_in`],
 /// same bit per state as `State`); bits 8-9: the base type; bit 10: the
-/// value may be infinite (parameters, e.g. an unlimited bound).
+/// value may be infinite (parameters, e.g. an unlimited bound); bits 11-12:
+/// may be an unknown / a known of a directional derivative.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 struct Access(u16);
 
 impl Access {
     const TYPE_SHIFT: u16 = 8;
     const MAY_BE_INFINITE: u16 = 1 << 10;
+    const UNKNOWN: u16 = 1 << 11;
+    const KNOWN: u16 = 1 << 12;
 
     fn of(v: &ScalarVariable) -> Access {
         let states = State::ALL
@@ -157,6 +160,42 @@ impl Access {
         }
     }
 
+    /// One word per variable of `variables`, with the roles of
+    /// fmi2GetDirectionalDerivative (FMI 2.0, 2.1.9): a Real state derivative
+    /// or output may be an unknown, a continuous state (a variable some
+    /// derivative names) or a Real input a known.
+    fn table(variables: &[ScalarVariable]) -> Vec<Access> {
+        let mut words: Vec<Access> = variables.iter().map(Access::of).collect();
+        for (i, v) in variables.iter().enumerate() {
+            let real = v.kind.base_type() == BaseType::Real;
+            if let VarType::Real {
+                derivative: Some(d),
+                ..
+            } = v.kind
+            {
+                words[i].0 |= Self::UNKNOWN;
+                if let Some(state) = d.checked_sub(1).and_then(|s| words.get_mut(s)) {
+                    state.0 |= Self::KNOWN;
+                }
+            }
+            if real && v.causality == Causality::Output {
+                words[i].0 |= Self::UNKNOWN;
+            }
+            if real && v.causality == Causality::Input {
+                words[i].0 |= Self::KNOWN;
+            }
+        }
+        words
+    }
+
+    fn may_be_unknown(self) -> bool {
+        self.0 & Self::UNKNOWN != 0
+    }
+
+    fn may_be_known(self) -> bool {
+        self.0 & Self::KNOWN != 0
+    }
+
     fn is(self, t: BaseType) -> bool {
         (self.0 >> Self::TYPE_SHIFT) & 3 == Self::type_code(t)
     }
@@ -172,6 +211,47 @@ impl Access {
 }
 
 impl<M: Model> Instance<M> {
+    /// fmi2Instantiate once the C strings are read: loads the model from
+    /// the resource location and checks that it is the FMU the master
+    /// means (GUID) and has the interface asked for. On error the logger
+    /// comes back with the message, for fmi2Instantiate to log.
+    #[doc(hidden)]
+    pub fn create(
+        log: Log,
+        fmu_type: FmuType,
+        guid: &str,
+        resource_location: &str,
+    ) -> Result<Self, (Log, String)> {
+        let path = match resource_path(resource_location) {
+            Ok(p) => p,
+            Err(e) => return Err((log, e)),
+        };
+        let (model, table) = match M::load(&path) {
+            Ok(x) => x,
+            Err(e) => {
+                let msg = format!("cannot load the model from '{}': {e}", path.display());
+                return Err((log, msg));
+            }
+        };
+        let expected = table.description.guid();
+        if guid != expected {
+            let msg = format!(
+                "GUID mismatch: the master gave {guid}, this FMU's interface is {expected} \
+                 (modelDescription.xml and binary are from different builds?)"
+            );
+            return Err((log, msg));
+        }
+        let caps = &table.description.capabilities;
+        let supported = match fmu_type {
+            FmuType::ModelExchange => caps.model_exchange,
+            FmuType::CoSimulation => caps.co_simulation,
+        };
+        if !supported {
+            return Err((log, format!("this FMU does not implement {fmu_type:?}")));
+        }
+        Ok(Instance::new(log, fmu_type, model, table, expected))
+    }
+
     pub(crate) fn new(
         log: Log,
         fmu_type: FmuType,
@@ -186,21 +266,17 @@ impl<M: Model> Instance<M> {
             inject_panic: None,
             states: Vec::new(),
             fmu_type,
-            state: State::Instantiated,
+            run: Run::INSTANTIATED,
             initial: model.clone(),
             model,
-            access: table.description.variables.iter().map(Access::of).collect(),
+            access: Access::table(&table.description.variables),
             table,
             guid,
-            start_time: 0.0,
-            stop_time: None,
-            time: 0.0,
-            earliest_time: 0.0,
         }
     }
 
     pub fn state(&self) -> State {
-        self.state
+        self.run.state
     }
 
     pub fn model(&self) -> &M {
@@ -208,30 +284,33 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn time(&self) -> f64 {
-        self.time
+        self.run.time
     }
 
     /// Logs an error for `func`, enters the Error state, returns fmi2Error.
-    pub(crate) fn fail(&mut self, func: &str, msg: impl AsRef<str>) -> Status {
+    #[doc(hidden)]
+    pub fn fail(&mut self, func: &str, msg: impl AsRef<str>) -> Status {
         self.log.log(
             Status::Error,
             Category::Error,
             &format!("{func}: {}", msg.as_ref()),
         );
-        self.state = State::Error;
+        self.run.state = State::Error;
         Status::Error
     }
 
-    pub(crate) fn event(&self, msg: &str) {
+    #[doc(hidden)]
+    pub fn event(&self, msg: &str) {
         self.log.log(Status::Ok, Category::Events, msg);
     }
 
     /// Checks that `func` may be called now.
-    pub(crate) fn guard(&mut self, func: &str, allowed: Allowed) -> Result<(), Status> {
-        if allowed.contains(self.state) {
+    #[doc(hidden)]
+    pub fn guard(&mut self, func: &str, allowed: Allowed) -> Result<(), Status> {
+        if allowed.contains(self.run.state) {
             Ok(())
         } else {
-            let state = self.state;
+            let state = self.run.state;
             Err(self.fail(func, format!("not allowed in state {state}")))
         }
     }
@@ -240,7 +319,7 @@ impl<M: Model> Instance<M> {
         if self.fmu_type == fmu_type {
             Ok(())
         } else {
-            let (t, state) = (self.fmu_type, self.state);
+            let (t, state) = (self.fmu_type, self.run.state);
             Err(self.fail(
                 func,
                 format!("not available: the instance was created for {t:?} (state {state})"),
@@ -272,7 +351,7 @@ impl<M: Model> Instance<M> {
     /// `vr` (already checked by `variable`) may be set in the current state.
     #[inline]
     fn check_settable(&mut self, func: &str, vr: u32) -> Result<(), Status> {
-        if self.access[vr as usize].settable_in(self.state) {
+        if self.access[vr as usize].settable_in(self.run.state) {
             Ok(())
         } else {
             Err(self.not_settable(func, vr))
@@ -284,7 +363,7 @@ impl<M: Model> Instance<M> {
         let v = &self.table.description.variables[vr as usize];
         let msg = format!(
             "{} (causality {:?}, variability {:?}) cannot be set in state {}",
-            v.name, v.causality, v.variability, self.state
+            v.name, v.causality, v.variability, self.run.state
         );
         self.fail(func, msg)
     }
@@ -325,17 +404,20 @@ impl<M: Model> Instance<M> {
                 );
             }
         }
-        self.start_time = start_time;
-        self.stop_time = stop_time;
-        self.time = start_time;
-        self.earliest_time = start_time;
+        self.run = Run {
+            start_time,
+            stop_time,
+            time: start_time,
+            earliest_time: start_time,
+            ..self.run
+        };
         Status::Ok
     }
 
     /// `Err(message)` when `t` is past the defined stopTime (with a
     /// tolerance for the rounding of accumulated communication points).
     fn check_stop_time(&self, t: f64, slack: f64) -> Result<(), String> {
-        match self.stop_time {
+        match self.run.stop_time {
             Some(stop) if t > stop + 1e-9 * (1.0 + stop.abs()) + slack => Err(format!(
                 "t = {t} is past the stopTime {stop} given to fmi2SetupExperiment"
             )),
@@ -348,9 +430,9 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.guard(F, Allowed::ENTER_INITIALIZATION_MODE) {
             return s;
         }
-        self.time = self.start_time;
-        self.model.set_time(self.time);
-        self.state = State::InitializationMode;
+        self.run.time = self.run.start_time;
+        self.model.set_time(self.run.time);
+        self.run.state = State::InitializationMode;
         Status::Ok
     }
 
@@ -359,10 +441,10 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.guard(F, Allowed::EXIT_INITIALIZATION_MODE) {
             return s;
         }
-        if let Err(e) = self.model.exit_initialization(self.start_time) {
+        if let Err(e) = self.model.exit_initialization(self.run.start_time) {
             return self.fail(F, e);
         }
-        self.state = match self.fmu_type {
+        self.run.state = match self.fmu_type {
             FmuType::ModelExchange => State::EventMode,
             FmuType::CoSimulation => State::StepComplete,
         };
@@ -375,7 +457,7 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.guard(F, Allowed::TERMINATE) {
             return s;
         }
-        self.state = State::Terminated;
+        self.run.state = State::Terminated;
         Status::Ok
     }
 
@@ -385,11 +467,7 @@ impl<M: Model> Instance<M> {
             return s;
         }
         self.model = self.initial.clone();
-        self.state = State::Instantiated;
-        self.start_time = 0.0;
-        self.stop_time = None;
-        self.time = 0.0;
-        self.earliest_time = 0.0;
+        self.run = Run::INSTANTIATED;
         self.event("reset to the instantiated state");
         Status::Ok
     }
@@ -412,7 +490,7 @@ impl<M: Model> Instance<M> {
                 let msg = format!(
                     "{} = {x} is non-finite: the model cannot compute it for the current \
                      inputs and state (t = {})",
-                    v.name, self.time
+                    v.name, self.run.time
                 );
                 return self.fail(F, msg);
             }
@@ -533,17 +611,14 @@ impl<M: Model> Instance<M> {
         Snapshot {
             fmu_type: self.fmu_type,
             model: self.model.clone(),
-            state: self.state,
-            start_time: self.start_time,
-            stop_time: self.stop_time,
-            time: self.time,
-            earliest_time: self.earliest_time,
+            run: self.run,
         }
     }
 
     /// Takes ownership of a state and returns the address handed to the
     /// master.
-    pub(crate) fn adopt_state(&mut self, s: Snapshot<M>) -> *mut Snapshot<M> {
+    #[doc(hidden)]
+    pub fn adopt_state(&mut self, s: Snapshot<M>) -> *mut Snapshot<M> {
         let mut b = Box::new(s);
         let p: *mut Snapshot<M> = &mut *b;
         self.states.push(b);
@@ -551,7 +626,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2GetFMUstate with *FMUstate = NULL: a new state.
-    pub(crate) fn new_state(&mut self) -> *mut Snapshot<M> {
+    #[doc(hidden)]
+    pub fn new_state(&mut self) -> *mut Snapshot<M> {
         let s = self.snapshot();
         self.adopt_state(s)
     }
@@ -566,14 +642,23 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2SerializeFMUstate / fmi2SerializedFMUstateSize of the state at `p`.
-    pub(crate) fn serialize_at(&self, p: *const std::ffi::c_void) -> Result<Vec<u8>, String> {
+    #[doc(hidden)]
+    pub fn serialize_at(&self, p: *const std::ffi::c_void) -> Result<Vec<u8>, String> {
         let i = self.find_state(p).ok_or_else(|| not_a_state(p))?;
-        Ok(self.serialize(&self.states[i]))
+        Ok(self.states[i].serialize(&self.guid))
+    }
+
+    /// fmi2DeSerializeFMUstate: a state of this FMU and interface from its
+    /// bytes.
+    #[doc(hidden)]
+    pub fn deserialize(&self, data: &[u8]) -> Result<Snapshot<M>, String> {
+        Snapshot::deserialize(data, &self.guid, self.fmu_type, &self.initial)
     }
 
     /// fmi2DeSerializeFMUstate into an existing state of this instance;
     /// false if `p` is not one (the caller then adopts a new one).
-    pub(crate) fn replace_state(
+    #[doc(hidden)]
+    pub fn replace_state(
         &mut self,
         p: *const std::ffi::c_void,
         s: Snapshot<M>,
@@ -589,7 +674,8 @@ impl<M: Model> Instance<M> {
 
     /// fmi2FreeFMUstate: false if the pointer is not a live state of this
     /// instance.
-    pub(crate) fn free_state(&mut self, p: *const std::ffi::c_void) -> bool {
+    #[doc(hidden)]
+    pub fn free_state(&mut self, p: *const std::ffi::c_void) -> bool {
         match self.find_state(p) {
             Some(i) => {
                 drop(self.states.swap_remove(i));
@@ -606,24 +692,22 @@ impl<M: Model> Instance<M> {
 
     /// Overwrites an existing state in place (fmi2GetFMUstate with a
     /// non-NULL state reuses it).
-    pub(crate) fn snapshot_into(&mut self, p: *const std::ffi::c_void) -> bool {
+    #[doc(hidden)]
+    pub fn snapshot_into(&mut self, p: *const std::ffi::c_void) -> bool {
         let Some(i) = self.find_state(p) else {
             return false;
         };
         let s = &mut self.states[i];
         s.fmu_type = self.fmu_type;
         s.model.clone_from(&self.model);
-        s.state = self.state;
-        s.start_time = self.start_time;
-        s.stop_time = self.stop_time;
-        s.time = self.time;
-        s.earliest_time = self.earliest_time;
+        s.run = self.run;
         true
     }
 
     /// fmi2SetFMUstate with the state at `p`; refuses a pointer that is not
     /// a live state of this instance and a state of the other interface.
-    pub(crate) fn restore_from(&mut self, p: *const std::ffi::c_void) -> Result<(), String> {
+    #[doc(hidden)]
+    pub fn restore_from(&mut self, p: *const std::ffi::c_void) -> Result<(), String> {
         let Some(i) = self.find_state(p) else {
             return Err(not_a_state(p));
         };
@@ -635,92 +719,94 @@ impl<M: Model> Instance<M> {
             ));
         }
         self.model.clone_from(&s.model);
-        self.state = s.state;
-        self.start_time = s.start_time;
-        self.stop_time = s.stop_time;
-        self.time = s.time;
-        self.earliest_time = s.earliest_time;
+        self.run = s.run;
         Ok(())
     }
 
-    fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
-        let mut w = StateWriter::default();
-        w.bytes.extend_from_slice(SERIAL_MAGIC);
-        w.u32(SERIAL_VERSION);
-        w.bytes(self.guid.as_bytes());
-        w.u8(s.fmu_type as u8);
-        w.u8(s.state as u8);
-        w.f64(s.start_time);
-        w.bool(s.stop_time.is_some());
-        w.f64(s.stop_time.unwrap_or(0.0));
-        w.f64(s.time);
-        w.f64(s.earliest_time);
-        let mut body = StateWriter::default();
-        s.model.save(&mut body);
-        w.bytes(&body.bytes);
-        w.bytes
+    // ---- directional derivatives -------------------------------------------
+
+    /// Whether the table declares providesDirectionalDerivative.
+    pub fn provides_directional_derivative(&self) -> bool {
+        self.table
+            .description
+            .capabilities
+            .provides_directional_derivative
     }
 
-    pub(crate) fn deserialize(&self, data: &[u8]) -> Result<Snapshot<M>, String> {
-        let mut r = StateReader::new(data);
-        let mut magic = [0u8; 4];
-        for b in magic.iter_mut() {
-            *b = r.u8()?;
+    /// fmi2GetDirectionalDerivative once the arrays are slices (the state
+    /// and the capability are checked by the caller): every unknown must be
+    /// a state derivative or an output, every known a continuous state or
+    /// an input (FMI 2.0, 2.1.9), the seed finite; the model gets their
+    /// tags, and a result it cannot compute is an error, never a number.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        let mut unknown_tags = Vec::with_capacity(unknowns.len());
+        for &r in unknowns {
+            match self.jacobian_tag(F, r, "vUnknown_ref", Access::may_be_unknown) {
+                Ok(t) => unknown_tags.push(t),
+                Err(s) => return s,
+            }
         }
-        if &magic != SERIAL_MAGIC {
-            return Err("not a serialized FMU state of this project (bad magic)".into());
+        let mut known_tags = Vec::with_capacity(knowns.len());
+        for &r in knowns {
+            match self.jacobian_tag(F, r, "vKnown_ref", Access::may_be_known) {
+                Ok(t) => known_tags.push(t),
+                Err(s) => return s,
+            }
         }
-        let version = r.u32()?;
-        if version != SERIAL_VERSION {
-            return Err(format!(
-                "serialized state format version {version}, this binary reads {SERIAL_VERSION}"
-            ));
+        if let Some(i) = dv_known.iter().position(|x| !x.is_finite()) {
+            return self.fail(F, format!("dvKnown[{i}] = {} is not finite", dv_known[i]));
         }
-        let guid = r.bytes()?;
-        if guid != self.guid.as_bytes() {
-            return Err(format!(
-                "serialized state belongs to FMU {}, not {}",
-                String::from_utf8_lossy(guid),
-                self.guid
-            ));
+        if let Err(e) =
+            self.model
+                .directional_derivative(&unknown_tags, &known_tags, dv_known, dv_unknown)
+        {
+            return self.fail(F, e);
         }
-        let fmu_type = match r.u8()? {
-            0 => FmuType::ModelExchange,
-            1 => FmuType::CoSimulation,
-            b => return Err(format!("serialized state: invalid interface byte {b}")),
-        };
-        if fmu_type != self.fmu_type {
-            return Err(format!(
-                "the serialized state was taken from a {fmu_type:?} instance, this one is {:?}",
-                self.fmu_type
-            ));
+        if let Some(i) = dv_unknown.iter().position(|x| !x.is_finite()) {
+            let v = &self.table.description.variables[unknowns[i] as usize];
+            let msg = format!(
+                "the derivative of {} = {} is non-finite: the model cannot compute it for the \
+                 current inputs and state (t = {})",
+                v.name, dv_unknown[i], self.run.time
+            );
+            return self.fail(F, msg);
         }
-        let state = State::from_u8(r.u8()?).ok_or("serialized state: invalid machine state")?;
-        let start_time = r.f64()?;
-        let stop_defined = r.bool()?;
-        let stop = r.f64()?;
-        let stop_time = stop_defined.then_some(stop);
-        let time = r.f64()?;
-        let earliest_time = r.f64()?;
-        let body = r.bytes()?;
-        if !r.is_empty() {
-            return Err("serialized state has trailing bytes".into());
+        Status::Ok
+    }
+
+    /// The tag of `vr` if it may take the role `allowed` tests; otherwise
+    /// logs why not (unknown reference, or the variable and its role).
+    fn jacobian_tag(
+        &mut self,
+        func: &str,
+        vr: u32,
+        argument: &str,
+        allowed: fn(Access) -> bool,
+    ) -> Result<M::Tag, Status> {
+        match self.access.get(vr as usize) {
+            Some(&a) if allowed(a) => Ok(self.table.tags[vr as usize]),
+            Some(_) => {
+                let v = &self.table.description.variables[vr as usize];
+                let role = if argument == "vUnknown_ref" {
+                    "a state derivative or an output"
+                } else {
+                    "a continuous state or an input"
+                };
+                let msg = format!(
+                    "{argument}: value reference {vr} ({}, causality {:?}) is not {role}",
+                    v.name, v.causality
+                );
+                Err(self.fail(func, msg))
+            }
+            None => Err(self.fail(func, format!("{argument}: unknown value reference {vr}"))),
         }
-        let mut model = self.initial.clone();
-        let mut br = StateReader::new(body);
-        model.restore(&mut br)?;
-        if !br.is_empty() {
-            return Err("serialized model state has trailing bytes".into());
-        }
-        Ok(Snapshot {
-            fmu_type,
-            model,
-            state,
-            start_time,
-            stop_time,
-            time,
-            earliest_time,
-        })
     }
 
     // ---- Model Exchange -----------------------------------------------------
@@ -733,11 +819,11 @@ impl<M: Model> Instance<M> {
         {
             return s;
         }
-        if let Err(e) = self.check_stop_time(self.time, 0.0) {
+        if let Err(e) = self.check_stop_time(self.run.time, 0.0) {
             return self.fail(F, e);
         }
-        self.state = State::EventMode;
-        self.earliest_time = self.time;
+        self.run.state = State::EventMode;
+        self.run.earliest_time = self.run.time;
         Status::Ok
     }
 
@@ -749,11 +835,11 @@ impl<M: Model> Instance<M> {
         {
             return s;
         }
-        info.new_discrete_states_needed = FMI2_FALSE;
-        info.terminate_simulation = FMI2_FALSE;
-        info.nominals_of_continuous_states_changed = FMI2_FALSE;
-        info.values_of_continuous_states_changed = FMI2_FALSE;
-        info.next_event_time_defined = FMI2_FALSE;
+        info.new_discrete_states_needed = fmi2False;
+        info.terminate_simulation = fmi2False;
+        info.nominals_of_continuous_states_changed = fmi2False;
+        info.values_of_continuous_states_changed = fmi2False;
+        info.next_event_time_defined = fmi2False;
         info.next_event_time = 0.0;
         Status::Ok
     }
@@ -766,7 +852,7 @@ impl<M: Model> Instance<M> {
         {
             return s;
         }
-        self.state = State::ContinuousTimeMode;
+        self.run.state = State::ContinuousTimeMode;
         Status::Ok
     }
 
@@ -780,10 +866,10 @@ impl<M: Model> Instance<M> {
         }
         // An integrator may evaluate the derivatives past stopTime (CVODE
         // does); completing a step there is computing past it.
-        if let Err(e) = self.check_stop_time(self.time, 0.0) {
+        if let Err(e) = self.check_stop_time(self.run.time, 0.0) {
             return self.fail(F, e);
         }
-        self.earliest_time = self.time;
+        self.run.earliest_time = self.run.time;
         Status::Ok
     }
 
@@ -798,14 +884,14 @@ impl<M: Model> Instance<M> {
         if !t.is_finite() {
             return self.fail(F, format!("time {t} is not finite"));
         }
-        if t < self.earliest_time {
-            let e = self.earliest_time;
+        if t < self.run.earliest_time {
+            let e = self.run.earliest_time;
             return self.fail(
                 F,
                 format!("time {t} is before the last completed integrator step or event at {e}"),
             );
         }
-        self.time = t;
+        self.run.time = t;
         self.model.set_time(t);
         Status::Ok
     }
@@ -912,9 +998,9 @@ impl<M: Model> Instance<M> {
         if !t.is_finite() {
             return self.fail(F, format!("currentCommunicationPoint {t} is not finite"));
         }
-        let tol = 1e-9 * (1.0 + self.time.abs()) + 1e-3 * h;
-        if (t - self.time).abs() > tol {
-            let now = self.time;
+        let tol = 1e-9 * (1.0 + self.run.time.abs()) + 1e-3 * h;
+        if (t - self.run.time).abs() > tol {
+            let now = self.run.time;
             return self.fail(
                 F,
                 format!("currentCommunicationPoint {t} does not match the FMU's time {now}"),
@@ -928,7 +1014,7 @@ impl<M: Model> Instance<M> {
         }
         match self.model.do_step(t, h) {
             StepOutcome::Ok => {
-                self.time = t + h;
+                self.run.time = t + h;
                 Status::Ok
             }
             StepOutcome::Discard(msg) => {
@@ -937,7 +1023,7 @@ impl<M: Model> Instance<M> {
                     Category::Discard,
                     &format!("{F}: step from t = {t} discarded: {msg}"),
                 );
-                self.state = State::StepFailed;
+                self.run.state = State::StepFailed;
                 Status::Discard
             }
             StepOutcome::Error(msg) => self.fail(F, msg),
@@ -945,7 +1031,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// The interface check (if `interface` is given), then the state check.
-    pub(crate) fn guard_for(
+    #[doc(hidden)]
+    pub fn guard_for(
         &mut self,
         func: &str,
         interface: Option<FmuType>,
@@ -962,19 +1049,47 @@ impl<M: Model> Instance<M> {
         self.guard(func, allowed)
     }
 
+    /// A function of a capability the FMUs do not have: fmi2Error with `why`
+    /// where the standard allows the call, the usual interface and state
+    /// errors elsewhere.
+    pub fn unsupported(
+        &mut self,
+        func: &str,
+        interface: Option<FmuType>,
+        allowed: Allowed,
+        why: &str,
+    ) -> Status {
+        if let Err(s) = self.guard_for(func, interface, allowed) {
+            return s;
+        }
+        self.fail(func, why)
+    }
+
+    /// fmi2GetIntegerStatus / fmi2GetStringStatus: no status of these kinds
+    /// exists for a synchronous FMU.
+    pub fn no_status_of_kind(&mut self, func: &str, value_is_null: bool) -> Status {
+        if let Err(s) = self.guard_cs(func, Allowed::GET_STATUS) {
+            return s;
+        }
+        if value_is_null {
+            return self.fail(func, "value is NULL");
+        }
+        Status::Discard
+    }
+
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
     pub fn last_successful_time(&self) -> f64 {
-        self.time
+        self.run.time
     }
 
     /// fmi2GetBooleanStatus(fmi2Terminated): a discarded step cannot be
     /// retried from the same point with the same inputs.
     pub fn terminated_status(&self) -> bool {
-        self.state == State::StepFailed
+        self.run.state == State::StepFailed
     }
 
     pub fn last_step_status(&self) -> Status {
-        if self.state == State::StepFailed {
+        if self.run.state == State::StepFailed {
             Status::Discard
         } else {
             Status::Ok

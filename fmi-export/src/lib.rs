@@ -15,7 +15,8 @@ mod table;
 pub mod types;
 mod uri;
 
-pub use instance::Instance;
+pub use fmi2_sys;
+pub use instance::{Instance, Run};
 pub use model_description;
 pub use state_io::{StateReader, StateWriter};
 pub use table::{ModelInfo, TableBuilder};
@@ -86,6 +87,29 @@ pub trait Model: Clone + Send + 'static {
     /// `Err` when they are not finite.
     fn get_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
         Ok(())
+    }
+
+    /// fmi2GetDirectionalDerivative (FMI 2.0, section 2.1.9): writes
+    /// `dv_unknown = J * dv_known`, where `J[i][j]` is the partial
+    /// derivative of the unknown `unknowns[i]` (a state derivative or an
+    /// output) with respect to the known `knowns[j]` (a continuous state or
+    /// an input) at the current time, states and inputs, all other knowns
+    /// held. The layer calls it only when the table's capabilities declare
+    /// `provides_directional_derivative` (which writes
+    /// providesDirectionalDerivative="true" on both interfaces), in a state
+    /// the standard allows, with the tags of checked value references, a
+    /// finite seed and `dv_unknown.len() == unknowns.len()`,
+    /// `dv_known.len() == knowns.len()`; it refuses a non-finite result.
+    /// `Err` says why the derivative cannot be computed. The default: not
+    /// provided.
+    fn directional_derivative(
+        &mut self,
+        _unknowns: &[Self::Tag],
+        _knowns: &[Self::Tag],
+        _dv_known: &[f64],
+        _dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        Err("this model does not provide directional derivatives".into())
     }
 
     /// Co-Simulation: advances from communication point `t` by `h` with the

@@ -1,5 +1,119 @@
-//! The explicit byte format of serialized FMU states: little-endian
-//! numbers, length-prefixed blocks, no memory images.
+//! FMU states: what one holds ([`Snapshot`]) and its explicit byte format
+//! for fmi2SerializeFMUstate (little-endian numbers, length-prefixed
+//! blocks, no memory images).
+
+use crate::fsm::State;
+use crate::instance::Run;
+use crate::types::FmuType;
+use crate::Model;
+
+/// Serialized state header and format version.
+const SERIAL_MAGIC: &[u8; 4] = b"FJFS";
+/// 2: start and stop time of the experiment added.
+const SERIAL_VERSION: u32 = 2;
+
+/// An FMU state taken by fmi2GetFMUstate or made by
+/// fmi2DeSerializeFMUstate. It is owned by the instance that made it (the
+/// instance's list of states); the master holds only its address.
+pub struct Snapshot<M> {
+    /// The interface the state was taken from: a Model Exchange state
+    /// cannot be continued by a Co-Simulation instance or vice versa.
+    pub(crate) fmu_type: FmuType,
+    pub(crate) model: M,
+    pub(crate) run: Run,
+}
+
+impl<M: Model> Snapshot<M> {
+    /// The bytes of fmi2SerializeFMUstate: header (magic, format version,
+    /// the FMU's GUID, interface), the run, then the model's own block.
+    pub(crate) fn serialize(&self, guid: &str) -> Vec<u8> {
+        let run = &self.run;
+        let mut w = StateWriter::default();
+        w.bytes.extend_from_slice(SERIAL_MAGIC);
+        w.u32(SERIAL_VERSION);
+        w.bytes(guid.as_bytes());
+        w.u8(self.fmu_type as u8);
+        w.u8(run.state as u8);
+        w.f64(run.start_time);
+        w.bool(run.stop_time.is_some());
+        w.f64(run.stop_time.unwrap_or(0.0));
+        w.f64(run.time);
+        w.f64(run.earliest_time);
+        let mut body = StateWriter::default();
+        self.model.save(&mut body);
+        w.bytes(&body.bytes);
+        w.bytes
+    }
+
+    /// Reads what [`Snapshot::serialize`] wrote, for the FMU `guid` and
+    /// interface `fmu_type`; the model is `initial` with its saved state
+    /// restored.
+    pub(crate) fn deserialize(
+        data: &[u8],
+        guid: &str,
+        fmu_type: FmuType,
+        initial: &M,
+    ) -> Result<Snapshot<M>, String> {
+        let mut r = StateReader::new(data);
+        let mut magic = [0u8; 4];
+        for b in magic.iter_mut() {
+            *b = r.u8()?;
+        }
+        if &magic != SERIAL_MAGIC {
+            return Err("not a serialized FMU state of this project (bad magic)".into());
+        }
+        let version = r.u32()?;
+        if version != SERIAL_VERSION {
+            return Err(format!(
+                "serialized state format version {version}, this binary reads {SERIAL_VERSION}"
+            ));
+        }
+        let given = r.bytes()?;
+        if given != guid.as_bytes() {
+            return Err(format!(
+                "serialized state belongs to FMU {}, not {guid}",
+                String::from_utf8_lossy(given),
+            ));
+        }
+        let taken_from = match r.u8()? {
+            0 => FmuType::ModelExchange,
+            1 => FmuType::CoSimulation,
+            b => return Err(format!("serialized state: invalid interface byte {b}")),
+        };
+        if taken_from != fmu_type {
+            return Err(format!(
+                "the serialized state was taken from a {taken_from:?} instance, this one is \
+                 {fmu_type:?}"
+            ));
+        }
+        let state = State::from_u8(r.u8()?).ok_or("serialized state: invalid machine state")?;
+        let start_time = r.f64()?;
+        let stop_defined = r.bool()?;
+        let stop = r.f64()?;
+        let run = Run {
+            state,
+            start_time,
+            stop_time: stop_defined.then_some(stop),
+            time: r.f64()?,
+            earliest_time: r.f64()?,
+        };
+        let body = r.bytes()?;
+        if !r.is_empty() {
+            return Err("serialized state has trailing bytes".into());
+        }
+        let mut model = initial.clone();
+        let mut br = StateReader::new(body);
+        model.restore(&mut br)?;
+        if !br.is_empty() {
+            return Err("serialized model state has trailing bytes".into());
+        }
+        Ok(Snapshot {
+            fmu_type: taken_from,
+            model,
+            run,
+        })
+    }
+}
 
 /// Appends values to a serialized state.
 #[derive(Default)]

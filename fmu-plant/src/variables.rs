@@ -290,6 +290,7 @@ pub fn table(file: &RobotFile) -> Table<PlantVar> {
                 can_get_and_set_fmu_state: true,
                 can_serialize_fmu_state: true,
                 can_handle_variable_communication_step_size: true,
+                provides_directional_derivative: false,
             },
             default_experiment: Some(DefaultExperiment {
                 start_time: 0.0,

@@ -162,6 +162,9 @@ pub struct Capabilities {
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
     pub can_handle_variable_communication_step_size: bool,
+    /// The binary computes fmi2GetDirectionalDerivative (written on both
+    /// interfaces).
+    pub provides_directional_derivative: bool,
 }
 
 /// `<DefaultExperiment>`.

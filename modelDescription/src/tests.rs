@@ -12,6 +12,7 @@ fn sample() -> ModelDescription {
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: true,
             can_handle_variable_communication_step_size: true,
+            provides_directional_derivative: false,
         },
         units: standard_units(),
         log_categories: LOG_CATEGORIES.to_vec(),

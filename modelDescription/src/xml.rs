@@ -407,7 +407,7 @@ pub(crate) fn to_xml_with_guid(md: &ModelDescription, guid: &str) -> String {
             no_memory_management: true,
             get_set_state: caps.can_get_and_set_fmu_state,
             serialize_state: caps.can_serialize_fmu_state,
-            directional_derivative: false,
+            directional_derivative: caps.provides_directional_derivative,
         }),
         co_simulation: caps.co_simulation.then_some(XmlCs {
             model_identifier: &md.model_identifier,
@@ -420,7 +420,7 @@ pub(crate) fn to_xml_with_guid(md: &ModelDescription, guid: &str) -> String {
             no_memory_management: true,
             get_set_state: caps.can_get_and_set_fmu_state,
             serialize_state: caps.can_serialize_fmu_state,
-            directional_derivative: false,
+            directional_derivative: caps.provides_directional_derivative,
         }),
         units: XmlUnits {
             units: md.units.iter().map(unit).collect(),

@@ -7,41 +7,14 @@
 //! function pointers (no allocation, no lookup on the step path).
 
 use crate::md::{ModelDescription, VarType};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use fmi2_sys::*;
+use std::ffi::{c_char, c_void, CStr, CString};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
-/// `fmi2Status`.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
-}
-
-impl Status {
-    fn from_raw(s: c_int) -> Status {
-        match s {
-            0 => Status::Ok,
-            1 => Status::Warning,
-            2 => Status::Discard,
-            3 => Status::Error,
-            5 => Status::Pending,
-            _ => Status::Fatal,
-        }
-    }
-
-    /// fmi2OK or fmi2Warning.
-    pub fn is_ok(self) -> bool {
-        self <= Status::Warning
-    }
-}
+pub use fmi2_sys::Status;
 
 /// An fmi2 call that did not return fmi2OK / fmi2Warning, with what the
 /// FMU logged.
@@ -69,43 +42,6 @@ impl fmt::Display for FmiError {
 
 impl std::error::Error for FmiError {}
 
-type Component = *mut c_void;
-type Vr = u32;
-
-/// The variadic `fmi2CallbackLogger` as the FMU calls it.
-type LoggerFn =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
-/// What this master defines: the same function without the variadic part.
-/// Stable Rust cannot define a variadic function; on the System V x86-64
-/// and AAPCS64 (Linux) ABIs a caller that passes the five fixed arguments
-/// of a variadic call passes them exactly as to this function, and the
-/// FMUs of this project escape '%' so that no variadic argument is read.
-type PlainLoggerFn =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
-
-#[repr(C)]
-struct CallbackFunctions {
-    logger: Option<LoggerFn>,
-    allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    component_environment: *mut c_void,
-}
-
-unsafe extern "C" fn calloc_cb(n: usize, size: usize) -> *mut c_void {
-    extern "C" {
-        fn calloc(n: usize, size: usize) -> *mut c_void;
-    }
-    calloc(n, size)
-}
-
-unsafe extern "C" fn free_cb(p: *mut c_void) {
-    extern "C" {
-        fn free(p: *mut c_void);
-    }
-    free(p)
-}
-
 /// Where an instance's log messages go.
 #[derive(Debug, Default)]
 pub struct LogSink {
@@ -121,7 +57,7 @@ pub const LOG_KEEP: usize = 1000;
 unsafe extern "C" fn logger_cb(
     env: *mut c_void,
     name: *const c_char,
-    status: c_int,
+    status: fmi2Status,
     category: *const c_char,
     message: *const c_char,
 ) {
@@ -152,30 +88,21 @@ unsafe extern "C" fn logger_cb(
 }
 
 /// The fmi2 functions this master calls, resolved once.
-#[allow(clippy::type_complexity)]
 struct Functions {
-    instantiate: unsafe extern "C" fn(
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const CallbackFunctions,
-        c_int,
-        c_int,
-    ) -> Component,
-    free_instance: unsafe extern "C" fn(Component),
-    setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
-    enter_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
-    exit_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
-    terminate: unsafe extern "C" fn(Component) -> c_int,
-    reset: unsafe extern "C" fn(Component) -> c_int,
-    get_real: unsafe extern "C" fn(Component, *const Vr, usize, *mut f64) -> c_int,
-    set_real: unsafe extern "C" fn(Component, *const Vr, usize, *const f64) -> c_int,
-    get_integer: unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> c_int,
-    set_integer: unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> c_int,
-    get_boolean: unsafe extern "C" fn(Component, *const Vr, usize, *mut c_int) -> c_int,
-    set_boolean: unsafe extern "C" fn(Component, *const Vr, usize, *const c_int) -> c_int,
-    do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
+    instantiate: fmi2InstantiateTYPE,
+    free_instance: fmi2FreeInstanceTYPE,
+    setup_experiment: fmi2SetupExperimentTYPE,
+    enter_initialization_mode: fmi2EnterInitializationModeTYPE,
+    exit_initialization_mode: fmi2ExitInitializationModeTYPE,
+    terminate: fmi2TerminateTYPE,
+    reset: fmi2ResetTYPE,
+    get_real: fmi2GetRealTYPE,
+    set_real: fmi2SetRealTYPE,
+    get_integer: fmi2GetIntegerTYPE,
+    set_integer: fmi2SetIntegerTYPE,
+    get_boolean: fmi2GetBooleanTYPE,
+    set_boolean: fmi2SetBooleanTYPE,
+    do_step: fmi2DoStepTYPE,
 }
 
 /// A temporary folder removed on drop.
@@ -294,13 +221,10 @@ impl Fmu {
             messages: Mutex::new(Vec::new()),
             echo: echo_log,
         });
-        // SAFETY: the plain function is called with the fixed arguments of
-        // the variadic type (see PlainLoggerFn).
-        let logger: LoggerFn = unsafe { std::mem::transmute::<PlainLoggerFn, LoggerFn>(logger_cb) };
-        let callbacks = Box::new(CallbackFunctions {
-            logger: Some(logger),
-            allocate_memory: Some(calloc_cb),
-            free_memory: Some(free_cb),
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(variadic_logger(logger_cb)),
+            allocate_memory: Some(libc_calloc),
+            free_memory: Some(libc_free),
             step_finished: None,
             component_environment: &*sink as *const LogSink as *mut c_void,
         });
@@ -311,7 +235,7 @@ impl Fmu {
         let c = unsafe {
             (f.instantiate)(
                 cname.as_ptr(),
-                1,
+                fmi2CoSimulation,
                 self.guid.as_ptr(),
                 self.resource_uri.as_ptr(),
                 &*callbacks,
@@ -402,11 +326,11 @@ fn parse_real(s: &str) -> Option<f64> {
 
 /// One FMU instance. Dropping it calls fmi2FreeInstance.
 pub struct Instance {
-    c: Component,
+    c: fmi2Component,
     pub name: String,
     pub md: ModelDescription,
     loaded: Arc<Loaded>,
-    _callbacks: Box<CallbackFunctions>,
+    _callbacks: Box<fmi2CallbackFunctions>,
     sink: Box<LogSink>,
 }
 
@@ -414,7 +338,7 @@ pub struct Instance {
 unsafe impl Send for Instance {}
 
 impl Instance {
-    fn check(&self, function: &'static str, s: c_int) -> Result<(), FmiError> {
+    fn check(&self, function: &'static str, s: fmi2Status) -> Result<(), FmiError> {
         let status = Status::from_raw(s);
         if status.is_ok() {
             Ok(())
@@ -496,22 +420,22 @@ impl Instance {
     /// fmi2DoStep (noSetFMUStatePriorToCurrentPoint = true); the status as returned.
     #[inline]
     pub fn do_step_raw(&mut self, t: f64, h: f64) -> Status {
-        Status::from_raw(unsafe { (self.loaded.functions.do_step)(self.c, t, h, 1) })
+        Status::from_raw(unsafe { (self.loaded.functions.do_step)(self.c, t, h, fmi2True) })
     }
 
     pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
         let s = self.get_real_raw(vr, out);
-        self.check("fmi2GetReal", s as c_int)
+        self.check("fmi2GetReal", s.raw())
     }
 
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<(), FmiError> {
         let s = self.set_real_raw(vr, values);
-        self.check("fmi2SetReal", s as c_int)
+        self.check("fmi2SetReal", s.raw())
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
         let s = self.do_step_raw(t, h);
-        self.check("fmi2DoStep", s as c_int)
+        self.check("fmi2DoStep", s.raw())
     }
 
     pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
@@ -532,7 +456,7 @@ impl Instance {
 
     pub fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
         assert_eq!(vr.len(), out.len());
-        let mut raw = vec![0 as c_int; vr.len()];
+        let mut raw = vec![fmi2False; vr.len()];
         let s = unsafe {
             (self.loaded.functions.get_boolean)(self.c, vr.as_ptr(), vr.len(), raw.as_mut_ptr())
         };
@@ -544,7 +468,7 @@ impl Instance {
 
     pub fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<(), FmiError> {
         assert_eq!(vr.len(), values.len());
-        let raw: Vec<c_int> = values.iter().map(|&b| b as c_int).collect();
+        let raw: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();
         let s = unsafe {
             (self.loaded.functions.set_boolean)(self.c, vr.as_ptr(), vr.len(), raw.as_ptr())
         };
