@@ -225,3 +225,203 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
     finally:
         _close(ctrl)
         _close(plnt)
+
+
+# --- SSP systems -----------------------------------------------------------
+
+
+def ssp_order(names, wires, feedthrough):
+    """The visiting order of a system's components at each communication
+    point, as the native runner derives it (runner/src/system.rs): a component
+    comes after the ones it reads from (Kahn's algorithm, ties in declaration
+    order); a cycle is broken at the first remaining component without direct
+    feedthrough. wires: (from index, output, to index, input)."""
+    m = len(names)
+    done = [False] * m
+    out = []
+    while len(out) < m:
+        def waits(i):
+            return any(t == i and f != i and not done[f] for f, _, t, _ in wires)
+        nxt = next((i for i in range(m) if not done[i] and not waits(i)), None)
+        if nxt is None:
+            nxt = next((i for i in range(m) if not done[i] and not feedthrough[i]), None)
+        if nxt is None:
+            left = ", ".join(names[i] for i in range(m) if not done[i])
+            raise ValueError(f"algebraic loop: the components {left} form a cycle and all have "
+                             "direct feedthrough")
+        done[nxt] = True
+        out.append(nxt)
+    return out
+
+
+def _ssp_value(p):
+    if p.type == "Real":
+        return float(p.value)
+    if p.type == "Integer":
+        return int(p.value)
+    if p.type == "Boolean":
+        return p.value.strip().lower() in ("true", "1")
+    return p.value
+
+
+def run_ssp(ssp: str, h: float = 1e-4, t_end: Optional[float] = None,
+            parameters: Optional[Dict[str, object]] = None, record: bool = True,
+            e_limit: float = 10.0) -> dict:
+    """Runs the system of an SSP archive with the native runner's Gauss-Seidel
+    orchestration (`flexjoint-cosim --ssp`), through fmpy's FMI calls.
+
+    Components and connections as SystemStructure.ssd declares them; the
+    archive's parameter sets, then `parameters` ({"component.NAME": value}),
+    are set before initialization; t_end defaults to the DefaultExperiment's.
+    The metrics are those of run_closed_loop, from plant.q[i],
+    controller.q_d[i] and controller.u[i], computed in the same order, so
+    the numbers equal the native runner's to the bit."""
+    import os
+    import tempfile
+    import zipfile
+    from fmpy.ssp.ssd import read_ssd
+
+    ssd = read_ssd(ssp, validate=True)
+    system = ssd.system
+    tmp = tempfile.mkdtemp(prefix="ssp-")
+    with zipfile.ZipFile(ssp) as z:
+        z.extractall(tmp)
+    if t_end is None:
+        de = ssd.defaultExperiment
+        t_end = (float(de.stopTime) - float(de.startTime or 0.0)) if de is not None and de.stopTime \
+            else 10.0
+    comps = list(system.elements)
+    names = [c.name for c in comps]
+    settings: Dict[str, list] = {n: [] for n in names}
+    for c in comps:
+        for b in c.parameterBindings:
+            for ps in b.parameterValues:
+                for p in ps.parameters:
+                    settings[c.name].append((p.name, _ssp_value(p)))
+    for key, value in (parameters or {}).items():
+        comp, _, var = key.partition(".")
+        if comp not in settings or not var:
+            raise KeyError(f"{key}: write COMPONENT.NAME with COMPONENT one of {', '.join(names)}")
+        settings[comp].append((var, value))
+    units = []
+    try:
+        for c in comps:
+            units.append(_open(os.path.join(tmp, c.source), c.name, dict(settings[c.name])))
+        feed = []
+        for c in comps:
+            md = read_model_description(os.path.join(tmp, c.source))
+            feed.append(any(o.dependencies is None or any(d.causality == "input" for d in o.dependencies)
+                            for o in md.outputs))
+        wires = [(names.index(k.startElement), k.startConnector, names.index(k.endElement), k.endConnector)
+                 for k in system.connections]
+        order = ssp_order(names, wires, feed)
+        pi, ci = names.index("plant"), names.index("controller")
+        n = sum(1 for k in units[pi].vrs if k.startswith("u["))
+        reads = [[] for _ in comps]
+
+        def slot(i, name):
+            if name not in reads[i]:
+                reads[i].append(name)
+            return reads[i].index(name)
+
+        sends = [[] for _ in comps]  # per source: [to, [input names], [slots]]
+        for f, a, t, b in wires:
+            s = slot(f, a)
+            group = next((g for g in sends[f] if g[0] == t), None)
+            if group is None:
+                group = [t, [], []]
+                sends[f].append(group)
+            group[1].append(b)
+            group[2].append(s)
+        q_s = [slot(pi, f"q[{i}]") for i in range(1, n + 1)]
+        u_s = [slot(ci, f"u[{i}]") for i in range(1, n + 1)]
+        qd_s = [slot(ci, f"q_d[{i}]") for i in range(1, n + 1)]
+        bufs = [(ctypes.c_double * len(r))() for r in reads]
+        vr_r = [_vr_array(units[i], reads[i]) for i in range(len(comps))]
+        plan = []
+        for i in order:
+            out = []
+            for t, ins, slots in sends[i]:
+                out.append((units[t].fmu._functions["fmi2SetReal"], units[t].fmu.component,
+                            _vr_array(units[t], ins), ctypes.c_size_t(len(ins)),
+                            (ctypes.c_double * len(ins))(), slots))
+            plan.append((units[i].fmu._functions["fmi2GetReal"], units[i].fmu.component, vr_r[i],
+                         ctypes.c_size_t(len(reads[i])), bufs[i], out))
+        steppers = [(u.fmu._functions["fmi2DoStep"], u.fmu.component) for u in units]
+        steps = int(round(t_end / h))
+        x, y = bufs[pi], bufs[ci]
+        q_log = np.empty((steps, n)) if record else None
+        qd_log = np.empty((steps, n)) if record else None
+        u_log = np.empty((steps, n)) if record else None
+        sum_e2 = max_u = max_u_late = max_u_1s = max_u_6s = max_e = 0.0
+        lost_at = diverged_at = None
+        late = int(math.ceil(0.5 / h - 1e-9))
+        late_1s = int(math.ceil(1.0 / h - 1e-9))
+        late_6s = int(math.ceil(6.0 / h - 1e-9))
+        message = ""
+        for k in range(steps):
+            t = k * h
+            for get, comp, vr, nv, buf, out in plan:
+                if get(comp, vr, nv, buf) > WARNING:
+                    diverged_at, message = t, "fmi2GetReal failed"
+                    break
+                for set_, tc, tvr, tn, tbuf, slots in out:
+                    for j, s in enumerate(slots):
+                        tbuf[j] = buf[s]
+                    if set_(tc, tvr, tn, tbuf) > WARNING:
+                        diverged_at, message = t, "fmi2SetReal failed"
+                        break
+                if diverged_at is not None:
+                    break
+            if diverged_at is not None:
+                break
+            for i in range(n):
+                e = x[q_s[i]] - y[qd_s[i]]
+                sum_e2 += e * e
+                if abs(e) > max_e:
+                    max_e = abs(e)
+                    if max_e > e_limit and lost_at is None:
+                        lost_at = t
+                a = abs(y[u_s[i]])
+                if a > max_u:
+                    max_u = a
+                if k >= late and a > max_u_late:
+                    max_u_late = a
+                if k >= late_1s and a > max_u_1s:
+                    max_u_1s = a
+                if k >= late_6s and a > max_u_6s:
+                    max_u_6s = a
+            if record:
+                q_log[k] = [x[s] for s in q_s]
+                qd_log[k] = [y[s] for s in qd_s]
+                u_log[k] = [y[s] for s in u_s]
+            status = [step(comp, ctypes.c_double(t), ctypes.c_double(h), 1) for step, comp in steppers]
+            if any(s > WARNING for s in status):
+                diverged_at = t
+                logs = [m for u in units for _, m in u.log]
+                message = logs[-1] if logs else "fmi2DoStep status " + "/".join(map(str, status))
+                break
+        done = steps if diverged_at is None else int(round(diverged_at / h)) + 1
+        discarded = diverged_at is not None
+        if not discarded and lost_at is not None:
+            message = f"|e| exceeded {e_limit} rad at t = {lost_at:.4f} s"
+        result = {
+            "samples": steps, "dt": h, "n": n, "discarded": discarded,
+            "diverged": discarded or lost_at is not None,
+            "diverged_at": lost_at if lost_at is not None else diverged_at,
+            "lost_at": lost_at, "discarded_at": diverged_at, "message": message,
+            "mse": None if discarded else sum_e2 / (steps * n),
+            "max_abs_e": max_e, "max_abs_u": max_u,
+            "max_abs_u_after_0_5s": max_u_late if done > late else None,
+            "max_abs_u_after_1s": max_u_1s if done > late_1s else None,
+            "max_abs_u_after_6s": max_u_6s if done > late_6s else None,
+            "order": [names[i] for i in order],
+        }
+        if record:
+            result.update(t=np.arange(done) * h, q=q_log[:done], q_d=qd_log[:done], u=u_log[:done],
+                          e=q_log[:done] - qd_log[:done])
+        return result
+    finally:
+        for u in units:
+            _close(u)
+        shutil.rmtree(tmp, ignore_errors=True)

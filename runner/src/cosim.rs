@@ -7,7 +7,8 @@
 //! `scripts/cosim.py` computes them (same operations in the same order),
 //! so the two masters give bit-identical numbers for the same binaries.
 
-use crate::fmi::{Fmu, Instance, Status, Value};
+use crate::fmi::{Fmu, Instance, Value};
+use crate::system::{closed_loop_wires, run_system, run_system_loop, System, Topology};
 use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -160,44 +161,6 @@ pub struct Outcome {
     pub series: Option<Series>,
 }
 
-fn setting_target(
-    ctrl: &Instance,
-    plant: &Instance,
-    target: Target,
-    name: &str,
-) -> Result<bool, String> {
-    // true: the controller.
-    match target {
-        Target::Controller => Ok(true),
-        Target::Plant => Ok(false),
-        Target::Either => match (
-            ctrl.md.variable(name).is_some(),
-            plant.md.variable(name).is_some(),
-        ) {
-            (true, false) => Ok(true),
-            (false, true) => Ok(false),
-            (true, true) => Err(format!(
-                "{name} is a variable of both FMUs: write controller.{name} or plant.{name}"
-            )),
-            (false, false) => Err(format!(
-                "{name} is a variable of neither {} nor {}",
-                ctrl.md.model_name, plant.md.model_name
-            )),
-        },
-    }
-}
-
-/// Instantiates an FMU for the loop: setup, settings, initialization.
-fn prepare(inst: &mut Instance, settings: &[(String, Value)]) -> Result<(), String> {
-    inst.setup_experiment(0.0).map_err(|e| e.to_string())?;
-    for (name, value) in settings {
-        inst.set_by_name(name, value)?;
-    }
-    inst.enter_initialization_mode()
-        .map_err(|e| e.to_string())?;
-    inst.exit_initialization_mode().map_err(|e| e.to_string())
-}
-
 /// Loads both archives and runs the closed loop. An `Err` is a set-up
 /// problem (missing archive, unknown variable, invalid parameter); a run
 /// whose FMU refuses a step returns `Ok` with `discarded`.
@@ -216,35 +179,12 @@ pub fn run(cfg: &Config) -> Result<Outcome, String> {
 /// `cfg.plant` are not read): instantiation, settings, initialization,
 /// the loop, freeing; `wall_s` covers these.
 pub fn run_with(cf: &Fmu, pf: &Fmu, cfg: &Config) -> Result<Outcome, String> {
-    let t0 = Instant::now();
-    let mut ctrl = cf.instantiate("controller", cfg.echo_log)?;
-    let mut plant = pf.instantiate("plant", cfg.echo_log)?;
-    let mut cs = Vec::new();
-    let mut ps = Vec::new();
-    for (target, name, value) in &cfg.settings {
-        let (name, target) = match name.split_once('.') {
-            Some(("controller", rest)) => (rest, Target::Controller),
-            Some(("plant", rest)) => (rest, Target::Plant),
-            _ => (name.as_str(), *target),
-        };
-        if setting_target(&ctrl, &plant, target, name)? {
-            cs.push((name.to_string(), value.clone()));
-        } else {
-            ps.push((name.to_string(), value.clone()));
-        }
-    }
-    prepare(&mut ctrl, &cs)?;
-    prepare(&mut plant, &ps)?;
-    let mut out = run_loop(&mut ctrl, &mut plant, cfg)?;
-    let _ = ctrl.terminate();
-    let _ = plant.terminate();
-    drop(ctrl);
-    drop(plant);
-    out.wall_s = t0.elapsed().as_secs_f64();
-    Ok(out)
+    run_system(&System::closed_loop(cf, pf)?, cfg)
 }
 
-/// The loop on two initialized instances.
+/// The loop on two initialized instances (the contract's loop as a
+/// [`System`]: the plant's outputs are states, the controller's `u`
+/// depends on its inputs, so the plant is visited first).
 pub fn run_loop(
     ctrl: &mut Instance,
     plant: &mut Instance,
@@ -254,156 +194,10 @@ pub fn run_loop(
     if n == 0 {
         return Err(format!("{}: no inputs u[1..]", plant.md.model_name));
     }
-    let states: Vec<String> = ["q", "dq", "qf", "dqf"]
-        .iter()
-        .flat_map(|s| (1..=n).map(move |i| format!("{s}[{i}]")))
-        .collect();
-    let vr_plant_x = plant.vrs(&states)?;
-    let vr_ctrl_x = ctrl.vrs(&states)?;
-    let outs: Vec<String> = (1..=n)
-        .map(|i| format!("u[{i}]"))
-        .chain((1..=n).map(|i| format!("q_d[{i}]")))
-        .collect();
-    let vr_ctrl_out = ctrl.vrs(&outs)?;
-    let vr_plant_u = plant.vrs(&outs[..n])?;
-    let mut load = match cfg.load_step {
-        None => None,
-        Some(ls) => {
-            if !ls.t.is_finite() || !ls.tau_l.is_finite() {
-                return Err(format!("load step {ls:?} must be finite"));
-            }
-            let names: Vec<String> = (1..=n).map(|i| format!("tau_L[{i}]")).collect();
-            Some((ls, plant.vrs(&names)?, vec![0.0; n]))
-        }
-    };
-    let h = cfg.h;
-    if !(h.is_finite() && h > 0.0 && cfg.t_end.is_finite() && cfg.t_end > 0.0) {
-        return Err(format!("step {h} and stop time {} must be > 0", cfg.t_end));
-    }
-    let steps = (cfg.t_end / h).round() as usize;
-    let mut x = vec![0.0; 4 * n];
-    let mut y = vec![0.0; 2 * n];
-    let mut series = cfg.record.then(|| Series {
-        n,
-        t: Vec::with_capacity(steps),
-        q: Vec::with_capacity(steps * n),
-        q_d: Vec::with_capacity(steps * n),
-        u: Vec::with_capacity(steps * n),
-    });
-    let mut sum_e2 = 0.0;
-    let mut max_u: f64 = 0.0;
-    let mut max_u_late: f64 = 0.0;
-    let (mut max_u_1s, mut max_u_6s): (f64, f64) = (0.0, 0.0);
-    let mut max_e: f64 = 0.0;
-    let mut lost_at = None;
-    let late = (0.5 / h - 1e-9).ceil() as usize;
-    let late_1s = (1.0 / h - 1e-9).ceil() as usize;
-    let late_6s = (6.0 / h - 1e-9).ceil() as usize;
-    let mut diverged_at = None;
-    let mut message = String::new();
-    let t_loop = Instant::now();
-    for k in 0..steps {
-        let t = k as f64 * h;
-        if !plant.get_real_raw(&vr_plant_x, &mut x).is_ok() {
-            (diverged_at, message) = (Some(t), "plant fmi2GetReal failed".into());
-            break;
-        }
-        if !ctrl.set_real_raw(&vr_ctrl_x, &x).is_ok() {
-            (diverged_at, message) = (Some(t), "controller fmi2SetReal failed".into());
-            break;
-        }
-        if !ctrl.get_real_raw(&vr_ctrl_out, &mut y).is_ok() {
-            (diverged_at, message) = (Some(t), "controller fmi2GetReal failed".into());
-            break;
-        }
-        if !plant.set_real_raw(&vr_plant_u, &y[..n]).is_ok() {
-            (diverged_at, message) = (Some(t), "plant fmi2SetReal(u) failed".into());
-            break;
-        }
-        if let Some((ls, vr, tl)) = load.as_mut() {
-            tl.fill(ls.at(t));
-            if !plant.set_real_raw(vr, tl).is_ok() {
-                (diverged_at, message) = (Some(t), "plant fmi2SetReal(tau_L) failed".into());
-                break;
-            }
-        }
-        for i in 0..n {
-            let e = x[i] - y[n + i];
-            sum_e2 += e * e;
-            if e.abs() > max_e {
-                max_e = e.abs();
-                if max_e > cfg.e_limit && lost_at.is_none() {
-                    lost_at = Some(t);
-                }
-            }
-            let a = y[i].abs();
-            if a > max_u {
-                max_u = a;
-            }
-            if k >= late && a > max_u_late {
-                max_u_late = a;
-            }
-            if k >= late_1s && a > max_u_1s {
-                max_u_1s = a;
-            }
-            if k >= late_6s && a > max_u_6s {
-                max_u_6s = a;
-            }
-        }
-        if let Some(s) = series.as_mut() {
-            s.t.push(t);
-            s.q.extend_from_slice(&x[..n]);
-            s.q_d.extend_from_slice(&y[n..]);
-            s.u.extend_from_slice(&y[..n]);
-        }
-        let sc = ctrl.do_step_raw(t, h);
-        let sp = plant.do_step_raw(t, h);
-        if sc > Status::Warning || sp > Status::Warning {
-            diverged_at = Some(t);
-            // As cosim.py: the last message of the controller's log
-            // followed by the plant's.
-            message = plant
-                .last_message()
-                .or_else(|| ctrl.last_message())
-                .unwrap_or_else(|| format!("fmi2DoStep status {}/{}", sc as i32, sp as i32));
-            break;
-        }
-    }
-    let loop_s = t_loop.elapsed().as_secs_f64();
-    let done = match diverged_at {
-        None => steps,
-        Some(t) => (t / h).round() as usize + 1,
-    };
-    let discarded = diverged_at.is_some();
-    if !discarded {
-        if let Some(t) = lost_at {
-            message = format!("|e| exceeded {:?} rad at t = {t:.4} s", cfg.e_limit);
-        }
-    }
-    if let Some(s) = series.as_mut() {
-        s.t.truncate(done);
-        s.q.truncate(done * n);
-        s.q_d.truncate(done * n);
-        s.u.truncate(done * n);
-    }
-    Ok(Outcome {
-        samples: steps,
-        dt: h,
-        n,
-        discarded,
-        diverged: discarded || lost_at.is_some(),
-        diverged_at: lost_at.or(diverged_at),
-        lost_at,
-        discarded_at: diverged_at,
-        message,
-        mse: (!discarded).then(|| sum_e2 / (steps * n) as f64),
-        max_abs_e: max_e,
-        max_abs_u: max_u,
-        max_abs_u_after_0_5s: (done > late).then_some(max_u_late),
-        max_abs_u_after_1s: (done > late_1s).then_some(max_u_1s),
-        max_abs_u_after_6s: (done > late_6s).then_some(max_u_6s),
-        wall_s: 0.0,
-        loop_s,
-        series,
-    })
+    let topology = Topology::new(
+        vec!["controller".into(), "plant".into()],
+        closed_loop_wires(n),
+        vec![true, false],
+    )?;
+    run_system_loop(&topology, &mut [ctrl, plant], cfg)
 }

@@ -215,6 +215,8 @@ struct Loaded {
 pub struct Fmu {
     pub path: PathBuf,
     pub md: ModelDescription,
+    /// Connectors, units and direct feedthrough (for ordering a system).
+    pub interface: ssp::fmu::Interface,
     /// `file://` URI of the unpacked `resources/` folder.
     resource_uri: CString,
     guid: CString,
@@ -247,6 +249,7 @@ impl Fmu {
         let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml"))
             .map_err(|e| format!("{shown}: modelDescription.xml: {e}"))?;
         let md = ModelDescription::parse(&xml).map_err(|e| format!("{shown}: {e}"))?;
+        let interface = ssp::fmu::Interface::parse(&xml, &shown).map_err(|e| e.to_string())?;
         if md.fmi_version != "2.0" {
             return Err(format!(
                 "{shown}: fmiVersion {:?}, this master runs FMI 2.0",
@@ -278,6 +281,7 @@ impl Fmu {
         Ok(Fmu {
             path,
             md,
+            interface,
             resource_uri,
             guid,
             loaded: Arc::new(Loaded {

@@ -21,7 +21,10 @@ pub mod cosim;
 pub mod fmi;
 pub mod md;
 pub mod native;
+pub mod ssp_file;
+pub mod system;
 
 pub use cosim::{run, run_loop, run_with, Config, LoadStep, Outcome, Series, Target};
 pub use fmi::{FmiError, Fmu, Instance, Status, Value};
 pub use md::{ModelDescription, VarType, Variable};
+pub use system::{run_system, System, Topology};

@@ -1,7 +1,9 @@
-//! `flexjoint-cosim`: run a controller FMU and a plant FMU in closed loop.
+//! `flexjoint-cosim`: run a controller FMU and a plant FMU in closed loop,
+//! or any SSP system of Co-Simulation FMUs.
 
 use flexjoint_cosim::native::{outcome_json, run_batch};
-use flexjoint_cosim::{run, Config, Fmu, LoadStep, Target, Value};
+use flexjoint_cosim::ssp_file::SspArchive;
+use flexjoint_cosim::{run, run_system, Config, Fmu, LoadStep, Target, Value};
 use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -9,6 +11,11 @@ use std::process::ExitCode;
 const USAGE: &str = "\
 usage:
   flexjoint-cosim --controller FMU --plant FMU [options]
+  flexjoint-cosim --ssp FILE.ssp [options]
+                                       the system of an SSP archive: components and
+                                       connections as its SystemStructure.ssd declares,
+                                       its parameter sets, stop time from its
+                                       DefaultExperiment (unless --t-end)
   flexjoint-cosim --native [FILE]      JSON batch (stdin if no FILE or '-'), JSON results on stdout
   flexjoint-cosim --list FMU           the archive's variables
 
@@ -17,10 +24,11 @@ options:
   --fmu-dir DIR      where names are looked up (default target/fmu)
   --h SECONDS        communication step size (default 1e-4)
   --t-end SECONDS    stop time (default 10): round(t_end / h) samples
-  --set [controller.|plant.]NAME=VALUE
+  --set [COMPONENT.]NAME=VALUE
                      a parameter or start value (repeatable, set in order
-                     before initialization; without a prefix it goes to the
-                     FMU that has the variable)
+                     before initialization; COMPONENT is controller, plant
+                     or a component of the SSP; without a prefix it goes to
+                     the FMU that has the variable)
   --csv FILE         write t, q[i], q_d[i], e[i], u[i] of the samples
   --csv-every N      every N-th sample only (default 1)
   --e-limit RAD      |e| beyond this counts as diverged (default 10)
@@ -74,7 +82,8 @@ fn main_() -> Result<(), String> {
     let mut fmu_dir = PathBuf::from("target/fmu");
     let (mut controller, mut plant) = (None, None);
     let mut settings = Vec::new();
-    let (mut h, mut t_end, mut e_limit) = (1e-4, 10.0, 10.0);
+    let (mut h, mut t_end, mut e_limit) = (1e-4, None, 10.0);
+    let mut ssp = None;
     let (mut csv, mut csv_every) = (None, 1usize);
     let (mut as_json, mut echo) = (false, false);
     let mut native: Option<String> = None;
@@ -90,7 +99,8 @@ fn main_() -> Result<(), String> {
             "--plant" => plant = Some(args.next().ok_or("--plant needs an FMU")?),
             "--fmu-dir" => fmu_dir = args.next().ok_or("--fmu-dir needs a folder")?.into(),
             "--h" => h = number("--h", args.next())?,
-            "--t-end" => t_end = number("--t-end", args.next())?,
+            "--t-end" => t_end = Some(number("--t-end", args.next())?),
+            "--ssp" => ssp = Some(PathBuf::from(args.next().ok_or("--ssp needs a file")?)),
             "--e-limit" => e_limit = number("--e-limit", args.next())?,
             "--set" => {
                 let s = args.next().ok_or("--set needs NAME=VALUE")?;
@@ -147,18 +157,43 @@ fn main_() -> Result<(), String> {
         println!("{out}");
         return Ok(());
     }
-    let (Some(c), Some(p)) = (controller, plant) else {
-        return Err(format!("--controller and --plant are required\n{USAGE}"));
+    let archive = match &ssp {
+        Some(path) if controller.is_none() && plant.is_none() => Some(SspArchive::load(path)?),
+        Some(_) => return Err("--ssp and --controller/--plant exclude each other".into()),
+        None => None,
     };
-    let mut cfg = Config::new(resolve(&c, &fmu_dir)?, resolve(&p, &fmu_dir)?);
+    let mut cfg = match &archive {
+        Some(a) => {
+            let mut cfg = Config::new(&a.path, &a.path);
+            cfg.t_end = a.duration().unwrap_or(cfg.t_end);
+            cfg.settings = a.parameters.clone();
+            cfg
+        }
+        None => {
+            let (Some(c), Some(p)) = (controller, plant) else {
+                return Err(format!(
+                    "--controller and --plant (or --ssp) are required\n{USAGE}"
+                ));
+            };
+            Config::new(resolve(&c, &fmu_dir)?, resolve(&p, &fmu_dir)?)
+        }
+    };
     cfg.h = h;
-    cfg.t_end = t_end;
+    cfg.t_end = t_end.unwrap_or(cfg.t_end);
     cfg.e_limit = e_limit;
-    cfg.settings = settings;
+    cfg.settings.extend(settings);
     cfg.record = csv.is_some();
     cfg.echo_log = echo;
     cfg.load_step = load_step;
-    let o = run(&cfg)?;
+    let o = match &archive {
+        Some(a) => {
+            let t0 = std::time::Instant::now();
+            let mut o = run_system(&a.system()?, &cfg)?;
+            o.wall_s = t0.elapsed().as_secs_f64();
+            o
+        }
+        None => run(&cfg)?,
+    };
     if let (Some(path), Some(series)) = (&csv, &o.series) {
         let f = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut w = BufWriter::new(f);

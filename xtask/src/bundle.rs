@@ -73,6 +73,8 @@ fn floats(v: &[f64]) -> toml::Value {
 
 /// The example robot file that `cargo xtask bundle` also builds (FlexJointPlant3*).
 pub const THREE_LINK_FILE: &str = "robots/three-link-coulomb.toml";
+/// The archive id of that build.
+pub const THREE_LINK_ID: &str = "FlexJointPlant3";
 
 fn default_archives() -> Result<Vec<Archive>, String> {
     let r = root().join("robots");
@@ -87,7 +89,7 @@ fn default_archives() -> Result<Vec<Archive>, String> {
     // (runner/tests/robot_file.rs).
     v.extend(robot_archives(
         &root().join(THREE_LINK_FILE),
-        "FlexJointPlant3",
+        THREE_LINK_ID,
     )?);
     Ok(v)
 }
@@ -242,19 +244,28 @@ pub fn bundle_cli(args: &[String]) -> Result<Vec<PathBuf>, String> {
             other => return Err(format!("bundle: unknown argument {other}")),
         }
     }
-    let archives = match (robot, name) {
-        (None, None) => default_archives()?,
+    let (archives, systems) = match (robot, name) {
+        (None, None) => {
+            let a = default_archives()?;
+            let ids: Vec<String> = a.iter().map(|a| a.id.clone()).collect();
+            (a, crate::systems::default_systems(&ids))
+        }
         (Some(file), Some(id)) => {
             if !valid_identifier(&id) {
                 return Err(format!(
                     "--name {id}: must be a C identifier (letters, digits, _)"
                 ));
             }
-            robot_archives(Path::new(&file), &id)?
+            (
+                robot_archives(Path::new(&file), &id)?,
+                vec![crate::systems::robot_loop(&id)],
+            )
         }
         _ => return Err("bundle: --robot and --name go together".into()),
     };
-    build(&archives)
+    let written = build(&archives)?;
+    crate::systems::write_all(&systems)?;
+    Ok(written)
 }
 
 /// Builds the packages' release cdylibs and writes the archives.

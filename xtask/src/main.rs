@@ -9,6 +9,7 @@
 //!   cargo xtask bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind] [--no-wall]
 
 mod bundle;
+mod systems;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};

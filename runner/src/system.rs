@@ -1,0 +1,602 @@
+//! A system of Co-Simulation FMUs wired by connections, run by a
+//! Gauss-Seidel master at fixed communication points (the contract's
+//! orchestration, generalized).
+//!
+//! At each communication point t_k the components are visited in the
+//! [`order`] derived from the connection graph: each one's outputs are read
+//! and written at once to the inputs they drive; then every component steps
+//! from t_k to t_k + h. A component therefore comes after the ones it reads
+//! from, so it sees their values of t_k. Where the graph has a cycle, it is
+//! broken at a component without direct feedthrough (whose outputs do not
+//! depend on its inputs, like the plant, whose q is a state): it goes first,
+//! and the components with feedthrough (the controller) come after; a cycle
+//! of components that all have feedthrough is an algebraic loop and refused.
+//!
+//! For the contract's two-FMU loop the order is plant, controller, and the
+//! calls are exactly those of [`crate::cosim`]'s loop, so the metrics
+//! (computed from `plant.q[i]`, `controller.q_d[i]`, `controller.u[i]` as
+//! `scripts/cosim.py` computes them) are the same to the bit.
+
+use crate::cosim::{Config, Outcome, Series, Target};
+use crate::fmi::{Fmu, Instance, Status, Value};
+use std::time::Instant;
+
+/// One component: its name (the FMU instance name) and its archive.
+pub struct Element<'a> {
+    pub name: String,
+    pub fmu: &'a Fmu,
+}
+
+/// A connection: output `start` of component `from` drives input `end` of `to`
+/// (indices into the components).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Wire {
+    pub from: usize,
+    pub start: String,
+    pub to: usize,
+    pub end: String,
+}
+
+/// Components (in declaration order: instantiation, initialization and
+/// stepping follow it) and their connections.
+pub struct System<'a> {
+    pub components: Vec<Element<'a>>,
+    pub wires: Vec<Wire>,
+}
+
+/// The contract's loop for `n` joints with the controller as component 0
+/// and the plant as 1: plant q, dq, qf, dqf -> controller, controller u -> plant.
+pub fn closed_loop_wires(n: usize) -> Vec<Wire> {
+    let mut wires = Vec::new();
+    for s in ["q", "dq", "qf", "dqf"] {
+        for i in 1..=n {
+            let v = format!("{s}[{i}]");
+            wires.push(Wire {
+                from: 1,
+                start: v.clone(),
+                to: 0,
+                end: v,
+            });
+        }
+    }
+    for i in 1..=n {
+        let v = format!("u[{i}]");
+        wires.push(Wire {
+            from: 0,
+            start: v.clone(),
+            to: 1,
+            end: v,
+        });
+    }
+    wires
+}
+
+impl<'a> System<'a> {
+    /// The contract's loop of a controller and a plant archive.
+    pub fn closed_loop(controller: &'a Fmu, plant: &'a Fmu) -> Result<System<'a>, String> {
+        let n = plant.md.count_indexed("u");
+        if n == 0 {
+            return Err(format!("{}: no inputs u[1..]", plant.md.model_name));
+        }
+        Ok(System {
+            components: vec![
+                Element {
+                    name: "controller".into(),
+                    fmu: controller,
+                },
+                Element {
+                    name: "plant".into(),
+                    fmu: plant,
+                },
+            ],
+            wires: closed_loop_wires(n),
+        })
+    }
+
+    /// Whether any output of component `i` depends directly on an input.
+    fn has_feedthrough(&self, i: usize) -> bool {
+        let f = self.components[i].fmu;
+        f.md.variables
+            .iter()
+            .filter(|v| v.causality == "output")
+            .any(|v| f.interface.has_feedthrough(&v.name))
+    }
+
+    /// Names, wires and the visiting order.
+    pub fn topology(&self) -> Result<Topology, String> {
+        Topology::new(
+            self.components.iter().map(|c| c.name.clone()).collect(),
+            self.wires.clone(),
+            (0..self.components.len())
+                .map(|i| self.has_feedthrough(i))
+                .collect(),
+        )
+    }
+}
+
+/// What the loop needs of a system: component names, wires, and the order
+/// in which the components are visited at each communication point.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Topology {
+    pub names: Vec<String>,
+    pub wires: Vec<Wire>,
+    pub order: Vec<usize>,
+}
+
+impl Topology {
+    /// Derives the order ([`order`]) from the wires and which components
+    /// have direct feedthrough.
+    pub fn new(
+        names: Vec<String>,
+        wires: Vec<Wire>,
+        feedthrough: Vec<bool>,
+    ) -> Result<Topology, String> {
+        let order = order(&names, &wires, &feedthrough)?;
+        Ok(Topology {
+            names,
+            wires,
+            order,
+        })
+    }
+
+    /// The index of the component called `name`.
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|c| c == name)
+    }
+}
+
+/// The visiting order: Kahn's algorithm on the connection graph (ties in
+/// declaration order); on a cycle, the first remaining component without
+/// direct feedthrough goes next.
+pub fn order(names: &[String], wires: &[Wire], feedthrough: &[bool]) -> Result<Vec<usize>, String> {
+    let m = names.len();
+    let mut done = vec![false; m];
+    let mut out = Vec::with_capacity(m);
+    while out.len() < m {
+        let waits = |i: usize, done: &[bool]| {
+            wires
+                .iter()
+                .any(|w| w.to == i && w.from != i && !done[w.from])
+        };
+        let next = (0..m)
+            .find(|&i| !done[i] && !waits(i, &done))
+            .or_else(|| (0..m).find(|&i| !done[i] && !feedthrough[i]));
+        match next {
+            Some(i) => {
+                done[i] = true;
+                out.push(i);
+            }
+            None => {
+                let left: Vec<&str> = (0..m)
+                    .filter(|&i| !done[i])
+                    .map(|i| names[i].as_str())
+                    .collect();
+                return Err(format!(
+                    "algebraic loop: the components {} form a cycle and all have direct \
+                     feedthrough (no order gives each the values of t_k)",
+                    left.join(", ")
+                ));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Values copied from one component's read outputs to another's inputs.
+struct Send {
+    to: usize,
+    vrs: Vec<u32>,
+    /// Indices into the source's read buffer.
+    from_slots: Vec<usize>,
+    buf: Vec<f64>,
+    /// Shown if the set fails: `to fmi2SetReal(stem) failed`.
+    failure: String,
+}
+
+/// What is read from one component at each communication point.
+struct Reads {
+    vrs: Vec<u32>,
+    names: Vec<String>,
+    buf: Vec<f64>,
+    sends: Vec<Send>,
+}
+
+impl Reads {
+    fn slot(&mut self, inst: &Instance, name: &str) -> Result<usize, String> {
+        if let Some(i) = self.names.iter().position(|n| n == name) {
+            return Ok(i);
+        }
+        self.vrs.push(inst.md.vr(name)?);
+        self.names.push(name.to_string());
+        self.buf.push(0.0);
+        Ok(self.names.len() - 1)
+    }
+}
+
+fn stem(name: &str) -> &str {
+    name.split_once('[').map_or(name, |(s, _)| s)
+}
+
+/// Which component a `--set` goes to: a `component.` prefix, else the
+/// target's component, else the one component that has the variable.
+fn setting_target<'n>(
+    sys: &Topology,
+    insts: &[Instance],
+    target: Target,
+    name: &'n str,
+) -> Result<(usize, &'n str), String> {
+    if let Some((c, rest)) = name.split_once('.') {
+        if let Some(i) = sys.index(c) {
+            return Ok((i, rest));
+        }
+    }
+    let by_name = |c: &str| {
+        sys.index(c)
+            .ok_or_else(|| format!("{name}: the system has no component {c}"))
+    };
+    match target {
+        Target::Controller => Ok((by_name("controller")?, name)),
+        Target::Plant => Ok((by_name("plant")?, name)),
+        Target::Either => {
+            let has: Vec<usize> = (0..insts.len())
+                .filter(|&i| insts[i].md.variable(name).is_some())
+                .collect();
+            match has.as_slice() {
+                [i] => Ok((*i, name)),
+                [] => Err(format!(
+                    "{name} is a variable of neither {}",
+                    insts
+                        .iter()
+                        .map(|x| x.md.model_name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(" nor ")
+                )),
+                many => Err(format!(
+                    "{name} is a variable of {}: write {}",
+                    if many.len() == 2 {
+                        "both FMUs"
+                    } else {
+                        "several FMUs"
+                    },
+                    many.iter()
+                        .map(|&i| format!("{}.{name}", sys.names[i]))
+                        .collect::<Vec<_>>()
+                        .join(" or ")
+                )),
+            }
+        }
+    }
+}
+
+/// Instantiates, sets `cfg.settings` and initializes every component, runs
+/// the loop, frees; `wall_s` covers all of it. An `Err` is a set-up
+/// problem; a run whose FMU refuses a step returns `Ok` with `discarded`.
+pub fn run_system(system: &System, cfg: &Config) -> Result<Outcome, String> {
+    let t0 = Instant::now();
+    let sys = &system.topology()?;
+    let mut insts = Vec::with_capacity(system.components.len());
+    for c in &system.components {
+        insts.push(c.fmu.instantiate(&c.name, cfg.echo_log)?);
+    }
+    let mut settings: Vec<Vec<(String, Value)>> = vec![Vec::new(); insts.len()];
+    for (target, name, value) in &cfg.settings {
+        let (i, var) = setting_target(sys, &insts, *target, name)?;
+        settings[i].push((var.to_string(), value.clone()));
+    }
+    for (inst, s) in insts.iter_mut().zip(&settings) {
+        inst.setup_experiment(0.0).map_err(|e| e.to_string())?;
+        for (name, value) in s {
+            inst.set_by_name(name, value)?;
+        }
+        inst.enter_initialization_mode()
+            .map_err(|e| e.to_string())?;
+        inst.exit_initialization_mode().map_err(|e| e.to_string())?;
+    }
+    let mut refs: Vec<&mut Instance> = insts.iter_mut().collect();
+    let mut out = run_system_loop(sys, &mut refs, cfg)?;
+    for inst in insts.iter_mut() {
+        let _ = inst.terminate();
+    }
+    drop(insts);
+    out.wall_s = t0.elapsed().as_secs_f64();
+    Ok(out)
+}
+
+/// The loop on initialized instances (one per component, in order).
+pub fn run_system_loop(
+    sys: &Topology,
+    insts: &mut [&mut Instance],
+    cfg: &Config,
+) -> Result<Outcome, String> {
+    if insts.len() != sys.names.len() {
+        return Err(format!(
+            "{} instances for {} components",
+            insts.len(),
+            sys.names.len()
+        ));
+    }
+    let m = insts.len();
+    let (Some(pi), Some(ci)) = (sys.index("plant"), sys.index("controller")) else {
+        return Err(
+            "the metrics need a component \"plant\" (outputs q[i]) and a component \
+             \"controller\" (outputs u[i], q_d[i])"
+                .into(),
+        );
+    };
+    let n = insts[pi].md.count_indexed("u");
+    if n == 0 {
+        return Err(format!("{}: no inputs u[1..]", insts[pi].md.model_name));
+    }
+    let seq = sys.order.clone();
+    let mut reads: Vec<Reads> = (0..m)
+        .map(|_| Reads {
+            vrs: Vec::new(),
+            names: Vec::new(),
+            buf: Vec::new(),
+            sends: Vec::new(),
+        })
+        .collect();
+    for w in &sys.wires {
+        let (a, b) = (&insts[w.from], &insts[w.to]);
+        for (inst, var, causality) in [(a, &w.start, "output"), (b, &w.end, "input")] {
+            let v = inst
+                .md
+                .variable(var)
+                .ok_or_else(|| format!("{}.{var}: no such variable", inst.name))?;
+            if v.causality != causality || v.var_type != crate::md::VarType::Real {
+                return Err(format!(
+                    "{}.{var}: a connection needs a Real {causality} (it is {} {:?})",
+                    inst.name, v.causality, v.var_type
+                ));
+            }
+        }
+        let slot = reads[w.from].slot(a, &w.start)?;
+        let vr = b.md.vr(&w.end)?;
+        let r = &mut reads[w.from];
+        let s = match r.sends.iter_mut().position(|s| s.to == w.to) {
+            Some(k) => &mut r.sends[k],
+            None => {
+                r.sends.push(Send {
+                    to: w.to,
+                    vrs: Vec::new(),
+                    from_slots: Vec::new(),
+                    buf: Vec::new(),
+                    failure: String::new(),
+                });
+                r.sends.last_mut().unwrap()
+            }
+        };
+        s.vrs.push(vr);
+        s.from_slots.push(slot);
+        s.buf.push(0.0);
+    }
+    // Each input is driven by one connection at most.
+    for (k, w) in sys.wires.iter().enumerate() {
+        if let Some(o) = sys.wires[..k]
+            .iter()
+            .find(|o| o.to == w.to && o.end == w.end)
+        {
+            return Err(format!(
+                "{}.{} is driven twice (by {}.{} and {}.{})",
+                sys.names[w.to], w.end, sys.names[o.from], o.start, sys.names[w.from], w.start
+            ));
+        }
+    }
+    for (i, r) in reads.iter_mut().enumerate() {
+        for s in &mut r.sends {
+            let ends: Vec<&str> = sys
+                .wires
+                .iter()
+                .filter(|w| w.from == i && w.to == s.to)
+                .map(|w| stem(&w.end))
+                .collect();
+            let one = ends.iter().all(|e| *e == ends[0]);
+            s.failure = if one {
+                format!("{} fmi2SetReal({}) failed", sys.names[s.to], ends[0])
+            } else {
+                format!("{} fmi2SetReal failed", sys.names[s.to])
+            };
+        }
+    }
+    let q_slots: Vec<usize> = (1..=n)
+        .map(|i| reads[pi].slot(insts[pi], &format!("q[{i}]")))
+        .collect::<Result<_, _>>()?;
+    let u_slots: Vec<usize> = (1..=n)
+        .map(|i| reads[ci].slot(insts[ci], &format!("u[{i}]")))
+        .collect::<Result<_, _>>()?;
+    let qd_slots: Vec<usize> = (1..=n)
+        .map(|i| reads[ci].slot(insts[ci], &format!("q_d[{i}]")))
+        .collect::<Result<_, _>>()?;
+    let mut load = match cfg.load_step {
+        None => None,
+        Some(ls) => {
+            if !ls.t.is_finite() || !ls.tau_l.is_finite() {
+                return Err(format!("load step {ls:?} must be finite"));
+            }
+            let names: Vec<String> = (1..=n).map(|i| format!("tau_L[{i}]")).collect();
+            Some((ls, insts[pi].vrs(&names)?, vec![0.0; n]))
+        }
+    };
+    let h = cfg.h;
+    if !(h.is_finite() && h > 0.0 && cfg.t_end.is_finite() && cfg.t_end > 0.0) {
+        return Err(format!("step {h} and stop time {} must be > 0", cfg.t_end));
+    }
+    let steps = (cfg.t_end / h).round() as usize;
+    let mut series = cfg.record.then(|| Series {
+        n,
+        t: Vec::with_capacity(steps),
+        q: Vec::with_capacity(steps * n),
+        q_d: Vec::with_capacity(steps * n),
+        u: Vec::with_capacity(steps * n),
+    });
+    let mut sum_e2 = 0.0;
+    let mut max_u: f64 = 0.0;
+    let mut max_u_late: f64 = 0.0;
+    let (mut max_u_1s, mut max_u_6s): (f64, f64) = (0.0, 0.0);
+    let mut max_e: f64 = 0.0;
+    let mut lost_at = None;
+    let late = (0.5 / h - 1e-9).ceil() as usize;
+    let late_1s = (1.0 / h - 1e-9).ceil() as usize;
+    let late_6s = (6.0 / h - 1e-9).ceil() as usize;
+    let mut diverged_at = None;
+    let mut message = String::new();
+    let mut status = vec![Status::Ok; m];
+    let t_loop = Instant::now();
+    'run: for k in 0..steps {
+        let t = k as f64 * h;
+        for &c in &seq {
+            let r = &mut reads[c];
+            if !insts[c].get_real_raw(&r.vrs, &mut r.buf).is_ok() {
+                let failure = format!("{} fmi2GetReal failed", sys.names[c]);
+                (diverged_at, message) = (Some(t), failure);
+                break 'run;
+            }
+            for s in &mut r.sends {
+                for (x, &j) in s.buf.iter_mut().zip(&s.from_slots) {
+                    *x = r.buf[j];
+                }
+                if !insts[s.to].set_real_raw(&s.vrs, &s.buf).is_ok() {
+                    (diverged_at, message) = (Some(t), s.failure.clone());
+                    break 'run;
+                }
+            }
+        }
+        if let Some((ls, vr, tl)) = load.as_mut() {
+            tl.fill(ls.at(t));
+            if !insts[pi].set_real_raw(vr, tl).is_ok() {
+                (diverged_at, message) = (Some(t), "plant fmi2SetReal(tau_L) failed".into());
+                break;
+            }
+        }
+        let (x, y) = (&reads[pi].buf, &reads[ci].buf);
+        for i in 0..n {
+            let e = x[q_slots[i]] - y[qd_slots[i]];
+            sum_e2 += e * e;
+            if e.abs() > max_e {
+                max_e = e.abs();
+                if max_e > cfg.e_limit && lost_at.is_none() {
+                    lost_at = Some(t);
+                }
+            }
+            let a = y[u_slots[i]].abs();
+            if a > max_u {
+                max_u = a;
+            }
+            if k >= late && a > max_u_late {
+                max_u_late = a;
+            }
+            if k >= late_1s && a > max_u_1s {
+                max_u_1s = a;
+            }
+            if k >= late_6s && a > max_u_6s {
+                max_u_6s = a;
+            }
+        }
+        if let Some(s) = series.as_mut() {
+            s.t.push(t);
+            s.q.extend(q_slots.iter().map(|&j| x[j]));
+            s.q_d.extend(qd_slots.iter().map(|&j| y[j]));
+            s.u.extend(u_slots.iter().map(|&j| y[j]));
+        }
+        for (inst, st) in insts.iter_mut().zip(status.iter_mut()) {
+            *st = inst.do_step_raw(t, h);
+        }
+        if status.iter().any(|s| *s > Status::Warning) {
+            diverged_at = Some(t);
+            // As cosim.py: the last message of the components' logs in
+            // declaration order.
+            message = insts
+                .iter()
+                .rev()
+                .find_map(|i| i.last_message())
+                .unwrap_or_else(|| {
+                    let codes: Vec<String> =
+                        status.iter().map(|s| (*s as i32).to_string()).collect();
+                    format!("fmi2DoStep status {}", codes.join("/"))
+                });
+            break;
+        }
+    }
+    let loop_s = t_loop.elapsed().as_secs_f64();
+    let done = match diverged_at {
+        None => steps,
+        Some(t) => (t / h).round() as usize + 1,
+    };
+    let discarded = diverged_at.is_some();
+    if !discarded {
+        if let Some(t) = lost_at {
+            message = format!("|e| exceeded {:?} rad at t = {t:.4} s", cfg.e_limit);
+        }
+    }
+    if let Some(s) = series.as_mut() {
+        s.t.truncate(done);
+        s.q.truncate(done * n);
+        s.q_d.truncate(done * n);
+        s.u.truncate(done * n);
+    }
+    Ok(Outcome {
+        samples: steps,
+        dt: h,
+        n,
+        discarded,
+        diverged: discarded || lost_at.is_some(),
+        diverged_at: lost_at.or(diverged_at),
+        lost_at,
+        discarded_at: diverged_at,
+        message,
+        mse: (!discarded).then(|| sum_e2 / (steps * n) as f64),
+        max_abs_e: max_e,
+        max_abs_u: max_u,
+        max_abs_u_after_0_5s: (done > late).then_some(max_u_late),
+        max_abs_u_after_1s: (done > late_1s).then_some(max_u_1s),
+        max_abs_u_after_6s: (done > late_6s).then_some(max_u_6s),
+        wall_s: 0.0,
+        loop_s,
+        series,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wire(from: usize, to: usize) -> Wire {
+        Wire {
+            from,
+            start: "y".into(),
+            to,
+            end: "u".into(),
+        }
+    }
+
+    fn names(n: usize) -> Vec<String> {
+        (0..n).map(|i| format!("c{i}")).collect()
+    }
+
+    #[test]
+    fn a_component_comes_after_the_ones_it_reads_from() {
+        // 2 -> 0 -> 1, declared in another order.
+        let w = vec![wire(2, 0), wire(0, 1)];
+        assert_eq!(order(&names(3), &w, &[true; 3]).unwrap(), vec![2, 0, 1]);
+    }
+
+    #[test]
+    fn a_cycle_is_broken_at_the_component_without_feedthrough() {
+        // The contract's loop: controller (0, feedthrough) <-> plant (1, none).
+        let w = vec![wire(1, 0), wire(0, 1)];
+        assert_eq!(order(&names(2), &w, &[true, false]).unwrap(), vec![1, 0]);
+        // plant (2) -> sensors (1) -> controller (0) -> plant.
+        let w = vec![wire(2, 1), wire(1, 0), wire(0, 2)];
+        assert_eq!(
+            order(&names(3), &w, &[true, true, false]).unwrap(),
+            vec![2, 1, 0]
+        );
+    }
+
+    #[test]
+    fn an_algebraic_loop_is_refused_with_its_components_named() {
+        let w = vec![wire(1, 0), wire(0, 1)];
+        let e = order(&names(3), &w, &[true, true, false]).unwrap_err();
+        assert!(e.contains("algebraic loop") && e.contains("c0, c1"), "{e}");
+    }
+}

@@ -1,0 +1,432 @@
+//! SSP 1.0 (System Structure and Parameterization, Modelica Association)
+//! as plain data: the system structure `SystemStructure.ssd` ([`SystemStructure`])
+//! and parameter sets `.ssv` ([`ParameterSet`]), plus the part of an FMU's
+//! `modelDescription.xml` a system needs ([`fmu::Interface`]).
+//!
+//! The same serde types write the XML (`cargo xtask bundle`) and read it
+//! (the runner's `--ssp`), so the archives and the master cannot disagree on
+//! the format. The structs mirror the schema's element order; element names
+//! carry the standard's prefixes (`ssd:`, `ssc:`, `ssv:`) when written, and
+//! are read with or without them.
+
+pub mod fmu;
+mod xml;
+
+pub use xml::XmlError;
+
+use serde::{Deserialize, Serialize};
+
+/// Namespace of the system structure description.
+pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+/// Namespace of the common types (connector types, units).
+pub const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+/// Namespace of parameter values.
+pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+/// MIME type of an FMU component (SSP 1.0, 5.3.2).
+pub const FMU_TYPE: &str = "application/x-fmu-sharedlibrary";
+/// MIME type of a parameter set (SSP 1.0, 5.6.1).
+pub const SSV_TYPE: &str = "application/x-ssp-parameter-set";
+
+/// `<ssd:SystemStructureDescription>`: the root of `SystemStructure.ssd`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename = "ssd:SystemStructureDescription")]
+pub struct SystemStructure {
+    #[serde(rename = "@xmlns:ssc", default = "ns_ssc", skip_deserializing)]
+    pub xmlns_ssc: String,
+    #[serde(rename = "@xmlns:ssd", default = "ns_ssd", skip_deserializing)]
+    pub xmlns_ssd: String,
+    #[serde(rename = "@version")]
+    pub version: String,
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub description: Option<String>,
+    #[serde(rename = "ssd:System", alias = "System")]
+    pub system: System,
+    #[serde(
+        rename = "ssd:Units",
+        alias = "Units",
+        default,
+        skip_serializing_if = "Units::is_empty"
+    )]
+    pub units: Units,
+    #[serde(
+        rename = "ssd:DefaultExperiment",
+        alias = "DefaultExperiment",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub default_experiment: Option<DefaultExperiment>,
+}
+
+fn ns_ssc() -> String {
+    NS_SSC.into()
+}
+fn ns_ssd() -> String {
+    NS_SSD.into()
+}
+fn ns_ssv() -> String {
+    NS_SSV.into()
+}
+
+/// `<ssd:System>`: the components and how they are wired.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct System {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub description: Option<String>,
+    #[serde(rename = "ssd:Elements", alias = "Elements", default)]
+    pub elements: Elements,
+    #[serde(
+        rename = "ssd:Connections",
+        alias = "Connections",
+        default,
+        skip_serializing_if = "Connections::is_empty"
+    )]
+    pub connections: Connections,
+}
+
+/// `<ssd:Elements>`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Elements {
+    #[serde(rename = "ssd:Component", alias = "Component", default)]
+    pub components: Vec<Component>,
+}
+
+/// `<ssd:Component>`: one FMU of the system.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Component {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@type", default, skip_serializing_if = "Option::is_none")]
+    pub component_type: Option<String>,
+    /// URI of the FMU relative to the archive's root, e.g. `resources/X.fmu`.
+    #[serde(rename = "@source")]
+    pub source: String,
+    #[serde(
+        rename = "ssd:Connectors",
+        alias = "Connectors",
+        default,
+        skip_serializing_if = "Connectors::is_empty"
+    )]
+    pub connectors: Connectors,
+    #[serde(
+        rename = "ssd:ParameterBindings",
+        alias = "ParameterBindings",
+        default,
+        skip_serializing_if = "ParameterBindings::is_empty"
+    )]
+    pub parameter_bindings: ParameterBindings,
+}
+
+/// `<ssd:Connectors>`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Connectors {
+    #[serde(rename = "ssd:Connector", alias = "Connector", default)]
+    pub connectors: Vec<Connector>,
+}
+
+impl Connectors {
+    pub fn is_empty(&self) -> bool {
+        self.connectors.is_empty()
+    }
+}
+
+/// `kind` of a connector (SSP 1.0, 5.3.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Kind {
+    Input,
+    Output,
+    Parameter,
+    CalculatedParameter,
+    Inout,
+    Unspecified,
+}
+
+/// `<ssd:Connector>`: a variable of a component that connections may use.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Connector {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@kind")]
+    pub kind: Kind,
+    #[serde(rename = "$value", default, skip_serializing_if = "Option::is_none")]
+    pub connector_type: Option<ConnectorType>,
+}
+
+/// The type element of a connector (`ssc:Real`, ...).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum ConnectorType {
+    #[serde(rename = "ssc:Real", alias = "Real")]
+    Real {
+        #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+        unit: Option<String>,
+    },
+    #[serde(rename = "ssc:Integer", alias = "Integer")]
+    Integer {},
+    #[serde(rename = "ssc:Boolean", alias = "Boolean")]
+    Boolean {},
+    #[serde(rename = "ssc:String", alias = "String")]
+    String {},
+}
+
+/// `<ssd:ParameterBindings>`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct ParameterBindings {
+    #[serde(rename = "ssd:ParameterBinding", alias = "ParameterBinding", default)]
+    pub bindings: Vec<ParameterBinding>,
+}
+
+impl ParameterBindings {
+    pub fn is_empty(&self) -> bool {
+        self.bindings.is_empty()
+    }
+}
+
+/// `<ssd:ParameterBinding>`: a parameter set applied to the enclosing
+/// component (only external `.ssv` sources are written and read here).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ParameterBinding {
+    #[serde(rename = "@type", default, skip_serializing_if = "Option::is_none")]
+    pub binding_type: Option<String>,
+    /// URI of the `.ssv` relative to the archive's root.
+    #[serde(rename = "@source")]
+    pub source: String,
+}
+
+/// `<ssd:Connections>`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Connections {
+    #[serde(rename = "ssd:Connection", alias = "Connection", default)]
+    pub connections: Vec<Connection>,
+}
+
+impl Connections {
+    pub fn is_empty(&self) -> bool {
+        self.connections.is_empty()
+    }
+}
+
+/// `<ssd:Connection>`: the value of `start` (an output) drives `end` (an input).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Connection {
+    #[serde(rename = "@startElement")]
+    pub start_element: String,
+    #[serde(rename = "@startConnector")]
+    pub start_connector: String,
+    #[serde(rename = "@endElement")]
+    pub end_element: String,
+    #[serde(rename = "@endConnector")]
+    pub end_connector: String,
+}
+
+/// `<ssc:Units>`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Units {
+    #[serde(rename = "ssc:Unit", alias = "Unit", default)]
+    pub units: Vec<Unit>,
+}
+
+impl Units {
+    pub fn is_empty(&self) -> bool {
+        self.units.is_empty()
+    }
+}
+
+/// `<ssc:Unit>`: a unit by its SI base-unit exponents.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Unit {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "ssc:BaseUnit", alias = "BaseUnit")]
+    pub base_unit: BaseUnit,
+}
+
+/// `<ssc:BaseUnit>` (exponents of kg, m, s, A, K, mol, cd, rad; factor, offset).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct BaseUnit {
+    #[serde(rename = "@kg", default, skip_serializing_if = "Option::is_none")]
+    pub kg: Option<i32>,
+    #[serde(rename = "@m", default, skip_serializing_if = "Option::is_none")]
+    pub m: Option<i32>,
+    #[serde(rename = "@s", default, skip_serializing_if = "Option::is_none")]
+    pub s: Option<i32>,
+    #[serde(rename = "@A", default, skip_serializing_if = "Option::is_none")]
+    pub a: Option<i32>,
+    #[serde(rename = "@K", default, skip_serializing_if = "Option::is_none")]
+    pub k: Option<i32>,
+    #[serde(rename = "@mol", default, skip_serializing_if = "Option::is_none")]
+    pub mol: Option<i32>,
+    #[serde(rename = "@cd", default, skip_serializing_if = "Option::is_none")]
+    pub cd: Option<i32>,
+    #[serde(rename = "@rad", default, skip_serializing_if = "Option::is_none")]
+    pub rad: Option<i32>,
+    #[serde(rename = "@factor", default, skip_serializing_if = "Option::is_none")]
+    pub factor: Option<f64>,
+    #[serde(rename = "@offset", default, skip_serializing_if = "Option::is_none")]
+    pub offset: Option<f64>,
+}
+
+/// `<ssd:DefaultExperiment>`: the simulated interval (s).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DefaultExperiment {
+    #[serde(rename = "@startTime", default)]
+    pub start_time: f64,
+    #[serde(rename = "@stopTime")]
+    pub stop_time: f64,
+}
+
+/// `<ssv:ParameterSet>`: the root of a `.ssv` file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename = "ssv:ParameterSet")]
+pub struct ParameterSet {
+    #[serde(rename = "@xmlns:ssc", default = "ns_ssc", skip_deserializing)]
+    pub xmlns_ssc: String,
+    #[serde(rename = "@xmlns:ssv", default = "ns_ssv", skip_deserializing)]
+    pub xmlns_ssv: String,
+    #[serde(rename = "@version")]
+    pub version: String,
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "ssv:Parameters", alias = "Parameters")]
+    pub parameters: Parameters,
+}
+
+/// `<ssv:Parameters>`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Parameters {
+    #[serde(rename = "ssv:Parameter", alias = "Parameter", default)]
+    pub parameters: Vec<Parameter>,
+}
+
+/// `<ssv:Parameter>`: a value for the variable `name` of the bound component.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Parameter {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "$value")]
+    pub value: ParameterValue,
+}
+
+/// The typed value of a parameter.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum ParameterValue {
+    #[serde(rename = "ssv:Real", alias = "Real")]
+    Real {
+        #[serde(rename = "@value", with = "xml::xsd_double")]
+        value: f64,
+        #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+        unit: Option<String>,
+    },
+    #[serde(rename = "ssv:Integer", alias = "Integer")]
+    Integer {
+        #[serde(rename = "@value")]
+        value: i32,
+    },
+    #[serde(rename = "ssv:Boolean", alias = "Boolean")]
+    Boolean {
+        #[serde(rename = "@value")]
+        value: bool,
+    },
+    #[serde(rename = "ssv:String", alias = "String")]
+    String {
+        #[serde(rename = "@value")]
+        value: String,
+    },
+}
+
+impl SystemStructure {
+    /// An SSP 1.0 system with no components yet.
+    pub fn new(name: &str) -> SystemStructure {
+        SystemStructure {
+            xmlns_ssc: ns_ssc(),
+            xmlns_ssd: ns_ssd(),
+            version: "1.0".into(),
+            name: name.into(),
+            description: None,
+            system: System {
+                name: name.into(),
+                description: None,
+                elements: Elements::default(),
+                connections: Connections::default(),
+            },
+            units: Units::default(),
+            default_experiment: None,
+        }
+    }
+
+    /// The component called `name`.
+    pub fn component(&self, name: &str) -> Option<&Component> {
+        self.system
+            .elements
+            .components
+            .iter()
+            .find(|c| c.name == name)
+    }
+
+    /// The XML text of `SystemStructure.ssd`.
+    pub fn to_xml(&self) -> String {
+        xml::write(self)
+    }
+
+    /// Reads `SystemStructure.ssd`.
+    pub fn from_xml(text: &str) -> Result<SystemStructure, XmlError> {
+        let s: SystemStructure = xml::read(text, "SystemStructure.ssd")?;
+        if s.version != "1.0" {
+            return Err(XmlError(format!(
+                "SystemStructure.ssd: version {:?}, this reader knows SSP 1.0",
+                s.version
+            )));
+        }
+        Ok(s)
+    }
+}
+
+impl ParameterSet {
+    /// An SSP 1.0 parameter set.
+    pub fn new(name: &str, parameters: Vec<Parameter>) -> ParameterSet {
+        ParameterSet {
+            xmlns_ssc: ns_ssc(),
+            xmlns_ssv: ns_ssv(),
+            version: "1.0".into(),
+            name: name.into(),
+            parameters: Parameters { parameters },
+        }
+    }
+
+    /// The XML text of the `.ssv` file.
+    pub fn to_xml(&self) -> String {
+        xml::write(self)
+    }
+
+    /// Reads a `.ssv` file (`what` names it in errors).
+    pub fn from_xml(text: &str, what: &str) -> Result<ParameterSet, XmlError> {
+        xml::read(text, what)
+    }
+}
+
+impl Connector {
+    /// A Real connector with its unit.
+    pub fn real(name: &str, kind: Kind, unit: Option<&str>) -> Connector {
+        Connector {
+            name: name.into(),
+            kind,
+            connector_type: Some(ConnectorType::Real {
+                unit: unit.map(str::to_string),
+            }),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

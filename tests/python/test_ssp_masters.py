@@ -1,0 +1,125 @@
+"""Three masters, one system: FlexJointLoop.ssp run unchanged (10 s,
+h = 1e-4 s) by fmpy's simulate_ssp, by libcosim (libcosimpy) and by the
+native runner (`flexjoint-cosim --ssp`), and by scripts/cosim.py's run_ssp.
+
+fmpy and libcosim are Jacobi masters: every component steps on the inputs
+of the previous communication point, so u on [t_k, t_k+1] comes from
+q(t_k-1). The native runner is Gauss-Seidel (the contract's orchestration):
+u on [t_k, t_k+1] comes from q(t_k). The tolerances (docs/ssp.md):
+- fmpy vs libcosim: they differ in the first step (and by fmpy's time,
+  which adds h in floating point: ~1e-11 s of drift at 10 s) (libcosim hands the
+  outputs after initialization to the inputs, fmpy starts every connector
+  at 0.0, so its plant gets u = 0 for the first step): q within 1e-4 rad;
+- native vs Jacobi: the one sample of delay; |q_native - q_jacobi| is at
+  most the largest change of q in one sample;
+- MSE within 1e-3 relative of each other (the acceptance asks 10 %);
+- run_ssp and the native runner make the same FMI calls: identical numbers.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from fmi_helpers import MISSING_HINT, ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from cosim import run_ssp  # noqa: E402
+
+SSP = ROOT / "target" / "ssp" / "FlexJointLoop.ssp"
+RUNNER = ROOT / "target" / "release" / "flexjoint-cosim"
+H, T_END = 1e-4, 10.0
+N = int(round(T_END / H))
+
+
+@pytest.fixture(scope="module")
+def ssp():
+    if not SSP.is_file():
+        pytest.fail(f"{SSP} is missing: {MISSING_HINT}", pytrace=False)
+    return str(SSP)
+
+
+@pytest.fixture(scope="module")
+def native(ssp, tmp_path_factory):
+    if not RUNNER.is_file():
+        pytest.fail(f"{RUNNER} is missing: cargo build --release -p flexjoint-cosim", pytrace=False)
+    out = tmp_path_factory.mktemp("native") / "q.csv"
+    p = subprocess.run([str(RUNNER), "--ssp", ssp, "--h", repr(H), "--json", "--csv", str(out)],
+                       capture_output=True, text=True, check=True)
+    r = json.loads(p.stdout)
+    with open(out) as f:
+        rows = list(csv.DictReader(f))
+    r["q"] = np.array([float(x["q[1]"]) for x in rows])
+    r["q_d"] = np.array([float(x["q_d[1]"]) for x in rows])
+    return r
+
+
+@pytest.fixture(scope="module")
+def fmpy_jacobi(ssp):
+    from fmpy.ssp.simulation import simulate_ssp
+    r = simulate_ssp(ssp, stop_time=T_END, step_size=H)
+    # Row k holds the outputs after the step from t_k: the values of t_k+1.
+    # (fmpy adds h to the time in floating point; it may take one step more.)
+    return r["plant.q[1]"][:N], r["controller.q_d[1]"][:N]
+
+
+@pytest.fixture(scope="module")
+def libcosim_jacobi(ssp):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    log_output_level(CosimLogLevel.ERROR)
+    ex = CosimExecution.from_ssp_file(ssp, step_size=int(round(H * 1e9)))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    idx = {s.name.decode(): s.index for s in ex.slave_infos()}
+    assert set(idx) == {"plant", "controller"}
+    vr = {n: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for n, i in idx.items()}
+    p, c = idx["plant"], idx["controller"]
+    vq, vqd = [vr["plant"]["q[1]"]], [vr["controller"]["q_d[1]"]]
+    q, qd = np.empty(N), np.empty(N)
+    for k in range(N):
+        assert ex.step()
+        q[k] = obs.last_real_values(p, vq)[0]
+        qd[k] = obs.last_real_values(c, vqd)[0]
+    return q, qd
+
+
+def mse(q, qd):
+    return float(np.mean((q - qd) ** 2))
+
+
+def test_run_ssp_and_the_native_runner_agree_to_the_bit(ssp, native):
+    r = run_ssp(ssp, h=H, record=False)
+    assert r["order"] == ["plant", "controller"]
+    for k in ("mse", "max_abs_e", "max_abs_u", "max_abs_u_after_1s", "samples", "diverged"):
+        assert r[k] == native[k], k
+    assert native["samples"] == N and not native["diverged"]
+
+
+def test_the_two_jacobi_masters_agree_closely(fmpy_jacobi, libcosim_jacobi):
+    (qf, qdf), (ql, qdl) = fmpy_jacobi, libcosim_jacobi
+    assert np.max(np.abs(qf - ql)) < 1e-4
+    # The same reference at the same instants, up to fmpy's time, which adds
+    # h in floating point (~1e-11 s of drift after 1e5 steps; |dq_d/dt| <= 2).
+    assert np.max(np.abs(qdf - qdl)) < 1e-10
+    assert abs(mse(qf, qdf) - mse(ql, qdl)) / mse(ql, qdl) < 1e-3
+
+
+def test_gauss_seidel_and_jacobi_differ_by_the_one_sample_of_delay(native, fmpy_jacobi,
+                                                                    libcosim_jacobi):
+    qn = native["q"]
+    one_step = np.max(np.abs(np.diff(qn)))
+    for q, qd in (fmpy_jacobi, libcosim_jacobi):
+        # Jacobi row k is t_k+1, native row k is t_k.
+        d = np.max(np.abs(qn[1:] - q[:-1]))
+        assert 0 < d <= one_step, (d, one_step)
+        assert abs(native["mse"] - mse(q, qd)) / native["mse"] < 1e-3
+    # the acceptance: all three within 10 % of each other
+    values = [native["mse"], mse(*fmpy_jacobi), mse(*libcosim_jacobi)]
+    assert max(values) / min(values) < 1.10
