@@ -32,6 +32,14 @@ impl Rk4 {
     /// # Panics
     /// If `x.len()` differs from `n_states` or the dimensions do not match `robot`.
     pub fn step(&mut self, robot: &Robot, ws: &mut Workspace, x: &mut [f64], inp: &Inputs, h: f64) {
+        self.step_with(x, h, |x, dx| derivatives(robot, ws, x, inp, dx));
+    }
+
+    /// One RK4 step of size `h` of `x' = f(x)`, `f(x, dx)` writing `dx`.
+    ///
+    /// # Panics
+    /// If `x.len()` differs from `n_states`.
+    pub fn step_with(&mut self, x: &mut [f64], h: f64, mut f: impl FnMut(&[f64], &mut [f64])) {
         let m = self.tmp.len();
         assert_eq!(x.len(), m, "Rk4::step: state length mismatch");
         let Rk4 {
@@ -49,19 +57,19 @@ impl Rk4 {
             &mut tmp[..m],
         );
         let hh = 0.5 * h;
-        derivatives(robot, ws, x, inp, k1);
+        f(x, k1);
         for ((t, &xi), &k) in tmp.iter_mut().zip(x.iter()).zip(k1.iter()) {
             *t = xi + hh * k;
         }
-        derivatives(robot, ws, tmp, inp, k2);
+        f(tmp, k2);
         for ((t, &xi), &k) in tmp.iter_mut().zip(x.iter()).zip(k2.iter()) {
             *t = xi + hh * k;
         }
-        derivatives(robot, ws, tmp, inp, k3);
+        f(tmp, k3);
         for ((t, &xi), &k) in tmp.iter_mut().zip(x.iter()).zip(k3.iter()) {
             *t = xi + h * k;
         }
-        derivatives(robot, ws, tmp, inp, k4);
+        f(tmp, k4);
         let h6 = h / 6.0;
         for ((((xi, &a), &b), &c), &d) in x
             .iter_mut()

@@ -51,6 +51,7 @@ mod integrate;
 mod params;
 mod rigid;
 mod scalar;
+pub mod spatial;
 
 pub use aba::{derivatives, Inputs, Workspace};
 pub use energy::{energy, Energy};

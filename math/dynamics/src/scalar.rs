@@ -3,7 +3,7 @@
 //! Christoffel-symbol Coriolis matrix, plus the planar spatial-algebra helpers
 //! shared by the non-hot-path algorithms.
 
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
 pub(crate) trait Scalar:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
@@ -68,6 +68,29 @@ impl Neg for Dual {
             re: -self.re,
             du: -self.du,
         }
+    }
+}
+impl Div for Dual {
+    type Output = Dual;
+    #[inline]
+    fn div(self, o: Dual) -> Dual {
+        let re = self.re / o.re;
+        Dual {
+            re,
+            du: (self.du - re * o.du) / o.re,
+        }
+    }
+}
+impl AddAssign for Dual {
+    #[inline]
+    fn add_assign(&mut self, o: Dual) {
+        *self = *self + o;
+    }
+}
+impl SubAssign for Dual {
+    #[inline]
+    fn sub_assign(&mut self, o: Dual) {
+        *self = *self - o;
     }
 }
 impl Scalar for Dual {

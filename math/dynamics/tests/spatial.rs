@@ -1,0 +1,494 @@
+//! The spatial articulated-body algorithm against independent derivations:
+//! CRBA + Cholesky, RNEA, energy conservation, the planar chain as a special
+//! case, central differences for the directional derivative; and the URDF
+//! loader's merging and refusals.
+
+mod common;
+
+use common::Rng;
+use flexjoint_dynamics::spatial::algebra::Transform;
+use flexjoint_dynamics::spatial::{
+    arm_from_urdf, spatial_derivatives, spatial_directional_derivative, spatial_energy,
+    spatial_mass_matrix, spatial_rnea, Drive, Inertial, InputSeeds, Payload, SpatialJoint,
+    SpatialRobot, SpatialWorkspace,
+};
+use flexjoint_dynamics::{derivatives, Inputs, Robot, Workspace};
+use nalgebra::{DVector, Rotation3, Vector3};
+
+fn rotation(rng: &mut Rng) -> [[f64; 3]; 3] {
+    let r = Rotation3::from_euler_angles(
+        rng.range(-3.0, 3.0),
+        rng.range(-1.5, 1.5),
+        rng.range(-3.0, 3.0),
+    );
+    let m = r.matrix();
+    [
+        [m[(0, 0)], m[(0, 1)], m[(0, 2)]],
+        [m[(1, 0)], m[(1, 1)], m[(1, 2)]],
+        [m[(2, 0)], m[(2, 1)], m[(2, 2)]],
+    ]
+}
+
+/// A random arm: random joint frames (rotation and offset), unit axes in
+/// random directions, random masses, centres of mass and full inertia
+/// tensors (principal moments satisfying the triangle inequality, rotated).
+fn random_arm(rng: &mut Rng, n: usize) -> SpatialRobot {
+    let mut joints = Vec::new();
+    let mut links = Vec::new();
+    let mut drives = Vec::new();
+    for i in 0..n {
+        let a = Vector3::new(
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        )
+        .normalize();
+        joints.push(SpatialJoint {
+            name: format!("j{i}"),
+            link: format!("l{i}"),
+            tree: Transform {
+                e: rotation(rng),
+                r: [
+                    rng.range(-0.3, 0.3),
+                    rng.range(-0.3, 0.3),
+                    rng.range(-0.3, 0.3),
+                ],
+            },
+            axis: [a[0], a[1], a[2]],
+        });
+        let p = [rng.range(0.01, 0.1), rng.range(0.01, 0.1)];
+        let p3 = rng.range((p[0] - p[1]).abs(), p[0] + p[1]);
+        let r = nalgebra::Matrix3::from_row_slice(&rotation(rng).concat());
+        let t = r * nalgebra::Matrix3::from_diagonal(&Vector3::new(p[0], p[1], p3)) * r.transpose();
+        links.push(Inertial {
+            m: rng.range(0.5, 4.0),
+            com: [
+                rng.range(-0.2, 0.2),
+                rng.range(-0.2, 0.2),
+                rng.range(-0.2, 0.2),
+            ],
+            inertia: [
+                t[(0, 0)],
+                t[(0, 1)],
+                t[(0, 2)],
+                t[(1, 1)],
+                t[(1, 2)],
+                t[(2, 2)],
+            ],
+        });
+        drives.push(Drive {
+            k: rng.range(100.0, 5000.0),
+            j: rng.range(0.1, 2.0),
+            b: rng.range(0.0, 5.0),
+            fv: rng.range(0.0, 2.0),
+            fc: rng.range(0.0, 1.0),
+        });
+    }
+    SpatialRobot {
+        joints,
+        links,
+        drives,
+        payload: Payload {
+            m: rng.range(0.0, 2.0),
+            com: [rng.range(-0.1, 0.1), 0.0, rng.range(0.0, 0.2)],
+        },
+        g: 9.81,
+        coulomb_velocity: 0.05,
+    }
+}
+
+fn random_state(rng: &mut Rng, n: usize) -> (Vec<f64>, [Vec<f64>; 3]) {
+    let x = rng.vec(4 * n, -2.0, 2.0);
+    let inp = [
+        rng.vec(n, -20.0, 20.0),
+        rng.vec(n, -5.0, 5.0),
+        rng.vec(n, -5.0, 5.0),
+    ];
+    (x, inp)
+}
+
+fn rel(a: f64, b: f64, scale: f64) -> f64 {
+    (a - b).abs() / scale.max(1.0)
+}
+
+/// q'' of ABA solves M(q) q'' = tau - C q' - G with M from CRBA (Cholesky),
+/// C q' + G from RNEA; and RNEA(q, q', q'') gives the joint torque back.
+#[test]
+fn aba_matches_crba_cholesky_and_rnea_on_random_arms() {
+    let mut rng = Rng::new(11);
+    for trial in 0..40 {
+        let n = 1 + trial % 9;
+        let robot = random_arm(&mut rng, n);
+        robot.validate().unwrap();
+        let mut ws = SpatialWorkspace::new(n);
+        let (x, [u, tl, te]) = random_state(&mut rng, n);
+        let inp = Inputs {
+            u: &u,
+            tau_l: &tl,
+            tau_e: &te,
+        };
+        let mut dx = vec![0.0; 4 * n];
+        spatial_derivatives(&robot, &mut ws, &x, &inp, &mut dx);
+        let (q, dq, qf) = (&x[..n], &x[n..2 * n], &x[2 * n..3 * n]);
+        let tau: Vec<f64> = (0..n)
+            .map(|i| {
+                let d = &robot.drives[i];
+                d.k * (qf[i] - q[i])
+                    - d.fv * dq[i]
+                    - d.fc * (dq[i] / robot.coulomb_velocity).tanh()
+                    - tl[i]
+            })
+            .collect();
+        let m = spatial_mass_matrix(&robot, q);
+        let bias = spatial_rnea(&robot, q, dq, &vec![0.0; n]);
+        let rhs = DVector::from_vec(tau.clone()) - bias;
+        let qdd = m.cholesky().expect("M(q) positive definite").solve(&rhs);
+        let scale = qdd.amax();
+        for i in 0..n {
+            assert!(
+                rel(dx[n + i], qdd[i], scale) < 1e-10,
+                "trial {trial} joint {i}: ABA {} vs CRBA {}",
+                dx[n + i],
+                qdd[i]
+            );
+        }
+        let back = spatial_rnea(&robot, q, dq, &dx[n..2 * n]);
+        for i in 0..n {
+            assert!(rel(back[i], tau[i], tau[i].abs()) < 1e-9, "trial {trial}");
+        }
+        // The motor side and the kinematic rows.
+        for i in 0..n {
+            let d = &robot.drives[i];
+            let want = (u[i] - d.b * x[3 * n + i] - d.k * (qf[i] - q[i]) - te[i]) / d.j;
+            assert_eq!(dx[3 * n + i], want);
+            assert_eq!(dx[i], dq[i]);
+            assert_eq!(dx[2 * n + i], x[3 * n + i]);
+        }
+    }
+}
+
+/// M(q) from CRBA is symmetric positive definite and equals the Jacobian of
+/// RNEA w.r.t. q'' (columns RNEA(q, 0, e_k) - G(q)).
+#[test]
+fn crba_is_the_inertia_rnea_sees() {
+    let mut rng = Rng::new(5);
+    let robot = random_arm(&mut rng, 7);
+    let q = rng.vec(7, -3.0, 3.0);
+    let m = spatial_mass_matrix(&robot, &q);
+    let z = vec![0.0; 7];
+    let g = spatial_rnea(&robot, &q, &z, &z);
+    for k in 0..7 {
+        let mut e = z.clone();
+        e[k] = 1.0;
+        let col = spatial_rnea(&robot, &q, &z, &e) - &g;
+        for i in 0..7 {
+            assert!((col[i] - m[(i, k)]).abs() < 1e-12 * m.amax(), "{i} {k}");
+            assert_eq!(m[(i, k)], m[(k, i)]);
+        }
+    }
+    assert!(m.cholesky().is_some());
+}
+
+/// Without damping, friction and inputs the total energy (link and motor
+/// kinetic, springs, gravity from world-frame centres of mass) is conserved
+/// by the flow: RK4 at a small step keeps it to 1e-9 relative over 1 s.
+#[test]
+fn energy_is_conserved_without_damping() {
+    let mut rng = Rng::new(3);
+    for n in [1, 3, 7] {
+        let mut robot = random_arm(&mut rng, n);
+        for d in robot.drives.iter_mut() {
+            d.b = 0.0;
+            d.fv = 0.0;
+            d.fc = 0.0;
+            d.k = 200.0;
+        }
+        let mut ws = SpatialWorkspace::new(n);
+        let mut x = rng.vec(4 * n, -1.0, 1.0);
+        let z = vec![0.0; n];
+        let inp = Inputs {
+            u: &z,
+            tau_l: &z,
+            tau_e: &z,
+        };
+        let e0 = spatial_energy(&robot, &x).total();
+        let scale = spatial_energy(&robot, &x);
+        let scale = scale.link_kinetic + scale.motor_kinetic + scale.spring + scale.gravity.abs();
+        let mut rk4 = flexjoint_dynamics::Rk4::new(4 * n);
+        let h = 1e-4;
+        for _ in 0..10_000 {
+            rk4.step_with(&mut x, h, |x, dx| {
+                spatial_derivatives(&robot, &mut ws, x, &inp, dx)
+            });
+        }
+        let e1 = spatial_energy(&robot, &x).total();
+        assert!(
+            (e1 - e0).abs() < 1e-9 * scale,
+            "n = {n}: energy {e0} -> {e1} (scale {scale})"
+        );
+    }
+}
+
+/// The planar chain (joints about z, offsets l along x, gravity in the
+/// plane) as a spatial arm gives the planar ABA's derivatives.
+#[test]
+fn the_planar_chain_is_a_special_case() {
+    let mut rng = Rng::new(8);
+    for n in 1..=6 {
+        let planar = Robot::benchmark_chain(n);
+        // Planar base frame (x down, y sideways) in the spatial base frame
+        // (z up): x_p = -z, y_p = x, z_p = -y; R's columns are those images.
+        let r0 = [[0.0, 1.0, 0.0], [0.0, 0.0, -1.0], [-1.0, 0.0, 0.0]];
+        let e0 = [
+            [r0[0][0], r0[1][0], r0[2][0]],
+            [r0[0][1], r0[1][1], r0[2][1]],
+            [r0[0][2], r0[1][2], r0[2][2]],
+        ];
+        let joints = (0..n)
+            .map(|i| SpatialJoint {
+                name: format!("j{i}"),
+                link: format!("l{i}"),
+                tree: if i == 0 {
+                    Transform { e: e0, r: [0.0; 3] }
+                } else {
+                    Transform {
+                        e: Transform::<f64>::identity().e,
+                        r: [planar.links[i - 1].l, 0.0, 0.0],
+                    }
+                },
+                axis: [0.0, 0.0, 1.0],
+            })
+            .collect();
+        let spatial = SpatialRobot {
+            joints,
+            links: planar
+                .links
+                .iter()
+                .map(|l| Inertial {
+                    m: l.m,
+                    com: [l.lc, 0.0, 0.0],
+                    inertia: [l.inertia, 0.0, 0.0, l.inertia, 0.0, l.inertia],
+                })
+                .collect(),
+            drives: planar
+                .links
+                .iter()
+                .map(|l| Drive {
+                    k: l.k,
+                    j: l.j,
+                    b: l.b,
+                    fv: l.fv,
+                    fc: l.fc,
+                })
+                .collect(),
+            payload: Payload::default(),
+            g: planar.g,
+            coulomb_velocity: planar.coulomb_velocity,
+        };
+        let (x, [u, tl, te]) = random_state(&mut rng, n);
+        let inp = Inputs {
+            u: &u,
+            tau_l: &tl,
+            tau_e: &te,
+        };
+        let (mut a, mut b) = (vec![0.0; 4 * n], vec![0.0; 4 * n]);
+        derivatives(&planar, &mut Workspace::new(n), &x, &inp, &mut a);
+        spatial_derivatives(&spatial, &mut SpatialWorkspace::new(n), &x, &inp, &mut b);
+        let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for k in 0..4 * n {
+            assert!(
+                rel(a[k], b[k], scale) < 1e-12,
+                "n = {n}, state {k}: {} vs {}",
+                a[k],
+                b[k]
+            );
+        }
+        let ep = flexjoint_dynamics::energy(&planar, &x).total();
+        let es = spatial_energy(&spatial, &x).total();
+        assert!((ep - es).abs() < 1e-12 * ep.abs().max(1.0), "{ep} {es}");
+    }
+}
+
+/// The forward-mode directional derivative equals central differences of
+/// the derivatives along random directions of states and inputs.
+#[test]
+fn directional_derivative_matches_central_differences() {
+    let mut rng = Rng::new(21);
+    for n in [1, 2, 7] {
+        let robot = random_arm(&mut rng, n);
+        let mut ws = SpatialWorkspace::new(n);
+        let (x, [u, tl, te]) = random_state(&mut rng, n);
+        let (sx, su, sl, se) = (
+            rng.vec(4 * n, -1.0, 1.0),
+            rng.vec(n, -1.0, 1.0),
+            rng.vec(n, -1.0, 1.0),
+            rng.vec(n, -1.0, 1.0),
+        );
+        let inp = Inputs {
+            u: &u,
+            tau_l: &tl,
+            tau_e: &te,
+        };
+        let seed = InputSeeds {
+            u: &su,
+            tau_l: &sl,
+            tau_e: &se,
+        };
+        let (mut val, mut tan) = (vec![0.0; 4 * n], vec![0.0; 4 * n]);
+        spatial_directional_derivative(&robot, &mut ws, &x, &sx, &inp, &seed, &mut val, &mut tan);
+        let eval = |t: f64, ws: &mut SpatialWorkspace| {
+            let xs: Vec<f64> = x.iter().zip(&sx).map(|(a, b)| a + t * b).collect();
+            let shift = |v: &[f64], s: &[f64]| -> Vec<f64> {
+                v.iter().zip(s).map(|(a, b)| a + t * b).collect()
+            };
+            let (u2, l2, e2) = (shift(&u, &su), shift(&tl, &sl), shift(&te, &se));
+            let mut dx = vec![0.0; 4 * n];
+            let i2 = Inputs {
+                u: &u2,
+                tau_l: &l2,
+                tau_e: &e2,
+            };
+            spatial_derivatives(&robot, ws, &xs, &i2, &mut dx);
+            dx
+        };
+        let h = 1e-6;
+        let (p, m) = (eval(h, &mut ws), eval(-h, &mut ws));
+        let f0 = eval(0.0, &mut ws);
+        let scale = tan.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        for k in 0..4 * n {
+            assert_eq!(val[k], f0[k]);
+            let fd = (p[k] - m[k]) / (2.0 * h);
+            assert!(
+                (fd - tan[k]).abs() < 1e-6 * scale.max(1.0),
+                "n = {n}, state {k}: AD {} vs FD {fd}",
+                tan[k]
+            );
+        }
+    }
+}
+
+const CHAIN: &str = r#"<robot name="t">
+  <link name="base"/>
+  <link name="a"><inertial><origin xyz="0 0 0.1" rpy="0.3 0 0"/><mass value="2"/>
+    <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.03" iyz="0" izz="0.04"/></inertial></link>
+  <link name="b"><inertial><origin xyz="0.1 0 0" rpy="0 0 0"/><mass value="1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="flange"><inertial><origin xyz="0 0 0.02" rpy="0 0 0"/><mass value="0.5"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="a"/>
+    <origin xyz="0 0 0.3" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="10" velocity="1"/></joint>
+  <joint name="j2" type="continuous"><parent link="a"/><child link="b"/>
+    <origin xyz="0 0.1 0.2" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/></joint>
+  <joint name="j3" type="fixed"><parent link="b"/><child link="flange"/>
+    <origin xyz="0.2 0 0" rpy="0 0.4 0"/></joint>
+</robot>"#;
+
+#[test]
+fn urdf_chain_merges_fixed_links_into_their_parent() {
+    let arm = arm_from_urdf(CHAIN).unwrap();
+    assert_eq!(arm.joints.len(), 2);
+    assert_eq!(arm.base, "base");
+    assert_eq!(arm.joints[1].name, "j2");
+    // Link b with the flange merged: mass 1.5, COM between (0.1, 0, 0) and
+    // the flange's COM at (0.2, 0, 0) + Ry(0.4) (0, 0, 0.02).
+    let b = arm.links[1];
+    assert!((b.m - 1.5).abs() < 1e-15);
+    let fc = [0.2 + 0.4f64.sin() * 0.02, 0.0, 0.4f64.cos() * 0.02];
+    for k in 0..3 {
+        let want = ([0.1, 0.0, 0.0][k] * 1.0 + fc[k] * 0.5) / 1.5;
+        assert!((b.com[k] - want).abs() < 1e-15, "{k}");
+    }
+    // Link a's inertia rotated by roll 0.3 about x: Iyy, Izz mix, Ixx stays.
+    let a = arm.links[0];
+    assert!((a.inertia[0] - 0.02).abs() < 1e-15);
+    let (s, c) = 0.3f64.sin_cos();
+    assert!((a.inertia[3] - (0.03 * c * c + 0.04 * s * s)).abs() < 1e-15);
+    assert!((a.inertia[4] - (0.03 - 0.04) * s * c).abs() < 1e-15);
+    // Joint 2's frame: rotated by roll pi/2, at (0, 0.1, 0.2) in a's frame.
+    assert_eq!(arm.joints[1].tree.r, [0.0, 0.1, 0.2]);
+}
+
+fn refused(text: &str, words: &[&str]) {
+    let e = arm_from_urdf(text).expect_err("must be refused");
+    for w in words {
+        assert!(e.contains(w), "{e:?} lacks {w:?}");
+    }
+}
+
+#[test]
+fn urdf_refusals_name_the_joint_or_link() {
+    refused(
+        &CHAIN.replace(
+            "name=\"j2\" type=\"continuous\"",
+            "name=\"j2\" type=\"prismatic\"",
+        ),
+        &["j2", "prismatic"],
+    );
+    refused(
+        &CHAIN.replace(
+            "name=\"j1\" type=\"revolute\"",
+            "name=\"j1\" type=\"floating\"",
+        ),
+        &["j1", "floating"],
+    );
+    refused(
+        &CHAIN.replace("name=\"j3\" type=\"fixed\"", "name=\"j3\" type=\"planar\""),
+        &["j3", "planar"],
+    );
+    // A second child of link a: a branching tree.
+    let branch = CHAIN.replace(
+        "</robot>",
+        r#"<link name="c"/><joint name="j4" type="fixed"><parent link="a"/><child link="c"/></joint></robot>"#,
+    );
+    refused(&branch, &["link a", "j2", "j4", "serial"]);
+    // Not positive definite; triangle inequality violated; massless.
+    refused(
+        &CHAIN.replace("izz=\"0.04\"", "izz=\"-0.04\""),
+        &["link a", "positive definite"],
+    );
+    refused(
+        &CHAIN.replace("izz=\"0.04\"", "izz=\"0.09\""),
+        &["link a", "triangle"],
+    );
+    let massless = CHAIN.replace(
+        r#"<inertial><origin xyz="0.1 0 0" rpy="0 0 0"/><mass value="1"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#,
+        "",
+    );
+    assert_ne!(massless, CHAIN);
+    let massless = massless.replace(
+        r#"<inertial><origin xyz="0 0 0.02" rpy="0 0 0"/><mass value="0.5"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial>"#,
+        "",
+    );
+    refused(&massless, &["link b", "j2", "inertial"]);
+    refused("<robot name=\"x\"><link name=", &["URDF"]);
+    refused(
+        &CHAIN.replace("axis xyz=\"0 0 1\"/><limit", "axis xyz=\"0 0 0\"/><limit"),
+        &["j1", "axis"],
+    );
+}
+
+/// Payload and validation names.
+#[test]
+fn validation_names_the_fmu_variable() {
+    let mut rng = Rng::new(1);
+    let mut robot = random_arm(&mut rng, 3);
+    robot.links[1].inertia[5] = 10.0;
+    let e = robot.validate().unwrap_err();
+    assert_eq!(e.variable, "Ixx[2]");
+    assert!(
+        e.reason.contains("l1") && e.reason.contains("triangle"),
+        "{}",
+        e.reason
+    );
+    let mut robot = random_arm(&mut rng, 3);
+    robot.drives[2].k = 0.0;
+    assert_eq!(robot.validate().unwrap_err().variable, "K[3]");
+    let mut robot = random_arm(&mut rng, 3);
+    robot.payload.m = -1.0;
+    assert_eq!(robot.validate().unwrap_err().variable, "payload_m");
+    let mut robot = random_arm(&mut rng, 3);
+    robot.links[0].m = f64::NAN;
+    assert_eq!(robot.validate().unwrap_err().variable, "m[1]");
+}
