@@ -1,22 +1,121 @@
-//! `FlexJointPlant*`: the n-link flexible-joint robot of the paper's
-//! equations (1)-(2) as an FMI 2.0 FMU (Model Exchange and Co-Simulation in
-//! one binary). This file is the thin adapter: the equations live in
-//! `flexjoint-dynamics`, the FMI plumbing in `fmi-export`.
+//! `FlexJointPlant*`, `FlexJointArm*`: the n-joint flexible-joint robot of
+//! the paper's equations (1)-(2), a planar chain or a spatial URDF arm, as an
+//! FMI 2.0 FMU (Model Exchange and Co-Simulation in one binary). This file is
+//! the thin adapter: the equations live in `flexjoint-dynamics`, the FMI
+//! plumbing in `fmi-export`.
 
 pub mod config;
+pub mod params;
 pub mod variables;
 
 use config::{RobotFile, RESOURCE_FILE};
+use flexjoint_dynamics::spatial::{spatial_derivatives, SpatialRobot, SpatialWorkspace};
 use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
 use std::path::Path;
-use variables::{LinkParam, PlantVar, DEFAULT_MAX_STEP};
+use variables::{PlantVar, DEFAULT_MAX_STEP};
+
+/// The link-side model: a planar chain or a spatial arm, with its workspace.
+#[derive(Clone)]
+pub enum Dynamics {
+    Planar(Robot, Workspace),
+    Spatial(SpatialRobot, SpatialWorkspace),
+}
+
+impl Dynamics {
+    fn n(&self) -> usize {
+        match self {
+            Dynamics::Planar(r, _) => r.n(),
+            Dynamics::Spatial(r, _) => r.n(),
+        }
+    }
+
+    fn derivatives(&mut self, x: &[f64], inp: &Inputs, dx: &mut [f64]) {
+        match self {
+            Dynamics::Planar(r, ws) => derivatives(r, ws, x, inp, dx),
+            Dynamics::Spatial(r, ws) => spatial_derivatives(r, ws, x, inp, dx),
+        }
+    }
+
+    fn g(&mut self) -> &mut f64 {
+        match self {
+            Dynamics::Planar(r, _) => &mut r.g,
+            Dynamics::Spatial(r, _) => &mut r.g,
+        }
+    }
+
+    fn coulomb_velocity(&mut self) -> &mut f64 {
+        match self {
+            Dynamics::Planar(r, _) => &mut r.coulomb_velocity,
+            Dynamics::Spatial(r, _) => &mut r.coulomb_velocity,
+        }
+    }
+
+    /// The field a parameter designates (`None`: not a parameter of this model).
+    fn param(&mut self, tag: PlantVar) -> Option<&mut f64> {
+        Some(match (self, tag) {
+            (Dynamics::Planar(r, _), PlantVar::Link(p, i)) => (params::LINK[p].field)(&mut r.links[i]),
+            (Dynamics::Spatial(r, _), PlantVar::Drive(p, i)) => {
+                (params::DRIVE[p].field)(&mut r.drives[i])
+            }
+            (Dynamics::Spatial(r, _), PlantVar::Inertial(p, i)) => {
+                (params::INERTIAL[p].field)(&mut r.links[i])
+            }
+            (Dynamics::Spatial(r, _), PlantVar::PayloadM) => &mut r.payload.m,
+            (Dynamics::Spatial(r, _), PlantVar::PayloadCom(k)) => &mut r.payload.com[k],
+            (d, PlantVar::G) => d.g(),
+            (d, PlantVar::CoulombVelocity) => d.coulomb_velocity(),
+            _ => return None,
+        })
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        match self {
+            Dynamics::Planar(r, _) => r.validate(),
+            Dynamics::Spatial(r, _) => r.validate(),
+        }
+        .map_err(|e| e.to_string())
+    }
+
+    /// The tunable parameters in a fixed order (the FMU state's layout):
+    /// per link or joint the table's rows, then g and coulomb_velocity.
+    fn for_each_param(&mut self, mut f: impl FnMut(&mut [f64])) {
+        match self {
+            Dynamics::Planar(r, _) => {
+                for l in r.links.iter_mut() {
+                    let mut v: Vec<f64> = params::LINK.iter().map(|p| p.get(l)).collect();
+                    f(&mut v);
+                    for (p, x) in params::LINK.iter().zip(v) {
+                        *(p.field)(l) = x;
+                    }
+                }
+            }
+            Dynamics::Spatial(r, _) => {
+                for (d, l) in r.drives.iter_mut().zip(r.links.iter_mut()) {
+                    let mut v: Vec<f64> = params::DRIVE.iter().map(|p| p.get(d)).collect();
+                    v.extend(params::INERTIAL.iter().map(|p| p.get(l)));
+                    f(&mut v);
+                    for (p, x) in params::DRIVE.iter().zip(&v) {
+                        *(p.field)(d) = *x;
+                    }
+                    for (p, x) in params::INERTIAL.iter().zip(&v[params::DRIVE.len()..]) {
+                        *(p.field)(l) = *x;
+                    }
+                }
+                let p = &mut r.payload;
+                let mut v = [p.m, p.com[0], p.com[1], p.com[2]];
+                f(&mut v);
+                p.m = v[0];
+                p.com = [v[1], v[2], v[3]];
+            }
+        }
+    }
+}
 
 /// One plant instance.
 #[derive(Clone)]
 pub struct Plant {
-    robot: Robot,
-    ws: Workspace,
+    dynamics: Dynamics,
     rk4: Rk4,
     /// [q, dq, qf, dqf].
     x: Vec<f64>,
@@ -35,8 +134,20 @@ pub struct Plant {
 impl Plant {
     pub fn new(robot: Robot) -> Plant {
         let n = robot.n();
+        Plant::with(Dynamics::Planar(robot, Workspace::new(n)))
+    }
+
+    pub fn spatial(robot: SpatialRobot, q0: &[f64]) -> Plant {
+        let n = robot.n();
+        let mut p = Plant::with(Dynamics::Spatial(robot, SpatialWorkspace::new(n)));
+        p.x[..n].copy_from_slice(q0);
+        p.x[2 * n..3 * n].copy_from_slice(q0);
+        p
+    }
+
+    fn with(dynamics: Dynamics) -> Plant {
+        let n = dynamics.n();
         Plant {
-            ws: Workspace::new(n),
             rk4: Rk4::new(4 * n),
             x: vec![0.0; 4 * n],
             u: vec![0.0; n],
@@ -47,12 +158,12 @@ impl Plant {
             max_step: DEFAULT_MAX_STEP,
             time: 0.0,
             backup: vec![0.0; 4 * n],
-            robot,
+            dynamics,
         }
     }
 
     fn n(&self) -> usize {
-        self.robot.n()
+        self.dynamics.n()
     }
 
     fn update_derivatives(&mut self) {
@@ -62,23 +173,8 @@ impl Plant {
                 tau_l: &self.tau_l,
                 tau_e: &self.tau_e,
             };
-            derivatives(&self.robot, &mut self.ws, &self.x, &inp, &mut self.dx);
+            self.dynamics.derivatives(&self.x, &inp, &mut self.dx);
             self.dx_valid = true;
-        }
-    }
-
-    fn link_mut(&mut self, p: LinkParam, i: usize) -> &mut f64 {
-        let l = &mut self.robot.links[i];
-        match p {
-            LinkParam::M => &mut l.m,
-            LinkParam::L => &mut l.l,
-            LinkParam::Lc => &mut l.lc,
-            LinkParam::I => &mut l.inertia,
-            LinkParam::K => &mut l.k,
-            LinkParam::J => &mut l.j,
-            LinkParam::B => &mut l.b,
-            LinkParam::Fv => &mut l.fv,
-            LinkParam::Fc => &mut l.fc,
         }
     }
 
@@ -102,8 +198,29 @@ impl Model for Plant {
         let text = std::fs::read_to_string(&path)
             .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
         let file = RobotFile::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-        let table = variables::table(&file);
-        Ok((Plant::new(file.robot()), table))
+        match &file.urdf {
+            None => {
+                let table = variables::table(&file);
+                Ok((Plant::new(file.robot()), table))
+            }
+            Some(urdf) => {
+                // The archive carries the URDF beside robot.toml, by its file name.
+                let name = Path::new(urdf)
+                    .file_name()
+                    .ok_or_else(|| format!("{}: urdf = {urdf:?} names no file", path.display()))?;
+                let upath = resources.join(name);
+                let utext = std::fs::read_to_string(&upath)
+                    .map_err(|e| format!("cannot read {}: {e}", upath.display()))?;
+                let robot = file
+                    .spatial(&utext)
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
+                robot
+                    .validate()
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
+                let table = variables::spatial_table(&file, &robot);
+                Ok((Plant::spatial(robot, &file.start_angles()), table))
+            }
+        }
     }
 
     fn get_real(&mut self, tag: PlantVar) -> f64 {
@@ -116,10 +233,11 @@ impl Model for Plant {
             PlantVar::U(i) => self.u[i],
             PlantVar::TauL(i) => self.tau_l[i],
             PlantVar::TauE(i) => self.tau_e[i],
-            PlantVar::Link(p, i) => *self.link_mut(p, i),
-            PlantVar::G => self.robot.g,
-            PlantVar::CoulombVelocity => self.robot.coulomb_velocity,
             PlantVar::MaxStep => self.max_step,
+            param => *self
+                .dynamics
+                .param(param)
+                .expect("the table only has this model's parameters"),
         }
     }
 
@@ -131,15 +249,18 @@ impl Model for Plant {
             PlantVar::U(i) => self.u[i] = v,
             PlantVar::TauL(i) => self.tau_l[i] = v,
             PlantVar::TauE(i) => self.tau_e[i] = v,
-            PlantVar::Link(p, i) => *self.link_mut(p, i) = v,
-            PlantVar::G => self.robot.g = v,
-            PlantVar::CoulombVelocity => self.robot.coulomb_velocity = v,
             PlantVar::MaxStep => self.max_step = v,
+            param => {
+                *self
+                    .dynamics
+                    .param(param)
+                    .expect("the table only has this model's parameters") = v
+            }
         }
     }
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
-        self.robot.validate().map_err(|e| e.to_string())?;
+        self.dynamics.validate()?;
         if !(self.max_step.is_finite() && self.max_step > 0.0) {
             return Err(format!(
                 "invalid parameter max_step: must be finite and > 0 (got {})",
@@ -197,9 +318,10 @@ impl Model for Plant {
             tau_l: &self.tau_l,
             tau_e: &self.tau_e,
         };
+        let dynamics = &mut self.dynamics;
         for _ in 0..substeps as u64 {
             self.rk4
-                .step(&self.robot, &mut self.ws, &mut self.x, &inp, hs);
+                .step_with(&mut self.x, hs, |x, dx| dynamics.derivatives(x, &inp, dx));
         }
         self.dx_valid = false;
         if let Some(k) = Self::first_non_finite(&self.x) {
@@ -219,11 +341,10 @@ impl Model for Plant {
         w.f64s(&self.u);
         w.f64s(&self.tau_l);
         w.f64s(&self.tau_e);
-        for l in &self.robot.links {
-            w.f64s(&[l.m, l.l, l.lc, l.inertia, l.k, l.j, l.b, l.fv, l.fc]);
-        }
-        w.f64(self.robot.g);
-        w.f64(self.robot.coulomb_velocity);
+        let mut d = self.dynamics.clone();
+        d.for_each_param(|v| w.f64s(v));
+        w.f64(*d.g());
+        w.f64(*d.coulomb_velocity());
         w.f64(self.max_step);
         w.f64(self.time);
     }
@@ -233,13 +354,15 @@ impl Model for Plant {
         r.f64s_into(&mut self.u)?;
         r.f64s_into(&mut self.tau_l)?;
         r.f64s_into(&mut self.tau_e)?;
-        for l in self.robot.links.iter_mut() {
-            let mut p = [0.0; 9];
-            r.f64s_into(&mut p)?;
-            [l.m, l.l, l.lc, l.inertia, l.k, l.j, l.b, l.fv, l.fc] = p;
-        }
-        self.robot.g = r.f64()?;
-        self.robot.coulomb_velocity = r.f64()?;
+        let mut failed = Ok(());
+        self.dynamics.for_each_param(|v| {
+            if failed.is_ok() {
+                failed = r.f64s_into(v);
+            }
+        });
+        failed?;
+        *self.dynamics.g() = r.f64()?;
+        *self.dynamics.coulomb_velocity() = r.f64()?;
         self.max_step = r.f64()?;
         self.time = r.f64()?;
         self.dx_valid = false;

@@ -140,7 +140,7 @@ fn step_rolls_back_a_non_finite_state() {
 #[test]
 fn invalid_parameters_name_the_variable() {
     let mut p = Plant::new(Robot::two_link_preset());
-    p.set_real(PlantVar::Link(LinkParam::Lc, 1), 1.0);
+    p.set_real(PlantVar::Link(2, 1), 1.0);
     let e = p.exit_initialization(0.0).unwrap_err();
     assert!(e.contains("lc[2]"), "{e}");
     let mut p = Plant::new(Robot::paper_single_link());

@@ -2,28 +2,17 @@
 //! serves and what `modelDescription.xml` declares.
 
 use crate::config::RobotFile;
+use crate::params;
+use flexjoint_dynamics::spatial::SpatialRobot;
 use fmi_export::{ModelInfo, Table, TableBuilder, GENERATION_TOOL};
 use model_description::{
     Capabilities, Causality, DefaultExperiment, Initial, ModelStructure, Unknown, VarType,
     Variability,
 };
 
-/// A per-link parameter of the contract's table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum LinkParam {
-    M,
-    L,
-    Lc,
-    I,
-    K,
-    J,
-    B,
-    Fv,
-    Fc,
-}
-
 /// Which plant quantity a value reference designates. Indices are 0-based
-/// joint numbers; `State(k)` indexes x = [q, dq, qf, dqf].
+/// joint numbers; `State(k)` indexes x = [q, dq, qf, dqf]; parameters carry
+/// their row in [`params::LINK`], [`params::DRIVE`] or [`params::INERTIAL`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PlantVar {
     State(usize),
@@ -31,7 +20,14 @@ pub enum PlantVar {
     U(usize),
     TauL(usize),
     TauE(usize),
-    Link(LinkParam, usize),
+    /// Planar chain: (row of `params::LINK`, link).
+    Link(usize, usize),
+    /// Spatial arm: (row of `params::DRIVE`, joint).
+    Drive(usize, usize),
+    /// Spatial arm: (row of `params::INERTIAL`, link).
+    Inertial(usize, usize),
+    PayloadM,
+    PayloadCom(usize),
     G,
     CoulombVelocity,
     MaxStep,
@@ -41,12 +37,7 @@ pub enum PlantVar {
 pub const DEFAULT_MAX_STEP: f64 = 1e-4;
 
 const STATES: [(&str, &str, &str, &str); 4] = [
-    (
-        "q",
-        "rad",
-        "rad/s",
-        "link angle (q = 0: hanging straight down)",
-    ),
+    ("q", "rad", "rad/s", "link angle"),
     ("dq", "rad/s", "rad/s2", "link velocity"),
     (
         "qf",
@@ -57,69 +48,118 @@ const STATES: [(&str, &str, &str, &str); 4] = [
     ("dqf", "rad/s", "rad/s2", "motor velocity"),
 ];
 
-const LINK_PARAMS: [(LinkParam, &str, &str, &str); 9] = [
-    (LinkParam::M, "m", "kg", "link mass"),
-    (LinkParam::L, "l", "m", "link length, joint i to joint i+1"),
-    (
-        LinkParam::Lc,
-        "lc",
-        "m",
-        "joint i to the link's centre of mass",
-    ),
-    (
-        LinkParam::I,
-        "I",
-        "kg.m2",
-        "link inertia about its centre of mass",
-    ),
-    (LinkParam::K, "K", "N.m/rad", "joint stiffness"),
-    (LinkParam::J, "J", "kg.m2", "motor inertia (link side)"),
-    (LinkParam::B, "B", "N.m.s/rad", "motor-side viscous damping"),
-    (
-        LinkParam::Fv,
-        "Fv",
-        "N.m.s/rad",
-        "link-side viscous friction",
-    ),
-    (
-        LinkParam::Fc,
-        "Fc",
-        "N.m",
-        "link-side Coulomb friction (smoothed by tanh(dq/coulomb_velocity))",
-    ),
-];
-
-fn link_value(file: &RobotFile, p: LinkParam, i: usize) -> f64 {
-    let l = &file.link[i];
-    match p {
-        LinkParam::M => l.m,
-        LinkParam::L => l.l,
-        LinkParam::Lc => l.lc,
-        LinkParam::I => l.I,
-        LinkParam::K => l.K,
-        LinkParam::J => l.J,
-        LinkParam::B => l.B,
-        LinkParam::Fv => l.Fv,
-        LinkParam::Fc => l.Fc,
-    }
+/// The value references of the states, derivatives and inputs.
+struct Indices {
+    state: Vec<usize>,
+    der: Vec<usize>,
+    u: Vec<usize>,
+    tau_l: Vec<usize>,
+    tau_e: Vec<usize>,
 }
 
-/// The variable table of the plant described by `file`.
+/// The variable table of the planar chain described by `file`.
 pub fn table(file: &RobotFile) -> Table<PlantVar> {
     let n = file.link.len();
     let robot = file.robot();
     let mut b = TableBuilder::default();
+    let ix = states_and_inputs(&mut b, n, "link angle (q = 0: hanging straight down)", &[]);
+    for (row, p) in params::LINK.iter().enumerate() {
+        for (i, link) in robot.links.iter().enumerate() {
+            b.parameter(
+                format!("{}[{}]", p.name, i + 1),
+                format!("{}, link {}", p.what, i + 1),
+                Some(p.unit),
+                p.get(link),
+                PlantVar::Link(row, i),
+            );
+        }
+    }
+    b.parameter("g", "gravity (along -y)", Some("m/s2"), file.g, PlantVar::G);
+    let default = format!("{n}-link planar flexible-joint robot, M(q)q'' + V q' + G + F + K q + tau_L = K qf, J qf'' + B qf' + K(qf - q) + tau_E = u");
+    finish(b, file, robot.coulomb_velocity, &ix, default)
+}
+
+/// The variable table of the spatial arm `robot` described by `file`.
+pub fn spatial_table(file: &RobotFile, robot: &SpatialRobot) -> Table<PlantVar> {
+    let n = robot.n();
+    let mut b = TableBuilder::default();
+    let ix = states_and_inputs(
+        &mut b,
+        n,
+        "joint angle (0: the URDF's zero position)",
+        &file.start_angles(),
+    );
+    for (row, p) in params::DRIVE.iter().enumerate() {
+        for (i, d) in robot.drives.iter().enumerate() {
+            b.parameter(
+                format!("{}[{}]", p.name, i + 1),
+                format!("{}, joint {} ({})", p.what, i + 1, robot.joints[i].name),
+                Some(p.unit),
+                p.get(d),
+                PlantVar::Drive(row, i),
+            );
+        }
+    }
+    for (row, p) in params::INERTIAL.iter().enumerate() {
+        for (i, l) in robot.links.iter().enumerate() {
+            b.parameter(
+                format!("{}[{}]", p.name, i + 1),
+                format!("{}, link {} ({})", p.what, i + 1, robot.joints[i].link),
+                Some(p.unit),
+                p.get(l),
+                PlantVar::Inertial(row, i),
+            );
+        }
+    }
+    b.parameter(
+        "payload_m",
+        "tool payload mass (a point mass on the last link)",
+        Some("kg"),
+        robot.payload.m,
+        PlantVar::PayloadM,
+    );
+    for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+        b.parameter(
+            format!("payload_com_{axis}"),
+            format!("tool payload position, {axis} in the last link's frame"),
+            Some("m"),
+            robot.payload.com[k],
+            PlantVar::PayloadCom(k),
+        );
+    }
+    b.parameter(
+        "g",
+        "gravity (along -z of the URDF base frame)",
+        Some("m/s2"),
+        robot.g,
+        PlantVar::G,
+    );
+    let default = format!("{n}-joint spatial flexible-joint arm from URDF, M(q)q'' + C q' + G + F + K q + tau_L = K qf, J qf'' + B qf' + K(qf - q) + tau_E = u");
+    finish(b, file, robot.coulomb_velocity, &ix, default)
+}
+
+/// States (outputs; `q` and `qf` start at `q0`, else 0), their derivatives, inputs.
+fn states_and_inputs(
+    b: &mut TableBuilder<PlantVar>,
+    n: usize,
+    q_what: &str,
+    q0: &[f64],
+) -> Indices {
     let deg = |unit: &str| match unit {
         "rad" => Some("deg"),
         "rad/s" => Some("deg/s"),
         _ => None,
     };
-
-    // States (outputs), then their derivatives.
     let mut state_index = vec![0; 4 * n];
     for (block, (name, unit, _, what)) in STATES.iter().enumerate() {
+        let what = if block == 0 { q_what } else { what };
         for i in 0..n {
             let k = block * n + i;
+            let start = if block == 0 || block == 2 {
+                q0.get(i).copied().unwrap_or(0.0)
+            } else {
+                0.0
+            };
             state_index[k] = b.add(
                 format!("{name}[{}]", i + 1),
                 format!("{what}, joint {}", i + 1),
@@ -129,7 +169,7 @@ pub fn table(file: &RobotFile) -> Table<PlantVar> {
                 VarType::Real {
                     unit: Some(unit),
                     display_unit: deg(unit),
-                    start: Some(0.0),
+                    start: Some(start),
                     min: None,
                     max: None,
                     derivative: None,
@@ -140,6 +180,7 @@ pub fn table(file: &RobotFile) -> Table<PlantVar> {
     }
     let mut der_index = vec![0; 4 * n];
     for (block, (name, _, dunit, what)) in STATES.iter().enumerate() {
+        let what = if block == 0 { q_what } else { what };
         for i in 0..n {
             let k = block * n + i;
             der_index[k] = b.add(
@@ -193,23 +234,31 @@ pub fn table(file: &RobotFile) -> Table<PlantVar> {
             )
         })
         .collect();
-    for (p, name, unit, what) in LINK_PARAMS {
-        for i in 0..n {
-            b.parameter(
-                format!("{name}[{}]", i + 1),
-                format!("{what}, link {}", i + 1),
-                Some(unit),
-                link_value(file, p, i),
-                PlantVar::Link(p, i),
-            );
-        }
+    Indices {
+        state: state_index,
+        der: der_index,
+        u: u_index,
+        tau_l: tau_l_index,
+        tau_e: tau_e_index,
     }
-    b.parameter("g", "gravity (along -y)", Some("m/s2"), file.g, PlantVar::G);
+}
+
+/// The common tail: coulomb_velocity, max_step, the model structure.
+fn finish(
+    mut b: TableBuilder<PlantVar>,
+    file: &RobotFile,
+    coulomb_velocity: f64,
+    ix: &Indices,
+    default_description: String,
+) -> Table<PlantVar> {
+    let n = ix.u.len();
+    let (state_index, der_index, u_index, tau_l_index, tau_e_index) =
+        (&ix.state, &ix.der, &ix.u, &ix.tau_l, &ix.tau_e);
     b.parameter(
         "coulomb_velocity",
         "velocity scale of the Coulomb friction smoothing Fc tanh(dq/coulomb_velocity)",
         Some("rad/s"),
-        robot.coulomb_velocity,
+        coulomb_velocity,
         PlantVar::CoulombVelocity,
     );
     b.parameter(
@@ -276,9 +325,7 @@ pub fn table(file: &RobotFile) -> Table<PlantVar> {
         .model_identifier
         .clone()
         .unwrap_or_else(|| "FlexJointPlant".to_string());
-    let description = file.description.clone().unwrap_or_else(|| {
-        format!("{n}-link planar flexible-joint robot, M(q)q'' + V q' + G + F + K q + tau_L = K qf, J qf'' + B qf' + K(qf - q) + tau_E = u")
-    });
+    let description = file.description.clone().unwrap_or(default_description);
     b.finish(
         ModelInfo {
             model_name: model_identifier.clone(),

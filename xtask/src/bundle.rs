@@ -5,8 +5,10 @@
 //! binary serves.
 
 use crate::{cargo, root, run};
+use flexjoint_dynamics::spatial::{spatial_mass_matrix, SpatialRobot};
 use flexjoint_dynamics::{Link, Robot};
 use fmu_plant::config::RobotFile;
+use nalgebra::DMatrix;
 use std::ffi::{c_char, CStr, CString};
 use std::fs;
 use std::io::Write;
@@ -26,17 +28,36 @@ fn read(path: &Path) -> Result<String, String> {
     fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// The plant archive for a robot file, the identifier written into it.
+/// The plant archive for a robot file, the identifier written into it. A
+/// spatial arm's URDF (`urdf = "..."`, relative to the file) goes beside it
+/// under `resources/`, and `urdf` then names it there.
 pub fn plant_archive(robot_file: &Path, id: &str) -> Result<Archive, String> {
     let text = read(robot_file)?;
     let mut table: toml::Table = text
         .parse()
         .map_err(|e| format!("{}: {e}", robot_file.display()))?;
     table.insert("model_identifier".into(), toml::Value::String(id.into()));
+    let mut resources = Vec::new();
+    if let Some(urdf) = table.get("urdf") {
+        let rel = urdf
+            .as_str()
+            .ok_or_else(|| format!("{}: urdf must be a file name", robot_file.display()))?;
+        let path = robot_file.parent().unwrap_or(Path::new(".")).join(rel);
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .filter(|n| *n != "robot.toml")
+            .ok_or_else(|| format!("{}: urdf = {rel:?} names no usable file", robot_file.display()))?
+            .to_string();
+        let urdf_text = read(&path)?;
+        table.insert("urdf".into(), toml::Value::String(name.clone()));
+        resources.push((name, urdf_text));
+    }
+    resources.insert(0, ("robot.toml".into(), toml::to_string(&table).unwrap()));
     Ok(Archive {
         id: id.into(),
         package: "fmu-plant",
-        resources: vec![("robot.toml".into(), toml::to_string(&table).unwrap())],
+        resources,
     })
 }
 
@@ -74,6 +95,9 @@ fn floats(v: &[f64]) -> toml::Value {
 /// The example robot file that `cargo xtask bundle` also builds (FlexJointPlant3*).
 pub const THREE_LINK_FILE: &str = "robots/three-link-coulomb.toml";
 
+/// The 7-joint spatial arm preset (FlexJointArm7*).
+pub const ARM7_FILE: &str = "robots/arm7.toml";
+
 fn default_archives() -> Result<Vec<Archive>, String> {
     let r = root().join("robots");
     let mut v = vec![
@@ -89,6 +113,7 @@ fn default_archives() -> Result<Vec<Archive>, String> {
         &root().join(THREE_LINK_FILE),
         "FlexJointPlant3",
     )?);
+    v.extend(robot_archives(&root().join(ARM7_FILE), "FlexJointArm7")?);
     Ok(v)
 }
 
@@ -115,18 +140,34 @@ impl RobotDefaults {
     fn new(robot: &Robot) -> RobotDefaults {
         let (n, links) = (robot.n(), &robot.links);
         let m = flexjoint_dynamics::mass_matrix(robot, &vec![0.0; n]);
+        let d = |i: usize, j: usize| links[i..j].iter().map(|x| x.l).sum::<f64>() + links[j].lc;
+        let mgl = (0..n)
+            .map(|i| robot.g * (i..n).map(|j| links[j].m * d(i, j)).sum::<f64>())
+            .collect();
+        RobotDefaults::from_inertia(&m, mgl)
+    }
+
+    /// A spatial arm: the inertia each joint sees at the start configuration
+    /// `q0` (the reference's centre), M(q0) by the arm's CRBA. The composite
+    /// law's gravity model `mgl sin q` is the planar chain's; a spatial arm's
+    /// gravity is not of that form, so mgl = 0 and the law's integral action
+    /// carries the gravity load.
+    fn spatial(robot: &SpatialRobot, q0: &[f64]) -> RobotDefaults {
+        let m = spatial_mass_matrix(robot, q0);
+        RobotDefaults::from_inertia(&m, vec![0.0; robot.n()])
+    }
+
+    fn from_inertia(m: &DMatrix<f64>, mgl: Vec<f64>) -> RobotDefaults {
+        let n = m.nrows();
         let inv = m
             .clone()
             .cholesky()
-            .expect("M(0) is positive definite for a validated robot")
+            .expect("M(q) is positive definite for a validated robot")
             .inverse();
-        let d = |i: usize, j: usize| links[i..j].iter().map(|x| x.l).sum::<f64>() + links[j].lc;
         RobotDefaults {
             m_diag: (0..n).map(|i| m[(i, i)]).collect(),
             m_eff: (0..n).map(|i| 1.0 / inv[(i, i)]).collect(),
-            mgl: (0..n)
-                .map(|i| robot.g * (i..n).map(|j| links[j].m * d(i, j)).sum::<f64>())
-                .collect(),
+            mgl,
         }
     }
 
@@ -196,15 +237,50 @@ impl RobotDefaults {
 /// like at instantiation, so a bad file fails here with the variable named.
 fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
     let plant = plant_archive(file, id)?;
-    let robot = RobotFile::parse(&plant.resources[0].1)
-        .map_err(|e| format!("{}: {e}", file.display()))?
-        .robot();
-    robot
-        .validate()
-        .map_err(|e| format!("{}: {e}", file.display()))?;
-    let d = RobotDefaults::new(&robot);
-    let (k_nom, rnn) = d.rnn_dsc(&robot.links);
-    let n = robot.n();
+    let at = |e: String| format!("{}: {e}", file.display());
+    let parsed = RobotFile::parse(&plant.resources[0].1).map_err(at)?;
+    let (d, links, rnn_extra, comp_extra) = if parsed.is_spatial() {
+        let robot = parsed.spatial(&plant.resources[1].1).map_err(at)?;
+        robot.validate().map_err(|e| at(e.to_string()))?;
+        let q0 = parsed.start_angles();
+        // The drive parameters the formulas read, as planar links.
+        let links: Vec<Link> = robot
+            .drives
+            .iter()
+            .map(|dr| Link {
+                m: 0.0,
+                l: 0.0,
+                lc: 0.0,
+                inertia: 0.0,
+                k: dr.k,
+                j: dr.j,
+                b: dr.b,
+                fv: dr.fv,
+                fc: dr.fc,
+            })
+            .collect();
+        let mut extra = toml::Table::new();
+        extra.insert("ref_offset".into(), floats(&q0));
+        let u_max: Vec<Option<f64>> = parsed.joint.iter().map(|j| j.u_max).collect();
+        if u_max.iter().all(Option::is_some) {
+            extra.insert(
+                "u_max".into(),
+                floats(&u_max.iter().map(|u| u.unwrap()).collect::<Vec<_>>()),
+            );
+        }
+        let d = RobotDefaults::spatial(&robot, &q0);
+        (d, links, extra.clone(), extra)
+    } else {
+        let robot = parsed.robot();
+        robot.validate().map_err(|e| at(e.to_string()))?;
+        let d = RobotDefaults::new(&robot);
+        (d, robot.links, toml::Table::new(), toml::Table::new())
+    };
+    let (k_nom, mut rnn) = d.rnn_dsc(&links);
+    rnn.extend(rnn_extra);
+    let mut comp = d.composite(&links);
+    comp.extend(comp_extra);
+    let n = links.len();
     Ok(vec![
         plant,
         controller_archive(
@@ -219,7 +295,7 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
             "composite",
             n,
             None,
-            Some(d.composite(&robot.links)),
+            Some(comp),
         ),
     ])
 }
