@@ -17,6 +17,9 @@ use variables::{PlantVar, DEFAULT_MAX_STEP};
 
 /// The link-side model: a planar chain or a spatial arm, with its workspace.
 #[derive(Clone)]
+// One instance holds one of them for its lifetime; boxing the larger one
+// would add an indirection on the step path for nothing.
+#[allow(clippy::large_enum_variant)]
 pub enum Dynamics {
     Planar(Robot, Workspace),
     Spatial(SpatialRobot, SpatialWorkspace),
@@ -54,7 +57,9 @@ impl Dynamics {
     /// The field a parameter designates (`None`: not a parameter of this model).
     fn param(&mut self, tag: PlantVar) -> Option<&mut f64> {
         Some(match (self, tag) {
-            (Dynamics::Planar(r, _), PlantVar::Link(p, i)) => (params::LINK[p].field)(&mut r.links[i]),
+            (Dynamics::Planar(r, _), PlantVar::Link(p, i)) => {
+                (params::LINK[p].field)(&mut r.links[i])
+            }
             (Dynamics::Spatial(r, _), PlantVar::Drive(p, i)) => {
                 (params::DRIVE[p].field)(&mut r.drives[i])
             }

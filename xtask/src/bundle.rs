@@ -47,7 +47,12 @@ pub fn plant_archive(robot_file: &Path, id: &str) -> Result<Archive, String> {
             .file_name()
             .and_then(|n| n.to_str())
             .filter(|n| *n != "robot.toml")
-            .ok_or_else(|| format!("{}: urdf = {rel:?} names no usable file", robot_file.display()))?
+            .ok_or_else(|| {
+                format!(
+                    "{}: urdf = {rel:?} names no usable file",
+                    robot_file.display()
+                )
+            })?
             .to_string();
         let urdf_text = read(&path)?;
         table.insert("urdf".into(), toml::Value::String(name.clone()));
@@ -116,6 +121,14 @@ fn default_archives() -> Result<Vec<Archive>, String> {
     v.extend(robot_archives(&root().join(ARM7_FILE), "FlexJointArm7")?);
     Ok(v)
 }
+
+/// The composite law's slow-loop bandwidth on a spatial arm, as a fraction
+/// of each joint's elastic mode (0.3 on planar chains). The decentralized
+/// law sees the 7-joint arm's coupling as a disturbance: on FlexJointArm7 at
+/// 0.3 w_e the loop saturates u_max and keeps errors up to 0.45 rad (MSE
+/// 2.2e-2 holding the start pose); at 0.15 w_e it tracks the 0.5 rad
+/// reference with MSE 8.8e-5 over 5 s (docs/robots.md).
+pub const SPATIAL_OMEGA_FACTOR: f64 = 0.15;
 
 /// Amplitude of the built-in reference of a --robot build, on every joint:
 /// 0.5 rad (the two-link's), not the single link's 1 rad (STUDY.md, I).
@@ -210,7 +223,10 @@ impl RobotDefaults {
     /// Fv_i + B_i, and the single link's gains rescaled to each joint's elastic mode
     /// w_e,i = sqrt(K_i (1/M_ii(0) + 1/J_i)): omega_n = 0.3 w_e, K_v = 0.6 J w_e
     /// (on the paper robot, w_e = 33.2 rad/s: omega_n = 9.95, K_v = 19.9).
-    fn composite(&self, links: &[Link]) -> toml::Table {
+    ///
+    /// `omega_factor` is 0.3 for planar chains; spatial arms use
+    /// [`SPATIAL_OMEGA_FACTOR`].
+    fn composite(&self, links: &[Link], omega_factor: f64) -> toml::Table {
         let we: Vec<f64> = links
             .iter()
             .zip(&self.m_diag)
@@ -221,7 +237,7 @@ impl RobotDefaults {
         t.insert("inertia".into(), per(&|i| self.m_diag[i] + links[i].j));
         t.insert("mgl".into(), floats(&self.mgl));
         t.insert("damping".into(), per(&|i| links[i].fv + links[i].b));
-        t.insert("omega_n".into(), per(&|i| 0.3 * we[i]));
+        t.insert("omega_n".into(), per(&|i| omega_factor * we[i]));
         t.insert("K_v".into(), per(&|i| 0.6 * links[i].j * we[i]));
         t.insert(
             "ref_amplitude".into(),
@@ -239,7 +255,7 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
     let plant = plant_archive(file, id)?;
     let at = |e: String| format!("{}: {e}", file.display());
     let parsed = RobotFile::parse(&plant.resources[0].1).map_err(at)?;
-    let (d, links, rnn_extra, comp_extra) = if parsed.is_spatial() {
+    let (d, links, rnn_extra, comp_extra, omega_factor) = if parsed.is_spatial() {
         let robot = parsed.spatial(&plant.resources[1].1).map_err(at)?;
         robot.validate().map_err(|e| at(e.to_string()))?;
         let q0 = parsed.start_angles();
@@ -269,16 +285,16 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
             );
         }
         let d = RobotDefaults::spatial(&robot, &q0);
-        (d, links, extra.clone(), extra)
+        (d, links, extra.clone(), extra, SPATIAL_OMEGA_FACTOR)
     } else {
         let robot = parsed.robot();
         robot.validate().map_err(|e| at(e.to_string()))?;
         let d = RobotDefaults::new(&robot);
-        (d, robot.links, toml::Table::new(), toml::Table::new())
+        (d, robot.links, toml::Table::new(), toml::Table::new(), 0.3)
     };
     let (k_nom, mut rnn) = d.rnn_dsc(&links);
     rnn.extend(rnn_extra);
-    let mut comp = d.composite(&links);
+    let mut comp = d.composite(&links, omega_factor);
     comp.extend(comp_extra);
     let n = links.len();
     Ok(vec![
@@ -290,13 +306,7 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
             Some(k_nom),
             Some(rnn),
         ),
-        controller_archive(
-            &format!("{id}_Composite"),
-            "composite",
-            n,
-            None,
-            Some(comp),
-        ),
+        controller_archive(&format!("{id}_Composite"), "composite", n, None, Some(comp)),
     ])
 }
 
@@ -438,7 +448,7 @@ mod tests {
         assert!((k[0] - 100.0).abs() < 1e-9, "{k:?}");
         let g = rnn["gain_s2"].as_array().unwrap()[0].as_float().unwrap();
         assert!((g - 1.0).abs() < 1e-12, "{g}");
-        let c = d.composite(&robot.links);
+        let c = d.composite(&robot.links, 0.3);
         let first = |key: &str| c[key].as_array().unwrap()[0].as_float().unwrap();
         assert!((first("inertia") - 1.1).abs() < 1e-12);
         assert!((first("damping") - 2.0).abs() < 1e-15);
