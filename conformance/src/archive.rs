@@ -6,18 +6,21 @@ use quick_xml::Reader;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-/// The archives of `cargo xtask bundle`: the contract's five FMUs and the
+/// The archives of `cargo xtask bundle`: the contract's seven FMUs and the
 /// robot-file example (three links; its controllers carry a `[defaults]`
 /// table read at fmi2Instantiate).
-pub const ARCHIVES: [&str; 8] = [
+pub const ARCHIVES: [&str; 11] = [
     "FlexJointPlant",
     "FlexJointPlant2",
     "RnnDscController",
     "RnnDscController2",
     "CompositeController",
+    "JointSensors",
+    "JointSensors2",
     "FlexJointPlant3",
     "FlexJointPlant3_RnnDsc",
     "FlexJointPlant3_Composite",
+    "FlexJointPlant3_Sensors",
 ];
 
 pub const MISSING_HINT: &str = "run cargo xtask bundle first";

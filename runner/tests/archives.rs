@@ -36,9 +36,17 @@ fn all_archives() -> Vec<PathBuf> {
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "fmu"))
+        // The sensor models (JointSensors*, ID_Sensors) are neither plant nor
+        // controller: they sit between the two, in three-FMU loops.
+        .filter(|p| !is_sensors(p))
         .collect();
     v.sort();
     v
+}
+
+fn is_sensors(p: &Path) -> bool {
+    let s = stem(p);
+    s.starts_with("JointSensors") || s.ends_with("_Sensors")
 }
 
 fn short(controller: &Path, plant: &Path, t_end: f64) -> Config {

@@ -67,6 +67,18 @@ pub fn controller_archive(
     }
 }
 
+/// A sensors archive (`JointSensors*`, `ID_Sensors`) for n joints.
+pub fn sensors_archive(id: &str, n: usize) -> Archive {
+    let mut t = toml::Table::new();
+    t.insert("model_identifier".into(), id.into());
+    t.insert("n".into(), (n as i64).into());
+    Archive {
+        id: id.into(),
+        package: "fmu-sensors",
+        resources: vec![("sensors.toml".into(), toml::to_string(&t).unwrap())],
+    }
+}
+
 fn floats(v: &[f64]) -> toml::Value {
     toml::Value::Array(v.iter().map(|x| (*x).into()).collect())
 }
@@ -82,6 +94,8 @@ fn default_archives() -> Result<Vec<Archive>, String> {
         controller_archive("RnnDscController", "rnn-dsc", 1, None, None),
         controller_archive("RnnDscController2", "rnn-dsc", 2, None, None),
         controller_archive("CompositeController", "composite", 1, None, None),
+        sensors_archive("JointSensors", 1),
+        sensors_archive("JointSensors2", 2),
     ];
     // The robot-file example, so that its closed loop is tested on every build
     // (runner/tests/robot_file.rs).
@@ -190,8 +204,9 @@ impl RobotDefaults {
     }
 }
 
-/// The plant of a robot file plus both controllers for its joints:
-/// `ID`, `ID_RnnDsc`, `ID_Composite`, with defaults derived from the file
+/// The plant of a robot file plus both controllers and the sensors for its
+/// joints: `ID`, `ID_RnnDsc`, `ID_Composite`, `ID_Sensors`, the controllers'
+/// defaults derived from the file
 /// ([`RobotDefaults`]). The file is read by the plant's own parser and checked
 /// like at instantiation, so a bad file fails here with the variable named.
 fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
@@ -221,6 +236,7 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
             None,
             Some(d.composite(&robot.links)),
         ),
+        sensors_archive(&format!("{id}_Sensors"), n),
     ])
 }
 

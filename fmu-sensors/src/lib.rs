@@ -1,0 +1,268 @@
+//! `JointSensors*`: the joint measurement model between the plant and the
+//! controller as an FMI 2.0 Co-Simulation FMU. The model lives in
+//! `flexjoint-sensors`, the FMI plumbing in `fmi-export`; this is the thin
+//! adapter. `resources/sensors.toml` gives the number of joints.
+
+pub mod variables;
+
+use flexjoint_sensors::{SensorParams, SensorState, Sensors, VelocitySource, SIGNALS};
+use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use variables::{SensorVar, MEASURED_SUFFIX, VELOCITY_DIFFERENCED, VELOCITY_MEASURED};
+
+/// Name of the configuration inside the archive's `resources/`.
+pub const RESOURCE_FILE: &str = "sensors.toml";
+
+/// `resources/sensors.toml`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorsFile {
+    pub model_identifier: String,
+    /// Number of joints.
+    pub n: usize,
+}
+
+/// One sensors instance.
+#[derive(Clone)]
+pub struct JointSensors {
+    /// The Real parameters (counts, sigma, bias) as set; the Integer ones below.
+    params: SensorParams,
+    delay_samples: i32,
+    seed: i32,
+    velocity_source: i32,
+    /// True [q, dq, qf, dqf].
+    inputs: Vec<f64>,
+    /// The run (after initialization).
+    sensors: Option<Sensors>,
+    outputs: Vec<f64>,
+    /// Whether `outputs` belong to the current inputs, parameters and sample.
+    outputs_valid: bool,
+}
+
+impl JointSensors {
+    pub fn new(n: usize) -> JointSensors {
+        let params = SensorParams::reference(n);
+        JointSensors {
+            delay_samples: params.delay_samples as i32,
+            seed: params.seed as i32,
+            velocity_source: VELOCITY_MEASURED,
+            params,
+            inputs: vec![0.0; 4 * n],
+            sensors: None,
+            outputs: vec![0.0; 4 * n],
+            outputs_valid: false,
+        }
+    }
+
+    fn n(&self) -> usize {
+        self.params.n
+    }
+
+    /// The parameters as set, checked; the error names the variable.
+    fn checked_params(&self) -> Result<SensorParams, String> {
+        let delay_samples = usize::try_from(self.delay_samples).map_err(|_| {
+            format!(
+                "invalid parameter delay_samples: {}: a delay must be >= 0 communication steps",
+                self.delay_samples
+            )
+        })?;
+        let velocity_source = match self.velocity_source {
+            VELOCITY_MEASURED => VelocitySource::Measured,
+            VELOCITY_DIFFERENCED => VelocitySource::Differenced,
+            v => {
+                return Err(format!(
+                    "invalid parameter velocity_source: {v}: expected 1 (the velocity inputs) or 2 (differences of the measured positions)"
+                ))
+            }
+        };
+        let p = SensorParams {
+            delay_samples,
+            velocity_source,
+            // The Integer's bits: every i32 is a distinct seed.
+            seed: self.seed as u32 as u64,
+            ..self.params.clone()
+        };
+        p.validate().map_err(|e| e.to_string())?;
+        Ok(p)
+    }
+
+    /// The message for a measurement that is not finite.
+    fn non_finite(&self, e: flexjoint_sensors::NonFinite) -> String {
+        let n = self.n();
+        let block = SIGNALS.iter().position(|s| *s == e.signal).unwrap_or(0);
+        format!(
+            "{}{MEASURED_SUFFIX}[{i}] = {} is not finite: the input {}[{i}] = {} is too large to measure",
+            e.signal,
+            e.value,
+            e.signal,
+            self.inputs[block * n + e.joint],
+            i = e.joint + 1
+        )
+    }
+
+    /// The outputs for the current inputs: the run's, or before
+    /// initialization ends those a run started now would give.
+    fn update_outputs(&mut self) {
+        if self.outputs_valid {
+            return;
+        }
+        let r = match &self.sensors {
+            Some(s) => s.output(&self.inputs, &mut self.outputs).is_ok(),
+            None => match self.checked_params().map(Sensors::new) {
+                Ok(Ok(mut s)) => {
+                    s.start(&self.inputs).is_ok()
+                        && s.output(&self.inputs, &mut self.outputs).is_ok()
+                }
+                _ => false,
+            },
+        };
+        if !r {
+            // The layer reports a non-finite value as an error of fmi2GetReal.
+            self.outputs.fill(f64::NAN);
+        }
+        self.outputs_valid = true;
+    }
+}
+
+impl Model for JointSensors {
+    type Tag = SensorVar;
+
+    fn load(resources: &Path) -> Result<(Self, Table<SensorVar>), String> {
+        let path = resources.join(RESOURCE_FILE);
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let file: SensorsFile =
+            toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        if !(1..=64).contains(&file.n) {
+            return Err(format!(
+                "{}: n = {} must be in 1..=64",
+                path.display(),
+                file.n
+            ));
+        }
+        let s = JointSensors::new(file.n);
+        let table = variables::table(&file.model_identifier, &s.params);
+        Ok((s, table))
+    }
+
+    fn get_real(&mut self, tag: SensorVar) -> f64 {
+        match tag {
+            SensorVar::Input(k) => self.inputs[k],
+            SensorVar::Output(k) => {
+                self.update_outputs();
+                self.outputs[k]
+            }
+            SensorVar::Counts(k) => self.params.counts[k],
+            SensorVar::Sigma(k) => self.params.sigma[k],
+            SensorVar::Bias(k) => self.params.bias[k],
+            _ => unreachable!("Integer variable read as Real"),
+        }
+    }
+
+    fn set_real(&mut self, tag: SensorVar, v: f64) {
+        self.outputs_valid = false;
+        match tag {
+            SensorVar::Input(k) => self.inputs[k] = v,
+            SensorVar::Counts(k) => self.params.counts[k] = v,
+            SensorVar::Sigma(k) => self.params.sigma[k] = v,
+            SensorVar::Bias(k) => self.params.bias[k] = v,
+            _ => unreachable!("not a settable Real"),
+        }
+    }
+
+    fn get_integer(&mut self, tag: SensorVar) -> i32 {
+        match tag {
+            SensorVar::DelaySamples => self.delay_samples,
+            SensorVar::Seed => self.seed,
+            SensorVar::VelocitySource => self.velocity_source,
+            _ => unreachable!("Real variable read as Integer"),
+        }
+    }
+
+    fn set_integer(&mut self, tag: SensorVar, v: i32) {
+        self.outputs_valid = false;
+        match tag {
+            SensorVar::DelaySamples => self.delay_samples = v,
+            SensorVar::Seed => self.seed = v,
+            SensorVar::VelocitySource => self.velocity_source = v,
+            _ => unreachable!("Real variable set as Integer"),
+        }
+    }
+
+    /// Checks the parameters and starts the run from the inputs set now:
+    /// the delay line holds d measurements of them.
+    fn exit_initialization(&mut self, _start_time: f64) -> Result<(), String> {
+        let mut s = Sensors::new(self.checked_params()?).map_err(|e| e.to_string())?;
+        s.start(&self.inputs).map_err(|e| self.non_finite(e))?;
+        self.sensors = Some(s);
+        self.outputs_valid = false;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
+        let Some(s) = &mut self.sensors else {
+            return StepOutcome::Error("the sensors are not initialized".into());
+        };
+        if let Err(e) = s.advance(&self.inputs, h) {
+            return StepOutcome::Discard(format!(
+                "{} at t = {t}; the sensors stay at t = {t}",
+                self.non_finite(e)
+            ));
+        }
+        self.outputs_valid = false;
+        StepOutcome::Ok
+    }
+
+    fn save(&self, w: &mut StateWriter) {
+        w.f64s(&self.params.counts);
+        w.f64s(&self.params.sigma);
+        w.f64s(&self.params.bias);
+        for v in [self.delay_samples, self.seed, self.velocity_source] {
+            w.u32(v as u32);
+        }
+        w.f64s(&self.inputs);
+        match &self.sensors {
+            None => w.bool(false),
+            Some(s) => {
+                w.bool(true);
+                let st = s.state();
+                w.u64(st.sample);
+                w.bool(st.has_previous);
+                w.f64s(&st.previous);
+                w.f64(st.last_step);
+                w.f64s(&st.line);
+            }
+        }
+    }
+
+    fn restore(&mut self, r: &mut StateReader) -> Result<(), String> {
+        r.f64s_into(&mut self.params.counts)?;
+        r.f64s_into(&mut self.params.sigma)?;
+        r.f64s_into(&mut self.params.bias)?;
+        self.delay_samples = r.u32()? as i32;
+        self.seed = r.u32()? as i32;
+        self.velocity_source = r.u32()? as i32;
+        r.f64s_into(&mut self.inputs)?;
+        self.outputs_valid = false;
+        self.sensors = None;
+        if r.bool()? {
+            let mut s = Sensors::new(self.checked_params()?).map_err(|e| e.to_string())?;
+            let state = SensorState {
+                sample: r.u64()?,
+                has_previous: r.bool()?,
+                previous: r.f64_vec()?,
+                last_step: r.f64()?,
+                line: r.f64_vec()?,
+            };
+            s.set_state(state)?;
+            self.sensors = Some(s);
+        }
+        Ok(())
+    }
+}
+
+fmi_export::export_fmu!(JointSensors);
+
+#[cfg(test)]
+mod tests;
