@@ -2,7 +2,9 @@
 
 The contract's orchestration at each communication point t_k (step h):
 read plant outputs -> set controller inputs -> read u -> set plant u ->
-fmi2DoStep(t_k, h) on both. The loop calls fmpy's own ctypes entry points
+fmi2DoStep(t_k, h) on both. With a sensors FMU (JointSensors*): read plant
+outputs -> set sensors inputs -> read the measured values -> set controller
+inputs -> read u -> set plant u -> fmi2DoStep(t_k, h) on all three. The loop calls fmpy's own ctypes entry points
 with preallocated buffers, so the Python orchestration adds little to
 fmpy's per-call cost.
 
@@ -11,6 +13,12 @@ fmpy's per-call cost.
                         "target/fmu/FlexJointPlant.fmu",
                         controller_parameters={"gamma": 0.2})
     r["mse"], r["t"], r["q"], r["u"]
+
+    # the same loop with encoders and noise between plant and controller
+    r = run_closed_loop("target/fmu/RnnDscController.fmu",
+                        "target/fmu/FlexJointPlant.fmu",
+                        sensors="target/fmu/JointSensors.fmu",
+                        sensors_parameters={"seed": 3, "delay_samples": 1})
 """
 
 from __future__ import annotations
@@ -104,8 +112,18 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
                     controller_parameters: Optional[Dict[str, float]] = None,
                     plant_parameters: Optional[Dict[str, float]] = None,
                     tau_l: Optional[Callable[[float], np.ndarray]] = None,
-                    record: bool = True, e_limit: float = 10.0) -> dict:
+                    record: bool = True, e_limit: float = 10.0,
+                    sensors: Optional[str] = None,
+                    sensors_parameters: Optional[Dict[str, float]] = None) -> dict:
     """Runs the closed loop for round(t_end / h) samples.
+
+    With `sensors` (a JointSensors* archive) the controller gets the
+    measured values: the sensors' inputs q[i], dq[i], qf[i], dqf[i] are the
+    plant's outputs, their outputs q_meas[i], ... the controller's inputs
+    q[i], ...; the sensors' inputs are set to the plant's initial state
+    during initialization (so a delay line starts filled with it). e, mse and
+    q stay those of the true plant state; q_meas is recorded as well.
+    Without `sensors` the two-FMU loop is unchanged.
 
     Returns a dict with t, q, q_d, e, u (arrays, n columns; only if record),
     mse (mean of e^2 over all samples and joints), max_abs_e, max_abs_u,
@@ -116,11 +134,25 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
     """
     ctrl = _open(controller, "controller", controller_parameters or {})
     plnt = _open(plant, "plant", plant_parameters or {})
+    sens = None
     try:
         n = sum(1 for k in plnt.vrs if k.startswith("u["))
         states = [f"{s}[{i}]" for s in ("q", "dq", "qf", "dqf") for i in range(1, n + 1)]
         vr_plant_x = _vr_array(plnt, states)
         vr_ctrl_x = _vr_array(ctrl, states)
+        s_set = None
+        if sensors is not None:
+            x0 = plnt.fmu.getReal(list(vr_plant_x))
+            sens = _open(sensors, "sensors", dict(sensors_parameters or {}, **dict(zip(states, x0))))
+            measured = [f"{s}_meas[{i}]" for s in ("q", "dq", "qf", "dqf") for i in range(1, n + 1)]
+            if f"q_meas[{n + 1}]" in sens.vrs or measured[-1] not in sens.vrs:
+                raise ValueError(f"{sensors}: not a sensors FMU for {n} joint(s)")
+            vr_sens_in = _vr_array(sens, states)
+            vr_sens_out = _vr_array(sens, measured)
+            xm = (ctypes.c_double * (4 * n))()
+            fs = sens.fmu._functions
+            s_get, s_set, s_step = fs["fmi2GetReal"], fs["fmi2SetReal"], fs["fmi2DoStep"]
+            sc_ = sens.fmu.component
         outs = [f"u[{i}]" for i in range(1, n + 1)] + [f"q_d[{i}]" for i in range(1, n + 1)]
         vr_ctrl_out = _vr_array(ctrl, outs)
         vr_plant_u = _vr_array(plnt, [f"u[{i}]" for i in range(1, n + 1)])
@@ -141,6 +173,8 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
             q_log = np.empty((steps, n))
             qd_log = np.empty((steps, n))
             u_log = np.empty((steps, n))
+            if s_set is not None:
+                qm_log = np.empty((steps, n))
         sum_e2 = 0.0
         max_u = 0.0
         max_u_late = 0.0
@@ -158,7 +192,15 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
             if p_get(pc, vr_plant_x, nx, x) > WARNING:
                 diverged_at, message = t, "plant fmi2GetReal failed"
                 break
-            if c_set(cc, vr_ctrl_x, nx, x) > WARNING:
+            if s_set is not None:
+                if s_set(sc_, vr_sens_in, nx, x) > WARNING or s_get(sc_, vr_sens_out, nx, xm) > WARNING:
+                    diverged_at, message = t, "sensors fmi2SetReal/fmi2GetReal failed: " + (
+                        sens.log[-1][1] if sens.log else "")
+                    break
+                if c_set(cc, vr_ctrl_x, nx, xm) > WARNING:
+                    diverged_at, message = t, "controller fmi2SetReal failed"
+                    break
+            elif c_set(cc, vr_ctrl_x, nx, x) > WARNING:
                 diverged_at, message = t, "controller fmi2SetReal failed"
                 break
             if c_get(cc, vr_ctrl_out, ny, y) > WARNING:
@@ -190,7 +232,13 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
                 q_log[k] = x[:n]
                 qd_log[k] = y[n:]
                 u_log[k] = y[:n]
+                if s_set is not None:
+                    qm_log[k] = xm[:n]
             sc = c_step(cc, ctypes.c_double(t), ctypes.c_double(h), 1)
+            if s_set is not None and s_step(sc_, ctypes.c_double(t), ctypes.c_double(h), 1) > WARNING:
+                diverged_at = t
+                message = sens.log[-1][1] if sens.log else "sensors fmi2DoStep failed"
+                break
             sp = p_step(pc, ctypes.c_double(t), ctypes.c_double(h), 1)
             if sc > WARNING or sp > WARNING:
                 diverged_at = t
@@ -221,7 +269,11 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
         if record:
             result.update(t=t_arr[:done], q=q_log[:done], q_d=qd_log[:done], u=u_log[:done],
                           e=q_log[:done] - qd_log[:done])
+            if s_set is not None:
+                result["q_meas"] = qm_log[:done]
         return result
     finally:
         _close(ctrl)
         _close(plnt)
+        if sens is not None:
+            _close(sens)

@@ -228,3 +228,18 @@ fn random_sequences_flex_joint_plant3_rnn_dsc() {
 fn random_sequences_flex_joint_plant3_composite() {
     run_fmu("FlexJointPlant3_Composite");
 }
+
+#[test]
+fn random_sequences_joint_sensors() {
+    run_fmu("JointSensors");
+}
+
+#[test]
+fn random_sequences_joint_sensors2() {
+    run_fmu("JointSensors2");
+}
+
+#[test]
+fn random_sequences_flex_joint_plant3_sensors() {
+    run_fmu("FlexJointPlant3_Sensors");
+}
