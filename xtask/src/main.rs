@@ -3,7 +3,7 @@
 //!
 //!   cargo xtask bundle [--robot FILE.toml --name ID]
 //!   cargo xtask test
-//!   cargo xtask reproduce [--quick]
+//!   cargo xtask reproduce [--quick] [--update-docs]
 //!   cargo xtask demo
 //!   cargo xtask cosim --controller FMU --plant FMU [--set NAME=VALUE ...]
 //!   cargo xtask bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind] [--no-wall]
@@ -45,7 +45,7 @@ fn venv_python() -> Result<PathBuf, String> {
 }
 
 fn usage() -> String {
-    "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | test | reproduce [--quick] | demo \
+    "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | test | reproduce [--quick] [--update-docs] | demo \
      | cosim ARGS (see cargo xtask cosim --help) \
      | bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind] [--no-wall]>"
         .into()
@@ -195,7 +195,9 @@ fn demo() -> Result<(), String> {
 }
 
 /// Builds the FMUs and reproduces the paper's single-link runs through
-/// fmpy: target/repro/ (results.json, CSV, PNG) and docs/reproduction.md.
+/// fmpy: target/repro/ (results.json, CSV, PNG, the generated tables in
+/// reproduction.md, wall times in timings.txt). docs/reproduction.md and
+/// docs/figures/ are written only with --update-docs, where they differ.
 fn reproduce(args: &[String]) -> Result<(), String> {
     bundle::bundle_cli(&[])?;
     let py = venv_python()?;
