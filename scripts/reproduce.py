@@ -239,7 +239,7 @@ def main():
 
     main_cases = [c for c in cases if not c["name"].startswith("limit_")]
     reproduce_docs.timing(f"reproduce.py ({meta['machine']}): {meta['wall_s']:.0f} s for {len(main_cases)} "
-                          f"closed loops through fmpy (the torque-limit runs included: {len(cases)} in all)")
+                          f"closed loops through fmpy (before the torque-limit runs)")
     if "native" in meta:
         reproduce_docs.timing(f"native runner: {meta['native']['wall_s']:.1f} s for {len(cases)} cases")
     if not (args.quick or args.no_report):
