@@ -229,6 +229,7 @@ pub fn table(model_identifier: &str, p: &SensorParams) -> Table<SensorVar> {
                 can_get_and_set_fmu_state: true,
                 can_serialize_fmu_state: true,
                 can_handle_variable_communication_step_size: true,
+                provides_directional_derivative: false,
             },
             default_experiment: Some(DefaultExperiment {
                 start_time: 0.0,
