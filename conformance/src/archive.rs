@@ -1,8 +1,9 @@
 //! The FMU archives under `target/fmu/`, extracted as a master would, and
-//! the parts of their `modelDescription.xml` the harness needs.
+//! the parts of their `modelDescription.xml` the harness needs (read by the
+//! `model-description` crate, through the structs the XML is written
+//! with).
 
-use quick_xml::events::{BytesStart, Event};
-use quick_xml::Reader;
+use model_description::xml::XmlType;
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -137,74 +138,53 @@ pub struct ModelDescription {
     pub n_event_indicators: usize,
 }
 
-fn attr(e: &BytesStart, key: &str) -> Option<String> {
-    e.attributes()
-        .flatten()
-        .find(|a| a.key.as_ref() == key.as_bytes())
-        .and_then(|a| a.unescape_value().ok().map(|v| v.into_owned()))
-}
-
 impl ModelDescription {
     pub fn parse(xml: &str) -> Result<ModelDescription, String> {
-        let mut md = ModelDescription::default();
-        let mut reader = Reader::from_str(xml);
-        let mut in_derivatives = false;
-        loop {
-            let ev = reader
-                .read_event()
-                .map_err(|e| format!("modelDescription.xml: {e}"))?;
-            let (e, is_empty) = match &ev {
-                Event::Start(e) => (e, false),
-                Event::Empty(e) => (e, true),
-                Event::End(e) => {
-                    if e.name().as_ref() == b"Derivatives" {
-                        in_derivatives = false;
+        let doc = model_description::from_xml(xml)?;
+        let variables = doc
+            .variables
+            .variables
+            .into_iter()
+            .map(|v| {
+                let (ty, start) = match v.kind {
+                    XmlType::Real { start, .. } => (BaseType::Real, start.map(|x| x.to_string())),
+                    XmlType::Integer { start, .. } => {
+                        (BaseType::Integer, start.map(|i| i.to_string()))
                     }
-                    continue;
-                }
-                Event::Eof => break,
-                _ => continue,
-            };
-            match e.name().as_ref() {
-                b"fmiModelDescription" => {
-                    md.model_name = attr(e, "modelName").unwrap_or_default();
-                    md.guid = attr(e, "guid").ok_or("no guid")?;
-                    md.n_event_indicators = attr(e, "numberOfEventIndicators")
-                        .and_then(|s| s.parse().ok())
-                        .unwrap_or(0);
-                }
-                b"ModelExchange" => md.model_exchange = attr(e, "modelIdentifier"),
-                b"CoSimulation" => md.co_simulation = attr(e, "modelIdentifier"),
-                b"Category" => md.log_categories.push(attr(e, "name").unwrap_or_default()),
-                b"ScalarVariable" => md.variables.push(Variable {
-                    name: attr(e, "name").ok_or("variable without name")?,
-                    vr: attr(e, "valueReference")
-                        .and_then(|s| s.parse().ok())
-                        .ok_or("variable without valueReference")?,
-                    causality: attr(e, "causality").unwrap_or_else(|| "local".into()),
-                    variability: attr(e, "variability").unwrap_or_else(|| "continuous".into()),
-                    initial: attr(e, "initial"),
-                    ty: BaseType::Real,
-                    start: None,
-                }),
-                t @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
-                    if let Some(v) = md.variables.last_mut() {
-                        v.ty = match t {
-                            b"Real" => BaseType::Real,
-                            b"Integer" => BaseType::Integer,
-                            b"Boolean" => BaseType::Boolean,
-                            b"String" => BaseType::String,
-                            _ => BaseType::Enumeration,
-                        };
-                        v.start = attr(e, "start");
+                    XmlType::Boolean { start } => (BaseType::Boolean, start.map(|b| b.to_string())),
+                    XmlType::String { start } => (BaseType::String, start.map(|s| s.into_owned())),
+                    XmlType::Enumeration { start } => {
+                        (BaseType::Enumeration, start.map(|i| i.to_string()))
                     }
+                };
+                Variable {
+                    name: v.name.into_owned(),
+                    vr: v.value_reference,
+                    causality: v.causality.into_owned(),
+                    variability: v.variability.into_owned(),
+                    initial: v.initial.map(|i| i.into_owned()),
+                    ty,
+                    start,
                 }
-                b"Derivatives" if !is_empty => in_derivatives = true,
-                b"Unknown" if in_derivatives => md.n_states += 1,
-                _ => {}
-            }
-        }
-        Ok(md)
+            })
+            .collect();
+        Ok(ModelDescription {
+            model_name: doc.model_name.into_owned(),
+            guid: doc.guid.into_owned(),
+            model_exchange: doc
+                .model_exchange
+                .map(|me| me.model_identifier.into_owned()),
+            co_simulation: doc.co_simulation.map(|cs| cs.model_identifier.into_owned()),
+            log_categories: doc
+                .log_categories
+                .categories
+                .into_iter()
+                .map(|c| c.name.into_owned())
+                .collect(),
+            variables,
+            n_states: doc.structure.derivatives.unknowns.len(),
+            n_event_indicators: doc.event_indicators as usize,
+        })
     }
 
     pub fn by_name(&self, name: &str) -> Option<&Variable> {

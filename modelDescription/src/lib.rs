@@ -5,9 +5,9 @@
 //! variability checks, the GUID it accepts) and by `cargo xtask bundle`
 //! (the XML written into the archive), so the two cannot drift.
 
-mod xml;
+pub mod xml;
 
-pub use xml::to_xml;
+pub use xml::{from_xml, to_xml};
 
 use sha2::{Digest, Sha256};
 

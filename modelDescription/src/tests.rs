@@ -144,3 +144,78 @@ fn check_catches_table_mistakes() {
     bad.structure.outputs[0].index = 9;
     assert!(bad.check().is_err());
 }
+
+/// What `to_xml` writes, `from_xml` reads back into the same structs:
+/// interfaces, categories, every variable with its type, start value
+/// (exactly, infinities included) and attributes, and the model structure.
+#[test]
+fn the_written_xml_reads_back() {
+    let md = sample();
+    let doc = from_xml(&to_xml(&md)).unwrap();
+    assert_eq!(doc.fmi_version, "2.0");
+    assert_eq!(doc.guid, md.guid());
+    assert_eq!(doc.model_name, "Sample");
+    assert_eq!(doc.description, md.description);
+    let me = doc.model_exchange.as_ref().unwrap();
+    let cs = doc.co_simulation.as_ref().unwrap();
+    assert_eq!(
+        (&*me.model_identifier, &*cs.model_identifier),
+        ("Sample", "Sample")
+    );
+    assert!(me.get_set_state && cs.variable_step && !cs.directional_derivative);
+    let names: Vec<&str> = doc
+        .log_categories
+        .categories
+        .iter()
+        .map(|c| &*c.name)
+        .collect();
+    let expected: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
+    assert_eq!(names, expected);
+    assert_eq!(doc.variables.variables.len(), md.variables.len());
+    for (read, v) in doc.variables.variables.iter().zip(&md.variables) {
+        assert_eq!(read.name, v.name);
+        assert_eq!(read.value_reference, v.value_reference);
+        assert_eq!(read.description, v.description);
+        assert_eq!(read.initial.is_some(), v.initial.is_some());
+        match (&read.kind, &v.kind) {
+            (
+                xml::XmlType::Real {
+                    unit,
+                    start,
+                    max,
+                    derivative,
+                    ..
+                },
+                VarType::Real {
+                    unit: u,
+                    start: s,
+                    max: m,
+                    derivative: d,
+                    ..
+                },
+            ) => {
+                assert_eq!(unit.as_deref(), *u);
+                assert_eq!(start.map(|x| x.0), *s);
+                assert_eq!(max.map(|x| x.0), *m);
+                assert_eq!(derivative, d);
+            }
+            (xml::XmlType::Integer { start, .. }, VarType::Integer { start: s, .. }) => {
+                assert_eq!(start, s)
+            }
+            (xml::XmlType::Boolean { start }, VarType::Boolean { start: s }) => {
+                assert_eq!(start, s)
+            }
+            _ => panic!("{}: type read differently", v.name),
+        }
+    }
+    assert_eq!(doc.structure.derivatives.unknowns.len(), 1);
+    assert_eq!(doc.structure.derivatives.unknowns[0].index, 2);
+}
+
+#[test]
+fn reading_names_a_wrong_root_and_a_missing_attribute() {
+    let e = from_xml("<a/>").unwrap_err();
+    assert!(e.contains("no <fmiModelDescription> element"), "{e}");
+    let e = from_xml(r#"<fmiModelDescription fmiVersion="2.0" modelName="M"/>"#).unwrap_err();
+    assert!(e.contains("guid"), "{e}");
+}

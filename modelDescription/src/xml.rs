@@ -1,97 +1,116 @@
-//! Serialization of a [`ModelDescription`] to FMI 2.0 XML with serde and
-//! quick-xml. The serde structs mirror the schema's element order.
+//! `modelDescription.xml` with serde and quick-xml: a [`ModelDescription`]
+//! is written through these structs (they mirror the schema's element
+//! order), and a master reads an archive's XML back into the same structs
+//! ([`from_xml`]). Reading keeps what a master needs (interfaces, log
+//! categories, variables, model structure) and tolerates the attributes
+//! the schema makes optional; the unit definitions and the default
+//! experiment are written only.
 
 use crate::{
     Causality, Initial, ModelDescription, ScalarVariable, Unit, Unknown, VarType, Variability,
 };
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 
-#[derive(Serialize)]
+/// `<fmiModelDescription>`: the document.
+#[derive(Debug, Serialize, Deserialize)]
 #[serde(rename = "fmiModelDescription")]
-struct XmlRoot<'a> {
+pub struct XmlRoot<'a> {
     #[serde(rename = "@fmiVersion")]
-    fmi_version: &'static str,
+    pub fmi_version: Cow<'a, str>,
     #[serde(rename = "@modelName")]
-    model_name: &'a str,
+    pub model_name: Cow<'a, str>,
     #[serde(rename = "@guid")]
-    guid: &'a str,
-    #[serde(rename = "@description")]
-    description: &'a str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: &'a str,
-    #[serde(rename = "@variableNamingConvention")]
-    naming: &'static str,
-    #[serde(rename = "@numberOfEventIndicators")]
-    event_indicators: u32,
-    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
-    model_exchange: Option<XmlMe<'a>>,
-    #[serde(rename = "CoSimulation", skip_serializing_if = "Option::is_none")]
-    co_simulation: Option<XmlCs<'a>>,
-    #[serde(rename = "UnitDefinitions")]
+    pub guid: Cow<'a, str>,
+    #[serde(rename = "@description", default)]
+    pub description: Cow<'a, str>,
+    #[serde(rename = "@generationTool", default)]
+    pub generation_tool: Cow<'a, str>,
+    #[serde(rename = "@variableNamingConvention", default)]
+    pub naming: Cow<'a, str>,
+    #[serde(rename = "@numberOfEventIndicators", default)]
+    pub event_indicators: u32,
+    #[serde(
+        rename = "ModelExchange",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub model_exchange: Option<XmlMe<'a>>,
+    #[serde(
+        rename = "CoSimulation",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub co_simulation: Option<XmlCs<'a>>,
+    #[serde(rename = "UnitDefinitions", skip_deserializing)]
     units: XmlUnits,
-    #[serde(rename = "LogCategories")]
-    log_categories: XmlLogCategories,
-    #[serde(rename = "DefaultExperiment", skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "LogCategories", default)]
+    pub log_categories: XmlLogCategories<'a>,
+    #[serde(
+        rename = "DefaultExperiment",
+        skip_serializing_if = "Option::is_none",
+        skip_deserializing
+    )]
     default_experiment: Option<XmlDefaultExperiment>,
-    #[serde(rename = "ModelVariables")]
-    variables: XmlVariables,
-    #[serde(rename = "ModelStructure")]
-    structure: XmlStructure,
+    #[serde(rename = "ModelVariables", default)]
+    pub variables: XmlVariables<'a>,
+    #[serde(rename = "ModelStructure", default)]
+    pub structure: XmlStructure,
 }
 
-#[derive(Serialize)]
-struct XmlMe<'a> {
+#[derive(Debug, Serialize, Deserialize)]
+pub struct XmlMe<'a> {
     #[serde(rename = "@modelIdentifier")]
-    model_identifier: &'a str,
-    #[serde(rename = "@needsExecutionTool")]
-    needs_execution_tool: bool,
-    #[serde(rename = "@completedIntegratorStepNotNeeded")]
-    completed_integrator_step_not_needed: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
-    once_per_process: bool,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
-    no_memory_management: bool,
-    #[serde(rename = "@canGetAndSetFMUstate")]
-    get_set_state: bool,
-    #[serde(rename = "@canSerializeFMUstate")]
-    serialize_state: bool,
-    #[serde(rename = "@providesDirectionalDerivative")]
-    directional_derivative: bool,
+    pub model_identifier: Cow<'a, str>,
+    #[serde(rename = "@needsExecutionTool", default)]
+    pub needs_execution_tool: bool,
+    #[serde(rename = "@completedIntegratorStepNotNeeded", default)]
+    pub completed_integrator_step_not_needed: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
+    pub once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions", default)]
+    pub no_memory_management: bool,
+    #[serde(rename = "@canGetAndSetFMUstate", default)]
+    pub get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUstate", default)]
+    pub serialize_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative", default)]
+    pub directional_derivative: bool,
 }
 
-#[derive(Serialize)]
-struct XmlCs<'a> {
+#[derive(Debug, Serialize, Deserialize)]
+pub struct XmlCs<'a> {
     #[serde(rename = "@modelIdentifier")]
-    model_identifier: &'a str,
-    #[serde(rename = "@needsExecutionTool")]
-    needs_execution_tool: bool,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
-    variable_step: bool,
-    #[serde(rename = "@canInterpolateInputs")]
-    interpolate_inputs: bool,
-    #[serde(rename = "@maxOutputDerivativeOrder")]
-    max_output_derivative_order: u32,
-    #[serde(rename = "@canRunAsynchronuously")]
-    asynchronous: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
-    once_per_process: bool,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
-    no_memory_management: bool,
-    #[serde(rename = "@canGetAndSetFMUstate")]
-    get_set_state: bool,
-    #[serde(rename = "@canSerializeFMUstate")]
-    serialize_state: bool,
-    #[serde(rename = "@providesDirectionalDerivative")]
-    directional_derivative: bool,
+    pub model_identifier: Cow<'a, str>,
+    #[serde(rename = "@needsExecutionTool", default)]
+    pub needs_execution_tool: bool,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize", default)]
+    pub variable_step: bool,
+    #[serde(rename = "@canInterpolateInputs", default)]
+    pub interpolate_inputs: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder", default)]
+    pub max_output_derivative_order: u32,
+    #[serde(rename = "@canRunAsynchronuously", default)]
+    pub asynchronous: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
+    pub once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions", default)]
+    pub no_memory_management: bool,
+    #[serde(rename = "@canGetAndSetFMUstate", default)]
+    pub get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUstate", default)]
+    pub serialize_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative", default)]
+    pub directional_derivative: bool,
 }
 
-#[derive(Serialize)]
+#[derive(Debug, Serialize, Default)]
 struct XmlUnits {
     #[serde(rename = "Unit")]
     units: Vec<XmlUnit>,
 }
 
-#[derive(Serialize)]
+#[derive(Debug, Serialize)]
 struct XmlUnit {
     #[serde(rename = "@name")]
     name: &'static str,
@@ -101,7 +120,7 @@ struct XmlUnit {
     display: Vec<XmlDisplayUnit>,
 }
 
-#[derive(Serialize)]
+#[derive(Debug, Serialize)]
 struct XmlBaseUnit {
     #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
     kg: i32,
@@ -125,7 +144,7 @@ struct XmlBaseUnit {
     offset: XmlReal,
 }
 
-#[derive(Serialize)]
+#[derive(Debug, Serialize)]
 struct XmlDisplayUnit {
     #[serde(rename = "@name")]
     name: &'static str,
@@ -135,21 +154,22 @@ struct XmlDisplayUnit {
     offset: XmlReal,
 }
 
-#[derive(Serialize)]
-struct XmlLogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<XmlCategory>,
+/// `<LogCategories>`.
+#[derive(Debug, Serialize, Deserialize, Default)]
+pub struct XmlLogCategories<'a> {
+    #[serde(rename = "Category", default)]
+    pub categories: Vec<XmlCategory<'a>>,
 }
 
-#[derive(Serialize)]
-struct XmlCategory {
+#[derive(Debug, Serialize, Deserialize)]
+pub struct XmlCategory<'a> {
     #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
+    pub name: Cow<'a, str>,
+    #[serde(rename = "@description", default)]
+    pub description: Cow<'a, str>,
 }
 
-#[derive(Serialize)]
+#[derive(Debug, Serialize)]
 struct XmlDefaultExperiment {
     #[serde(rename = "@startTime")]
     start_time: XmlReal,
@@ -161,77 +181,118 @@ struct XmlDefaultExperiment {
     step_size: XmlReal,
 }
 
-#[derive(Serialize)]
-struct XmlVariables {
-    #[serde(rename = "ScalarVariable")]
-    variables: Vec<XmlScalarVariable>,
+/// `<ModelVariables>`.
+#[derive(Debug, Serialize, Deserialize, Default)]
+pub struct XmlVariables<'a> {
+    #[serde(rename = "ScalarVariable", default)]
+    pub variables: Vec<XmlScalarVariable<'a>>,
 }
 
-#[derive(Serialize)]
-struct XmlScalarVariable {
+/// `<ScalarVariable>`; causality and variability as written, with the
+/// standard's defaults (`local`, `continuous`) when absent.
+#[derive(Debug, Serialize, Deserialize)]
+pub struct XmlScalarVariable<'a> {
     #[serde(rename = "@name")]
-    name: String,
+    pub name: Cow<'a, str>,
     #[serde(rename = "@valueReference")]
-    value_reference: u32,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
+    pub value_reference: u32,
+    #[serde(rename = "@description", default)]
+    pub description: Cow<'a, str>,
+    #[serde(rename = "@causality", default = "default_causality")]
+    pub causality: Cow<'a, str>,
+    #[serde(rename = "@variability", default = "default_variability")]
+    pub variability: Cow<'a, str>,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none", default)]
+    pub initial: Option<Cow<'a, str>>,
     #[serde(rename = "$value")]
-    kind: XmlType,
+    pub kind: XmlType<'a>,
 }
 
-#[derive(Serialize)]
-enum XmlType {
+fn default_causality() -> Cow<'static, str> {
+    Cow::Borrowed("local")
+}
+
+fn default_variability() -> Cow<'static, str> {
+    Cow::Borrowed("continuous")
+}
+
+/// The type element of a variable. The project writes Real, Integer and
+/// Boolean; a master also reads String and Enumeration variables.
+#[derive(Debug, Serialize, Deserialize)]
+pub enum XmlType<'a> {
     Real {
-        #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-        unit: Option<&'static str>,
-        #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
-        display_unit: Option<&'static str>,
-        #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@unit", skip_serializing_if = "Option::is_none", default)]
+        unit: Option<Cow<'a, str>>,
+        #[serde(
+            rename = "@displayUnit",
+            skip_serializing_if = "Option::is_none",
+            default
+        )]
+        display_unit: Option<Cow<'a, str>>,
+        #[serde(rename = "@min", skip_serializing_if = "Option::is_none", default)]
         min: Option<XmlReal>,
-        #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@max", skip_serializing_if = "Option::is_none", default)]
         max: Option<XmlReal>,
-        #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
         start: Option<XmlReal>,
-        #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
+        #[serde(
+            rename = "@derivative",
+            skip_serializing_if = "Option::is_none",
+            default
+        )]
         derivative: Option<usize>,
     },
     Integer {
-        #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@min", skip_serializing_if = "Option::is_none", default)]
         min: Option<i32>,
-        #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@max", skip_serializing_if = "Option::is_none", default)]
         max: Option<i32>,
-        #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
         start: Option<i32>,
     },
     Boolean {
-        #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+        #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
         start: Option<bool>,
+    },
+    #[serde(skip_serializing)]
+    String {
+        #[serde(rename = "@start", default)]
+        start: Option<Cow<'a, str>>,
+    },
+    #[serde(skip_serializing)]
+    Enumeration {
+        #[serde(rename = "@start", default)]
+        start: Option<i32>,
     },
 }
 
-#[derive(Serialize)]
-struct XmlStructure {
-    #[serde(rename = "Outputs", skip_serializing_if = "XmlUnknowns::is_empty")]
-    outputs: XmlUnknowns,
-    #[serde(rename = "Derivatives", skip_serializing_if = "XmlUnknowns::is_empty")]
-    derivatives: XmlUnknowns,
+/// `<ModelStructure>`.
+#[derive(Debug, Serialize, Deserialize, Default)]
+pub struct XmlStructure {
+    #[serde(
+        rename = "Outputs",
+        skip_serializing_if = "XmlUnknowns::is_empty",
+        default
+    )]
+    pub outputs: XmlUnknowns,
+    #[serde(
+        rename = "Derivatives",
+        skip_serializing_if = "XmlUnknowns::is_empty",
+        default
+    )]
+    pub derivatives: XmlUnknowns,
     #[serde(
         rename = "InitialUnknowns",
-        skip_serializing_if = "XmlUnknowns::is_empty"
+        skip_serializing_if = "XmlUnknowns::is_empty",
+        default
     )]
-    initial_unknowns: XmlUnknowns,
+    pub initial_unknowns: XmlUnknowns,
 }
 
-#[derive(Serialize)]
-struct XmlUnknowns {
-    #[serde(rename = "Unknown")]
-    unknowns: Vec<XmlUnknown>,
+#[derive(Debug, Serialize, Deserialize, Default)]
+pub struct XmlUnknowns {
+    #[serde(rename = "Unknown", default)]
+    pub unknowns: Vec<XmlUnknown>,
 }
 
 impl XmlUnknowns {
@@ -240,32 +301,57 @@ impl XmlUnknowns {
     }
 }
 
-#[derive(Serialize)]
-struct XmlUnknown {
+#[derive(Debug, Serialize, Deserialize)]
+pub struct XmlUnknown {
     #[serde(rename = "@index")]
-    index: usize,
-    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
-    dependencies: Option<String>,
+    pub index: usize,
+    #[serde(
+        rename = "@dependencies",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub dependencies: Option<String>,
 }
 
 /// A real number written so that it reads back to the same f64 (shortest
 /// round-trip form) and with the XML Schema spelling of infinities.
-#[derive(Clone, Copy)]
-struct XmlReal(f64);
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct XmlReal(pub f64);
+
+impl<'de> Deserialize<'de> for XmlReal {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = Cow::<str>::deserialize(d)?;
+        match text.trim() {
+            "INF" => Ok(XmlReal(f64::INFINITY)),
+            "-INF" => Ok(XmlReal(f64::NEG_INFINITY)),
+            "NaN" => Ok(XmlReal(f64::NAN)),
+            t => t
+                .parse()
+                .map(XmlReal)
+                .map_err(|_| serde::de::Error::custom(format!("'{t}' is not a real number"))),
+        }
+    }
+}
+
+impl std::fmt::Display for XmlReal {
+    /// As written into the XML.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        if x == f64::INFINITY {
+            f.write_str("INF")
+        } else if x == f64::NEG_INFINITY {
+            f.write_str("-INF")
+        } else if x.is_nan() {
+            f.write_str("NaN")
+        } else {
+            write!(f, "{x:?}")
+        }
+    }
+}
 
 impl Serialize for XmlReal {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let x = self.0;
-        let text = if x == f64::INFINITY {
-            "INF".to_string()
-        } else if x == f64::NEG_INFINITY {
-            "-INF".to_string()
-        } else if x.is_nan() {
-            "NaN".to_string()
-        } else {
-            format!("{x:?}")
-        };
-        s.serialize_str(&text)
+        s.serialize_str(&self.to_string())
     }
 }
 
@@ -336,7 +422,7 @@ fn unit(u: &Unit) -> XmlUnit {
     }
 }
 
-fn variable(v: &ScalarVariable) -> XmlScalarVariable {
+fn variable(v: &ScalarVariable) -> XmlScalarVariable<'_> {
     let kind = match v.kind {
         VarType::Real {
             unit,
@@ -346,8 +432,8 @@ fn variable(v: &ScalarVariable) -> XmlScalarVariable {
             max,
             derivative,
         } => XmlType::Real {
-            unit,
-            display_unit,
+            unit: unit.map(Cow::Borrowed),
+            display_unit: display_unit.map(Cow::Borrowed),
             min: min.map(XmlReal),
             max: max.map(XmlReal),
             start: start.map(XmlReal),
@@ -357,12 +443,12 @@ fn variable(v: &ScalarVariable) -> XmlScalarVariable {
         VarType::Boolean { start } => XmlType::Boolean { start },
     };
     XmlScalarVariable {
-        name: v.name.clone(),
+        name: Cow::Borrowed(&v.name),
         value_reference: v.value_reference,
-        description: v.description.clone(),
-        causality: causality(v.causality),
-        variability: variability(v.variability),
-        initial: v.initial.map(initial),
+        description: Cow::Borrowed(&v.description),
+        causality: Cow::Borrowed(causality(v.causality)),
+        variability: Cow::Borrowed(variability(v.variability)),
+        initial: v.initial.map(|i| Cow::Borrowed(initial(i))),
         kind,
     }
 }
@@ -392,15 +478,15 @@ pub fn to_xml(md: &ModelDescription) -> String {
 pub(crate) fn to_xml_with_guid(md: &ModelDescription, guid: &str) -> String {
     let caps = &md.capabilities;
     let root = XmlRoot {
-        fmi_version: "2.0",
-        model_name: &md.model_name,
-        guid,
-        description: &md.description,
-        generation_tool: &md.generation_tool,
-        naming: "structured",
+        fmi_version: Cow::Borrowed("2.0"),
+        model_name: Cow::Borrowed(&md.model_name),
+        guid: Cow::Borrowed(guid),
+        description: Cow::Borrowed(&md.description),
+        generation_tool: Cow::Borrowed(&md.generation_tool),
+        naming: Cow::Borrowed("structured"),
         event_indicators: 0,
         model_exchange: caps.model_exchange.then_some(XmlMe {
-            model_identifier: &md.model_identifier,
+            model_identifier: Cow::Borrowed(&md.model_identifier),
             needs_execution_tool: false,
             completed_integrator_step_not_needed: true,
             once_per_process: false,
@@ -410,7 +496,7 @@ pub(crate) fn to_xml_with_guid(md: &ModelDescription, guid: &str) -> String {
             directional_derivative: caps.provides_directional_derivative,
         }),
         co_simulation: caps.co_simulation.then_some(XmlCs {
-            model_identifier: &md.model_identifier,
+            model_identifier: Cow::Borrowed(&md.model_identifier),
             needs_execution_tool: false,
             variable_step: caps.can_handle_variable_communication_step_size,
             interpolate_inputs: false,
@@ -429,7 +515,10 @@ pub(crate) fn to_xml_with_guid(md: &ModelDescription, guid: &str) -> String {
             categories: md
                 .log_categories
                 .iter()
-                .map(|&(name, description)| XmlCategory { name, description })
+                .map(|&(name, description)| XmlCategory {
+                    name: Cow::Borrowed(name),
+                    description: Cow::Borrowed(description),
+                })
                 .collect(),
         },
         default_experiment: md
@@ -456,4 +545,27 @@ pub(crate) fn to_xml_with_guid(md: &ModelDescription, guid: &str) -> String {
     root.serialize(ser)
         .expect("the model description is always serializable");
     format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+}
+
+/// Reads a `modelDescription.xml` into the structs it is written through.
+/// The error names what is wrong (no `<fmiModelDescription>` root, a
+/// missing attribute, a value of the wrong type).
+pub fn from_xml(text: &str) -> Result<XmlRoot<'static>, String> {
+    let mut reader = quick_xml::Reader::from_str(text);
+    let root = loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e)) => {
+                break String::from_utf8_lossy(e.name().as_ref()).into_owned()
+            }
+            Ok(quick_xml::events::Event::Eof) => break String::new(),
+            Ok(_) => continue,
+            Err(e) => return Err(format!("modelDescription.xml: {e}")),
+        }
+    };
+    if root != "fmiModelDescription" {
+        return Err(format!(
+            "modelDescription.xml: no <fmiModelDescription> element (the root is <{root}>)"
+        ));
+    }
+    quick_xml::de::from_str(text).map_err(|e| format!("modelDescription.xml: {e}"))
 }

@@ -1,9 +1,10 @@
 //! The part of `modelDescription.xml` a master needs: GUID, model
 //! identifiers and, per variable, name -> value reference, type,
-//! causality, variability and start value.
+//! causality, variability and start value. The XML is read by the
+//! `model-description` crate, through the structs the FMUs' XML is written
+//! with.
 
-use quick_xml::events::{BytesStart, Event};
-use quick_xml::Reader;
+use model_description::xml::XmlType;
 use std::collections::HashMap;
 
 /// FMI 2.0 base type of a variable.
@@ -47,86 +48,44 @@ pub struct ModelDescription {
 impl ModelDescription {
     /// Parses the XML text.
     pub fn parse(xml: &str) -> Result<ModelDescription, String> {
-        let mut reader = Reader::from_str(xml);
-        let mut md = ModelDescription::default();
-        let mut current: Option<Variable> = None;
-        let mut seen_root = false;
-        loop {
-            let ev = reader
-                .read_event()
-                .map_err(|e| format!("modelDescription.xml: {e}"))?;
-            match ev {
-                Event::Start(ref e) | Event::Empty(ref e) => {
-                    let empty = matches!(ev, Event::Empty(_));
-                    let a = attributes(e)?;
-                    match e.name().as_ref() {
-                        b"fmiModelDescription" => {
-                            seen_root = true;
-                            md.fmi_version = a.get("fmiVersion").cloned().unwrap_or_default();
-                            md.model_name = a.get("modelName").cloned().unwrap_or_default();
-                            md.guid = a
-                                .get("guid")
-                                .cloned()
-                                .ok_or("modelDescription.xml: no guid attribute")?;
-                        }
-                        b"CoSimulation" => md.co_simulation = a.get("modelIdentifier").cloned(),
-                        b"ModelExchange" => md.model_exchange = a.get("modelIdentifier").cloned(),
-                        b"ScalarVariable" => {
-                            let name = a
-                                .get("name")
-                                .cloned()
-                                .ok_or("a ScalarVariable has no name")?;
-                            let vr = a
-                                .get("valueReference")
-                                .ok_or_else(|| format!("{name}: no valueReference"))?
-                                .parse::<u32>()
-                                .map_err(|e| format!("{name}: valueReference: {e}"))?;
-                            let v = Variable {
-                                var_type: VarType::Real,
-                                value_reference: vr,
-                                causality: a
-                                    .get("causality")
-                                    .cloned()
-                                    .unwrap_or_else(|| "local".into()),
-                                variability: a
-                                    .get("variability")
-                                    .cloned()
-                                    .unwrap_or_else(|| "continuous".into()),
-                                start: None,
-                                name,
-                            };
-                            if empty {
-                                return Err(format!("{}: ScalarVariable without a type", v.name));
-                            }
-                            current = Some(v);
-                        }
-                        tag @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
-                            if let Some(v) = current.as_mut() {
-                                v.var_type = match tag {
-                                    b"Real" => VarType::Real,
-                                    b"Integer" => VarType::Integer,
-                                    b"Boolean" => VarType::Boolean,
-                                    b"String" => VarType::String,
-                                    _ => VarType::Enumeration,
-                                };
-                                v.start = a.get("start").cloned();
-                            }
-                        }
-                        _ => {}
+        let doc = model_description::from_xml(xml)?;
+        let variables = doc
+            .variables
+            .variables
+            .into_iter()
+            .map(|v| {
+                let (var_type, start) = match v.kind {
+                    XmlType::Real { start, .. } => (VarType::Real, start.map(|x| x.to_string())),
+                    XmlType::Integer { start, .. } => {
+                        (VarType::Integer, start.map(|i| i.to_string()))
                     }
-                }
-                Event::End(ref e) if e.name().as_ref() == b"ScalarVariable" => {
-                    if let Some(v) = current.take() {
-                        md.variables.push(v);
+                    XmlType::Boolean { start } => (VarType::Boolean, start.map(|b| b.to_string())),
+                    XmlType::String { start } => (VarType::String, start.map(|s| s.into_owned())),
+                    XmlType::Enumeration { start } => {
+                        (VarType::Enumeration, start.map(|i| i.to_string()))
                     }
+                };
+                Variable {
+                    name: v.name.into_owned(),
+                    value_reference: v.value_reference,
+                    var_type,
+                    causality: v.causality.into_owned(),
+                    variability: v.variability.into_owned(),
+                    start,
                 }
-                Event::Eof => break,
-                _ => {}
-            }
-        }
-        if !seen_root {
-            return Err("modelDescription.xml: no <fmiModelDescription> element".into());
-        }
+            })
+            .collect();
+        let mut md = ModelDescription {
+            fmi_version: doc.fmi_version.into_owned(),
+            model_name: doc.model_name.into_owned(),
+            guid: doc.guid.into_owned(),
+            co_simulation: doc.co_simulation.map(|cs| cs.model_identifier.into_owned()),
+            model_exchange: doc
+                .model_exchange
+                .map(|me| me.model_identifier.into_owned()),
+            variables,
+            index: HashMap::new(),
+        };
         for (i, v) in md.variables.iter().enumerate() {
             if md.index.insert(v.name.clone(), i).is_some() {
                 return Err(format!("variable {} is declared twice", v.name));
@@ -153,20 +112,6 @@ impl ModelDescription {
             .take_while(|i| self.index.contains_key(&format!("{prefix}[{i}]")))
             .count()
     }
-}
-
-fn attributes(e: &BytesStart) -> Result<HashMap<String, String>, String> {
-    let mut m = HashMap::new();
-    for a in e.attributes() {
-        let a = a.map_err(|err| format!("modelDescription.xml: {err}"))?;
-        let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
-        let value = a
-            .unescape_value()
-            .map_err(|err| format!("modelDescription.xml: {err}"))?
-            .into_owned();
-        m.insert(key, value);
-    }
-    Ok(m)
 }
 
 #[cfg(test)]
