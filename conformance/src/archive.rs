@@ -3,7 +3,6 @@
 //! `model-description` crate, through the structs the XML is written
 //! with).
 
-use model_description::xml::XmlType;
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -72,14 +71,8 @@ pub fn file_uri(path: &Path) -> String {
     s
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BaseType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-    Enumeration,
-}
+/// Which type element a variable has.
+pub use model_description::xml::TypeElement as BaseType;
 
 /// One `<ScalarVariable>`.
 #[derive(Debug, Clone)]
@@ -145,27 +138,14 @@ impl ModelDescription {
             .variables
             .variables
             .into_iter()
-            .map(|v| {
-                let (ty, start) = match v.kind {
-                    XmlType::Real { start, .. } => (BaseType::Real, start.map(|x| x.to_string())),
-                    XmlType::Integer { start, .. } => {
-                        (BaseType::Integer, start.map(|i| i.to_string()))
-                    }
-                    XmlType::Boolean { start } => (BaseType::Boolean, start.map(|b| b.to_string())),
-                    XmlType::String { start } => (BaseType::String, start.map(|s| s.into_owned())),
-                    XmlType::Enumeration { start } => {
-                        (BaseType::Enumeration, start.map(|i| i.to_string()))
-                    }
-                };
-                Variable {
-                    name: v.name.into_owned(),
-                    vr: v.value_reference,
-                    causality: v.causality.into_owned(),
-                    variability: v.variability.into_owned(),
-                    initial: v.initial.map(|i| i.into_owned()),
-                    ty,
-                    start,
-                }
+            .map(|v| Variable {
+                name: v.name.into_owned(),
+                vr: v.value_reference,
+                causality: v.causality.into_owned(),
+                variability: v.variability.into_owned(),
+                initial: v.initial.map(|i| i.into_owned()),
+                ty: v.kind.element(),
+                start: v.kind.start_text(),
             })
             .collect();
         Ok(ModelDescription {

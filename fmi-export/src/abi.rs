@@ -157,6 +157,29 @@ macro_rules! __fmi2_try {
     };
 }
 
+/// For [`export_fmu_functions!`]: an fmi2 function that turns C arrays
+/// into slices (each checked, an error naming the argument) and calls one
+/// method of the instance with them.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_array_function {
+    (
+        $name:ident($($param:ident: $pty:ty),+)
+        { $($arg:ident = $to_slice:ident($ptr:ident, $len:ident, $what:literal);)+ }
+        -> $method:ident
+    ) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, $($param: $pty),+) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with::<M>(c, F, |inst| {
+                $(let $arg = try_arg!(inst, F, $to_slice($ptr, $len, $what));)+
+                inst.$method($($arg),+)
+            })
+            .raw()
+        }
+    };
+}
+
 /// Defines every fmi2 function of FMI 2.0 (Model Exchange and
 /// Co-Simulation) for the model `$m`, each written here once, with its C
 /// name, plus the layer's own exports (`fmiexport_model_description`,
@@ -408,53 +431,20 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2Reset", |i| i.reset()).raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetReal";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let out = try_arg!(inst, F, slice_mut(value, n, "value"));
-                    inst.get_real(vr, out)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetReal(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) {
+                vr = slice(vr, n, "vr");
+                value = slice_mut(value, n, "value");
+            } -> get_real);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetInteger";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let out = try_arg!(inst, F, slice_mut(value, n, "value"));
-                    inst.get_integer(vr, out)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetInteger(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) {
+                vr = slice(vr, n, "vr");
+                value = slice_mut(value, n, "value");
+            } -> get_integer);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetBoolean";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let out = try_arg!(inst, F, slice_mut(value, n, "value"));
-                    inst.get_boolean(vr, out)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetBoolean(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean) {
+                vr = slice(vr, n, "vr");
+                value = slice_mut(value, n, "value");
+            } -> get_boolean);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetString(
@@ -472,53 +462,20 @@ macro_rules! export_fmu_functions {
                 .raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetReal";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let v = try_arg!(inst, F, slice(value, n, "value"));
-                    inst.set_real(vr, v)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2SetReal(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) {
+                vr = slice(vr, n, "vr");
+                value = slice(value, n, "value");
+            } -> set_real);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2Integer,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetInteger";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let v = try_arg!(inst, F, slice(value, n, "value"));
-                    inst.set_integer(vr, v)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2SetInteger(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) {
+                vr = slice(vr, n, "vr");
+                value = slice(value, n, "value");
+            } -> set_integer);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2Boolean,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetBoolean";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let v = try_arg!(inst, F, slice(value, n, "value"));
-                    inst.set_boolean(vr, v)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2SetBoolean(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) {
+                vr = slice(vr, n, "vr");
+                value = slice(value, n, "value");
+            } -> set_boolean);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetString(
@@ -768,33 +725,13 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2SetTime", |i| i.set_time(t)).raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(
-                c: fmi2Component,
-                x: *const fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetContinuousStates";
-                with::<M>(c, F, |inst| {
-                    let x = try_arg!(inst, F, slice(x, nx, "x"));
-                    inst.set_continuous_states(x)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2SetContinuousStates(x: *const fmi2Real, nx: usize) {
+                x = slice(x, nx, "x");
+            } -> set_continuous_states);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDerivatives(
-                c: fmi2Component,
-                dx: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetDerivatives";
-                with::<M>(c, F, |inst| {
-                    let dx = try_arg!(inst, F, slice_mut(dx, nx, "derivatives"));
-                    inst.get_derivatives(dx)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetDerivatives(dx: *mut fmi2Real, nx: usize) {
+                dx = slice_mut(dx, nx, "derivatives");
+            } -> get_derivatives);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetEventIndicators(
@@ -805,33 +742,13 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2GetEventIndicators", |i| i.get_event_indicators(ni)).raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(
-                c: fmi2Component,
-                x: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetContinuousStates";
-                with::<M>(c, F, |inst| {
-                    let x = try_arg!(inst, F, slice_mut(x, nx, "x"));
-                    inst.get_continuous_states(x)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize) {
+                x = slice_mut(x, nx, "x");
+            } -> get_continuous_states);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-                c: fmi2Component,
-                x: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetNominalsOfContinuousStates";
-                with::<M>(c, F, |inst| {
-                    let x = try_arg!(inst, F, slice_mut(x, nx, "x_nominal"));
-                    inst.get_nominals(x)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetNominalsOfContinuousStates(x: *mut fmi2Real, nx: usize) {
+                x = slice_mut(x, nx, "x_nominal");
+            } -> get_nominals);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(

@@ -313,6 +313,41 @@ pub struct XmlUnknown {
     pub dependencies: Option<String>,
 }
 
+/// Which type element a variable has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TypeElement {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+impl XmlType<'_> {
+    pub fn element(&self) -> TypeElement {
+        match self {
+            XmlType::Real { .. } => TypeElement::Real,
+            XmlType::Integer { .. } => TypeElement::Integer,
+            XmlType::Boolean { .. } => TypeElement::Boolean,
+            XmlType::String { .. } => TypeElement::String,
+            XmlType::Enumeration { .. } => TypeElement::Enumeration,
+        }
+    }
+
+    /// The start value as the XML spells it (for what this crate writes,
+    /// the text written).
+    pub fn start_text(&self) -> Option<String> {
+        match self {
+            XmlType::Real { start, .. } => start.map(|x| x.to_string()),
+            XmlType::Integer { start, .. } | XmlType::Enumeration { start } => {
+                start.map(|i| i.to_string())
+            }
+            XmlType::Boolean { start } => start.map(|b| b.to_string()),
+            XmlType::String { start } => start.as_ref().map(|s| s.to_string()),
+        }
+    }
+}
+
 /// A real number written so that it reads back to the same f64 (shortest
 /// round-trip form) and with the XML Schema spelling of infinities.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -4,18 +4,10 @@
 //! `model-description` crate, through the structs the FMUs' XML is written
 //! with.
 
-use model_description::xml::XmlType;
 use std::collections::HashMap;
 
 /// FMI 2.0 base type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-    Enumeration,
-}
+pub use model_description::xml::TypeElement as VarType;
 
 /// One `<ScalarVariable>`.
 #[derive(Debug, Clone, PartialEq)]
@@ -53,26 +45,13 @@ impl ModelDescription {
             .variables
             .variables
             .into_iter()
-            .map(|v| {
-                let (var_type, start) = match v.kind {
-                    XmlType::Real { start, .. } => (VarType::Real, start.map(|x| x.to_string())),
-                    XmlType::Integer { start, .. } => {
-                        (VarType::Integer, start.map(|i| i.to_string()))
-                    }
-                    XmlType::Boolean { start } => (VarType::Boolean, start.map(|b| b.to_string())),
-                    XmlType::String { start } => (VarType::String, start.map(|s| s.into_owned())),
-                    XmlType::Enumeration { start } => {
-                        (VarType::Enumeration, start.map(|i| i.to_string()))
-                    }
-                };
-                Variable {
-                    name: v.name.into_owned(),
-                    value_reference: v.value_reference,
-                    var_type,
-                    causality: v.causality.into_owned(),
-                    variability: v.variability.into_owned(),
-                    start,
-                }
+            .map(|v| Variable {
+                name: v.name.into_owned(),
+                value_reference: v.value_reference,
+                var_type: v.kind.element(),
+                start: v.kind.start_text(),
+                causality: v.causality.into_owned(),
+                variability: v.variability.into_owned(),
             })
             .collect();
         let mut md = ModelDescription {
