@@ -77,6 +77,24 @@ pub unsafe fn with<M: Model>(
     }
 }
 
+/// [`with`], the function first refused (fmi2Error, the instance in the
+/// Error state) where the state machine does not allow it.
+///
+/// # Safety
+/// As [`with`].
+#[doc(hidden)]
+pub unsafe fn with_allowed<M: Model>(
+    c: fmi2Component,
+    func: &str,
+    allowed: Allowed,
+    f: impl FnOnce(&mut Instance<M>) -> Status,
+) -> Status {
+    with::<M>(c, func, |inst| match inst.guard(func, allowed) {
+        Ok(()) => f(inst),
+        Err(s) => s,
+    })
+}
+
 /// The live instance of `M` behind `c`: `None` for NULL, a freed
 /// instance or one of another FMU (best effort: the standard makes such
 /// calls undefined; nothing can be logged for them).
@@ -180,6 +198,57 @@ macro_rules! __fmi2_array_function {
     };
 }
 
+/// For [`export_fmu_functions!`]: an fmi2Get*Status function; with a
+/// `kind => value` the one kind of status this type reports and how to
+/// read it, without it none (fmi2Discard after the checks).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_status_function {
+    ($name:ident($vty:ty), $kind:ident => $value:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            kind: fmi2StatusKind,
+            value: *mut $vty,
+        ) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with::<M>(c, F, |inst| {
+                let s = inst.status_query(F, value.is_null(), kind == $kind);
+                if s == Status::Ok {
+                    *value = ($value)(&*inst);
+                }
+                s
+            })
+            .raw()
+        }
+    };
+    ($name:ident($vty:ty)) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            _kind: fmi2StatusKind,
+            value: *mut $vty,
+        ) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with::<M>(c, F, |inst| inst.status_query(F, value.is_null(), false)).raw()
+        }
+    };
+}
+
+/// For [`export_fmu_functions!`]: a function of a capability the FMUs do
+/// not have (see `Instance::unsupported`).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_unsupported_function {
+    ($name:ident($($param:ident: $pty:ty),*), $interface:expr, $allowed:expr, $why:literal) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, $($param: $pty),*) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with::<M>(c, F, |inst| inst.unsupported(F, $interface, $allowed, $why)).raw()
+        }
+    };
+}
+
 /// Defines every fmi2 function of FMI 2.0 (Model Exchange and
 /// Co-Simulation) for the model `$m`, each written here once, with its C
 /// name, plus the layer's own exports (`fmiexport_model_description`,
@@ -193,7 +262,7 @@ macro_rules! export_fmu_functions {
         #[allow(non_snake_case, unused_imports, clippy::missing_safety_doc)]
         pub mod fmi2_functions {
             use super::*;
-            use $crate::abi::{self, slice, slice_mut, with, Allowed};
+            use $crate::abi::{self, slice, slice_mut, with, with_allowed, Allowed};
             use $crate::types::*;
             use $crate::__fmi2_try as try_arg;
             use ::std::ffi::{c_char, CStr, CString};
@@ -499,10 +568,7 @@ macro_rules! export_fmu_functions {
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
                 const F: &str = "fmi2GetFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     if state.is_null() {
                         return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
                     }
@@ -523,10 +589,7 @@ macro_rules! export_fmu_functions {
                 state: fmi2FMUstate,
             ) -> fmi2Status {
                 const F: &str = "fmi2SetFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     match inst.restore_from(state) {
                         Ok(()) => Status::Ok,
                         Err(e) => inst.fail(F, e),
@@ -541,10 +604,7 @@ macro_rules! export_fmu_functions {
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
                 const F: &str = "fmi2FreeFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     if state.is_null() {
                         return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
                     }
@@ -569,10 +629,7 @@ macro_rules! export_fmu_functions {
                 size: *mut usize,
             ) -> fmi2Status {
                 const F: &str = "fmi2SerializedFMUstateSize";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     if size.is_null() {
                         return inst.fail(F, "size is NULL");
                     }
@@ -595,10 +652,7 @@ macro_rules! export_fmu_functions {
                 size: usize,
             ) -> fmi2Status {
                 const F: &str = "fmi2SerializeFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     let data = try_arg!(inst, F, inst.serialize_at(state));
                     if size < data.len() {
                         return inst.fail(
@@ -625,10 +679,7 @@ macro_rules! export_fmu_functions {
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
                 const F: &str = "fmi2DeSerializeFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     if state.is_null() {
                         return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
                     }
@@ -656,10 +707,7 @@ macro_rules! export_fmu_functions {
                 dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
                 const F: &str = "fmi2GetDirectionalDerivative";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::DIRECTIONAL_DERIVATIVE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::DIRECTIONAL_DERIVATIVE, |inst| {
                     if !inst.provides_directional_derivative() {
                         return inst
                             .fail(F, "not supported (providesDirectionalDerivative=\"false\")");
@@ -750,45 +798,19 @@ macro_rules! export_fmu_functions {
                 x = slice_mut(x, nx, "x_nominal");
             } -> get_nominals);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _value: *const fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetRealInputDerivatives";
-                with::<M>(c, F, |inst| {
-                    inst.unsupported(
-                        F,
-                        Some(FmuType::CoSimulation),
-                        Allowed::SET_REAL_INPUT_DERIVATIVES,
-                        "not supported (canInterpolateInputs=\"false\")",
-                    )
-                })
-                .raw()
-            }
+            $crate::__fmi2_unsupported_function!(
+                fmi2SetRealInputDerivatives(_vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _value: *const fmi2Real),
+                Some(FmuType::CoSimulation),
+                Allowed::SET_REAL_INPUT_DERIVATIVES,
+                "not supported (canInterpolateInputs=\"false\")"
+            );
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _value: *mut fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetRealOutputDerivatives";
-                with::<M>(c, F, |inst| {
-                    inst.unsupported(
-                        F,
-                        Some(FmuType::CoSimulation),
-                        Allowed::GET_REAL_OUTPUT_DERIVATIVES,
-                        "not supported (maxOutputDerivativeOrder=\"0\")",
-                    )
-                })
-                .raw()
-            }
+            $crate::__fmi2_unsupported_function!(
+                fmi2GetRealOutputDerivatives(_vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _value: *mut fmi2Real),
+                Some(FmuType::CoSimulation),
+                Allowed::GET_REAL_OUTPUT_DERIVATIVES,
+                "not supported (maxOutputDerivativeOrder=\"0\")"
+            );
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -800,112 +822,21 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2DoStep", |i| i.do_step(t, h)).raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                const F: &str = "fmi2CancelStep";
-                with::<M>(c, F, |inst| {
-                    inst.unsupported(
-                        F,
-                        Some(FmuType::CoSimulation),
-                        Allowed::CANCEL_STEP,
-                        "no asynchronous step to cancel",
-                    )
-                })
-                .raw()
-            }
+            $crate::__fmi2_unsupported_function!(
+                fmi2CancelStep(),
+                Some(FmuType::CoSimulation),
+                Allowed::CANCEL_STEP,
+                "no asynchronous step to cancel"
+            );
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                value: *mut fmi2Status,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetStatus";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard_cs(F, Allowed::GET_STATUS) {
-                        return s;
-                    }
-                    if value.is_null() {
-                        return inst.fail(F, "value is NULL");
-                    }
-                    if kind != fmi2DoStepStatus {
-                        return Status::Discard;
-                    }
-                    *value = inst.last_step_status().raw();
-                    Status::Ok
-                })
-                .raw()
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetRealStatus";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard_cs(F, Allowed::GET_STATUS) {
-                        return s;
-                    }
-                    if value.is_null() {
-                        return inst.fail(F, "value is NULL");
-                    }
-                    if kind != fmi2LastSuccessfulTime {
-                        return Status::Discard;
-                    }
-                    *value = inst.last_successful_time();
-                    Status::Ok
-                })
-                .raw()
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                _kind: fmi2StatusKind,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                with::<M>(c, "fmi2GetIntegerStatus", |inst| {
-                    inst.no_status_of_kind("fmi2GetIntegerStatus", value.is_null())
-                })
-                .raw()
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetBooleanStatus";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard_cs(F, Allowed::GET_STATUS) {
-                        return s;
-                    }
-                    if value.is_null() {
-                        return inst.fail(F, "value is NULL");
-                    }
-                    if kind != fmi2Terminated {
-                        return Status::Discard;
-                    }
-                    *value = inst.terminated_status() as fmi2Boolean;
-                    Status::Ok
-                })
-                .raw()
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                _kind: fmi2StatusKind,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                with::<M>(c, "fmi2GetStringStatus", |inst| {
-                    inst.no_status_of_kind("fmi2GetStringStatus", value.is_null())
-                })
-                .raw()
-            }
+            $crate::__fmi2_status_function!(fmi2GetStatus(fmi2Status),
+                fmi2DoStepStatus => |i: &$crate::Instance<M>| i.last_step_status().raw());
+            $crate::__fmi2_status_function!(fmi2GetRealStatus(fmi2Real),
+                fmi2LastSuccessfulTime => |i: &$crate::Instance<M>| i.last_successful_time());
+            $crate::__fmi2_status_function!(fmi2GetIntegerStatus(fmi2Integer));
+            $crate::__fmi2_status_function!(fmi2GetBooleanStatus(fmi2Boolean),
+                fmi2Terminated => |i: &$crate::Instance<M>| i.terminated_status() as fmi2Boolean);
+            $crate::__fmi2_status_function!(fmi2GetStringStatus(fmi2String));
         }
     };
 }

@@ -1065,16 +1065,23 @@ impl<M: Model> Instance<M> {
         self.fail(func, why)
     }
 
-    /// fmi2GetIntegerStatus / fmi2GetStringStatus: no status of these kinds
-    /// exists for a synchronous FMU.
-    pub fn no_status_of_kind(&mut self, func: &str, value_is_null: bool) -> Status {
+    /// The checks of the fmi2Get*Status functions: Co-Simulation, a state
+    /// with a status, a value pointer; then fmi2OK when the kind asked is
+    /// the one this type reports (`known_kind`; the caller writes the
+    /// value), fmi2Discard for the others (no asynchronous step, so no
+    /// pending status, and no Integer or String status at all).
+    pub fn status_query(&mut self, func: &str, value_is_null: bool, known_kind: bool) -> Status {
         if let Err(s) = self.guard_cs(func, Allowed::GET_STATUS) {
             return s;
         }
         if value_is_null {
             return self.fail(func, "value is NULL");
         }
-        Status::Discard
+        if known_kind {
+            Status::Ok
+        } else {
+            Status::Discard
+        }
     }
 
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
