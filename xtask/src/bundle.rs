@@ -93,11 +93,11 @@ fn default_archives() -> Result<Vec<Archive>, String> {
 }
 
 /// Amplitude of the built-in reference of a --robot build, on every joint:
-/// 0.5 rad (the two-link's), not the single link's 1 rad (STUDY.md, I).
+/// 0.5 rad (the two-link's), not the single link's 1 rad (docs/STUDY.md).
 pub const ROBOT_REF_AMPLITUDE: f64 = 0.5;
 
-/// Per-joint defaults derived from a robot file (STUDY.md, I; the same formulas as
-/// math/control/examples/multi_link.rs), from the link-side model at q = 0 (hanging
+/// Per-joint defaults derived from a robot file (docs/STUDY.md; the same formulas as
+/// studies/src/bin/multi_link.rs), from the link-side model at q = 0 (hanging
 /// straight down): the mass matrix M(0) of the dynamics crate (the plant's own CRBA),
 /// and the gravity stiffness Mgl_i = dG_i/dq_i at 0 = g sum_(j >= i) m_j d_ij, with
 /// d_ij = l_i + ... + l_(j-1) + lc_j the distance from joint i to the centre of mass of
@@ -135,7 +135,7 @@ impl RobotDefaults {
     /// robot's ratio G2 / G1 = 10 (there K_nom = K = 100), never above the file's K.
     /// Where the cap at K leaves G2 / G1 < 10, the s2 gain is lowered instead,
     /// gain_s2_i = min(1, G2_i / (10 G1_i)) = min(1, K_nom,i^2 m_eff,i / (10 J_i K_i)),
-    /// which keeps c4 G2 / (c2 G1) at 10 (STUDY.md, I6; 1 on the paper robot).
+    /// which keeps c4 G2 / (c2 G1) at 10 (1 on the paper robot).
     fn rnn_dsc(&self, links: &[Link]) -> (Vec<f64>, toml::Table) {
         let k_nom: Vec<f64> = links
             .iter()
@@ -372,7 +372,7 @@ mod tests {
 
     #[test]
     fn robot_defaults_of_the_two_link_match_the_closed_form() {
-        // M(0) of the planar 2R arm (STUDY.md, G; NominalJoint::for_joints(2)).
+        // M(0) of the planar 2R arm (NominalJoint::for_joints(2)).
         let rod = |m: f64, l: f64| Link {
             m,
             l,

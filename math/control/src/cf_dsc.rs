@@ -40,17 +40,18 @@ pub struct CfRnnDscParams {
     /// i.e. K_nom times the motor acceleration); infinite = none (FMU: `cf_rate4`).
     pub rate4: f64,
     /// true: the networks adapt on the compensated errors `v2`, `v4` (the design);
-    /// false: on the raw `z2`, `z4` (for the study only) (FMU: `cf_adapt_compensated`).
+    /// false: on the raw `z2`, `z4`, an ablation of the design that winds up under
+    /// saturation (FMU: `cf_adapt_compensated`).
     pub adapt_compensated: bool,
 }
 
 impl CfRnnDscParams {
-    /// Single-link defaults of the command-filtered variant (see STUDY.md, section H).
+    /// Single-link defaults of the command-filtered variant (the study: docs/STUDY.md).
     ///
     /// The networks, their initial weights, gamma, the projection and the filter
     /// start are those of [`RnnDscParams::default`]; the variant's own values are
     /// the adaptation gains `Gamma1 = 3000`, `Gamma2 = 5000` on the output layers with
-    /// the hidden-layer multipliers 0 (see STUDY.md, H: hidden-layer adaptation at
+    /// the hidden-layer multipliers 0 (hidden-layer adaptation at
     /// these gains saturates the hidden units of network 2 after a load step),
     /// command filters at 6000 rad/s with damping 0.8, kappa = 10 1/s, and the
     /// nominal G1 = 1/0.1, G2 = 100/1 of the paper's robot.
@@ -62,7 +63,7 @@ impl CfRnnDscParams {
     /// G1, G2 from [`crate::NominalJoint::for_joints`]. For `n >= 2` the adaptation
     /// gains are `Gamma1 = 300`, `Gamma2 = 100` (as the paper's DSC for the 2R arm,
     /// [`RnnDscParams::for_joints`]): with the single-link gains joint 2 of the arm
-    /// (light distal link) falls into a saturated oscillation (STUDY.md, H5).
+    /// (light distal link) falls into a saturated oscillation.
     pub fn for_joints(n: usize, k_nom: f64, u_max: f64) -> Self {
         let (gamma1, gamma2) = if n >= 2 {
             (300.0, 100.0)

@@ -59,7 +59,7 @@ pub struct CompositeParams {
 }
 
 impl Default for CompositeParams {
-    /// Computed torque, tuned on the paper's single-link robot (see STUDY.md).
+    /// Computed torque, tuned on the paper's single-link robot (docs/STUDY.md).
     fn default() -> Self {
         Self::single_link(SlowLaw::ComputedTorque)
     }
@@ -67,7 +67,7 @@ impl Default for CompositeParams {
 
 impl CompositeParams {
     /// Single-link defaults for either law, nominal model of the paper's robot
-    /// (I+J = 1.1, Mgl = 0.98, Fv+B = 2); gains from STUDY.md.
+    /// (I+J = 1.1, Mgl = 0.98, Fv+B = 2); gains tuned in docs/STUDY.md.
     pub fn single_link(law: SlowLaw) -> Self {
         let (wn, zeta, kv) = match law {
             SlowLaw::PdGravity => (10.0, 1.0, 20.0),

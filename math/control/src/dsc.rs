@@ -83,12 +83,12 @@ pub struct RnnDscParams {
     /// `v2_i = -c gain_s2_i s2_i - s1_i` [`gain_s2[i]`]. Empty = 1 on every joint,
     /// the paper's law. Robot-file builds lower it on joints whose loop gains
     /// `G1 = K / (m_eff K_nom)`, `G2 = K_nom / J` have `G2 / G1 < 10`, which keeps
-    /// `c4 G2 / (c2 G1)` at the paper robot's 10 (STUDY.md, I6).
+    /// `c4 G2 / (c2 G1)` at the paper robot's 10.
     pub gain_s2: Vec<f64>,
 }
 
 impl Default for RnnDscParams {
-    /// The project's recommended single-link configuration (see STUDY.md).
+    /// The project's recommended single-link configuration (docs/STUDY.md).
     fn default() -> Self {
         Self {
             n: 1,
@@ -144,8 +144,8 @@ impl RnnDscParams {
     /// `n = 1` is [`RnnDscParams::default`] (with `K_nom = k_nom`). For `n >= 2` the
     /// filters are faster (`tau = 2.5e-4`) and `Gamma1 = 300`: the light distal link
     /// of the study's 2R arm makes `G1 = M^-1` about ten times larger than the
-    /// single link's `1/I`, and with `tau = 1e-3` the arm diverges (STUDY.md, G).
-    /// For `n >= 3` also `gamma = 0.25` and `tau = 1e-4` (STUDY.md, I): on the
+    /// single link's `1/I`, and with `tau = 1e-3` the arm diverges.
+    /// For `n >= 3` also `gamma = 0.25` and `tau = 1e-4`: on the
     /// three-link example the motor loop's gain `c K_nom / J` (c = 13 at gamma 0.2)
     /// reaches the stability limit of the 1e-4 s sampling, and every setting at
     /// gamma 0.2 diverges within 0.05 s. These values assume a per-joint `K_nom`

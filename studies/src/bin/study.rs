@@ -1,17 +1,14 @@
 //! Closed-loop study of RNN-DSC and the composite baseline on the paper's robot.
 //!
-//! `cargo run --release -p rnn-dsc --example study` prints all tables of STUDY.md.
-//! `cargo run --release -p rnn-dsc --example study -- explore key=value ...` runs one
+//! `cargo run --release -p studies --bin study` prints all tables of docs/STUDY.md.
+//! `cargo run --release -p studies --bin study -- explore key=value ...` runs one
 //! RnnDsc configuration (defaults overridden by key=value) on seeds 0..9 at both gammas.
 
-#[path = "common/plants.rs"]
-mod plants;
-
-use plants::{SingleLink, TwoLink};
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, DscSignals, FilterInit, HOracle,
     InitScales, NonFinite, RnnDsc, RnnDscParams, SineReference, SlowLaw,
 };
+use studies::plants::{SingleLink, TwoLink};
 
 const H: f64 = 1e-4;
 const STEPS: usize = 100_000;

@@ -1,7 +1,5 @@
-//! Small private plants for the closed-loop study and integration tests
-//! (not part of the crate's API).
-
-#![allow(dead_code)]
+//! The studies' single-link and two-link plants (RK4 of the rigid-link
+//! flexible-joint equations, the input held over each step).
 
 /// Single-link flexible joint, paper eqs. (50)-(51):
 /// `I q'' + Mgl sin q + B1 q' + K q = K qf`, `J qf'' + B2 qf' + K (qf - q) = u`.

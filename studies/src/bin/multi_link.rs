@@ -1,8 +1,8 @@
-//! STUDY.md, section I: the controllers' defaults on robot files with n >= 3.
+//! docs/STUDY.md, section I: the controllers' defaults on robot files with n >= 3.
 //!
-//! `cargo run --release -p rnn-dsc --example multi_link` prints every table of section I
+//! `cargo run --release -p studies --bin multi_link` prints every table of section I
 //! (the three-link arm of `robots/three-link-coulomb.toml`, seeds 0..4, about a minute).
-//! `cargo run --release -p rnn-dsc --example multi_link -- explore key=value ...` runs one
+//! `cargo run --release -p studies --bin multi_link -- explore key=value ...` runs one
 //! configuration on seeds 0..4 and prints it per seed; keys:
 //! `robot=FILE` (default robots/three-link-coulomb.toml; `two-link`, `single` for the presets),
 //! `law=rnn|composite`, `defaults=old|new`, `seeds=N`, `t_end=S`,
@@ -23,7 +23,8 @@
 //! "lost" = the first t at which the controller reports a non-finite value, the state is
 //! non-finite, |u| > 1e7 N m or |e| > 10 rad (the runner's `--e-limit`); the run stops there.
 
-use flexjoint_dynamics::{gravity_vector, mass_matrix, Inputs, Link, Rk4, Robot, Workspace};
+use flexjoint_dynamics::{gravity_vector, mass_matrix, Inputs, Rk4, Robot, Workspace};
+use fmu_plant::config::RobotFile;
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, NonFinite, RecurrentNet, RnnDsc,
     RnnDscParams, SineReference, SlowLaw, SplitMix64,
@@ -34,59 +35,16 @@ use std::path::PathBuf;
 const H: f64 = 1e-4;
 
 // ---------------------------------------------------------------------------------------
-// Robot files (the subset of TOML they use: `key = number`, `[[link]]`, comments).
+// Robot files, read by the plant FMU's own parser.
 
 fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
 fn parse_robot(text: &str, what: &str) -> Robot {
-    let mut global: BTreeMap<String, f64> = BTreeMap::new();
-    let mut links: Vec<BTreeMap<String, f64>> = Vec::new();
-    for line in text.lines() {
-        let line = line.split('#').next().unwrap().trim();
-        if line.is_empty() {
-            continue;
-        }
-        if line == "[[link]]" {
-            links.push(BTreeMap::new());
-            continue;
-        }
-        let Some((k, v)) = line.split_once('=') else {
-            panic!("{what}: cannot read {line:?}")
-        };
-        let Ok(v) = v.trim().parse::<f64>() else {
-            continue; // description = "..."
-        };
-        match links.last_mut() {
-            Some(l) => l.insert(k.trim().to_string(), v),
-            None => global.insert(k.trim().to_string(), v),
-        };
-    }
-    let get = |t: &BTreeMap<String, f64>, k: &str, d: Option<f64>| {
-        t.get(k)
-            .copied()
-            .or(d)
-            .unwrap_or_else(|| panic!("{what}: {k} missing"))
-    };
-    let links = links
-        .iter()
-        .map(|t| Link {
-            m: get(t, "m", None),
-            l: get(t, "l", None),
-            lc: get(t, "lc", None),
-            inertia: get(t, "I", None),
-            k: get(t, "K", None),
-            j: get(t, "J", None),
-            b: get(t, "B", Some(0.0)),
-            fv: get(t, "Fv", Some(0.0)),
-            fc: get(t, "Fc", Some(0.0)),
-        })
-        .collect();
-    let mut r = Robot::new(links, get(&global, "g", Some(9.81)));
-    if let Some(v) = global.get("coulomb_velocity") {
-        r.coulomb_velocity = *v;
-    }
+    let r = RobotFile::parse(text)
+        .unwrap_or_else(|e| panic!("{what}: {e}"))
+        .robot();
     r.validate().unwrap_or_else(|e| panic!("{what}: {e}"));
     r
 }

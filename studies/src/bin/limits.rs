@@ -1,18 +1,15 @@
-//! Closed-loop study of the torque-limited controllers (STUDY.md, section H).
+//! Closed-loop study of the torque-limited controllers (docs/STUDY.md, section H).
 //!
-//! `cargo run --release -p rnn-dsc --example limits` prints every table of section H.
-//! `cargo run --release -p rnn-dsc --example limits -- explore key=value ...` runs one
+//! `cargo run --release -p studies --bin limits` prints every table of section H.
+//! `cargo run --release -p studies --bin limits -- explore key=value ...` runs one
 //! configuration on seeds 0..seeds-1 at gamma 0.25 and 0.2 (keys: see `set`).
 
-#[path = "common/plants.rs"]
-mod plants;
-
-use plants::{SingleLink, TwoLink};
 use rnn_dsc::{
     CfRnnDsc, CfRnnDscParams, CompositeController, CompositeLimits, CompositeParams,
     ControllerInputs, NominalJoint, NonFinite, RnnDsc, RnnDscParams, SineReference, SlowLaw,
     StartParams, StartPlan,
 };
+use studies::plants::{SingleLink, TwoLink};
 
 const H: f64 = 1e-4;
 const STEPS: usize = 100_000;

@@ -1,13 +1,11 @@
-//! Short closed-loop regressions on the study's plants (the full study is `examples/study.rs`).
+//! Short closed-loop regressions on the study's plants (the full study is
+//! `cargo run --release -p studies --bin study`).
 
-#[path = "../examples/common/plants.rs"]
-mod plants;
-
-use plants::{SingleLink, TwoLink};
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, RnnDsc, RnnDscParams, SineReference,
     SlowLaw,
 };
+use studies::plants::{SingleLink, TwoLink};
 
 const H: f64 = 1e-4;
 
@@ -64,7 +62,7 @@ fn default_rnn_dsc_tracks_the_single_link() {
 
 #[test]
 fn printed_configuration_diverges() {
-    // Documented finding (STUDY.md, A): tau = 0.05, Gamma = 1000, U(-1,1) weights diverge.
+    // Documented finding (docs/STUDY.md): tau = 0.05, Gamma = 1000, U(-1,1) weights diverge.
     let mut c = RnnDsc::new(RnnDscParams::paper(0.25, 0)).unwrap();
     let mut failed = false;
     single(
