@@ -189,6 +189,22 @@ impl Controller {
         r
     }
 
+    /// A parameter's value (Integers and Booleans are only parameters).
+    fn param(&self, tag: CtrlVar) -> Value {
+        match tag {
+            CtrlVar::Param(s) => self.params.value(s),
+            _ => unreachable!("only parameters are Integer or Boolean"),
+        }
+    }
+
+    fn set_param(&mut self, tag: CtrlVar, v: Value) {
+        self.outputs_valid = false;
+        match tag {
+            CtrlVar::Param(s) => self.params.set(s, v),
+            _ => unreachable!("only parameters are Integer or Boolean"),
+        }
+    }
+
     fn save_values(&self, w: &mut StateWriter) {
         w.f64s(&self.params.values());
         w.f64s(&self.inputs);
@@ -268,39 +284,19 @@ impl Model for Controller {
     }
 
     fn get_integer(&mut self, tag: CtrlVar) -> i32 {
-        match tag {
-            CtrlVar::Param(s) => match self.params.value(s) {
-                Value::Integer(i) => i,
-                _ => unreachable!("only Integer parameters are read as Integer"),
-            },
-            _ => unreachable!("only parameters are Integer"),
-        }
+        self.param(tag).as_f64() as i32
     }
 
     fn set_integer(&mut self, tag: CtrlVar, v: i32) {
-        self.outputs_valid = false;
-        match tag {
-            CtrlVar::Param(s) => self.params.set(s, Value::Integer(v)),
-            _ => unreachable!("only parameters are Integer"),
-        }
+        self.set_param(tag, Value::Integer(v))
     }
 
     fn get_boolean(&mut self, tag: CtrlVar) -> bool {
-        match tag {
-            CtrlVar::Param(s) => match self.params.value(s) {
-                Value::Boolean(b) => b,
-                _ => unreachable!("only Boolean parameters are read as Boolean"),
-            },
-            _ => unreachable!("only parameters are Boolean"),
-        }
+        self.param(tag).as_f64() != 0.0
     }
 
     fn set_boolean(&mut self, tag: CtrlVar, v: bool) {
-        self.outputs_valid = false;
-        match tag {
-            CtrlVar::Param(s) => self.params.set(s, Value::Boolean(v)),
-            _ => unreachable!("only parameters are Boolean"),
-        }
+        self.set_param(tag, Value::Boolean(v))
     }
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {

@@ -19,16 +19,8 @@ fn single(mut ctl: impl FnMut(&ControllerInputs, &mut [f64]), steps: usize) -> (
         let t = k as f64 * H;
         let (qd, dqd, ddqd) = r.eval(t);
         se += (x[0] - qd).powi(2);
-        let inp = ControllerInputs {
-            t,
-            q: &[x[0]],
-            dq: &[x[1]],
-            qf: &[x[2]],
-            dqf: &[x[3]],
-            q_d: &[qd],
-            dq_d: &[dqd],
-            ddq_d: &[ddqd],
-        };
+        let r3 = ([qd], [dqd], [ddqd]);
+        let inp = ControllerInputs::from_state(t, &x[..], &r3.0, &r3.1, &r3.2);
         let mut u = [0.0];
         ctl(&inp, &mut u);
         if t > 0.5 {
@@ -175,16 +167,7 @@ fn command_filtered_respects_the_limit_and_tracks_near_the_floor() {
             se += (x[0] - qd).powi(2);
             let (mut qc, mut dqc, mut ddqc) = ([0.0], [0.0], [0.0]);
             plan.eval(t, &mut qc, &mut dqc, &mut ddqc);
-            let inp = ControllerInputs {
-                t,
-                q: &[x[0]],
-                dq: &[x[1]],
-                qf: &[x[2]],
-                dqf: &[x[3]],
-                q_d: &qc,
-                dq_d: &dqc,
-                ddq_d: &ddqc,
-            };
+            let inp = ControllerInputs::from_state(t, &x, &qc, &dqc, &ddqc);
             let mut u = [0.0];
             c.output(&inp, &mut u).unwrap();
             c.advance(H).unwrap();

@@ -519,17 +519,9 @@ mod tests {
     use super::*;
     use crate::rnn::InitScales;
 
+    /// One joint's inputs `v = [q, q', q_f, q_f', q_d, q_d', q_d'']`.
     fn inputs(t: f64, v: &[f64; 7]) -> ControllerInputs<'_> {
-        ControllerInputs {
-            t,
-            q: std::slice::from_ref(&v[0]),
-            dq: std::slice::from_ref(&v[1]),
-            qf: std::slice::from_ref(&v[2]),
-            dqf: std::slice::from_ref(&v[3]),
-            q_d: std::slice::from_ref(&v[4]),
-            dq_d: std::slice::from_ref(&v[5]),
-            ddq_d: std::slice::from_ref(&v[6]),
-        }
+        ControllerInputs::from_state(t, &v[0..4], &v[4..5], &v[5..6], &v[6..7])
     }
 
     fn no_network(u_max: f64) -> CfRnnDscParams {

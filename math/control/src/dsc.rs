@@ -606,16 +606,8 @@ mod tests {
                 2.0 * (2.0 * t).cos(),
                 -4.0 * (2.0 * t).sin(),
             );
-            let inp = ControllerInputs {
-                t,
-                q: &[x[0]],
-                dq: &[x[1]],
-                qf: &[x[2]],
-                dqf: &[x[3]],
-                q_d: &[qd],
-                dq_d: &[dqd],
-                ddq_d: &[ddqd],
-            };
+            let r3 = ([qd], [dqd], [ddqd]);
+            let inp = ControllerInputs::from_state(t, &x[..], &r3.0, &r3.1, &r3.2);
             let mut u = [0.0];
             c.output(&inp, &mut u).unwrap();
             c.advance(h).unwrap();
@@ -625,17 +617,9 @@ mod tests {
         us
     }
 
+    /// One joint's inputs `v = [q, q', q_f, q_f', q_d, q_d', q_d'']`.
     fn zero_inputs(t: f64, v: &[f64; 7]) -> ControllerInputs<'_> {
-        ControllerInputs {
-            t,
-            q: std::slice::from_ref(&v[0]),
-            dq: std::slice::from_ref(&v[1]),
-            qf: std::slice::from_ref(&v[2]),
-            dqf: std::slice::from_ref(&v[3]),
-            q_d: std::slice::from_ref(&v[4]),
-            dq_d: std::slice::from_ref(&v[5]),
-            ddq_d: std::slice::from_ref(&v[6]),
-        }
+        ControllerInputs::from_state(t, &v[0..4], &v[4..5], &v[5..6], &v[6..7])
     }
 
     #[test]

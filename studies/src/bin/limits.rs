@@ -5,9 +5,9 @@
 //! configuration on seeds 0..seeds-1 at gamma 0.25 and 0.2 (keys: see `set`).
 
 use rnn_dsc::{
-    CfRnnDsc, CfRnnDscParams, CompositeController, CompositeLimits, CompositeParams,
-    ControllerInputs, NominalJoint, NonFinite, RnnDsc, RnnDscParams, SineReference, SlowLaw,
-    StartParams, StartPlan,
+    CfRnnDsc, CfRnnDscParams, CompositeController, CompositeLimits, CompositeParams, ControlLaw,
+    ControllerInputs, NominalJoint, RnnDsc, RnnDscParams, SineReference, SlowLaw, StartParams,
+    StartPlan,
 };
 use studies::plants::{SingleLink, TwoLink};
 
@@ -15,38 +15,6 @@ const H: f64 = 1e-4;
 const STEPS: usize = 100_000;
 /// scripts/floor.py, u_max = 50 N m, nominal plant, 10 s.
 const FLOOR_50: f64 = 7.0835e-5;
-
-trait Ctl {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite>;
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite>;
-}
-
-impl Ctl for CfRnnDsc {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
-        self.output(inp, u)
-    }
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
-        self.advance(h)
-    }
-}
-
-impl Ctl for RnnDsc {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
-        self.output(inp, u)
-    }
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
-        self.advance(h)
-    }
-}
-
-impl Ctl for CompositeController {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
-        self.output(inp, u)
-    }
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
-        self.advance(h)
-    }
-}
 
 /// How the controller's reference starts.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -110,7 +78,7 @@ struct Outcome {
     diverged: Option<f64>,
 }
 
-fn sim(plant: Plant, ctl: &mut dyn Ctl, start: Start, u_max: f64) -> Outcome {
+fn sim(plant: Plant, ctl: &mut dyn ControlLaw, start: Start, u_max: f64) -> Outcome {
     let r = SineReference::default();
     let mut x = [0.0; 4];
     let mut plan: Option<StartPlan> = None;
@@ -162,19 +130,9 @@ fn sim(plant: Plant, ctl: &mut dyn Ctl, start: Start, u_max: f64) -> Outcome {
             2
         }] += e * e / STEPS as f64;
         se_ref += (qc[0] - qd).powi(2);
-        let inp = ControllerInputs {
-            t,
-            q: &[x[0]],
-            dq: &[x[1]],
-            qf: &[x[2]],
-            dqf: &[x[3]],
-            q_d: &qc,
-            dq_d: &dqc,
-            ddq_d: &ddqc,
-        };
+        let inp = ControllerInputs::from_state(t, &x, &qc, &dqc, &ddqc);
         let mut u = [0.0];
-        let ok = ctl.out(&inp, &mut u).and_then(|_| ctl.adv(H));
-        u[0] = u[0].clamp(-u_max, u_max);
+        let ok = ctl.output(&inp, &mut u).and_then(|_| ctl.advance(H));
         if ok.is_err() || x[0].abs() > 100.0 || e.abs() > 10.0 {
             return Outcome {
                 mse: f64::INFINITY,
@@ -257,7 +215,7 @@ impl Config {
                     seed,
                     ..RnnDscParams::default()
                 };
-                let mut c = RnnDsc::new(p).unwrap();
+                let mut c = RnnDsc::with_limit(p, vec![self.u_max]).unwrap();
                 sim(plant, &mut c, self.start, self.u_max)
             }
             Law::Composite => {
@@ -435,16 +393,7 @@ fn trace(cfg: &Config, plant: Plant, gamma: f64, seed: u64, every: f64, until: f
         let (qd, _, _) = r.eval(t);
         let (mut qc, mut dqc, mut ddqc) = ([0.0], [0.0], [0.0]);
         plan.eval(t, &mut qc, &mut dqc, &mut ddqc);
-        let inp = ControllerInputs {
-            t,
-            q: &[x[0]],
-            dq: &[x[1]],
-            qf: &[x[2]],
-            dqf: &[x[3]],
-            q_d: &qc,
-            dq_d: &dqc,
-            ddq_d: &ddqc,
-        };
+        let inp = ControllerInputs::from_state(t, &x, &qc, &dqc, &ddqc);
         let mut u = [0.0];
         c.output(&inp, &mut u).unwrap();
         if k % stride == 0 {

@@ -23,14 +23,15 @@
 //! "lost" = the first t at which the controller reports a non-finite value, the state is
 //! non-finite, |u| > 1e7 N m or |e| > 10 rad (the runner's `--e-limit`); the run stops there.
 
-use flexjoint_dynamics::{gravity_vector, mass_matrix, Inputs, Rk4, Robot, Workspace};
+use flexjoint_dynamics::{gravity_vector, mass_matrix, Robot};
 use fmu_plant::config::RobotFile;
 use rnn_dsc::{
-    CompositeController, CompositeParams, ControllerInputs, NonFinite, RecurrentNet, RnnDsc,
-    RnnDscParams, SineReference, SlowLaw, SplitMix64,
+    CompositeController, CompositeParams, ControlLaw, ControllerInputs, NonFinite, RecurrentNet,
+    RnnDsc, RnnDscParams, SineReference, SlowLaw, SplitMix64,
 };
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+use studies::harness::{self, RobotPlant, Tracking};
 
 const H: f64 = 1e-4;
 
@@ -122,46 +123,60 @@ fn nominal(robot: &Robot) -> Nominal {
 // ---------------------------------------------------------------------------------------
 // Closed loop.
 
-enum Ctl {
-    Rnn(Box<RnnDsc>),
-    Comp(Box<CompositeController>),
-    /// Section I6: the prototype law with per-joint gains and filter constants.
-    Pj(Box<PjDsc>),
-    /// Section I6: one single-joint `RnnDsc` per joint (decoupled networks).
-    Split(Vec<RnnDsc>),
-}
+/// One single-joint `RnnDsc` per joint (decoupled networks), as one law.
+#[derive(Debug, Clone)]
+struct PerJoint(Vec<RnnDsc>);
 
-impl Ctl {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
-        match self {
-            Ctl::Rnn(c) => c.output(inp, u),
-            Ctl::Comp(c) => c.output(inp, u),
-            Ctl::Pj(c) => c.output(inp, u),
-            Ctl::Split(cs) => {
-                for (i, c) in cs.iter_mut().enumerate() {
-                    let j = i..i + 1;
-                    let one = ControllerInputs {
-                        t: inp.t,
-                        q: &inp.q[j.clone()],
-                        dq: &inp.dq[j.clone()],
-                        qf: &inp.qf[j.clone()],
-                        dqf: &inp.dqf[j.clone()],
-                        q_d: &inp.q_d[j.clone()],
-                        dq_d: &inp.dq_d[j.clone()],
-                        ddq_d: &inp.ddq_d[j.clone()],
-                    };
-                    c.output(&one, &mut u[j])?;
-                }
-                Ok(())
-            }
+impl ControlLaw for PerJoint {
+    fn n(&self) -> usize {
+        self.0.len()
+    }
+    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        for (i, c) in self.0.iter_mut().enumerate() {
+            let j = i..i + 1;
+            let one = ControllerInputs {
+                t: inp.t,
+                q: &inp.q[j.clone()],
+                dq: &inp.dq[j.clone()],
+                qf: &inp.qf[j.clone()],
+                dqf: &inp.dqf[j.clone()],
+                q_d: &inp.q_d[j.clone()],
+                dq_d: &inp.dq_d[j.clone()],
+                ddq_d: &inp.ddq_d[j.clone()],
+            };
+            c.output(&one, &mut u[j])?;
+        }
+        Ok(())
+    }
+    fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        self.0.iter_mut().try_for_each(|c| c.advance(h))
+    }
+    fn reset(&mut self) {
+        self.0.iter_mut().for_each(|c| c.reset());
+    }
+    /// Each joint's state after its length.
+    fn write_state(&self, out: &mut Vec<f64>) {
+        out.clear();
+        let mut one = Vec::new();
+        for c in &self.0 {
+            c.write_state(&mut one);
+            out.push(one.len() as f64);
+            out.extend_from_slice(&one);
         }
     }
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
-        match self {
-            Ctl::Rnn(c) => c.advance(h),
-            Ctl::Comp(c) => c.advance(h),
-            Ctl::Pj(c) => c.advance(h),
-            Ctl::Split(cs) => cs.iter_mut().try_for_each(|c| c.advance(h)),
+    fn read_state(&mut self, mut s: &[f64]) -> Result<(), String> {
+        for c in &mut self.0 {
+            let len = *s.first().ok_or("per-joint state too short")? as usize;
+            if s.len() < 1 + len {
+                return Err("per-joint state too short".into());
+            }
+            c.read_state(&s[1..1 + len])?;
+            s = &s[1 + len..];
+        }
+        if s.is_empty() {
+            Ok(())
+        } else {
+            Err("per-joint state too long".into())
         }
     }
 }
@@ -182,57 +197,21 @@ impl Run {
     }
 }
 
-fn run(robot: &Robot, refs: &[SineReference], ctl: &mut Ctl, t_end: f64) -> Run {
+fn run(robot: &Robot, refs: &[SineReference], ctl: &mut dyn ControlLaw, t_end: f64) -> Run {
     let n = robot.n();
     let steps = (t_end / H).round() as usize;
-    let mut ws = Workspace::new(n);
-    let mut rk4 = Rk4::new(4 * n);
-    let mut x: Vec<f64> = vec![0.0; 4 * n];
-    let mut u = vec![0.0; n];
-    let zero = vec![0.0; n];
-    let (mut qd, mut dqd, mut ddqd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut se = vec![0.0; n];
-    let (mut peak, mut late) = (0.0f64, 0.0f64);
     let late_k = (0.5 / H - 1e-9).ceil() as usize;
-    let mut lost = None;
-    for k in 0..steps {
-        let t = k as f64 * H;
-        SineReference::eval_all(refs, t, &mut qd, &mut dqd, &mut ddqd);
-        let mut bad = x.iter().any(|v| !v.is_finite());
-        for i in 0..n {
-            let e = x[i] - qd[i];
-            se[i] += e * e;
-            bad |= e.abs() > 10.0;
-        }
-        if !bad {
-            let inp = ControllerInputs::from_state(t, &x, &qd, &dqd, &ddqd);
-            bad = ctl.out(&inp, &mut u).is_err() || ctl.adv(H).is_err();
-        }
-        let umax = u.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        if bad || umax > 1e7 {
-            lost = Some(t);
-            break;
-        }
-        peak = peak.max(umax);
-        if k >= late_k {
-            late = late.max(umax);
-        }
-        let inputs = Inputs {
-            u: &u,
-            tau_l: &zero,
-            tau_e: &zero,
-        };
-        rk4.step(robot, &mut ws, &mut x, &inputs, H);
-    }
-    let mse = match lost {
-        Some(_) => vec![f64::NAN; n],
-        None => se.iter().map(|s| s / steps as f64).collect(),
-    };
+    let mut obs = Tracking::new(n, late_k, 1e7, f64::INFINITY);
+    obs.e_lost = Some(10.0);
+    let lost = harness::run(&mut RobotPlant::new(robot), ctl, refs, H, steps, &mut obs);
     Run {
-        mse,
-        peak,
-        late,
-        lost,
+        mse: match lost {
+            Some(_) => vec![f64::NAN; n],
+            None => obs.mse(steps),
+        },
+        peak: obs.peak,
+        late: obs.peak_late,
+        lost: lost.map(|(_, t)| t),
     }
 }
 
@@ -258,16 +237,16 @@ struct Config {
 }
 
 impl Config {
-    fn build(&self, seed: u64) -> Ctl {
+    fn build(&self, seed: u64) -> Box<dyn ControlLaw> {
         match &self.law {
-            Law::Rnn(p) => Ctl::Rnn(Box::new(
+            Law::Rnn(p) => Box::new(
                 RnnDsc::new(RnnDscParams { seed, ..p.clone() }).expect("valid RnnDsc parameters"),
-            )),
-            Law::Comp(p) => Ctl::Comp(Box::new(
-                CompositeController::new(p.clone()).expect("valid composite parameters"),
-            )),
-            Law::Pj(p) => Ctl::Pj(Box::new(PjDsc::new(p, seed))),
-            Law::Split(ps) => Ctl::Split(
+            ),
+            Law::Comp(p) => {
+                Box::new(CompositeController::new(p.clone()).expect("valid composite parameters"))
+            }
+            Law::Pj(p) => Box::new(PjDsc::new(p, seed)),
+            Law::Split(ps) => Box::new(PerJoint(
                 ps.iter()
                     .enumerate()
                     .map(|(i, p)| {
@@ -278,7 +257,7 @@ impl Config {
                         .expect("valid RnnDsc parameters")
                     })
                     .collect(),
-            ),
+            )),
         }
     }
 }
@@ -391,7 +370,7 @@ fn seeds_run(robot: &Robot, cfg: &Config, seeds: u64, t_end: f64) -> Vec<Run> {
         _ => seeds,
     };
     (0..k)
-        .map(|s| run(robot, &cfg.refs, &mut cfg.build(s), t_end))
+        .map(|s| run(robot, &cfg.refs, &mut *cfg.build(s), t_end))
         .collect()
 }
 
@@ -784,8 +763,8 @@ fn all() {
 
 /// Share of each joint's MSE (seed 0) that comes from t < 0.5 s.
 fn run_split(robot: &Robot, cfg: &Config) -> Vec<f64> {
-    let head = run(robot, &cfg.refs, &mut cfg.build(0), 0.5);
-    let full = run(robot, &cfg.refs, &mut cfg.build(0), 10.0);
+    let head = run(robot, &cfg.refs, &mut *cfg.build(0), 0.5);
+    let full = run(robot, &cfg.refs, &mut *cfg.build(0), 10.0);
     head.mse
         .iter()
         .zip(&full.mse)
@@ -838,6 +817,7 @@ impl PjParams {
 #[derive(Debug, Clone)]
 struct PjDsc {
     p: PjParams,
+    seed: u64,
     net1: RecurrentNet,
     net2: RecurrentNet,
     rate1: Vec<f64>,
@@ -908,6 +888,7 @@ impl PjDsc {
             h2: z(),
             u: z(),
             p: p.clone(),
+            seed,
         }
     }
 
@@ -1025,6 +1006,60 @@ impl PjDsc {
         self.net1.project(b.alpha_max, b.omega_max);
         self.net2.project(b.alpha_max, b.omega_max);
         self.initialized = true;
+        Ok(())
+    }
+}
+
+impl ControlLaw for PjDsc {
+    fn n(&self) -> usize {
+        self.p.base.n
+    }
+    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        PjDsc::output(self, inp, u)
+    }
+    fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        PjDsc::advance(self, h)
+    }
+    fn reset(&mut self) {
+        *self = PjDsc::new(&self.p, self.seed);
+    }
+    /// The persistent state: started, filters, weights and hidden states (the
+    /// next `advance` needs an `output` first).
+    fn write_state(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.push(f64::from(u8::from(self.initialized)));
+        out.push(self.t_in);
+        self.xd.iter().for_each(|x| out.extend_from_slice(x));
+        for net in [&self.net1, &self.net2] {
+            out.extend_from_slice(net.theta());
+            out.extend_from_slice(net.hidden_state());
+        }
+    }
+    fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
+        let mut probe = Vec::new();
+        self.write_state(&mut probe);
+        if s.len() != probe.len() {
+            return Err(format!(
+                "PjDsc state: {} values, expected {}",
+                s.len(),
+                probe.len()
+            ));
+        }
+        let n = self.p.base.n;
+        self.initialized = s[0] != 0.0;
+        self.t_in = s[1];
+        let mut at = 2;
+        for x in &mut self.xd {
+            x.copy_from_slice(&s[at..at + n]);
+            at += n;
+        }
+        for net in [&mut self.net1, &mut self.net2] {
+            let (p, h) = (net.n_params(), net.n_hidden());
+            net.theta_mut().copy_from_slice(&s[at..at + p]);
+            net.hidden_state_mut()
+                .copy_from_slice(&s[at + p..at + p + h]);
+            at += p + h;
+        }
         Ok(())
     }
 }
@@ -1334,8 +1369,8 @@ fn margin(args: &[String]) {
         refs: refs.clone(),
     };
     let same = (0..5).all(|s| {
-        let a = run(&robot, &refs, &mut crate_cfg.build(s), 1.0);
-        let b = run(&robot, &refs, &mut proto.build(s), 1.0);
+        let a = run(&robot, &refs, &mut *crate_cfg.build(s), 1.0);
+        let b = run(&robot, &refs, &mut *proto.build(s), 1.0);
         a.mse
             .iter()
             .zip(&b.mse)

@@ -5,39 +5,17 @@
 //! RnnDsc configuration (defaults overridden by key=value) on seeds 0..9 at both gammas.
 
 use rnn_dsc::{
-    CompositeController, CompositeParams, ControllerInputs, DscSignals, FilterInit, HOracle,
-    InitScales, NonFinite, RnnDsc, RnnDscParams, SineReference, SlowLaw,
+    CompositeController, CompositeParams, ControlLaw, ControllerInputs, DscSignals, FilterInit,
+    HOracle, InitScales, NonFinite, RnnDsc, RnnDscParams, SineReference, SlowLaw,
 };
+use studies::harness::{first_step_at, run, Simulated, Tracking};
 use studies::plants::{SingleLink, TwoLink};
 
 const H: f64 = 1e-4;
 const STEPS: usize = 100_000;
 
-/// What the study needs from a controller.
-trait Ctl {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite>;
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite>;
-}
-
-impl Ctl for RnnDsc {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
-        self.output(inp, u)
-    }
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
-        self.advance(h)
-    }
-}
-
-impl Ctl for CompositeController {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
-        self.output(inp, u)
-    }
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
-        self.advance(h)
-    }
-}
-
 /// The true H1, H2 of the single-link plant (no network): the "exact model" DSC.
+#[derive(Clone)]
 struct ExactH {
     plant: SingleLink,
 }
@@ -55,14 +33,28 @@ impl HOracle for ExactH {
     }
 }
 
+/// RnnDsc with the exact H1, H2 in place of its networks.
+#[derive(Clone)]
 struct WithOracle(RnnDsc, ExactH);
 
-impl Ctl for WithOracle {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+impl ControlLaw for WithOracle {
+    fn n(&self) -> usize {
+        self.0.n()
+    }
+    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
         self.0.output_with_oracle(inp, &mut self.1, u)
     }
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
+    fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
         self.0.advance(h)
+    }
+    fn reset(&mut self) {
+        self.0.reset()
+    }
+    fn write_state(&self, out: &mut Vec<f64>) {
+        self.0.write_state(out)
+    }
+    fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
+        self.0.read_state(s)
     }
 }
 
@@ -84,97 +76,54 @@ impl Outcome {
 }
 
 /// Runs 10 s on the single link with q_d = sin 2t, RK4, u held over each step.
-fn sim_single(plant: SingleLink, ctl: &mut dyn Ctl) -> Outcome {
-    let r = SineReference::default();
-    let mut x = [0.0; 4];
-    let (mut se, mut peak, mut peak_after) = (0.0, 0.0f64, 0.0f64);
-    for k in 0..STEPS {
-        let t = k as f64 * H;
-        let (qd, dqd, ddqd) = r.eval(t);
-        let e = x[0] - qd;
-        se += e * e;
-        let inp = ControllerInputs {
-            t,
-            q: &[x[0]],
-            dq: &[x[1]],
-            qf: &[x[2]],
-            dqf: &[x[3]],
-            q_d: &[qd],
-            dq_d: &[dqd],
-            ddq_d: &[ddqd],
-        };
-        let mut u = [0.0];
-        let ok = ctl.out(&inp, &mut u).and_then(|_| ctl.adv(H));
-        if ok.is_err() || u[0].abs() > 1e7 || x[0].abs() > 100.0 {
-            return Outcome {
+fn sim_single(plant: SingleLink, ctl: &mut dyn ControlLaw) -> Outcome {
+    let mut p = Simulated::new(plant);
+    let mut obs = Tracking::new(1, first_step_at(0.5, H), 1e7, 100.0);
+    let refs = [SineReference::default()];
+    match run(&mut p, ctl, &refs, H, STEPS, &mut obs) {
+        Some((_, t)) => {
+            let u = obs.u_at_stop[0];
+            Outcome {
                 mse: f64::INFINITY,
-                peak_u: peak.max(if u[0].is_finite() { u[0].abs() } else { 0.0 }),
-                peak_u_after: peak_after,
+                peak_u: obs.peak.max(if u.is_finite() { u.abs() } else { 0.0 }),
+                peak_u_after: obs.peak_late,
                 diverged: Some(t),
-            };
+            }
         }
-        peak = peak.max(u[0].abs());
-        if t >= 0.5 {
-            peak_after = peak_after.max(u[0].abs());
-        }
-        plant.rk4(&mut x, u[0], H);
-    }
-    Outcome {
-        mse: se / STEPS as f64,
-        peak_u: peak,
-        peak_u_after: peak_after,
-        diverged: None,
+        None => Outcome {
+            mse: obs.se[0] / STEPS as f64,
+            peak_u: obs.peak,
+            peak_u_after: obs.peak_late,
+            diverged: None,
+        },
     }
 }
 
 /// Runs 10 s on the two-link arm; returns per-joint MSE and the outcome (mse = mean of both).
-fn sim_two(ctl: &mut dyn Ctl, refs: &[SineReference; 2]) -> (Outcome, [f64; 2]) {
-    let plant = TwoLink::default();
-    let mut x = [0.0; 8];
-    let (mut se, mut peak, mut peak_after) = ([0.0; 2], 0.0f64, 0.0f64);
-    let (mut qd, mut dqd, mut ddqd) = ([0.0; 2], [0.0; 2], [0.0; 2]);
-    for k in 0..STEPS {
-        let t = k as f64 * H;
-        SineReference::eval_all(refs, t, &mut qd, &mut dqd, &mut ddqd);
-        for i in 0..2 {
-            se[i] += (x[i] - qd[i]).powi(2);
-        }
-        let inp = ControllerInputs {
-            t,
-            q: &x[0..2],
-            dq: &x[2..4],
-            qf: &x[4..6],
-            dqf: &x[6..8],
-            q_d: &qd,
-            dq_d: &dqd,
-            ddq_d: &ddqd,
-        };
-        let mut u = [0.0; 2];
-        let ok = ctl.out(&inp, &mut u).and_then(|_| ctl.adv(H));
-        let umax = u[0].abs().max(u[1].abs());
-        if ok.is_err() || umax > 1e7 || x[0].abs().max(x[1].abs()) > 100.0 {
+fn sim_two(ctl: &mut dyn ControlLaw, refs: &[SineReference; 2]) -> (Outcome, [f64; 2]) {
+    let mut p = Simulated::new(TwoLink::default());
+    let mut obs = Tracking::new(2, first_step_at(0.5, H), 1e7, 100.0);
+    match run(&mut p, ctl, refs, H, STEPS, &mut obs) {
+        Some((_, t)) => {
             let o = Outcome {
                 mse: f64::INFINITY,
-                peak_u: peak,
-                peak_u_after: peak_after,
+                peak_u: obs.peak,
+                peak_u_after: obs.peak_late,
                 diverged: Some(t),
             };
-            return (o, [f64::INFINITY; 2]);
+            (o, [f64::INFINITY; 2])
         }
-        peak = peak.max(umax);
-        if t >= 0.5 {
-            peak_after = peak_after.max(umax);
+        None => {
+            let m = [obs.se[0] / STEPS as f64, obs.se[1] / STEPS as f64];
+            let o = Outcome {
+                mse: 0.5 * (m[0] + m[1]),
+                peak_u: obs.peak,
+                peak_u_after: obs.peak_late,
+                diverged: None,
+            };
+            (o, m)
         }
-        plant.rk4(&mut x, &u, H);
     }
-    let m = [se[0] / STEPS as f64, se[1] / STEPS as f64];
-    let o = Outcome {
-        mse: 0.5 * (m[0] + m[1]),
-        peak_u: peak,
-        peak_u_after: peak_after,
-        diverged: None,
-    };
-    (o, m)
 }
 
 fn rnn(p: RnnDscParams) -> RnnDsc {
@@ -281,16 +230,8 @@ fn trace(p: RnnDscParams, plant: SingleLink) {
     for k in 0..STEPS {
         let t = k as f64 * H;
         let (qd, dqd, ddqd) = r.eval(t);
-        let inp = ControllerInputs {
-            t,
-            q: &[x[0]],
-            dq: &[x[1]],
-            qf: &[x[2]],
-            dqf: &[x[3]],
-            q_d: &[qd],
-            dq_d: &[dqd],
-            ddq_d: &[ddqd],
-        };
+        let r3 = ([qd], [dqd], [ddqd]);
+        let inp = ControllerInputs::from_state(t, &x[..], &r3.0, &r3.1, &r3.2);
         let mut u = [0.0];
         if c.output(&inp, &mut u).is_err() || u[0].abs() > 1e7 {
             println!("diverged at {t}");
