@@ -21,7 +21,9 @@ The state layout is the contract's x = [q(1..n), dq(1..n), qf(1..n), dqf(1..n)].
 from __future__ import annotations
 
 import math
+import tomllib
 from dataclasses import dataclass, replace
+from pathlib import Path
 from typing import Callable, Sequence
 
 import numpy as np
@@ -88,25 +90,27 @@ class Robot:
         return out
 
 
-# The paper's single-link robot (section 5): I + m lc^2 = 0.09 + 0.01 = 0.1.
-PAPER_SINGLE_LINK = Robot(
-    links=(Link(m=1.0, l=0.1, lc=0.1, I=0.09, K=100.0, J=1.0, B=1.0, Fv=1.0, Fc=0.0),),
-    g=9.8,
-)
+ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
 
 
-def _two_link_preset() -> Robot:
-    m = (2.0, 0.85)
-    l = (0.35, 0.31)
+def robot_file(path: Path) -> Robot:
+    """A robot file of robots/ (the plant FMU's format) as the reference model's Robot."""
+    with open(path, "rb") as f:
+        data = tomllib.load(f)
     links = tuple(
-        Link(m=mi, l=li, lc=li / 2, I=mi * li**2 / 12, K=100.0, J=1.0, B=1.0, Fv=1.0, Fc=0.0)
-        for mi, li in zip(m, l)
+        Link(m=t["m"], l=t["l"], lc=t["lc"], I=t["I"], K=t["K"], J=t["J"], B=t.get("B", 0.0),
+             Fv=t.get("Fv", 0.0), Fc=t.get("Fc", 0.0))
+        for t in data["link"]
     )
-    return Robot(links=links, g=9.8)
+    return Robot(links=links, g=data["g"],
+                 coulomb_velocity=data.get("coulomb_velocity", DEFAULT_COULOMB_VELOCITY))
 
+
+# The paper's single-link robot (section 5): I + m lc^2 = 0.09 + 0.01 = 0.1.
+PAPER_SINGLE_LINK = robot_file(ROBOTS_DIR / "paper-single-link.toml")
 
 # Two-link preset after Ge, Lee & Harris (1998).
-TWO_LINK = _two_link_preset()
+TWO_LINK = robot_file(ROBOTS_DIR / "two-link.toml")
 
 
 def split_state(x: np.ndarray, n: int):

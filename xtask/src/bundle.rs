@@ -5,8 +5,9 @@
 //! binary serves.
 
 use crate::{cargo, root, run};
-use flexjoint_dynamics::{Link, Robot};
+use flexjoint_dynamics::{JointNominals, Link, Robot};
 use fmu_plant::config::RobotFile;
+use rnn_dsc::JointModel;
 use std::ffi::{c_char, CStr, CString};
 use std::fs;
 use std::io::Write;
@@ -96,65 +97,50 @@ fn default_archives() -> Result<Vec<Archive>, String> {
 /// 0.5 rad (the two-link's), not the single link's 1 rad (docs/STUDY.md).
 pub const ROBOT_REF_AMPLITUDE: f64 = 0.5;
 
-/// Per-joint defaults derived from a robot file (docs/STUDY.md; the same formulas as
-/// studies/src/bin/multi_link.rs), from the link-side model at q = 0 (hanging
-/// straight down): the mass matrix M(0) of the dynamics crate (the plant's own CRBA),
-/// and the gravity stiffness Mgl_i = dG_i/dq_i at 0 = g sum_(j >= i) m_j d_ij, with
-/// d_ij = l_i + ... + l_(j-1) + lc_j the distance from joint i to the centre of mass of
-/// link j (the links are collinear at q = 0).
+/// Per-joint defaults derived from a robot file: the dynamics crate's nominal
+/// quantities at rest ([`JointNominals`]) and the design rules of `rnn_dsc::JointModel`.
 #[derive(Debug, Clone, PartialEq)]
 struct RobotDefaults {
-    /// M_ii(0).
-    m_diag: Vec<f64>,
-    /// 1 / (M(0)^-1)_ii: the inertia joint i feels with the other joints free.
-    m_eff: Vec<f64>,
-    mgl: Vec<f64>,
+    nominal: JointNominals,
+    joints: Vec<JointModel>,
+}
+
+impl std::ops::Deref for RobotDefaults {
+    type Target = JointNominals;
+    fn deref(&self) -> &JointNominals {
+        &self.nominal
+    }
 }
 
 impl RobotDefaults {
     fn new(robot: &Robot) -> RobotDefaults {
-        let (n, links) = (robot.n(), &robot.links);
-        let m = flexjoint_dynamics::mass_matrix(robot, &vec![0.0; n]);
-        let inv = m
-            .clone()
-            .cholesky()
-            .expect("M(0) is positive definite for a validated robot")
-            .inverse();
-        let d = |i: usize, j: usize| links[i..j].iter().map(|x| x.l).sum::<f64>() + links[j].lc;
-        RobotDefaults {
-            m_diag: (0..n).map(|i| m[(i, i)]).collect(),
-            m_eff: (0..n).map(|i| 1.0 / inv[(i, i)]).collect(),
-            mgl: (0..n)
-                .map(|i| robot.g * (i..n).map(|j| links[j].m * d(i, j)).sum::<f64>())
-                .collect(),
-        }
+        let nominal = JointNominals::at_rest(robot);
+        let joints = robot
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| JointModel {
+                m_diag: nominal.m_diag[i],
+                m_eff: nominal.m_eff[i],
+                mgl: nominal.mgl[i],
+                k: l.k,
+                j: l.j,
+                b: l.b,
+                fv: l.fv,
+            })
+            .collect();
+        RobotDefaults { nominal, joints }
     }
 
-    /// `[defaults]` of the RnnDsc archive. K_nom_i = min(K_i, sqrt(10 J_i K_i / m_eff,i)):
-    /// the loop gains G1 = K_i / (m_eff,i K_nom_i) and G2 = K_nom_i / J_i in the paper
-    /// robot's ratio G2 / G1 = 10 (there K_nom = K = 100), never above the file's K.
-    /// Where the cap at K leaves G2 / G1 < 10, the s2 gain is lowered instead,
-    /// gain_s2_i = min(1, G2_i / (10 G1_i)) = min(1, K_nom,i^2 m_eff,i / (10 J_i K_i)),
-    /// which keeps c4 G2 / (c2 G1) at 10 (1 on the paper robot).
+    /// `[defaults]` of the RnnDsc archive: K_nom and gain_s2 per joint
+    /// ([`JointModel::k_nom`], [`JointModel::gain_s2`]), the robot-file reference amplitude.
     fn rnn_dsc(&self, links: &[Link]) -> (Vec<f64>, toml::Table) {
-        let k_nom: Vec<f64> = links
+        let k_nom: Vec<f64> = self.joints.iter().map(JointModel::k_nom).collect();
+        let gain_s2: Vec<f64> = self
+            .joints
             .iter()
-            .zip(&self.m_eff)
-            .map(|(l, m)| (10.0 * l.j * l.k / m).sqrt().min(l.k))
-            .collect();
-        let gain_s2: Vec<f64> = links
-            .iter()
-            .zip(&self.m_eff)
             .zip(&k_nom)
-            // Not capped: G2 / G1 = 10 by construction, exactly 1. Capped at K:
-            // G2 / (10 G1) = K m_eff / (10 J).
-            .map(|((l, m), &kn)| {
-                if kn < l.k {
-                    1.0
-                } else {
-                    (l.k * m / (10.0 * l.j)).min(1.0)
-                }
-            })
+            .map(|(j, &k)| j.gain_s2(k))
             .collect();
         let mut t = toml::Table::new();
         t.insert(
@@ -167,21 +153,17 @@ impl RobotDefaults {
 
     /// `[defaults]` of the composite archive: the slow model M_ii(0) + J_i, Mgl_i,
     /// Fv_i + B_i, and the single link's gains rescaled to each joint's elastic mode
-    /// w_e,i = sqrt(K_i (1/M_ii(0) + 1/J_i)): omega_n = 0.3 w_e, K_v = 0.6 J w_e
-    /// (on the paper robot, w_e = 33.2 rad/s: omega_n = 9.95, K_v = 19.9).
+    /// (omega_n = 0.3 w_e, K_v = 0.6 J w_e; on the paper robot, w_e = 33.2 rad/s:
+    /// omega_n = 9.95, K_v = 19.9).
     fn composite(&self, links: &[Link]) -> toml::Table {
-        let we: Vec<f64> = links
-            .iter()
-            .zip(&self.m_diag)
-            .map(|(l, m)| (l.k * (1.0 / m + 1.0 / l.j)).sqrt())
-            .collect();
         let mut t = toml::Table::new();
-        let per = |f: &dyn Fn(usize) -> f64| floats(&(0..links.len()).map(f).collect::<Vec<_>>());
-        t.insert("inertia".into(), per(&|i| self.m_diag[i] + links[i].j));
+        let per =
+            |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
+        t.insert("inertia".into(), per(JointModel::composite_inertia));
         t.insert("mgl".into(), floats(&self.mgl));
-        t.insert("damping".into(), per(&|i| links[i].fv + links[i].b));
-        t.insert("omega_n".into(), per(&|i| 0.3 * we[i]));
-        t.insert("K_v".into(), per(&|i| 0.6 * links[i].j * we[i]));
+        t.insert("damping".into(), per(JointModel::composite_damping));
+        t.insert("omega_n".into(), per(JointModel::composite_omega_n));
+        t.insert("K_v".into(), per(JointModel::composite_k_v));
         t.insert(
             "ref_amplitude".into(),
             floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]),

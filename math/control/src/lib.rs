@@ -23,6 +23,7 @@
 mod cf_dsc;
 mod command_filter;
 mod composite;
+mod design;
 mod dsc;
 mod dsc_parts;
 mod filter;
@@ -36,6 +37,7 @@ mod start;
 pub use cf_dsc::{CfRnnDsc, CfRnnDscParams, CfSignals};
 pub use command_filter::CommandFilter;
 pub use composite::{CompositeController, CompositeLimits, CompositeParams, SlowLaw};
+pub use design::JointModel;
 #[cfg(feature = "study-hooks")]
 pub use dsc::HOracle;
 pub use dsc::{DscSignals, FilterInit, RnnDsc, RnnDscParams};

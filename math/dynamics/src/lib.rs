@@ -48,6 +48,7 @@
 mod aba;
 mod energy;
 mod integrate;
+mod nominal;
 mod params;
 mod rigid;
 mod scalar;
@@ -55,6 +56,7 @@ mod scalar;
 pub use aba::{derivatives, Inputs, Workspace};
 pub use energy::{energy, Energy};
 pub use integrate::Rk4;
+pub use nominal::JointNominals;
 pub use params::{Link, ParamError, Robot, DEFAULT_COULOMB_VELOCITY};
 pub use rigid::{
     bias_forces, coriolis_matrix, friction, gravity_vector, mass_matrix, mass_matrix_partials, rnea,

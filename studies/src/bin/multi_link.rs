@@ -23,11 +23,11 @@
 //! "lost" = the first t at which the controller reports a non-finite value, the state is
 //! non-finite, |u| > 1e7 N m or |e| > 10 rad (the runner's `--e-limit`); the run stops there.
 
-use flexjoint_dynamics::{gravity_vector, mass_matrix, Robot};
+use flexjoint_dynamics::{JointNominals, Robot};
 use fmu_plant::config::RobotFile;
 use rnn_dsc::{
-    CompositeController, CompositeParams, ControlLaw, ControllerInputs, NonFinite, RecurrentNet,
-    RnnDsc, RnnDscParams, SineReference, SlowLaw, SplitMix64,
+    CompositeController, CompositeParams, ControlLaw, ControllerInputs, JointModel, NonFinite,
+    RecurrentNet, RnnDsc, RnnDscParams, SineReference, SlowLaw, SplitMix64,
 };
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -70,54 +70,29 @@ fn load_robot(spec: &str) -> Robot {
 // ---------------------------------------------------------------------------------------
 // Per-joint nominal model at q = 0, from the links alone.
 
-/// What `xtask bundle` writes into a --robot build's controller.toml (same formulas):
-/// with d_ij = l_i + ... + l_(j-1) + lc_j the distance from joint i to the centre of mass
-/// of link j when the arm hangs straight down (q = 0),
-/// `M_ii(0) = sum_(j >= i) (I_j + m_j d_ij^2)` and `Mgl_i = g sum_(j >= i) m_j d_ij`
-/// (the gravity stiffness dG_i/dq_i at q = 0).
-#[derive(Debug, Clone)]
-struct Nominal {
-    /// Diagonal of M(0).
-    m_diag: Vec<f64>,
-    /// 1 / (M(0)^-1)_ii: the inertia joint i sees with the other joints free.
-    m_eff: Vec<f64>,
-    mgl: Vec<f64>,
+/// The nominal per-joint quantities at rest (what `xtask bundle` designs a
+/// --robot build's controllers from).
+fn nominal(robot: &Robot) -> JointNominals {
+    JointNominals::at_rest(robot)
 }
 
-fn nominal(robot: &Robot) -> Nominal {
-    let n = robot.n();
-    let l = &robot.links;
-    let d = |i: usize, j: usize| l[i..j].iter().map(|x| x.l).sum::<f64>() + l[j].lc;
-    let m_diag: Vec<f64> = (0..n)
-        .map(|i| {
-            (i..n)
-                .map(|j| l[j].inertia + l[j].m * d(i, j).powi(2))
-                .sum()
+/// Each joint's model for the design rules of `rnn_dsc::JointModel`.
+fn joint_models(robot: &Robot) -> Vec<JointModel> {
+    let nom = nominal(robot);
+    robot
+        .links
+        .iter()
+        .enumerate()
+        .map(|(i, l)| JointModel {
+            m_diag: nom.m_diag[i],
+            m_eff: nom.m_eff[i],
+            mgl: nom.mgl[i],
+            k: l.k,
+            j: l.j,
+            b: l.b,
+            fv: l.fv,
         })
-        .collect();
-    let mgl: Vec<f64> = (0..n)
-        .map(|i| robot.g * (i..n).map(|j| l[j].m * d(i, j)).sum::<f64>())
-        .collect();
-    // Cross-check against the dynamics crate: CRBA mass matrix, RNEA gravity.
-    let z = vec![0.0; n];
-    let m0 = mass_matrix(robot, &z);
-    for i in 0..n {
-        assert!((m0[(i, i)] - m_diag[i]).abs() < 1e-12 * m_diag[i], "M_ii");
-        let mut qp = z.clone();
-        let eps = 1e-6;
-        qp[i] = eps;
-        let mut qm = z.clone();
-        qm[i] = -eps;
-        let fd = (gravity_vector(robot, &qp)[i] - gravity_vector(robot, &qm)[i]) / (2.0 * eps);
-        assert!(
-            (fd - mgl[i]).abs() < 1e-6 * mgl[i].abs().max(1.0),
-            "Mgl {fd} {}",
-            mgl[i]
-        );
-    }
-    let inv = m0.try_inverse().expect("M(0) invertible");
-    let m_eff = (0..n).map(|i| 1.0 / inv[(i, i)]).collect();
-    Nominal { m_diag, m_eff, mgl }
+        .collect()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -264,12 +239,9 @@ impl Config {
 
 /// Elastic-mode frequency per joint, sqrt(K_i (1/M_ii(0) + 1/J_i)).
 fn elastic(robot: &Robot) -> Vec<f64> {
-    let nom = nominal(robot);
-    robot
-        .links
+    joint_models(robot)
         .iter()
-        .zip(&nom.m_diag)
-        .map(|(l, m)| (l.k * (1.0 / m + 1.0 / l.j)).sqrt())
+        .map(JointModel::elastic_frequency)
         .collect()
 }
 
@@ -571,13 +543,7 @@ const ROBOT_REF_AMPLITUDE: f64 = 0.5;
 /// G1 = K_i / (m_eff,i K_nom_i) and G2 = K_nom_i / J_i in the paper robot's ratio G2 / G1 = 10
 /// (which gives K_nom = K = 100 there), never above the file's K.
 fn proposed_k_nom(robot: &Robot) -> Vec<f64> {
-    let nom = nominal(robot);
-    robot
-        .links
-        .iter()
-        .zip(&nom.m_eff)
-        .map(|(l, m)| (10.0 * l.j * l.k / m).sqrt().min(l.k))
-        .collect()
+    joint_models(robot).iter().map(JointModel::k_nom).collect()
 }
 
 fn proposed_rnn(robot: &Robot) -> Config {
@@ -597,13 +563,9 @@ fn proposed_rnn(robot: &Robot) -> Config {
 /// On the paper robot (w_e = 33.2 rad/s) that is wn = 9.95, K_v = 19.9: the single-link tuning.
 fn proposed_comp(robot: &Robot) -> Config {
     let mut p = comp_from_robot(robot, "diag");
-    let we = elastic(robot);
-    p.omega_n = we.iter().map(|w| 0.3 * w).collect();
-    p.k_v = we
-        .iter()
-        .zip(&robot.links)
-        .map(|(w, l)| 0.6 * l.j * w)
-        .collect();
+    let joints = joint_models(robot);
+    p.omega_n = joints.iter().map(JointModel::composite_omega_n).collect();
+    p.k_v = joints.iter().map(JointModel::composite_k_v).collect();
     Config {
         law: Law::Comp(p),
         refs: robot_refs(robot.n()),
