@@ -134,21 +134,7 @@ impl Controller {
         }
         let n = self.n();
         if !self.plan_fixed {
-            let x = &self.inputs;
-            let s = &self.params.settings;
-            let plan = StartPlan::new(
-                &s.nominal,
-                &self.refs,
-                &s.u_max,
-                s.start,
-                self.time,
-                &x[0..n],
-                &x[n..2 * n],
-                &x[2 * n..3 * n],
-                &x[3 * n..4 * n],
-            )
-            .map_err(|e| fmu_message(&e))?;
-            self.plan = Some(plan);
+            self.plan = Some(self.start_plan(self.time, &self.inputs)?);
         }
         let plan = self.plan.as_ref().expect("planned");
         let (q, rest) = self.command.split_at_mut(n);
@@ -187,6 +173,24 @@ impl Controller {
         };
         self.outputs_valid = r.is_ok();
         r
+    }
+
+    /// The start plan from the measured state `x = [q, q', q_f, q_f', ...]` at `t0`.
+    fn start_plan(&self, t0: f64, x: &[f64]) -> Result<StartPlan, String> {
+        let n = self.n();
+        let s = &self.params.settings;
+        StartPlan::new(
+            &s.nominal,
+            &self.refs,
+            &s.u_max,
+            s.start,
+            t0,
+            &x[0..n],
+            &x[n..2 * n],
+            &x[2 * n..3 * n],
+            &x[3 * n..4 * n],
+        )
+        .map_err(|e| fmu_message(&e))
     }
 
     /// A parameter's value (Integers and Booleans are only parameters).
@@ -323,17 +327,11 @@ impl Model for Controller {
         self.law = Some(law);
         self.kind = Some(kind);
         self.shaping = self.params.start_shaping();
+        self.refs = self.params.settings.refs.clone();
         if self.shaping {
             // Validate the plan's settings and nominal model now (named errors).
-            let n = self.n();
-            let z = vec![0.0; n];
-            let s = &self.params.settings;
-            StartPlan::new(
-                &s.nominal, &s.refs, &s.u_max, s.start, start_time, &z, &z, &z, &z,
-            )
-            .map_err(|e| fmu_message(&e))?;
+            self.start_plan(start_time, &vec![0.0; 4 * self.n()])?;
         }
-        self.refs = self.params.settings.refs.clone();
         self.time = start_time;
         self.plan = None;
         self.plan_fixed = false;
@@ -391,21 +389,7 @@ impl Model for Controller {
             if plan.len() != 2 + 4 * n {
                 return Err("serialized start plan has the wrong size".into());
             }
-            let x = &plan[2..];
-            let s = &self.params.settings;
-            let p = StartPlan::new(
-                &s.nominal,
-                &self.refs,
-                &s.u_max,
-                s.start,
-                plan[1],
-                &x[0..n],
-                &x[n..2 * n],
-                &x[2 * n..3 * n],
-                &x[3 * n..4 * n],
-            )
-            .map_err(|e| fmu_message(&e))?;
-            self.plan = Some(p);
+            self.plan = Some(self.start_plan(plan[1], &plan[2..])?);
             self.plan_fixed = true;
         }
         match (&mut self.law, self.kind) {

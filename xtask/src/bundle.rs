@@ -115,20 +115,7 @@ impl std::ops::Deref for RobotDefaults {
 impl RobotDefaults {
     fn new(robot: &Robot) -> RobotDefaults {
         let nominal = JointNominals::at_rest(robot);
-        let joints = robot
-            .links
-            .iter()
-            .enumerate()
-            .map(|(i, l)| JointModel {
-                m_diag: nominal.m_diag[i],
-                m_eff: nominal.m_eff[i],
-                mgl: nominal.mgl[i],
-                k: l.k,
-                j: l.j,
-                b: l.b,
-                fv: l.fv,
-            })
-            .collect();
+        let joints = JointModel::of_nominals(&nominal, robot);
         RobotDefaults { nominal, joints }
     }
 

@@ -1,10 +1,12 @@
 //! Controller defaults designed from a robot's nominal per-joint model.
 //!
-//! A robot file gives each joint a [`JointModel`]: the link side at rest
-//! (`flexjoint_dynamics::JointNominals`) and the joint's drive (K, J, B, Fv).
+//! A robot gives each joint a [`JointModel`] ([`JointModel::of_robot`]): the
+//! link side at rest ([`JointNominals`]) and the joint's drive (K, J, B, Fv).
 //! The rules below turn it into the RNN-DSC's `K_nom` and `gain_s2` and the
 //! composite baseline's nominal model and gains; the paper's single link is
 //! the fixed point (`K_nom = K = 100`, `gain_s2 = 1`, `omega_n = 9.95`, `K_v = 19.9`).
+
+use flexjoint_dynamics::{JointNominals, Robot};
 
 /// One joint as a per-joint controller design sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,6 +28,30 @@ pub struct JointModel {
 }
 
 impl JointModel {
+    /// Every joint of `robot` (validated): the dynamics crate's nominal
+    /// quantities at rest and the link's drive parameters.
+    pub fn of_robot(robot: &Robot) -> Vec<JointModel> {
+        Self::of_nominals(&JointNominals::at_rest(robot), robot)
+    }
+
+    /// The joints of `robot` with its nominal quantities `nom` already computed.
+    pub fn of_nominals(nom: &JointNominals, robot: &Robot) -> Vec<JointModel> {
+        robot
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| JointModel {
+                m_diag: nom.m_diag[i],
+                m_eff: nom.m_eff[i],
+                mgl: nom.mgl[i],
+                k: l.k,
+                j: l.j,
+                b: l.b,
+                fv: l.fv,
+            })
+            .collect()
+    }
+
     /// `K_nom = min(K, sqrt(10 J K / m_eff))`: the loop gains `G1 = K / (m_eff K_nom)`
     /// (s2) and `G2 = K_nom / J` (s4) in the paper robot's ratio `G2 / G1 = 10`,
     /// never above the joint's K.

@@ -78,21 +78,7 @@ fn nominal(robot: &Robot) -> JointNominals {
 
 /// Each joint's model for the design rules of `rnn_dsc::JointModel`.
 fn joint_models(robot: &Robot) -> Vec<JointModel> {
-    let nom = nominal(robot);
-    robot
-        .links
-        .iter()
-        .enumerate()
-        .map(|(i, l)| JointModel {
-            m_diag: nom.m_diag[i],
-            m_eff: nom.m_eff[i],
-            mgl: nom.mgl[i],
-            k: l.k,
-            j: l.j,
-            b: l.b,
-            fv: l.fv,
-        })
-        .collect()
+    JointModel::of_robot(robot)
 }
 
 // ---------------------------------------------------------------------------------------
