@@ -5,7 +5,9 @@
 
 use crate::command_filter::CommandFilter;
 use crate::dsc::{FilterInit, RnnDscParams};
-use crate::dsc_parts::{filter_start, head_len, read_head, write_head, AdaptiveNets, HeldInputs};
+use crate::dsc_parts::{
+    filter_start, head_len, read_head, write_head, zeros, AdaptiveNets, HeldInputs,
+};
 use crate::hinf::HInfinityTerm;
 use crate::law::{apply_torque_limit, check_torque_limit, control_law_by_inherent_methods};
 use crate::rnn::RecurrentNet;
@@ -138,13 +140,13 @@ impl CfSignals {
     fn new(n: usize) -> Self {
         let z = || vec![0.0; n];
         Self {
-            z: [z(), z(), z(), z()],
-            v: [z(), z(), z(), z()],
-            xi: [z(), z(), z(), z()],
-            alpha: [z(), z(), z()],
-            x_c: [z(), z(), z()],
-            dx_c: [z(), z(), z()],
-            h_hat: [z(), z()],
+            z: zeros(n),
+            v: zeros(n),
+            xi: zeros(n),
+            alpha: zeros(n),
+            x_c: zeros(n),
+            dx_c: zeros(n),
+            h_hat: zeros(n),
             u0: z(),
             u: z(),
         }
@@ -206,7 +208,6 @@ impl CfRnnDsc {
         params.validate()?;
         let b = &params.base;
         let n = b.n;
-        let z = || vec![0.0; n];
         let mut c = Self {
             c: HInfinityTerm::new(b.gamma).gain(),
             f: [
@@ -218,15 +219,15 @@ impl CfRnnDsc {
                     CommandFilter::new(n, params.omega, params.zeta)
                 },
             ],
-            xi: [z(), z(), z(), z()],
+            xi: zeros(n),
             nets: AdaptiveNets::new(b),
             initialized: false,
             held: HeldInputs::new(n),
             cache_valid: false,
             sig: CfSignals::new(n),
-            new_xi: [z(), z(), z(), z()],
-            new_pos: [z(), z(), z()],
-            new_vel: [z(), z(), z()],
+            new_xi: zeros(n),
+            new_pos: zeros(n),
+            new_vel: zeros(n),
             p: params,
         };
         c.reset();

@@ -1,6 +1,8 @@
 //! RNN-based dynamic surface controller (section 4, eqs. 22-39).
 
-use crate::dsc_parts::{filter_start, head_len, read_head, write_head, AdaptiveNets, HeldInputs};
+use crate::dsc_parts::{
+    filter_start, head_len, read_head, write_head, zeros, AdaptiveNets, HeldInputs,
+};
 use crate::filter::FirstOrderFilter;
 use crate::hinf::HInfinityTerm;
 use crate::law::{apply_torque_limit, check_torque_limit, control_law_by_inherent_methods};
@@ -226,14 +228,13 @@ pub struct DscSignals {
 
 impl DscSignals {
     fn new(n: usize) -> Self {
-        let z = || vec![0.0; n];
         Self {
-            s: [z(), z(), z(), z()],
-            v: [z(), z(), z(), z()],
-            x_bar: [z(), z(), z()],
-            x_d: [z(), z(), z()],
-            x_d_dot: [z(), z(), z()],
-            h_hat: [z(), z()],
+            s: zeros(n),
+            v: zeros(n),
+            x_bar: zeros(n),
+            x_d: zeros(n),
+            x_d_dot: zeros(n),
+            h_hat: zeros(n),
         }
     }
 }
@@ -319,7 +320,7 @@ impl RnnDsc {
             cache_oracle: false,
             sig: DscSignals::new(n),
             u: vec![0.0; n],
-            new_xd: [vec![0.0; n], vec![0.0; n], vec![0.0; n]],
+            new_xd: zeros(n),
             p: params,
         };
         c.reset();

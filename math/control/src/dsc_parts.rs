@@ -8,6 +8,11 @@ use crate::rng::SplitMix64;
 use crate::rnn::{InitScales, RecurrentNet};
 use crate::{check_finite, ControllerInputs, NonFinite};
 
+/// `K` zero n-vectors (the per-stage signals and scratch of the DSC variants).
+pub(crate) fn zeros<const K: usize>(n: usize) -> [Vec<f64>; K] {
+    std::array::from_fn(|_| vec![0.0; n])
+}
+
 /// Number of per-joint input signals (q, q', q_f, q_f', q_d, q_d', q_d'').
 const SIGNALS: usize = 7;
 
