@@ -5,7 +5,7 @@
 //! Both controllers, with nothing set, track the arm for 10 s.
 //!
 //! The bounds come from docs/STUDY.md, section I (the same loop in
-//! process, `cargo run --release -p rnn-dsc --example multi_link`), seeds 0..4:
+//! process, `cargo run --release -p studies --bin multi_link`), seeds 0..4:
 //! worst MSE per joint 7.1e-5 / 3.5e-4 / 1.8e-4 and max |u| after 0.5 s 10.0 N.m
 //! for the RnnDsc; 8.8e-5 / 9.1e-5 / 2.0e-6 and 10.3 N.m for the composite. The
 //! FMU loop reproduces the in-process numbers to 3 digits (seed 0: 1.95e-4 and

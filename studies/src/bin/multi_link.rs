@@ -9,7 +9,7 @@
 //! `amp=A[,A2,..]`, `omega=W[,..]`, `phase=P[,..]` (the reference of every joint, or per joint),
 //! RnnDsc: `gamma`, `tau` (all three), `tau2..tau4`, `Gamma1`, `Gamma2`, `hidden`, `K_nom=k[,..]`;
 //! composite: `wn`, `zeta`, `kv` (scalars or per joint), `nominal=paper|diag|eff`, `cl=PD|CT`.
-//! `... --example multi_link -- margin` (section I6, about 40 s): the per-joint-gain variants
+//! `... --bin multi_link -- margin` (section I6, about 40 s): the per-joint-gain variants
 //! of the RnnDsc on the three-link arm and the plant-mismatch grid (a prototype copy of the
 //! law with per-stage, per-joint gains c[m][i] and filter constants, checked bit for bit
 //! against the crate's `RnnDsc`); `margin key=value ...` runs one prototype configuration
