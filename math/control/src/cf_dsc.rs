@@ -5,7 +5,9 @@
 
 use crate::command_filter::CommandFilter;
 use crate::dsc::{FilterInit, RnnDscParams};
-use crate::dsc_parts::{filter_start, head_len, read_head, write_head, AdaptiveNets, HeldInputs};
+use crate::dsc_parts::{
+    filter_start, head_len, read_head, write_head, zeros, AdaptiveNets, HeldInputs,
+};
 use crate::hinf::HInfinityTerm;
 use crate::law::{apply_torque_limit, check_torque_limit, control_law_by_inherent_methods};
 use crate::rnn::RecurrentNet;
@@ -40,17 +42,18 @@ pub struct CfRnnDscParams {
     /// i.e. K_nom times the motor acceleration); infinite = none (FMU: `cf_rate4`).
     pub rate4: f64,
     /// true: the networks adapt on the compensated errors `v2`, `v4` (the design);
-    /// false: on the raw `z2`, `z4` (for the study only) (FMU: `cf_adapt_compensated`).
+    /// false: on the raw `z2`, `z4`, an ablation of the design that winds up under
+    /// saturation (FMU: `cf_adapt_compensated`).
     pub adapt_compensated: bool,
 }
 
 impl CfRnnDscParams {
-    /// Single-link defaults of the command-filtered variant (see STUDY.md, section H).
+    /// Single-link defaults of the command-filtered variant (the study: docs/STUDY.md).
     ///
     /// The networks, their initial weights, gamma, the projection and the filter
     /// start are those of [`RnnDscParams::default`]; the variant's own values are
     /// the adaptation gains `Gamma1 = 3000`, `Gamma2 = 5000` on the output layers with
-    /// the hidden-layer multipliers 0 (see STUDY.md, H: hidden-layer adaptation at
+    /// the hidden-layer multipliers 0 (hidden-layer adaptation at
     /// these gains saturates the hidden units of network 2 after a load step),
     /// command filters at 6000 rad/s with damping 0.8, kappa = 10 1/s, and the
     /// nominal G1 = 1/0.1, G2 = 100/1 of the paper's robot.
@@ -62,7 +65,7 @@ impl CfRnnDscParams {
     /// G1, G2 from [`crate::NominalJoint::for_joints`]. For `n >= 2` the adaptation
     /// gains are `Gamma1 = 300`, `Gamma2 = 100` (as the paper's DSC for the 2R arm,
     /// [`RnnDscParams::for_joints`]): with the single-link gains joint 2 of the arm
-    /// (light distal link) falls into a saturated oscillation (STUDY.md, H5).
+    /// (light distal link) falls into a saturated oscillation.
     pub fn for_joints(n: usize, k_nom: f64, u_max: f64) -> Self {
         let (gamma1, gamma2) = if n >= 2 {
             (300.0, 100.0)
@@ -137,13 +140,13 @@ impl CfSignals {
     fn new(n: usize) -> Self {
         let z = || vec![0.0; n];
         Self {
-            z: [z(), z(), z(), z()],
-            v: [z(), z(), z(), z()],
-            xi: [z(), z(), z(), z()],
-            alpha: [z(), z(), z()],
-            x_c: [z(), z(), z()],
-            dx_c: [z(), z(), z()],
-            h_hat: [z(), z()],
+            z: zeros(n),
+            v: zeros(n),
+            xi: zeros(n),
+            alpha: zeros(n),
+            x_c: zeros(n),
+            dx_c: zeros(n),
+            h_hat: zeros(n),
             u0: z(),
             u: z(),
         }
@@ -205,7 +208,6 @@ impl CfRnnDsc {
         params.validate()?;
         let b = &params.base;
         let n = b.n;
-        let z = || vec![0.0; n];
         let mut c = Self {
             c: HInfinityTerm::new(b.gamma).gain(),
             f: [
@@ -217,15 +219,15 @@ impl CfRnnDsc {
                     CommandFilter::new(n, params.omega, params.zeta)
                 },
             ],
-            xi: [z(), z(), z(), z()],
+            xi: zeros(n),
             nets: AdaptiveNets::new(b),
             initialized: false,
             held: HeldInputs::new(n),
             cache_valid: false,
             sig: CfSignals::new(n),
-            new_xi: [z(), z(), z(), z()],
-            new_pos: [z(), z(), z()],
-            new_vel: [z(), z(), z()],
+            new_xi: zeros(n),
+            new_pos: zeros(n),
+            new_vel: zeros(n),
             p: params,
         };
         c.reset();
@@ -518,17 +520,9 @@ mod tests {
     use super::*;
     use crate::rnn::InitScales;
 
+    /// One joint's inputs `v = [q, q', q_f, q_f', q_d, q_d', q_d'']`.
     fn inputs(t: f64, v: &[f64; 7]) -> ControllerInputs<'_> {
-        ControllerInputs {
-            t,
-            q: std::slice::from_ref(&v[0]),
-            dq: std::slice::from_ref(&v[1]),
-            qf: std::slice::from_ref(&v[2]),
-            dqf: std::slice::from_ref(&v[3]),
-            q_d: std::slice::from_ref(&v[4]),
-            dq_d: std::slice::from_ref(&v[5]),
-            ddq_d: std::slice::from_ref(&v[6]),
-        }
+        ControllerInputs::from_state(t, &v[0..4], &v[4..5], &v[5..6], &v[6..7])
     }
 
     fn no_network(u_max: f64) -> CfRnnDscParams {

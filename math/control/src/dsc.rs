@@ -1,6 +1,8 @@
 //! RNN-based dynamic surface controller (section 4, eqs. 22-39).
 
-use crate::dsc_parts::{filter_start, head_len, read_head, write_head, AdaptiveNets, HeldInputs};
+use crate::dsc_parts::{
+    filter_start, head_len, read_head, write_head, zeros, AdaptiveNets, HeldInputs,
+};
 use crate::filter::FirstOrderFilter;
 use crate::hinf::HInfinityTerm;
 use crate::law::{apply_torque_limit, check_torque_limit, control_law_by_inherent_methods};
@@ -83,12 +85,12 @@ pub struct RnnDscParams {
     /// `v2_i = -c gain_s2_i s2_i - s1_i` [`gain_s2[i]`]. Empty = 1 on every joint,
     /// the paper's law. Robot-file builds lower it on joints whose loop gains
     /// `G1 = K / (m_eff K_nom)`, `G2 = K_nom / J` have `G2 / G1 < 10`, which keeps
-    /// `c4 G2 / (c2 G1)` at the paper robot's 10 (STUDY.md, I6).
+    /// `c4 G2 / (c2 G1)` at the paper robot's 10.
     pub gain_s2: Vec<f64>,
 }
 
 impl Default for RnnDscParams {
-    /// The project's recommended single-link configuration (see STUDY.md).
+    /// The project's recommended single-link configuration (docs/STUDY.md).
     fn default() -> Self {
         Self {
             n: 1,
@@ -144,8 +146,8 @@ impl RnnDscParams {
     /// `n = 1` is [`RnnDscParams::default`] (with `K_nom = k_nom`). For `n >= 2` the
     /// filters are faster (`tau = 2.5e-4`) and `Gamma1 = 300`: the light distal link
     /// of the study's 2R arm makes `G1 = M^-1` about ten times larger than the
-    /// single link's `1/I`, and with `tau = 1e-3` the arm diverges (STUDY.md, G).
-    /// For `n >= 3` also `gamma = 0.25` and `tau = 1e-4` (STUDY.md, I): on the
+    /// single link's `1/I`, and with `tau = 1e-3` the arm diverges.
+    /// For `n >= 3` also `gamma = 0.25` and `tau = 1e-4`: on the
     /// three-link example the motor loop's gain `c K_nom / J` (c = 13 at gamma 0.2)
     /// reaches the stability limit of the 1e-4 s sampling, and every setting at
     /// gamma 0.2 diverges within 0.05 s. These values assume a per-joint `K_nom`
@@ -226,14 +228,13 @@ pub struct DscSignals {
 
 impl DscSignals {
     fn new(n: usize) -> Self {
-        let z = || vec![0.0; n];
         Self {
-            s: [z(), z(), z(), z()],
-            v: [z(), z(), z(), z()],
-            x_bar: [z(), z(), z()],
-            x_d: [z(), z(), z()],
-            x_d_dot: [z(), z(), z()],
-            h_hat: [z(), z()],
+            s: zeros(n),
+            v: zeros(n),
+            x_bar: zeros(n),
+            x_d: zeros(n),
+            x_d_dot: zeros(n),
+            h_hat: zeros(n),
         }
     }
 }
@@ -319,7 +320,7 @@ impl RnnDsc {
             cache_oracle: false,
             sig: DscSignals::new(n),
             u: vec![0.0; n],
-            new_xd: [vec![0.0; n], vec![0.0; n], vec![0.0; n]],
+            new_xd: zeros(n),
             p: params,
         };
         c.reset();
@@ -606,16 +607,8 @@ mod tests {
                 2.0 * (2.0 * t).cos(),
                 -4.0 * (2.0 * t).sin(),
             );
-            let inp = ControllerInputs {
-                t,
-                q: &[x[0]],
-                dq: &[x[1]],
-                qf: &[x[2]],
-                dqf: &[x[3]],
-                q_d: &[qd],
-                dq_d: &[dqd],
-                ddq_d: &[ddqd],
-            };
+            let r3 = ([qd], [dqd], [ddqd]);
+            let inp = ControllerInputs::from_state(t, &x[..], &r3.0, &r3.1, &r3.2);
             let mut u = [0.0];
             c.output(&inp, &mut u).unwrap();
             c.advance(h).unwrap();
@@ -625,17 +618,9 @@ mod tests {
         us
     }
 
+    /// One joint's inputs `v = [q, q', q_f, q_f', q_d, q_d', q_d'']`.
     fn zero_inputs(t: f64, v: &[f64; 7]) -> ControllerInputs<'_> {
-        ControllerInputs {
-            t,
-            q: std::slice::from_ref(&v[0]),
-            dq: std::slice::from_ref(&v[1]),
-            qf: std::slice::from_ref(&v[2]),
-            dqf: std::slice::from_ref(&v[3]),
-            q_d: std::slice::from_ref(&v[4]),
-            dq_d: std::slice::from_ref(&v[5]),
-            ddq_d: std::slice::from_ref(&v[6]),
-        }
+        ControllerInputs::from_state(t, &v[0..4], &v[4..5], &v[5..6], &v[6..7])
     }
 
     #[test]

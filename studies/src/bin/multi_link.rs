@@ -1,15 +1,15 @@
-//! STUDY.md, section I: the controllers' defaults on robot files with n >= 3.
+//! docs/STUDY.md, section I: the controllers' defaults on robot files with n >= 3.
 //!
-//! `cargo run --release -p rnn-dsc --example multi_link` prints every table of section I
+//! `cargo run --release -p studies --bin multi_link` prints every table of section I
 //! (the three-link arm of `robots/three-link-coulomb.toml`, seeds 0..4, about a minute).
-//! `cargo run --release -p rnn-dsc --example multi_link -- explore key=value ...` runs one
+//! `cargo run --release -p studies --bin multi_link -- explore key=value ...` runs one
 //! configuration on seeds 0..4 and prints it per seed; keys:
 //! `robot=FILE` (default robots/three-link-coulomb.toml; `two-link`, `single` for the presets),
 //! `law=rnn|composite`, `defaults=old|new`, `seeds=N`, `t_end=S`,
 //! `amp=A[,A2,..]`, `omega=W[,..]`, `phase=P[,..]` (the reference of every joint, or per joint),
 //! RnnDsc: `gamma`, `tau` (all three), `tau2..tau4`, `Gamma1`, `Gamma2`, `hidden`, `K_nom=k[,..]`;
 //! composite: `wn`, `zeta`, `kv` (scalars or per joint), `nominal=paper|diag|eff`, `cl=PD|CT`.
-//! `... --example multi_link -- margin` (section I6, about 40 s): the per-joint-gain variants
+//! `... --bin multi_link -- margin` (section I6, about 40 s): the per-joint-gain variants
 //! of the RnnDsc on the three-link arm and the plant-mismatch grid (a prototype copy of the
 //! law with per-stage, per-joint gains c[m][i] and filter constants, checked bit for bit
 //! against the crate's `RnnDsc`); `margin key=value ...` runs one prototype configuration
@@ -23,70 +23,29 @@
 //! "lost" = the first t at which the controller reports a non-finite value, the state is
 //! non-finite, |u| > 1e7 N m or |e| > 10 rad (the runner's `--e-limit`); the run stops there.
 
-use flexjoint_dynamics::{gravity_vector, mass_matrix, Inputs, Link, Rk4, Robot, Workspace};
+use flexjoint_dynamics::{JointNominals, Robot};
+use fmu_plant::config::RobotFile;
 use rnn_dsc::{
-    CompositeController, CompositeParams, ControllerInputs, NonFinite, RecurrentNet, RnnDsc,
-    RnnDscParams, SineReference, SlowLaw, SplitMix64,
+    CompositeController, CompositeParams, ControlLaw, ControllerInputs, JointModel, NonFinite,
+    RecurrentNet, RnnDsc, RnnDscParams, SineReference, SlowLaw, SplitMix64,
 };
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+use studies::harness::{self, RobotPlant, Tracking};
 
 const H: f64 = 1e-4;
 
 // ---------------------------------------------------------------------------------------
-// Robot files (the subset of TOML they use: `key = number`, `[[link]]`, comments).
+// Robot files, read by the plant FMU's own parser.
 
 fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
 fn parse_robot(text: &str, what: &str) -> Robot {
-    let mut global: BTreeMap<String, f64> = BTreeMap::new();
-    let mut links: Vec<BTreeMap<String, f64>> = Vec::new();
-    for line in text.lines() {
-        let line = line.split('#').next().unwrap().trim();
-        if line.is_empty() {
-            continue;
-        }
-        if line == "[[link]]" {
-            links.push(BTreeMap::new());
-            continue;
-        }
-        let Some((k, v)) = line.split_once('=') else {
-            panic!("{what}: cannot read {line:?}")
-        };
-        let Ok(v) = v.trim().parse::<f64>() else {
-            continue; // description = "..."
-        };
-        match links.last_mut() {
-            Some(l) => l.insert(k.trim().to_string(), v),
-            None => global.insert(k.trim().to_string(), v),
-        };
-    }
-    let get = |t: &BTreeMap<String, f64>, k: &str, d: Option<f64>| {
-        t.get(k)
-            .copied()
-            .or(d)
-            .unwrap_or_else(|| panic!("{what}: {k} missing"))
-    };
-    let links = links
-        .iter()
-        .map(|t| Link {
-            m: get(t, "m", None),
-            l: get(t, "l", None),
-            lc: get(t, "lc", None),
-            inertia: get(t, "I", None),
-            k: get(t, "K", None),
-            j: get(t, "J", None),
-            b: get(t, "B", Some(0.0)),
-            fv: get(t, "Fv", Some(0.0)),
-            fc: get(t, "Fc", Some(0.0)),
-        })
-        .collect();
-    let mut r = Robot::new(links, get(&global, "g", Some(9.81)));
-    if let Some(v) = global.get("coulomb_velocity") {
-        r.coulomb_velocity = *v;
-    }
+    let r = RobotFile::parse(text)
+        .unwrap_or_else(|e| panic!("{what}: {e}"))
+        .robot();
     r.validate().unwrap_or_else(|e| panic!("{what}: {e}"));
     r
 }
@@ -111,99 +70,74 @@ fn load_robot(spec: &str) -> Robot {
 // ---------------------------------------------------------------------------------------
 // Per-joint nominal model at q = 0, from the links alone.
 
-/// What `xtask bundle` writes into a --robot build's controller.toml (same formulas):
-/// with d_ij = l_i + ... + l_(j-1) + lc_j the distance from joint i to the centre of mass
-/// of link j when the arm hangs straight down (q = 0),
-/// `M_ii(0) = sum_(j >= i) (I_j + m_j d_ij^2)` and `Mgl_i = g sum_(j >= i) m_j d_ij`
-/// (the gravity stiffness dG_i/dq_i at q = 0).
-#[derive(Debug, Clone)]
-struct Nominal {
-    /// Diagonal of M(0).
-    m_diag: Vec<f64>,
-    /// 1 / (M(0)^-1)_ii: the inertia joint i sees with the other joints free.
-    m_eff: Vec<f64>,
-    mgl: Vec<f64>,
+/// The nominal per-joint quantities at rest (what `xtask bundle` designs a
+/// --robot build's controllers from).
+fn nominal(robot: &Robot) -> JointNominals {
+    JointNominals::at_rest(robot)
 }
 
-fn nominal(robot: &Robot) -> Nominal {
-    let n = robot.n();
-    let l = &robot.links;
-    let d = |i: usize, j: usize| l[i..j].iter().map(|x| x.l).sum::<f64>() + l[j].lc;
-    let m_diag: Vec<f64> = (0..n)
-        .map(|i| {
-            (i..n)
-                .map(|j| l[j].inertia + l[j].m * d(i, j).powi(2))
-                .sum()
-        })
-        .collect();
-    let mgl: Vec<f64> = (0..n)
-        .map(|i| robot.g * (i..n).map(|j| l[j].m * d(i, j)).sum::<f64>())
-        .collect();
-    // Cross-check against the dynamics crate: CRBA mass matrix, RNEA gravity.
-    let z = vec![0.0; n];
-    let m0 = mass_matrix(robot, &z);
-    for i in 0..n {
-        assert!((m0[(i, i)] - m_diag[i]).abs() < 1e-12 * m_diag[i], "M_ii");
-        let mut qp = z.clone();
-        let eps = 1e-6;
-        qp[i] = eps;
-        let mut qm = z.clone();
-        qm[i] = -eps;
-        let fd = (gravity_vector(robot, &qp)[i] - gravity_vector(robot, &qm)[i]) / (2.0 * eps);
-        assert!(
-            (fd - mgl[i]).abs() < 1e-6 * mgl[i].abs().max(1.0),
-            "Mgl {fd} {}",
-            mgl[i]
-        );
-    }
-    let inv = m0.try_inverse().expect("M(0) invertible");
-    let m_eff = (0..n).map(|i| 1.0 / inv[(i, i)]).collect();
-    Nominal { m_diag, m_eff, mgl }
+/// Each joint's model for the design rules of `rnn_dsc::JointModel`.
+fn joint_models(robot: &Robot) -> Vec<JointModel> {
+    JointModel::of_robot(robot)
 }
 
 // ---------------------------------------------------------------------------------------
 // Closed loop.
 
-enum Ctl {
-    Rnn(Box<RnnDsc>),
-    Comp(Box<CompositeController>),
-    /// Section I6: the prototype law with per-joint gains and filter constants.
-    Pj(Box<PjDsc>),
-    /// Section I6: one single-joint `RnnDsc` per joint (decoupled networks).
-    Split(Vec<RnnDsc>),
-}
+/// One single-joint `RnnDsc` per joint (decoupled networks), as one law.
+#[derive(Debug, Clone)]
+struct PerJoint(Vec<RnnDsc>);
 
-impl Ctl {
-    fn out(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
-        match self {
-            Ctl::Rnn(c) => c.output(inp, u),
-            Ctl::Comp(c) => c.output(inp, u),
-            Ctl::Pj(c) => c.output(inp, u),
-            Ctl::Split(cs) => {
-                for (i, c) in cs.iter_mut().enumerate() {
-                    let j = i..i + 1;
-                    let one = ControllerInputs {
-                        t: inp.t,
-                        q: &inp.q[j.clone()],
-                        dq: &inp.dq[j.clone()],
-                        qf: &inp.qf[j.clone()],
-                        dqf: &inp.dqf[j.clone()],
-                        q_d: &inp.q_d[j.clone()],
-                        dq_d: &inp.dq_d[j.clone()],
-                        ddq_d: &inp.ddq_d[j.clone()],
-                    };
-                    c.output(&one, &mut u[j])?;
-                }
-                Ok(())
-            }
+impl ControlLaw for PerJoint {
+    fn n(&self) -> usize {
+        self.0.len()
+    }
+    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        for (i, c) in self.0.iter_mut().enumerate() {
+            let j = i..i + 1;
+            let one = ControllerInputs {
+                t: inp.t,
+                q: &inp.q[j.clone()],
+                dq: &inp.dq[j.clone()],
+                qf: &inp.qf[j.clone()],
+                dqf: &inp.dqf[j.clone()],
+                q_d: &inp.q_d[j.clone()],
+                dq_d: &inp.dq_d[j.clone()],
+                ddq_d: &inp.ddq_d[j.clone()],
+            };
+            c.output(&one, &mut u[j])?;
+        }
+        Ok(())
+    }
+    fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        self.0.iter_mut().try_for_each(|c| c.advance(h))
+    }
+    fn reset(&mut self) {
+        self.0.iter_mut().for_each(|c| c.reset());
+    }
+    /// Each joint's state after its length.
+    fn write_state(&self, out: &mut Vec<f64>) {
+        out.clear();
+        let mut one = Vec::new();
+        for c in &self.0 {
+            c.write_state(&mut one);
+            out.push(one.len() as f64);
+            out.extend_from_slice(&one);
         }
     }
-    fn adv(&mut self, h: f64) -> Result<(), NonFinite> {
-        match self {
-            Ctl::Rnn(c) => c.advance(h),
-            Ctl::Comp(c) => c.advance(h),
-            Ctl::Pj(c) => c.advance(h),
-            Ctl::Split(cs) => cs.iter_mut().try_for_each(|c| c.advance(h)),
+    fn read_state(&mut self, mut s: &[f64]) -> Result<(), String> {
+        for c in &mut self.0 {
+            let len = *s.first().ok_or("per-joint state too short")? as usize;
+            if s.len() < 1 + len {
+                return Err("per-joint state too short".into());
+            }
+            c.read_state(&s[1..1 + len])?;
+            s = &s[1 + len..];
+        }
+        if s.is_empty() {
+            Ok(())
+        } else {
+            Err("per-joint state too long".into())
         }
     }
 }
@@ -224,57 +158,21 @@ impl Run {
     }
 }
 
-fn run(robot: &Robot, refs: &[SineReference], ctl: &mut Ctl, t_end: f64) -> Run {
+fn run(robot: &Robot, refs: &[SineReference], ctl: &mut dyn ControlLaw, t_end: f64) -> Run {
     let n = robot.n();
     let steps = (t_end / H).round() as usize;
-    let mut ws = Workspace::new(n);
-    let mut rk4 = Rk4::new(4 * n);
-    let mut x: Vec<f64> = vec![0.0; 4 * n];
-    let mut u = vec![0.0; n];
-    let zero = vec![0.0; n];
-    let (mut qd, mut dqd, mut ddqd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut se = vec![0.0; n];
-    let (mut peak, mut late) = (0.0f64, 0.0f64);
     let late_k = (0.5 / H - 1e-9).ceil() as usize;
-    let mut lost = None;
-    for k in 0..steps {
-        let t = k as f64 * H;
-        SineReference::eval_all(refs, t, &mut qd, &mut dqd, &mut ddqd);
-        let mut bad = x.iter().any(|v| !v.is_finite());
-        for i in 0..n {
-            let e = x[i] - qd[i];
-            se[i] += e * e;
-            bad |= e.abs() > 10.0;
-        }
-        if !bad {
-            let inp = ControllerInputs::from_state(t, &x, &qd, &dqd, &ddqd);
-            bad = ctl.out(&inp, &mut u).is_err() || ctl.adv(H).is_err();
-        }
-        let umax = u.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        if bad || umax > 1e7 {
-            lost = Some(t);
-            break;
-        }
-        peak = peak.max(umax);
-        if k >= late_k {
-            late = late.max(umax);
-        }
-        let inputs = Inputs {
-            u: &u,
-            tau_l: &zero,
-            tau_e: &zero,
-        };
-        rk4.step(robot, &mut ws, &mut x, &inputs, H);
-    }
-    let mse = match lost {
-        Some(_) => vec![f64::NAN; n],
-        None => se.iter().map(|s| s / steps as f64).collect(),
-    };
+    let mut obs = Tracking::new(n, late_k, 1e7, f64::INFINITY);
+    obs.e_lost = Some(10.0);
+    let lost = harness::run(&mut RobotPlant::new(robot), ctl, refs, H, steps, &mut obs);
     Run {
-        mse,
-        peak,
-        late,
-        lost,
+        mse: match lost {
+            Some(_) => vec![f64::NAN; n],
+            None => obs.mse(steps),
+        },
+        peak: obs.peak,
+        late: obs.peak_late,
+        lost: lost.map(|(_, t)| t),
     }
 }
 
@@ -300,16 +198,16 @@ struct Config {
 }
 
 impl Config {
-    fn build(&self, seed: u64) -> Ctl {
+    fn build(&self, seed: u64) -> Box<dyn ControlLaw> {
         match &self.law {
-            Law::Rnn(p) => Ctl::Rnn(Box::new(
+            Law::Rnn(p) => Box::new(
                 RnnDsc::new(RnnDscParams { seed, ..p.clone() }).expect("valid RnnDsc parameters"),
-            )),
-            Law::Comp(p) => Ctl::Comp(Box::new(
-                CompositeController::new(p.clone()).expect("valid composite parameters"),
-            )),
-            Law::Pj(p) => Ctl::Pj(Box::new(PjDsc::new(p, seed))),
-            Law::Split(ps) => Ctl::Split(
+            ),
+            Law::Comp(p) => {
+                Box::new(CompositeController::new(p.clone()).expect("valid composite parameters"))
+            }
+            Law::Pj(p) => Box::new(PjDsc::new(p, seed)),
+            Law::Split(ps) => Box::new(PerJoint(
                 ps.iter()
                     .enumerate()
                     .map(|(i, p)| {
@@ -320,19 +218,16 @@ impl Config {
                         .expect("valid RnnDsc parameters")
                     })
                     .collect(),
-            ),
+            )),
         }
     }
 }
 
 /// Elastic-mode frequency per joint, sqrt(K_i (1/M_ii(0) + 1/J_i)).
 fn elastic(robot: &Robot) -> Vec<f64> {
-    let nom = nominal(robot);
-    robot
-        .links
+    joint_models(robot)
         .iter()
-        .zip(&nom.m_diag)
-        .map(|(l, m)| (l.k * (1.0 / m + 1.0 / l.j)).sqrt())
+        .map(JointModel::elastic_frequency)
         .collect()
 }
 
@@ -433,7 +328,7 @@ fn seeds_run(robot: &Robot, cfg: &Config, seeds: u64, t_end: f64) -> Vec<Run> {
         _ => seeds,
     };
     (0..k)
-        .map(|s| run(robot, &cfg.refs, &mut cfg.build(s), t_end))
+        .map(|s| run(robot, &cfg.refs, &mut *cfg.build(s), t_end))
         .collect()
 }
 
@@ -634,13 +529,7 @@ const ROBOT_REF_AMPLITUDE: f64 = 0.5;
 /// G1 = K_i / (m_eff,i K_nom_i) and G2 = K_nom_i / J_i in the paper robot's ratio G2 / G1 = 10
 /// (which gives K_nom = K = 100 there), never above the file's K.
 fn proposed_k_nom(robot: &Robot) -> Vec<f64> {
-    let nom = nominal(robot);
-    robot
-        .links
-        .iter()
-        .zip(&nom.m_eff)
-        .map(|(l, m)| (10.0 * l.j * l.k / m).sqrt().min(l.k))
-        .collect()
+    joint_models(robot).iter().map(JointModel::k_nom).collect()
 }
 
 fn proposed_rnn(robot: &Robot) -> Config {
@@ -660,13 +549,9 @@ fn proposed_rnn(robot: &Robot) -> Config {
 /// On the paper robot (w_e = 33.2 rad/s) that is wn = 9.95, K_v = 19.9: the single-link tuning.
 fn proposed_comp(robot: &Robot) -> Config {
     let mut p = comp_from_robot(robot, "diag");
-    let we = elastic(robot);
-    p.omega_n = we.iter().map(|w| 0.3 * w).collect();
-    p.k_v = we
-        .iter()
-        .zip(&robot.links)
-        .map(|(w, l)| 0.6 * l.j * w)
-        .collect();
+    let joints = joint_models(robot);
+    p.omega_n = joints.iter().map(JointModel::composite_omega_n).collect();
+    p.k_v = joints.iter().map(JointModel::composite_k_v).collect();
     Config {
         law: Law::Comp(p),
         refs: robot_refs(robot.n()),
@@ -826,8 +711,8 @@ fn all() {
 
 /// Share of each joint's MSE (seed 0) that comes from t < 0.5 s.
 fn run_split(robot: &Robot, cfg: &Config) -> Vec<f64> {
-    let head = run(robot, &cfg.refs, &mut cfg.build(0), 0.5);
-    let full = run(robot, &cfg.refs, &mut cfg.build(0), 10.0);
+    let head = run(robot, &cfg.refs, &mut *cfg.build(0), 0.5);
+    let full = run(robot, &cfg.refs, &mut *cfg.build(0), 10.0);
     head.mse
         .iter()
         .zip(&full.mse)
@@ -880,6 +765,7 @@ impl PjParams {
 #[derive(Debug, Clone)]
 struct PjDsc {
     p: PjParams,
+    seed: u64,
     net1: RecurrentNet,
     net2: RecurrentNet,
     rate1: Vec<f64>,
@@ -950,6 +836,7 @@ impl PjDsc {
             h2: z(),
             u: z(),
             p: p.clone(),
+            seed,
         }
     }
 
@@ -1067,6 +954,60 @@ impl PjDsc {
         self.net1.project(b.alpha_max, b.omega_max);
         self.net2.project(b.alpha_max, b.omega_max);
         self.initialized = true;
+        Ok(())
+    }
+}
+
+impl ControlLaw for PjDsc {
+    fn n(&self) -> usize {
+        self.p.base.n
+    }
+    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        PjDsc::output(self, inp, u)
+    }
+    fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        PjDsc::advance(self, h)
+    }
+    fn reset(&mut self) {
+        *self = PjDsc::new(&self.p, self.seed);
+    }
+    /// The persistent state: started, filters, weights and hidden states (the
+    /// next `advance` needs an `output` first).
+    fn write_state(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.push(f64::from(u8::from(self.initialized)));
+        out.push(self.t_in);
+        self.xd.iter().for_each(|x| out.extend_from_slice(x));
+        for net in [&self.net1, &self.net2] {
+            out.extend_from_slice(net.theta());
+            out.extend_from_slice(net.hidden_state());
+        }
+    }
+    fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
+        let mut probe = Vec::new();
+        self.write_state(&mut probe);
+        if s.len() != probe.len() {
+            return Err(format!(
+                "PjDsc state: {} values, expected {}",
+                s.len(),
+                probe.len()
+            ));
+        }
+        let n = self.p.base.n;
+        self.initialized = s[0] != 0.0;
+        self.t_in = s[1];
+        let mut at = 2;
+        for x in &mut self.xd {
+            x.copy_from_slice(&s[at..at + n]);
+            at += n;
+        }
+        for net in [&mut self.net1, &mut self.net2] {
+            let (p, h) = (net.n_params(), net.n_hidden());
+            net.theta_mut().copy_from_slice(&s[at..at + p]);
+            net.hidden_state_mut()
+                .copy_from_slice(&s[at + p..at + p + h]);
+            at += p + h;
+        }
         Ok(())
     }
 }
@@ -1376,8 +1317,8 @@ fn margin(args: &[String]) {
         refs: refs.clone(),
     };
     let same = (0..5).all(|s| {
-        let a = run(&robot, &refs, &mut crate_cfg.build(s), 1.0);
-        let b = run(&robot, &refs, &mut proto.build(s), 1.0);
+        let a = run(&robot, &refs, &mut *crate_cfg.build(s), 1.0);
+        let b = run(&robot, &refs, &mut *proto.build(s), 1.0);
         a.mse
             .iter()
             .zip(&b.mse)

@@ -1,13 +1,11 @@
-//! Short closed-loop regressions on the study's plants (the full study is `examples/study.rs`).
+//! Short closed-loop regressions on the study's plants (the full study is
+//! `cargo run --release -p studies --bin study`).
 
-#[path = "../examples/common/plants.rs"]
-mod plants;
-
-use plants::{SingleLink, TwoLink};
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, RnnDsc, RnnDscParams, SineReference,
     SlowLaw,
 };
+use studies::plants::{SingleLink, TwoLink};
 
 const H: f64 = 1e-4;
 
@@ -21,16 +19,8 @@ fn single(mut ctl: impl FnMut(&ControllerInputs, &mut [f64]), steps: usize) -> (
         let t = k as f64 * H;
         let (qd, dqd, ddqd) = r.eval(t);
         se += (x[0] - qd).powi(2);
-        let inp = ControllerInputs {
-            t,
-            q: &[x[0]],
-            dq: &[x[1]],
-            qf: &[x[2]],
-            dqf: &[x[3]],
-            q_d: &[qd],
-            dq_d: &[dqd],
-            ddq_d: &[ddqd],
-        };
+        let r3 = ([qd], [dqd], [ddqd]);
+        let inp = ControllerInputs::from_state(t, &x[..], &r3.0, &r3.1, &r3.2);
         let mut u = [0.0];
         ctl(&inp, &mut u);
         if t > 0.5 {
@@ -64,7 +54,7 @@ fn default_rnn_dsc_tracks_the_single_link() {
 
 #[test]
 fn printed_configuration_diverges() {
-    // Documented finding (STUDY.md, A): tau = 0.05, Gamma = 1000, U(-1,1) weights diverge.
+    // Documented finding (docs/STUDY.md): tau = 0.05, Gamma = 1000, U(-1,1) weights diverge.
     let mut c = RnnDsc::new(RnnDscParams::paper(0.25, 0)).unwrap();
     let mut failed = false;
     single(
@@ -177,16 +167,7 @@ fn command_filtered_respects_the_limit_and_tracks_near_the_floor() {
             se += (x[0] - qd).powi(2);
             let (mut qc, mut dqc, mut ddqc) = ([0.0], [0.0], [0.0]);
             plan.eval(t, &mut qc, &mut dqc, &mut ddqc);
-            let inp = ControllerInputs {
-                t,
-                q: &[x[0]],
-                dq: &[x[1]],
-                qf: &[x[2]],
-                dqf: &[x[3]],
-                q_d: &qc,
-                dq_d: &dqc,
-                ddq_d: &ddqc,
-            };
+            let inp = ControllerInputs::from_state(t, &x, &qc, &dqc, &ddqc);
             let mut u = [0.0];
             c.output(&inp, &mut u).unwrap();
             c.advance(H).unwrap();
