@@ -29,8 +29,20 @@ from fmpy.validation import validate_fmu  # noqa: E402
 RTOL = 1e-9
 
 
+def pin_configuration(model, q):
+    """Pinocchio's configuration vector for joint angles q: a continuous
+    (unbounded revolute) joint is stored as (cos q, sin q)."""
+    out = []
+    for joint, qi in zip(list(model.joints)[1:], q):
+        if joint.nq == 2:
+            out += [math.cos(qi), math.sin(qi)]
+        else:
+            out.append(qi)
+    return np.array(out)
+
+
 def reference(model, data, params, g, veps, x, u, tau_l, tau_e):
-    n = model.nq
+    n = model.nv
     q, dq, qf, dqf = x[:n], x[n : 2 * n], x[2 * n : 3 * n], x[3 * n :]
     K = np.array([p["K"] for p in params])
     J = np.array([p["J"] for p in params])
@@ -39,7 +51,7 @@ def reference(model, data, params, g, veps, x, u, tau_l, tau_e):
     Fc = np.array([p.get("Fc", 0.0) for p in params])
     model.gravity.linear = np.array([0.0, 0.0, -g])
     tau = K * (qf - q) - Fv * dq - Fc * np.tanh(dq / veps) - tau_l
-    ddq = pin.aba(model, data, q, dq, tau)
+    ddq = pin.aba(model, data, pin_configuration(model, q), dq, tau)
     ddqf = (u - B * dqf - K * (qf - q) - tau_e) / J
     return np.concatenate([dq, ddq, dqf, ddqf])
 
@@ -53,8 +65,8 @@ def compare(archive: Archive, urdf: Path, toml_text: str, rng, samples: int = 20
     veps = cfg.get("coulomb_velocity", 1e-3)
     model = pin.buildModelFromUrdf(str(urdf))
     data = model.createData()
-    n = model.nq
-    assert n == len(params) and model.nv == n
+    n = model.nv
+    assert n == len(params) == model.njoints - 1
     me = MEDriver(archive)
     worst = 0.0
     try:
