@@ -6,10 +6,10 @@ use quick_xml::Reader;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-/// The archives of `cargo xtask bundle`: the contract's five FMUs and the
+/// The archives of `cargo xtask bundle`: the contract's five FMUs, the
 /// robot-file example (three links; its controllers carry a `[defaults]`
-/// table read at fmi2Instantiate).
-pub const ARCHIVES: [&str; 8] = [
+/// table read at fmi2Instantiate) and the 7-joint URDF arm.
+pub const ARCHIVES: [&str; 11] = [
     "FlexJointPlant",
     "FlexJointPlant2",
     "RnnDscController",
@@ -18,6 +18,9 @@ pub const ARCHIVES: [&str; 8] = [
     "FlexJointPlant3",
     "FlexJointPlant3_RnnDsc",
     "FlexJointPlant3_Composite",
+    "FlexJointArm7",
+    "FlexJointArm7_RnnDsc",
+    "FlexJointArm7_Composite",
 ];
 
 pub const MISSING_HINT: &str = "run cargo xtask bundle first";

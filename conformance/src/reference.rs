@@ -52,13 +52,32 @@ pub fn run(inst: &Instance, steps: usize, variant: u32) -> Result<Vec<u64>, Stri
             Kind::ModelExchange => {
                 check("fmi2SetTime", inst.set_time(t))?;
                 check("fmi2SetReal", inst.set_real(&inputs, &u))?;
-                let (s, mut x) = inst.get_states(n);
+                let (s, x0) = inst.get_states(n);
                 check("fmi2GetContinuousStates", s)?;
-                let (s, dx) = inst.get_derivatives(n);
-                check("fmi2GetDerivatives", s)?;
-                bits.extend(dx.iter().map(|v| v.to_bits()));
-                for (xi, di) in x.iter_mut().zip(&dx) {
-                    *xi += H * di;
+                // Classical RK4 over the step (explicit Euler at H would be
+                // unstable on a stiff arm's elastic modes); every stage's
+                // derivatives go into the trajectory.
+                let mut x = x0.clone();
+                let mut sum = vec![0.0; n];
+                for (stage, (c, w)) in [(0.0, 1.0), (0.5, 2.0), (0.5, 2.0), (1.0, 1.0)]
+                    .into_iter()
+                    .enumerate()
+                {
+                    if stage > 0 {
+                        check("fmi2SetTime", inst.set_time(t + c * H))?;
+                        check("fmi2SetContinuousStates", inst.set_states(&x))?;
+                    }
+                    let (s, dx) = inst.get_derivatives(n);
+                    check("fmi2GetDerivatives", s)?;
+                    bits.extend(dx.iter().map(|v| v.to_bits()));
+                    let next_c = [0.5, 0.5, 1.0, 0.0][stage];
+                    for i in 0..n {
+                        sum[i] += w * dx[i];
+                        x[i] = x0[i] + next_c * H * dx[i];
+                    }
+                }
+                for i in 0..n {
+                    x[i] = x0[i] + H / 6.0 * sum[i];
                 }
                 t = (k + 1) as f64 * H;
                 check("fmi2SetTime", inst.set_time(t))?;

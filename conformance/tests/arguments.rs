@@ -1324,7 +1324,11 @@ fn instantiate_arguments() {
         let localhost = format!("file://localhost{plain}");
         let spaced = base.join(format!("{id} with space %"));
         std::fs::create_dir_all(&spaced).unwrap();
-        std::fs::copy(fmu.resources().join(&file), spaced.join(&file)).unwrap();
+        // Every resource (a URDF arm has its URDF beside robot.toml).
+        for entry in std::fs::read_dir(fmu.resources()).unwrap() {
+            let name = entry.unwrap().file_name();
+            std::fs::copy(fmu.resources().join(&name), spaced.join(&name)).unwrap();
+        }
         let spaced_uri = archive::file_uri(&spaced);
         for (what, r, mode) in [
             ("file:///", res.as_str(), 0),

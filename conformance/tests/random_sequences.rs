@@ -228,3 +228,13 @@ fn random_sequences_flex_joint_plant3_rnn_dsc() {
 fn random_sequences_flex_joint_plant3_composite() {
     run_fmu("FlexJointPlant3_Composite");
 }
+
+#[test]
+fn random_sequences_flex_joint_arm7() {
+    run_fmu("FlexJointArm7");
+}
+
+#[test]
+fn random_sequences_flex_joint_arm7_rnn_dsc() {
+    run_fmu("FlexJointArm7_RnnDsc");
+}
