@@ -9,7 +9,9 @@ pub mod params;
 pub mod variables;
 
 use config::{RobotFile, RESOURCE_FILE};
-use flexjoint_dynamics::spatial::{spatial_derivatives, SpatialRobot, SpatialWorkspace};
+use flexjoint_dynamics::spatial::{
+    spatial_derivatives, spatial_directional_derivative, InputSeeds, SpatialRobot, SpatialWorkspace,
+};
 use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
 use std::path::Path;
@@ -305,6 +307,79 @@ impl Model for Plant {
             ));
         }
         dx.copy_from_slice(&self.dx);
+        Ok(())
+    }
+
+    /// `J v` by forward-mode dual numbers through the arm's articulated-body
+    /// algorithm (a planar chain goes through its spatial equivalent,
+    /// [`SpatialRobot::from_planar`]). Outputs are the states themselves, so
+    /// their row of `J` is the seed of the same state (0 for inputs: no
+    /// direct feedthrough).
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[PlantVar],
+        knowns: &[PlantVar],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        let n = self.n();
+        let mut sx = vec![0.0; 4 * n];
+        let (mut su, mut sl, mut se) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        for (&k, &v) in knowns.iter().zip(dv_known) {
+            match k {
+                PlantVar::State(j) => sx[j] += v,
+                PlantVar::U(i) => su[i] += v,
+                PlantVar::TauL(i) => sl[i] += v,
+                PlantVar::TauE(i) => se[i] += v,
+                other => return Err(format!("{other:?} is not a state or an input")),
+            }
+        }
+        let mut tangent = vec![0.0; 4 * n];
+        if unknowns
+            .iter()
+            .any(|u| matches!(u, PlantVar::Derivative(_)))
+        {
+            let inp = Inputs {
+                u: &self.u,
+                tau_l: &self.tau_l,
+                tau_e: &self.tau_e,
+            };
+            let seed = InputSeeds {
+                u: &su,
+                tau_l: &sl,
+                tau_e: &se,
+            };
+            let mut value = vec![0.0; 4 * n];
+            match &mut self.dynamics {
+                Dynamics::Spatial(r, ws) => spatial_directional_derivative(
+                    r,
+                    ws,
+                    &self.x,
+                    &sx,
+                    &inp,
+                    &seed,
+                    &mut value,
+                    &mut tangent,
+                ),
+                Dynamics::Planar(r, _) => spatial_directional_derivative(
+                    &SpatialRobot::from_planar(r),
+                    &mut SpatialWorkspace::new(n),
+                    &self.x,
+                    &sx,
+                    &inp,
+                    &seed,
+                    &mut value,
+                    &mut tangent,
+                ),
+            }
+        }
+        for (out, &u) in dv_unknown.iter_mut().zip(unknowns) {
+            *out = match u {
+                PlantVar::Derivative(k) => tangent[k],
+                PlantVar::State(k) => sx[k],
+                other => return Err(format!("{other:?} is not a derivative or an output")),
+            };
+        }
         Ok(())
     }
 

@@ -337,7 +337,7 @@ fn finish(
                 can_get_and_set_fmu_state: true,
                 can_serialize_fmu_state: true,
                 can_handle_variable_communication_step_size: true,
-                provides_directional_derivative: false,
+                provides_directional_derivative: true,
             },
             default_experiment: Some(DefaultExperiment {
                 start_time: 0.0,

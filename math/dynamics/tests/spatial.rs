@@ -236,55 +236,7 @@ fn the_planar_chain_is_a_special_case() {
     let mut rng = Rng::new(8);
     for n in 1..=6 {
         let planar = Robot::benchmark_chain(n);
-        // Planar base frame (x down, y sideways) in the spatial base frame
-        // (z up): x_p = -z, y_p = x, z_p = -y; R's columns are those images.
-        let r0 = [[0.0, 1.0, 0.0], [0.0, 0.0, -1.0], [-1.0, 0.0, 0.0]];
-        let e0 = [
-            [r0[0][0], r0[1][0], r0[2][0]],
-            [r0[0][1], r0[1][1], r0[2][1]],
-            [r0[0][2], r0[1][2], r0[2][2]],
-        ];
-        let joints = (0..n)
-            .map(|i| SpatialJoint {
-                name: format!("j{i}"),
-                link: format!("l{i}"),
-                tree: if i == 0 {
-                    Transform { e: e0, r: [0.0; 3] }
-                } else {
-                    Transform {
-                        e: Transform::<f64>::identity().e,
-                        r: [planar.links[i - 1].l, 0.0, 0.0],
-                    }
-                },
-                axis: [0.0, 0.0, 1.0],
-            })
-            .collect();
-        let spatial = SpatialRobot {
-            joints,
-            links: planar
-                .links
-                .iter()
-                .map(|l| Inertial {
-                    m: l.m,
-                    com: [l.lc, 0.0, 0.0],
-                    inertia: [l.inertia, 0.0, 0.0, l.inertia, 0.0, l.inertia],
-                })
-                .collect(),
-            drives: planar
-                .links
-                .iter()
-                .map(|l| Drive {
-                    k: l.k,
-                    j: l.j,
-                    b: l.b,
-                    fv: l.fv,
-                    fc: l.fc,
-                })
-                .collect(),
-            payload: Payload::default(),
-            g: planar.g,
-            coulomb_velocity: planar.coulomb_velocity,
-        };
+        let spatial = SpatialRobot::from_planar(&planar);
         let (x, [u, tl, te]) = random_state(&mut rng, n);
         let inp = Inputs {
             u: &u,

@@ -5,7 +5,7 @@
 //! [`SpatialWorkspace`](super::SpatialWorkspace).
 
 use super::algebra::{Inertia, Real, Transform, M3, V3};
-use crate::params::ParamError;
+use crate::params::{ParamError, Robot};
 use nalgebra::{Matrix3, SymmetricEigen};
 
 /// One revolute joint: its frame relative to the parent link's frame (the
@@ -133,6 +133,60 @@ pub struct SpatialRobot {
 }
 
 impl SpatialRobot {
+    /// The planar chain as a spatial arm: joints about z, joint i+1 at
+    /// `(l_i, 0, 0)` of link i, centres of mass at `(lc, 0, 0)`, the planar
+    /// base frame (x down, along gravity) placed in the spatial one (z up)
+    /// as `x_p = -z`, `y_p = x`, `z_p = -y`. Only `Izz = I` matters in the
+    /// plane; `Ixx = Iyy = I` keep the tensor physical.
+    pub fn from_planar(planar: &Robot) -> SpatialRobot {
+        let n = planar.n();
+        let identity = Transform::<f64>::identity();
+        SpatialRobot {
+            joints: (0..n)
+                .map(|i| SpatialJoint {
+                    name: format!("joint{}", i + 1),
+                    link: format!("link{}", i + 1),
+                    tree: if i == 0 {
+                        // E = R^T, R's columns the images of the planar axes.
+                        Transform {
+                            e: [[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]],
+                            r: [0.0; 3],
+                        }
+                    } else {
+                        Transform {
+                            e: identity.e,
+                            r: [planar.links[i - 1].l, 0.0, 0.0],
+                        }
+                    },
+                    axis: [0.0, 0.0, 1.0],
+                })
+                .collect(),
+            links: planar
+                .links
+                .iter()
+                .map(|l| Inertial {
+                    m: l.m,
+                    com: [l.lc, 0.0, 0.0],
+                    inertia: [l.inertia, 0.0, 0.0, l.inertia, 0.0, l.inertia],
+                })
+                .collect(),
+            drives: planar
+                .links
+                .iter()
+                .map(|l| Drive {
+                    k: l.k,
+                    j: l.j,
+                    b: l.b,
+                    fv: l.fv,
+                    fc: l.fc,
+                })
+                .collect(),
+            payload: Payload::default(),
+            g: planar.g,
+            coulomb_velocity: planar.coulomb_velocity,
+        }
+    }
+
     /// Number of joints n.
     pub fn n(&self) -> usize {
         self.joints.len()
