@@ -147,3 +147,102 @@ fn invalid_parameters_name_the_variable() {
     p.set_real(PlantVar::MaxStep, 0.0);
     assert!(p.exit_initialization(0.0).unwrap_err().contains("max_step"));
 }
+
+/// A resources folder with the arm7 preset, `edit` applied to its URDF and
+/// `edit_toml` to its robot file.
+fn arm7_resources(
+    tag: &str,
+    edit: impl Fn(&str) -> String,
+    edit_toml: impl Fn(&str) -> String,
+) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("fmu-plant-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let urdf = include_str!("../../robots/arm7.urdf");
+    let toml = include_str!("../../robots/arm7.toml");
+    std::fs::write(dir.join("arm7.urdf"), edit(urdf)).unwrap();
+    std::fs::write(dir.join(RESOURCE_FILE), edit_toml(toml)).unwrap();
+    dir
+}
+
+#[test]
+fn the_arm7_resources_load_as_a_seven_joint_arm_starting_at_q0() {
+    let dir = arm7_resources("ok", |s| s.to_string(), |s| s.to_string());
+    let (mut p, t) = Plant::load(&dir).unwrap();
+    t.description.check().unwrap();
+    assert_eq!(p.n(), 7);
+    assert_eq!(p.get_real(PlantVar::State(3)), -2.356194490192345);
+    assert_eq!(p.get_real(PlantVar::State(14 + 3)), -2.356194490192345);
+    for name in [
+        "Ixz[3]",
+        "com_y[4]",
+        "payload_m",
+        "payload_com_z",
+        "K[7]",
+        "m[1]",
+    ] {
+        assert!(t.description.index_of(name).is_some(), "missing {name}");
+    }
+    p.exit_initialization(0.0).unwrap();
+    // A non-physical inertia set as a parameter is refused with its name.
+    let (mut p, _) = Plant::load(&dir).unwrap();
+    p.set_real(PlantVar::Inertial(9, 2), 10.0); // Izz[3] breaks the triangle inequality
+    let e = p.exit_initialization(0.0).unwrap_err();
+    assert!(
+        e.contains("Ixx[3]") && e.contains("panda_link3") && e.contains("triangle"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// An edited resource is refused at instantiation with the cause named.
+#[test]
+fn edited_arm_resources_are_refused_with_the_cause() {
+    let cases: [(
+        &str,
+        Box<dyn Fn(&str) -> String>,
+        Box<dyn Fn(&str) -> String>,
+        &[&str],
+    ); 4] = [
+        (
+            "prismatic",
+            Box::new(|s: &str| {
+                s.replacen(
+                    "name=\"panda_joint3\" type=\"revolute\"",
+                    "name=\"panda_joint3\" type=\"prismatic\"",
+                    1,
+                )
+            }),
+            Box::new(|s: &str| s.to_string()),
+            &["panda_joint3", "prismatic"],
+        ),
+        (
+            "count",
+            Box::new(|s: &str| s.to_string()),
+            Box::new(|s: &str| {
+                let cut = s.rfind("[[joint]]").unwrap();
+                s[..cut].to_string()
+            }),
+            &["7 movable joints", "6 [[joint]]"],
+        ),
+        (
+            "inertia",
+            Box::new(|s: &str| s.replacen("izz=\"0.01083\"", "izz=\"-0.01083\"", 1)),
+            Box::new(|s: &str| s.to_string()),
+            &["panda_link3", "positive definite"],
+        ),
+        (
+            "missing",
+            Box::new(|s: &str| s.to_string()),
+            Box::new(|s: &str| s.replace("arm7.urdf", "nothere.urdf")),
+            &["nothere.urdf"],
+        ),
+    ];
+    for (tag, edit, edit_toml, words) in cases {
+        let dir = arm7_resources(tag, edit, edit_toml);
+        let e = Plant::load(&dir).err().expect("refused");
+        for w in words {
+            assert!(e.contains(w), "{tag}: {e}");
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
