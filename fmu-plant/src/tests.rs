@@ -194,15 +194,13 @@ fn the_arm7_resources_load_as_a_seven_joint_arm_starting_at_q0() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// An edit of a text.
+type Edit = Box<dyn Fn(&str) -> String>;
+
 /// An edited resource is refused at instantiation with the cause named.
 #[test]
 fn edited_arm_resources_are_refused_with_the_cause() {
-    let cases: [(
-        &str,
-        Box<dyn Fn(&str) -> String>,
-        Box<dyn Fn(&str) -> String>,
-        &[&str],
-    ); 4] = [
+    let cases: [(&str, Edit, Edit, &[&str]); 4] = [
         (
             "prismatic",
             Box::new(|s: &str| {
