@@ -1,6 +1,9 @@
 //! Plant cost: the right-hand side (`derivatives`, what fmi2GetDerivatives
 //! evaluates) for n = 1 ... 32 links, and one Co-Simulation step of
-//! 1e-4 s (one RK4 step, four right-hand sides).
+//! 1e-4 s (one RK4 step, four right-hand sides); the spatial arm's
+//! right-hand side (`spatial_derivatives`, full 6D algebra, no use of the
+//! chain's planar geometry) and its directional derivative (one direction
+//! of all 4n states and 3n inputs) for the same n.
 //!
 //!   cargo bench -p flexjoint-dynamics        (FLEXJOINT_BENCH_QUICK=1: shorter)
 
@@ -9,6 +12,9 @@ mod criterion_config;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use criterion_config::config;
+use flexjoint_dynamics::spatial::{
+    spatial_derivatives, spatial_directional_derivative, InputSeeds, SpatialRobot, SpatialWorkspace,
+};
 use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 
 pub const SIZES: [usize; 7] = [1, 2, 4, 7, 12, 20, 32];
@@ -67,9 +73,71 @@ fn plant(c: &mut Criterion) {
     g.finish();
 }
 
+fn spatial(c: &mut Criterion) {
+    let mut g = c.benchmark_group("spatial_derivatives");
+    for n in SIZES {
+        let robot = SpatialRobot::from_planar(&Robot::benchmark_chain(n));
+        let mut ws = SpatialWorkspace::new(n);
+        let x = state(n);
+        let mut dx = vec![0.0; 4 * n];
+        let u = vec![0.1; n];
+        let z = vec![0.0; n];
+        let inp = Inputs {
+            u: &u,
+            tau_l: &z,
+            tau_e: &z,
+        };
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| {
+                spatial_derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
+                black_box(&dx);
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("spatial_directional_derivative");
+    for n in SIZES {
+        let robot = SpatialRobot::from_planar(&Robot::benchmark_chain(n));
+        let mut ws = SpatialWorkspace::new(n);
+        let x = state(n);
+        let sx: Vec<f64> = (0..4 * n).map(|i| 1.0 - 0.01 * i as f64).collect();
+        let (mut val, mut tan) = (vec![0.0; 4 * n], vec![0.0; 4 * n]);
+        let u = vec![0.1; n];
+        let z = vec![0.0; n];
+        let s = vec![0.5; n];
+        let inp = Inputs {
+            u: &u,
+            tau_l: &z,
+            tau_e: &z,
+        };
+        let seed = InputSeeds {
+            u: &s,
+            tau_l: &s,
+            tau_e: &s,
+        };
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| {
+                spatial_directional_derivative(
+                    &robot,
+                    &mut ws,
+                    black_box(&x),
+                    black_box(&sx),
+                    &inp,
+                    &seed,
+                    &mut val,
+                    &mut tan,
+                );
+                black_box(&tan);
+            })
+        });
+    }
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = config();
-    targets = plant
+    targets = plant, spatial
 }
 criterion_main!(benches);
