@@ -138,6 +138,8 @@ pub struct ModelDescription {
     /// Number of `<Derivatives>` unknowns: the continuous states.
     pub n_states: usize,
     pub n_event_indicators: usize,
+    /// providesDirectionalDerivative="true" on an interface.
+    pub provides_directional_derivative: bool,
 }
 
 fn attr(e: &BytesStart, key: &str) -> Option<String> {
@@ -176,8 +178,16 @@ impl ModelDescription {
                         .and_then(|s| s.parse().ok())
                         .unwrap_or(0);
                 }
-                b"ModelExchange" => md.model_exchange = attr(e, "modelIdentifier"),
-                b"CoSimulation" => md.co_simulation = attr(e, "modelIdentifier"),
+                b"ModelExchange" | b"CoSimulation" => {
+                    let id = attr(e, "modelIdentifier");
+                    if e.name().as_ref() == b"ModelExchange" {
+                        md.model_exchange = id;
+                    } else {
+                        md.co_simulation = id;
+                    }
+                    md.provides_directional_derivative |=
+                        attr(e, "providesDirectionalDerivative").as_deref() == Some("true");
+                }
                 b"Category" => md.log_categories.push(attr(e, "name").unwrap_or_default()),
                 b"ScalarVariable" => md.variables.push(Variable {
                     name: attr(e, "name").ok_or("variable without name")?,

@@ -1,7 +1,7 @@
 //! Each instance function called with arguments that are valid for the
 //! FMU, so that the status says what the state machine says.
 
-use crate::archive::BaseType;
+use crate::archive::{BaseType, ModelDescription};
 use crate::fmi::*;
 use crate::instance::Instance;
 use crate::oracle::F;
@@ -157,8 +157,12 @@ pub fn call_with(a: &Api, c: Component, inst: &Instance, f: F, ctx: &mut Ctx) ->
 }
 
 /// The statuses the standard lets an allowed call with valid arguments
-/// return.
-pub fn expected_when_allowed(f: F) -> &'static [Status] {
+/// return, on an FMU described by `md` (a directional derivative is
+/// supported where the description declares it).
+pub fn expected_when_allowed(f: F, md: &ModelDescription) -> &'static [Status] {
+    if f == F::GetDirectionalDerivative && md.provides_directional_derivative {
+        return &[OK];
+    }
     if f.unsupported() {
         return &[ERROR];
     }

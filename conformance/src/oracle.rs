@@ -202,7 +202,8 @@ impl F {
         }
     }
 
-    /// Capabilities the FMUs declare false (providesDirectionalDerivative,
+    /// Capabilities the FMUs declare false (providesDirectionalDerivative
+    /// unless the description says true, see `calls::expected_when_allowed`;
     /// canInterpolateInputs, maxOutputDerivativeOrder = 0, no asynchronous
     /// step): fmi2Error with a message even where the call is allowed.
     pub fn unsupported(self) -> bool {

@@ -889,7 +889,7 @@ pub fn random_call(
                     time: m.time,
                 };
                 status = crate::calls::call_with(&api, c, inst, f, &mut ctx);
-                legal_statuses = &[ERROR];
+                legal_statuses = crate::calls::expected_when_allowed(f, &inst.fmu.md);
             }
         }
     }

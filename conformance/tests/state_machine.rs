@@ -47,7 +47,7 @@ fn every_function_in_every_state() {
                 let want: &[i32] = if s == St::Fatal {
                     &[FATAL]
                 } else if allowed {
-                    expected_when_allowed(f)
+                    expected_when_allowed(f, &fmu.md)
                 } else {
                     &[ERROR]
                 };

@@ -574,4 +574,39 @@ mod tests {
         assert_eq!(k_nom[2], 150.0);
         assert!((g[2] - 0.446).abs() < 1e-3, "{}", g[2]);
     }
+
+    /// A URDF arm's defaults read the inertia at the start pose q0 of the
+    /// file (CRBA of the spatial arm), centre the reference on q0 and take
+    /// u_max from the file; the composite's bandwidth is SPATIAL_OMEGA_FACTOR
+    /// of each joint's elastic mode and its pendulum gravity model is off.
+    #[test]
+    fn arm7_defaults_come_from_the_inertia_at_the_start_pose() {
+        let v = robot_archives(&root().join(ARM7_FILE), "FlexJointArm7").unwrap();
+        let file = RobotFile::parse(&v[0].resources[0].1).unwrap();
+        let robot = file.spatial(&v[0].resources[1].1).unwrap();
+        let q0 = file.start_angles();
+        assert!(q0.iter().any(|q| *q != 0.0));
+        let m = spatial_mass_matrix(&robot, &q0);
+        let t: toml::Table = v[2].resources[0].1.parse().unwrap();
+        let d = t["defaults"].as_table().unwrap();
+        let get = |k: &str| -> Vec<f64> {
+            d[k].as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_float().unwrap())
+                .collect()
+        };
+        for i in 0..7 {
+            let dr = &robot.drives[i];
+            assert!((get("inertia")[i] - (m[(i, i)] + dr.j)).abs() < 1e-12);
+            let we = (dr.k * (1.0 / m[(i, i)] + 1.0 / dr.j)).sqrt();
+            assert!((get("omega_n")[i] - SPATIAL_OMEGA_FACTOR * we).abs() < 1e-9);
+            assert_eq!(get("mgl")[i], 0.0);
+            assert_eq!(get("ref_offset")[i], q0[i]);
+            assert_eq!(get("u_max")[i], file.joint[i].u_max.unwrap());
+        }
+        // M(q0) differs from M(0): the rule does read the start pose.
+        let m0 = spatial_mass_matrix(&robot, &[0.0; 7]);
+        assert!((m0[(1, 1)] - m[(1, 1)]).abs() > 0.1 * m[(1, 1)]);
+    }
 }
