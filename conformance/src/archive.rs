@@ -6,10 +6,10 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-/// The archives of `cargo xtask bundle`: the contract's seven FMUs and the
+/// The archives of `cargo xtask bundle`: the contract's seven FMUs, the
 /// robot-file example (three links; its controllers carry a `[defaults]`
-/// table read at fmi2Instantiate).
-pub const ARCHIVES: [&str; 11] = [
+/// table read at fmi2Instantiate) and the 7-joint URDF arm.
+pub const ARCHIVES: [&str; 14] = [
     "FlexJointPlant",
     "FlexJointPlant2",
     "RnnDscController",
@@ -21,6 +21,9 @@ pub const ARCHIVES: [&str; 11] = [
     "FlexJointPlant3_RnnDsc",
     "FlexJointPlant3_Composite",
     "FlexJointPlant3_Sensors",
+    "FlexJointArm7",
+    "FlexJointArm7_RnnDsc",
+    "FlexJointArm7_Composite",
 ];
 
 pub const MISSING_HINT: &str = "run cargo xtask bundle first";
@@ -132,6 +135,8 @@ pub struct ModelDescription {
     /// Number of `<Derivatives>` unknowns: the continuous states.
     pub n_states: usize,
     pub n_event_indicators: usize,
+    /// providesDirectionalDerivative="true" on an interface.
+    pub provides_directional_derivative: bool,
 }
 
 impl ModelDescription {
@@ -154,6 +159,14 @@ impl ModelDescription {
         Ok(ModelDescription {
             model_name: doc.model_name.into_owned(),
             guid: doc.guid.into_owned(),
+            provides_directional_derivative: doc
+                .model_exchange
+                .as_ref()
+                .is_some_and(|me| me.directional_derivative)
+                || doc
+                    .co_simulation
+                    .as_ref()
+                    .is_some_and(|cs| cs.directional_derivative),
             model_exchange: doc
                 .model_exchange
                 .map(|me| me.model_identifier.into_owned()),

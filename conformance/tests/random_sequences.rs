@@ -243,3 +243,13 @@ fn random_sequences_joint_sensors2() {
 fn random_sequences_flex_joint_plant3_sensors() {
     run_fmu("FlexJointPlant3_Sensors");
 }
+
+#[test]
+fn random_sequences_flex_joint_arm7() {
+    run_fmu("FlexJointArm7");
+}
+
+#[test]
+fn random_sequences_flex_joint_arm7_rnn_dsc() {
+    run_fmu("FlexJointArm7_RnnDsc");
+}
