@@ -250,6 +250,8 @@ pub struct Sensors {
     state: SensorState,
     /// Ring position of the oldest measurement in `state.line`.
     head: usize,
+    /// The measurement being taken (4n), so that a sample allocates nothing.
+    scratch: Vec<f64>,
 }
 
 impl Sensors {
@@ -267,6 +269,7 @@ impl Sensors {
                 line: vec![0.0; d * 4 * n],
             },
             head: 0,
+            scratch: vec![0.0; 4 * n],
             p,
         })
     }
@@ -365,8 +368,11 @@ impl Sensors {
     pub fn advance(&mut self, x: &[f64], step: f64) -> Result<(), NonFinite> {
         let n = self.p.n;
         let m = 4 * n;
-        let mut now = vec![0.0; m];
-        self.measure(x, &mut now)?;
+        let mut now = std::mem::take(&mut self.scratch);
+        if let Err(e) = self.measure(x, &mut now) {
+            self.scratch = now;
+            return Err(e);
+        }
         if self.p.delay_samples > 0 {
             self.state.line[self.head * m..(self.head + 1) * m].copy_from_slice(&now);
             self.head = (self.head + 1) % self.p.delay_samples;
@@ -376,6 +382,7 @@ impl Sensors {
         self.state.has_previous = true;
         self.state.last_step = step;
         self.state.sample = self.state.sample.wrapping_add(1);
+        self.scratch = now;
         Ok(())
     }
 
