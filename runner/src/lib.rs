@@ -21,6 +21,7 @@ pub mod cosim;
 pub mod fmi;
 pub mod md;
 pub mod native;
+pub mod serve;
 pub mod ssp_file;
 pub mod system;
 

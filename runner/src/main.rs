@@ -17,6 +17,8 @@ usage:
                                        its parameter sets, stop time from its
                                        DefaultExperiment (unless --t-end)
   flexjoint-cosim --native [FILE]      JSON batch (stdin if no FILE or '-'), JSON results on stdout
+  flexjoint-cosim --serve              one JSON case per stdin line, one JSON result per
+                                       stdout line, archives loaded once (sweep workers)
   flexjoint-cosim --list FMU           the archive's variables
 
 FMU is a path to an archive, or a name looked up as <fmu-dir>/NAME.fmu.
@@ -137,6 +139,11 @@ fn main_() -> Result<(), String> {
             "--json" => as_json = true,
             "--log" => echo = true,
             "--native" => native = Some(args.next().unwrap_or_else(|| "-".into())),
+            "--serve" => {
+                let stdin = std::io::stdin();
+                let stdout = std::io::stdout();
+                return flexjoint_cosim::serve::serve(stdin.lock(), stdout.lock());
+            }
             "--list" => list_fmu = Some(args.next().ok_or("--list needs an FMU")?),
             other => return Err(format!("unknown argument {other}\n{USAGE}")),
         }

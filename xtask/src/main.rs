@@ -6,6 +6,7 @@
 //!   cargo xtask reproduce [--quick]
 //!   cargo xtask demo
 //!   cargo xtask cosim --controller FMU --plant FMU [--set NAME=VALUE ...]
+//!   cargo xtask sweep SPEC.toml [--workers N] [--scheduler tcp://HOST:PORT] [--out DIR]
 //!   cargo xtask bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind] [--no-wall]
 
 mod bundle;
@@ -48,6 +49,7 @@ fn venv_python() -> Result<PathBuf, String> {
 fn usage() -> String {
     "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | test | reproduce [--quick] | demo \
      | cosim ARGS (see cargo xtask cosim --help) \
+     | sweep SPEC.toml [--workers N] [--scheduler tcp://HOST:PORT] [--out DIR] \
      | bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind] [--no-wall]>"
         .into()
 }
@@ -61,6 +63,7 @@ fn main() -> ExitCode {
         Some("reproduce") => reproduce(&args[1..]),
         Some("cosim") => cosim(&args[1..]),
         Some("bench") => bench(&args[1..]),
+        Some("sweep") => sweep(&args[1..]),
         _ => Err(usage()),
     };
     match result {
@@ -229,6 +232,40 @@ fn cosim(args: &[String]) -> Result<(), String> {
     } else {
         Err(format!("flexjoint-cosim failed with {status}"))
     }
+}
+
+/// A parameter study on Dask (scripts/sweep.py, docs/sweeps.md): the
+/// archives and the release runner first; SPEC and --out are the caller's
+/// paths.
+fn sweep(args: &[String]) -> Result<(), String> {
+    let here = std::env::current_dir().map_err(|e| e.to_string())?;
+    let mut it = args.iter();
+    let mut pass: Vec<std::ffi::OsString> = Vec::new();
+    let mut spec = None;
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--workers" | "--scheduler" => {
+                let v = it.next().ok_or(format!("{a} needs a value"))?;
+                pass.extend([a.into(), v.into()]);
+            }
+            "--out" => {
+                let v = it.next().ok_or("--out needs a folder")?;
+                pass.extend(["--out".into(), here.join(v).into_os_string()]);
+            }
+            s if !s.starts_with('-') && spec.is_none() => spec = Some(here.join(s)),
+            other => return Err(format!("sweep: unknown argument {other}\n{}", usage())),
+        }
+    }
+    let spec = spec.ok_or_else(|| format!("sweep: SPEC.toml is required\n{}", usage()))?;
+    bundle::bundle_cli(&[])?;
+    let runner = build_runner()?;
+    let py = venv_python()?;
+    run(Command::new(py)
+        .arg("scripts/sweep.py")
+        .arg(spec)
+        .arg("--runner")
+        .arg(runner)
+        .args(pass))
 }
 
 /// Every benchmark of docs/performance.md: criterion (math, FMI calls,

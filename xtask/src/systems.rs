@@ -55,7 +55,7 @@ pub const PLANT_CONTROLLER: &[Link] = &[
 ];
 
 /// Plant -> JointSensors -> controller -> plant (the sensor FMU's
-/// measured outputs carry the plant's names with the suffix `_m`).
+/// measured outputs carry the plant's names with the suffix `_meas`).
 pub const PLANT_SENSORS_CONTROLLER: &[Link] = &[
     Link {
         from: "plant",
@@ -66,10 +66,10 @@ pub const PLANT_SENSORS_CONTROLLER: &[Link] = &[
         from: "sensors",
         to: "controller",
         signals: &[
-            ("q_m", "q"),
-            ("dq_m", "dq"),
-            ("qf_m", "qf"),
-            ("dqf_m", "dqf"),
+            ("q_meas", "q"),
+            ("dq_meas", "dq"),
+            ("qf_meas", "qf"),
+            ("dqf_meas", "dqf"),
         ],
     },
     Link {
