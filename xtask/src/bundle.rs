@@ -5,8 +5,10 @@
 //! binary serves.
 
 use crate::{cargo, root, run};
+use flexjoint_dynamics::spatial::{spatial_mass_matrix, SpatialRobot};
 use flexjoint_dynamics::{Link, Robot};
 use fmu_plant::config::RobotFile;
+use nalgebra::DMatrix;
 use std::ffi::{c_char, CStr, CString};
 use std::fs;
 use std::io::Write;
@@ -26,17 +28,41 @@ fn read(path: &Path) -> Result<String, String> {
     fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// The plant archive for a robot file, the identifier written into it.
+/// The plant archive for a robot file, the identifier written into it. A
+/// spatial arm's URDF (`urdf = "..."`, relative to the file) goes beside it
+/// under `resources/`, and `urdf` then names it there.
 pub fn plant_archive(robot_file: &Path, id: &str) -> Result<Archive, String> {
     let text = read(robot_file)?;
     let mut table: toml::Table = text
         .parse()
         .map_err(|e| format!("{}: {e}", robot_file.display()))?;
     table.insert("model_identifier".into(), toml::Value::String(id.into()));
+    let mut resources = Vec::new();
+    if let Some(urdf) = table.get("urdf") {
+        let rel = urdf
+            .as_str()
+            .ok_or_else(|| format!("{}: urdf must be a file name", robot_file.display()))?;
+        let path = robot_file.parent().unwrap_or(Path::new(".")).join(rel);
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .filter(|n| *n != "robot.toml")
+            .ok_or_else(|| {
+                format!(
+                    "{}: urdf = {rel:?} names no usable file",
+                    robot_file.display()
+                )
+            })?
+            .to_string();
+        let urdf_text = read(&path)?;
+        table.insert("urdf".into(), toml::Value::String(name.clone()));
+        resources.push((name, urdf_text));
+    }
+    resources.insert(0, ("robot.toml".into(), toml::to_string(&table).unwrap()));
     Ok(Archive {
         id: id.into(),
         package: "fmu-plant",
-        resources: vec![("robot.toml".into(), toml::to_string(&table).unwrap())],
+        resources,
     })
 }
 
@@ -67,6 +93,18 @@ pub fn controller_archive(
     }
 }
 
+/// A sensors archive (`JointSensors*`, `ID_Sensors`) for n joints.
+pub fn sensors_archive(id: &str, n: usize) -> Archive {
+    let mut t = toml::Table::new();
+    t.insert("model_identifier".into(), id.into());
+    t.insert("n".into(), (n as i64).into());
+    Archive {
+        id: id.into(),
+        package: "fmu-sensors",
+        resources: vec![("sensors.toml".into(), toml::to_string(&t).unwrap())],
+    }
+}
+
 fn floats(v: &[f64]) -> toml::Value {
     toml::Value::Array(v.iter().map(|x| (*x).into()).collect())
 }
@@ -76,6 +114,9 @@ pub const THREE_LINK_FILE: &str = "robots/three-link-coulomb.toml";
 /// The archive id of that build.
 pub const THREE_LINK_ID: &str = "FlexJointPlant3";
 
+/// The 7-joint spatial arm preset (FlexJointArm7*).
+pub const ARM7_FILE: &str = "robots/arm7.toml";
+
 fn default_archives() -> Result<Vec<Archive>, String> {
     let r = root().join("robots");
     let mut v = vec![
@@ -84,6 +125,8 @@ fn default_archives() -> Result<Vec<Archive>, String> {
         controller_archive("RnnDscController", "rnn-dsc", 1, None, None),
         controller_archive("RnnDscController2", "rnn-dsc", 2, None, None),
         controller_archive("CompositeController", "composite", 1, None, None),
+        sensors_archive("JointSensors", 1),
+        sensors_archive("JointSensors2", 2),
     ];
     // The robot-file example, so that its closed loop is tested on every build
     // (runner/tests/robot_file.rs).
@@ -91,8 +134,17 @@ fn default_archives() -> Result<Vec<Archive>, String> {
         &root().join(THREE_LINK_FILE),
         THREE_LINK_ID,
     )?);
+    v.extend(robot_archives(&root().join(ARM7_FILE), "FlexJointArm7")?);
     Ok(v)
 }
+
+/// The composite law's slow-loop bandwidth on a spatial arm, as a fraction
+/// of each joint's elastic mode (0.3 on planar chains). The decentralized
+/// law sees the 7-joint arm's coupling as a disturbance: on FlexJointArm7 at
+/// 0.3 w_e the loop saturates u_max and keeps errors up to 0.45 rad (MSE
+/// 2.2e-2 holding the start pose); at 0.15 w_e it tracks the 0.5 rad
+/// reference with MSE 8.8e-5 over 5 s (docs/robots.md).
+pub const SPATIAL_OMEGA_FACTOR: f64 = 0.15;
 
 /// Amplitude of the built-in reference of a --robot build, on every joint:
 /// 0.5 rad (the two-link's), not the single link's 1 rad (STUDY.md, I).
@@ -117,18 +169,34 @@ impl RobotDefaults {
     fn new(robot: &Robot) -> RobotDefaults {
         let (n, links) = (robot.n(), &robot.links);
         let m = flexjoint_dynamics::mass_matrix(robot, &vec![0.0; n]);
+        let d = |i: usize, j: usize| links[i..j].iter().map(|x| x.l).sum::<f64>() + links[j].lc;
+        let mgl = (0..n)
+            .map(|i| robot.g * (i..n).map(|j| links[j].m * d(i, j)).sum::<f64>())
+            .collect();
+        RobotDefaults::from_inertia(&m, mgl)
+    }
+
+    /// A spatial arm: the inertia each joint sees at the start configuration
+    /// `q0` (the reference's centre), M(q0) by the arm's CRBA. The composite
+    /// law's gravity model `mgl sin q` is the planar chain's; a spatial arm's
+    /// gravity is not of that form, so mgl = 0 and the law's integral action
+    /// carries the gravity load.
+    fn spatial(robot: &SpatialRobot, q0: &[f64]) -> RobotDefaults {
+        let m = spatial_mass_matrix(robot, q0);
+        RobotDefaults::from_inertia(&m, vec![0.0; robot.n()])
+    }
+
+    fn from_inertia(m: &DMatrix<f64>, mgl: Vec<f64>) -> RobotDefaults {
+        let n = m.nrows();
         let inv = m
             .clone()
             .cholesky()
-            .expect("M(0) is positive definite for a validated robot")
+            .expect("M(q) is positive definite for a validated robot")
             .inverse();
-        let d = |i: usize, j: usize| links[i..j].iter().map(|x| x.l).sum::<f64>() + links[j].lc;
         RobotDefaults {
             m_diag: (0..n).map(|i| m[(i, i)]).collect(),
             m_eff: (0..n).map(|i| 1.0 / inv[(i, i)]).collect(),
-            mgl: (0..n)
-                .map(|i| robot.g * (i..n).map(|j| links[j].m * d(i, j)).sum::<f64>())
-                .collect(),
+            mgl,
         }
     }
 
@@ -171,7 +239,10 @@ impl RobotDefaults {
     /// Fv_i + B_i, and the single link's gains rescaled to each joint's elastic mode
     /// w_e,i = sqrt(K_i (1/M_ii(0) + 1/J_i)): omega_n = 0.3 w_e, K_v = 0.6 J w_e
     /// (on the paper robot, w_e = 33.2 rad/s: omega_n = 9.95, K_v = 19.9).
-    fn composite(&self, links: &[Link]) -> toml::Table {
+    ///
+    /// `omega_factor` is 0.3 for planar chains; spatial arms use
+    /// [`SPATIAL_OMEGA_FACTOR`].
+    fn composite(&self, links: &[Link], omega_factor: f64) -> toml::Table {
         let we: Vec<f64> = links
             .iter()
             .zip(&self.m_diag)
@@ -182,7 +253,7 @@ impl RobotDefaults {
         t.insert("inertia".into(), per(&|i| self.m_diag[i] + links[i].j));
         t.insert("mgl".into(), floats(&self.mgl));
         t.insert("damping".into(), per(&|i| links[i].fv + links[i].b));
-        t.insert("omega_n".into(), per(&|i| 0.3 * we[i]));
+        t.insert("omega_n".into(), per(&|i| omega_factor * we[i]));
         t.insert("K_v".into(), per(&|i| 0.6 * links[i].j * we[i]));
         t.insert(
             "ref_amplitude".into(),
@@ -192,21 +263,57 @@ impl RobotDefaults {
     }
 }
 
-/// The plant of a robot file plus both controllers for its joints:
-/// `ID`, `ID_RnnDsc`, `ID_Composite`, with defaults derived from the file
+/// The plant of a robot file plus both controllers and the sensors for its
+/// joints: `ID`, `ID_RnnDsc`, `ID_Composite`, `ID_Sensors`, the controllers'
+/// defaults derived from the file
 /// ([`RobotDefaults`]). The file is read by the plant's own parser and checked
 /// like at instantiation, so a bad file fails here with the variable named.
 fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
     let plant = plant_archive(file, id)?;
-    let robot = RobotFile::parse(&plant.resources[0].1)
-        .map_err(|e| format!("{}: {e}", file.display()))?
-        .robot();
-    robot
-        .validate()
-        .map_err(|e| format!("{}: {e}", file.display()))?;
-    let d = RobotDefaults::new(&robot);
-    let (k_nom, rnn) = d.rnn_dsc(&robot.links);
-    let n = robot.n();
+    let at = |e: String| format!("{}: {e}", file.display());
+    let parsed = RobotFile::parse(&plant.resources[0].1).map_err(at)?;
+    let (d, links, rnn_extra, comp_extra, omega_factor) = if parsed.is_spatial() {
+        let robot = parsed.spatial(&plant.resources[1].1).map_err(at)?;
+        robot.validate().map_err(|e| at(e.to_string()))?;
+        let q0 = parsed.start_angles();
+        // The drive parameters the formulas read, as planar links.
+        let links: Vec<Link> = robot
+            .drives
+            .iter()
+            .map(|dr| Link {
+                m: 0.0,
+                l: 0.0,
+                lc: 0.0,
+                inertia: 0.0,
+                k: dr.k,
+                j: dr.j,
+                b: dr.b,
+                fv: dr.fv,
+                fc: dr.fc,
+            })
+            .collect();
+        let mut extra = toml::Table::new();
+        extra.insert("ref_offset".into(), floats(&q0));
+        let u_max: Vec<Option<f64>> = parsed.joint.iter().map(|j| j.u_max).collect();
+        if u_max.iter().all(Option::is_some) {
+            extra.insert(
+                "u_max".into(),
+                floats(&u_max.iter().map(|u| u.unwrap()).collect::<Vec<_>>()),
+            );
+        }
+        let d = RobotDefaults::spatial(&robot, &q0);
+        (d, links, extra.clone(), extra, SPATIAL_OMEGA_FACTOR)
+    } else {
+        let robot = parsed.robot();
+        robot.validate().map_err(|e| at(e.to_string()))?;
+        let d = RobotDefaults::new(&robot);
+        (d, robot.links, toml::Table::new(), toml::Table::new(), 0.3)
+    };
+    let (k_nom, mut rnn) = d.rnn_dsc(&links);
+    rnn.extend(rnn_extra);
+    let mut comp = d.composite(&links, omega_factor);
+    comp.extend(comp_extra);
+    let n = links.len();
     Ok(vec![
         plant,
         controller_archive(
@@ -216,13 +323,8 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
             Some(k_nom),
             Some(rnn),
         ),
-        controller_archive(
-            &format!("{id}_Composite"),
-            "composite",
-            n,
-            None,
-            Some(d.composite(&robot.links)),
-        ),
+        controller_archive(&format!("{id}_Composite"), "composite", n, None, Some(comp)),
+        sensors_archive(&format!("{id}_Sensors"), n),
     ])
 }
 
@@ -373,7 +475,7 @@ mod tests {
         assert!((k[0] - 100.0).abs() < 1e-9, "{k:?}");
         let g = rnn["gain_s2"].as_array().unwrap()[0].as_float().unwrap();
         assert!((g - 1.0).abs() < 1e-12, "{g}");
-        let c = d.composite(&robot.links);
+        let c = d.composite(&robot.links, 0.3);
         let first = |key: &str| c[key].as_array().unwrap()[0].as_float().unwrap();
         assert!((first("inertia") - 1.1).abs() < 1e-12);
         assert!((first("damping") - 2.0).abs() < 1e-15);
