@@ -66,3 +66,77 @@ fn settings_name_the_component_and_unknown_names_are_refused() {
     let e = run_system(&sys, &cfg).err().unwrap();
     assert!(e.contains("sensors.x"), "{e}");
 }
+
+#[test]
+fn serve_mode_runs_cases_line_by_line_on_archives_loaded_once() {
+    use flexjoint_cosim::serve::serve;
+    let (c, p) = (archive("RnnDscController"), archive("FlexJointPlant"));
+    let s = ssp("FlexJointLoop");
+    let lines = [
+        serde_json::json!({"id": "a", "controller": c, "plant": p, "t_end": 0.5,
+                           "settings": [["plant.K[1]", 80.0], ["gamma", 0.25]]}),
+        serde_json::json!({"id": "b", "ssp": s, "t_end": 0.5,
+                           "settings": [["plant.K[1]", 80.0], ["gamma", 0.25]]}),
+        serde_json::json!({"id": "c", "ssp": s, "settings": [["nope", 1.0]]}),
+        serde_json::json!({"id": "d", "controller": c, "plant": p, "t_end": 0.5,
+                           "settings": [["plant.K[1]", 80.0], ["gamma", 0.25]]}),
+    ];
+    let input: String = lines.iter().map(|l| format!("{l}\n")).collect();
+    let mut out = Vec::new();
+    serve(input.as_bytes(), &mut out).unwrap();
+    let results: Vec<serde_json::Value> = String::from_utf8(out)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(results.len(), 4);
+    let mut cfg = Config::new(&c, &p);
+    cfg.t_end = 0.5;
+    cfg.settings = vec![
+        (Target::Either, "plant.K[1]".into(), Value::Number(80.0)),
+        (Target::Either, "gamma".into(), Value::Number(0.25)),
+    ];
+    let alone = run(&cfg).unwrap();
+    for r in [&results[0], &results[1], &results[3]] {
+        assert_eq!(r["mse"].as_f64(), alone.mse, "{r}");
+        assert_eq!(r["max_abs_u"].as_f64(), Some(alone.max_abs_u));
+    }
+    assert_eq!(results[2]["id"], "c");
+    assert!(results[2]["error"].as_str().unwrap().contains("nope"));
+    // the archives were loaded by the first case that named them
+    assert!(results[3]["load_s"].as_f64().unwrap() < results[0]["load_s"].as_f64().unwrap());
+}
+
+#[test]
+fn the_sensors_loop_runs_its_three_components_plant_sensors_controller() {
+    let a = SspArchive::load(ssp("FlexJointLoopSensors")).unwrap();
+    let sys = a.system().unwrap();
+    let t = sys.topology().unwrap();
+    let order: Vec<&str> = t.order.iter().map(|&i| t.names[i].as_str()).collect();
+    assert_eq!(order, ["plant", "sensors", "controller"]);
+    let mut cfg = Config::new(&a.path, &a.path);
+    cfg.t_end = 1.0;
+    cfg.settings = a.parameters.clone();
+    let measured = run_system(&sys, &cfg).unwrap();
+    // The same loop without the sensors: the default encoders (2^18 counts)
+    // and noise change the numbers, but not the tracking.
+    let mut direct = Config::new(archive("RnnDscController"), archive("FlexJointPlant"));
+    direct.t_end = 1.0;
+    let ideal = run(&direct).unwrap();
+    let (m, i) = (measured.mse.unwrap(), ideal.mse.unwrap());
+    assert!(m != i && (m - i).abs() < 0.1 * i, "{m} vs {i}");
+    // Ideal sensors give the two-FMU loop's numbers to the bit.
+    let mut cfg = cfg.clone();
+    for s in [
+        "sigma_q[1]",
+        "sigma_dq[1]",
+        "sigma_qf[1]",
+        "sigma_dqf[1]",
+        "counts_q[1]",
+        "counts_qf[1]",
+    ] {
+        cfg.settings
+            .push((Target::Either, format!("sensors.{s}"), Value::Number(0.0)));
+    }
+    same(&run_system(&sys, &cfg).unwrap(), &ideal);
+}

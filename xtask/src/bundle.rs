@@ -116,6 +116,8 @@ pub const THREE_LINK_ID: &str = "FlexJointPlant3";
 
 /// The 7-joint spatial arm preset (FlexJointArm7*).
 pub const ARM7_FILE: &str = "robots/arm7.toml";
+/// The archive id of that build.
+pub const ARM7_ID: &str = "FlexJointArm7";
 
 fn default_archives() -> Result<Vec<Archive>, String> {
     let r = root().join("robots");
@@ -134,7 +136,7 @@ fn default_archives() -> Result<Vec<Archive>, String> {
         &root().join(THREE_LINK_FILE),
         THREE_LINK_ID,
     )?);
-    v.extend(robot_archives(&root().join(ARM7_FILE), "FlexJointArm7")?);
+    v.extend(robot_archives(&root().join(ARM7_FILE), ARM7_ID)?);
     Ok(v)
 }
 

@@ -100,6 +100,7 @@ pub fn default_systems(available: &[String]) -> Vec<SystemSpec> {
         ),
         loop_of("FlexJointLoop2", "RnnDscController2", "FlexJointPlant2"),
         robot_loop(crate::bundle::THREE_LINK_ID),
+        robot_loop(crate::bundle::ARM7_ID),
         SystemSpec {
             name: "FlexJointLoopSensors".into(),
             components: vec![
