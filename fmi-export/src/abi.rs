@@ -77,6 +77,24 @@ pub unsafe fn with<M: Model>(
     }
 }
 
+/// [`with`], the function first refused (fmi2Error, the instance in the
+/// Error state) where the state machine does not allow it.
+///
+/// # Safety
+/// As [`with`].
+#[doc(hidden)]
+pub unsafe fn with_allowed<M: Model>(
+    c: fmi2Component,
+    func: &str,
+    allowed: Allowed,
+    f: impl FnOnce(&mut Instance<M>) -> Status,
+) -> Status {
+    with::<M>(c, func, |inst| match inst.guard(func, allowed) {
+        Ok(()) => f(inst),
+        Err(s) => s,
+    })
+}
+
 /// The live instance of `M` behind `c`: `None` for NULL, a freed
 /// instance or one of another FMU (best effort: the standard makes such
 /// calls undefined; nothing can be logged for them).
@@ -157,6 +175,80 @@ macro_rules! __fmi2_try {
     };
 }
 
+/// For [`export_fmu_functions!`]: an fmi2 function that turns C arrays
+/// into slices (each checked, an error naming the argument) and calls one
+/// method of the instance with them.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_array_function {
+    (
+        $name:ident($($param:ident: $pty:ty),+)
+        { $($arg:ident = $to_slice:ident($ptr:ident, $len:ident, $what:literal);)+ }
+        -> $method:ident
+    ) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, $($param: $pty),+) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with::<M>(c, F, |inst| {
+                $(let $arg = try_arg!(inst, F, $to_slice($ptr, $len, $what));)+
+                inst.$method($($arg),+)
+            })
+            .raw()
+        }
+    };
+}
+
+/// For [`export_fmu_functions!`]: an fmi2Get*Status function; with a
+/// `kind => value` the one kind of status this type reports and how to
+/// read it, without it none (fmi2Discard after the checks).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_status_function {
+    ($name:ident($vty:ty), $kind:ident => $value:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            kind: fmi2StatusKind,
+            value: *mut $vty,
+        ) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with::<M>(c, F, |inst| {
+                let s = inst.status_query(F, value.is_null(), kind == $kind);
+                if s == Status::Ok {
+                    *value = ($value)(&*inst);
+                }
+                s
+            })
+            .raw()
+        }
+    };
+    ($name:ident($vty:ty)) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            _kind: fmi2StatusKind,
+            value: *mut $vty,
+        ) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with::<M>(c, F, |inst| inst.status_query(F, value.is_null(), false)).raw()
+        }
+    };
+}
+
+/// For [`export_fmu_functions!`]: a function of a capability the FMUs do
+/// not have (see `Instance::unsupported`).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_unsupported_function {
+    ($name:ident($($param:ident: $pty:ty),*), $interface:expr, $allowed:expr, $why:literal) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, $($param: $pty),*) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with::<M>(c, F, |inst| inst.unsupported(F, $interface, $allowed, $why)).raw()
+        }
+    };
+}
+
 /// Defines every fmi2 function of FMI 2.0 (Model Exchange and
 /// Co-Simulation) for the model `$m`, each written here once, with its C
 /// name, plus the layer's own exports (`fmiexport_model_description`,
@@ -170,7 +262,7 @@ macro_rules! export_fmu_functions {
         #[allow(non_snake_case, unused_imports, clippy::missing_safety_doc)]
         pub mod fmi2_functions {
             use super::*;
-            use $crate::abi::{self, slice, slice_mut, with, Allowed};
+            use $crate::abi::{self, slice, slice_mut, with, with_allowed, Allowed};
             use $crate::types::*;
             use $crate::__fmi2_try as try_arg;
             use ::std::ffi::{c_char, CStr, CString};
@@ -408,53 +500,20 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2Reset", |i| i.reset()).raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetReal";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let out = try_arg!(inst, F, slice_mut(value, n, "value"));
-                    inst.get_real(vr, out)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetReal(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) {
+                vr = slice(vr, n, "vr");
+                value = slice_mut(value, n, "value");
+            } -> get_real);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetInteger";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let out = try_arg!(inst, F, slice_mut(value, n, "value"));
-                    inst.get_integer(vr, out)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetInteger(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) {
+                vr = slice(vr, n, "vr");
+                value = slice_mut(value, n, "value");
+            } -> get_integer);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetBoolean";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let out = try_arg!(inst, F, slice_mut(value, n, "value"));
-                    inst.get_boolean(vr, out)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetBoolean(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean) {
+                vr = slice(vr, n, "vr");
+                value = slice_mut(value, n, "value");
+            } -> get_boolean);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetString(
@@ -472,53 +531,20 @@ macro_rules! export_fmu_functions {
                 .raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetReal";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let v = try_arg!(inst, F, slice(value, n, "value"));
-                    inst.set_real(vr, v)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2SetReal(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) {
+                vr = slice(vr, n, "vr");
+                value = slice(value, n, "value");
+            } -> set_real);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2Integer,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetInteger";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let v = try_arg!(inst, F, slice(value, n, "value"));
-                    inst.set_integer(vr, v)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2SetInteger(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) {
+                vr = slice(vr, n, "vr");
+                value = slice(value, n, "value");
+            } -> set_integer);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2Boolean,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetBoolean";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let v = try_arg!(inst, F, slice(value, n, "value"));
-                    inst.set_boolean(vr, v)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2SetBoolean(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) {
+                vr = slice(vr, n, "vr");
+                value = slice(value, n, "value");
+            } -> set_boolean);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetString(
@@ -542,10 +568,7 @@ macro_rules! export_fmu_functions {
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
                 const F: &str = "fmi2GetFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     if state.is_null() {
                         return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
                     }
@@ -566,10 +589,7 @@ macro_rules! export_fmu_functions {
                 state: fmi2FMUstate,
             ) -> fmi2Status {
                 const F: &str = "fmi2SetFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     match inst.restore_from(state) {
                         Ok(()) => Status::Ok,
                         Err(e) => inst.fail(F, e),
@@ -584,10 +604,7 @@ macro_rules! export_fmu_functions {
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
                 const F: &str = "fmi2FreeFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     if state.is_null() {
                         return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
                     }
@@ -612,10 +629,7 @@ macro_rules! export_fmu_functions {
                 size: *mut usize,
             ) -> fmi2Status {
                 const F: &str = "fmi2SerializedFMUstateSize";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     if size.is_null() {
                         return inst.fail(F, "size is NULL");
                     }
@@ -638,10 +652,7 @@ macro_rules! export_fmu_functions {
                 size: usize,
             ) -> fmi2Status {
                 const F: &str = "fmi2SerializeFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     let data = try_arg!(inst, F, inst.serialize_at(state));
                     if size < data.len() {
                         return inst.fail(
@@ -668,10 +679,7 @@ macro_rules! export_fmu_functions {
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
                 const F: &str = "fmi2DeSerializeFMUstate";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::FMU_STATE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
                     if state.is_null() {
                         return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
                     }
@@ -699,10 +707,7 @@ macro_rules! export_fmu_functions {
                 dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
                 const F: &str = "fmi2GetDirectionalDerivative";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard(F, Allowed::DIRECTIONAL_DERIVATIVE) {
-                        return s;
-                    }
+                with_allowed::<M>(c, F, Allowed::DIRECTIONAL_DERIVATIVE, |inst| {
                     if !inst.provides_directional_derivative() {
                         return inst
                             .fail(F, "not supported (providesDirectionalDerivative=\"false\")");
@@ -768,33 +773,13 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2SetTime", |i| i.set_time(t)).raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(
-                c: fmi2Component,
-                x: *const fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetContinuousStates";
-                with::<M>(c, F, |inst| {
-                    let x = try_arg!(inst, F, slice(x, nx, "x"));
-                    inst.set_continuous_states(x)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2SetContinuousStates(x: *const fmi2Real, nx: usize) {
+                x = slice(x, nx, "x");
+            } -> set_continuous_states);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDerivatives(
-                c: fmi2Component,
-                dx: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetDerivatives";
-                with::<M>(c, F, |inst| {
-                    let dx = try_arg!(inst, F, slice_mut(dx, nx, "derivatives"));
-                    inst.get_derivatives(dx)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetDerivatives(dx: *mut fmi2Real, nx: usize) {
+                dx = slice_mut(dx, nx, "derivatives");
+            } -> get_derivatives);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetEventIndicators(
@@ -805,73 +790,27 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2GetEventIndicators", |i| i.get_event_indicators(ni)).raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(
-                c: fmi2Component,
-                x: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetContinuousStates";
-                with::<M>(c, F, |inst| {
-                    let x = try_arg!(inst, F, slice_mut(x, nx, "x"));
-                    inst.get_continuous_states(x)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize) {
+                x = slice_mut(x, nx, "x");
+            } -> get_continuous_states);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-                c: fmi2Component,
-                x: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetNominalsOfContinuousStates";
-                with::<M>(c, F, |inst| {
-                    let x = try_arg!(inst, F, slice_mut(x, nx, "x_nominal"));
-                    inst.get_nominals(x)
-                })
-                .raw()
-            }
+            $crate::__fmi2_array_function!(fmi2GetNominalsOfContinuousStates(x: *mut fmi2Real, nx: usize) {
+                x = slice_mut(x, nx, "x_nominal");
+            } -> get_nominals);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _value: *const fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetRealInputDerivatives";
-                with::<M>(c, F, |inst| {
-                    inst.unsupported(
-                        F,
-                        Some(FmuType::CoSimulation),
-                        Allowed::SET_REAL_INPUT_DERIVATIVES,
-                        "not supported (canInterpolateInputs=\"false\")",
-                    )
-                })
-                .raw()
-            }
+            $crate::__fmi2_unsupported_function!(
+                fmi2SetRealInputDerivatives(_vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _value: *const fmi2Real),
+                Some(FmuType::CoSimulation),
+                Allowed::SET_REAL_INPUT_DERIVATIVES,
+                "not supported (canInterpolateInputs=\"false\")"
+            );
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _value: *mut fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetRealOutputDerivatives";
-                with::<M>(c, F, |inst| {
-                    inst.unsupported(
-                        F,
-                        Some(FmuType::CoSimulation),
-                        Allowed::GET_REAL_OUTPUT_DERIVATIVES,
-                        "not supported (maxOutputDerivativeOrder=\"0\")",
-                    )
-                })
-                .raw()
-            }
+            $crate::__fmi2_unsupported_function!(
+                fmi2GetRealOutputDerivatives(_vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _value: *mut fmi2Real),
+                Some(FmuType::CoSimulation),
+                Allowed::GET_REAL_OUTPUT_DERIVATIVES,
+                "not supported (maxOutputDerivativeOrder=\"0\")"
+            );
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -883,112 +822,21 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2DoStep", |i| i.do_step(t, h)).raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                const F: &str = "fmi2CancelStep";
-                with::<M>(c, F, |inst| {
-                    inst.unsupported(
-                        F,
-                        Some(FmuType::CoSimulation),
-                        Allowed::CANCEL_STEP,
-                        "no asynchronous step to cancel",
-                    )
-                })
-                .raw()
-            }
+            $crate::__fmi2_unsupported_function!(
+                fmi2CancelStep(),
+                Some(FmuType::CoSimulation),
+                Allowed::CANCEL_STEP,
+                "no asynchronous step to cancel"
+            );
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                value: *mut fmi2Status,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetStatus";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard_cs(F, Allowed::GET_STATUS) {
-                        return s;
-                    }
-                    if value.is_null() {
-                        return inst.fail(F, "value is NULL");
-                    }
-                    if kind != fmi2DoStepStatus {
-                        return Status::Discard;
-                    }
-                    *value = inst.last_step_status().raw();
-                    Status::Ok
-                })
-                .raw()
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetRealStatus";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard_cs(F, Allowed::GET_STATUS) {
-                        return s;
-                    }
-                    if value.is_null() {
-                        return inst.fail(F, "value is NULL");
-                    }
-                    if kind != fmi2LastSuccessfulTime {
-                        return Status::Discard;
-                    }
-                    *value = inst.last_successful_time();
-                    Status::Ok
-                })
-                .raw()
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                _kind: fmi2StatusKind,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                with::<M>(c, "fmi2GetIntegerStatus", |inst| {
-                    inst.no_status_of_kind("fmi2GetIntegerStatus", value.is_null())
-                })
-                .raw()
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetBooleanStatus";
-                with::<M>(c, F, |inst| {
-                    if let Err(s) = inst.guard_cs(F, Allowed::GET_STATUS) {
-                        return s;
-                    }
-                    if value.is_null() {
-                        return inst.fail(F, "value is NULL");
-                    }
-                    if kind != fmi2Terminated {
-                        return Status::Discard;
-                    }
-                    *value = inst.terminated_status() as fmi2Boolean;
-                    Status::Ok
-                })
-                .raw()
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                _kind: fmi2StatusKind,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                with::<M>(c, "fmi2GetStringStatus", |inst| {
-                    inst.no_status_of_kind("fmi2GetStringStatus", value.is_null())
-                })
-                .raw()
-            }
+            $crate::__fmi2_status_function!(fmi2GetStatus(fmi2Status),
+                fmi2DoStepStatus => |i: &$crate::Instance<M>| i.last_step_status().raw());
+            $crate::__fmi2_status_function!(fmi2GetRealStatus(fmi2Real),
+                fmi2LastSuccessfulTime => |i: &$crate::Instance<M>| i.last_successful_time());
+            $crate::__fmi2_status_function!(fmi2GetIntegerStatus(fmi2Integer));
+            $crate::__fmi2_status_function!(fmi2GetBooleanStatus(fmi2Boolean),
+                fmi2Terminated => |i: &$crate::Instance<M>| i.terminated_status() as fmi2Boolean);
+            $crate::__fmi2_status_function!(fmi2GetStringStatus(fmi2String));
         }
     };
 }
