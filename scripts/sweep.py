@@ -470,6 +470,19 @@ def report(spec: dict, spec_path: Path, rows: list[dict], out: Path, stats: dict
         fig.savefig(out / "mse_histogram.png", dpi=120)
         plt.close(fig)
         figures.append("mse_histogram.png")
+        # MSE against each drawn value: which parameter the spread comes from.
+        names = [n[0] for n in spec["random"]["names"]]
+        fig, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.2), sharey=True, squeeze=False)
+        for ax, name in zip(axes[0], names):
+            x = np.array([float(r[name]) for r in rows])
+            ax.scatter(x[ok], mse[ok], s=4)
+            ax.set_yscale("log")
+            ax.set_xlabel(name)
+        axes[0][0].set_ylabel("MSE (rad^2)")
+        fig.tight_layout()
+        fig.savefig(out / "mse_sensitivity.png", dpi=120)
+        plt.close(fig)
+        figures.append("mse_sensitivity.png")
     if figures:
         lines += ["", *[f"![{f}]({f})" for f in figures]]
     (out / "summary.md").write_text("\n".join(lines) + "\n")
