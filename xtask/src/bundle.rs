@@ -545,7 +545,7 @@ mod tests {
 
     /// A URDF arm's defaults read the inertia at the start pose q0 of the
     /// file (CRBA of the spatial arm), centre the reference on q0 and take
-    /// u_max from the file; the composite's bandwidth is SPATIAL_OMEGA_FACTOR
+    /// u_max from the file; the composite's bandwidth is SPATIAL_SLOW_BANDWIDTH
     /// of each joint's elastic mode and its pendulum gravity model is off.
     #[test]
     fn arm7_defaults_come_from_the_inertia_at_the_start_pose() {
@@ -554,7 +554,7 @@ mod tests {
         let robot = file.spatial(&v[0].resources[1].1).unwrap();
         let q0 = file.start_angles();
         assert!(q0.iter().any(|q| *q != 0.0));
-        let m = spatial_mass_matrix(&robot, &q0);
+        let m = flexjoint_dynamics::spatial::spatial_mass_matrix(&robot, &q0);
         let t: toml::Table = v[2].resources[0].1.parse().unwrap();
         let d = t["defaults"].as_table().unwrap();
         let get = |k: &str| -> Vec<f64> {
@@ -568,13 +568,13 @@ mod tests {
             let dr = &robot.drives[i];
             assert!((get("inertia")[i] - (m[(i, i)] + dr.j)).abs() < 1e-12);
             let we = (dr.k * (1.0 / m[(i, i)] + 1.0 / dr.j)).sqrt();
-            assert!((get("omega_n")[i] - SPATIAL_OMEGA_FACTOR * we).abs() < 1e-9);
+            assert!((get("omega_n")[i] - rnn_dsc::SPATIAL_SLOW_BANDWIDTH * we).abs() < 1e-9);
             assert_eq!(get("mgl")[i], 0.0);
             assert_eq!(get("ref_offset")[i], q0[i]);
             assert_eq!(get("u_max")[i], file.joint[i].u_max.unwrap());
         }
         // M(q0) differs from M(0): the rule does read the start pose.
-        let m0 = spatial_mass_matrix(&robot, &[0.0; 7]);
+        let m0 = flexjoint_dynamics::spatial::spatial_mass_matrix(&robot, &[0.0; 7]);
         assert!((m0[(1, 1)] - m[(1, 1)]).abs() > 0.1 * m[(1, 1)]);
     }
 }

@@ -37,7 +37,7 @@ mod start;
 pub use cf_dsc::{CfRnnDsc, CfRnnDscParams, CfSignals};
 pub use command_filter::CommandFilter;
 pub use composite::{CompositeController, CompositeLimits, CompositeParams, SlowLaw};
-pub use design::JointModel;
+pub use design::{JointModel, PLANAR_SLOW_BANDWIDTH, SPATIAL_SLOW_BANDWIDTH};
 #[cfg(feature = "study-hooks")]
 pub use dsc::HOracle;
 pub use dsc::{DscSignals, FilterInit, RnnDsc, RnnDscParams};
