@@ -1,0 +1,106 @@
+//! `cargo run --release -p realloop-study -- [explore key=value ...]`
+//!
+//! Without arguments: the tuning-set table of the command-filtered RNN-DSC and the
+//! composite in the real loop (SETS.md). `explore` runs one configuration; keys:
+//! `ctl` (cf | composite | tuned), `plant`, `h`, `t_end`, `noise` (0/1), `delay`,
+//! `vbw` (velocity estimation bandwidth, rad/s; absent = measured velocities),
+//! `omega`, `g1`, `g2` (Gamma multipliers), `shaping` (0/1), `seeds`, `seed0`
+//! (sensor seed base), `gamma`, `window`.
+
+use realloop_study::{run, CfTweak, CtlSpec, LoopSpec, PlantSpec, SensorSpec};
+use std::collections::HashMap;
+
+const FLOOR: f64 = 7.0835e-5;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let kv: HashMap<String, String> = args
+        .iter()
+        .filter_map(|a| {
+            a.split_once('=')
+                .map(|(k, v)| (k.to_string(), v.to_string()))
+        })
+        .collect();
+    let get = |k: &str, d: f64| kv.get(k).map(|v| v.parse::<f64>().expect(k)).unwrap_or(d);
+    let gammas: Vec<f64> = match kv.get("gamma") {
+        Some(g) => vec![g.parse().unwrap()],
+        None => vec![0.25, 0.2],
+    };
+    let ctl = kv
+        .get("ctl")
+        .map(String::as_str)
+        .unwrap_or("cf")
+        .to_string();
+    let plant = if kv.get("plant").map(String::as_str) == Some("2R") {
+        PlantSpec::two_link()
+    } else {
+        PlantSpec::single(kv.get("plant").map(String::as_str).unwrap_or("nominal"))
+    };
+    let h = get("h", 1e-4);
+    let seeds = get("seeds", 5.0) as u64;
+    let seed0 = get("seed0", 1000.0) as u64;
+    let tweak = CfTweak {
+        omega: get("omega", f64::NAN),
+        gamma1: get("g1", 1.0),
+        gamma2: get("g2", 1.0),
+        shaping: get("shaping", 1.0) != 0.0,
+    };
+    let window = get("window", 10.0);
+    for &gamma in &gammas {
+        let mut rows = Vec::new();
+        for s in 0..seeds {
+            let mut sens = if get("noise", 1.0) != 0.0 {
+                SensorSpec::encoder(seed0 + s)
+            } else {
+                SensorSpec::exact()
+            };
+            sens.delay = get("delay", 0.0) as usize;
+            let lp = LoopSpec {
+                h,
+                t_end: get("t_end", 10.0),
+                sensors: sens,
+                velocity_bandwidth: get("vbw", f64::NAN),
+                u_max: get("u_max", 50.0),
+            };
+            let c = match ctl.as_str() {
+                "cf" => CtlSpec::Cf {
+                    gamma,
+                    seed: s,
+                    tweak,
+                },
+                "composite" => CtlSpec::Composite { tuned: false },
+                "tuned" => CtlSpec::Composite { tuned: true },
+                _ => panic!("ctl"),
+            };
+            let o = run(&plant, &c, &lp, window);
+            if get("verbose", 0.0) != 0.0 {
+                println!(
+                    "  seed {s}: mse {:.3e} ({:.2}x) div {:?} peak {:.1} after1 {:.2} ripple {:.3} theta {:.2?}/{:.2?} windows {}",
+                    o.mse, o.mse / FLOOR, o.diverged, o.peak, o.after_1, o.ripple, o.theta_max, o.theta_end, o.windows.iter().map(|w| format!("{w:.2e}")).collect::<Vec<_>>().join(" ")
+                );
+            }
+            rows.push(o);
+        }
+        let div = rows.iter().filter(|o| o.diverged.is_some()).count();
+        let ok: Vec<_> = rows.iter().filter(|o| o.diverged.is_none()).collect();
+        let worst = ok.iter().map(|o| o.mse).fold(0.0, f64::max);
+        let rip = ok.iter().map(|o| o.ripple).fold(0.0, f64::max);
+        let a1 = ok.iter().map(|o| o.after_1).fold(0.0, f64::max);
+        let first_div = rows
+            .iter()
+            .filter_map(|o| o.diverged)
+            .fold(f64::INFINITY, f64::min);
+        println!(
+            "{ctl} {} h={h:e} gamma={gamma}: diverged {div}/{seeds}{} | MSE worst {:.3e} ({:.2}x floor) | max|u| after 1 s {:.2} | ripple {:.3}",
+            plant.name,
+            if div > 0 { format!(" (first at {first_div:.3} s)") } else { String::new() },
+            worst,
+            worst / FLOOR,
+            a1,
+            rip
+        );
+        if ctl != "cf" {
+            break;
+        }
+    }
+}
