@@ -545,6 +545,8 @@ impl ParamValues {
             g1: nom.iter().map(|j| 1.0 / j.inertia).collect(),
             g2: nom.iter().zip(&base.k_nom).map(|(j, k)| k / j.j).collect(),
             adapt_compensated: self.flag("cf_adapt_compensated"),
+            gain_s3: 1.0,
+            gain_s4: 1.0,
             base,
         })
     }

@@ -210,6 +210,17 @@ pub struct CfTweak {
     pub gamma2: f64,
     /// start shaping (FMU default true for n = 1).
     pub shaping: bool,
+    /// cf_gain_s3, cf_gain_s4.
+    pub gain_s3: f64,
+    pub gain_s4: f64,
+    /// cf_kappa (NaN: default).
+    pub kappa: f64,
+    /// Hidden neurons (0: default 10).
+    pub hidden: usize,
+    /// Half-width of the initial input and self-feedback weights (NaN: default 0.1).
+    pub init_hidden: f64,
+    /// cf_gain_vartheta = cf_gain_alpha (hidden layers adapt; default 0).
+    pub gain_hidden: f64,
 }
 
 impl Default for CfTweak {
@@ -219,6 +230,12 @@ impl Default for CfTweak {
             gamma1: 1.0,
             gamma2: 1.0,
             shaping: true,
+            gain_s3: 1.0,
+            gain_s4: 1.0,
+            kappa: f64::NAN,
+            hidden: 0,
+            init_hidden: f64::NAN,
+            gain_hidden: 0.0,
         }
     }
 }
@@ -271,6 +288,20 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
             if !tweak.omega.is_nan() {
                 p.omega = tweak.omega;
             }
+            p.gain_s3 = tweak.gain_s3;
+            p.gain_s4 = tweak.gain_s4;
+            if !tweak.kappa.is_nan() {
+                p.kappa = tweak.kappa;
+            }
+            if tweak.hidden > 0 {
+                p.base.hidden = tweak.hidden;
+            }
+            if !tweak.init_hidden.is_nan() {
+                p.base.init.vartheta = tweak.init_hidden;
+                p.base.init.alpha = tweak.init_hidden;
+            }
+            p.base.gain_vartheta = tweak.gain_hidden;
+            p.base.gain_alpha = tweak.gain_hidden;
             p.base.gamma1 *= tweak.gamma1;
             p.base.gamma2 *= tweak.gamma2;
             Law::Cf(Box::new(CfRnnDsc::new(p).expect("valid")))

@@ -44,6 +44,12 @@ fn main() {
         gamma1: get("g1", 1.0),
         gamma2: get("g2", 1.0),
         shaping: get("shaping", 1.0) != 0.0,
+        gain_s3: get("s3", 1.0),
+        gain_s4: get("s4", 1.0),
+        kappa: get("kappa", f64::NAN),
+        hidden: get("hidden", 0.0) as usize,
+        init_hidden: get("init_hidden", f64::NAN),
+        gain_hidden: get("gain_hidden", 0.0),
     };
     let window = get("window", 10.0);
     for &gamma in &gammas {
@@ -55,6 +61,9 @@ fn main() {
                 SensorSpec::exact()
             };
             sens.delay = get("delay", 0.0) as usize;
+            sens.sigma_pos = get("sp", sens.sigma_pos);
+            sens.sigma_vel = get("sv", sens.sigma_vel);
+            sens.counts = get("counts", sens.counts);
             let lp = LoopSpec {
                 h,
                 t_end: get("t_end", 10.0),

@@ -39,6 +39,12 @@ pub struct CfRnnDscParams {
     /// true: the networks adapt on the compensated errors `v2`, `v4` (the design);
     /// false: on the raw `z2`, `z4` (for the study only) (FMU: `cf_adapt_compensated`).
     pub adapt_compensated: bool,
+    /// Multiplier of c on the third and fourth surfaces: `alpha3 = -c gain_s3 v3 ...`,
+    /// `u0 = -c gain_s4 v4 ...` (1 = the paper's c). `c gain_s4 K_nom` is the
+    /// instantaneous gain from the motor velocity to the torque, the noise gain of
+    /// the law (FMU: `cf_gain_s3`, `cf_gain_s4`).
+    pub gain_s3: f64,
+    pub gain_s4: f64,
 }
 
 impl CfRnnDscParams {
@@ -84,6 +90,8 @@ impl CfRnnDscParams {
             kappa: 10.0,
             rate4: f64::INFINITY,
             adapt_compensated: true,
+            gain_s3: 1.0,
+            gain_s4: 1.0,
         }
     }
 
@@ -92,6 +100,8 @@ impl CfRnnDscParams {
         self.base.validate()?;
         positive("cf_omega", self.omega)?;
         positive("cf_zeta", self.zeta)?;
+        positive("cf_gain_s3", self.gain_s3)?;
+        positive("cf_gain_s4", self.gain_s4)?;
         if !self.kappa.is_nan() {
             positive("cf_kappa", self.kappa)?;
         }
@@ -397,7 +407,8 @@ impl CfRnnDsc {
             sig.z[2][i] = k[i] * inp.qf[i] - sig.x_c[1][i];
             sig.v[2][i] = sig.z[2][i] - sig.xi[2][i];
             sig.alpha[2][i] =
-                -c * sig.v[2][i] - kappa * sig.xi[2][i] - sig.v[1][i] + sig.dx_c[1][i];
+                -c * self.p.gain_s3 * sig.v[2][i] - kappa * sig.xi[2][i] - sig.v[1][i]
+                    + sig.dx_c[1][i];
         }
         filter_output(
             &self.f[2],
@@ -420,7 +431,10 @@ impl CfRnnDsc {
         }
         self.net2.forward(&self.chi2, &mut sig.h_hat[1]);
         for i in 0..n {
-            sig.u0[i] = -c * sig.v[3][i] - kappa * sig.xi[3][i] - sig.v[2][i] - sig.h_hat[1][i];
+            sig.u0[i] = -c * self.p.gain_s4 * sig.v[3][i]
+                - kappa * sig.xi[3][i]
+                - sig.v[2][i]
+                - sig.h_hat[1][i];
             let lim = self.p.u_max[i];
             sig.u[i] = sig.u0[i].clamp(-lim, lim);
         }
