@@ -12,6 +12,9 @@ use rnn_dsc::{
 };
 use std::collections::VecDeque;
 
+pub mod slow_rnn;
+use slow_rnn::{SlowRnn, SlowRnnParams};
+
 /// Internal step of the plant FMU (its `max_step` default).
 pub const PLANT_MAX_STEP: f64 = 1e-4;
 
@@ -198,6 +201,8 @@ pub enum CtlSpec {
     /// CompositeController with u_max = 50: defaults (tuned = false) or the issue's
     /// tuned (wn 15, K_v 30, K_i 300, T_t 0.1).
     Composite { tuned: bool },
+    /// The design prototype of STUDY.md section 7 (single joint).
+    SlowRnn(SlowRnnParams),
 }
 
 /// Changes to the command-filtered defaults studied here.
@@ -249,11 +254,14 @@ pub struct LoopSpec {
     /// Velocity estimation bandwidth (rad/s); NaN = measured velocities.
     pub velocity_bandwidth: f64,
     pub u_max: f64,
+    /// The planned start for every controller (the FMU plans only for the CF RNN-DSC).
+    pub shaping_all: bool,
 }
 
 enum Law {
     Cf(Box<CfRnnDsc>),
     Composite(Box<CompositeController>),
+    SlowRnn(Box<SlowRnn>),
 }
 
 /// Results of one run.
@@ -321,8 +329,10 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
                 CompositeController::with_limits(p, l).expect("valid"),
             ))
         }
+        CtlSpec::SlowRnn(p) => Law::SlowRnn(Box::new(SlowRnn::new(*p))),
     };
-    let shaping = matches!(ctl, CtlSpec::Cf { tweak, .. } if tweak.shaping && n == 1);
+    let shaping =
+        lp.shaping_all || matches!(ctl, CtlSpec::Cf { tweak, .. } if tweak.shaping && n == 1);
     let mut est = if lp.velocity_bandwidth.is_nan() {
         None
     } else {
@@ -395,6 +405,18 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
         let r = match &mut law {
             Law::Cf(c) => c.output(&inp, &mut u).and_then(|_| c.advance(lp.h)),
             Law::Composite(c) => c.output(&inp, &mut u).and_then(|_| c.advance(lp.h)),
+            Law::SlowRnn(c) => {
+                u[0] = c.output(y[0], y[n], y[3 * n], [qc[0], dqc[0], ddqc[0]]);
+                if c.advance(lp.h) && u[0].is_finite() {
+                    Ok(())
+                } else {
+                    Err(rnn_dsc::NonFinite {
+                        quantity: "u",
+                        index: 0,
+                        t,
+                    })
+                }
+            }
         };
         if let Some(e) = est.as_mut() {
             e.commit();
@@ -418,9 +440,12 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
             out.after_1 = out.after_1.max(a);
         }
         u_log.push(u[0]);
-        if let Law::Cf(c) = &law {
-            let n1 = norm(c.net1().theta());
-            let n2 = norm(c.net2().theta());
+        let norms = match &law {
+            Law::Cf(c) => Some([norm(c.net1().theta()), norm(c.net2().theta())]),
+            Law::SlowRnn(c) => Some([norm(c.net().theta()), 0.0]),
+            Law::Composite(_) => None,
+        };
+        if let Some([n1, n2]) = norms {
             out.theta_max = [out.theta_max[0].max(n1), out.theta_max[1].max(n2)];
             out.theta_end = [n1, n2];
         }

@@ -70,6 +70,7 @@ fn main() {
                 sensors: sens,
                 velocity_bandwidth: get("vbw", f64::NAN),
                 u_max: get("u_max", 50.0),
+                shaping_all: get("plan", 0.0) != 0.0,
             };
             let c = match ctl.as_str() {
                 "cf" => CtlSpec::Cf {
@@ -79,6 +80,17 @@ fn main() {
                 },
                 "composite" => CtlSpec::Composite { tuned: false },
                 "tuned" => CtlSpec::Composite { tuned: true },
+                "slow" => CtlSpec::SlowRnn(realloop_study::slow_rnn::SlowRnnParams {
+                    gamma,
+                    seed: s,
+                    k_v: get("k_v", 30.0),
+                    rate: get("rate", 200.0),
+                    hidden_rate: get("hidden_rate", 0.0),
+                    sigma: get("sigma", 0.0),
+                    hidden: get("hidden", 10.0) as usize,
+                    init_hidden: get("init_hidden", 0.1),
+                    ..Default::default()
+                }),
                 _ => panic!("ctl"),
             };
             let o = run(&plant, &c, &lp, window);
@@ -108,7 +120,7 @@ fn main() {
             a1,
             rip
         );
-        if ctl != "cf" {
+        if ctl != "cf" && ctl != "slow" {
             break;
         }
     }
