@@ -4,7 +4,7 @@
 //! 1e-4 to 2e-3 s, optional velocity estimation in front of the law, and the
 //! metrics of the acceptance.
 
-use flexjoint_dynamics::{Inputs, Rk4, Robot, Workspace};
+use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 use rnn_dsc::{
     CfRnnDsc, CfRnnDscParams, CompositeController, CompositeLimits, CompositeParams,
     ControllerInputs, NominalJoint, SineReference, SlowLaw, SplitMix64, StartParams, StartPlan,
@@ -280,6 +280,10 @@ pub struct Outcome {
     pub theta_max: [f64; 2],
     /// Norm of theta1, theta2 at the end.
     pub theta_end: [f64; 2],
+    /// CF RNN-DSC, single joint, over the last period (pi s) of the run, for H1 and
+    /// H2: [RMS of the true H, RMS of its deviation from its mean (the error of the
+    /// best constant), RMS of Hhat - H].
+    pub h_fit: [[f64; 3]; 2],
 }
 
 /// Runs the closed loop in the contract's order: measure, controller output,
@@ -363,7 +367,12 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
         windows: vec![],
         theta_max: [0.0; 2],
         theta_end: [0.0; 2],
+        h_fit: [[f64::NAN; 3]; 2],
     };
+    // Sums over the last period: H, H^2, (Hhat - H)^2 for H1, H2, and the count.
+    let mut hs_acc = [[0.0f64; 3]; 2];
+    let mut hs_count = 0usize;
+    let mut dx = vec![0.0; 4 * n];
     let (mut pe, mut ve) = (vec![0.0; 2 * n], vec![0.0; 2 * n]);
     let tl = vec![0.0; n];
     let mut tl = tl;
@@ -452,6 +461,38 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
         for v in tl.iter_mut() {
             *v = (plant.load)(t);
         }
+        if let (Law::Cf(c), 1) = (&law, n) {
+            if t >= lp.t_end - std::f64::consts::PI {
+                // The functions the networks stand for, from the plant's true
+                // accelerations: z2' = G1n (x3 + H1), z4' = G2n (u + H2) with the
+                // nominal G1n = 1/I_nom, G2n = K_nom/J_nom, x3 = K_nom qf.
+                let nj = NominalJoint::paper();
+                let k_nom = c.params().base.k_nom[0];
+                derivatives(
+                    robot,
+                    &mut ws,
+                    &x,
+                    &Inputs {
+                        u: &u,
+                        tau_l: &tl,
+                        tau_e: &zero,
+                    },
+                    &mut dx,
+                );
+                let sg = c.signals();
+                let h1 = nj.inertia * (dx[1] - sg.dx_c[0][0]) - k_nom * x[2];
+                let h2 = nj.j * (dx[3] - sg.dx_c[2][0] / k_nom) - u[0];
+                for (m, (h, hh)) in [(h1, sg.h_hat[0][0]), (h2, sg.h_hat[1][0])]
+                    .into_iter()
+                    .enumerate()
+                {
+                    hs_acc[m][0] += h;
+                    hs_acc[m][1] += h * h;
+                    hs_acc[m][2] += (hh - h) * (hh - h);
+                }
+                hs_count += 1;
+            }
+        }
         let pin = Inputs {
             u: &u,
             tau_l: &tl,
@@ -470,6 +511,18 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
             .collect();
     }
     out.ripple = ripple(&u_log, lp.h);
+    if hs_count > 0 {
+        let c = hs_count as f64;
+        for m in 0..2 {
+            let mean = hs_acc[m][0] / c;
+            let ms = hs_acc[m][1] / c;
+            out.h_fit[m] = [
+                ms.sqrt(),
+                (ms - mean * mean).max(0.0).sqrt(),
+                (hs_acc[m][2] / c).sqrt(),
+            ];
+        }
+    }
     out
 }
 

@@ -96,8 +96,8 @@ fn main() {
             let o = run(&plant, &c, &lp, window);
             if get("verbose", 0.0) != 0.0 {
                 println!(
-                    "  seed {s}: mse {:.3e} ({:.2}x) div {:?} peak {:.1} after1 {:.2} ripple {:.3} theta {:.2?}/{:.2?} windows {}",
-                    o.mse, o.mse / FLOOR, o.diverged, o.peak, o.after_1, o.ripple, o.theta_max, o.theta_end, o.windows.iter().map(|w| format!("{w:.2e}")).collect::<Vec<_>>().join(" ")
+                    "  seed {s}: mse {:.3e} ({:.2}x) div {:?} peak {:.1} after1 {:.2} ripple {:.3} theta {:.2?}/{:.2?} H1 [rms, rms-mean, rms err] {:.3?} H2 {:.3?} windows {}",
+                    o.mse, o.mse / FLOOR, o.diverged, o.peak, o.after_1, o.ripple, o.theta_max, o.theta_end, o.h_fit[0], o.h_fit[1], o.windows.iter().map(|w| format!("{w:.2e}")).collect::<Vec<_>>().join(" ")
                 );
             }
             rows.push(o);
