@@ -513,13 +513,13 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
     out.ripple = ripple(&u_log, lp.h);
     if hs_count > 0 {
         let c = hs_count as f64;
-        for m in 0..2 {
-            let mean = hs_acc[m][0] / c;
-            let ms = hs_acc[m][1] / c;
-            out.h_fit[m] = [
+        for (fit, acc) in out.h_fit.iter_mut().zip(&hs_acc) {
+            let mean = acc[0] / c;
+            let ms = acc[1] / c;
+            *fit = [
                 ms.sqrt(),
                 (ms - mean * mean).max(0.0).sqrt(),
-                (hs_acc[m][2] / c).sqrt(),
+                (acc[2] / c).sqrt(),
             ];
         }
     }
