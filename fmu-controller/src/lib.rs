@@ -11,7 +11,7 @@ use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
 use params::{fmu_message, Law, ParamValues, Value};
 use rnn_dsc::{
     CfRnnDsc, CompositeController, ControlLaw, ControllerInputs, NonFinite, RnnDsc, SineReference,
-    StartPlan,
+    StartPlan, VelocityEstimator,
 };
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -74,6 +74,13 @@ pub struct Controller {
     kind: Option<LawKind>,
     /// q, dq, qf, dqf, q_ref, dq_ref, ddq_ref (n each).
     inputs: Vec<f64>,
+    /// The state the law sees: q, dq, qf, dqf from the inputs, the velocities
+    /// replaced by the estimator's when velocity_estimation is on.
+    state: Vec<f64>,
+    /// Velocity estimator over [q, qf] (velocity_estimation), built at initialization.
+    estimator: Option<VelocityEstimator>,
+    /// Scratch of the estimator: positions in, estimated positions and velocities out.
+    est_buf: [Vec<f64>; 3],
     /// q_d, dq_d, ddq_d: the requested trajectory.
     reference: Vec<f64>,
     /// q_cmd, dq_cmd, ddq_cmd: the reference the law tracks (the shaped start, else q_d).
@@ -97,6 +104,9 @@ impl Controller {
             law: None,
             kind: None,
             inputs: vec![0.0; N_SIGNALS * n],
+            state: vec![0.0; 4 * n],
+            estimator: None,
+            est_buf: [vec![0.0; 2 * n], vec![0.0; 2 * n], vec![0.0; 2 * n]],
             reference: vec![0.0; 3 * n],
             command: vec![0.0; 3 * n],
             plan: None,
@@ -134,7 +144,7 @@ impl Controller {
         }
         let n = self.n();
         if !self.plan_fixed {
-            let x = &self.inputs;
+            let x = &self.state;
             let s = &self.params.settings;
             let plan = StartPlan::new(
                 &s.nominal,
@@ -163,13 +173,14 @@ impl Controller {
             return Ok(());
         }
         self.update_reference();
+        self.update_state();
         if self.update_command().is_err() {
             // Parameters are validated at initialization; a plan cannot fail afterwards
             // except on non-finite inputs, which fmi2SetReal refuses.
             self.command.copy_from_slice(&self.reference);
         }
         let n = self.n();
-        let x = &self.inputs;
+        let x = &self.state;
         let c = &self.command;
         let inp = ControllerInputs::from_state(
             self.time,
@@ -187,6 +198,21 @@ impl Controller {
         };
         self.outputs_valid = r.is_ok();
         r
+    }
+
+    /// The measured state the law sees: the inputs, with the estimated velocities
+    /// when velocity_estimation is on (the estimator's state is not changed here).
+    fn update_state(&mut self) {
+        let n = self.n();
+        self.state.copy_from_slice(&self.inputs[0..4 * n]);
+        if let Some(e) = &mut self.estimator {
+            let [y, p, v] = &mut self.est_buf;
+            y[..n].copy_from_slice(&self.inputs[0..n]);
+            y[n..].copy_from_slice(&self.inputs[2 * n..3 * n]);
+            e.estimate(y, p, v);
+            self.state[n..2 * n].copy_from_slice(&v[..n]);
+            self.state[3 * n..4 * n].copy_from_slice(&v[n..]);
+        }
     }
 
     fn save_values(&self, w: &mut StateWriter) {
@@ -326,6 +352,15 @@ impl Model for Controller {
         };
         self.law = Some(law);
         self.kind = Some(kind);
+        let s = &self.params.settings;
+        self.estimator = if s.velocity_estimation {
+            Some(
+                VelocityEstimator::new(2 * self.params.n, s.velocity_bandwidth)
+                    .map_err(|e| fmu_message(&e))?,
+            )
+        } else {
+            None
+        };
         self.shaping = self.params.start_shaping();
         if self.shaping {
             // Validate the plan's settings and nominal model now (named errors).
@@ -347,6 +382,13 @@ impl Model for Controller {
 
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
         self.time = t;
+        if let Some(e) = &mut self.estimator {
+            // The estimator's gains are derived from the first step; another step
+            // size later is refused (its state is a prediction over that step).
+            if let Err(msg) = e.set_step(h) {
+                return StepOutcome::Error(msg);
+            }
+        }
         if let Err(e) = self.update_outputs() {
             return StepOutcome::Discard(format!("the control law diverged: {e}"));
         }
@@ -356,6 +398,9 @@ impl Model for Controller {
         };
         if let Err(e) = r {
             return StepOutcome::Discard(format!("the control law diverged: {e}"));
+        }
+        if let Some(e) = &mut self.estimator {
+            e.commit();
         }
         if self.plan.is_some() {
             self.plan_fixed = true;
@@ -373,6 +418,11 @@ impl Model for Controller {
             l.write_state(&mut law);
         }
         w.f64s(&law);
+        let mut est = Vec::new();
+        if let Some(e) = &self.estimator {
+            e.write_state(&mut est);
+        }
+        w.f64s(&est);
     }
 
     fn restore(&mut self, r: &mut StateReader) -> Result<(), String> {
@@ -382,6 +432,7 @@ impl Model for Controller {
         let plan = r.f64_vec()?;
         let which = r.u8()?;
         let law = r.f64_vec()?;
+        let est = r.f64_vec()?;
         self.outputs_valid = false;
         if which == 0 {
             self.law = None;
@@ -412,6 +463,15 @@ impl Model for Controller {
             self.plan = Some(p);
             self.plan_fixed = true;
         }
+        match (&mut self.estimator, est.is_empty()) {
+            (Some(e), false) => e.read_state(&est)?,
+            (None, true) => {}
+            _ => {
+                return Err(
+                    "serialized velocity estimator state does not match velocity_estimation".into(),
+                )
+            }
+        }
         match (&mut self.law, self.kind) {
             (Some(l), Some(k)) if k as u8 == which => l.read_state(&law),
             _ => Err("serialized controller state is for another control law".into()),
@@ -426,3 +486,5 @@ mod tests;
 
 #[cfg(test)]
 mod robot_defaults_tests;
+#[cfg(test)]
+mod velocity_tests;

@@ -35,6 +35,10 @@ pub struct Settings {
     pub composite: CompositeParams,
     pub law: i32,
     pub limits: CompositeLimits,
+    /// Estimate dq, dqf from q, qf (the velocity inputs are then ignored).
+    pub velocity_estimation: bool,
+    /// Bandwidth of the velocity estimator (rad/s).
+    pub velocity_bandwidth: f64,
 }
 
 /// How the FMU carries a parameter and where its value lives in [`Settings`]
@@ -216,7 +220,13 @@ pub const COMMON: &[ParamDef] = &[
     joint!("nom_Mgl", NM, NonNegative, nominal[].mgl, "nominal model: gravity coefficient m g lc (start plan; linearised at the start angle)"),
     joint!("nom_Fv", NMS, NonNegative, nominal[].fv, "nominal model: link-side viscous friction (start plan)"),
     joint!("nom_B", NMS, NonNegative, nominal[].b, "nominal model: motor-side viscous damping (start plan)"),
+    boolean!("velocity_estimation", velocity_estimation, "false: the law uses the dq, dqf inputs; true: they are ignored and the controller estimates the velocities from q, qf (an alpha-beta filter per channel with both poles at exp(-velocity_bandwidth h), h the step of the first fmi2DoStep; a later step of another size is refused)"),
+    real!("velocity_bandwidth", Some("rad/s"), Positive, velocity_bandwidth, "bandwidth of the velocity estimator (velocity_estimation = true); velocity noise variance sigma_q^2 h velocity_bandwidth^3 / 4 for white position noise sigma_q"),
 ];
+
+/// Default bandwidth of the velocity estimator (rad/s): the best worst case of the tuned
+/// composite over h = 1e-4..2e-3 s on the tuning set (realloop-study/STUDY.md, section 6).
+pub const DEFAULT_VELOCITY_BANDWIDTH: f64 = 200.0;
 
 /// Default torque limit: none (the paper's law is unlimited).
 pub const DEFAULT_U_MAX: f64 = f64::INFINITY;
@@ -334,6 +344,8 @@ impl Settings {
                 ..c
             },
             limits: CompositeLimits::none(n),
+            velocity_estimation: false,
+            velocity_bandwidth: DEFAULT_VELOCITY_BANDWIDTH,
         }
     }
 }

@@ -139,8 +139,9 @@ impl VelocityEstimator {
         self.started = false;
     }
 
-    /// Persistent state `[started, p.., v..]` for FMU state save/restore.
+    /// Persistent state `[h (NaN: not fixed), started, p.., v..]` for FMU state save/restore.
     pub fn write_state(&self, out: &mut Vec<f64>) {
+        out.push(self.h);
         out.push(if self.started { 1.0 } else { 0.0 });
         out.extend_from_slice(&self.pos);
         out.extend_from_slice(&self.vel);
@@ -149,16 +150,20 @@ impl VelocityEstimator {
     /// Restores a state written by [`Self::write_state`].
     pub fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
         let n = self.pos.len();
-        if s.len() != 1 + 2 * n {
+        if s.len() != 2 + 2 * n {
             return Err(format!(
                 "velocity estimator state needs {} values, got {}",
-                1 + 2 * n,
+                2 + 2 * n,
                 s.len()
             ));
         }
-        self.started = s[0] != 0.0;
-        self.pos.copy_from_slice(&s[1..1 + n]);
-        self.vel.copy_from_slice(&s[1 + n..]);
+        self.h = f64::NAN;
+        if !s[0].is_nan() {
+            self.set_step(s[0])?;
+        }
+        self.started = s[1] != 0.0;
+        self.pos.copy_from_slice(&s[2..2 + n]);
+        self.vel.copy_from_slice(&s[2 + n..]);
         self.cur_pos.copy_from_slice(&self.pos);
         self.cur_vel.copy_from_slice(&self.vel);
         Ok(())
@@ -284,8 +289,8 @@ mod tests {
         e.estimate(&[0.5], &mut p2, &mut v2);
         assert_eq!((p1, v1), (p2, v2));
         let mut f = VelocityEstimator::new(1, 300.0).unwrap();
-        f.set_step(1e-3).unwrap();
         f.read_state(&s).unwrap();
+        assert_eq!(f.step(), 1e-3);
         f.estimate(&[0.5], &mut p2, &mut v2);
         assert_eq!((p1, v1), (p2, v2));
         assert!(f.read_state(&s[1..]).is_err());

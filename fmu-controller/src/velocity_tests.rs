@@ -1,0 +1,128 @@
+//! velocity_estimation: the velocity inputs are ignored, the step is fixed by
+//! the first fmi2DoStep, the estimator's state is part of the FMU state.
+
+use super::*;
+
+fn with_estimation(law: Law, on: bool) -> Controller {
+    let mut c = Controller::new(law, 1);
+    let s = c.params.slot("velocity_estimation", 0);
+    c.set_boolean(CtrlVar::Param(s), on);
+    c
+}
+
+/// Closed loop on the paper's single link (semi-implicit Euler, 10 substeps per
+/// communication step); `corrupt` is added to the dq and dqf inputs. Returns u
+/// and the tracking error at every step.
+fn run(c: &mut Controller, h: f64, steps: usize, corrupt: f64) -> (Vec<f64>, Vec<f64>) {
+    let mut x = [0.0f64; 4];
+    let (mut us, mut es) = (Vec::new(), Vec::new());
+    for k in 0..steps {
+        let t = k as f64 * h;
+        for (j, v) in x.iter().enumerate() {
+            let bad = if j % 2 == 1 { corrupt } else { 0.0 };
+            c.set_real(CtrlVar::Input(j), *v + bad);
+        }
+        let u = c.get_real(CtrlVar::U(0));
+        us.push(u);
+        es.push(c.get_real(CtrlVar::E(0)));
+        assert_eq!(c.do_step(t, h), StepOutcome::Ok);
+        let hs = h / 10.0;
+        for _ in 0..10 {
+            let ddq = (100.0 * (x[2] - x[0]) - 0.98 * x[0].sin() - x[1]) / 0.1;
+            let ddqf = u - x[3] - 100.0 * (x[2] - x[0]);
+            x[1] += hs * ddq;
+            x[3] += hs * ddqf;
+            x[0] += hs * x[1];
+            x[2] += hs * x[3];
+        }
+    }
+    (us, es)
+}
+
+#[test]
+fn with_estimation_the_velocity_inputs_are_ignored() {
+    for law in [Law::Composite, Law::RnnDsc] {
+        let mut a = with_estimation(law, true);
+        a.exit_initialization(0.0).unwrap();
+        let mut b = a.clone();
+        let (ua, _) = run(&mut a, 1e-3, 300, 0.0);
+        let (ub, _) = run(&mut b, 1e-3, 300, 5.0);
+        assert!(ua.iter().zip(&ub).all(|(x, y)| x.to_bits() == y.to_bits()));
+        // Without estimation the same corruption changes the torque.
+        let mut c = with_estimation(law, false);
+        c.exit_initialization(0.0).unwrap();
+        let mut d = c.clone();
+        let (uc, _) = run(&mut c, 1e-3, 300, 0.0);
+        let (ud, _) = run(&mut d, 1e-3, 300, 5.0);
+        assert!(uc.iter().zip(&ud).any(|(x, y)| x != y));
+    }
+}
+
+#[test]
+fn the_composite_tracks_at_1_khz_on_estimated_velocities() {
+    // Exact positions: the estimated velocities lag by 2 / velocity_bandwidth, so the
+    // loop tracks nearly as with the true velocities (within 30 % in MSE after 1 s).
+    let mse = |on: bool| {
+        let mut c = with_estimation(Law::Composite, on);
+        c.exit_initialization(0.0).unwrap();
+        let (_, e) = run(&mut c, 1e-3, 4000, 0.0);
+        e[1000..].iter().map(|x| x * x).sum::<f64>() / 3000.0
+    };
+    let (measured, estimated) = (mse(false), mse(true));
+    assert!(measured < 1e-4, "{measured}");
+    assert!(
+        estimated < 1.3 * measured,
+        "estimated {estimated} vs measured {measured}"
+    );
+}
+
+#[test]
+fn a_changed_step_is_refused_with_estimation() {
+    let mut c = with_estimation(Law::Composite, true);
+    c.exit_initialization(0.0).unwrap();
+    assert_eq!(c.do_step(0.0, 1e-3), StepOutcome::Ok);
+    match c.do_step(1e-3, 2e-3) {
+        StepOutcome::Error(m) => assert!(m.contains("changed from 0.001 s to 0.002 s"), "{m}"),
+        other => panic!("{other:?}"),
+    }
+    // Without estimation the composite takes any step.
+    let mut c = with_estimation(Law::Composite, false);
+    c.exit_initialization(0.0).unwrap();
+    assert_eq!(c.do_step(0.0, 1e-3), StepOutcome::Ok);
+    assert_eq!(c.do_step(1e-3, 2e-3), StepOutcome::Ok);
+}
+
+#[test]
+fn save_restore_includes_the_estimator() {
+    let mut a = with_estimation(Law::RnnDsc, true);
+    a.exit_initialization(0.0).unwrap();
+    run(&mut a, 1e-3, 50, 0.0);
+    let mut w = StateWriter::default();
+    a.save(&mut w);
+    let mut b = Controller::new(Law::RnnDsc, 1);
+    b.restore(&mut StateReader::new(&w.bytes)).unwrap();
+    for c in [&mut a, &mut b] {
+        c.set_real(CtrlVar::Input(0), 0.01);
+    }
+    assert_eq!(
+        a.get_real(CtrlVar::U(0)).to_bits(),
+        b.get_real(CtrlVar::U(0)).to_bits()
+    );
+    assert_eq!(a.do_step(0.05, 1e-3), StepOutcome::Ok);
+    assert_eq!(b.do_step(0.05, 1e-3), StepOutcome::Ok);
+    assert_eq!(
+        a.get_real(CtrlVar::U(0)).to_bits(),
+        b.get_real(CtrlVar::U(0)).to_bits()
+    );
+    // The restored estimator keeps the step of the first fmi2DoStep.
+    assert!(matches!(b.do_step(0.051, 2e-3), StepOutcome::Error(_)));
+}
+
+#[test]
+fn an_invalid_bandwidth_names_the_variable() {
+    let mut c = with_estimation(Law::Composite, true);
+    let s = c.params.slot("velocity_bandwidth", 0);
+    c.set_real(CtrlVar::Param(s), 0.0);
+    let e = c.exit_initialization(0.0).unwrap_err();
+    assert!(e.contains("velocity_bandwidth"), "{e}");
+}
