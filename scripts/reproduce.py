@@ -240,6 +240,12 @@ def main():
             if png.endswith(".png"):
                 shutil.copy(os.path.join(OUT, png), os.path.join(figdir, png))
     print(f"wrote {OUT}/results.json ({len(cases)} cases, {meta['wall_s']:.0f} s)")
+    # 7. The controllers in a real loop: noisy sensors, 1e-4..2e-3 s, a delay
+    # (scripts/reproduce_realloop.py; target/repro/realloop.json and the
+    # REALLOOP GENERATED block of docs/reproduction.md).
+    if not args.quick:
+        import reproduce_realloop
+        reproduce_realloop.run(report=not args.no_report)
 
 
 NATIVE_KEYS = ("diverged", "discarded", "diverged_at", "lost_at", "discarded_at", "message", "mse",

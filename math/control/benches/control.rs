@@ -12,7 +12,7 @@ use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criteri
 use criterion_config::config;
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, InitScales, RecurrentNet, RnnDsc,
-    RnnDscParams, SineReference, SlowLaw, SplitMix64,
+    RnnDscParams, SineReference, SlowLaw, SplitMix64, VelocityEstimator,
 };
 use std::time::{Duration, Instant};
 
@@ -157,6 +157,20 @@ fn control(c: &mut Criterion) {
             comp.advance(H).unwrap();
             j += 1;
             black_box(&u);
+        })
+    });
+    // The velocity estimator (velocity_estimation) for n = 1: q and qf, two channels.
+    let mut est = VelocityEstimator::new(2, 200.0).unwrap();
+    est.set_step(H).unwrap();
+    let (mut p, mut v) = ([0.0; 2], [0.0; 2]);
+    let mut j = 0usize;
+    g.bench_function(BenchmarkId::new("velocity_estimator", "n1"), |b| {
+        b.iter(|| {
+            let r = (j % ROWS) * 7;
+            est.estimate(black_box(&[data[r], data[r + 2]]), &mut p, &mut v);
+            est.commit();
+            j += 1;
+            black_box(&v);
         })
     });
     g.finish();

@@ -1,0 +1,203 @@
+"""The section "In a real loop" of docs/reproduction.md (issue 10).
+
+The archives of target/fmu/ through fmpy with the acceptance's sensors between
+plant and controller (scripts/realloop.py: 2^18 counts/rev on q, qf, white
+noise 1e-5 rad and 1e-2 rad/s, a delay of whole steps), on the validation set
+of realloop-study/SETS.md (sensor seeds 2000.., weight seeds 0..): the
+command-filtered RNN-DSC as the acceptance sets it (defaults, u_max[1] = 50,
+command_filtered = true, gamma, seed), the composite's defaults and the tuned
+composite (wn 15, K_v 30, K_i 300, T_t 0.1), each with measured and with
+estimated velocities (velocity_estimation = true). Writes
+target/repro/realloop.json, the torque figure, and the generated block of
+docs/reproduction.md.
+
+    python scripts/reproduce_realloop.py [--seeds 20] [--no-report]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from realloop import loop, ripple  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+FMU = os.path.join(ROOT, "target", "fmu")
+OUT = os.path.join(ROOT, "target", "repro")
+DOC = os.path.join(ROOT, "docs", "reproduction.md")
+FIGS = os.path.join(ROOT, "docs", "figures")
+STUDY = os.path.join(ROOT, "target", "release", "realloop-study")
+# Learning curves (realloop-study, exact sensors, h = 1e-4, 60 s, MSE per period pi s):
+# the network ablations of realloop-study/STUDY.md, section 5.
+ABLATIONS = [("none", ["g1=0", "g2=0"]), ("bias-only", ["hidden=1", "init_hidden=0", "g1=10", "g2=10"]),
+             ("RNN", []), ("RNN+hidden", ["gain_hidden=1e-3"])]
+BEGIN, END = "<!-- BEGIN REALLOOP GENERATED -->", "<!-- END REALLOOP GENERATED -->"
+# scripts/floor.py: nominal plant, u_max = 50, pieces of 1 ms (h = 1e-4, 1e-3) / 2 ms (2e-3).
+FLOOR = {1e-4: 7.0836e-5, 1e-3: 7.0836e-5, 2e-3: 7.0842e-5}
+T_END = 10.0
+LIMIT = {"u_max[1]": 50.0}
+TUNED = {**LIMIT, "omega_n[1]": 15.0, "K_v[1]": 30.0, "K_i[1]": 300.0, "T_t[1]": 0.1}
+CF = {**LIMIT, "command_filtered": True}
+EST = {"velocity_estimation": True}
+CONTROLLERS = [
+    ("RNN-DSC (CF) gamma 0.25", "RnnDscController", {**CF, "gamma": 0.25}, True),
+    ("RNN-DSC (CF) gamma 0.2", "RnnDscController", {**CF, "gamma": 0.2}, True),
+    ("RNN-DSC (CF) gamma 0.2, estimated velocities", "RnnDscController", {**CF, "gamma": 0.2, **EST}, True),
+    ("composite", "CompositeController", LIMIT, False),
+    ("composite, estimated velocities", "CompositeController", {**LIMIT, **EST}, False),
+    ("tuned composite", "CompositeController", TUNED, False),
+    ("tuned composite, estimated velocities", "CompositeController", {**TUNED, **EST}, False),
+]
+LOOPS = [(1e-4, 0), (1e-3, 0), (1e-3, 1), (2e-3, 0)]
+
+
+def run_row(label, name, params, seeded, h, delay, seeds):
+    out = []
+    for s in range(seeds):
+        p = {**params, "seed": s} if seeded else params
+        u, e, div = loop(os.path.join(FMU, f"{name}.fmu"), os.path.join(FMU, "FlexJointPlant.fmu"),
+                         p, h, T_END, seed=2000 + s, delay=delay)
+        k1 = int(round(1.0 / h))
+        out.append({
+            "seed": s, "diverged_at": div,
+            "mse": None if div is not None else float(np.mean(e ** 2)),
+            "max_abs_u": float(np.nanmax(np.abs(u))),
+            "max_abs_u_after_1s": None if div is not None else float(np.max(np.abs(u[k1:]))),
+            "ripple": None if div is not None else ripple(u, h),
+        })
+    return {"label": label, "fmu": name, "parameters": params, "h": h, "delay": delay, "runs": out}
+
+
+def summary(row):
+    runs = row["runs"]
+    div = [r for r in runs if r["diverged_at"] is not None]
+    ok = [r for r in runs if r["diverged_at"] is None]
+    floor = FLOOR[row["h"]]
+    cells = [row["label"]]
+    if ok:
+        worst = max(r["mse"] for r in ok)
+        cells += [f"{worst:.3e} ({worst / floor:.2f}x)",
+                  f"{max(r['max_abs_u_after_1s'] for r in ok):.1f}",
+                  f"{max(r['ripple'] for r in ok):.3f}"]
+    else:
+        cells += ["-", "-", "-"]
+    cells.append(f"{len(div)}/{len(runs)}" + (f" (first at {min(r['diverged_at'] for r in div):.2f} s)"
+                                              if div else ""))
+    return "| " + " | ".join(cells) + " |"
+
+
+def figure(rows):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    for ax, (label, name, params, seeded) in zip(axes, [CONTROLLERS[1], CONTROLLERS[6]]):
+        p = {**params, "seed": 0} if seeded else params
+        u, _, _ = loop(os.path.join(FMU, f"{name}.fmu"), os.path.join(FMU, "FlexJointPlant.fmu"),
+                       p, 1e-4, 3.0, seed=2000)
+        t = np.arange(len(u)) * 1e-4
+        ax.plot(t, u, lw=0.5)
+        ax.set_ylabel("u (N m)")
+        ax.set_title(f"{label}, h = 1e-4 s, noisy sensors")
+    axes[-1].set_xlabel("t (s)")
+    fig.tight_layout()
+    path = os.path.join(FIGS, "realloop_torque.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def learning(plant="Kx0.7mx1.4"):
+    """Learning curves of the ablations from the Rust harness (60 s, per period)."""
+    import subprocess
+    subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "realloop-study"], cwd=ROOT, check=True)
+    curves = {}
+    for name, keys in ABLATIONS:
+        out = subprocess.run([STUDY, f"plant={plant}", "noise=0", "t_end=60", f"window={np.pi}",
+                              "gamma=0.2", "seeds=1", "verbose=1", *keys],
+                             cwd=ROOT, check=True, capture_output=True, text=True).stdout
+        line = out.splitlines()[0]
+        w = line.split("windows ", 1)[1].split()
+        theta = line.split("theta ", 1)[1].split(" H1")[0]
+        curves[name] = {"mse_per_period": [float(x) for x in w], "theta_max/end": theta}
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for name, c in curves.items():
+        m = c["mse_per_period"][:-1]  # the last window is a partial period
+        ax.semilogy(np.arange(1, len(m) + 1), m, marker=".", label=name)
+    ax.set_xlabel("period (pi s)")
+    ax.set_ylabel("MSE over the period")
+    ax.set_title(f"Learning curves, plant {plant}, CF RNN-DSC gamma 0.2, exact sensors, h = 1e-4")
+    ax.legend()
+    fig.tight_layout()
+    path = os.path.join(FIGS, "realloop_learning.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return curves, path
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--no-report", action="store_true", help="do not write docs/reproduction.md")
+    args = ap.parse_args()
+    print(run(args.seeds, report=not args.no_report))
+
+
+def run(seeds: int = 20, report: bool = True) -> str:
+    """Runs every row; returns the generated block (written to docs/ if `report`)."""
+    os.makedirs(OUT, exist_ok=True)
+    os.makedirs(FIGS, exist_ok=True)
+    t0 = time.perf_counter()
+    rows = [run_row(*c, h, d, seeds) for h, d in LOOPS for c in CONTROLLERS]
+    fig = figure(rows)
+    curves, lfig = learning()
+    with open(os.path.join(OUT, "realloop.json"), "w") as f:
+        json.dump({"rows": rows, "learning": curves}, f, indent=1)
+    lines = [
+        "<!-- GENERATED by scripts/reproduce_realloop.py: do not edit by hand -->", "",
+        f"Through fmpy, sensors between plant and controller (2^18 counts/rev on q, qf; white noise "
+        f"1e-5 rad, 1e-2 rad/s), sin 2t, 10 s, {seeds} seeds (sensor seeds 2000.., weight seeds "
+        f"0..; the validation set of realloop-study/SETS.md). MSE against q_d worst over the seeds "
+        f"(x the floor of scripts/floor.py), max |u| after 1 s, ripple = RMS over t >= 1 s of u minus "
+        f"its centred 20 ms moving average, both worst over the seeds.", ""]
+    for h, d in LOOPS:
+        lines += [f"**h = {h:g} s, delay {d} sample{'s' if d != 1 else ''}**", "",
+                  "| controller | MSE worst | max \\|u\\| after 1 s | ripple (N m) | diverged |",
+                  "|---|---|---|---|---|"]
+        lines += [summary(r) for r in rows if r["h"] == h and r["delay"] == d]
+        lines.append("")
+    lines += [f"![torque under noise]({os.path.relpath(fig, os.path.dirname(DOC))})", "",
+              "Learning curves (realloop-study, K x0.7 with m x1.4, exact sensors, h = 1e-4 s, 60 s; "
+              "MSE per period of sin 2t; the ablations of realloop-study/STUDY.md, section 5):", "",
+              "| network | period 1 | period 2 | period 10 | period 19 | max / end weight norms (net 1, net 2) |",
+              "|---|---|---|---|---|---|"]
+    for name, c in curves.items():
+        m = c["mse_per_period"]
+        lines.append(f"| {name} | {m[0]:.3e} | {m[1]:.3e} | {m[9]:.3e} | {m[18]:.3e} | {c['theta_max/end']} |")
+    lines += ["", f"![learning curves]({os.path.relpath(lfig, os.path.dirname(DOC))})", "",
+              f"Wall time {time.perf_counter() - t0:.0f} s."]
+    text = "\n".join(lines)
+    with open(os.path.join(OUT, "realloop.md"), "w") as f:
+        f.write(text + "\n")
+    if report:
+        doc = open(DOC).read()
+        if BEGIN not in doc:
+            doc += f"\n## In a real loop\n\n{BEGIN}\n{END}\n"
+        head, rest = doc.split(BEGIN, 1)
+        _, tail = rest.split(END, 1)
+        with open(DOC, "w") as f:
+            f.write(head + BEGIN + "\n" + text + "\n" + END + tail)
+    return text
+
+
+if __name__ == "__main__":
+    main()
