@@ -1,73 +1,39 @@
-"""A controller FMU and the plant FMU in a real loop through fmpy (issue 10).
+"""A controller FMU, JointSensors.fmu and the plant FMU in a real loop (issue 10).
 
-Between plant and controller: encoders of `counts` counts per revolution on q
-and qf, white noise (sigma_pos on q, qf; sigma_vel on dq, dqf) and a delay of
-`delay` communication steps, the semantics of the JointSensors FMU, in numpy.
-The contract's order at every point: plant outputs -> sensors -> controller
-inputs -> u -> plant input -> fmi2DoStep on both. Single joint.
+cosim.run_closed_loop's three-FMU path in the contract's order: plant outputs
+-> sensors -> controller inputs -> u -> plant input -> fmi2DoStep on all.
+JointSensors' defaults are the acceptance's sensors (2^18 counts/rev on q, qf;
+white noise 1e-5 rad, 1e-2 rad/s). Single joint.
 
     from realloop import loop, ripple
-    u, e = loop("target/fmu/CompositeController.fmu", "target/fmu/FlexJointPlant.fmu",
-                {"u_max[1]": 50.0, "velocity_estimation": True}, h=1e-3, t_end=10.0, seed=2000)
+    r = loop("CompositeController", {"u_max[1]": 50.0, "velocity_estimation": True},
+             h=1e-3, t_end=10.0, seed=2000)
+    r["mse"], ripple(r["u"][:, 0], 1e-3)
 """
 
 from __future__ import annotations
 
-import math
-from collections import deque
+import os
 
 import numpy as np
 
-from cosim import _close, _open
+from cosim import run_closed_loop
 
-STATES = ["q[1]", "dq[1]", "qf[1]", "dqf[1]"]
-ENCODER = {"counts": 2**18, "sigma_pos": 1e-5, "sigma_vel": 1e-2}
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FMU = os.path.join(ROOT, "target", "fmu")
 
 
-def loop(controller: str, plant: str, params: dict, h: float, t_end: float, seed: int = 0,
-         delay: int = 0, corrupt_velocity: float = 0.0, sensors: dict = ENCODER):
-    """Returns (u, e, diverged_at): u and the true tracking error q - q_d per
-    sample (NaN after a refused step), and the time of the first refused step or
-    |e| > 10 rad (None if none)."""
-    ctrl = _open(controller, "controller", params)
-    plnt = _open(plant, "plant", {})
-    rng = np.random.default_rng(seed)
-    count = 2 * math.pi / sensors["counts"] if sensors["counts"] else 0.0
-    line: deque = deque()
-    try:
-        pv = [plnt.vrs[s] for s in STATES]
-        cv = [ctrl.vrs[s] for s in STATES]
-        cu, cqd, pu = ctrl.vrs["u[1]"], ctrl.vrs["q_d[1]"], plnt.vrs["u[1]"]
-        steps = int(round(t_end / h))
-        us, es = np.full(steps, np.nan), np.full(steps, np.nan)
-        # The noise of the whole run, drawn up front: [q, dq, qf, dqf] per sample.
-        noise = rng.normal(0.0, 1.0, (steps, 4)) * np.array(
-            [sensors["sigma_pos"], sensors["sigma_vel"], sensors["sigma_pos"], sensors["sigma_vel"]])
-        noise[:, [1, 3]] += corrupt_velocity
-        for k in range(steps):
-            t = k * h
-            x = plnt.fmu.getReal(pv)
-            y = [round(v / count) * count if count and j % 2 == 0 else v for j, v in enumerate(x)]
-            y = [v + w for v, w in zip(y, noise[k].tolist())]
-            if not line:
-                line.extend([y] * delay)
-            line.append(y)
-            ctrl.fmu.setReal(cv, line.popleft())
-            u, qd = ctrl.fmu.getReal([cu, cqd])
-            plnt.fmu.setReal([pu], [u])
-            us[k] = u
-            es[k] = x[0] - qd
-            if abs(es[k]) > 10.0:
-                return us, es, t
-            try:
-                ctrl.fmu.doStep(t, h)
-                plnt.fmu.doStep(t, h)
-            except Exception:
-                return us, es, t
-        return us, es, None
-    finally:
-        _close(ctrl)
-        _close(plnt)
+def loop(controller: str, params: dict, h: float, t_end: float, seed: int = 0, delay: int = 0,
+         velocity_bias: float = 0.0, plant: str = "FlexJointPlant", sensors: str = "JointSensors",
+         record: bool = True) -> dict:
+    """cosim.run_closed_loop with the sensors FMU (seed, delay_samples, and a constant
+    bias added to dq, dqf); archives by name from target/fmu/."""
+    sp = {"seed": seed, "delay_samples": delay}
+    if velocity_bias:
+        sp.update({"bias_dq[1]": velocity_bias, "bias_dqf[1]": velocity_bias})
+    return run_closed_loop(os.path.join(FMU, f"{controller}.fmu"), os.path.join(FMU, f"{plant}.fmu"),
+                           h=h, t_end=t_end, controller_parameters=params, record=record,
+                           sensors=os.path.join(FMU, f"{sensors}.fmu"), sensors_parameters=sp)
 
 
 def ripple(u: np.ndarray, h: float) -> float:

@@ -244,17 +244,16 @@ def main():
         reproduce_docs.timing(f"native runner: {meta['native']['wall_s']:.1f} s for {len(cases)} cases")
     if not (args.quick or args.no_report):
         write_report(cases, meta)
+        # 7. The controllers in a real loop: JointSensors, 1e-4..2e-3 s, a delay
+        # (scripts/reproduce_realloop.py; target/repro/realloop.json, the
+        # REALLOOP GENERATED block and its figures).
+        import reproduce_realloop
+        reproduce_realloop.run()
         for png in sorted(os.listdir(OUT)):
             if png.endswith(".png") and not png.startswith("limit_"):
                 reproduce_docs.figure(png)
         print(reproduce_docs.summary())
     print(f"wrote {OUT}/results.json ({len(cases)} cases, {meta['wall_s']:.0f} s)")
-    # 7. The controllers in a real loop: noisy sensors, 1e-4..2e-3 s, a delay
-    # (scripts/reproduce_realloop.py; target/repro/realloop.json and the
-    # REALLOOP GENERATED block of docs/reproduction.md).
-    if not args.quick:
-        import reproduce_realloop
-        reproduce_realloop.run(report=not args.no_report)
 
 
 NATIVE_KEYS = ("diverged", "discarded", "diverged_at", "lost_at", "discarded_at", "message", "mse",

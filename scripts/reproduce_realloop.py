@@ -1,17 +1,18 @@
 """The section "In a real loop" of docs/reproduction.md (issue 10).
 
-The archives of target/fmu/ through fmpy with the acceptance's sensors between
-plant and controller (scripts/realloop.py: 2^18 counts/rev on q, qf, white
-noise 1e-5 rad and 1e-2 rad/s, a delay of whole steps), on the validation set
+The archives of target/fmu/ through fmpy with JointSensors.fmu between plant
+and controller (scripts/realloop.py over cosim.py; the sensors' defaults are
+the acceptance's: 2^18 counts/rev on q, qf, white noise 1e-5 rad and
+1e-2 rad/s; delay_samples 0 or 1), on the validation set
 of realloop-study/SETS.md (sensor seeds 2000.., weight seeds 0..): the
 command-filtered RNN-DSC as the acceptance sets it (defaults, u_max[1] = 50,
 command_filtered = true, gamma, seed), the composite's defaults and the tuned
 composite (wn 15, K_v 30, K_i 300, T_t 0.1), each with measured and with
 estimated velocities (velocity_estimation = true). Writes
-target/repro/realloop.json, the torque figure, and the generated block of
-docs/reproduction.md.
+target/repro/realloop.json, the figures and the REALLOOP block through
+scripts/reproduce_docs.py (docs/ only with --update-docs).
 
-    python scripts/reproduce_realloop.py [--seeds 20] [--no-report]
+    python scripts/reproduce_realloop.py [--seeds 20] [--update-docs]
 """
 
 from __future__ import annotations
@@ -25,13 +26,13 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import reproduce_docs  # noqa: E402
 from realloop import loop, ripple  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FMU = os.path.join(ROOT, "target", "fmu")
 OUT = os.path.join(ROOT, "target", "repro")
 DOC = os.path.join(ROOT, "docs", "reproduction.md")
-FIGS = os.path.join(ROOT, "docs", "figures")
 STUDY = os.path.join(ROOT, "target", "release", "realloop-study")
 # Learning curves (realloop-study, exact sensors, h = 1e-4, 60 s, MSE per period pi s):
 # the network ablations of realloop-study/STUDY.md, section 5.
@@ -61,15 +62,14 @@ def run_row(label, name, params, seeded, h, delay, seeds):
     out = []
     for s in range(seeds):
         p = {**params, "seed": s} if seeded else params
-        u, e, div = loop(os.path.join(FMU, f"{name}.fmu"), os.path.join(FMU, "FlexJointPlant.fmu"),
-                         p, h, T_END, seed=2000 + s, delay=delay)
-        k1 = int(round(1.0 / h))
+        r = loop(name, p, h, T_END, seed=2000 + s, delay=delay)
+        div = r["diverged_at"] if r["diverged"] else None
         out.append({
-            "seed": s, "diverged_at": div,
-            "mse": None if div is not None else float(np.mean(e ** 2)),
-            "max_abs_u": float(np.nanmax(np.abs(u))),
-            "max_abs_u_after_1s": None if div is not None else float(np.max(np.abs(u[k1:]))),
-            "ripple": None if div is not None else ripple(u, h),
+            "seed": s, "diverged_at": div, "message": r["message"],
+            "mse": None if div is not None else r["mse"],
+            "max_abs_u": r["max_abs_u"],
+            "max_abs_u_after_1s": None if div is not None else r["max_abs_u_after_1s"],
+            "ripple": None if div is not None else ripple(r["u"][:, 0], h),
         })
     return {"label": label, "fmu": name, "parameters": params, "h": h, "delay": delay, "runs": out}
 
@@ -99,18 +99,17 @@ def figure(rows):
     fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
     for ax, (label, name, params, seeded) in zip(axes, [CONTROLLERS[1], CONTROLLERS[6]]):
         p = {**params, "seed": 0} if seeded else params
-        u, _, _ = loop(os.path.join(FMU, f"{name}.fmu"), os.path.join(FMU, "FlexJointPlant.fmu"),
-                       p, 1e-4, 3.0, seed=2000)
-        t = np.arange(len(u)) * 1e-4
+        r = loop(name, p, 1e-4, 3.0, seed=2000)
+        u, t = r["u"][:, 0], r["t"]
         ax.plot(t, u, lw=0.5)
         ax.set_ylabel("u (N m)")
         ax.set_title(f"{label}, h = 1e-4 s, noisy sensors")
     axes[-1].set_xlabel("t (s)")
     fig.tight_layout()
-    path = os.path.join(FIGS, "realloop_torque.png")
-    fig.savefig(path, dpi=110)
+    fig.savefig(os.path.join(OUT, "realloop_torque.png"), dpi=110)
     plt.close(fig)
-    return path
+    reproduce_docs.figure("realloop_torque.png")
+    return "realloop_torque.png"
 
 
 def learning(plant="Kx0.7mx1.4"):
@@ -138,24 +137,25 @@ def learning(plant="Kx0.7mx1.4"):
     ax.set_title(f"Learning curves, plant {plant}, CF RNN-DSC gamma 0.2, exact sensors, h = 1e-4")
     ax.legend()
     fig.tight_layout()
-    path = os.path.join(FIGS, "realloop_learning.png")
-    fig.savefig(path, dpi=110)
+    fig.savefig(os.path.join(OUT, "realloop_learning.png"), dpi=110)
     plt.close(fig)
-    return curves, path
+    reproduce_docs.figure("realloop_learning.png")
+    return curves, "realloop_learning.png"
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=20)
-    ap.add_argument("--no-report", action="store_true", help="do not write docs/reproduction.md")
+    ap.add_argument("--update-docs", action="store_true", help="write docs/ where the content differs")
     args = ap.parse_args()
-    print(run(args.seeds, report=not args.no_report))
+    reproduce_docs.update = args.update_docs
+    print(run(args.seeds))
+    print(reproduce_docs.summary())
 
 
-def run(seeds: int = 20, report: bool = True) -> str:
-    """Runs every row; returns the generated block (written to docs/ if `report`)."""
+def run(seeds: int = 20) -> str:
+    """Runs every row; returns the generated block (staged by reproduce_docs)."""
     os.makedirs(OUT, exist_ok=True)
-    os.makedirs(FIGS, exist_ok=True)
     t0 = time.perf_counter()
     rows = [run_row(*c, h, d, seeds) for h, d in LOOPS for c in CONTROLLERS]
     fig = figure(rows)
@@ -164,8 +164,8 @@ def run(seeds: int = 20, report: bool = True) -> str:
         json.dump({"rows": rows, "learning": curves}, f, indent=1)
     lines = [
         "<!-- GENERATED by scripts/reproduce_realloop.py: do not edit by hand -->", "",
-        f"Through fmpy, sensors between plant and controller (2^18 counts/rev on q, qf; white noise "
-        f"1e-5 rad, 1e-2 rad/s), sin 2t, 10 s, {seeds} seeds (sensor seeds 2000.., weight seeds "
+        f"Through fmpy, JointSensors.fmu between plant and controller (its defaults: 2^18 counts/rev "
+        f"on q, qf; white noise 1e-5 rad, 1e-2 rad/s), sin 2t, 10 s, {seeds} seeds (sensor seeds 2000.., weight seeds "
         f"0..; the validation set of realloop-study/SETS.md). MSE against q_d worst over the seeds "
         f"(x the floor of scripts/floor.py), max |u| after 1 s, ripple = RMS over t >= 1 s of u minus "
         f"its centred 20 ms moving average, both worst over the seeds.", ""]
@@ -175,7 +175,7 @@ def run(seeds: int = 20, report: bool = True) -> str:
                   "|---|---|---|---|---|"]
         lines += [summary(r) for r in rows if r["h"] == h and r["delay"] == d]
         lines.append("")
-    lines += [f"![torque under noise]({os.path.relpath(fig, os.path.dirname(DOC))})", "",
+    lines += [f"![torque under noise](figures/{fig})", "",
               "Learning curves (realloop-study, K x0.7 with m x1.4, exact sensors, h = 1e-4 s, 60 s; "
               "MSE per period of sin 2t; the ablations of realloop-study/STUDY.md, section 5):", "",
               "| network | period 1 | period 2 | period 10 | period 19 | max / end weight norms (net 1, net 2) |",
@@ -183,19 +183,11 @@ def run(seeds: int = 20, report: bool = True) -> str:
     for name, c in curves.items():
         m = c["mse_per_period"]
         lines.append(f"| {name} | {m[0]:.3e} | {m[1]:.3e} | {m[9]:.3e} | {m[18]:.3e} | {c['theta_max/end']} |")
-    lines += ["", f"![learning curves]({os.path.relpath(lfig, os.path.dirname(DOC))})", "",
-              f"Wall time {time.perf_counter() - t0:.0f} s."]
+    lines += ["", f"![learning curves](figures/{lfig})"]
     text = "\n".join(lines)
-    with open(os.path.join(OUT, "realloop.md"), "w") as f:
-        f.write(text + "\n")
-    if report:
-        doc = open(DOC).read()
-        if BEGIN not in doc:
-            doc += f"\n## In a real loop\n\n{BEGIN}\n{END}\n"
-        head, rest = doc.split(BEGIN, 1)
-        _, tail = rest.split(END, 1)
-        with open(DOC, "w") as f:
-            f.write(head + BEGIN + "\n" + text + "\n" + END + tail)
+    reproduce_docs.block(BEGIN, END, text)
+    reproduce_docs.timing(f"reproduce_realloop.py: {time.perf_counter() - t0:.0f} s for "
+                          f"{sum(len(r['runs']) for r in rows)} closed loops through fmpy")
     return text
 
 

@@ -1,11 +1,8 @@
-"""The controller FMUs in a noisy 1 kHz loop, through fmpy (issue 10).
-
-Between plant and controller: 2^18-count encoders on q and qf and white noise
-(sigma 1e-5 rad on q, qf, 1e-2 rad/s on dq, dqf), the acceptance's sensors,
-modelled here in numpy (the JointSensors FMU does the same in the three-FMU
-loop). The contract's order at every point: plant outputs -> sensors ->
-controller inputs -> u -> plant input -> fmi2DoStep on both. Short runs; the
-long ones are realloop-study's (realloop-study/STUDY.md).
+"""The controller FMUs in a noisy 1 kHz loop through fmpy (issue 10):
+plant -> JointSensors.fmu (defaults: the acceptance's 2^18 counts/rev and
+white noise 1e-5 rad, 1e-2 rad/s) -> controller, in the contract's order
+(scripts/realloop.py over cosim.py). Short runs; the long ones are
+realloop-study's and reproduce's (scripts/reproduce_realloop.py).
 """
 
 from __future__ import annotations
@@ -27,11 +24,11 @@ from realloop import loop as real_loop, ripple  # noqa: E402
 
 def loop(controller: str, params: dict, h: float, t_end: float, seed: int = 0,
          corrupt_velocity: float = 0.0):
-    """(u, e) of a noisy run of `controller` on FlexJointPlant (scripts/realloop.py)."""
-    u, e, _ = real_loop(str(require_archive(FMU_DIR / f"{controller}.fmu")),
-                        str(require_archive(FMU_DIR / "FlexJointPlant.fmu")),
-                        params, h, t_end, seed=seed, corrupt_velocity=corrupt_velocity)
-    return u, e
+    """(u, e) of a noisy run of `controller` on FlexJointPlant."""
+    for name in (controller, "FlexJointPlant", "JointSensors"):
+        require_archive(FMU_DIR / f"{name}.fmu")
+    r = real_loop(controller, params, h, t_end, seed=seed, velocity_bias=corrupt_velocity)
+    return r["u"][:, 0], r["e"][:, 0]
 
 
 H = 1e-3
@@ -47,8 +44,11 @@ def test_composite_at_1_khz_with_noise_and_estimated_velocities(controller):
     # (realloop-study: 0.20); the estimator removes most of it (0.011).
     assert 0.1 < ripple(u_m, H) < 0.4
     assert ripple(u_e, H) < 0.05
-    # Both track after the start; the estimated velocities do not cost tracking.
-    assert mse_m < 2e-5 and mse_e < 2e-5, (mse_m, mse_e)
+    # Both track after the start, and the estimated velocities track better: the
+    # velocity noise also enters the slow law (realloop-study, seed 1000, over
+    # 1..3 s: 3.3e-5 measured, 9e-7 estimated).
+    assert mse_m < 1e-4, mse_m
+    assert mse_e < 0.25 * mse_m, (mse_e, mse_m)
     assert np.all(np.abs(u_e) <= 50.0)
 
 
