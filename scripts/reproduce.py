@@ -244,6 +244,11 @@ def main():
         reproduce_docs.timing(f"native runner: {meta['native']['wall_s']:.1f} s for {len(cases)} cases")
     if not (args.quick or args.no_report):
         write_report(cases, meta)
+        # 7. The controllers in a real loop: JointSensors, 1e-4..2e-3 s, a delay
+        # (scripts/reproduce_realloop.py; target/repro/realloop.json, the
+        # REALLOOP GENERATED block and its figures).
+        import reproduce_realloop
+        reproduce_realloop.run()
         for png in sorted(os.listdir(OUT)):
             if png.endswith(".png") and not png.startswith("limit_"):
                 reproduce_docs.figure(png)

@@ -45,6 +45,12 @@ pub struct CfRnnDscParams {
     /// false: on the raw `z2`, `z4`, an ablation of the design that winds up under
     /// saturation (FMU: `cf_adapt_compensated`).
     pub adapt_compensated: bool,
+    /// Multiplier of c on the third and fourth surfaces: `alpha3 = -c gain_s3 v3 ...`,
+    /// `u0 = -c gain_s4 v4 ...` (1 = the paper's c). `c gain_s4 K_nom` is the
+    /// instantaneous gain from the motor velocity to the torque, the noise gain of
+    /// the law (study knobs of realloop-study, not FMU parameters).
+    pub gain_s3: f64,
+    pub gain_s4: f64,
 }
 
 impl CfRnnDscParams {
@@ -90,6 +96,8 @@ impl CfRnnDscParams {
             kappa: 10.0,
             rate4: f64::INFINITY,
             adapt_compensated: true,
+            gain_s3: 1.0,
+            gain_s4: 1.0,
         }
     }
 
@@ -98,6 +106,8 @@ impl CfRnnDscParams {
         self.base.validate()?;
         positive("cf_omega", self.omega)?;
         positive("cf_zeta", self.zeta)?;
+        positive("cf_gain_s3", self.gain_s3)?;
+        positive("cf_gain_s4", self.gain_s4)?;
         if !self.kappa.is_nan() {
             positive("cf_kappa", self.kappa)?;
         }
@@ -349,7 +359,8 @@ impl CfRnnDsc {
             sig.z[2][i] = k[i] * inp.qf[i] - sig.x_c[1][i];
             sig.v[2][i] = sig.z[2][i] - sig.xi[2][i];
             sig.alpha[2][i] =
-                -c * sig.v[2][i] - kappa * sig.xi[2][i] - sig.v[1][i] + sig.dx_c[1][i];
+                -c * self.p.gain_s3 * sig.v[2][i] - kappa * sig.xi[2][i] - sig.v[1][i]
+                    + sig.dx_c[1][i];
         }
         filter_output(
             &self.f[2],
@@ -367,7 +378,10 @@ impl CfRnnDsc {
         }
         self.nets.h2(inp, &mut sig.h_hat[1]);
         for i in 0..n {
-            sig.u0[i] = -c * sig.v[3][i] - kappa * sig.xi[3][i] - sig.v[2][i] - sig.h_hat[1][i];
+            sig.u0[i] = -c * self.p.gain_s4 * sig.v[3][i]
+                - kappa * sig.xi[3][i]
+                - sig.v[2][i]
+                - sig.h_hat[1][i];
         }
         sig.u.copy_from_slice(&sig.u0);
         apply_torque_limit(&self.p.u_max, &mut sig.u);

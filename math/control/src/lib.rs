@@ -26,6 +26,7 @@ mod composite;
 mod design;
 mod dsc;
 mod dsc_parts;
+mod estimator;
 mod filter;
 mod hinf;
 mod law;
@@ -41,6 +42,7 @@ pub use design::{JointModel, PLANAR_SLOW_BANDWIDTH, SPATIAL_SLOW_BANDWIDTH};
 #[cfg(feature = "study-hooks")]
 pub use dsc::HOracle;
 pub use dsc::{DscSignals, FilterInit, RnnDsc, RnnDscParams};
+pub use estimator::{alpha_beta_gains, VelocityEstimator};
 pub use filter::FirstOrderFilter;
 pub use hinf::HInfinityTerm;
 pub use law::{CloneLaw, ControlLaw};

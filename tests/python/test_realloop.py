@@ -1,0 +1,81 @@
+"""The controller FMUs in a noisy 1 kHz loop through fmpy (issue 10):
+plant -> JointSensors.fmu (defaults: the acceptance's 2^18 counts/rev and
+white noise 1e-5 rad, 1e-2 rad/s) -> controller, in the contract's order
+(scripts/realloop.py over cosim.py). Short runs; the long ones are
+realloop-study's and reproduce's (scripts/reproduce_realloop.py).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fmi_helpers import FMU_DIR, require_archive
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from cosim import _close, _open  # noqa: E402
+from realloop import loop as real_loop, ripple  # noqa: E402
+
+
+def loop(controller: str, params: dict, h: float, t_end: float, seed: int = 0,
+         corrupt_velocity: float = 0.0):
+    """(u, e) of a noisy run of `controller` on FlexJointPlant."""
+    for name in (controller, "FlexJointPlant", "JointSensors"):
+        require_archive(FMU_DIR / f"{name}.fmu")
+    r = real_loop(controller, params, h, t_end, seed=seed, velocity_bias=corrupt_velocity)
+    return r["u"][:, 0], r["e"][:, 0]
+
+
+H = 1e-3
+
+
+@pytest.mark.parametrize("controller", ["CompositeController"])
+def test_composite_at_1_khz_with_noise_and_estimated_velocities(controller):
+    u_m, e_m = loop(controller, {"u_max[1]": 50.0}, H, 3.0)
+    u_e, e_e = loop(controller, {"u_max[1]": 50.0, "velocity_estimation": True}, H, 3.0)
+    k0 = int(round(1.0 / H))
+    mse_m, mse_e = float(np.mean(e_m[k0:] ** 2)), float(np.mean(e_e[k0:] ** 2))
+    # The measured-velocity noise passes through K_v = 20: ~0.2 N.m of ripple
+    # (realloop-study: 0.20); the estimator removes most of it (0.011).
+    assert 0.1 < ripple(u_m, H) < 0.4
+    assert ripple(u_e, H) < 0.05
+    # Both track after the start, and the estimated velocities track better: the
+    # velocity noise also enters the slow law (realloop-study, seed 1000, over
+    # 1..3 s: 3.3e-5 measured, 9e-7 estimated).
+    assert mse_m < 1e-4, mse_m
+    assert mse_e < 0.25 * mse_m, (mse_e, mse_m)
+    assert np.all(np.abs(u_e) <= 50.0)
+
+
+@pytest.mark.parametrize("params", [
+    {"u_max[1]": 50.0, "command_filtered": True, "velocity_estimation": True},
+    {"velocity_estimation": True},
+])
+def test_rnn_dsc_ignores_the_velocity_inputs_with_estimation(params):
+    # Short: the command-filtered law diverges at 1 kHz after ~3 s (STUDY.md, 4);
+    # 0.3 s shows the velocity inputs have no effect on u at all.
+    u_a, _ = loop("RnnDscController", params, H, 0.3)
+    u_b, _ = loop("RnnDscController", params, H, 0.3, corrupt_velocity=3.0)
+    assert np.all(np.isfinite(u_a))
+    assert np.array_equal(u_a, u_b)
+    without = {k: v for k, v in params.items() if k != "velocity_estimation"}
+    u_c, _ = loop("RnnDscController", without, H, 0.3)
+    u_d, _ = loop("RnnDscController", without, H, 0.3, corrupt_velocity=3.0)
+    assert not np.array_equal(u_c, u_d)
+
+
+def test_a_changed_step_is_refused_with_velocity_estimation():
+    ctrl = _open(str(require_archive(FMU_DIR / "CompositeController.fmu")), "c",
+                 {"velocity_estimation": True})
+    try:
+        ctrl.fmu.doStep(0.0, 1e-3)
+        with pytest.raises(Exception):
+            ctrl.fmu.doStep(1e-3, 2e-3)
+        assert any("changed from 0.001 s to 0.002 s" in m for _, m in ctrl.log), ctrl.log
+    finally:
+        _close(ctrl)
