@@ -290,6 +290,9 @@ pub fn run_system(system: &System, cfg: &Config) -> Result<Outcome, String> {
         }
         inst.enter_initialization_mode()
             .map_err(|e| e.to_string())?;
+    }
+    propagate_initial_outputs(system, sys, &mut insts)?;
+    for inst in insts.iter_mut() {
         inst.exit_initialization_mode().map_err(|e| e.to_string())?;
     }
     let mut refs: Vec<&mut Instance> = insts.iter_mut().collect();
@@ -300,6 +303,37 @@ pub fn run_system(system: &System, cfg: &Config) -> Result<Outcome, String> {
     drop(insts);
     out.wall_s = t0.elapsed().as_secs_f64();
     Ok(out)
+}
+
+/// In Initialization Mode, in the visiting order: every connection whose
+/// output does not depend directly on an input (a plant's states) passes its
+/// start value on, so that a component which takes its inputs at
+/// fmi2ExitInitializationMode (a sensor's delay line) starts from the
+/// plant's initial state. Outputs with direct feedthrough are computed only
+/// after initialization and are first passed on at t = 0.
+fn propagate_initial_outputs(
+    system: &System,
+    sys: &Topology,
+    insts: &mut [Instance],
+) -> Result<(), String> {
+    for &i in &sys.order {
+        let iface = &system.components[i].fmu.interface;
+        for w in sys.wires.iter().filter(|w| w.from == i) {
+            if iface.has_feedthrough(&w.start) {
+                continue;
+            }
+            let mut v = [0.0];
+            let from = insts[i].md.vr(&w.start)?;
+            insts[i]
+                .get_real(&[from], &mut v)
+                .map_err(|e| format!("{}.{}: {e}", sys.names[i], w.start))?;
+            let to = insts[w.to].md.vr(&w.end)?;
+            insts[w.to]
+                .set_real(&[to], &v)
+                .map_err(|e| format!("{}.{}: {e}", sys.names[w.to], w.end))?;
+        }
+    }
+    Ok(())
 }
 
 /// The loop on initialized instances (one per component, in order).
