@@ -212,7 +212,8 @@ def test_random_arm_derivatives_equal_pinocchio(tmp_path, seed, n):
         worst = compare(archive, tmp_path / "arm.urdf", toml_text, rng)
         record_agreement(f"random arm n={n} ME derivatives vs pin.aba (max rel)", worst)
     finally:
-        for p in written:
+        # The bundler also writes the robot's SSP system (target/ssp/ID_Loop.ssp).
+        for p in written + list((ROOT / "target" / "ssp").glob(f"{name}_*.ssp")):
             p.unlink(missing_ok=True)
 
 
