@@ -182,7 +182,7 @@ def bundle(toml: Path, name: str) -> list[Path]:
         text=True,
     )
     assert r.returncode == 0, r.stderr[-3000:]
-    return [FMU_DIR / f"{name}{s}.fmu" for s in ("", "_RnnDsc", "_Composite")]
+    return [FMU_DIR / f"{name}{s}.fmu" for s in ("", "_RnnDsc", "_Composite", "_Sensors")]
 
 
 @pytest.mark.parametrize("seed,n", [(1, 1), (2, 3), (3, 5), (4, 7), (5, 9)])
