@@ -9,7 +9,7 @@
 //! the run's default stop time.
 
 use crate::cosim::Target;
-use crate::fmi::{Fmu, Value};
+use crate::fmi::{Fmu, TempDir, Value};
 use crate::system::{Element, System, Wire};
 use ssp::{ParameterSet, ParameterValue, SystemStructure, FMU_TYPE};
 use std::io::Read;
@@ -26,27 +26,6 @@ pub struct SspArchive {
     /// `component.NAME` settings from the parameter bindings, in order.
     pub parameters: Vec<(Target, String, Value)>,
     _dir: TempDir,
-}
-
-/// A temporary folder removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new() -> std::io::Result<TempDir> {
-        use std::sync::atomic::{AtomicU64, Ordering};
-        static COUNTER: AtomicU64 = AtomicU64::new(0);
-        let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-        let dir = std::env::temp_dir().join(format!("flexjoint-ssp-{}-{n}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir)?;
-        Ok(TempDir(dir))
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
 }
 
 fn value(v: &ParameterValue) -> Value {
