@@ -49,7 +49,7 @@ class _Unit:
     log: list
 
 
-def _open(path: str, name: str, parameters: Dict[str, float]) -> _Unit:
+def _open(path: str, name: str, parameters: Dict[str, float], initialize: bool = True) -> _Unit:
     md = read_model_description(path)
     unzipdir = extract(path)
     log: list = []
@@ -75,7 +75,8 @@ def _open(path: str, name: str, parameters: Dict[str, float]) -> _Unit:
     for k, v in parameters.items():
         _set(unit, k, v)
     fmu.enterInitializationMode()
-    fmu.exitInitializationMode()
+    if initialize:
+        fmu.exitInitializationMode()
     return unit
 
 
@@ -358,15 +359,29 @@ def run_ssp(ssp: str, h: float = 1e-4, t_end: Optional[float] = None,
     units = []
     try:
         for c in comps:
-            units.append(_open(os.path.join(tmp, c.source), c.name, dict(settings[c.name])))
+            units.append(_open(os.path.join(tmp, c.source), c.name, dict(settings[c.name]),
+                               initialize=False))
         feed = []
+        direct = []  # per component: the outputs that depend directly on an input
         for c in comps:
             md = read_model_description(os.path.join(tmp, c.source))
-            feed.append(any(o.dependencies is None or any(d.causality == "input" for d in o.dependencies)
-                            for o in md.outputs))
+            ft = {o.variable.name for o in md.outputs
+                  if o.dependencies is None or any(d.causality == "input" for d in o.dependencies)}
+            direct.append(ft)
+            feed.append(bool(ft))
         wires = [(names.index(k.startElement), k.startConnector, names.index(k.endElement), k.endConnector)
                  for k in system.connections]
         order = ssp_order(names, wires, feed)
+        # In Initialization Mode, as the native runner: outputs without direct
+        # feedthrough (a plant's states) pass their start values on, in the
+        # visiting order, so a sensor's delay line starts from the plant's state.
+        for i in order:
+            for f, a, t, b in wires:
+                if f == i and a not in direct[i]:
+                    v = units[i].fmu.getReal([units[i].vrs[a]])
+                    units[t].fmu.setReal([units[t].vrs[b]], v)
+        for u in units:
+            u.fmu.exitInitializationMode()
         pi, ci = names.index("plant"), names.index("controller")
         n = sum(1 for k in units[pi].vrs if k.startswith("u["))
         reads = [[] for _ in comps]

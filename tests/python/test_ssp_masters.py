@@ -123,3 +123,33 @@ def test_gauss_seidel_and_jacobi_differ_by_the_one_sample_of_delay(native, fmpy_
     # the acceptance: all three within 10 % of each other
     values = [native["mse"], mse(*fmpy_jacobi), mse(*libcosim_jacobi)]
     assert max(values) / min(values) < 1.10
+
+
+def test_the_sensors_loop_starts_from_the_plants_state_in_every_master():
+    """Plant started at q = 0.3 rad, sensors with a delay of two samples: the
+    delay line is filled at initialization with the plant's initial state in
+    the native runner (connections from outputs without feedthrough pass their
+    start values on in Initialization Mode), in run_ssp and in cosim.py's
+    three-FMU loop (which sets the sensors' inputs to the plant's state before
+    their initialization); the three make the same FMI calls, so the metrics
+    agree to the bit. A master that left the line at the sensors' start values
+    (0) differs: the controller would see q = 0 for two samples."""
+    sensors_ssp = ROOT / "target" / "ssp" / "FlexJointLoopSensors.ssp"
+    if not sensors_ssp.is_file() or not RUNNER.is_file():
+        pytest.fail(f"{sensors_ssp} or {RUNNER} is missing: {MISSING_HINT}", pytrace=False)
+    from cosim import run_closed_loop
+    h, t_end = 1e-4, 1.0
+    sets = {"plant.q[1]": 0.3, "sensors.delay_samples": 2}
+    p = subprocess.run([str(RUNNER), "--ssp", str(sensors_ssp), "--h", repr(h), "--t-end", repr(t_end),
+                        "--json"] + [a for k, v in sets.items() for a in ("--set", f"{k}={v}")],
+                       capture_output=True, text=True, check=True)
+    native = json.loads(p.stdout)
+    ssp_run = run_ssp(str(sensors_ssp), h=h, t_end=t_end, parameters=sets, record=False)
+    fmu = ROOT / "target" / "fmu"
+    three = run_closed_loop(str(fmu / "RnnDscController.fmu"), str(fmu / "FlexJointPlant.fmu"), h=h,
+                            t_end=t_end, plant_parameters={"q[1]": 0.3},
+                            sensors=str(fmu / "JointSensors.fmu"),
+                            sensors_parameters={"delay_samples": 2}, record=False)
+    assert native["mse"] is not None and not native["diverged"]
+    for k in ("mse", "max_abs_u", "samples"):
+        assert ssp_run[k] == native[k] == three[k], k
