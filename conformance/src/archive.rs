@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 /// The archives of `cargo xtask bundle`: the contract's seven FMUs, the
 /// robot-file example (three links; its controllers carry a `[defaults]`
 /// table read at fmi2Instantiate) and the 7-joint URDF arm.
-pub const ARCHIVES: [&str; 14] = [
+pub const ARCHIVES: [&str; 15] = [
     "FlexJointPlant",
     "FlexJointPlant2",
     "RnnDscController",
@@ -24,6 +24,7 @@ pub const ARCHIVES: [&str; 14] = [
     "FlexJointArm7",
     "FlexJointArm7_RnnDsc",
     "FlexJointArm7_Composite",
+    "FlexJointArm7_Sensors",
 ];
 
 pub const MISSING_HINT: &str = "run cargo xtask bundle first";
