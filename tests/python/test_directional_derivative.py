@@ -6,17 +6,22 @@ states') derivative w.r.t. the inputs, which is 0 (no direct feedthrough).
 
 from __future__ import annotations
 
+import zipfile
+
 import numpy as np
 import pytest
 
 from fmi_helpers import FMU_DIR, Archive, MEDriver, initialize, LogCapture
 
-PLANTS = sorted(
-    p.stem
-    for p in FMU_DIR.glob("*.fmu")
-    if p.stem.startswith(("FlexJointPlant", "FlexJointArm"))
-    and not p.stem.endswith(("_RnnDsc", "_Composite"))
-)
+
+def _is_plant(path) -> bool:
+    """Every plant archive has the Model Exchange interface; the
+    controllers and the sensors are Co-Simulation only."""
+    with zipfile.ZipFile(path) as z:
+        return b"<ModelExchange" in z.read("modelDescription.xml")
+
+
+PLANTS = sorted(p.stem for p in FMU_DIR.glob("*.fmu") if _is_plant(p))
 RTOL = 1e-5
 
 
