@@ -199,4 +199,11 @@ impl ModelDescription {
     ) -> impl Iterator<Item = &'a Variable> + 'a {
         self.variables.iter().filter(move |v| f(v))
     }
+
+    /// The value references of the Real inputs, in the file's order.
+    pub fn real_inputs(&self) -> Vec<u32> {
+        self.filter(|v| v.causality == "input" && v.ty == BaseType::Real)
+            .map(|v| v.vr)
+            .collect()
+    }
 }

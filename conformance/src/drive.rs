@@ -1,7 +1,6 @@
 //! Driving an instance into each state of the standard's state machine by
 //! legal calls (and, for Error and Fatal, one failing call).
 
-use crate::archive::BaseType;
 use crate::fmi::*;
 use crate::instance::{Instance, Kind};
 use crate::oracle::St;
@@ -30,6 +29,15 @@ fn expect(inst: &Instance, what: &str, got: Status, want: Status) -> Result<(), 
             status_name(want),
             inst.log.text()
         ))
+    }
+}
+
+/// A state where getters, setters of inputs and FMU-state functions are
+/// all allowed: EventMode (ME) or StepComplete (CS).
+pub fn running(kind: Kind) -> St {
+    match kind {
+        Kind::ModelExchange => St::EventMode,
+        Kind::CoSimulation => St::StepComplete,
     }
 }
 
@@ -72,24 +80,12 @@ pub fn drive_from_instantiated(inst: &Instance, target: St) -> Result<f64, Strin
             Ok(t)
         }
         St::Terminated => {
-            let t = drive_from_instantiated(
-                inst,
-                match kind {
-                    Kind::ModelExchange => St::EventMode,
-                    Kind::CoSimulation => St::StepComplete,
-                },
-            )?;
+            let t = drive_from_instantiated(inst, running(kind))?;
             expect(inst, "fmi2Terminate", inst.terminate(), OK)?;
             Ok(t)
         }
         St::Error => {
-            let t = drive_from_instantiated(
-                inst,
-                match kind {
-                    Kind::ModelExchange => St::EventMode,
-                    Kind::CoSimulation => St::StepComplete,
-                },
-            )?;
+            let t = drive_from_instantiated(inst, running(kind))?;
             expect(
                 inst,
                 "fmi2EnterInitializationMode (illegal)",
@@ -113,12 +109,7 @@ pub fn drive_from_instantiated(inst: &Instance, target: St) -> Result<f64, Strin
 /// long step makes the plant's state (and the controllers' law) overflow;
 /// the FMU must return fmi2Discard and stay at `t`.
 pub fn force_discard(inst: &Instance, t: f64) -> Result<(), String> {
-    let inputs: Vec<Vr> = inst
-        .fmu
-        .md
-        .filter(|v| v.causality == "input" && v.ty == BaseType::Real)
-        .map(|v| v.vr)
-        .collect();
+    let inputs = inst.fmu.md.real_inputs();
     expect(
         inst,
         "fmi2SetReal (huge inputs)",

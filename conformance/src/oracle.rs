@@ -78,11 +78,24 @@ impl St {
     }
 }
 
-/// Every fmi2 function that takes an instance (fmi2Instantiate,
-/// fmi2FreeInstance, fmi2GetVersion and fmi2GetTypesPlatform are tested
-/// on their own).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum F {
+/// Declares the enum `F` and its list `F::ALL` from one list of names.
+macro_rules! fmi2_functions {
+    ($($name:ident),* $(,)?) => {
+        /// Every fmi2 function that takes an instance (fmi2Instantiate,
+        /// fmi2FreeInstance, fmi2GetVersion and fmi2GetTypesPlatform are tested
+        /// on their own).
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum F {
+            $($name,)*
+        }
+
+        impl F {
+            pub const ALL: [F; [$(F::$name),*].len()] = [$(F::$name),*];
+        }
+    };
+}
+
+fmi2_functions!(
     SetDebugLogging,
     SetupExperiment,
     EnterInitializationMode,
@@ -123,54 +136,11 @@ pub enum F {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
-}
+);
 
 use F::*;
 
 impl F {
-    pub const ALL: [F; 40] = [
-        SetDebugLogging,
-        SetupExperiment,
-        EnterInitializationMode,
-        ExitInitializationMode,
-        Terminate,
-        Reset,
-        GetReal,
-        GetInteger,
-        GetBoolean,
-        GetString,
-        SetReal,
-        SetInteger,
-        SetBoolean,
-        SetString,
-        GetFMUstate,
-        SetFMUstate,
-        FreeFMUstate,
-        SerializedFMUstateSize,
-        SerializeFMUstate,
-        DeSerializeFMUstate,
-        GetDirectionalDerivative,
-        EnterEventMode,
-        NewDiscreteStates,
-        EnterContinuousTimeMode,
-        CompletedIntegratorStep,
-        SetTime,
-        SetContinuousStates,
-        GetDerivatives,
-        GetEventIndicators,
-        GetContinuousStates,
-        GetNominalsOfContinuousStates,
-        SetRealInputDerivatives,
-        GetRealOutputDerivatives,
-        DoStep,
-        CancelStep,
-        GetStatus,
-        GetRealStatus,
-        GetIntegerStatus,
-        GetBooleanStatus,
-        GetStringStatus,
-    ];
-
     /// The C name, e.g. "fmi2DoStep".
     pub fn c_name(self) -> String {
         format!("fmi2{self:?}")

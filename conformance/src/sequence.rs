@@ -454,46 +454,14 @@ pub fn random_call(
                 let mut i = vec![0 as c_int; n.max(1)];
                 let mut s = vec![null::<c_char>(); n.max(1)];
                 status = match f {
-                    F::GetReal => (api.fmi2GetReal)(
-                        c,
-                        vr.as_ptr(),
-                        n,
-                        if null_value {
-                            null_mut()
-                        } else {
-                            r.as_mut_ptr()
-                        },
-                    ),
-                    F::GetInteger => (api.fmi2GetInteger)(
-                        c,
-                        vr.as_ptr(),
-                        n,
-                        if null_value {
-                            null_mut()
-                        } else {
-                            i.as_mut_ptr()
-                        },
-                    ),
-                    F::GetBoolean => (api.fmi2GetBoolean)(
-                        c,
-                        vr.as_ptr(),
-                        n,
-                        if null_value {
-                            null_mut()
-                        } else {
-                            i.as_mut_ptr()
-                        },
-                    ),
-                    _ => (api.fmi2GetString)(
-                        c,
-                        vr.as_ptr(),
-                        n,
-                        if null_value {
-                            null_mut()
-                        } else {
-                            s.as_mut_ptr()
-                        },
-                    ),
+                    F::GetReal => (api.fmi2GetReal)(c, vr.as_ptr(), n, out_ptr(null_value, &mut r)),
+                    F::GetInteger => {
+                        (api.fmi2GetInteger)(c, vr.as_ptr(), n, out_ptr(null_value, &mut i))
+                    }
+                    F::GetBoolean => {
+                        (api.fmi2GetBoolean)(c, vr.as_ptr(), n, out_ptr(null_value, &mut i))
+                    }
+                    _ => (api.fmi2GetString)(c, vr.as_ptr(), n, out_ptr(null_value, &mut s)),
                 };
                 if f == F::GetReal && m.wild {
                     // The model may not be able to compute an output now.
@@ -1010,12 +978,7 @@ fn pick_state(m: &Model, rng: &mut Rng) -> FmuState {
 /// StepComplete), then a 1 s step, which must end in fmi2Discard (or, if
 /// the model copes, fmi2OK); past the stop time it is fmi2Error.
 fn diverge(inst: &Instance, m: &mut Model, stats: &mut Stats) -> Result<String, String> {
-    let inputs: Vec<Vr> = inst
-        .fmu
-        .md
-        .filter(|v| v.causality == "input" && v.ty == BaseType::Real)
-        .map(|v| v.vr)
-        .collect();
+    let inputs = inst.fmu.md.real_inputs();
     stats.calls += 2;
     let s = inst.set_real(&inputs, &vec![1e308; inputs.len()]);
     if s != OK {
@@ -1056,4 +1019,14 @@ fn diverge(inst: &Instance, m: &mut Model, stats: &mut Stats) -> Result<String, 
     }
     stats.legal += 2;
     Ok(trace)
+}
+
+/// The output buffer a call gets: NULL where the case passes a null
+/// pointer, else the buffer's start.
+fn out_ptr<T>(null_value: bool, buffer: &mut [T]) -> *mut T {
+    if null_value {
+        null_mut()
+    } else {
+        buffer.as_mut_ptr()
+    }
 }

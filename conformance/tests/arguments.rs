@@ -7,20 +7,12 @@ use fmi_conformance::archive::BaseType;
 use fmi_conformance::calls::{call_with, Ctx};
 use fmi_conformance::cases::Cases;
 use fmi_conformance::drive::drive;
+use fmi_conformance::drive::running;
 use fmi_conformance::fmi::*;
 use fmi_conformance::instance::{callbacks, LogSink};
 use fmi_conformance::*;
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
-
-/// A state where getters, setters of inputs and FMU-state functions are
-/// all allowed: EventMode (ME) or StepComplete (CS).
-fn running(kind: Kind) -> St {
-    match kind {
-        Kind::ModelExchange => St::EventMode,
-        Kind::CoSimulation => St::StepComplete,
-    }
-}
 
 fn vars(fmu: &Fmu, f: impl Fn(&Variable) -> bool) -> Vec<Variable> {
     fmu.md.filter(f).cloned().collect()

@@ -7,7 +7,7 @@
 
 use fmi_conformance::calls::{call_valid, Ctx};
 use fmi_conformance::cases::Cases;
-use fmi_conformance::drive::drive;
+use fmi_conformance::drive::{drive, running};
 use fmi_conformance::fmi::{status_name, FATAL};
 use fmi_conformance::*;
 
@@ -21,10 +21,7 @@ fn a_panic_in_any_function_is_fatal_and_contained() {
         let bystander = Instance::new(fmu, kind, "bystander");
         let by_ref = reference::run(&bystander, 25, 1).unwrap();
         for f in F::ALL {
-            let run = match kind {
-                Kind::ModelExchange => St::EventMode,
-                Kind::CoSimulation => St::StepComplete,
-            };
+            let run = running(kind);
             let (inst, t) = drive(fmu, kind, run, "victim").unwrap();
             let mut ctx = Ctx::take(&inst, t);
             inst.log.clear();

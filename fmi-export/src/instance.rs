@@ -472,61 +472,67 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Status {
-        const F: &str = "fmi2GetReal";
-        if let Err(s) = self.guard(F, Allowed::GET_VALUES) {
+    /// The common walk of fmi2Get*: the state guard, then for each value
+    /// reference its type, then `get` (which may refuse).
+    fn get_each<T>(
+        &mut self,
+        func: &str,
+        ty: BaseType,
+        vr: &[u32],
+        out: &mut [T],
+        mut get: impl FnMut(&mut Self, u32, M::Tag) -> Result<T, Status>,
+    ) -> Status {
+        if let Err(s) = self.guard(func, Allowed::GET_VALUES) {
             return s;
         }
-        for (r, o) in vr.iter().zip(out.iter_mut()) {
-            let tag = match self.variable(F, *r, BaseType::Real) {
-                Ok(tag) => tag,
+        for (&r, o) in vr.iter().zip(out.iter_mut()) {
+            match self.variable(func, r, ty).and_then(|tag| get(self, r, tag)) {
+                Ok(x) => *o = x,
                 Err(s) => return s,
-            };
-            let x = self.model.get_real(tag);
-            // Never a silently wrong number: a value the model could not
-            // compute (only parameters may be infinite) is an error.
-            if !self.admits(*r, x) {
-                let v = &self.table.description.variables[*r as usize];
-                let msg = format!(
-                    "{} = {x} is non-finite: the model cannot compute it for the current \
-                     inputs and state (t = {})",
-                    v.name, self.run.time
-                );
-                return self.fail(F, msg);
             }
-            *o = x;
         }
         Status::Ok
     }
 
-    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Status {
-        const F: &str = "fmi2GetInteger";
-        if let Err(s) = self.guard(F, Allowed::GET_VALUES) {
-            return s;
-        }
-        for (r, o) in vr.iter().zip(out.iter_mut()) {
-            match self.variable(F, *r, BaseType::Integer) {
-                Ok(tag) => *o = self.model.get_integer(tag),
-                Err(s) => return s,
+    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetReal";
+        self.get_each(F, BaseType::Real, vr, out, |inst, r, tag| {
+            let x = inst.model.get_real(tag);
+            // Never a silently wrong number: a value the model could not
+            // compute (only parameters may be infinite) is an error.
+            if !inst.admits(r, x) {
+                let v = &inst.table.description.variables[r as usize];
+                let msg = format!(
+                    "{} = {x} is non-finite: the model cannot compute it for the current \
+                     inputs and state (t = {})",
+                    v.name, inst.run.time
+                );
+                return Err(inst.fail(F, msg));
             }
-        }
-        Status::Ok
+            Ok(x)
+        })
+    }
+
+    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Status {
+        self.get_each(
+            "fmi2GetInteger",
+            BaseType::Integer,
+            vr,
+            out,
+            |inst, _, tag| Ok(inst.model.get_integer(tag)),
+        )
     }
 
     /// Values as `fmi2Boolean` (no copy through a temporary, whatever nvr
     /// the master passes).
     pub fn get_boolean(&mut self, vr: &[u32], out: &mut [i32]) -> Status {
-        const F: &str = "fmi2GetBoolean";
-        if let Err(s) = self.guard(F, Allowed::GET_VALUES) {
-            return s;
-        }
-        for (r, o) in vr.iter().zip(out.iter_mut()) {
-            match self.variable(F, *r, BaseType::Boolean) {
-                Ok(tag) => *o = self.model.get_boolean(tag) as i32,
-                Err(s) => return s,
-            }
-        }
-        Status::Ok
+        self.get_each(
+            "fmi2GetBoolean",
+            BaseType::Boolean,
+            vr,
+            out,
+            |inst, _, tag| Ok(inst.model.get_boolean(tag) as i32),
+        )
     }
 
     /// The project's FMUs have no String variables: any value reference is
@@ -544,65 +550,86 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status {
-        const F: &str = "fmi2SetReal";
-        if let Err(s) = self.guard(F, Allowed::SET_VALUES) {
+    /// The common walk of fmi2Set*: the state guard, then for each value
+    /// reference its type and whether it may be set now, then `set` (which
+    /// may refuse).
+    fn set_each<T: Copy>(
+        &mut self,
+        func: &str,
+        allowed: Allowed,
+        ty: BaseType,
+        vr: &[u32],
+        values: &[T],
+        mut set: impl FnMut(&mut Self, u32, M::Tag, T) -> Result<(), Status>,
+    ) -> Status {
+        if let Err(s) = self.guard(func, allowed) {
             return s;
         }
-        for (r, &x) in vr.iter().zip(values) {
-            let tag = match self.variable(F, *r, BaseType::Real) {
+        for (&r, &x) in vr.iter().zip(values) {
+            let tag = match self.variable(func, r, ty) {
                 Ok(t) => t,
                 Err(s) => return s,
             };
-            if let Err(s) = self.check_settable(F, *r) {
+            if let Err(s) = self
+                .check_settable(func, r)
+                .and_then(|()| set(self, r, tag, x))
+            {
                 return s;
             }
-            // NaN is never a value; an infinite value only for parameters,
-            // whose range the model checks (e.g. an unlimited torque bound).
-            if !self.admits(*r, x) {
-                let name = self.table.description.variables[*r as usize].name.clone();
-                return self.fail(F, format!("{name} = {x} is not finite"));
-            }
-            self.model.set_real(tag, x);
         }
         Status::Ok
     }
 
+    pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status {
+        const F: &str = "fmi2SetReal";
+        self.set_each(
+            F,
+            Allowed::SET_VALUES,
+            BaseType::Real,
+            vr,
+            values,
+            |inst, r, tag, x| {
+                // NaN is never a value; an infinite value only for parameters,
+                // whose range the model checks (e.g. an unlimited torque bound).
+                if !inst.admits(r, x) {
+                    let name = inst.table.description.variables[r as usize].name.clone();
+                    return Err(inst.fail(F, format!("{name} = {x} is not finite")));
+                }
+                inst.model.set_real(tag, x);
+                Ok(())
+            },
+        )
+    }
+
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status {
-        const F: &str = "fmi2SetInteger";
-        if let Err(s) = self.guard(F, Allowed::SET_DISCRETE_VALUES) {
-            return s;
-        }
-        for (r, &x) in vr.iter().zip(values) {
-            let tag = match self.variable(F, *r, BaseType::Integer) {
-                Ok(t) => t,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, *r) {
-                return s;
-            }
-            self.model.set_integer(tag, x);
-        }
-        Status::Ok
+        let (f, allowed) = ("fmi2SetInteger", Allowed::SET_DISCRETE_VALUES);
+        self.set_each(
+            f,
+            allowed,
+            BaseType::Integer,
+            vr,
+            values,
+            |inst, _, tag, x| {
+                inst.model.set_integer(tag, x);
+                Ok(())
+            },
+        )
     }
 
     /// Values as `fmi2Boolean`: any non-zero value is true.
     pub fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Status {
-        const F: &str = "fmi2SetBoolean";
-        if let Err(s) = self.guard(F, Allowed::SET_DISCRETE_VALUES) {
-            return s;
-        }
-        for (r, &x) in vr.iter().zip(values) {
-            let tag = match self.variable(F, *r, BaseType::Boolean) {
-                Ok(t) => t,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, *r) {
-                return s;
-            }
-            self.model.set_boolean(tag, x != 0);
-        }
-        Status::Ok
+        let (f, allowed) = ("fmi2SetBoolean", Allowed::SET_DISCRETE_VALUES);
+        self.set_each(
+            f,
+            allowed,
+            BaseType::Boolean,
+            vr,
+            values,
+            |inst, _, tag, x| {
+                inst.model.set_boolean(tag, x != 0);
+                Ok(())
+            },
+        )
     }
 
     // ---- FMU state ----------------------------------------------------------

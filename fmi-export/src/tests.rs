@@ -118,14 +118,7 @@ impl Model for Toy {
             model_name: "Toy".into(),
             model_identifier: "Toy".into(),
             description: String::new(),
-            capabilities: Capabilities {
-                model_exchange: true,
-                co_simulation: true,
-                can_get_and_set_fmu_state: true,
-                can_serialize_fmu_state: true,
-                can_handle_variable_communication_step_size: true,
-                provides_directional_derivative: true,
-            },
+            capabilities: Capabilities::ALL,
             default_experiment: None,
         };
         let structure = ModelStructure {

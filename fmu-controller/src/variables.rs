@@ -220,11 +220,8 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
             description,
             capabilities: Capabilities {
                 model_exchange: false,
-                co_simulation: true,
-                can_get_and_set_fmu_state: true,
-                can_serialize_fmu_state: true,
-                can_handle_variable_communication_step_size: true,
                 provides_directional_derivative: false,
+                ..Capabilities::ALL
             },
             default_experiment: Some(DefaultExperiment {
                 start_time: 0.0,

@@ -167,6 +167,19 @@ pub struct Capabilities {
     pub provides_directional_derivative: bool,
 }
 
+impl Capabilities {
+    /// Both interfaces and every optional capability; an FMU that lacks
+    /// some says so with `Capabilities { flag: false, ..Capabilities::ALL }`.
+    pub const ALL: Capabilities = Capabilities {
+        model_exchange: true,
+        co_simulation: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        can_handle_variable_communication_step_size: true,
+        provides_directional_derivative: true,
+    };
+}
+
 /// `<DefaultExperiment>`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DefaultExperiment {

@@ -7,12 +7,8 @@ fn sample() -> ModelDescription {
         description: "a state x with x' = -k x + u".into(),
         generation_tool: "test".into(),
         capabilities: Capabilities {
-            model_exchange: true,
-            co_simulation: true,
-            can_get_and_set_fmu_state: true,
-            can_serialize_fmu_state: true,
-            can_handle_variable_communication_step_size: true,
             provides_directional_derivative: false,
+            ..Capabilities::ALL
         },
         units: standard_units(),
         log_categories: LOG_CATEGORIES.to_vec(),

@@ -16,8 +16,11 @@
 mod archives;
 #[path = "../tests/common/inprocess.rs"]
 mod inprocess;
+#[path = "../../bench-support/plant_fixture.rs"]
+mod plant_fixture;
 
 use archives::{archive, init};
+use plant_fixture::{state_away_from_rest, ConstantTorque};
 
 use flexjoint_cosim::{run_loop, Config, Fmu};
 use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
@@ -126,15 +129,10 @@ fn main() {
             let steps = num(2);
             let robot = Robot::benchmark_chain(n);
             let mut ws = Workspace::new(n);
-            let x: Vec<f64> = (0..4 * n).map(|i| 0.1 + 0.013 * i as f64).collect();
+            let x = state_away_from_rest(n);
             let mut dx = vec![0.0; 4 * n];
-            let u = vec![0.1; n];
-            let z = vec![0.0; n];
-            let inp = Inputs {
-                u: &u,
-                tau_l: &z,
-                tau_e: &z,
-            };
+            let torque = ConstantTorque::new(n, 0.1);
+            let inp = torque.inputs();
             for _ in 0..steps {
                 derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
                 black_box(&dx);

@@ -7,11 +7,11 @@
 //! function pointers (no allocation, no lookup on the step path).
 
 use crate::md::{ModelDescription, VarType};
+use crate::temp_dir::TempDir;
 use fmi2_sys::*;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::fmt;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 pub use fmi2_sys::Status;
@@ -105,32 +105,6 @@ struct Functions {
     do_step: fmi2DoStepTYPE,
 }
 
-/// A temporary folder removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new() -> std::io::Result<TempDir> {
-        static COUNTER: AtomicU64 = AtomicU64::new(0);
-        let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-        let nanos = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map(|d| d.subsec_nanos())
-            .unwrap_or(0);
-        let dir = std::env::temp_dir().join(format!(
-            "flexjoint-cosim-{}-{n}-{nanos}",
-            std::process::id()
-        ));
-        std::fs::create_dir_all(&dir)?;
-        Ok(TempDir(dir))
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
 struct Loaded {
     functions: Functions,
     // Declared after `functions`, dropped after them; the folder last.
@@ -170,10 +144,10 @@ impl Fmu {
         let shown = path.display().to_string();
         let file = std::fs::File::open(&path).map_err(|e| format!("{shown}: {e}"))?;
         let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{shown}: {e}"))?;
-        let dir = TempDir::new().map_err(|e| format!("temporary folder: {e}"))?;
-        zip.extract(&dir.0)
+        let dir = TempDir::new("flexjoint-cosim").map_err(|e| format!("temporary folder: {e}"))?;
+        zip.extract(dir.path())
             .map_err(|e| format!("{shown}: cannot unpack: {e}"))?;
-        let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml"))
+        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
             .map_err(|e| format!("{shown}: modelDescription.xml: {e}"))?;
         let md = ModelDescription::parse(&xml).map_err(|e| format!("{shown}: {e}"))?;
         let interface = ssp::fmu::Interface::parse(&xml, &shown).map_err(|e| e.to_string())?;
@@ -188,14 +162,14 @@ impl Fmu {
             .clone()
             .ok_or_else(|| format!("{shown}: the FMU has no Co-Simulation interface"))?;
         let so = dir
-            .0
+            .path()
             .join("binaries")
             .join(platform_folder())
             .join(format!("{id}.{}", std::env::consts::DLL_EXTENSION));
         if !so.exists() {
             return Err(format!(
                 "{shown}: no binary {} for this platform",
-                so.strip_prefix(&dir.0).unwrap_or(&so).display()
+                so.strip_prefix(dir.path()).unwrap_or(&so).display()
             ));
         }
         // SAFETY: loading a shared library runs its initializers; an FMU
@@ -203,7 +177,7 @@ impl Fmu {
         let lib = unsafe { libloading::Library::new(&so) }
             .map_err(|e| format!("{shown}: cannot load {}: {e}", so.display()))?;
         let functions = unsafe { resolve(&lib) }.map_err(|e| format!("{shown}: {e}"))?;
-        let resource_uri = CString::new(file_uri(&dir.0.join("resources"))).unwrap();
+        let resource_uri = CString::new(file_uri(&dir.path().join("resources"))).unwrap();
         let guid = CString::new(md.guid.clone()).map_err(|e| format!("{shown}: guid: {e}"))?;
         Ok(Fmu {
             path,

@@ -24,6 +24,7 @@ pub mod native;
 pub mod serve;
 pub mod ssp_file;
 pub mod system;
+mod temp_dir;
 
 pub use cosim::{run, run_loop, run_with, Config, LoadStep, Outcome, Series, Target};
 pub use fmi::{FmiError, Fmu, Instance, Status, Value};

@@ -11,6 +11,7 @@
 use crate::cosim::Target;
 use crate::fmi::{Fmu, Value};
 use crate::system::{Element, System, Wire};
+use crate::temp_dir::TempDir;
 use ssp::{ParameterSet, ParameterValue, SystemStructure, FMU_TYPE};
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -26,27 +27,6 @@ pub struct SspArchive {
     /// `component.NAME` settings from the parameter bindings, in order.
     pub parameters: Vec<(Target, String, Value)>,
     _dir: TempDir,
-}
-
-/// A temporary folder removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new() -> std::io::Result<TempDir> {
-        use std::sync::atomic::{AtomicU64, Ordering};
-        static COUNTER: AtomicU64 = AtomicU64::new(0);
-        let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-        let dir = std::env::temp_dir().join(format!("flexjoint-ssp-{}-{n}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir)?;
-        Ok(TempDir(dir))
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
 }
 
 fn value(v: &ParameterValue) -> Value {
@@ -76,11 +56,11 @@ impl SspArchive {
         let shown = path.display().to_string();
         let file = std::fs::File::open(&path).map_err(|e| format!("{shown}: {e}"))?;
         let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{shown}: {e}"))?;
-        let dir = TempDir::new().map_err(|e| format!("temporary folder: {e}"))?;
-        zip.extract(&dir.0)
+        let dir = TempDir::new("flexjoint-ssp").map_err(|e| format!("temporary folder: {e}"))?;
+        zip.extract(dir.path())
             .map_err(|e| format!("{shown}: cannot unpack: {e}"))?;
         let mut text = String::new();
-        std::fs::File::open(dir.0.join("SystemStructure.ssd"))
+        std::fs::File::open(dir.path().join("SystemStructure.ssd"))
             .and_then(|mut f| f.read_to_string(&mut text))
             .map_err(|e| format!("{shown}: SystemStructure.ssd: {e}"))?;
         let structure = SystemStructure::from_xml(&text).map_err(|e| format!("{shown}: {e}"))?;
@@ -103,7 +83,11 @@ impl SspArchive {
             let k = match sources.iter().position(|s| s == &c.source) {
                 Some(k) => k,
                 None => {
-                    let p = inside(&dir.0, &c.source, &format!("component {}: source", c.name))?;
+                    let p = inside(
+                        dir.path(),
+                        &c.source,
+                        &format!("component {}: source", c.name),
+                    )?;
                     let f = Fmu::load(&p).map_err(|e| {
                         format!("{shown}: component {} ({}): {e}", c.name, c.source)
                     })?;
@@ -115,7 +99,7 @@ impl SspArchive {
             components.push((c.name.clone(), k));
             for b in &c.parameter_bindings.bindings {
                 let what = format!("component {}: parameter binding", c.name);
-                let p = inside(&dir.0, &b.source, &what)?;
+                let p = inside(dir.path(), &b.source, &what)?;
                 let text = std::fs::read_to_string(&p)
                     .map_err(|e| format!("{shown}: {what} {}: {e}", b.source))?;
                 let set = ParameterSet::from_xml(&text, &b.source)

@@ -115,16 +115,7 @@ fn two_joint_defaults_stay_bounded_on_the_2r_arm() {
         let t = k as f64 * H;
         SineReference::eval_all(&refs, t, &mut qd, &mut dqd, &mut ddqd);
         se += (x[0] - qd[0]).powi(2) + (x[1] - qd[1]).powi(2);
-        let inp = ControllerInputs {
-            t,
-            q: &x[0..2],
-            dq: &x[2..4],
-            qf: &x[4..6],
-            dqf: &x[6..8],
-            q_d: &qd,
-            dq_d: &dqd,
-            ddq_d: &ddqd,
-        };
+        let inp = ControllerInputs::from_state(t, &x, &qd, &dqd, &ddqd);
         let mut u = [0.0; 2];
         c.output(&inp, &mut u).unwrap();
         c.advance(H).unwrap();

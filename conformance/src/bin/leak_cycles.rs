@@ -28,10 +28,7 @@ fn check(what: &str, got: i32, want: i32) -> Result<(), String> {
 
 fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
     let md = &fmu.md;
-    let inputs: Vec<u32> = md
-        .filter(|v| v.causality == "input" && v.ty == BaseType::Real)
-        .map(|v| v.vr)
-        .collect();
+    let inputs = md.real_inputs();
     let outputs: Vec<u32> = md
         .filter(|v| v.causality == "output")
         .map(|v| v.vr)

@@ -101,12 +101,7 @@ impl CfRnnDscParams {
         if !self.kappa.is_nan() {
             positive("cf_kappa", self.kappa)?;
         }
-        if self.rate4.is_nan() || self.rate4 <= 0.0 {
-            return Err(ParamError::new(
-                "cf_rate4",
-                format!("must be > 0 (or +inf), got {}", self.rate4),
-            ));
-        }
+        crate::positive_or_infinite("cf_rate4", self.rate4)?;
         let n = self.base.n;
         check_torque_limit(&self.u_max, n)?;
         crate::per_joint("nom_I", &self.g1, n, positive)?;

@@ -187,18 +187,8 @@ impl RnnDscParams {
         non_negative("gain_omega", self.gain_omega)?;
         non_negative("gain_vartheta", self.gain_vartheta)?;
         non_negative("gain_alpha", self.gain_alpha)?;
-        if self.alpha_max.is_nan() || self.alpha_max <= 0.0 {
-            return Err(ParamError::new(
-                "alpha_max",
-                format!("must be > 0 (or +inf), got {}", self.alpha_max),
-            ));
-        }
-        if self.omega_max.is_nan() || self.omega_max <= 0.0 {
-            return Err(ParamError::new(
-                "omega_max",
-                format!("must be > 0 (or +inf), got {}", self.omega_max),
-            ));
-        }
+        crate::positive_or_infinite("alpha_max", self.alpha_max)?;
+        crate::positive_or_infinite("omega_max", self.omega_max)?;
         non_negative("init_omega", self.init.omega)?;
         non_negative("init_vartheta", self.init.vartheta)?;
         non_negative("init_alpha", self.init.alpha)?;

@@ -84,22 +84,7 @@ pub(crate) use control_law_by_inherent_methods;
 
 /// Checks a per-joint torque limit: `n` entries, each `> 0` or `+inf` (no limit).
 pub(crate) fn check_torque_limit(u_max: &[f64], n: usize) -> Result<(), ParamError> {
-    if u_max.len() != n {
-        return Err(ParamError::new(
-            "u_max",
-            format!("needs {n} entries (one per joint), got {}", u_max.len()),
-        ));
-    }
-    for (i, v) in u_max.iter().enumerate() {
-        if v.is_nan() || *v <= 0.0 {
-            return Err(ParamError::joint(
-                "u_max",
-                i,
-                format!("must be > 0 (or +inf), got {v}"),
-            ));
-        }
-    }
-    Ok(())
+    crate::per_joint("u_max", u_max, n, crate::positive_or_infinite)
 }
 
 /// `|u_i| <= u_max_i` by clipping.

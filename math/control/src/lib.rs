@@ -215,6 +215,18 @@ pub(crate) fn positive(name: &'static str, v: f64) -> Result<(), ParamError> {
     }
 }
 
+/// Validates a scalar parameter that is `> 0` or `+inf` (no bound).
+pub(crate) fn positive_or_infinite(name: &'static str, v: f64) -> Result<(), ParamError> {
+    if v.is_nan() || v <= 0.0 {
+        Err(ParamError::new(
+            name,
+            format!("must be > 0 (or +inf), got {v}"),
+        ))
+    } else {
+        Ok(())
+    }
+}
+
 /// Validates a finite, non-negative scalar parameter.
 pub(crate) fn non_negative(name: &'static str, v: f64) -> Result<(), ParamError> {
     if v.is_finite() && v >= 0.0 {

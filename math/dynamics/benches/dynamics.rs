@@ -9,35 +9,28 @@
 
 #[path = "../../../bench-support/criterion_config.rs"]
 mod criterion_config;
+#[path = "../../../bench-support/plant_fixture.rs"]
+mod plant_fixture;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use criterion_config::config;
 use flexjoint_dynamics::spatial::{
     spatial_derivatives, spatial_directional_derivative, InputSeeds, SpatialRobot, SpatialWorkspace,
 };
-use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
+use flexjoint_dynamics::{derivatives, Rk4, Robot, Workspace};
+use plant_fixture::{state_away_from_rest, ConstantTorque};
 
 pub const SIZES: [usize; 7] = [1, 2, 4, 7, 12, 20, 32];
-
-/// A state away from rest (all terms non-zero).
-pub fn state(n: usize) -> Vec<f64> {
-    (0..4 * n).map(|i| 0.1 + 0.013 * i as f64).collect()
-}
 
 fn plant(c: &mut Criterion) {
     let mut g = c.benchmark_group("plant_derivatives");
     for n in SIZES {
         let robot = Robot::benchmark_chain(n);
         let mut ws = Workspace::new(n);
-        let x = state(n);
+        let x = state_away_from_rest(n);
         let mut dx = vec![0.0; 4 * n];
-        let u = vec![0.1; n];
-        let z = vec![0.0; n];
-        let inp = Inputs {
-            u: &u,
-            tau_l: &z,
-            tau_e: &z,
-        };
+        let torque = ConstantTorque::new(n, 0.1);
+        let inp = torque.inputs();
         g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
             b.iter(|| {
                 derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
@@ -52,15 +45,10 @@ fn plant(c: &mut Criterion) {
         let robot = Robot::benchmark_chain(n);
         let mut ws = Workspace::new(n);
         let mut rk = Rk4::new(4 * n);
-        let x0 = state(n);
+        let x0 = state_away_from_rest(n);
         let mut x = x0.clone();
-        let u = vec![0.1; n];
-        let z = vec![0.0; n];
-        let inp = Inputs {
-            u: &u,
-            tau_l: &z,
-            tau_e: &z,
-        };
+        let torque = ConstantTorque::new(n, 0.1);
+        let inp = torque.inputs();
         g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
             b.iter(|| {
                 // From the same state each time (the cost does not depend on it).
@@ -78,15 +66,10 @@ fn spatial(c: &mut Criterion) {
     for n in SIZES {
         let robot = SpatialRobot::from_planar(&Robot::benchmark_chain(n));
         let mut ws = SpatialWorkspace::new(n);
-        let x = state(n);
+        let x = state_away_from_rest(n);
         let mut dx = vec![0.0; 4 * n];
-        let u = vec![0.1; n];
-        let z = vec![0.0; n];
-        let inp = Inputs {
-            u: &u,
-            tau_l: &z,
-            tau_e: &z,
-        };
+        let torque = ConstantTorque::new(n, 0.1);
+        let inp = torque.inputs();
         g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
             b.iter(|| {
                 spatial_derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
@@ -100,17 +83,12 @@ fn spatial(c: &mut Criterion) {
     for n in SIZES {
         let robot = SpatialRobot::from_planar(&Robot::benchmark_chain(n));
         let mut ws = SpatialWorkspace::new(n);
-        let x = state(n);
+        let x = state_away_from_rest(n);
         let sx: Vec<f64> = (0..4 * n).map(|i| 1.0 - 0.01 * i as f64).collect();
         let (mut val, mut tan) = (vec![0.0; 4 * n], vec![0.0; 4 * n]);
-        let u = vec![0.1; n];
-        let z = vec![0.0; n];
         let s = vec![0.5; n];
-        let inp = Inputs {
-            u: &u,
-            tau_l: &z,
-            tau_e: &z,
-        };
+        let torque = ConstantTorque::new(n, 0.1);
+        let inp = torque.inputs();
         let seed = InputSeeds {
             u: &s,
             tau_l: &s,

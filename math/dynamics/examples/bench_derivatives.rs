@@ -6,6 +6,10 @@ use std::time::Instant;
 
 use flexjoint_dynamics::*;
 
+#[path = "../../../bench-support/plant_fixture.rs"]
+mod plant_fixture;
+use plant_fixture::ConstantTorque;
+
 fn main() {
     for n in [1usize, 2, 7, 12, 32] {
         let mut robot = if n == 1 {
@@ -19,13 +23,8 @@ fn main() {
         let mut rk = Rk4::new(4 * n);
         let mut x: Vec<f64> = (0..4 * n).map(|i| 0.01 * i as f64).collect();
         let mut dx = vec![0.0; 4 * n];
-        let u = vec![0.1; n];
-        let z = vec![0.0; n];
-        let inp = Inputs {
-            u: &u,
-            tau_l: &z,
-            tau_e: &z,
-        };
+        let torque = ConstantTorque::new(n, 0.1);
+        let inp = torque.inputs();
         let iters = 20_000_000 / (n + 4);
         // warm-up
         for _ in 0..iters / 10 {

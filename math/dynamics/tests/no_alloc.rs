@@ -8,6 +8,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use flexjoint_dynamics::*;
 
+#[path = "../../../bench-support/plant_fixture.rs"]
+mod plant_fixture;
+use plant_fixture::ConstantTorque;
+
 struct Counting;
 
 static ALLOCS: AtomicUsize = AtomicUsize::new(0);
@@ -51,13 +55,8 @@ fn hot_path_does_not_allocate() {
         let mut rk = Rk4::new(4 * n);
         let mut x: Vec<f64> = (0..4 * n).map(|i| 0.1 * i as f64).collect();
         let mut dx = vec![0.0; 4 * n];
-        let u = vec![0.5; n];
-        let z = vec![0.0; n];
-        let inp = Inputs {
-            u: &u,
-            tau_l: &z,
-            tau_e: &z,
-        };
+        let torque = ConstantTorque::new(n, 0.5);
+        let inp = torque.inputs();
         let before = ALLOCS.load(Ordering::SeqCst);
         COUNTING.with(|c| c.set(true));
         for _ in 0..100 {

@@ -516,16 +516,7 @@ fn two_link(args: &[String]) {
                 plan.eval(t, &mut qc, &mut dqc, &mut ddqc);
             }
             se += (x[0] - qd[0]).powi(2) + (x[1] - qd[1]).powi(2);
-            let inp = ControllerInputs {
-                t,
-                q: &x[0..2],
-                dq: &x[2..4],
-                qf: &x[4..6],
-                dqf: &x[6..8],
-                q_d: &qc,
-                dq_d: &dqc,
-                ddq_d: &ddqc,
-            };
+            let inp = ControllerInputs::from_state(t, &x, &qc, &dqc, &ddqc);
             let mut u = [0.0; 2];
             if c.output(&inp, &mut u).and_then(|_| c.advance(H)).is_err() || x[0].abs() > 100.0 {
                 diverged = Some(t);

@@ -487,13 +487,7 @@ fn configure(robot: &Robot, kv: &BTreeMap<String, String>) -> Config {
 }
 
 fn explore(args: &[String]) {
-    let kv: BTreeMap<String, String> = args
-        .iter()
-        .map(|a| {
-            let (k, v) = a.split_once('=').expect("key=value");
-            (k.to_string(), v.to_string())
-        })
-        .collect();
+    let kv = key_values(args.iter().map(String::as_str));
     let robot = load_robot(
         kv.get("robot")
             .map(String::as_str)
@@ -578,7 +572,13 @@ fn scaled(robot: &Robot, what: &str, f: f64) -> Robot {
 }
 
 fn kv(s: &str) -> BTreeMap<String, String> {
-    s.split_whitespace()
+    key_values(s.split_whitespace())
+}
+
+/// `key=value` words as a map (a later key overrides an earlier one).
+fn key_values<'a>(words: impl IntoIterator<Item = &'a str>) -> BTreeMap<String, String> {
+    words
+        .into_iter()
         .map(|a| {
             let (k, v) = a.split_once('=').expect("key=value");
             (k.to_string(), v.to_string())
@@ -1073,13 +1073,7 @@ fn stress_plants(robot: &Robot) -> Vec<(&'static str, Robot)> {
 /// `split=1` (one single-joint RnnDsc per joint, with `gamma`, `tau` per joint),
 /// `plants=nominal,Kx1.25,mIx0.8,...` (names of the grid without ' ' and ','), `seeds`, `t_end`.
 fn margin_explore(args: &[String]) {
-    let kv: BTreeMap<String, String> = args
-        .iter()
-        .map(|a| {
-            let (k, v) = a.split_once('=').expect("key=value");
-            (k.to_string(), v.to_string())
-        })
-        .collect();
+    let kv = key_values(args.iter().map(String::as_str));
     let robot = load_robot("robots/three-link-coulomb.toml");
     let n = robot.n();
     let seeds = kv.get("seeds").map_or(5, |v| v.parse().unwrap());
