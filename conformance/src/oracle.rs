@@ -6,25 +6,45 @@
 use crate::archive::Variable;
 use crate::instance::Kind;
 
-/// A state of the standard's state machines (`stepInProgress` and
-/// `stepCanceled` do not occur: the FMUs never return fmi2Pending).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum St {
-    Instantiated,
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-    Fatal,
+/// The log categories the FMI 2.0 standard proposes for
+/// `<LogCategories>` (the layer declares them on every FMU).
+pub const STANDARD_LOG_CATEGORIES: [&str; 6] = [
+    "logEvents",
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+    "logAll",
+];
+
+/// Declares a field-less enum and its list `ALL` of every variant, in
+/// order, from one list of names.
+macro_rules! enum_with_all {
+    ($(#[$doc:meta])* $ty:ident { $($name:ident),* $(,)? }) => {
+        $(#[$doc])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum $ty {
+            $($name,)*
+        }
+
+        impl $ty {
+            pub const ALL: [$ty; [$($ty::$name),*].len()] = [$($ty::$name),*];
+
+            /// The variant's name (for a state, the name the layer's
+            /// messages use).
+            pub fn name(self) -> &'static str {
+                match self {
+                    $($ty::$name => stringify!($name),)*
+                }
+            }
+        }
+    };
 }
 
-use St::*;
-
-impl St {
-    pub const ALL: [St; 9] = [
+enum_with_all!(
+    /// A state of the standard's state machines (`stepInProgress` and
+    /// `stepCanceled` do not occur: the FMUs never return fmi2Pending).
+    St {
         Instantiated,
         InitializationMode,
         EventMode,
@@ -34,23 +54,12 @@ impl St {
         Terminated,
         Error,
         Fatal,
-    ];
-
-    /// The name the layer's messages use.
-    pub fn name(self) -> &'static str {
-        match self {
-            Instantiated => "Instantiated",
-            InitializationMode => "InitializationMode",
-            EventMode => "EventMode",
-            ContinuousTimeMode => "ContinuousTimeMode",
-            StepComplete => "StepComplete",
-            StepFailed => "StepFailed",
-            Terminated => "Terminated",
-            Error => "Error",
-            Fatal => "Fatal",
-        }
     }
+);
 
+use St::*;
+
+impl St {
     /// The states an instance of `kind` can be in.
     pub fn of(kind: Kind) -> Vec<St> {
         St::ALL
@@ -78,64 +87,52 @@ impl St {
     }
 }
 
-/// Declares the enum `F` and its list `F::ALL` from one list of names.
-macro_rules! fmi2_functions {
-    ($($name:ident),* $(,)?) => {
-        /// Every fmi2 function that takes an instance (fmi2Instantiate,
-        /// fmi2FreeInstance, fmi2GetVersion and fmi2GetTypesPlatform are tested
-        /// on their own).
-        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-        pub enum F {
-            $($name,)*
-        }
-
-        impl F {
-            pub const ALL: [F; [$(F::$name),*].len()] = [$(F::$name),*];
-        }
-    };
-}
-
-fmi2_functions!(
-    SetDebugLogging,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    GetReal,
-    GetInteger,
-    GetBoolean,
-    GetString,
-    SetReal,
-    SetInteger,
-    SetBoolean,
-    SetString,
-    GetFMUstate,
-    SetFMUstate,
-    FreeFMUstate,
-    SerializedFMUstateSize,
-    SerializeFMUstate,
-    DeSerializeFMUstate,
-    GetDirectionalDerivative,
-    EnterEventMode,
-    NewDiscreteStates,
-    EnterContinuousTimeMode,
-    CompletedIntegratorStep,
-    SetTime,
-    SetContinuousStates,
-    GetDerivatives,
-    GetEventIndicators,
-    GetContinuousStates,
-    GetNominalsOfContinuousStates,
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
-    DoStep,
-    CancelStep,
-    GetStatus,
-    GetRealStatus,
-    GetIntegerStatus,
-    GetBooleanStatus,
-    GetStringStatus,
+enum_with_all!(
+    /// Every fmi2 function that takes an instance (fmi2Instantiate,
+    /// fmi2FreeInstance, fmi2GetVersion and fmi2GetTypesPlatform are tested
+    /// on their own).
+    F {
+        SetDebugLogging,
+        SetupExperiment,
+        EnterInitializationMode,
+        ExitInitializationMode,
+        Terminate,
+        Reset,
+        GetReal,
+        GetInteger,
+        GetBoolean,
+        GetString,
+        SetReal,
+        SetInteger,
+        SetBoolean,
+        SetString,
+        GetFMUstate,
+        SetFMUstate,
+        FreeFMUstate,
+        SerializedFMUstateSize,
+        SerializeFMUstate,
+        DeSerializeFMUstate,
+        GetDirectionalDerivative,
+        EnterEventMode,
+        NewDiscreteStates,
+        EnterContinuousTimeMode,
+        CompletedIntegratorStep,
+        SetTime,
+        SetContinuousStates,
+        GetDerivatives,
+        GetEventIndicators,
+        GetContinuousStates,
+        GetNominalsOfContinuousStates,
+        SetRealInputDerivatives,
+        GetRealOutputDerivatives,
+        DoStep,
+        CancelStep,
+        GetStatus,
+        GetRealStatus,
+        GetIntegerStatus,
+        GetBooleanStatus,
+        GetStringStatus,
+    }
 );
 
 use F::*;

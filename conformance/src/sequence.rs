@@ -15,19 +15,12 @@
 use crate::archive::{BaseType, Variable};
 use crate::fmi::*;
 use crate::instance::{Instance, Kind};
-use crate::oracle::{settable, St, F};
+use crate::oracle::{settable, St, F, STANDARD_LOG_CATEGORIES};
 use crate::rng::Rng;
 use std::ffi::{c_char, c_int, CString};
 use std::ptr::{null, null_mut};
 
-const CATEGORIES: [&str; 6] = [
-    "logEvents",
-    "logStatusWarning",
-    "logStatusDiscard",
-    "logStatusError",
-    "logStatusFatal",
-    "logAll",
-];
+const CATEGORIES: [&str; 6] = STANDARD_LOG_CATEGORIES;
 const EVENTS: usize = 0;
 const ERROR_CAT: usize = 3;
 const FATAL_CAT: usize = 4;

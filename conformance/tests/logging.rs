@@ -5,16 +5,10 @@
 use fmi_conformance::cases::Cases;
 use fmi_conformance::drive::{drive, force_discard};
 use fmi_conformance::fmi::{DISCARD, ERROR, FATAL, OK};
+use fmi_conformance::oracle::STANDARD_LOG_CATEGORIES;
 use fmi_conformance::*;
 
-const STANDARD: [&str; 6] = [
-    "logEvents",
-    "logStatusWarning",
-    "logStatusDiscard",
-    "logStatusError",
-    "logStatusFatal",
-    "logAll",
-];
+const STANDARD: [&str; 6] = STANDARD_LOG_CATEGORIES;
 
 fn provoke_error(inst: &Instance) -> i32 {
     // Not allowed in any state but Instantiated / after initialization.

@@ -12,18 +12,20 @@ mod inprocess;
 
 #[path = "../../bench-support/criterion_config.rs"]
 mod criterion_config;
+#[path = "../../bench-support/episodes.rs"]
+mod episodes;
 
 use archives::{archive, init};
 use criterion_config::config;
+use episodes::timed_in_episodes;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use flexjoint_cosim::{Fmu, Instance};
 use flexjoint_dynamics::{Inputs, Rk4, Workspace};
 use rnn_dsc::{ControllerInputs, RnnDsc, SineReference};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 const H: f64 = 1e-4;
-const EPISODE: usize = 100_000;
 const ROWS: usize = 10_000;
 
 fn names(prefixes: &[&str], n: usize) -> Vec<String> {
@@ -137,29 +139,25 @@ fn calls(c: &mut Criterion) {
 /// `iters` controller updates through the ABI; re-initialized every EPISODE
 /// updates outside the timing.
 fn abi_updates(iters: u64, n: usize, data: &[f64], st: &mut AbiState) -> Duration {
-    let mut total = Duration::ZERO;
-    let mut left = iters as usize;
     let mut y = vec![0.0; 2 * n];
-    while left > 0 {
-        if st.k >= EPISODE {
-            st.ctl.reset().unwrap();
-            init(&mut st.ctl, &st.settings);
-            st.k = 0;
-        }
-        let batch = left.min(EPISODE - st.k);
-        let start = Instant::now();
-        for j in st.k..st.k + batch {
+    let (settings, vr_in, vr_out) = (&st.settings, &st.vr_in, &st.vr_out);
+    let total = timed_in_episodes(
+        iters,
+        &mut st.ctl,
+        &mut st.k,
+        |ctl| {
+            ctl.reset().unwrap();
+            init(ctl, settings);
+        },
+        |ctl, j| {
             let r = (j % ROWS) * 4 * n;
-            st.ctl.set_real_raw(&st.vr_in, &data[r..r + 4 * n]);
-            st.ctl.get_real_raw(&st.vr_out, &mut y);
-            let s = st.ctl.do_step_raw(j as f64 * H, H);
+            ctl.set_real_raw(vr_in, &data[r..r + 4 * n]);
+            ctl.get_real_raw(vr_out, &mut y);
+            let s = ctl.do_step_raw(j as f64 * H, H);
             debug_assert!(s.is_ok());
-        }
-        total += start.elapsed();
-        black_box(&y);
-        st.k += batch;
-        left -= batch;
-    }
+        },
+    );
+    black_box(&y);
     total
 }
 
@@ -183,16 +181,12 @@ fn inproc_updates(
     let refs = vec![SineReference::default(); n];
     let (mut qd, mut dqd, mut ddqd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut u = vec![0.0; n];
-    let mut total = Duration::ZERO;
-    let mut left = iters as usize;
-    while left > 0 {
-        if *k >= EPISODE {
-            ctl.clone_from(fresh);
-            *k = 0;
-        }
-        let batch = left.min(EPISODE - *k);
-        let start = Instant::now();
-        for j in *k..*k + batch {
+    let total = timed_in_episodes(
+        iters,
+        ctl,
+        k,
+        |ctl| ctl.clone_from(fresh),
+        |ctl, j| {
             let t = j as f64 * H;
             let r = (j % ROWS) * 4 * n;
             let x = &data[r..r + 4 * n];
@@ -200,12 +194,9 @@ fn inproc_updates(
             let inp = ControllerInputs::from_state(t, x, &qd, &dqd, &ddqd);
             ctl.output(black_box(&inp), &mut u).unwrap();
             ctl.advance(H).unwrap();
-        }
-        total += start.elapsed();
-        black_box(&u);
-        *k += batch;
-        left -= batch;
-    }
+        },
+    );
+    black_box(&u);
     total
 }
 

@@ -26,7 +26,8 @@ use std::path::PathBuf;
 use std::rc::Rc;
 use std::time::Instant;
 
-fn value(v: &Json) -> Result<Value, String> {
+/// A parameter value of a JSON request as the FMU setter takes it.
+pub(crate) fn value(v: &Json) -> Result<Value, String> {
     match v {
         Json::Number(x) => x
             .as_f64()

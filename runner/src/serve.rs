@@ -14,8 +14,8 @@
 //! case that could not be set up (unknown variable, refused value, ...).
 
 use crate::cosim::{run_with, Config, Target};
-use crate::fmi::{Fmu, Value};
-use crate::native::outcome_json;
+use crate::fmi::Fmu;
+use crate::native::{outcome_json, value};
 use crate::ssp_file::SspArchive;
 use crate::system::run_system;
 use serde_json::{json, Value as Json};
@@ -51,18 +51,6 @@ impl Loaded {
         let a = Rc::new(SspArchive::load(&p)?);
         self.ssps.insert(p, a.clone());
         Ok(a)
-    }
-}
-
-fn value(v: &Json) -> Result<Value, String> {
-    match v {
-        Json::Number(x) => x
-            .as_f64()
-            .map(Value::Number)
-            .ok_or_else(|| format!("{x} is not a number")),
-        Json::Bool(b) => Ok(Value::Bool(*b)),
-        Json::String(s) => Ok(Value::Text(s.clone())),
-        other => Err(format!("{other}: expected a number, boolean or string")),
     }
 }
 

@@ -1,6 +1,8 @@
 //! The studies' single-link and two-link plants (RK4 of the rigid-link
 //! flexible-joint equations, the input held over each step).
 
+use rnn_dsc::SineReference;
+
 /// Single-link flexible joint, paper eqs. (50)-(51):
 /// `I q'' + Mgl sin q + B1 q' + K q = K qf`, `J qf'' + B2 qf' + K (qf - q) = u`.
 #[derive(Debug, Clone, Copy)]
@@ -99,6 +101,22 @@ impl Default for TwoLink {
 }
 
 impl TwoLink {
+    /// The references the two-link runs track: `0.5 sin(2 t)` and
+    /// `0.5 sin(2 t + 1)`.
+    pub fn references() -> [SineReference; 2] {
+        [
+            SineReference {
+                amplitude: 0.5,
+                ..SineReference::default()
+            },
+            SineReference {
+                amplitude: 0.5,
+                phase: 1.0,
+                ..SineReference::default()
+            },
+        ]
+    }
+
     pub fn deriv(&self, x: &[f64; 8], u: &[f64; 2]) -> [f64; 8] {
         let (m, l, lc, ii) = (self.m, self.l, self.lc, self.inertia);
         let (q1, q2, dq1, dq2) = (x[0], x[1], x[2], x[3]);

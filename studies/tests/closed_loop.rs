@@ -95,17 +95,7 @@ fn computed_torque_composite_tracks() {
 #[test]
 fn two_joint_defaults_stay_bounded_on_the_2r_arm() {
     let plant = TwoLink::default();
-    let refs = [
-        SineReference {
-            amplitude: 0.5,
-            ..SineReference::default()
-        },
-        SineReference {
-            amplitude: 0.5,
-            phase: 1.0,
-            ..SineReference::default()
-        },
-    ];
+    let refs = TwoLink::references();
     let mut c = RnnDsc::new(RnnDscParams::for_joints(2, 100.0)).unwrap();
     let mut x = [0.0; 8];
     let (mut qd, mut dqd, mut ddqd) = ([0.0; 2], [0.0; 2], [0.0; 2]);

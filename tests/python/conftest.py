@@ -37,6 +37,12 @@ def plant2(tmp_path_factory) -> Archive:
     return _extract(tmp_path_factory, "FlexJointPlant2")
 
 
+@pytest.fixture(scope="session")
+def rnn(tmp_path_factory) -> Archive:
+    """RnnDscController.fmu (n = 1), extracted."""
+    return _extract(tmp_path_factory, "RnnDscController")
+
+
 @pytest.fixture(scope="session", params=sorted(PLANTS))
 def plant(request, tmp_path_factory):
     """(archive, reference Robot of its documented preset), for each plant."""

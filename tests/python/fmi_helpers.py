@@ -225,6 +225,39 @@ def initialize(fmu, archive: Archive, values: dict[str, float] | None = None, t0
     fmu.exitInitializationMode()
 
 
+def start_slave(a: Archive, params: dict, log: LogCapture | None = None):
+    """A Co-Simulation instance of `a` with `params` set through the setter
+    of each variable's type, initialized at t = 0."""
+    fmu = a.slave(log=log)
+    types = {v.name: v.type for v in a.md.modelVariables}
+    fmu.setupExperiment(startTime=0.0)
+    for k, v in params.items():
+        {"Real": lambda: fmu.setReal([a.vr[k]], [float(v)]),
+         "Integer": lambda: fmu.setInteger([a.vr[k]], [int(v)]),
+         "Boolean": lambda: fmu.setBoolean([a.vr[k]], [bool(v)])}[types[k]]()
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    return fmu
+
+
+RESULTS = ROOT / "target" / "repro" / "results.json"
+
+
+def reproduction_results() -> dict:
+    """target/repro/results.json as written by `cargo xtask reproduce`; the
+    calling test fails if it is missing or older than the archives."""
+    import json
+
+    import pytest
+
+    if not RESULTS.is_file():
+        pytest.fail(f"{RESULTS} is missing: run cargo xtask reproduce (or cargo xtask test)", pytrace=False)
+    newest_fmu = max(p.stat().st_mtime for p in FMU_DIR.glob("*.fmu"))
+    if RESULTS.stat().st_mtime < newest_fmu:
+        pytest.fail(f"{RESULTS} is older than the archives: rerun the reproduction", pytrace=False)
+    return json.loads(RESULTS.read_text())
+
+
 def read_states(fmu, archive: Archive) -> np.ndarray:
     vr = archive.vr
     return np.array(fmu.getReal([vr[k] for k in archive.state_names()]))

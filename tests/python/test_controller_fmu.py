@@ -16,38 +16,15 @@ from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
 from fmi_helpers import FMU_DIR, ROOT, Archive, LogCapture
+from fmi_helpers import start_slave as start
 
 sys.path.insert(0, str(ROOT / "scripts"))
 from cosim import run_closed_loop  # noqa: E402
 
 
 @pytest.fixture(scope="module")
-def rnn(tmp_path_factory) -> Archive:
-    return Archive.extract(FMU_DIR / "RnnDscController.fmu", tmp_path_factory.mktemp("rnn") / "u")
-
-
-@pytest.fixture(scope="module")
 def composite(tmp_path_factory) -> Archive:
     return Archive.extract(FMU_DIR / "CompositeController.fmu", tmp_path_factory.mktemp("comp") / "u")
-
-
-@pytest.fixture(scope="module")
-def plant1(tmp_path_factory) -> Archive:
-    return Archive.extract(FMU_DIR / "FlexJointPlant.fmu", tmp_path_factory.mktemp("p1") / "u")
-
-
-def start(a: Archive, params: dict, log: LogCapture | None = None):
-    fmu = a.slave(log=log)
-    vr = a.vr
-    types = {v.name: v.type for v in a.md.modelVariables}
-    fmu.setupExperiment(startTime=0.0)
-    for k, v in params.items():
-        {"Real": lambda: fmu.setReal([vr[k]], [float(v)]),
-         "Integer": lambda: fmu.setInteger([vr[k]], [int(v)]),
-         "Boolean": lambda: fmu.setBoolean([vr[k]], [bool(v)])}[types[k]]()
-    fmu.enterInitializationMode()
-    fmu.exitInitializationMode()
-    return fmu
 
 
 # With Gamma1 = Gamma2 = 0 and all initial weights 0 the networks output 0

@@ -8,7 +8,6 @@ writes to target/repro/results.json."""
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 
@@ -16,12 +15,12 @@ import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from fmi_helpers import FMU_DIR, ROOT, Archive, LogCapture
+from fmi_helpers import FMU_DIR, ROOT, LogCapture, reproduction_results
+from fmi_helpers import start_slave as start
 
 sys.path.insert(0, str(ROOT / "scripts"))
 from cosim import run_closed_loop  # noqa: E402
 
-RESULTS = ROOT / "target" / "repro" / "results.json"
 U_MAX = 50.0
 CF = {"u_max[1]": U_MAX, "command_filtered": True}
 TARGET = {0.25: 1.2e-4, 0.2: 1.0e-4}
@@ -33,29 +32,6 @@ def path(name: str) -> str:
     if not p.is_file():
         pytest.fail(f"{p} is missing: run cargo xtask bundle first", pytrace=False)
     return str(p)
-
-
-@pytest.fixture(scope="module")
-def rnn(tmp_path_factory) -> Archive:
-    return Archive.extract(FMU_DIR / "RnnDscController.fmu", tmp_path_factory.mktemp("rnn") / "u")
-
-
-@pytest.fixture(scope="module")
-def plant1(tmp_path_factory) -> Archive:
-    return Archive.extract(FMU_DIR / "FlexJointPlant.fmu", tmp_path_factory.mktemp("p1") / "u")
-
-
-def start(a: Archive, params: dict, log: LogCapture | None = None):
-    fmu = a.slave(log=log)
-    types = {v.name: v.type for v in a.md.modelVariables}
-    fmu.setupExperiment(startTime=0.0)
-    for k, v in params.items():
-        {"Real": lambda: fmu.setReal([a.vr[k]], [float(v)]),
-         "Integer": lambda: fmu.setInteger([a.vr[k]], [int(v)]),
-         "Boolean": lambda: fmu.setBoolean([a.vr[k]], [bool(v)])}[types[k]]()
-    fmu.enterInitializationMode()
-    fmu.exitInitializationMode()
-    return fmu
 
 
 # --- the limit, through fmpy, at every sample -------------------------------------------
@@ -182,12 +158,7 @@ def test_bad_limit_parameters_are_refused_with_the_name(rnn, name, value):
 
 @pytest.fixture(scope="module")
 def limits():
-    if not RESULTS.is_file():
-        pytest.fail(f"{RESULTS} is missing: run cargo xtask reproduce (or cargo xtask test)", pytrace=False)
-    newest_fmu = max(p.stat().st_mtime for p in FMU_DIR.glob("*.fmu"))
-    if RESULTS.stat().st_mtime < newest_fmu:
-        pytest.fail(f"{RESULTS} is older than the archives: rerun the reproduction", pytrace=False)
-    data = json.loads(RESULTS.read_text())
+    data = reproduction_results()
     meta = data["meta"].get("limits")
     assert meta is not None, "results.json has no limited runs: rerun the reproduction"
     assert not meta["quick"], "the limited runs come from a --quick run"

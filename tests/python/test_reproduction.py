@@ -4,25 +4,18 @@ script first) writes it by running the FMUs through fmpy."""
 
 from __future__ import annotations
 
-import json
 import math
 
 import pytest
 
-from fmi_helpers import FMU_DIR, ROOT
+from fmi_helpers import reproduction_results
 
-RESULTS = ROOT / "target" / "repro" / "results.json"
 SEEDS = range(10)
 
 
 @pytest.fixture(scope="module")
 def cases():
-    if not RESULTS.is_file():
-        pytest.fail(f"{RESULTS} is missing: run cargo xtask reproduce (or cargo xtask test)", pytrace=False)
-    newest_fmu = max(p.stat().st_mtime for p in FMU_DIR.glob("*.fmu"))
-    if RESULTS.stat().st_mtime < newest_fmu:
-        pytest.fail(f"{RESULTS} is older than the archives: rerun the reproduction", pytrace=False)
-    data = json.loads(RESULTS.read_text())
+    data = reproduction_results()
     assert not data["meta"]["quick"], "results.json comes from a --quick run"
     return {c["name"]: c for c in data["cases"]}
 

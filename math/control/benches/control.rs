@@ -7,20 +7,19 @@
 
 #[path = "../../../bench-support/criterion_config.rs"]
 mod criterion_config;
+#[path = "../../../bench-support/episodes.rs"]
+mod episodes;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use criterion_config::config;
+use episodes::timed_in_episodes;
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, InitScales, RecurrentNet, RnnDsc,
     RnnDscParams, SineReference, SlowLaw, SplitMix64,
 };
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 const H: f64 = 1e-4;
-/// The controller is rebuilt every this many updates (10 s of the paper's
-/// run), outside the timing, so that long benchmark runs stay in the
-/// regime of a real run.
-const EPISODE: usize = 100_000;
 /// Distinct input rows replayed (cyclically).
 const ROWS: usize = 10_000;
 
@@ -74,26 +73,19 @@ fn updates(
     k: &mut usize,
 ) -> Duration {
     let mut u = vec![0.0; n];
-    let mut total = Duration::ZERO;
-    let mut left = iters as usize;
-    while left > 0 {
-        if *k >= EPISODE {
-            ctl.clone_from(fresh);
-            *k = 0;
-        }
-        let batch = left.min(EPISODE - *k);
-        let start = Instant::now();
-        for j in *k..*k + batch {
+    let total = timed_in_episodes(
+        iters,
+        ctl,
+        k,
+        |ctl| ctl.clone_from(fresh),
+        |ctl, j| {
             let r = (j % ROWS) * 7 * n;
             let inp = inputs(&data[r..r + 7 * n], n, j as f64 * H);
             ctl.output(black_box(&inp), &mut u).unwrap();
             ctl.advance(H).unwrap();
-        }
-        total += start.elapsed();
-        black_box(&u);
-        *k += batch;
-        left -= batch;
-    }
+        },
+    );
+    black_box(&u);
     total
 }
 

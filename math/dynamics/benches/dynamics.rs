@@ -17,28 +17,43 @@ use criterion_config::config;
 use flexjoint_dynamics::spatial::{
     spatial_derivatives, spatial_directional_derivative, InputSeeds, SpatialRobot, SpatialWorkspace,
 };
-use flexjoint_dynamics::{derivatives, Rk4, Robot, Workspace};
+use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 use plant_fixture::{state_away_from_rest, ConstantTorque};
 
 pub const SIZES: [usize; 7] = [1, 2, 4, 7, 12, 20, 32];
 
-fn plant(c: &mut Criterion) {
-    let mut g = c.benchmark_group("plant_derivatives");
+/// One right-hand side `rhs(robot, workspace, x, inputs, dx)` for each size,
+/// from a state away from rest under a constant motor torque.
+fn right_hand_side<R, W>(
+    c: &mut Criterion,
+    group: &str,
+    model: impl Fn(usize) -> (R, W),
+    rhs: impl Fn(&R, &mut W, &[f64], &Inputs, &mut [f64]),
+) {
+    let mut g = c.benchmark_group(group);
     for n in SIZES {
-        let robot = Robot::benchmark_chain(n);
-        let mut ws = Workspace::new(n);
+        let (robot, mut ws) = model(n);
         let x = state_away_from_rest(n);
         let mut dx = vec![0.0; 4 * n];
         let torque = ConstantTorque::new(n, 0.1);
         let inp = torque.inputs();
         g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
             b.iter(|| {
-                derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
+                rhs(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
                 black_box(&dx);
             })
         });
     }
     g.finish();
+}
+
+fn plant(c: &mut Criterion) {
+    right_hand_side(
+        c,
+        "plant_derivatives",
+        |n| (Robot::benchmark_chain(n), Workspace::new(n)),
+        derivatives,
+    );
 
     let mut g = c.benchmark_group("plant_cs_step_1e-4");
     for n in SIZES {
@@ -62,22 +77,15 @@ fn plant(c: &mut Criterion) {
 }
 
 fn spatial(c: &mut Criterion) {
-    let mut g = c.benchmark_group("spatial_derivatives");
-    for n in SIZES {
-        let robot = SpatialRobot::from_planar(&Robot::benchmark_chain(n));
-        let mut ws = SpatialWorkspace::new(n);
-        let x = state_away_from_rest(n);
-        let mut dx = vec![0.0; 4 * n];
-        let torque = ConstantTorque::new(n, 0.1);
-        let inp = torque.inputs();
-        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| {
-                spatial_derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
-                black_box(&dx);
-            })
-        });
-    }
-    g.finish();
+    right_hand_side(
+        c,
+        "spatial_derivatives",
+        |n| {
+            let robot = SpatialRobot::from_planar(&Robot::benchmark_chain(n));
+            (robot, SpatialWorkspace::new(n))
+        },
+        spatial_derivatives,
+    );
 
     let mut g = c.benchmark_group("spatial_directional_derivative");
     for n in SIZES {

@@ -109,21 +109,7 @@ impl Robot {
             return Robot::paper_single_link();
         }
         let links = (0..n)
-            .map(|i| {
-                let m = 2.0 / (1.0 + i as f64);
-                let l = 0.35 / (1.0 + 0.1 * i as f64);
-                Link {
-                    m,
-                    l,
-                    lc: l / 2.0,
-                    inertia: m * l * l / 12.0,
-                    k: 100.0,
-                    j: 1.0,
-                    b: 1.0,
-                    fv: 1.0,
-                    fc: 0.0,
-                }
-            })
+            .map(|i| uniform_rod(2.0 / (1.0 + i as f64), 0.35 / (1.0 + 0.1 * i as f64)))
             .collect();
         Robot::new(links, 9.8)
     }
@@ -131,18 +117,7 @@ impl Robot {
     /// A two-link arm: m = (2, 0.85), l = (0.35, 0.31), lc = l/2, I = m l^2/12
     /// (uniform rods), K = 100, J = 1, B = 1, Fv = 1, Fc = 0, g = 9.8.
     pub fn two_link_preset() -> Robot {
-        let rod = |m: f64, l: f64| Link {
-            m,
-            l,
-            lc: l / 2.0,
-            inertia: m * l * l / 12.0,
-            k: 100.0,
-            j: 1.0,
-            b: 1.0,
-            fv: 1.0,
-            fc: 0.0,
-        };
-        Robot::new(vec![rod(2.0, 0.35), rod(0.85, 0.31)], 9.8)
+        Robot::new(vec![uniform_rod(2.0, 0.35), uniform_rod(0.85, 0.31)], 9.8)
     }
 
     /// Checks every parameter; the error names the variable in FMI structured
@@ -203,5 +178,21 @@ impl Robot {
             return err("coulomb_velocity".to_string(), "must be finite and > 0", v);
         }
         Ok(())
+    }
+}
+
+/// A uniform rod of mass `m` and length `l` (lc = l/2, I = m l^2/12) on the
+/// drive of the presets: K = 100, J = 1, B = 1, Fv = 1, Fc = 0.
+fn uniform_rod(m: f64, l: f64) -> Link {
+    Link {
+        m,
+        l,
+        lc: l / 2.0,
+        inertia: m * l * l / 12.0,
+        k: 100.0,
+        j: 1.0,
+        b: 1.0,
+        fv: 1.0,
+        fc: 0.0,
     }
 }

@@ -474,17 +474,7 @@ fn two_link(args: &[String]) {
             _ => set(&mut cfg, k, v),
         }
     }
-    let refs = [
-        SineReference {
-            amplitude: 0.5,
-            ..SineReference::default()
-        },
-        SineReference {
-            amplitude: 0.5,
-            phase: 1.0,
-            ..SineReference::default()
-        },
-    ];
+    let refs = TwoLink::references();
     let plant = TwoLink::default();
     for g in gammas {
         let mut p = CfRnnDscParams::for_joints(2, 100.0, cfg.u_max);

@@ -620,20 +620,7 @@ fn section_two_link() {
     println!(
         "\n## G. Two-link flexible-joint arm, RnnDsc n = 2, q_d = 0.5 sin 2t, 0.5 sin(2t + 1)"
     );
-    let refs = [
-        SineReference {
-            amplitude: 0.5,
-            omega: 2.0,
-            phase: 0.0,
-            offset: 0.0,
-        },
-        SineReference {
-            amplitude: 0.5,
-            omega: 2.0,
-            phase: 1.0,
-            offset: 0.0,
-        },
-    ];
+    let refs = TwoLink::references();
     let g1s: Vec<f64> = std::env::var("G1S")
         .map(|v| v.split(',').map(|x| x.parse().unwrap()).collect())
         .unwrap_or_else(|_| vec![500.0, 300.0, 100.0]);
