@@ -163,6 +163,16 @@ impl StartParams {
     }
 }
 
+// The start plan's linear algebra (the 6x6 product, the Taylor matrix
+// exponential below and the Cholesky solve of `box_qp`) is written here on
+// purpose rather than taken from nalgebra: the plans, and through them every
+// shaped-start case of the reproduction, depend on these exact floating-point
+// results. Measured against nalgebra 0.33 on matrices of the plan's form (three
+// joint models, steps 2e-3 ... 5e-2 s) and on SPD systems of n = 3 ... 12:
+// `Matrix6::exp` (a Pade approximant) differs in the last bits in 207 of 324
+// entries and `Cholesky::solve` in 7 of 28, so switching would change the
+// reproduction's numbers; the products agreed bit for bit, but they only
+// serve the exponential here. The crate therefore does not depend on nalgebra.
 type M6 = [[f64; 6]; 6];
 
 fn matmul(a: &M6, b: &M6) -> M6 {
