@@ -142,11 +142,7 @@ impl Fmu {
     pub fn load(path: impl AsRef<Path>) -> Result<Fmu, String> {
         let path = path.as_ref().to_path_buf();
         let shown = path.display().to_string();
-        let file = std::fs::File::open(&path).map_err(|e| format!("{shown}: {e}"))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{shown}: {e}"))?;
-        let dir = TempDir::new("flexjoint-cosim").map_err(|e| format!("temporary folder: {e}"))?;
-        zip.extract(dir.path())
-            .map_err(|e| format!("{shown}: cannot unpack: {e}"))?;
+        let dir = TempDir::unpack(&path, "flexjoint-cosim")?;
         let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
             .map_err(|e| format!("{shown}: modelDescription.xml: {e}"))?;
         let md = ModelDescription::parse(&xml).map_err(|e| format!("{shown}: {e}"))?;

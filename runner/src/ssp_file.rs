@@ -54,11 +54,7 @@ impl SspArchive {
     pub fn load(path: impl AsRef<Path>) -> Result<SspArchive, String> {
         let path = path.as_ref().to_path_buf();
         let shown = path.display().to_string();
-        let file = std::fs::File::open(&path).map_err(|e| format!("{shown}: {e}"))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{shown}: {e}"))?;
-        let dir = TempDir::new("flexjoint-ssp").map_err(|e| format!("temporary folder: {e}"))?;
-        zip.extract(dir.path())
-            .map_err(|e| format!("{shown}: cannot unpack: {e}"))?;
+        let dir = TempDir::unpack(&path, "flexjoint-ssp")?;
         let mut text = String::new();
         std::fs::File::open(dir.path().join("SystemStructure.ssd"))
             .and_then(|mut f| f.read_to_string(&mut text))

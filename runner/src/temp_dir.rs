@@ -22,6 +22,18 @@ impl TempDir {
         Ok(TempDir(dir))
     }
 
+    /// A new folder holding the unpacked zip archive at `archive`; errors
+    /// name the archive as `archive.display()`.
+    pub(crate) fn unpack(archive: &Path, prefix: &str) -> Result<TempDir, String> {
+        let shown = archive.display();
+        let file = std::fs::File::open(archive).map_err(|e| format!("{shown}: {e}"))?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{shown}: {e}"))?;
+        let dir = TempDir::new(prefix).map_err(|e| format!("temporary folder: {e}"))?;
+        zip.extract(dir.path())
+            .map_err(|e| format!("{shown}: cannot unpack: {e}"))?;
+        Ok(dir)
+    }
+
     pub(crate) fn path(&self) -> &Path {
         &self.0
     }
