@@ -1,8 +1,26 @@
-//! Controller updates timed in episodes, written once for the benches of
-//! the control crate and of the runner and included by path
-//! (`#[path = ".../bench-support/episodes.rs"]`).
+//! Controller updates timed in episodes, and the measured states they are
+//! driven with, written once for the benches of the control crate and of
+//! the runner and included by path (`#[path = ".../bench-support/episodes.rs"]`).
 
+use rnn_dsc::SineReference;
 use std::time::{Duration, Instant};
+
+/// A measured state near a tracked `q_d = sin(2t)` at time `t`, into `x`
+/// (4n values: q, dq, qf, dqf): `q = q_d + 0.01 sin(3t + i)`,
+/// `dq = dq_d + 0.03 cos(3t + i)`, the motor side 0.001 ahead. Returns
+/// `(q_d, dq_d, ddq_d)` at `t`.
+pub fn tracked_state(t: f64, x: &mut [f64]) -> (f64, f64, f64) {
+    let n = x.len() / 4;
+    let (qd, dqd, ddqd) = SineReference::default().eval(t);
+    for i in 0..n {
+        let p = 3.0 * t + i as f64;
+        x[i] = qd + 0.01 * p.sin();
+        x[n + i] = dqd + 0.03 * p.cos();
+        x[2 * n + i] = x[i] + 0.001;
+        x[3 * n + i] = x[n + i];
+    }
+    (qd, dqd, ddqd)
+}
 
 /// The controller is rebuilt every this many updates (10 s of the paper's
 /// run at 1e-4 s), outside the timing, so that long benchmark runs stay in

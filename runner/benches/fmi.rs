@@ -17,7 +17,7 @@ mod episodes;
 
 use archives::{archive, init};
 use criterion_config::config;
-use episodes::timed_in_episodes;
+use episodes::{timed_in_episodes, tracked_state};
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use flexjoint_cosim::{Fmu, Instance};
@@ -37,19 +37,10 @@ fn names(prefixes: &[&str], n: usize) -> Vec<String> {
 
 /// Measured states near a tracked sin(2t), 4n per row (q, dq, qf, dqf).
 fn rows(n: usize) -> Vec<f64> {
-    let r = SineReference::default();
     let mut v = Vec::with_capacity(ROWS * 4 * n);
     for k in 0..ROWS {
-        let t = k as f64 * H;
-        let (qd, dqd, _) = r.eval(t);
         let mut row = vec![0.0; 4 * n];
-        for i in 0..n {
-            let p = 3.0 * t + i as f64;
-            row[i] = qd + 0.01 * p.sin();
-            row[n + i] = dqd + 0.03 * p.cos();
-            row[2 * n + i] = row[i] + 0.001;
-            row[3 * n + i] = row[n + i];
-        }
+        tracked_state(k as f64 * H, &mut row);
         v.extend_from_slice(&row);
     }
     v

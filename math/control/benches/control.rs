@@ -12,10 +12,10 @@ mod episodes;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use criterion_config::config;
-use episodes::timed_in_episodes;
+use episodes::{timed_in_episodes, tracked_state};
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, InitScales, RecurrentNet, RnnDsc,
-    RnnDscParams, SineReference, SlowLaw, SplitMix64,
+    RnnDscParams, SlowLaw, SplitMix64,
 };
 use std::time::Duration;
 
@@ -27,18 +27,12 @@ const ROWS: usize = 10_000;
 /// 0.01 sin(3t + i), motor side slightly ahead; `7n` values per row in the
 /// order q, dq, qf, dqf, q_d, dq_d, ddq_d.
 fn rows(n: usize) -> Vec<f64> {
-    let r = SineReference::default();
     let mut v = Vec::with_capacity(ROWS * 7 * n);
     for k in 0..ROWS {
         let t = k as f64 * H;
-        let (qd, dqd, ddqd) = r.eval(t);
         let mut row = vec![0.0; 7 * n];
+        let (qd, dqd, ddqd) = tracked_state(t, &mut row[..4 * n]);
         for i in 0..n {
-            let p = 3.0 * t + i as f64;
-            row[i] = qd + 0.01 * p.sin();
-            row[n + i] = dqd + 0.03 * p.cos();
-            row[2 * n + i] = row[i] + 0.001;
-            row[3 * n + i] = row[n + i];
             row[4 * n + i] = qd;
             row[5 * n + i] = dqd;
             row[6 * n + i] = ddqd;
