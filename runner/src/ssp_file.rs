@@ -9,8 +9,9 @@
 //! the run's default stop time.
 
 use crate::cosim::Target;
-use crate::fmi::{Fmu, TempDir, Value};
+use crate::fmi::{Fmu, Value};
 use crate::system::{Element, System, Wire};
+use crate::temp_dir::TempDir;
 use ssp::{ParameterSet, ParameterValue, SystemStructure, FMU_TYPE};
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -53,13 +54,9 @@ impl SspArchive {
     pub fn load(path: impl AsRef<Path>) -> Result<SspArchive, String> {
         let path = path.as_ref().to_path_buf();
         let shown = path.display().to_string();
-        let file = std::fs::File::open(&path).map_err(|e| format!("{shown}: {e}"))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{shown}: {e}"))?;
-        let dir = TempDir::new().map_err(|e| format!("temporary folder: {e}"))?;
-        zip.extract(&dir.0)
-            .map_err(|e| format!("{shown}: cannot unpack: {e}"))?;
+        let dir = TempDir::unpack(&path, "flexjoint-ssp")?;
         let mut text = String::new();
-        std::fs::File::open(dir.0.join("SystemStructure.ssd"))
+        std::fs::File::open(dir.path().join("SystemStructure.ssd"))
             .and_then(|mut f| f.read_to_string(&mut text))
             .map_err(|e| format!("{shown}: SystemStructure.ssd: {e}"))?;
         let structure = SystemStructure::from_xml(&text).map_err(|e| format!("{shown}: {e}"))?;
@@ -82,7 +79,11 @@ impl SspArchive {
             let k = match sources.iter().position(|s| s == &c.source) {
                 Some(k) => k,
                 None => {
-                    let p = inside(&dir.0, &c.source, &format!("component {}: source", c.name))?;
+                    let p = inside(
+                        dir.path(),
+                        &c.source,
+                        &format!("component {}: source", c.name),
+                    )?;
                     let f = Fmu::load(&p).map_err(|e| {
                         format!("{shown}: component {} ({}): {e}", c.name, c.source)
                     })?;
@@ -94,7 +95,7 @@ impl SspArchive {
             components.push((c.name.clone(), k));
             for b in &c.parameter_bindings.bindings {
                 let what = format!("component {}: parameter binding", c.name);
-                let p = inside(&dir.0, &b.source, &what)?;
+                let p = inside(dir.path(), &b.source, &what)?;
                 let text = std::fs::read_to_string(&p)
                     .map_err(|e| format!("{shown}: {what} {}: {e}", b.source))?;
                 let set = ParameterSet::from_xml(&text, &b.source)

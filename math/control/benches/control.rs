@@ -7,20 +7,19 @@
 
 #[path = "../../../bench-support/criterion_config.rs"]
 mod criterion_config;
+#[path = "../../../bench-support/episodes.rs"]
+mod episodes;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use criterion_config::config;
+use episodes::{timed_in_episodes, tracked_state};
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, InitScales, RecurrentNet, RnnDsc,
-    RnnDscParams, SineReference, SlowLaw, SplitMix64, VelocityEstimator,
+    RnnDscParams, SlowLaw, SplitMix64, VelocityEstimator,
 };
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 const H: f64 = 1e-4;
-/// The controller is rebuilt every this many updates (10 s of the paper's
-/// run), outside the timing, so that long benchmark runs stay in the
-/// regime of a real run.
-const EPISODE: usize = 100_000;
 /// Distinct input rows replayed (cyclically).
 const ROWS: usize = 10_000;
 
@@ -28,18 +27,12 @@ const ROWS: usize = 10_000;
 /// 0.01 sin(3t + i), motor side slightly ahead; `7n` values per row in the
 /// order q, dq, qf, dqf, q_d, dq_d, ddq_d.
 fn rows(n: usize) -> Vec<f64> {
-    let r = SineReference::default();
     let mut v = Vec::with_capacity(ROWS * 7 * n);
     for k in 0..ROWS {
         let t = k as f64 * H;
-        let (qd, dqd, ddqd) = r.eval(t);
         let mut row = vec![0.0; 7 * n];
+        let (qd, dqd, ddqd) = tracked_state(t, &mut row[..4 * n]);
         for i in 0..n {
-            let p = 3.0 * t + i as f64;
-            row[i] = qd + 0.01 * p.sin();
-            row[n + i] = dqd + 0.03 * p.cos();
-            row[2 * n + i] = row[i] + 0.001;
-            row[3 * n + i] = row[n + i];
             row[4 * n + i] = qd;
             row[5 * n + i] = dqd;
             row[6 * n + i] = ddqd;
@@ -74,26 +67,19 @@ fn updates(
     k: &mut usize,
 ) -> Duration {
     let mut u = vec![0.0; n];
-    let mut total = Duration::ZERO;
-    let mut left = iters as usize;
-    while left > 0 {
-        if *k >= EPISODE {
-            ctl.clone_from(fresh);
-            *k = 0;
-        }
-        let batch = left.min(EPISODE - *k);
-        let start = Instant::now();
-        for j in *k..*k + batch {
+    let total = timed_in_episodes(
+        iters,
+        ctl,
+        k,
+        |ctl| ctl.clone_from(fresh),
+        |ctl, j| {
             let r = (j % ROWS) * 7 * n;
             let inp = inputs(&data[r..r + 7 * n], n, j as f64 * H);
             ctl.output(black_box(&inp), &mut u).unwrap();
             ctl.advance(H).unwrap();
-        }
-        total += start.elapsed();
-        black_box(&u);
-        *k += batch;
-        left -= batch;
-    }
+        },
+    );
+    black_box(&u);
     total
 }
 
