@@ -253,3 +253,13 @@ fn random_sequences_flex_joint_arm7() {
 fn random_sequences_flex_joint_arm7_rnn_dsc() {
     run_fmu("FlexJointArm7_RnnDsc");
 }
+
+#[test]
+fn random_sequences_flex_joint_arm7_composite() {
+    run_fmu("FlexJointArm7_Composite");
+}
+
+#[test]
+fn random_sequences_flex_joint_arm7_sensors() {
+    run_fmu("FlexJointArm7_Sensors");
+}
