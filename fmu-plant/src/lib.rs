@@ -23,35 +23,125 @@ use variables::{PlantVar, DEFAULT_MAX_STEP};
 // would add an indirection on the step path for nothing.
 #[allow(clippy::large_enum_variant)]
 pub enum Dynamics {
-    Planar(Robot, Workspace),
+    Planar(Robot, Workspace, PlanarTangent),
     Spatial(SpatialRobot, SpatialWorkspace),
 }
 
+/// The planar chain's directional derivative goes through its spatial
+/// equivalent ([`SpatialRobot::from_planar`]: the dual-number
+/// articulated-body algorithm is spatial). Built once per parameter change
+/// (at instantiation, fmi2ExitInitializationMode, fmi2SetFMUstate), so that
+/// fmi2GetDirectionalDerivative does not allocate.
+#[derive(Clone)]
+pub struct PlanarTangent {
+    equivalent: SpatialRobot,
+    ws: SpatialWorkspace,
+    /// A parameter of the planar chain changed since `equivalent` was built.
+    stale: bool,
+}
+
+impl PlanarTangent {
+    fn of(robot: &Robot) -> PlanarTangent {
+        PlanarTangent {
+            equivalent: SpatialRobot::from_planar(robot),
+            ws: SpatialWorkspace::new(robot.n()),
+            stale: false,
+        }
+    }
+
+    /// The spatial equivalent of `robot`, rebuilt if a parameter changed.
+    fn of_current(&mut self, robot: &Robot) -> (&SpatialRobot, &mut SpatialWorkspace) {
+        if self.stale {
+            self.equivalent = SpatialRobot::from_planar(robot);
+            self.stale = false;
+        }
+        (&self.equivalent, &mut self.ws)
+    }
+}
+
 impl Dynamics {
+    fn planar(robot: Robot) -> Dynamics {
+        let (ws, tangent) = (Workspace::new(robot.n()), PlanarTangent::of(&robot));
+        Dynamics::Planar(robot, ws, tangent)
+    }
+
     fn n(&self) -> usize {
         match self {
-            Dynamics::Planar(r, _) => r.n(),
+            Dynamics::Planar(r, ..) => r.n(),
             Dynamics::Spatial(r, _) => r.n(),
         }
     }
 
     fn derivatives(&mut self, x: &[f64], inp: &Inputs, dx: &mut [f64]) {
         match self {
-            Dynamics::Planar(r, ws) => derivatives(r, ws, x, inp, dx),
+            Dynamics::Planar(r, ws, _) => derivatives(r, ws, x, inp, dx),
             Dynamics::Spatial(r, ws) => spatial_derivatives(r, ws, x, inp, dx),
+        }
+    }
+
+    /// `substeps` RK4 steps of `hs` with the inputs held; the model is
+    /// chosen once, outside the integration loop, so that each loop calls
+    /// its right-hand side directly.
+    fn integrate(&mut self, rk4: &mut Rk4, x: &mut [f64], inp: &Inputs, hs: f64, substeps: u64) {
+        match self {
+            Dynamics::Planar(r, ws, _) => {
+                for _ in 0..substeps {
+                    rk4.step(r, ws, x, inp, hs);
+                }
+            }
+            Dynamics::Spatial(r, ws) => {
+                for _ in 0..substeps {
+                    rk4.step_with(x, hs, |x, dx| spatial_derivatives(r, ws, x, inp, dx));
+                }
+            }
+        }
+    }
+
+    /// `f(x, inputs)` into `value` and its derivative along the seeds into
+    /// `tangent`, by forward-mode dual numbers (no allocation unless a
+    /// planar parameter changed since the last call).
+    #[allow(clippy::too_many_arguments)]
+    fn directional_derivative(
+        &mut self,
+        x: &[f64],
+        x_seed: &[f64],
+        inp: &Inputs,
+        seed: &InputSeeds,
+        value: &mut [f64],
+        tangent: &mut [f64],
+    ) {
+        let (robot, ws) = match self {
+            Dynamics::Spatial(r, ws) => (&*r, ws),
+            Dynamics::Planar(r, _, t) => t.of_current(r),
+        };
+        spatial_directional_derivative(robot, ws, x, x_seed, inp, seed, value, tangent);
+    }
+
+    /// Marks the planar chain's spatial equivalent out of date (a parameter
+    /// was written).
+    fn parameters_changed(&mut self) {
+        if let Dynamics::Planar(_, _, t) = self {
+            t.stale = true;
+        }
+    }
+
+    /// Rebuilds the planar chain's spatial equivalent if a parameter changed.
+    fn refresh(&mut self) {
+        if let Dynamics::Planar(r, _, t) = self {
+            t.of_current(r);
         }
     }
 
     fn g(&mut self) -> &mut f64 {
         match self {
-            Dynamics::Planar(r, _) => &mut r.g,
+            Dynamics::Planar(r, ..) => &mut r.g,
             Dynamics::Spatial(r, _) => &mut r.g,
         }
     }
 
     fn coulomb_velocity(&mut self) -> &mut f64 {
         match self {
-            Dynamics::Planar(r, _) => &mut r.coulomb_velocity,
+            Dynamics::Planar(r, ..) => &mut r.coulomb_velocity,
             Dynamics::Spatial(r, _) => &mut r.coulomb_velocity,
         }
     }
@@ -59,7 +149,7 @@ impl Dynamics {
     /// The field a parameter designates (`None`: not a parameter of this model).
     fn param(&mut self, tag: PlantVar) -> Option<&mut f64> {
         Some(match (self, tag) {
-            (Dynamics::Planar(r, _), PlantVar::Link(p, i)) => {
+            (Dynamics::Planar(r, ..), PlantVar::Link(p, i)) => {
                 (params::LINK[p].field)(&mut r.links[i])
             }
             (Dynamics::Spatial(r, _), PlantVar::Drive(p, i)) => {
@@ -78,7 +168,7 @@ impl Dynamics {
 
     fn validate(&self) -> Result<(), String> {
         match self {
-            Dynamics::Planar(r, _) => r.validate(),
+            Dynamics::Planar(r, ..) => r.validate(),
             Dynamics::Spatial(r, _) => r.validate(),
         }
         .map_err(|e| e.to_string())
@@ -88,7 +178,7 @@ impl Dynamics {
     /// per link or joint the table's rows, then g and coulomb_velocity.
     fn for_each_param(&mut self, mut f: impl FnMut(&mut [f64])) {
         match self {
-            Dynamics::Planar(r, _) => {
+            Dynamics::Planar(r, ..) => {
                 for l in r.links.iter_mut() {
                     let mut v: Vec<f64> = params::LINK.iter().map(|p| p.get(l)).collect();
                     f(&mut v);
@@ -136,12 +226,44 @@ pub struct Plant {
     time: f64,
     /// x at the start of a Co-Simulation step, to roll back a failed one.
     backup: Vec<f64>,
+    /// Buffers of fmi2GetDirectionalDerivative.
+    seeds: Seeds,
+}
+
+/// The seeds of a directional derivative (of x and of the inputs u, tau_L,
+/// tau_E) and its results (f and the tangent), allocated with the instance.
+#[derive(Clone)]
+struct Seeds {
+    x: Vec<f64>,
+    u: Vec<f64>,
+    tau_l: Vec<f64>,
+    tau_e: Vec<f64>,
+    value: Vec<f64>,
+    tangent: Vec<f64>,
+}
+
+impl Seeds {
+    fn new(n: usize) -> Seeds {
+        Seeds {
+            x: vec![0.0; 4 * n],
+            u: vec![0.0; n],
+            tau_l: vec![0.0; n],
+            tau_e: vec![0.0; n],
+            value: vec![0.0; 4 * n],
+            tangent: vec![0.0; 4 * n],
+        }
+    }
+
+    fn clear(&mut self) {
+        for v in [&mut self.x, &mut self.u, &mut self.tau_l, &mut self.tau_e] {
+            v.fill(0.0);
+        }
+    }
 }
 
 impl Plant {
     pub fn new(robot: Robot) -> Plant {
-        let n = robot.n();
-        Plant::with(Dynamics::Planar(robot, Workspace::new(n)))
+        Plant::with(Dynamics::planar(robot))
     }
 
     pub fn spatial(robot: SpatialRobot, q0: &[f64]) -> Plant {
@@ -165,6 +287,7 @@ impl Plant {
             max_step: DEFAULT_MAX_STEP,
             time: 0.0,
             backup: vec![0.0; 4 * n],
+            seeds: Seeds::new(n),
             dynamics,
         }
     }
@@ -261,13 +384,15 @@ impl Model for Plant {
                 *self
                     .dynamics
                     .param(param)
-                    .expect("the table only has this model's parameters") = v
+                    .expect("the table only has this model's parameters") = v;
+                self.dynamics.parameters_changed();
             }
         }
     }
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
         self.dynamics.validate()?;
+        self.dynamics.refresh();
         if !(self.max_step.is_finite() && self.max_step > 0.0) {
             return Err(format!(
                 "invalid parameter max_step: must be finite and > 0 (got {})",
@@ -311,10 +436,9 @@ impl Model for Plant {
     }
 
     /// `J v` by forward-mode dual numbers through the arm's articulated-body
-    /// algorithm (a planar chain goes through its spatial equivalent,
-    /// [`SpatialRobot::from_planar`]). Outputs are the states themselves, so
-    /// their row of `J` is the seed of the same state (0 for inputs: no
-    /// direct feedthrough).
+    /// algorithm ([`Dynamics::directional_derivative`]), in the instance's
+    /// buffers. Outputs are the states themselves, so their row of `J` is the
+    /// seed of the same state (0 for inputs: no direct feedthrough).
     fn directional_derivative(
         &mut self,
         unknowns: &[PlantVar],
@@ -322,19 +446,18 @@ impl Model for Plant {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        let n = self.n();
-        let mut sx = vec![0.0; 4 * n];
-        let (mut su, mut sl, mut se) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let s = &mut self.seeds;
+        s.clear();
         for (&k, &v) in knowns.iter().zip(dv_known) {
             match k {
-                PlantVar::State(j) => sx[j] += v,
-                PlantVar::U(i) => su[i] += v,
-                PlantVar::TauL(i) => sl[i] += v,
-                PlantVar::TauE(i) => se[i] += v,
+                PlantVar::State(j) => s.x[j] += v,
+                PlantVar::U(i) => s.u[i] += v,
+                PlantVar::TauL(i) => s.tau_l[i] += v,
+                PlantVar::TauE(i) => s.tau_e[i] += v,
                 other => return Err(format!("{other:?} is not a state or an input")),
             }
         }
-        let mut tangent = vec![0.0; 4 * n];
+        s.tangent.fill(0.0);
         if unknowns
             .iter()
             .any(|u| matches!(u, PlantVar::Derivative(_)))
@@ -345,38 +468,23 @@ impl Model for Plant {
                 tau_e: &self.tau_e,
             };
             let seed = InputSeeds {
-                u: &su,
-                tau_l: &sl,
-                tau_e: &se,
+                u: &s.u,
+                tau_l: &s.tau_l,
+                tau_e: &s.tau_e,
             };
-            let mut value = vec![0.0; 4 * n];
-            match &mut self.dynamics {
-                Dynamics::Spatial(r, ws) => spatial_directional_derivative(
-                    r,
-                    ws,
-                    &self.x,
-                    &sx,
-                    &inp,
-                    &seed,
-                    &mut value,
-                    &mut tangent,
-                ),
-                Dynamics::Planar(r, _) => spatial_directional_derivative(
-                    &SpatialRobot::from_planar(r),
-                    &mut SpatialWorkspace::new(n),
-                    &self.x,
-                    &sx,
-                    &inp,
-                    &seed,
-                    &mut value,
-                    &mut tangent,
-                ),
-            }
+            self.dynamics.directional_derivative(
+                &self.x,
+                &s.x,
+                &inp,
+                &seed,
+                &mut s.value,
+                &mut s.tangent,
+            );
         }
         for (out, &u) in dv_unknown.iter_mut().zip(unknowns) {
             *out = match u {
-                PlantVar::Derivative(k) => tangent[k],
-                PlantVar::State(k) => sx[k],
+                PlantVar::Derivative(k) => s.tangent[k],
+                PlantVar::State(k) => s.x[k],
                 other => return Err(format!("{other:?} is not a derivative or an output")),
             };
         }
@@ -384,7 +492,10 @@ impl Model for Plant {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
-        let substeps = (h / self.max_step).ceil().max(1.0);
+        // ceil(h / max_step), at least 1; a step within max_step (the usual
+        // case) needs no call of `ceil` (a libm call on the baseline target).
+        let ratio = h / self.max_step;
+        let substeps = if ratio > 1.0 { ratio.ceil() } else { 1.0 };
         if substeps > 1e9 {
             return StepOutcome::Error(format!(
                 "communication step {h} s would need {substeps} internal steps of max_step = {} s",
@@ -398,11 +509,8 @@ impl Model for Plant {
             tau_l: &self.tau_l,
             tau_e: &self.tau_e,
         };
-        let dynamics = &mut self.dynamics;
-        for _ in 0..substeps as u64 {
-            self.rk4
-                .step_with(&mut self.x, hs, |x, dx| dynamics.derivatives(x, &inp, dx));
-        }
+        self.dynamics
+            .integrate(&mut self.rk4, &mut self.x, &inp, hs, substeps as u64);
         self.dx_valid = false;
         if let Some(k) = Self::first_non_finite(&self.x) {
             let name = self.state_name(k);
@@ -440,9 +548,11 @@ impl Model for Plant {
                 failed = r.f64s_into(v);
             }
         });
+        self.dynamics.parameters_changed();
         failed?;
         *self.dynamics.g() = r.f64()?;
         *self.dynamics.coulomb_velocity() = r.f64()?;
+        self.dynamics.refresh();
         self.max_step = r.f64()?;
         self.time = r.f64()?;
         self.dx_valid = false;

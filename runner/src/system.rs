@@ -19,6 +19,7 @@
 
 use crate::cosim::{Config, Outcome, Series, Target};
 use crate::fmi::{Fmu, Instance, Status, Value};
+use std::ops::Range;
 use std::time::Instant;
 
 /// One component: its name (the FMU instance name) and its archive.
@@ -182,26 +183,35 @@ pub fn order(names: &[String], wires: &[Wire], feedthrough: &[bool]) -> Result<V
     Ok(out)
 }
 
-/// Values copied from one component's read outputs to another's inputs.
-struct Send {
-    to: usize,
-    vrs: Vec<u32>,
-    /// Indices into the source's read buffer.
-    from_slots: Vec<usize>,
-    buf: Vec<f64>,
-    /// Shown if the set fails: `to fmi2SetReal(stem) failed`.
-    failure: String,
-}
-
-/// What is read from one component at each communication point.
-struct Reads {
+/// What the loop does for one component at each communication point, fixed
+/// before the loop: read its outputs (one fmi2GetReal of `vrs` into `buf`)
+/// and pass them on (one fmi2SetReal per driven component).
+struct Visit {
+    component: usize,
     vrs: Vec<u32>,
     names: Vec<String>,
     buf: Vec<f64>,
     sends: Vec<Send>,
 }
 
-impl Reads {
+/// The values one component's outputs give another's inputs.
+struct Send {
+    to: usize,
+    vrs: Vec<u32>,
+    /// Indices into the source's read buffer, in the order of `vrs`.
+    from_slots: Vec<usize>,
+    /// `Some(range)` when `from_slots` are consecutive, as in a loop whose
+    /// connections are declared in the order of the outputs: the values go
+    /// from `buf[range]` without a copy. Otherwise they are gathered into
+    /// `gathered` first.
+    contiguous: Option<Range<usize>>,
+    gathered: Vec<f64>,
+    /// Shown if the set fails: `to fmi2SetReal(stem) failed`.
+    failure: String,
+}
+
+impl Visit {
+    /// The slot of output `name` in the read buffer, added if new.
     fn slot(&mut self, inst: &Instance, name: &str) -> Result<usize, String> {
         if let Some(i) = self.names.iter().position(|n| n == name) {
             return Ok(i);
@@ -210,6 +220,33 @@ impl Reads {
         self.names.push(name.to_string());
         self.buf.push(0.0);
         Ok(self.names.len() - 1)
+    }
+
+    /// Reads the outputs and sets them on the components they drive; the
+    /// failure message if a call fails.
+    #[inline(always)]
+    fn run(&mut self, insts: &mut [&mut Instance], names: &[String]) -> Result<(), String> {
+        if !insts[self.component]
+            .get_real_raw(&self.vrs, &mut self.buf)
+            .is_ok()
+        {
+            return Err(format!("{} fmi2GetReal failed", names[self.component]));
+        }
+        for s in &mut self.sends {
+            let values = match &s.contiguous {
+                Some(r) => &self.buf[r.clone()],
+                None => {
+                    for (x, &j) in s.gathered.iter_mut().zip(&s.from_slots) {
+                        *x = self.buf[j];
+                    }
+                    &s.gathered[..]
+                }
+            };
+            if !insts[s.to].set_real_raw(&s.vrs, values).is_ok() {
+                return Err(s.failure.clone());
+            }
+        }
+        Ok(())
     }
 }
 
@@ -361,86 +398,22 @@ pub fn run_system_loop(
     if n == 0 {
         return Err(format!("{}: no inputs u[1..]", insts[pi].md.model_name));
     }
-    let seq = sys.order.clone();
-    let mut reads: Vec<Reads> = (0..m)
-        .map(|_| Reads {
-            vrs: Vec::new(),
-            names: Vec::new(),
-            buf: Vec::new(),
-            sends: Vec::new(),
-        })
+    let mut visits = plan(sys, insts)?;
+    let at = |c: usize| visits.iter().position(|v| v.component == c).unwrap();
+    let (pv, cv) = (at(pi), at(ci));
+    let mut slots = |v: usize, stem: &str| -> Result<Vec<usize>, String> {
+        let inst = &*insts[visits[v].component];
+        (1..=n)
+            .map(|i| visits[v].slot(inst, &format!("{stem}[{i}]")))
+            .collect()
+    };
+    let q_slots = slots(pv, "q")?;
+    let u_slots = slots(cv, "u")?;
+    let qd_slots = slots(cv, "q_d")?;
+    // Per joint: q in the plant's buffer, q_d and u in the controller's.
+    let joint_slots: Vec<(usize, usize, usize)> = (0..n)
+        .map(|i| (q_slots[i], qd_slots[i], u_slots[i]))
         .collect();
-    for w in &sys.wires {
-        let (a, b) = (&insts[w.from], &insts[w.to]);
-        for (inst, var, causality) in [(a, &w.start, "output"), (b, &w.end, "input")] {
-            let v = inst
-                .md
-                .variable(var)
-                .ok_or_else(|| format!("{}.{var}: no such variable", inst.name))?;
-            if v.causality != causality || v.var_type != crate::md::VarType::Real {
-                return Err(format!(
-                    "{}.{var}: a connection needs a Real {causality} (it is {} {:?})",
-                    inst.name, v.causality, v.var_type
-                ));
-            }
-        }
-        let slot = reads[w.from].slot(a, &w.start)?;
-        let vr = b.md.vr(&w.end)?;
-        let r = &mut reads[w.from];
-        let s = match r.sends.iter_mut().position(|s| s.to == w.to) {
-            Some(k) => &mut r.sends[k],
-            None => {
-                r.sends.push(Send {
-                    to: w.to,
-                    vrs: Vec::new(),
-                    from_slots: Vec::new(),
-                    buf: Vec::new(),
-                    failure: String::new(),
-                });
-                r.sends.last_mut().unwrap()
-            }
-        };
-        s.vrs.push(vr);
-        s.from_slots.push(slot);
-        s.buf.push(0.0);
-    }
-    // Each input is driven by one connection at most.
-    for (k, w) in sys.wires.iter().enumerate() {
-        if let Some(o) = sys.wires[..k]
-            .iter()
-            .find(|o| o.to == w.to && o.end == w.end)
-        {
-            return Err(format!(
-                "{}.{} is driven twice (by {}.{} and {}.{})",
-                sys.names[w.to], w.end, sys.names[o.from], o.start, sys.names[w.from], w.start
-            ));
-        }
-    }
-    for (i, r) in reads.iter_mut().enumerate() {
-        for s in &mut r.sends {
-            let ends: Vec<&str> = sys
-                .wires
-                .iter()
-                .filter(|w| w.from == i && w.to == s.to)
-                .map(|w| stem(&w.end))
-                .collect();
-            let one = ends.iter().all(|e| *e == ends[0]);
-            s.failure = if one {
-                format!("{} fmi2SetReal({}) failed", sys.names[s.to], ends[0])
-            } else {
-                format!("{} fmi2SetReal failed", sys.names[s.to])
-            };
-        }
-    }
-    let q_slots: Vec<usize> = (1..=n)
-        .map(|i| reads[pi].slot(insts[pi], &format!("q[{i}]")))
-        .collect::<Result<_, _>>()?;
-    let u_slots: Vec<usize> = (1..=n)
-        .map(|i| reads[ci].slot(insts[ci], &format!("u[{i}]")))
-        .collect::<Result<_, _>>()?;
-    let qd_slots: Vec<usize> = (1..=n)
-        .map(|i| reads[ci].slot(insts[ci], &format!("q_d[{i}]")))
-        .collect::<Result<_, _>>()?;
     let mut load = match cfg.load_step {
         None => None,
         Some(ls) => {
@@ -478,21 +451,10 @@ pub fn run_system_loop(
     let t_loop = Instant::now();
     'run: for k in 0..steps {
         let t = k as f64 * h;
-        for &c in &seq {
-            let r = &mut reads[c];
-            if !insts[c].get_real_raw(&r.vrs, &mut r.buf).is_ok() {
-                let failure = format!("{} fmi2GetReal failed", sys.names[c]);
+        for v in visits.iter_mut() {
+            if let Err(failure) = v.run(insts, &sys.names) {
                 (diverged_at, message) = (Some(t), failure);
                 break 'run;
-            }
-            for s in &mut r.sends {
-                for (x, &j) in s.buf.iter_mut().zip(&s.from_slots) {
-                    *x = r.buf[j];
-                }
-                if !insts[s.to].set_real_raw(&s.vrs, &s.buf).is_ok() {
-                    (diverged_at, message) = (Some(t), s.failure.clone());
-                    break 'run;
-                }
             }
         }
         if let Some((ls, vr, tl)) = load.as_mut() {
@@ -502,9 +464,9 @@ pub fn run_system_loop(
                 break;
             }
         }
-        let (x, y) = (&reads[pi].buf, &reads[ci].buf);
-        for i in 0..n {
-            let e = x[q_slots[i]] - y[qd_slots[i]];
+        let (x, y) = (&visits[pv].buf, &visits[cv].buf);
+        for &(jq, jd, ju) in &joint_slots {
+            let e = x[jq] - y[jd];
             sum_e2 += e * e;
             if e.abs() > max_e {
                 max_e = e.abs();
@@ -512,7 +474,7 @@ pub fn run_system_loop(
                     lost_at = Some(t);
                 }
             }
-            let a = y[u_slots[i]].abs();
+            let a = y[ju].abs();
             if a > max_u {
                 max_u = a;
             }
@@ -532,10 +494,12 @@ pub fn run_system_loop(
             s.q_d.extend(qd_slots.iter().map(|&j| y[j]));
             s.u.extend(u_slots.iter().map(|&j| y[j]));
         }
+        let mut worst = Status::Ok;
         for (inst, st) in insts.iter_mut().zip(status.iter_mut()) {
             *st = inst.do_step_raw(t, h);
+            worst = worst.max(*st);
         }
-        if status.iter().any(|s| *s > Status::Warning) {
+        if worst > Status::Warning {
             diverged_at = Some(t);
             // As cosim.py: the last message of the components' logs in
             // declaration order.
@@ -588,6 +552,96 @@ pub fn run_system_loop(
         loop_s,
         series,
     })
+}
+
+/// The visits of a communication point in the visiting order, with the
+/// connections checked (Real output to Real input, each input driven once)
+/// and their value references resolved.
+fn plan(sys: &Topology, insts: &[&mut Instance]) -> Result<Vec<Visit>, String> {
+    let mut visits: Vec<Visit> = sys
+        .order
+        .iter()
+        .map(|&c| Visit {
+            component: c,
+            vrs: Vec::new(),
+            names: Vec::new(),
+            buf: Vec::new(),
+            sends: Vec::new(),
+        })
+        .collect();
+    let at = |c: usize| sys.order.iter().position(|&o| o == c).unwrap();
+    for w in &sys.wires {
+        let (a, b) = (&*insts[w.from], &*insts[w.to]);
+        for (inst, var, causality) in [(a, &w.start, "output"), (b, &w.end, "input")] {
+            let v = inst
+                .md
+                .variable(var)
+                .ok_or_else(|| format!("{}.{var}: no such variable", inst.name))?;
+            if v.causality != causality || v.var_type != crate::md::VarType::Real {
+                return Err(format!(
+                    "{}.{var}: a connection needs a Real {causality} (it is {} {:?})",
+                    inst.name, v.causality, v.var_type
+                ));
+            }
+        }
+        let r = &mut visits[at(w.from)];
+        let slot = r.slot(a, &w.start)?;
+        let vr = b.md.vr(&w.end)?;
+        let s = match r.sends.iter_mut().position(|s| s.to == w.to) {
+            Some(k) => &mut r.sends[k],
+            None => {
+                r.sends.push(Send {
+                    to: w.to,
+                    vrs: Vec::new(),
+                    from_slots: Vec::new(),
+                    contiguous: None,
+                    gathered: Vec::new(),
+                    failure: String::new(),
+                });
+                r.sends.last_mut().unwrap()
+            }
+        };
+        s.vrs.push(vr);
+        s.from_slots.push(slot);
+        s.gathered.push(0.0);
+    }
+    // Each input is driven by one connection at most.
+    for (k, w) in sys.wires.iter().enumerate() {
+        if let Some(o) = sys.wires[..k]
+            .iter()
+            .find(|o| o.to == w.to && o.end == w.end)
+        {
+            return Err(format!(
+                "{}.{} is driven twice (by {}.{} and {}.{})",
+                sys.names[w.to], w.end, sys.names[o.from], o.start, sys.names[w.from], w.start
+            ));
+        }
+    }
+    for r in visits.iter_mut() {
+        let i = r.component;
+        for s in &mut r.sends {
+            let first = s.from_slots[0];
+            let consecutive = s
+                .from_slots
+                .iter()
+                .enumerate()
+                .all(|(k, &j)| j == first + k);
+            s.contiguous = consecutive.then(|| first..first + s.from_slots.len());
+            let ends: Vec<&str> = sys
+                .wires
+                .iter()
+                .filter(|w| w.from == i && w.to == s.to)
+                .map(|w| stem(&w.end))
+                .collect();
+            let one = ends.iter().all(|e| *e == ends[0]);
+            s.failure = if one {
+                format!("{} fmi2SetReal({}) failed", sys.names[s.to], ends[0])
+            } else {
+                format!("{} fmi2SetReal failed", sys.names[s.to])
+            };
+        }
+    }
+    Ok(visits)
 }
 
 #[cfg(test)]

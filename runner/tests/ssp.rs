@@ -140,3 +140,47 @@ fn the_sensors_loop_runs_its_three_components_plant_sensors_controller() {
     }
     same(&run_system(&sys, &cfg).unwrap(), &ideal);
 }
+
+#[test]
+fn outputs_that_drive_two_components_in_different_orders_reach_both() {
+    // The contract's loop plus a sensor component that reads the plant's
+    // outputs in another order (dq before q, dqf before qf) and drives
+    // nothing: the plant's read list follows the sensors' connections, so
+    // the controller's values are gathered from it (not one slice). The
+    // numbers must be the two-FMU loop's to the bit.
+    use flexjoint_cosim::system::{closed_loop_wires, Element, System, Wire};
+    use flexjoint_cosim::Fmu;
+    let (c, p, s) = (
+        Fmu::load(archive("RnnDscController")).unwrap(),
+        Fmu::load(archive("FlexJointPlant")).unwrap(),
+        Fmu::load(archive("JointSensors")).unwrap(),
+    );
+    let mut wires: Vec<Wire> = ["dq[1]", "q[1]", "dqf[1]", "qf[1]"]
+        .iter()
+        .map(|v| Wire {
+            from: 1,
+            start: v.to_string(),
+            to: 2,
+            end: v.to_string(),
+        })
+        .collect();
+    wires.extend(closed_loop_wires(1));
+    let element = |name: &str, fmu| Element {
+        name: name.into(),
+        fmu,
+    };
+    let system = System {
+        components: vec![
+            element("controller", &c),
+            element("plant", &p),
+            element("sensors", &s),
+        ],
+        wires,
+    };
+    let mut cfg = Config::new(archive("RnnDscController"), archive("FlexJointPlant"));
+    cfg.t_end = 0.5;
+    let direct = run(&cfg).unwrap();
+    let with_sensors = run_system(&system, &cfg).unwrap();
+    same(&direct, &with_sensors);
+    assert!(direct.mse.unwrap() > 0.0);
+}
