@@ -2,7 +2,9 @@
 behind the ratios of docs/performance.md (wall-clock figures on a shared
 2-core machine move with the load; instruction counts do not).
 
-Each kind of work of `runner/examples/steps.rs` runs twice, with S and 2S
+Each kind of work of `runner/examples/steps.rs` (the two-FMU and the
+three-FMU closed loop, each FMU's step through the C ABI and in process,
+the plant's right-hand side) runs twice, with S and 2S
 steps; (Ir(2S) - Ir(S)) / S is the cost of one step without loading and
 set-up. Writes target/bench/callgrind.json and, for the closed loop through
 FMI, the function profile target/bench/callgrind_native.txt.
@@ -47,8 +49,9 @@ def main():
     if not os.path.exists(BIN):
         sys.exit(f"{BIN} is missing: cargo build --release -p flexjoint-cosim --example steps")
     s = 1000 if args.quick else 2000
-    work = [("inprocess", []), ("native", []), ("ctrl-abi", []), ("ctrl-inproc", []),
-            ("plant-abi", []), ("plant-inproc", [])] + [("deriv", [str(n)]) for n in SIZES]
+    work = [("inprocess", []), ("native", []), ("native-sensors", []), ("ctrl-abi", []),
+            ("ctrl-inproc", []), ("plant-abi", []), ("plant-inproc", []), ("sensors-abi", []),
+            ("sensors-inproc", [])] + [("deriv", [str(n)]) for n in SIZES]
     os.makedirs(OUT, exist_ok=True)
     tmp = tempfile.mkdtemp()
     results = {}
@@ -72,6 +75,8 @@ def main():
         "closed_loop_fmi_over_inprocess": results["native"] / results["inprocess"],
         "controller_abi_overhead": results["ctrl-abi"] - results["ctrl-inproc"],
         "plant_abi_overhead": results["plant-abi"] - results["plant-inproc"],
+        "sensors_abi_overhead": results["sensors-abi"] - results["sensors-inproc"],
+        "sensors_in_the_loop": results["native-sensors"] - results["native"],
     }
     for k, v in derived.items():
         print(f"{k:32s} {v:.3f}" if "over" in k else f"{k:32s} {v:.0f} instructions")

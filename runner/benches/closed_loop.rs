@@ -1,7 +1,10 @@
 //! The paper's closed loop, 100 000 steps of 1e-4 s (RnnDscController on
 //! FlexJointPlant, gamma = 0.2): in process without FMI, and through FMI
 //! by the native runner (the loop alone, and the whole run with
-//! unpacking and loading). The fmpy path is `runner/benches/fmpy_loop.py`.
+//! unpacking and loading), and the three-FMU loop plant -> JointSensors
+//! -> controller (`target/ssp/FlexJointLoopSensors.ssp`, the sensors'
+//! defaults) through the native runner's general master. The fmpy path
+//! is `runner/benches/fmpy_loop.py`.
 //!
 //!   cargo xtask bundle && cargo bench -p flexjoint-cosim --bench closed_loop
 
@@ -13,10 +16,11 @@ mod inprocess;
 #[path = "../../bench-support/criterion_config.rs"]
 mod criterion_config;
 
-use archives::{archive, init};
+use archives::{archive, fmu_dir, init};
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use flexjoint_cosim::{run, run_loop, Config, Fmu, Target, Value};
+use flexjoint_cosim::ssp_file::SspArchive;
+use flexjoint_cosim::{run, run_loop, run_system, Config, Fmu, Target, Value};
 use std::time::{Duration, Instant};
 
 const STEPS: usize = 100_000;
@@ -64,6 +68,34 @@ fn closed_loop(c: &mut Criterion) {
         .set(Target::Controller, "gamma", Value::Number(0.2));
     g.bench_function("native_fmi_run_with_loading", |b| {
         b.iter(|| black_box(run(&full).unwrap()))
+    });
+    // The three-FMU loop: the loop's own time (`loop_s`: instantiation and
+    // initialization of the three archives, loaded once, are left out).
+    let ssp = fmu_dir()
+        .parent()
+        .expect("target/fmu has a parent")
+        .join("ssp/FlexJointLoopSensors.ssp");
+    let a = SspArchive::load(&ssp).unwrap();
+    let system = a.system().unwrap();
+    let mut three = Config::new(&a.path, &a.path);
+    three.t_end = STEPS as f64 * 1e-4;
+    three.settings = a.parameters.clone();
+    three.settings.push((
+        Target::Either,
+        "controller.gamma".into(),
+        Value::Number(0.2),
+    ));
+    g.bench_function("native_fmi_loop_sensors", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for _ in 0..iters {
+                let o = run_system(&system, &three).unwrap();
+                assert!(!o.diverged);
+                total += Duration::from_secs_f64(o.loop_s);
+                black_box(o);
+            }
+            total
+        })
     });
     g.finish();
 }

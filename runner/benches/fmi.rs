@@ -1,7 +1,8 @@
 //! The cost of the FMI layer: single fmi2GetReal / fmi2SetReal /
 //! fmi2DoStep calls through the C ABI of the archives in target/fmu/, and
-//! one controller update (set inputs, get u, do step) through the ABI,
-//! each next to the same work called in process.
+//! one controller update (set inputs, get u, do step) and one sample of
+//! the sensor model (set the true state, get the measurements, do step)
+//! through the ABI, each next to the same work called in process.
 //!
 //!   cargo xtask bundle && cargo bench -p flexjoint-cosim --bench fmi
 
@@ -22,6 +23,7 @@ use episodes::{timed_in_episodes, tracked_state};
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use flexjoint_cosim::{Fmu, Instance};
 use flexjoint_dynamics::{Inputs, Rk4, Workspace};
+use flexjoint_sensors::{SensorParams, Sensors};
 use rnn_dsc::{ControllerInputs, RnnDsc, SineReference};
 use std::time::Duration;
 
@@ -226,6 +228,48 @@ fn controller_update(c: &mut Criterion) {
     g.finish();
 }
 
+/// One sample of JointSensors (n = 1, the archive's defaults: 2^18-count
+/// encoders, white noise): through the ABI fmi2SetReal of the true
+/// q, dq, qf, dqf, fmi2GetReal of the four measurements, fmi2DoStep; in
+/// process the same calls of the sensor model (`output`, `advance`).
+fn sensors_sample(c: &mut Criterion) {
+    let mut g = c.benchmark_group("sensors_sample");
+    let data = rows(1);
+    let fmu = Fmu::load(archive("JointSensors")).unwrap();
+    let mut s = fmu.instantiate("sensors", false).unwrap();
+    init(&mut s, &[]);
+    let vr_in = s.vrs(&names(&["q", "dq", "qf", "dqf"], 1)).unwrap();
+    let vr_out = s
+        .vrs(&names(&["q_meas", "dq_meas", "qf_meas", "dqf_meas"], 1))
+        .unwrap();
+    let mut y = [0.0; 4];
+    let mut k = 0usize;
+    g.bench_function(BenchmarkId::new("abi", 1), |b| {
+        b.iter(|| {
+            let r = (k % ROWS) * 4;
+            s.set_real_raw(&vr_in, black_box(&data[r..r + 4]));
+            s.get_real_raw(&vr_out, &mut y);
+            let st = s.do_step_raw(k as f64 * H, H);
+            k += 1;
+            black_box((st, &y));
+        })
+    });
+    let mut m = Sensors::new(SensorParams::reference(1)).unwrap();
+    m.start(&data[..4]).unwrap();
+    let mut k = 0usize;
+    g.bench_function(BenchmarkId::new("inprocess", 1), |b| {
+        b.iter(|| {
+            let r = (k % ROWS) * 4;
+            let x = black_box(&data[r..r + 4]);
+            m.output(x, &mut y).unwrap();
+            m.advance(x, H).unwrap();
+            k += 1;
+            black_box(&y);
+        })
+    });
+    g.finish();
+}
+
 /// The machine's scalar floating-point throughput, for the arithmetic
 /// floor of docs/performance.md: 12 independent chains of x = x a + b
 /// (a multiply and an add, no FMA: what rustc emits for the x86-64
@@ -288,6 +332,6 @@ fn machine(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = config();
-    targets = calls, controller_update, machine
+    targets = calls, controller_update, sensors_sample, machine
 }
 criterion_main!(benches);

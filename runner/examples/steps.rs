@@ -4,10 +4,15 @@
 //!
 //!   steps inprocess STEPS      the paper's closed loop without FMI
 //!   steps native STEPS         the same loop through FMI (the runner)
+//!   steps native-sensors STEPS the three-FMU loop plant -> JointSensors -> controller
+//!                              (target/ssp/FlexJointLoopSensors.ssp, the sensors' defaults)
 //!   steps ctrl-abi STEPS       controller updates through the C ABI (set x, get u, do step)
 //!   steps ctrl-inproc STEPS    the same updates in process (reference, output, advance)
 //!   steps plant-abi STEPS      plant fmi2DoStep of 1e-4 s (n = 1)
 //!   steps plant-inproc STEPS   one RK4 step of 1e-4 s in process (n = 1)
+//!   steps sensors-abi STEPS    JointSensors through the C ABI (set q, dq, qf, dqf; get the
+//!                              four measurements; fmi2DoStep), the archive's defaults
+//!   steps sensors-inproc STEPS the same samples in process (`Sensors::output`, `advance`)
 //!   steps deriv N STEPS        plant right-hand side for an N-link chain
 //!
 //! Archives are read from target/fmu/ (FLEXJOINT_FMU_DIR overrides).
@@ -22,8 +27,10 @@ mod plant_fixture;
 use archives::{archive, init};
 use plant_fixture::{state_away_from_rest, ConstantTorque};
 
-use flexjoint_cosim::{run_loop, Config, Fmu};
+use flexjoint_cosim::ssp_file::SspArchive;
+use flexjoint_cosim::{run_loop, run_system, Config, Fmu, Target, Value};
 use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
+use flexjoint_sensors::{SensorParams, Sensors};
 use rnn_dsc::{ControllerInputs, SineReference};
 use std::hint::black_box;
 
@@ -64,6 +71,23 @@ fn main() {
             let mut cfg = Config::new(&cp, &pp);
             cfg.t_end = steps as f64 * H;
             black_box(run_loop(&mut c, &mut p, &cfg).unwrap());
+        }
+        "native-sensors" => {
+            let steps = num(1);
+            let ssp = archives::fmu_dir()
+                .parent()
+                .expect("target/fmu has a parent")
+                .join("ssp/FlexJointLoopSensors.ssp");
+            let a = SspArchive::load(&ssp).unwrap();
+            let mut cfg = Config::new(&a.path, &a.path);
+            cfg.t_end = steps as f64 * H;
+            cfg.settings = a.parameters.clone();
+            cfg.settings.push((
+                Target::Either,
+                "controller.gamma".into(),
+                Value::Number(0.2),
+            ));
+            black_box(run_system(&a.system().unwrap(), &cfg).unwrap());
         }
         "ctrl-abi" => {
             let steps = num(1);
@@ -123,6 +147,36 @@ fn main() {
                 rk.step(&robot, &mut ws, black_box(&mut x), &inp, H);
             }
             black_box(x);
+        }
+        "sensors-abi" => {
+            let steps = num(1);
+            let sf = Fmu::load(archive("JointSensors")).unwrap();
+            let mut s = sf.instantiate("sensors", false).unwrap();
+            init(&mut s, &[]);
+            let vr_in = s.vrs(&["q[1]", "dq[1]", "qf[1]", "dqf[1]"]).unwrap();
+            let vr_out = s
+                .vrs(&["q_meas[1]", "dq_meas[1]", "qf_meas[1]", "dqf_meas[1]"])
+                .unwrap();
+            let mut y = [0.0; 4];
+            for k in 0..steps {
+                let t = k as f64 * H;
+                s.set_real_raw(&vr_in, &state_row(t));
+                s.get_real_raw(&vr_out, &mut y);
+                assert!(s.do_step_raw(t, H).is_ok());
+            }
+            black_box(y);
+        }
+        "sensors-inproc" => {
+            let steps = num(1);
+            let mut s = Sensors::new(SensorParams::reference(1)).unwrap();
+            s.start(&state_row(0.0)).unwrap();
+            let mut y = [0.0; 4];
+            for k in 0..steps {
+                let x = state_row(k as f64 * H);
+                s.output(black_box(&x), &mut y).unwrap();
+                s.advance(&x, H).unwrap();
+            }
+            black_box(y);
         }
         "deriv" => {
             let n = num(1);
