@@ -29,9 +29,11 @@ pub enum Dynamics {
 
 /// The planar chain's directional derivative goes through its spatial
 /// equivalent ([`SpatialRobot::from_planar`]: the dual-number
-/// articulated-body algorithm is spatial). Built once per parameter change
-/// (at instantiation, fmi2ExitInitializationMode, fmi2SetFMUstate), so that
-/// fmi2GetDirectionalDerivative does not allocate.
+/// articulated-body algorithm is spatial). Built at instantiation and again
+/// only after a parameter changed: at fmi2ExitInitializationMode, at
+/// fmi2SetFMUstate, or at the first directional derivative after a
+/// parameter was set in Initialization Mode. After initialization
+/// fmi2GetDirectionalDerivative therefore does not allocate.
 #[derive(Clone)]
 pub struct PlanarTangent {
     equivalent: SpatialRobot,
