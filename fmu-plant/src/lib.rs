@@ -99,24 +99,14 @@ impl Dynamics {
         }
     }
 
-    /// `f(x, inputs)` into `value` and its derivative along the seeds into
-    /// `tangent`, by forward-mode dual numbers (no allocation unless a
-    /// planar parameter changed since the last call).
-    #[allow(clippy::too_many_arguments)]
-    fn directional_derivative(
-        &mut self,
-        x: &[f64],
-        x_seed: &[f64],
-        inp: &Inputs,
-        seed: &InputSeeds,
-        value: &mut [f64],
-        tangent: &mut [f64],
-    ) {
-        let (robot, ws) = match self {
+    /// The spatial arm whose dual-number articulated-body algorithm gives
+    /// the directional derivative: the arm itself, or the planar chain's
+    /// equivalent (rebuilt here only if a parameter changed since).
+    fn tangent_model(&mut self) -> (&SpatialRobot, &mut SpatialWorkspace) {
+        match self {
             Dynamics::Spatial(r, ws) => (&*r, ws),
             Dynamics::Planar(r, _, t) => t.of_current(r),
-        };
-        spatial_directional_derivative(robot, ws, x, x_seed, inp, seed, value, tangent);
+        }
     }
 
     /// Marks the planar chain's spatial equivalent out of date (a parameter
@@ -438,7 +428,7 @@ impl Model for Plant {
     }
 
     /// `J v` by forward-mode dual numbers through the arm's articulated-body
-    /// algorithm ([`Dynamics::directional_derivative`]), in the instance's
+    /// algorithm ([`Dynamics::tangent_model`]), in the instance's
     /// buffers. Outputs are the states themselves, so their row of `J` is the
     /// seed of the same state (0 for inputs: no direct feedthrough).
     fn directional_derivative(
@@ -474,7 +464,10 @@ impl Model for Plant {
                 tau_l: &s.tau_l,
                 tau_e: &s.tau_e,
             };
-            self.dynamics.directional_derivative(
+            let (robot, ws) = self.dynamics.tangent_model();
+            spatial_directional_derivative(
+                robot,
+                ws,
                 &self.x,
                 &s.x,
                 &inp,

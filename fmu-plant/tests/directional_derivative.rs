@@ -2,49 +2,17 @@
 //! without the C ABI): equal to central differences of its own
 //! `get_derivatives` for planar chains and spatial arms, up to date after a
 //! parameter is set or an FMU state restored, and free of allocation once the
-//! instance is initialized. A counting global allocator counts only on the
-//! measuring thread (the test harness's own threads may allocate at any time).
+//! instance is initialized (bench-support/counting_alloc.rs counts).
 
 use flexjoint_dynamics::spatial::SpatialRobot;
 use flexjoint_dynamics::Robot;
 use fmi_export::{Model, StateReader, StateWriter};
 use fmu_plant::variables::PlantVar;
 use fmu_plant::Plant;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-struct Counting;
-
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    /// Set on the thread whose allocations are counted.
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-fn count() {
-    if COUNTING.with(Cell::get) {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        System.alloc(layout)
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout)
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        System.realloc(ptr, layout, new_size)
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+#[path = "../../bench-support/counting_alloc.rs"]
+mod counting_alloc;
+use counting_alloc::allocations_during;
 
 /// A small deterministic generator of values in [-1, 1).
 struct Lcg(u64);
@@ -140,15 +108,21 @@ fn initialized(robot: Robot) -> Plant {
     p
 }
 
+/// The planar plant of `robot` and the spatial plant of its equivalent arm,
+/// both initialized at x = 0.
+fn planar_and_spatial(robot: Robot) -> [Plant; 2] {
+    let n = robot.n();
+    let mut arm = Plant::spatial(SpatialRobot::from_planar(&robot), &vec![0.0; n]);
+    arm.exit_initialization(0.0).unwrap();
+    [initialized(robot), arm]
+}
+
 #[test]
 fn planar_and_spatial_plants_match_central_differences() {
     let mut rng = Lcg(7);
     for (what, robot) in planar_robots() {
         let n = robot.n();
-        let spatial = SpatialRobot::from_planar(&robot);
-        let mut planar = initialized(robot);
-        let mut arm = Plant::spatial(spatial, &vec![0.0; n]);
-        arm.exit_initialization(0.0).unwrap();
+        let [mut planar, mut arm] = planar_and_spatial(robot);
         for _ in 0..3 {
             let v = random_point(&mut rng, n);
             let seed: Vec<f64> = (0..7 * n).map(|_| rng.next()).collect();
@@ -209,30 +183,21 @@ fn the_directional_derivative_does_not_allocate() {
     let mut rng = Lcg(17);
     for (what, robot) in planar_robots() {
         let n = robot.n();
-        let spatial = SpatialRobot::from_planar(&robot);
-        let mut arm = Plant::spatial(spatial, &vec![0.0; n]);
-        arm.exit_initialization(0.0).unwrap();
-        let mut planar = initialized(robot);
+        let plants = planar_and_spatial(robot);
         let v = random_point(&mut rng, n);
         let seed: Vec<f64> = (0..7 * n).map(|_| rng.next()).collect();
         let unknowns: Vec<PlantVar> = (0..4 * n).map(PlantVar::Derivative).collect();
         let known = knowns(n);
         let mut out = vec![0.0; 4 * n];
-        for p in [&mut planar, &mut arm] {
-            set_all(p, n, &v);
-            let before = ALLOCS.load(Ordering::SeqCst);
-            COUNTING.with(|c| c.set(true));
-            for _ in 0..10 {
-                p.directional_derivative(&unknowns, &known, &seed, &mut out)
-                    .unwrap();
-            }
-            COUNTING.with(|c| c.set(false));
-            let after = ALLOCS.load(Ordering::SeqCst);
-            assert_eq!(
-                after - before,
-                0,
-                "{what}: the directional derivative allocated"
-            );
+        for mut p in plants {
+            set_all(&mut p, n, &v);
+            let allocated = allocations_during(|| {
+                for _ in 0..10 {
+                    p.directional_derivative(&unknowns, &known, &seed, &mut out)
+                        .unwrap();
+                }
+            });
+            assert_eq!(allocated, 0, "{what}: the directional derivative allocated");
             assert!(out.iter().all(|x| x.is_finite()));
         }
     }
