@@ -7,8 +7,8 @@
 use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 use rnn_dsc::{
     CfRnnDsc, CfRnnDscParams, CompositeController, CompositeLimits, CompositeParams,
-    ControllerInputs, NominalJoint, SineReference, SlowLaw, SplitMix64, StartParams, StartPlan,
-    VelocityEstimator,
+    ControllerInputs, NominalJoint, SineReference, SlowLaw, SpRnnDsc, SpRnnDscParams, SplitMix64,
+    StartParams, StartPlan, VelocityEstimator,
 };
 use std::collections::VecDeque;
 
@@ -203,6 +203,8 @@ pub enum CtlSpec {
     Composite { tuned: bool },
     /// The design prototype of STUDY.md section 7 (single joint).
     SlowRnn(SlowRnnParams),
+    /// The singular-perturbation RNN-DSC (rnn_dsc::SpRnnDsc).
+    Sp(Box<SpRnnDscParams>),
 }
 
 /// Changes to the command-filtered defaults studied here.
@@ -256,12 +258,15 @@ pub struct LoopSpec {
     pub u_max: f64,
     /// The planned start for every controller (the FMU plans only for the CF RNN-DSC).
     pub shaping_all: bool,
+    /// With the planned start: the plan's input and state as the SpRnnDsc's feedforward.
+    pub plan_ff: bool,
 }
 
 enum Law {
     Cf(Box<CfRnnDsc>),
     Composite(Box<CompositeController>),
     SlowRnn(Box<SlowRnn>),
+    Sp(Box<SpRnnDsc>),
 }
 
 /// Results of one run.
@@ -334,6 +339,7 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
             ))
         }
         CtlSpec::SlowRnn(p) => Law::SlowRnn(Box::new(SlowRnn::new(*p))),
+        CtlSpec::Sp(p) => Law::Sp(Box::new(SpRnnDsc::new((**p).clone()).expect("valid"))),
     };
     let shaping =
         lp.shaping_all || matches!(ctl, CtlSpec::Cf { tweak, .. } if tweak.shaping && n == 1);
@@ -410,10 +416,19 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
             dqc.copy_from_slice(&dqd);
             ddqc.copy_from_slice(&ddqd);
         }
+        if let (Law::Sp(c), Some(pl)) = (&mut law, plan.as_ref()) {
+            if lp.plan_ff {
+                for i in 0..n {
+                    let pt = pl.nominal_state(i, t).map(|x| (pl.input(i, t), x, ddqc[i]));
+                    c.set_plan_point(i, pt);
+                }
+            }
+        }
         let inp = ControllerInputs::from_state(t, &y, &qc, &dqc, &ddqc);
         let r = match &mut law {
             Law::Cf(c) => c.output(&inp, &mut u).and_then(|_| c.advance(lp.h)),
             Law::Composite(c) => c.output(&inp, &mut u).and_then(|_| c.advance(lp.h)),
+            Law::Sp(c) => c.output(&inp, &mut u).and_then(|_| c.advance(lp.h)),
             Law::SlowRnn(c) => {
                 u[0] = c.output(y[0], y[n], y[3 * n], [qc[0], dqc[0], ddqc[0]]);
                 if c.advance(lp.h) && u[0].is_finite() {
@@ -452,6 +467,7 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
         let norms = match &law {
             Law::Cf(c) => Some([norm(c.net1().theta()), norm(c.net2().theta())]),
             Law::SlowRnn(c) => Some([norm(c.net().theta()), 0.0]),
+            Law::Sp(c) => Some([norm(c.net(0).theta()), norm(c.integral())]),
             Law::Composite(_) => None,
         };
         if let Some([n1, n2]) = norms {

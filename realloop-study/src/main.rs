@@ -71,6 +71,7 @@ fn main() {
                 velocity_bandwidth: get("vbw", f64::NAN),
                 u_max: get("u_max", 50.0),
                 shaping_all: get("plan", 0.0) != 0.0,
+                plan_ff: get("ff", 1.0) != 0.0,
             };
             let c = match ctl.as_str() {
                 "cf" => CtlSpec::Cf {
@@ -91,6 +92,31 @@ fn main() {
                     init_hidden: get("init_hidden", 0.1),
                     ..Default::default()
                 }),
+                "sp" => {
+                    let mut p = rnn_dsc::SpRnnDscParams::single_link(get("u_max", 50.0));
+                    p.gamma = gamma;
+                    p.seed = s;
+                    p.k1 = vec![get("k1", p.k1[0])];
+                    p.k2 = vec![get("k2", p.k2[0])];
+                    p.k_v = vec![get("k_v", p.k_v[0])];
+                    p.k_i = vec![get("k_i", p.k_i[0])];
+                    p.t_t = vec![get("t_t", p.t_t[0])];
+                    p.tau = get("tau", p.tau);
+                    p.velocity_filter = get("vf", p.velocity_filter);
+                    p.tau_per_step = get("tps", p.tau_per_step);
+                    p.hidden = get("hidden", p.hidden as f64) as usize;
+                    p.rate = get("rate", p.rate);
+                    p.sigma = get("sigma", p.sigma);
+                    p.dead_zone = get("dz", p.dead_zone);
+                    p.omega_max = get("omax", p.omega_max);
+                    p.init.vartheta = get("init_hidden", p.init.vartheta);
+                    p.init.alpha = get("init_alpha", p.init.alpha);
+                    if get("nonom", 0.0) != 0.0 {
+                        p.mgl = vec![0.0];
+                        p.damping = vec![0.0];
+                    }
+                    CtlSpec::Sp(Box::new(p))
+                }
                 _ => panic!("ctl"),
             };
             let o = run(&plant, &c, &lp, window);
@@ -120,7 +146,7 @@ fn main() {
             a1,
             rip
         );
-        if ctl != "cf" && ctl != "slow" {
+        if ctl != "cf" && ctl != "slow" && ctl != "sp" {
             break;
         }
     }

@@ -33,6 +33,7 @@ mod law;
 mod reference;
 mod rng;
 mod rnn;
+mod sp_dsc;
 mod start;
 
 pub use cf_dsc::{CfRnnDsc, CfRnnDscParams, CfSignals};
@@ -49,6 +50,7 @@ pub use law::{CloneLaw, ControlLaw};
 pub use reference::SineReference;
 pub use rng::SplitMix64;
 pub use rnn::{InitScales, RecurrentNet};
+pub use sp_dsc::{SpRnnDsc, SpRnnDscParams};
 pub use start::{NominalJoint, StartParams, StartPlan};
 
 use std::fmt;

@@ -545,6 +545,21 @@ impl StartPlan {
         self.t0 + 1.2 * self.params.time
     }
 
+    /// The nominal model's planned state `[q, q', qf, qf']` of joint `i` at `t`
+    /// while the plan runs (`t0 <= t < t0 + time`), else `None`: with
+    /// [`Self::input`] the feedforward of a law that follows the plan.
+    pub fn nominal_state(&self, i: usize, t: f64) -> Option<[f64; 4]> {
+        let p = &self.params;
+        let tau = t - self.t0;
+        if !(0.0..p.time).contains(&tau) {
+            return None;
+        }
+        let jp = &self.joints[i];
+        let k = ((tau / p.piece) as usize).min(jp.u.len() - 1);
+        let z = matvec(&expm(&jp.m, tau - k as f64 * p.piece), &jp.z[k]);
+        Some([z[0], z[1], z[2], z[3]])
+    }
+
     /// Largest planned |u| of joint `i`.
     pub fn peak_input(&self, i: usize) -> f64 {
         self.joints[i].u.iter().fold(0.0, |a, b| a.max(b.abs()))

@@ -1,0 +1,600 @@
+//! Singular-perturbation RNN-DSC: the paper's dynamic surface control with its
+//! H-infinity term and recurrent network on the slow (rigid) model of each
+//! joint, the composite baseline's fast term for the elastic mode, the nominal
+//! model as feedforward and the network learning only the residual.
+//!
+//! Per joint, the slow model (the flexible joint with the elastic mode at its
+//! quasi-steady state) is `M q'' = u_s - H(q, q', t)`, `M = I + J` nominal,
+//! `H = H_nom + Delta` with the known part `H_nom = Mgl sin q + D q'`
+//! (`D = Fv + B`) and `Delta` unknown (payload, friction, inertia, load). With
+//! the command `q_c` (the reference or the planned start) and
+//! `c = 1/2 + 1/(2 gamma^2)`:
+//!
+//! ```text
+//! z1 = q - q_c,                 a1 = q_c' - k1 z1
+//! tau x2c' + x2c = a1           (first-order DSC filter; x2c' = (a1 - x2c)/tau)
+//! z2 = q' - x2c
+//! u_s = M (x2c' - k2 z2 - z1) - c z2 + H_nom(q, q') + Dhat(chi) + u_I
+//! u   = sat_{u_max}(u_s + K_v (q' - q_f'))
+//! Dhat = omega^T O2(chi),   chi = [q / s_q, q' / s_v, q_c'' / s_a]
+//! omega' = -Gamma (O2 dz(z2) + sigma omega),  |omega| <= omega_max (projection)
+//! u_I'  = -M k_i z1 + (u - u_unsat) / T_t        (back-calculation anti-windup)
+//! ```
+//!
+//! `dz` is a dead zone of half-width `dead_zone` (the adaptation stops while
+//! `|z2|` is within the noise). With `y = x2c - a1` and
+//! `V = z1^2/2 + M z2^2/2 + (omega - omega*)^T (omega - omega*) / (2 Gamma)`,
+//! `V' = -k1 z1^2 + z1 y - (M k2 + c) z2^2 + z2 eps - sigma (...)`, `eps` the
+//! residual the network does not represent: the H-infinity bound of the paper's
+//! eq. (42) on the slow subsystem. The fast term damps the elastic mode as in
+//! the composite: the gain from the measured motor velocity to the torque is
+//! `K_v` (30 N m s/rad), not the command-filtered law's `c K_nom` (~1300).
+//!
+//! Step size: the filter and the integrator are advanced exactly over the
+//! communication step (`exp(-h/tau)`), the adaptation by forward Euler; the
+//! filter time constant used is `max(tau, tau_per_step h)` and the adaptation
+//! gain `Gamma / (1 + Gamma n2 h / M)` (so the per-step correction
+//! `Gamma |O2|^2 h / M <= 1` for any step, `|O2|^2 <= n2`); both are derived from
+//! the first step ([`SpRnnDsc::set_step`]), another step size later is refused.
+
+use crate::hinf::HInfinityTerm;
+use crate::law::{check_torque_limit, control_law_by_inherent_methods};
+use crate::rng::SplitMix64;
+use crate::rnn::{InitScales, RecurrentNet};
+use crate::{
+    check_finite, check_inputs, check_step, non_negative, per_joint, positive, ControllerInputs,
+    NonFinite, ParamError,
+};
+
+/// Parameters of [`SpRnnDsc`]; vectors have one entry per joint. FMU variable
+/// names in brackets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpRnnDscParams {
+    /// Number of joints n.
+    pub n: usize,
+    /// H-infinity attenuation level gamma (`c = 1/2 + 1/(2 gamma^2)`) [`gamma`].
+    pub gamma: f64,
+    /// Nominal rigid inertia I + J (kg m^2) [`inertia`].
+    pub inertia: Vec<f64>,
+    /// Nominal gravity coefficient Mgl (N m) [`mgl`].
+    pub mgl: Vec<f64>,
+    /// Nominal viscous damping Fv + B (N m s/rad) [`damping`].
+    pub damping: Vec<f64>,
+    /// Gain of the first surface (1/s) [`sp_k1`].
+    pub k1: Vec<f64>,
+    /// Gain of the second surface (1/s) [`sp_k2`].
+    pub k2: Vec<f64>,
+    /// Fast (elastic) damping gain K_v (N m s/rad) [`K_v`].
+    pub k_v: Vec<f64>,
+    /// Integral gain (1/s^3, scaled by `inertia`); 0 = none [`K_i`].
+    pub k_i: Vec<f64>,
+    /// Back-calculation time constant of the integrator (s) [`T_t`].
+    pub t_t: Vec<f64>,
+    /// Torque limit (N m), `+inf` = none [`u_max`].
+    pub u_max: Vec<f64>,
+    /// Bandwidth of the law's first-order low-pass on the measured velocities
+    /// q', qf' (rad/s); `+inf` = none [`sp_velocity_filter`].
+    pub velocity_filter: f64,
+    /// Time constant of the DSC filter (s), the smallest used [`sp_tau`].
+    pub tau: f64,
+    /// The filter's time constant in steps: `tau_used = max(tau, tau_per_step h)`.
+    pub tau_per_step: f64,
+    /// Hidden neurons per joint's network (0 = no network) [`sp_hidden`].
+    pub hidden: usize,
+    /// Adaptation gain Gamma of the output weights (N m^2 s/rad... per unit O2) [`sp_Gamma`].
+    pub rate: f64,
+    /// sigma-modification (1/s) [`sp_sigma`].
+    pub sigma: f64,
+    /// Dead zone on z2 for the adaptation (rad/s) [`sp_dead_zone`].
+    pub dead_zone: f64,
+    /// Projection radius of each joint's output weights (N m) [`sp_omega_max`].
+    pub omega_max: f64,
+    /// Input scales of chi: q (rad), q' (rad/s), q_c'' (rad/s^2) [`sp_chi_scale`].
+    pub chi_scale: [f64; 3],
+    /// Initial weights: output, input-to-hidden, self-feedback half-widths.
+    pub init: InitScales,
+    /// Seed of the initial weights [`seed`].
+    pub seed: u64,
+}
+
+impl SpRnnDscParams {
+    /// Single-link defaults (the nominal model of the paper's robot, the gains of
+    /// realloop-study/STUDY.md section 9).
+    pub fn single_link(u_max: f64) -> Self {
+        Self::from_nominal(&[(1.1, 0.98, 2.0)], u_max)
+    }
+
+    /// Defaults for joints with nominal `(I + J, Mgl, Fv + B)` each.
+    pub fn from_nominal(nominal: &[(f64, f64, f64)], u_max: f64) -> Self {
+        let n = nominal.len();
+        Self {
+            n,
+            gamma: 0.2,
+            inertia: nominal.iter().map(|x| x.0).collect(),
+            mgl: nominal.iter().map(|x| x.1).collect(),
+            damping: nominal.iter().map(|x| x.2).collect(),
+            k1: vec![15.0; n],
+            k2: vec![15.0; n],
+            k_v: vec![30.0; n],
+            k_i: vec![300.0; n],
+            t_t: vec![0.1; n],
+            u_max: vec![u_max; n],
+            velocity_filter: 300.0,
+            tau: 2e-3,
+            tau_per_step: 2.0,
+            hidden: 10,
+            rate: 20.0,
+            sigma: 0.01,
+            dead_zone: 0.0,
+            omega_max: 50.0,
+            chi_scale: [0.3, 0.6, 1.2],
+            init: InitScales {
+                omega: 0.0,
+                vartheta: 2.0,
+                alpha: 0.5,
+            },
+            seed: 0,
+        }
+    }
+
+    /// Checks sizes, signs and ranges; the error names the FMU variable.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let n = self.n;
+        if n == 0 {
+            return Err(ParamError::new("n", "must be >= 1"));
+        }
+        positive("gamma", self.gamma)?;
+        per_joint("inertia", &self.inertia, n, positive)?;
+        per_joint("mgl", &self.mgl, n, non_negative)?;
+        per_joint("damping", &self.damping, n, non_negative)?;
+        per_joint("sp_k1", &self.k1, n, positive)?;
+        per_joint("sp_k2", &self.k2, n, positive)?;
+        per_joint("K_v", &self.k_v, n, non_negative)?;
+        per_joint("K_i", &self.k_i, n, non_negative)?;
+        per_joint("T_t", &self.t_t, n, positive)?;
+        check_torque_limit(&self.u_max, n)?;
+        crate::positive_or_infinite("sp_velocity_filter", self.velocity_filter)?;
+        positive("sp_tau", self.tau)?;
+        non_negative("sp_tau_per_step", self.tau_per_step)?;
+        non_negative("sp_Gamma", self.rate)?;
+        non_negative("sp_sigma", self.sigma)?;
+        non_negative("sp_dead_zone", self.dead_zone)?;
+        positive("sp_omega_max", self.omega_max)?;
+        for s in self.chi_scale {
+            positive("sp_chi_scale", s)?;
+        }
+        non_negative("sp_init_omega", self.init.omega)?;
+        non_negative("sp_init_vartheta", self.init.vartheta)?;
+        non_negative("sp_init_alpha", self.init.alpha)?;
+        if self.hidden > 1000 {
+            return Err(ParamError::new(
+                "sp_hidden",
+                format!("must be in 0..=1000, got {}", self.hidden),
+            ));
+        }
+        Ok(())
+    }
+}
+
+const SP_STATE_TAG: f64 = 2_024_004.0;
+
+/// Values of the last `output` the step integrates from, per joint.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct Held {
+    z1: f64,
+    z2: f64,
+    a1: f64,
+    u: f64,
+    unsat: f64,
+}
+
+/// The singular-perturbation RNN-DSC (module documentation).
+#[derive(Debug, Clone)]
+pub struct SpRnnDsc {
+    p: SpRnnDscParams,
+    c: f64,
+    /// One network per joint (3 inputs, 1 output).
+    nets: Vec<RecurrentNet>,
+    /// Adaptation scratch: the next theta of each network.
+    next: Vec<Vec<f64>>,
+    /// Per-parameter rates (negative on omega, 0 on the frozen hidden layers).
+    rates: Vec<Vec<f64>>,
+    /// Low-passed velocities q' (n), qf' (n) of the last committed step.
+    vel: Vec<f64>,
+    /// The filtered velocities of the last output (committed by `advance`).
+    vel_out: Vec<f64>,
+    /// Pole of the velocity low-pass over one step, `exp(-velocity_filter h)`.
+    vel_pole: f64,
+    /// DSC filter state x2c.
+    x2c: Vec<f64>,
+    /// Integral term u_I.
+    u_i: Vec<f64>,
+    /// Plan feedforward of the next outputs ([`SpRnnDsc::set_plan_point`]).
+    ff: Vec<f64>,
+    held: Vec<Held>,
+    /// Whether the filter has been started at a1 (first output).
+    started: bool,
+    /// The communication step the law was derived for (NaN before the first).
+    h: f64,
+    /// Derived from h: filter time constant and adaptation gain.
+    tau: f64,
+    rate: f64,
+    t_in: f64,
+}
+
+impl SpRnnDsc {
+    /// Validates `params` and builds the law (weights drawn from `seed`).
+    pub fn new(params: SpRnnDscParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        let n = params.n;
+        let nets: Vec<RecurrentNet> = (0..n)
+            .map(|_| RecurrentNet::new(3, params.hidden, 1))
+            .collect();
+        let np = nets[0].n_params();
+        let mut law = Self {
+            c: HInfinityTerm::new(params.gamma).gain(),
+            nets,
+            next: vec![vec![0.0; np]; n],
+            rates: vec![vec![0.0; np]; n],
+            vel: vec![0.0; 2 * n],
+            vel_out: vec![0.0; 2 * n],
+            vel_pole: 0.0,
+            x2c: vec![0.0; n],
+            u_i: vec![0.0; n],
+            ff: vec![0.0; n],
+            held: vec![Held::default(); n],
+            started: false,
+            h: f64::NAN,
+            tau: params.tau,
+            rate: params.rate,
+            t_in: 0.0,
+            p: params,
+        };
+        law.reset();
+        Ok(law)
+    }
+
+    /// Parameters.
+    pub fn params(&self) -> &SpRnnDscParams {
+        &self.p
+    }
+
+    /// Number of joints.
+    pub fn n(&self) -> usize {
+        self.p.n
+    }
+
+    /// The H-infinity gain c.
+    pub fn c(&self) -> f64 {
+        self.c
+    }
+
+    /// The network of joint `i`.
+    pub fn net(&self, i: usize) -> &RecurrentNet {
+        &self.nets[i]
+    }
+
+    /// Integral terms u_I.
+    pub fn integral(&self) -> &[f64] {
+        &self.u_i
+    }
+
+    /// The filter time constant and the adaptation gain in use (derived from the step).
+    pub fn derived(&self) -> (f64, f64) {
+        (self.tau, self.rate)
+    }
+
+    /// Fixes the communication step: derives the filter time constant
+    /// `max(tau, tau_per_step h)` and the adaptation gain `Gamma / (1 + Gamma n2 h / M_min)`
+    /// at the first call; a different step later is refused with a message.
+    pub fn set_step(&mut self, h: f64) -> Result<(), String> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "communication step must be finite and > 0, got {h}"
+            ));
+        }
+        if self.h.is_nan() {
+            self.h = h;
+            self.tau = self.p.tau.max(self.p.tau_per_step * h);
+            self.vel_pole = (-self.p.velocity_filter * h).exp();
+            let m_min = self.p.inertia.iter().copied().fold(f64::INFINITY, f64::min);
+            let n2 = self.p.hidden.max(1) as f64;
+            self.rate = self.p.rate / (1.0 + self.p.rate * n2 * h / m_min);
+            self.set_rates();
+            return Ok(());
+        }
+        if (h - self.h).abs() > 1e-9 * self.h {
+            return Err(format!(
+                "the command-filtered RNN-DSC's filter and adaptation gains are derived from \
+                 the first communication step ({} s); the step changed to {h} s (use a fixed step)",
+                self.h
+            ));
+        }
+        Ok(())
+    }
+
+    fn set_rates(&mut self) {
+        for (net, r) in self.nets.iter().zip(self.rates.iter_mut()) {
+            r.fill(0.0);
+            r[net.omega_range()].fill(-self.rate);
+        }
+    }
+
+    /// Back to the state after construction (weights redrawn from the seed, step forgotten).
+    pub fn reset(&mut self) {
+        let mut rng = SplitMix64::new(self.p.seed);
+        for net in &mut self.nets {
+            net.init_random(&mut rng, self.p.init);
+        }
+        self.x2c.fill(0.0);
+        self.vel.fill(0.0);
+        self.vel_out.fill(0.0);
+        self.vel_pole = 0.0;
+        self.u_i.fill(0.0);
+        self.ff.fill(0.0);
+        self.held.fill(Held::default());
+        self.started = false;
+        self.h = f64::NAN;
+        self.tau = self.p.tau;
+        self.rate = self.p.rate;
+        self.set_rates();
+        self.t_in = 0.0;
+    }
+
+    /// The planned start's point for joint `i` at the next output: the nominal
+    /// model's input `u_p` and state `x_p = [q, q', qf, qf']` with `q_p''`
+    /// (`None` after the plan). The law adds
+    /// `u_p - (M q_p'' + H_nom(q_p, q_p') + K_v (q_p' - qf_p'))`, so on the nominal
+    /// plant following the plan exactly its torque is the plan's `u_p`.
+    pub fn set_plan_point(&mut self, i: usize, point: Option<(f64, [f64; 4], f64)>) {
+        let p = &self.p;
+        self.ff[i] = match point {
+            None => 0.0,
+            Some((u_p, x, ddq)) => {
+                u_p - (p.inertia[i] * ddq
+                    + p.mgl[i] * x[0].sin()
+                    + p.damping[i] * x[1]
+                    + p.k_v[i] * (x[1] - x[3]))
+            }
+        };
+    }
+
+    /// Computes `u` from the inputs (direct feedthrough); the state is unchanged
+    /// (the filter is started at `a1` on the first call after construction).
+    pub fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        check_inputs(inp, self.p.n)?;
+        let p = &self.p;
+        let n = p.n;
+        if !self.started {
+            for i in 0..n {
+                self.x2c[i] = inp.dq_d[i] - p.k1[i] * (inp.q[i] - inp.q_d[i]);
+                self.vel[i] = inp.dq[i];
+                self.vel[n + i] = inp.dqf[i];
+            }
+        }
+        let a = self.vel_pole;
+        for i in 0..n {
+            self.vel_out[i] = a * self.vel[i] + (1.0 - a) * inp.dq[i];
+            self.vel_out[n + i] = a * self.vel[n + i] + (1.0 - a) * inp.dqf[i];
+        }
+        for i in 0..n {
+            let (dq, dqf) = (self.vel_out[i], self.vel_out[n + i]);
+            let m = p.inertia[i];
+            let z1 = inp.q[i] - inp.q_d[i];
+            let a1 = inp.dq_d[i] - p.k1[i] * z1;
+            let dx2c = (a1 - self.x2c[i]) / self.tau;
+            let z2 = dq - self.x2c[i];
+            let chi = [
+                inp.q[i] / p.chi_scale[0],
+                dq / p.chi_scale[1],
+                inp.ddq_d[i] / p.chi_scale[2],
+            ];
+            let mut dhat = [0.0];
+            if p.hidden > 0 {
+                self.nets[i].forward(&chi, &mut dhat);
+            }
+            let h_nom = p.mgl[i] * inp.q[i].sin() + p.damping[i] * dq;
+            let u_s = m * (dx2c - p.k2[i] * z2 - z1) - self.c * z2 + h_nom + dhat[0] + self.u_i[i];
+            let unsat = u_s + p.k_v[i] * (dq - dqf) + self.ff[i];
+            let lim = p.u_max[i];
+            u[i] = unsat.clamp(-lim, lim);
+            self.held[i] = Held {
+                z1,
+                z2,
+                a1,
+                u: u[i],
+                unsat,
+            };
+        }
+        self.t_in = inp.t;
+        check_finite(&u[..p.n], "u", inp.t)
+    }
+
+    /// Integrates the filter, the integrator and the adaptation over `h` from
+    /// the held values; fixes the step at the first call ([`Self::set_step`]; a
+    /// different step later is a [`NonFinite`] on `h`, the FMU refuses it first
+    /// with the message of `set_step`).
+    pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        check_step(h, self.t_in)?;
+        if h == 0.0 {
+            return Ok(());
+        }
+        if self.set_step(h).is_err() {
+            return Err(NonFinite {
+                quantity: "h",
+                index: 0,
+                t: self.t_in,
+            });
+        }
+        let p = &self.p;
+        let n = p.n;
+        let decay = (-h / self.tau).exp();
+        // Adaptation first (into scratch), so a non-finite result changes nothing.
+        if p.hidden > 0 {
+            for i in 0..n {
+                let z2 = self.held[i].z2;
+                let s = if z2 > p.dead_zone {
+                    z2 - p.dead_zone
+                } else if z2 < -p.dead_zone {
+                    z2 + p.dead_zone
+                } else {
+                    0.0
+                };
+                let net = &self.nets[i];
+                if !net.adapted_into(&[s], h, &self.rates[i], &mut self.next[i]) {
+                    return Err(NonFinite {
+                        quantity: "theta",
+                        index: i,
+                        t: self.t_in,
+                    });
+                }
+                let leak = h * self.rate * p.sigma;
+                let th = net.theta();
+                for k in net.omega_range() {
+                    self.next[i][k] -= leak * th[k];
+                }
+            }
+        }
+        let mut u_i_next = [0.0f64; 1];
+        for i in 0..n {
+            let hd = self.held[i];
+            let ki = p.k_i[i];
+            let v = if ki <= 0.0 {
+                0.0
+            } else {
+                let drive = -p.inertia[i] * ki * hd.z1;
+                if hd.u != hd.unsat {
+                    let tt = p.t_t[i];
+                    let rest = hd.unsat - self.u_i[i];
+                    let target = tt * drive + hd.u - rest;
+                    let a = (-h / tt).exp();
+                    self.u_i[i] * a + target * (1.0 - a)
+                } else {
+                    self.u_i[i] + h * drive
+                }
+            };
+            u_i_next[0] = v;
+            check_finite(&u_i_next, "u_I", self.t_in)?;
+        }
+        // Commit.
+        for i in 0..n {
+            let hd = self.held[i];
+            let ki = p.k_i[i];
+            if ki > 0.0 {
+                let drive = -p.inertia[i] * ki * hd.z1;
+                self.u_i[i] = if hd.u != hd.unsat {
+                    let tt = p.t_t[i];
+                    let rest = hd.unsat - self.u_i[i];
+                    let target = tt * drive + hd.u - rest;
+                    let a = (-h / tt).exp();
+                    self.u_i[i] * a + target * (1.0 - a)
+                } else {
+                    self.u_i[i] + h * drive
+                };
+            }
+            self.x2c[i] = hd.a1 + (self.x2c[i] - hd.a1) * decay;
+            if p.hidden > 0 {
+                let net = &mut self.nets[i];
+                net.swap_theta(&mut self.next[i]);
+                net.commit();
+                net.project(1.0, p.omega_max);
+            }
+        }
+        self.vel.copy_from_slice(&self.vel_out);
+        self.started = true;
+        Ok(())
+    }
+
+    /// Serialises the state.
+    pub fn write_state(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.push(SP_STATE_TAG);
+        out.push(self.p.n as f64);
+        out.push(self.p.hidden as f64);
+        out.push(if self.started { 1.0 } else { 0.0 });
+        out.push(self.h);
+        out.push(self.t_in);
+        out.extend_from_slice(&self.x2c);
+        out.extend_from_slice(&self.u_i);
+        out.extend_from_slice(&self.vel);
+        out.extend_from_slice(&self.vel_out);
+        for h in &self.held {
+            out.extend_from_slice(&[h.z1, h.z2, h.a1, h.u, h.unsat]);
+        }
+        for net in &self.nets {
+            out.extend_from_slice(net.theta());
+            out.extend_from_slice(net.hidden_state());
+        }
+    }
+
+    fn state_len(&self) -> usize {
+        let n = self.p.n;
+        let per_net = self.nets[0].n_params() + self.p.hidden;
+        6 + 6 * n + 5 * n + n * per_net
+    }
+
+    /// Restores a state written by [`Self::write_state`].
+    pub fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
+        let n = self.p.n;
+        if s.len() != self.state_len()
+            || s[0] != SP_STATE_TAG
+            || s[1] != n as f64
+            || s[2] != self.p.hidden as f64
+        {
+            return Err(format!(
+                "not a singular-perturbation RNN-DSC state for n = {n}, {} hidden (len {})",
+                self.p.hidden,
+                s.len()
+            ));
+        }
+        let started = s[3] != 0.0;
+        let h = s[4];
+        if !h.is_nan() {
+            let mut fresh = self.clone();
+            fresh.h = f64::NAN;
+            fresh.set_step(h)?;
+            self.tau = fresh.tau;
+            self.vel_pole = fresh.vel_pole;
+            self.rate = fresh.rate;
+            self.rates = fresh.rates;
+        } else {
+            self.tau = self.p.tau;
+            self.vel_pole = 0.0;
+            self.rate = self.p.rate;
+            self.set_rates();
+        }
+        self.h = h;
+        self.started = started;
+        self.t_in = s[5];
+        let mut k = 6;
+        self.x2c.copy_from_slice(&s[k..k + n]);
+        k += n;
+        self.u_i.copy_from_slice(&s[k..k + n]);
+        k += n;
+        self.vel.copy_from_slice(&s[k..k + 2 * n]);
+        k += 2 * n;
+        self.vel_out.copy_from_slice(&s[k..k + 2 * n]);
+        k += 2 * n;
+        for hd in &mut self.held {
+            *hd = Held {
+                z1: s[k],
+                z2: s[k + 1],
+                a1: s[k + 2],
+                u: s[k + 3],
+                unsat: s[k + 4],
+            };
+            k += 5;
+        }
+        for net in &mut self.nets {
+            let np = net.n_params();
+            net.theta_mut().copy_from_slice(&s[k..k + np]);
+            k += np;
+            let nh = net.n_hidden();
+            net.hidden_state_mut().copy_from_slice(&s[k..k + nh]);
+            k += nh;
+        }
+        Ok(())
+    }
+}
+
+control_law_by_inherent_methods!(SpRnnDsc);
