@@ -48,7 +48,9 @@ LATE_TORQUE = 20.0   # N.m: no limit cycle = |u| below this after 1 s
 ROBUST_RATIO = 4.0   # robustness runs within this multiple of the floor
 LOAD = 5.0           # N.m, tau_L step at 5 s
 
-CF = {"u_max[1]": U_MAX, "command_filtered": True}
+# cf_law = 2: the command-filtered backstepping variant this study is about (the
+# default of command_filtered = true is the singular-perturbation RNN-DSC since issue 10).
+CF = {"u_max[1]": U_MAX, "command_filtered": True, "cf_law": 2}
 # The composite baseline tuned at the same limit (STUDY.md, H4): computed torque,
 # wn = 15 rad/s, zeta = 1, K_v = 30, an integral term K_i = 300 with
 # back-calculation anti-windup T_t = 0.1 s, no start shaping (it tracks q_d).
@@ -239,8 +241,9 @@ def run(cases: list, quick: bool = False, report: bool = True) -> dict:
     # shaping for n >= 2), and the command-filtered law with the per-joint plan.
     two = {"ref_amplitude[1]": 0.5, "ref_amplitude[2]": 0.5, "ref_phase[2]": 1.0,
            "u_max[1]": U_MAX, "u_max[2]": U_MAX}
-    for key, extra in (("cf", {"command_filtered": True}), ("paper", {"command_filtered": False}),
-                       ("cf_shaped", {"command_filtered": True, "start_shaping": True})):
+    for key, extra in (("cf", {"command_filtered": True, "cf_law": 2}),
+                       ("paper", {"command_filtered": False}),
+                       ("cf_shaped", {"command_filtered": True, "cf_law": 2, "start_shaping": True})):
         for g in GAMMAS:
             e, _ = run_case(f"limit_two_link_{key}_gamma{g}_seed0", "RnnDscController2",
                             "FlexJointPlant2", dict(two, gamma=g, **extra), seed=0,

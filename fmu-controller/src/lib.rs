@@ -11,7 +11,7 @@ use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
 use params::{fmu_message, Law, ParamValues, Value};
 use rnn_dsc::{
     CfRnnDsc, CompositeController, ControlLaw, ControllerInputs, NonFinite, RnnDsc, SineReference,
-    StartPlan, VelocityEstimator,
+    SpRnnDsc, StartPlan, VelocityEstimator,
 };
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -62,6 +62,7 @@ enum LawKind {
     RnnDsc = 1,
     Composite = 2,
     CfRnnDsc = 3,
+    SpRnnDsc = 4,
 }
 
 /// One controller instance.
@@ -150,6 +151,14 @@ impl Controller {
         let (q, rest) = self.command.split_at_mut(n);
         let (dq, ddq) = rest.split_at_mut(n);
         plan.eval(self.time, q, dq, ddq);
+        if let Some(law) = self.law.as_mut().filter(|l| l.uses_plan_feedforward()) {
+            for (i, &ddq_i) in ddq.iter().enumerate() {
+                let point = plan
+                    .nominal_state(i, self.time)
+                    .map(|x| (plan.input(i, self.time), x, ddq_i));
+                law.set_plan_point(i, point);
+            }
+        }
         Ok(())
     }
 
@@ -332,6 +341,13 @@ impl Model for Controller {
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
         self.params.validate().map_err(|e| fmu_message(&e))?;
         let (kind, law): (LawKind, Box<dyn ControlLaw>) = match self.params.law {
+            Law::RnnDsc
+                if self.params.settings.command_filtered && self.params.settings.cf_law == 1 =>
+            {
+                let p = self.params.sp_rnn_dsc().map_err(|e| fmu_message(&e))?;
+                let law = SpRnnDsc::new(p).map_err(|e| fmu_message(&e))?;
+                (LawKind::SpRnnDsc, Box::new(law))
+            }
             Law::RnnDsc if self.params.settings.command_filtered => {
                 let p = self.params.cf_rnn_dsc().map_err(|e| fmu_message(&e))?;
                 let law = CfRnnDsc::new(p).map_err(|e| fmu_message(&e))?;
@@ -380,6 +396,11 @@ impl Model for Controller {
             // The estimator's gains are derived from the first step; another step
             // size later is refused (its state is a prediction over that step).
             if let Err(msg) = e.set_step(h) {
+                return StepOutcome::Error(msg);
+            }
+        }
+        if let Some(law) = &mut self.law {
+            if let Err(msg) = law.set_step(h) {
                 return StepOutcome::Error(msg);
             }
         }

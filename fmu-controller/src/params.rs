@@ -5,7 +5,7 @@
 //! the values get/set through FMI, the `[defaults]` of `controller.toml` and
 //! the math crate's parameter structs all go through these declarations.
 
-use rnn_dsc::{CfRnnDscParams, CompositeLimits, NominalJoint, StartParams};
+use rnn_dsc::{CfRnnDscParams, CompositeLimits, NominalJoint, SpRnnDscParams, StartParams};
 use rnn_dsc::{CompositeParams, RnnDscParams, SineReference, SlowLaw};
 use rnn_dsc::{FilterInit, ParamError};
 
@@ -31,6 +31,12 @@ pub struct Settings {
     /// The command-filtered variant's own values (its `base` holds only the
     /// adaptation gains `cf_Gamma1`, `cf_Gamma2`, `cf_gain_vartheta`, `cf_gain_alpha`).
     pub cf: CfRnnDscParams,
+    /// Which law `command_filtered = true` runs: 1 = the singular-perturbation
+    /// RNN-DSC ([`SpRnnDscParams`]), 2 = the command-filtered backstepping variant.
+    pub cf_law: i32,
+    /// The singular-perturbation RNN-DSC's own values (`n`, `gamma`, `hidden`,
+    /// `seed`, `u_max` and the nominal model are taken from the shared parameters).
+    pub sp: SpRnnDscParams,
     /// The composite law; its slow law is the Integer `law` below.
     pub composite: CompositeParams,
     pub law: i32,
@@ -260,6 +266,24 @@ pub const RNN_DSC: &[ParamDef] = &[
     real!("cf_gain_alpha", None, NonNegative, cf.base.gain_alpha, "command-filtered variant: multiplier of cf_Gamma_i on the self-feedback weights (replaces gain_alpha)"),
     real!("cf_rate4", None, PositiveOrInf, cf.rate4, "command-filtered variant: rate limit |x4c'| <= cf_rate4 of the last command filter (N.m/rad.rad/s2, K_nom times the motor acceleration; INF: none)"),
     boolean!("cf_adapt_compensated", cf.adapt_compensated, "command-filtered variant: true (the design) adapts the networks on the compensated errors v2, v4; false on the raw z2, z4 (for studies: it winds up under saturation)"),
+    integer!("cf_law", cf_law, (1, 2), " (singular-perturbation RNN-DSC) or 2 (command-filtered backstepping)", "the law of command_filtered = true: 1 = the singular-perturbation RNN-DSC (default; the DSC with the H-infinity term and a network on the slow model (nom_I + nom_J) q'' = u_s - H, the nominal model's Mgl sin q + (nom_Fv + nom_B) q' as feedforward, the network learning the rest, the fast term sp_K_v (dq - dqf), the start plan's torque as feedforward; parameters sp_*), 2 = the command-filtered backstepping variant (cf_*) of the previous releases"),
+    joint!("sp_k1", Some("1/s"), Positive, sp.k1[], "singular-perturbation RNN-DSC: gain of the first surface, a1 = dq_cmd - sp_k1 (q - q_cmd)"),
+    joint!("sp_k2", Some("1/s"), Positive, sp.k2[], "singular-perturbation RNN-DSC: gain of the second surface z2 = dq - x2c in u_s = M (x2c' - sp_k2 z2 - z1) - c z2 + ..."),
+    joint!("sp_K_v", NMS, NonNegative, sp.k_v[], "singular-perturbation RNN-DSC: fast-loop (elastic-mode) damping gain of u = u_s + sp_K_v (dq - dqf); the gain from the measured motor velocity to the torque"),
+    joint!("sp_K_i", Some("1/s3"), NonNegative, sp.k_i[], "singular-perturbation RNN-DSC: integral gain, u_I' = -(nom_I + nom_J) sp_K_i (q - q_cmd) + (u - u_unsat) / sp_T_t (0: none)"),
+    joint!("sp_T_t", SEC, Positive, sp.t_t[], "singular-perturbation RNN-DSC: back-calculation (anti-windup) time constant of the integral term"),
+    real!("sp_velocity_filter", Some("rad/s"), PositiveOrInf, sp.velocity_filter, "singular-perturbation RNN-DSC: bandwidth of the first-order low-pass on dq, dqf inside the law (pole exp(-sp_velocity_filter h) per step h; INF: none)"),
+    real!("sp_tau", SEC, Positive, sp.tau, "singular-perturbation RNN-DSC: time constant of the first-order DSC filter x2c (the one used is max(sp_tau, sp_tau_per_step h))"),
+    real!("sp_tau_per_step", None, NonNegative, sp.tau_per_step, "singular-perturbation RNN-DSC: the DSC filter's smallest time constant in communication steps"),
+    real!("sp_Gamma", None, NonNegative, sp.rate, "singular-perturbation RNN-DSC: adaptation gain of the output weights, omega' = -Gamma (O2 dz(z2) + sp_sigma omega); used as Gamma / (1 + Gamma hidden h / M) at step h"),
+    real!("sp_sigma", Some("1/s"), NonNegative, sp.sigma, "singular-perturbation RNN-DSC: sigma-modification of the adaptation"),
+    real!("sp_dead_zone", Some("rad/s"), NonNegative, sp.dead_zone, "singular-perturbation RNN-DSC: dead zone on z2 for the adaptation (no adaptation while |z2| <= sp_dead_zone)"),
+    real!("sp_omega_max", NM, Positive, sp.omega_max, "singular-perturbation RNN-DSC: projection radius of each joint's output-weight vector"),
+    real!("sp_init_vartheta", None, NonNegative, sp.init.vartheta, "singular-perturbation RNN-DSC: initial input-to-hidden weights uniform in [-sp_init_vartheta, sp_init_vartheta] (fixed: random features)"),
+    real!("sp_init_alpha", None, NonNegative, sp.init.alpha, "singular-perturbation RNN-DSC: initial self-feedback weights uniform in [-sp_init_alpha, sp_init_alpha] (fixed)"),
+    real!("sp_chi_q", RAD, Positive, sp.chi_q, "singular-perturbation RNN-DSC: scale of the network input q (chi_1 = q / sp_chi_q)"),
+    real!("sp_chi_dq", Some("rad/s"), Positive, sp.chi_dq, "singular-perturbation RNN-DSC: scale of the network input dq (chi_2 = dq / sp_chi_dq)"),
+    real!("sp_chi_ddq", Some("rad/s2"), Positive, sp.chi_ddq, "singular-perturbation RNN-DSC: scale of the network input ddq_cmd (chi_3 = ddq_cmd / sp_chi_ddq)"),
     joint!("K_nom", NMRAD, Positive, rnn.k_nom[], "nominal joint stiffness of the state map x3 = K_nom qf, x4 = K_nom dqf"),
     joint!("gain_s2", None, Positive, rnn.gain_s2[], "multiplier of the H-infinity gain c on the s2 surface of this joint, v2 = -c gain_s2 s2 - s1 (1 = the paper's law; robot-file builds lower it where G2/G1 < 10, docs/STUDY.md)"),
 ];
@@ -332,6 +356,14 @@ impl Settings {
             rnn,
             command_filtered: false,
             cf,
+            cf_law: 1,
+            sp: SpRnnDscParams::from_nominal(
+                &NominalJoint::for_joints(n)
+                    .iter()
+                    .map(|j| (j.inertia + j.j, j.mgl, j.fv + j.b))
+                    .collect::<Vec<_>>(),
+                DEFAULT_U_MAX,
+            ),
             law: c.law.code(),
             composite: CompositeParams {
                 n,
@@ -630,6 +662,26 @@ impl ParamValues {
             base,
             ..s.cf.clone()
         })
+    }
+
+    /// The singular-perturbation RNN-DSC's parameters (command_filtered, cf_law = 1):
+    /// its own values, gamma, hidden, seed, u_max and the nominal model
+    /// (`inertia = nom_I + nom_J`, `mgl = nom_Mgl`, `damping = nom_Fv + nom_B`).
+    pub fn sp_rnn_dsc(&self) -> Result<SpRnnDscParams, ParamError> {
+        let s = &self.settings;
+        let p = SpRnnDscParams {
+            n: self.n,
+            gamma: s.rnn.gamma,
+            inertia: s.nominal.iter().map(|j| j.inertia + j.j).collect(),
+            mgl: s.nominal.iter().map(|j| j.mgl).collect(),
+            damping: s.nominal.iter().map(|j| j.fv + j.b).collect(),
+            u_max: s.u_max.clone(),
+            hidden: s.hidden.max(0) as usize,
+            seed: i64::from(s.seed) as u64,
+            ..s.sp.clone()
+        };
+        p.validate()?;
+        Ok(p)
     }
 
     /// Whether the law tracks a planned start instead of q_d: start_shaping, every

@@ -171,34 +171,64 @@ fn invalid_parameters_name_the_variable() {
 
 #[test]
 fn command_filtered_law_with_a_limit_and_the_shaped_start() {
+    // cf_law 1 (default): the singular-perturbation RNN-DSC; 2: the command-filtered
+    // backstepping variant.
+    for (cf_law, kind) in [(1, LawKind::SpRnnDsc), (2, LawKind::CfRnnDsc)] {
+        let mut c = Controller::new(Law::RnnDsc, 1);
+        for (name, v) in [("u_max", 50.0), ("command_filtered", 1.0)] {
+            let s = c.params.slot(name, 0);
+            c.set_real(CtrlVar::Param(s), v);
+        }
+        let s = c.params.slot("cf_law", 0);
+        c.set_integer(CtrlVar::Param(s), cf_law);
+        c.exit_initialization(0.0).unwrap();
+        assert_eq!(c.kind, Some(kind));
+        let us = closed_loop(&mut c, 3000, 1);
+        assert!(us.iter().all(|u| u.abs() <= 50.0));
+        // The plan uses up to start_margin u_max = 45 N.m.
+        assert!(us.iter().any(|u| u.abs() >= 44.0), "cf_law {cf_law}");
+        // At 0.3 s the law tracks the plan, the outputs report the requested sine.
+        let qd = c.get_real(CtrlVar::QD(0));
+        let qc = c.get_real(CtrlVar::QCmd(0));
+        assert_eq!(qd, (2.0f64 * 0.3).sin());
+        assert!(
+            (qc - qd).abs() > 1e-6 && (qc - qd).abs() < 0.05,
+            "{qc} vs {qd}"
+        );
+        // Save/restore rebuilds the plan from its start state.
+        let mut w = StateWriter::default();
+        c.save(&mut w);
+        let mut d = Controller::new(Law::RnnDsc, 1);
+        d.restore(&mut StateReader::new(&w.bytes)).unwrap();
+        assert_eq!(d.get_real(CtrlVar::QCmd(0)).to_bits(), qc.to_bits());
+        assert_eq!(
+            d.get_real(CtrlVar::U(0)).to_bits(),
+            c.get_real(CtrlVar::U(0)).to_bits()
+        );
+    }
+}
+
+#[test]
+fn singular_perturbation_law_refuses_a_changed_step() {
     let mut c = Controller::new(Law::RnnDsc, 1);
     for (name, v) in [("u_max", 50.0), ("command_filtered", 1.0)] {
         let s = c.params.slot(name, 0);
         c.set_real(CtrlVar::Param(s), v);
     }
     c.exit_initialization(0.0).unwrap();
-    assert_eq!(c.kind, Some(LawKind::CfRnnDsc));
-    let us = closed_loop(&mut c, 3000, 1);
-    assert!(us.iter().all(|u| u.abs() <= 50.0));
-    assert!(us.iter().any(|u| u.abs() == 50.0));
-    // At 0.3 s the law tracks the plan, the outputs report the requested sine.
-    let qd = c.get_real(CtrlVar::QD(0));
-    let qc = c.get_real(CtrlVar::QCmd(0));
-    assert_eq!(qd, (2.0f64 * 0.3).sin());
-    assert!(
-        (qc - qd).abs() > 1e-6 && (qc - qd).abs() < 0.05,
-        "{qc} vs {qd}"
-    );
-    // Save/restore rebuilds the plan from its start state.
-    let mut w = StateWriter::default();
-    c.save(&mut w);
-    let mut d = Controller::new(Law::RnnDsc, 1);
-    d.restore(&mut StateReader::new(&w.bytes)).unwrap();
-    assert_eq!(d.get_real(CtrlVar::QCmd(0)).to_bits(), qc.to_bits());
-    assert_eq!(
-        d.get_real(CtrlVar::U(0)).to_bits(),
-        c.get_real(CtrlVar::U(0)).to_bits()
-    );
+    assert!(matches!(c.do_step(0.0, 1e-3), StepOutcome::Ok));
+    match c.do_step(1e-3, 2e-3) {
+        StepOutcome::Error(m) => assert!(m.contains("changed to 0.002 s"), "{m}"),
+        _ => panic!("a changed step must be refused"),
+    }
+    // An invalid sp_ parameter is named at initialization.
+    let mut c = Controller::new(Law::RnnDsc, 1);
+    let s = c.params.slot("command_filtered", 0);
+    c.set_real(CtrlVar::Param(s), 1.0);
+    let s = c.params.slot("sp_k1", 0);
+    c.set_real(CtrlVar::Param(s), -1.0);
+    let e = c.exit_initialization(0.0).unwrap_err();
+    assert!(e.contains("sp_k1[1]"), "{e}");
 }
 
 #[test]

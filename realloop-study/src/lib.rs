@@ -418,8 +418,8 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
         }
         if let (Law::Sp(c), Some(pl)) = (&mut law, plan.as_ref()) {
             if lp.plan_ff {
-                for i in 0..n {
-                    let pt = pl.nominal_state(i, t).map(|x| (pl.input(i, t), x, ddqc[i]));
+                for (i, &ddq) in ddqc.iter().enumerate() {
+                    let pt = pl.nominal_state(i, t).map(|x| (pl.input(i, t), x, ddq));
                     c.set_plan_point(i, pt);
                 }
             }

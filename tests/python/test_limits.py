@@ -22,7 +22,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from cosim import run_closed_loop  # noqa: E402
 
 U_MAX = 50.0
-CF = {"u_max[1]": U_MAX, "command_filtered": True}
+CF = {"u_max[1]": U_MAX, "command_filtered": True, "cf_law": 2}
 TARGET = {0.25: 1.2e-4, 0.2: 1.0e-4}
 FLOOR = 7.08e-5  # scripts/floor.py, checked below against the run's own computation
 
@@ -62,7 +62,8 @@ def test_every_law_respects_a_tight_limit(controller, params, limit):
 @pytest.mark.parametrize("cf", [True, False])
 def test_two_link_controller_respects_the_limit_on_both_joints(cf):
     params = {"ref_amplitude[1]": 0.5, "ref_amplitude[2]": 0.5, "ref_phase[2]": 1.0,
-              "u_max[1]": U_MAX, "u_max[2]": U_MAX, "command_filtered": cf, "gamma": 0.2}
+              "u_max[1]": U_MAX, "u_max[2]": U_MAX, "command_filtered": cf, "cf_law": 2,
+              "gamma": 0.2}
     r = run_closed_loop(path("RnnDscController2"), path("FlexJointPlant2"), t_end=2.0,
                         controller_parameters=params)
     assert not r["discarded"], r["message"]
@@ -180,7 +181,8 @@ def test_the_floor(limits):
 def test_command_filtered_meets_the_acceptance_for_every_seed(limits, gamma, seed):
     cases, _ = limits
     c = cases[f"limit_cf_gamma{gamma}_seed{seed}"]
-    assert c["parameters"] == {"u_max[1]": U_MAX, "command_filtered": True, "gamma": gamma, "seed": seed}
+    assert c["parameters"] == {"u_max[1]": U_MAX, "command_filtered": True, "cf_law": 2, "gamma": gamma,
+                               "seed": seed}
     assert not c["diverged"], c["message"]
     assert c["max_abs_u"] <= U_MAX
     assert c["mse"] <= TARGET[gamma], c["mse"]

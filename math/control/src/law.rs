@@ -31,6 +31,27 @@ pub trait ControlLaw: CloneLaw + Send {
     /// Restores a state written by `write_state` of a law of the same kind
     /// and dimensions; anything else is refused with a message.
     fn read_state(&mut self, s: &[f64]) -> Result<(), String>;
+
+    /// The communication step `advance` will be called with. A law whose
+    /// filters or gains depend on the step derives them at the first call and
+    /// refuses another step size later with a message; the default accepts any.
+    fn set_step(&mut self, h: f64) -> Result<(), String> {
+        let _ = h;
+        Ok(())
+    }
+
+    /// Whether the law uses the planned start's nominal input and state as
+    /// feedforward ([`ControlLaw::set_plan_point`]).
+    fn uses_plan_feedforward(&self) -> bool {
+        false
+    }
+
+    /// The planned start's point of joint `i` for the next output: the nominal
+    /// input, the nominal state `[q, q', qf, qf']` and `q''` (`None` after the
+    /// plan). Only called when [`ControlLaw::uses_plan_feedforward`].
+    fn set_plan_point(&mut self, i: usize, point: Option<(f64, [f64; 4], f64)>) {
+        let _ = (i, point);
+    }
 }
 
 /// A boxed copy of a control law (for `Box<dyn ControlLaw>: Clone`).

@@ -38,7 +38,7 @@
 //! the first step ([`SpRnnDsc::set_step`]), another step size later is refused.
 
 use crate::hinf::HInfinityTerm;
-use crate::law::{check_torque_limit, control_law_by_inherent_methods};
+use crate::law::check_torque_limit;
 use crate::rng::SplitMix64;
 use crate::rnn::{InitScales, RecurrentNet};
 use crate::{
@@ -89,8 +89,12 @@ pub struct SpRnnDscParams {
     pub dead_zone: f64,
     /// Projection radius of each joint's output weights (N m) [`sp_omega_max`].
     pub omega_max: f64,
-    /// Input scales of chi: q (rad), q' (rad/s), q_c'' (rad/s^2) [`sp_chi_scale`].
-    pub chi_scale: [f64; 3],
+    /// Input scale of chi_1 = q / chi_q (rad) [`sp_chi_q`].
+    pub chi_q: f64,
+    /// Input scale of chi_2 = q' / chi_dq (rad/s) [`sp_chi_dq`].
+    pub chi_dq: f64,
+    /// Input scale of chi_3 = q_c'' / chi_ddq (rad/s^2) [`sp_chi_ddq`].
+    pub chi_ddq: f64,
     /// Initial weights: output, input-to-hidden, self-feedback half-widths.
     pub init: InitScales,
     /// Seed of the initial weights [`seed`].
@@ -113,13 +117,13 @@ impl SpRnnDscParams {
             inertia: nominal.iter().map(|x| x.0).collect(),
             mgl: nominal.iter().map(|x| x.1).collect(),
             damping: nominal.iter().map(|x| x.2).collect(),
-            k1: vec![15.0; n],
-            k2: vec![15.0; n],
-            k_v: vec![30.0; n],
+            k1: vec![10.0; n],
+            k2: vec![8.0; n],
+            k_v: vec![40.0; n],
             k_i: vec![300.0; n],
             t_t: vec![0.1; n],
             u_max: vec![u_max; n],
-            velocity_filter: 300.0,
+            velocity_filter: 100.0,
             tau: 2e-3,
             tau_per_step: 2.0,
             hidden: 10,
@@ -127,7 +131,9 @@ impl SpRnnDscParams {
             sigma: 0.01,
             dead_zone: 0.0,
             omega_max: 50.0,
-            chi_scale: [0.3, 0.6, 1.2],
+            chi_q: 0.3,
+            chi_dq: 0.6,
+            chi_ddq: 1.2,
             init: InitScales {
                 omega: 0.0,
                 vartheta: 2.0,
@@ -160,9 +166,9 @@ impl SpRnnDscParams {
         non_negative("sp_sigma", self.sigma)?;
         non_negative("sp_dead_zone", self.dead_zone)?;
         positive("sp_omega_max", self.omega_max)?;
-        for s in self.chi_scale {
-            positive("sp_chi_scale", s)?;
-        }
+        positive("sp_chi_q", self.chi_q)?;
+        positive("sp_chi_dq", self.chi_dq)?;
+        positive("sp_chi_ddq", self.chi_ddq)?;
         non_negative("sp_init_omega", self.init.omega)?;
         non_negative("sp_init_vartheta", self.init.vartheta)?;
         non_negative("sp_init_alpha", self.init.alpha)?;
@@ -209,6 +215,8 @@ pub struct SpRnnDsc {
     x2c: Vec<f64>,
     /// Integral term u_I.
     u_i: Vec<f64>,
+    /// Scratch of `advance`: the next u_I.
+    u_i_next: Vec<f64>,
     /// Plan feedforward of the next outputs ([`SpRnnDsc::set_plan_point`]).
     ff: Vec<f64>,
     held: Vec<Held>,
@@ -241,6 +249,7 @@ impl SpRnnDsc {
             vel_pole: 0.0,
             x2c: vec![0.0; n],
             u_i: vec![0.0; n],
+            u_i_next: vec![0.0; n],
             ff: vec![0.0; n],
             held: vec![Held::default(); n],
             started: false,
@@ -384,11 +393,7 @@ impl SpRnnDsc {
             let a1 = inp.dq_d[i] - p.k1[i] * z1;
             let dx2c = (a1 - self.x2c[i]) / self.tau;
             let z2 = dq - self.x2c[i];
-            let chi = [
-                inp.q[i] / p.chi_scale[0],
-                dq / p.chi_scale[1],
-                inp.ddq_d[i] / p.chi_scale[2],
-            ];
+            let chi = [inp.q[i] / p.chi_q, dq / p.chi_dq, inp.ddq_d[i] / p.chi_ddq];
             let mut dhat = [0.0];
             if p.hidden > 0 {
                 self.nets[i].forward(&chi, &mut dhat);
@@ -455,15 +460,16 @@ impl SpRnnDsc {
                 }
             }
         }
-        let mut u_i_next = [0.0f64; 1];
         for i in 0..n {
             let hd = self.held[i];
             let ki = p.k_i[i];
-            let v = if ki <= 0.0 {
+            self.u_i_next[i] = if ki <= 0.0 {
                 0.0
             } else {
                 let drive = -p.inertia[i] * ki * hd.z1;
                 if hd.u != hd.unsat {
+                    // Saturated: u_I is a first-order lag towards its back-calculated
+                    // target (exact over the step), as the composite's integrator.
                     let tt = p.t_t[i];
                     let rest = hd.unsat - self.u_i[i];
                     let target = tt * drive + hd.u - rest;
@@ -473,25 +479,12 @@ impl SpRnnDsc {
                     self.u_i[i] + h * drive
                 }
             };
-            u_i_next[0] = v;
-            check_finite(&u_i_next, "u_I", self.t_in)?;
         }
+        check_finite(&self.u_i_next, "u_I", self.t_in)?;
         // Commit.
+        self.u_i.copy_from_slice(&self.u_i_next);
         for i in 0..n {
             let hd = self.held[i];
-            let ki = p.k_i[i];
-            if ki > 0.0 {
-                let drive = -p.inertia[i] * ki * hd.z1;
-                self.u_i[i] = if hd.u != hd.unsat {
-                    let tt = p.t_t[i];
-                    let rest = hd.unsat - self.u_i[i];
-                    let target = tt * drive + hd.u - rest;
-                    let a = (-h / tt).exp();
-                    self.u_i[i] * a + target * (1.0 - a)
-                } else {
-                    self.u_i[i] + h * drive
-                };
-            }
             self.x2c[i] = hd.a1 + (self.x2c[i] - hd.a1) * decay;
             if p.hidden > 0 {
                 let net = &mut self.nets[i];
@@ -597,4 +590,301 @@ impl SpRnnDsc {
     }
 }
 
-control_law_by_inherent_methods!(SpRnnDsc);
+impl crate::ControlLaw for SpRnnDsc {
+    fn n(&self) -> usize {
+        SpRnnDsc::n(self)
+    }
+    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        SpRnnDsc::output(self, inp, u)
+    }
+    fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        SpRnnDsc::advance(self, h)
+    }
+    fn reset(&mut self) {
+        SpRnnDsc::reset(self)
+    }
+    fn write_state(&self, out: &mut Vec<f64>) {
+        SpRnnDsc::write_state(self, out)
+    }
+    fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
+        SpRnnDsc::read_state(self, s)
+    }
+    fn set_step(&mut self, h: f64) -> Result<(), String> {
+        SpRnnDsc::set_step(self, h)
+    }
+    fn uses_plan_feedforward(&self) -> bool {
+        true
+    }
+    fn set_plan_point(&mut self, i: usize, point: Option<(f64, [f64; 4], f64)>) {
+        SpRnnDsc::set_plan_point(self, i, point)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ControlLaw;
+
+    fn inputs<'a>(v: &'a [[f64; 1]; 7], t: f64) -> ControllerInputs<'a> {
+        ControllerInputs {
+            t,
+            q: &v[0],
+            dq: &v[1],
+            qf: &v[2],
+            dqf: &v[3],
+            q_d: &v[4],
+            dq_d: &v[5],
+            ddq_d: &v[6],
+        }
+    }
+
+    fn plain(gamma: f64) -> SpRnnDscParams {
+        SpRnnDscParams {
+            gamma,
+            hidden: 0,
+            k_i: vec![0.0],
+            u_max: vec![f64::INFINITY],
+            velocity_filter: f64::INFINITY,
+            ..SpRnnDscParams::single_link(f64::INFINITY)
+        }
+    }
+
+    #[test]
+    fn first_output_is_the_formula() {
+        let p = plain(0.2);
+        let mut law = SpRnnDsc::new(p.clone()).unwrap();
+        let v = [[0.2], [0.5], [0.25], [0.4], [0.3], [1.0], [-2.0]];
+        let mut u = [0.0];
+        law.output(&inputs(&v, 0.0), &mut u).unwrap();
+        // Filter started at a1: x2c' = 0, z2 = dq - a1.
+        let c = 0.5 + 0.5 / 0.04;
+        let z1 = 0.2 - 0.3;
+        let a1 = 1.0 - 10.0 * z1;
+        let z2 = 0.5 - a1;
+        let want =
+            1.1 * (-8.0 * z2 - z1) - c * z2 + 0.98 * 0.2f64.sin() + 2.0 * 0.5 + 40.0 * (0.5 - 0.4);
+        assert!((u[0] - want).abs() < 1e-12, "{} vs {want}", u[0]);
+        assert!((law.c() - c).abs() < 1e-12);
+    }
+
+    /// On the nominal rigid slow model `M q'' = u - Mgl sin q - D q'` (integrated here
+    /// by RK4, independently of the law) the Lyapunov function `V = z1^2/2 + M z2^2/2`
+    /// changes at the rate of the module documentation,
+    /// `V' = -k1 z1^2 + z1 y - (M k2 + c) z2^2` with `y = x2c - a1`: the integral of
+    /// that rate along the run matches the change of V, and V decays.
+    #[test]
+    fn lyapunov_rate_matches_the_derivation_on_the_nominal_slow_model() {
+        for gamma in [0.25, 0.2] {
+            let mut p = plain(gamma);
+            p.k_v = vec![0.0];
+            let mut law = SpRnnDsc::new(p.clone()).unwrap();
+            let c = law.c();
+            let (m, mgl, d, k1, k2) = (1.1, 0.98, 2.0, p.k1[0], p.k2[0]);
+            let f = |x: [f64; 2], u: f64| [x[1], (u - mgl * x[0].sin() - d * x[1]) / m];
+            let mut x = [0.4, -0.3];
+            let h = 1e-5;
+            let reference = |t: f64| {
+                [
+                    (2.0 * t).sin(),
+                    2.0 * (2.0 * t).cos(),
+                    -4.0 * (2.0 * t).sin(),
+                ]
+            };
+            let (mut v0, mut v_end, mut integral, mut rate_prev) = (f64::NAN, 0.0, 0.0, 0.0);
+            let mut c_part = 0.0;
+            for k in 0..=100_000 {
+                let t = k as f64 * h;
+                let r = reference(t);
+                let vals = [[x[0]], [x[1]], [x[0]], [x[1]], [r[0]], [r[1]], [r[2]]];
+                let mut u = [0.0];
+                law.output(&inputs(&vals, t), &mut u).unwrap();
+                let z1 = x[0] - r[0];
+                let a1 = r[1] - k1 * z1;
+                let y = law.x2c[0] - a1;
+                let z2 = x[1] - law.x2c[0];
+                let v = 0.5 * z1 * z1 + 0.5 * m * z2 * z2;
+                let rate = -k1 * z1 * z1 + z1 * y - (m * k2 + c) * z2 * z2;
+                if k == 0 {
+                    v0 = v;
+                } else {
+                    integral += 0.5 * h * (rate + rate_prev);
+                    c_part += h * c * z2 * z2;
+                }
+                rate_prev = rate;
+                v_end = v;
+                law.advance(h).unwrap();
+                let k1 = f(x, u[0]);
+                let k2 = f([x[0] + 0.5 * h * k1[0], x[1] + 0.5 * h * k1[1]], u[0]);
+                let k3 = f([x[0] + 0.5 * h * k2[0], x[1] + 0.5 * h * k2[1]], u[0]);
+                let k4 = f([x[0] + h * k3[0], x[1] + h * k3[1]], u[0]);
+                for i in 0..2 {
+                    x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+                }
+            }
+            let change = v_end - v0;
+            // The law holds u over each step (zero-order hold): O(h) from the
+            // continuous derivation (0.14 % at h = 1e-5 s), well below the part
+            // of the H-infinity term c z2^2 (checked).
+            assert!(
+                (change - integral).abs() < 3e-3 * change.abs(),
+                "gamma {gamma}: V changed by {change}, the derived rate integrates to {integral}"
+            );
+            assert!(c_part > 0.03 * change.abs(), "c part {c_part} of {change}");
+            assert!(
+                v_end < 1e-4 * v0,
+                "gamma {gamma}: V(1 s) = {v_end}, V(0) = {v0}"
+            );
+        }
+    }
+
+    #[test]
+    fn step_rule_and_a_changed_step_is_refused() {
+        let p = SpRnnDscParams::single_link(50.0);
+        let mut law = SpRnnDsc::new(p.clone()).unwrap();
+        law.set_step(1e-4).unwrap();
+        let (tau, rate) = law.derived();
+        assert_eq!(tau, p.tau.max(p.tau_per_step * 1e-4));
+        assert_eq!(rate, p.rate / (1.0 + p.rate * 10.0 * 1e-4 / 1.1));
+        law.set_step(1e-4).unwrap();
+        let e = law.set_step(1e-3).unwrap_err();
+        assert!(e.contains("changed to 0.001 s"), "{e}");
+        let v = [[0.0]; 7];
+        let mut u = [0.0];
+        law.output(&inputs(&v, 0.0), &mut u).unwrap();
+        assert_eq!(law.advance(1e-3).unwrap_err().quantity, "h");
+        let mut law = SpRnnDsc::new(p.clone()).unwrap();
+        law.set_step(2e-3).unwrap();
+        assert_eq!(law.derived().0, 4e-3);
+        // The per-step correction of the adaptation stays below 1 at any step.
+        let rate = law.derived().1;
+        assert!(rate * 10.0 * 2e-3 / 1.1 < 1.0);
+    }
+
+    #[test]
+    fn plan_point_gives_the_plan_input_on_the_plan() {
+        let p = SpRnnDscParams {
+            hidden: 0,
+            ..SpRnnDscParams::single_link(f64::INFINITY)
+        };
+        let mut law = SpRnnDsc::new(p).unwrap();
+        // The plant is exactly at the plan's state, the filter at a1 = q_p'.
+        let x = [0.1, 0.7, 0.2, 1.5];
+        let ddq = 3.0;
+        law.set_plan_point(0, Some((12.5, x, ddq)));
+        let v = [[x[0]], [x[1]], [x[2]], [x[3]], [x[0]], [x[1]], [ddq]];
+        let mut u = [0.0];
+        law.output(&inputs(&v, 0.0), &mut u).unwrap();
+        // x2c' = 0 at the start (filter at a1), so the law's own slow term is
+        // H_nom only: u = 12.5 - M ddq.
+        assert!((u[0] - (12.5 - 1.1 * ddq)).abs() < 1e-12, "{}", u[0]);
+        law.set_plan_point(0, None);
+        law.output(&inputs(&v, 0.0), &mut u).unwrap();
+        let free = 0.98 * 0.1f64.sin() + 2.0 * 0.7 + 40.0 * (0.7 - 1.5);
+        assert!((u[0] - free).abs() < 1e-12);
+    }
+
+    /// Noisy measurements on the rigid slow model over 60 s with the gravity term
+    /// left to the network (nominal Mgl = 0): the output weights stay within the
+    /// projection and far below it (sigma-modification), and the network halves
+    /// the late tracking error of the same law without it. Returns the largest
+    /// |omega| and the largest |q - q_d| over 50-60 s.
+    fn noisy_rigid_run(hidden: usize) -> (f64, f64) {
+        let mut p = SpRnnDscParams::single_link(50.0);
+        p.mgl = vec![0.0];
+        p.hidden = hidden;
+        let mut law = SpRnnDsc::new(p.clone()).unwrap();
+        let mut rng = SplitMix64::new(7);
+        let (m, mgl, d) = (1.1, 0.98, 2.0);
+        let mut x = [0.0f64, 0.0];
+        let h = 1e-3;
+        let (mut worst, mut late): (f64, f64) = (0.0, 0.0);
+        for k in 0..60_000 {
+            let t = k as f64 * h;
+            let r = [
+                (2.0 * t).sin(),
+                2.0 * (2.0 * t).cos(),
+                -4.0 * (2.0 * t).sin(),
+            ];
+            let nq = 1e-5 * rng.symmetric(1.7);
+            let nv = 1e-2 * rng.symmetric(1.7);
+            let vals = [
+                [x[0] + nq],
+                [x[1] + nv],
+                [x[0]],
+                [x[1]],
+                [r[0]],
+                [r[1]],
+                [r[2]],
+            ];
+            let mut u = [0.0];
+            law.output(&inputs(&vals, t), &mut u).unwrap();
+            law.advance(h).unwrap();
+            // Explicit midpoint on the rigid model.
+            let a = (u[0] - mgl * x[0].sin() - d * x[1]) / m;
+            let xm = [x[0] + 0.5 * h * x[1], x[1] + 0.5 * h * a];
+            let am = (u[0] - mgl * xm[0].sin() - d * xm[1]) / m;
+            x = [x[0] + h * xm[1], x[1] + h * am];
+            if hidden > 0 {
+                let net = law.net(0);
+                let w = net.theta()[net.omega_range()]
+                    .iter()
+                    .map(|w| w * w)
+                    .sum::<f64>()
+                    .sqrt();
+                worst = worst.max(w);
+            }
+            if t > 50.0 {
+                late = late.max((x[0] - r[0]).abs());
+            }
+        }
+        assert!(worst < 0.5 * p.omega_max, "|omega| reached {worst}");
+        (worst, late)
+    }
+
+    #[test]
+    fn weights_stay_bounded_under_noise_and_the_network_helps() {
+        let (w, with_net) = noisy_rigid_run(10);
+        let (_, without) = noisy_rigid_run(0);
+        assert!(w > 0.1, "the network adapted ({w})");
+        assert!(
+            with_net < 0.6 * without,
+            "late error with the network {with_net}, without {without}"
+        );
+    }
+
+    #[test]
+    fn state_round_trip_and_validation_names() {
+        let p = SpRnnDscParams::single_link(50.0);
+        let mut a = SpRnnDsc::new(p.clone()).unwrap();
+        let v = [[0.2], [0.5], [0.25], [0.4], [0.3], [1.0], [-2.0]];
+        let mut u = [0.0];
+        for _ in 0..5 {
+            a.output(&inputs(&v, 0.0), &mut u).unwrap();
+            a.advance(1e-3).unwrap();
+        }
+        let mut s = Vec::new();
+        a.write_state(&mut s);
+        let mut b = SpRnnDsc::new(p.clone()).unwrap();
+        b.read_state(&s).unwrap();
+        let (mut ua, mut ub) = ([0.0], [0.0]);
+        a.output(&inputs(&v, 0.0), &mut ua).unwrap();
+        b.output(&inputs(&v, 0.0), &mut ub).unwrap();
+        assert_eq!(ua, ub);
+        a.advance(1e-3).unwrap();
+        b.advance(1e-3).unwrap();
+        let (mut sa, mut sb) = (Vec::new(), Vec::new());
+        a.write_state(&mut sa);
+        b.write_state(&mut sb);
+        assert_eq!(sa, sb);
+        assert!(b.read_state(&s[1..]).is_err());
+        let mut bad = p.clone();
+        bad.k1 = vec![-1.0];
+        let e = SpRnnDsc::new(bad).unwrap_err();
+        assert_eq!((e.variable, e.joint), ("sp_k1", Some(0)));
+        let mut bad = p;
+        bad.dead_zone = f64::NAN;
+        assert_eq!(SpRnnDsc::new(bad).unwrap_err().variable, "sp_dead_zone");
+        let boxed: Box<dyn ControlLaw> = Box::new(a);
+        assert!(boxed.uses_plan_feedforward());
+    }
+}
