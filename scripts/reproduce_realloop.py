@@ -5,8 +5,10 @@ and controller (scripts/realloop.py over cosim.py; the sensors' defaults are
 the acceptance's: 2^18 counts/rev on q, qf, white noise 1e-5 rad and
 1e-2 rad/s; delay_samples 0 or 1), on the validation set
 of realloop-study/SETS.md (sensor seeds 2000.., weight seeds 0..): the
-command-filtered RNN-DSC as the acceptance sets it (defaults, u_max[1] = 50,
-command_filtered = true, gamma, seed), the composite's defaults and the tuned
+RNN-DSC as the acceptance sets it (defaults, u_max[1] = 50,
+command_filtered = true, gamma, seed: the singular-perturbation RNN-DSC,
+cf_law = 1) and the previous command-filtered law (cf_law = 2), the
+composite's defaults and the tuned
 composite (wn 15, K_v 30, K_i 300, T_t 0.1), each with measured and with
 estimated velocities (velocity_estimation = true). Writes
 target/repro/realloop.json, the figures and the REALLOOP block through
@@ -44,12 +46,20 @@ FLOOR = {1e-4: 7.0836e-5, 1e-3: 7.0836e-5, 2e-3: 7.0842e-5}
 T_END = 10.0
 LIMIT = {"u_max[1]": 50.0}
 TUNED = {**LIMIT, "omega_n[1]": 15.0, "K_v[1]": 30.0, "K_i[1]": 300.0, "T_t[1]": 0.1}
-CF = {**LIMIT, "command_filtered": True}
+# command_filtered = true: the singular-perturbation RNN-DSC (default, cf_law = 1) and the
+# command-filtered backstepping law of the previous releases (cf_law = 2).
+SP = {**LIMIT, "command_filtered": True}
+CF = {**LIMIT, "command_filtered": True, "cf_law": 2}
 EST = {"velocity_estimation": True}
 CONTROLLERS = [
-    ("RNN-DSC (CF) gamma 0.25", "RnnDscController", {**CF, "gamma": 0.25}, True),
-    ("RNN-DSC (CF) gamma 0.2", "RnnDscController", {**CF, "gamma": 0.2}, True),
-    ("RNN-DSC (CF) gamma 0.2, estimated velocities", "RnnDscController", {**CF, "gamma": 0.2, **EST}, True),
+    ("RNN-DSC (SP, default) gamma 0.25", "RnnDscController", {**SP, "gamma": 0.25}, True),
+    ("RNN-DSC (SP, default) gamma 0.2", "RnnDscController", {**SP, "gamma": 0.2}, True),
+    ("RNN-DSC (SP, default) gamma 0.2, estimated velocities", "RnnDscController",
+     {**SP, "gamma": 0.2, **EST}, True),
+    ("RNN-DSC (CF, cf_law 2) gamma 0.25", "RnnDscController", {**CF, "gamma": 0.25}, True),
+    ("RNN-DSC (CF, cf_law 2) gamma 0.2", "RnnDscController", {**CF, "gamma": 0.2}, True),
+    ("RNN-DSC (CF, cf_law 2) gamma 0.2, estimated velocities", "RnnDscController",
+     {**CF, "gamma": 0.2, **EST}, True),
     ("composite", "CompositeController", LIMIT, False),
     ("composite, estimated velocities", "CompositeController", {**LIMIT, **EST}, False),
     ("tuned composite", "CompositeController", TUNED, False),
@@ -96,8 +106,8 @@ def figure(rows):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    for ax, (label, name, params, seeded) in zip(axes, [CONTROLLERS[1], CONTROLLERS[6]]):
+    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    for ax, (label, name, params, seeded) in zip(axes, [CONTROLLERS[1], CONTROLLERS[4], CONTROLLERS[9]]):
         p = {**params, "seed": 0} if seeded else params
         r = loop(name, p, 1e-4, 3.0, seed=2000)
         u, t = r["u"][:, 0], r["t"]

@@ -93,14 +93,21 @@ fn main() {
                     ..Default::default()
                 }),
                 "sp" => {
-                    let mut p = rnn_dsc::SpRnnDscParams::single_link(get("u_max", 50.0));
+                    // The FMU's defaults: the nominal model of NominalJoint::for_joints(n).
+                    let nom: Vec<(f64, f64, f64)> =
+                        rnn_dsc::NominalJoint::for_joints(plant.robot.n())
+                            .iter()
+                            .map(|j| (j.inertia + j.j, j.mgl, j.fv + j.b))
+                            .collect();
+                    let mut p = rnn_dsc::SpRnnDscParams::from_nominal(&nom, get("u_max", 50.0));
+                    let nj = nom.len();
                     p.gamma = gamma;
                     p.seed = s;
-                    p.k1 = vec![get("k1", p.k1[0])];
-                    p.k2 = vec![get("k2", p.k2[0])];
-                    p.k_v = vec![get("k_v", p.k_v[0])];
-                    p.k_i = vec![get("k_i", p.k_i[0])];
-                    p.t_t = vec![get("t_t", p.t_t[0])];
+                    p.k1 = vec![get("k1", p.k1[0]); nj];
+                    p.k2 = vec![get("k2", p.k2[0]); nj];
+                    p.k_v = vec![get("k_v", p.k_v[0]); nj];
+                    p.k_i = vec![get("k_i", p.k_i[0]); nj];
+                    p.t_t = vec![get("t_t", p.t_t[0]); nj];
                     p.tau = get("tau", p.tau);
                     p.velocity_filter = get("vf", p.velocity_filter);
                     p.tau_per_step = get("tps", p.tau_per_step);
@@ -111,9 +118,12 @@ fn main() {
                     p.omega_max = get("omax", p.omega_max);
                     p.init.vartheta = get("init_hidden", p.init.vartheta);
                     p.init.alpha = get("init_alpha", p.init.alpha);
+                    p.chi_q = get("chi_q", p.chi_q);
+                    p.chi_dq = get("chi_dq", p.chi_dq);
+                    p.chi_ddq = get("chi_ddq", p.chi_ddq);
                     if get("nonom", 0.0) != 0.0 {
-                        p.mgl = vec![0.0];
-                        p.damping = vec![0.0];
+                        p.mgl = vec![0.0; nj];
+                        p.damping = vec![0.0; nj];
                     }
                     CtlSpec::Sp(Box::new(p))
                 }
