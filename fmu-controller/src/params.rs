@@ -270,7 +270,7 @@ pub const RNN_DSC: &[ParamDef] = &[
     joint!("sp_k1", Some("1/s"), Positive, sp.k1[], "singular-perturbation RNN-DSC: gain of the first surface, a1 = dq_cmd - sp_k1 (q - q_cmd)"),
     joint!("sp_k2", Some("1/s"), Positive, sp.k2[], "singular-perturbation RNN-DSC: gain of the second surface z2 = dq - x2c in u_s = M (x2c' - sp_k2 z2 - z1) - c z2 + ..."),
     joint!("sp_K_v", NMS, NonNegative, sp.k_v[], "singular-perturbation RNN-DSC: fast-loop (elastic-mode) damping gain of u = u_s + sp_K_v (dq - dqf); the gain from the measured motor velocity to the torque"),
-    joint!("sp_K_i", Some("1/s3"), NonNegative, sp.k_i[], "singular-perturbation RNN-DSC: integral gain, u_I' = -(nom_I + nom_J) sp_K_i (q - q_cmd) + (u - u_unsat) / sp_T_t (0: none)"),
+    joint!("sp_K_i", None, NonNegative, sp.k_i[], "singular-perturbation RNN-DSC: integral gain (1/s3), u_I' = -(nom_I + nom_J) sp_K_i (q - q_cmd) + (u - u_unsat) / sp_T_t (0: none)"),
     joint!("sp_T_t", SEC, Positive, sp.t_t[], "singular-perturbation RNN-DSC: back-calculation (anti-windup) time constant of the integral term"),
     real!("sp_velocity_filter", Some("rad/s"), PositiveOrInf, sp.velocity_filter, "singular-perturbation RNN-DSC: bandwidth of the first-order low-pass on dq, dqf inside the law (pole exp(-sp_velocity_filter h) per step h; INF: none)"),
     real!("sp_tau", SEC, Positive, sp.tau, "singular-perturbation RNN-DSC: time constant of the first-order DSC filter x2c (the one used is max(sp_tau, sp_tau_per_step h))"),

@@ -57,8 +57,7 @@ def test_composite_at_1_khz_with_noise_and_estimated_velocities(controller):
     {"velocity_estimation": True},
 ])
 def test_rnn_dsc_ignores_the_velocity_inputs_with_estimation(params):
-    # Short: the command-filtered law diverges at 1 kHz after ~3 s (STUDY.md, 4);
-    # 0.3 s shows the velocity inputs have no effect on u at all.
+    # Short: 0.3 s shows the velocity inputs have no effect on u at all.
     u_a, _ = loop("RnnDscController", params, H, 0.3)
     u_b, _ = loop("RnnDscController", params, H, 0.3, corrupt_velocity=3.0)
     assert np.all(np.isfinite(u_a))
@@ -79,3 +78,37 @@ def test_a_changed_step_is_refused_with_velocity_estimation():
         assert any("changed from 0.001 s to 0.002 s" in m for _, m in ctrl.log), ctrl.log
     finally:
         _close(ctrl)
+
+
+@pytest.mark.parametrize("gamma", [0.25, 0.2])
+def test_singular_perturbation_rnn_dsc_at_1_khz_with_noise(gamma):
+    """command_filtered = true (the singular-perturbation RNN-DSC, cf_law = 1) at
+    1 kHz behind the noisy sensors: |u| <= u_max at every sample, the ripple of
+    the measured-velocity noise through K_v = 40 and the 100 rad/s low-pass
+    (realloop-study, validation seeds: <= 0.10 N.m; the command-filtered law
+    cf_law = 2: 18.7 N.m with a lost reference), small torque after the start, and
+    tracking after it (realloop-study, 10 s runs: the MSE over 1..10 s ~1e-6)."""
+    params = {"u_max[1]": 50.0, "command_filtered": True, "gamma": gamma}
+    u, e = loop("RnnDscController", params, H, 3.0)
+    k0 = int(round(1.0 / H))
+    assert np.all(np.abs(u) <= 50.0)
+    assert ripple(u, H) < 0.15, ripple(u, H)
+    assert np.max(np.abs(u[k0:])) < 10.0
+    assert float(np.mean(e[k0:] ** 2)) < 1e-5, float(np.mean(e[k0:] ** 2))
+    # The command-filtered backstepping law in the same loop chatters (STUDY.md, 1).
+    u_cf, _ = loop("RnnDscController", {**params, "cf_law": 2}, H, 1.5)
+    assert ripple(u_cf, H) > 10 * ripple(u, H)
+
+
+def test_two_link_singular_perturbation_rnn_dsc_at_1_khz_with_noise():
+    """RnnDscController2 (both u_max = 50, command_filtered = true) at 1 kHz behind
+    JointSensors2: no divergence, |u| <= 50 on both joints, and it tracks."""
+    for name in ("RnnDscController2", "FlexJointPlant2", "JointSensors2"):
+        require_archive(FMU_DIR / f"{name}.fmu")
+    params = {"u_max[1]": 50.0, "u_max[2]": 50.0, "command_filtered": True, "gamma": 0.25}
+    r = real_loop("RnnDscController2", params, H, 2.0, seed=0, plant="FlexJointPlant2",
+                  sensors="JointSensors2")
+    assert not r["discarded"], r["message"]
+    assert np.all(np.abs(r["u"]) <= 50.0)
+    k0 = int(round(1.0 / H))
+    assert float(np.mean(r["e"][k0:] ** 2)) < 1e-3

@@ -108,7 +108,8 @@ impl SpRnnDscParams {
         Self::from_nominal(&[(1.1, 0.98, 2.0)], u_max)
     }
 
-    /// Defaults for joints with nominal `(I + J, Mgl, Fv + B)` each.
+    /// Defaults for joints with nominal `(I + J, Mgl, Fv + B)` each (for `n >= 2`
+    /// the network does not adapt, `rate = 0`).
     pub fn from_nominal(nominal: &[(f64, f64, f64)], u_max: f64) -> Self {
         let n = nominal.len();
         Self {
@@ -127,7 +128,10 @@ impl SpRnnDscParams {
             tau: 2e-3,
             tau_per_step: 2.0,
             hidden: 10,
-            rate: 20.0,
+            // On the two-link preset the adapting network (Gamma 1..20) raises the
+            // MSE 1.1-50x over the integrator alone (coupling torques it chases with
+            // lag; realloop-study/STUDY.md 9d): off by default for n >= 2.
+            rate: if n >= 2 { 0.0 } else { 20.0 },
             sigma: 0.01,
             dead_zone: 0.0,
             omega_max: 50.0,
