@@ -48,8 +48,10 @@ pub struct CfRnnDscParams {
     /// Multiplier of c on the third and fourth surfaces: `alpha3 = -c gain_s3 v3 ...`,
     /// `u0 = -c gain_s4 v4 ...` (1 = the paper's c). `c gain_s4 K_nom` is the
     /// instantaneous gain from the motor velocity to the torque, the noise gain of
-    /// the law (study knobs of realloop-study, not FMU parameters).
+    /// the law (study knobs of realloop-study, not FMU parameters; feature `study-hooks`).
+    #[cfg(feature = "study-hooks")]
     pub gain_s3: f64,
+    #[cfg(feature = "study-hooks")]
     pub gain_s4: f64,
 }
 
@@ -65,6 +67,15 @@ impl CfRnnDscParams {
     /// nominal G1 = 1/0.1, G2 = 100/1 of the paper's robot.
     pub fn single_link(u_max: f64) -> Self {
         Self::for_joints(1, 100.0, u_max)
+    }
+
+    /// The study multipliers `[gain_s3, gain_s4]` (1 without the feature `study-hooks`).
+    #[inline]
+    pub(crate) fn gains_s34(&self) -> [f64; 2] {
+        #[cfg(feature = "study-hooks")]
+        return [self.gain_s3, self.gain_s4];
+        #[cfg(not(feature = "study-hooks"))]
+        [1.0, 1.0]
     }
 
     /// Defaults for `n` joints with nominal stiffness `k_nom` and limit `u_max` on each;
@@ -96,7 +107,9 @@ impl CfRnnDscParams {
             kappa: 10.0,
             rate4: f64::INFINITY,
             adapt_compensated: true,
+            #[cfg(feature = "study-hooks")]
             gain_s3: 1.0,
+            #[cfg(feature = "study-hooks")]
             gain_s4: 1.0,
         }
     }
@@ -106,8 +119,11 @@ impl CfRnnDscParams {
         self.base.validate()?;
         positive("cf_omega", self.omega)?;
         positive("cf_zeta", self.zeta)?;
-        positive("cf_gain_s3", self.gain_s3)?;
-        positive("cf_gain_s4", self.gain_s4)?;
+        #[cfg(feature = "study-hooks")]
+        {
+            positive("cf_gain_s3", self.gain_s3)?;
+            positive("cf_gain_s4", self.gain_s4)?;
+        }
         if !self.kappa.is_nan() {
             positive("cf_kappa", self.kappa)?;
         }
@@ -354,7 +370,7 @@ impl CfRnnDsc {
             sig.z[2][i] = k[i] * inp.qf[i] - sig.x_c[1][i];
             sig.v[2][i] = sig.z[2][i] - sig.xi[2][i];
             sig.alpha[2][i] =
-                -c * self.p.gain_s3 * sig.v[2][i] - kappa * sig.xi[2][i] - sig.v[1][i]
+                -c * self.p.gains_s34()[0] * sig.v[2][i] - kappa * sig.xi[2][i] - sig.v[1][i]
                     + sig.dx_c[1][i];
         }
         filter_output(
@@ -373,7 +389,7 @@ impl CfRnnDsc {
         }
         self.nets.h2(inp, &mut sig.h_hat[1]);
         for i in 0..n {
-            sig.u0[i] = -c * self.p.gain_s4 * sig.v[3][i]
+            sig.u0[i] = -c * self.p.gains_s34()[1] * sig.v[3][i]
                 - kappa * sig.xi[3][i]
                 - sig.v[2][i]
                 - sig.h_hat[1][i];

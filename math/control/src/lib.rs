@@ -1,6 +1,10 @@
 //! Robust dynamic surface control of flexible-joint robots with recurrent
 //! neural networks (RNN-DSC), plus a singular-perturbation composite baseline.
 //!
+//! For a real loop (noisy, quantized measurements, steps of 1e-4 to 2e-3 s, a torque
+//! limit): [`SpRnnDsc`], the RNN-DSC on the singular-perturbation slow model with the
+//! composite's fast term, the nominal model as feedforward and the network on the residual.
+//!
 //! For a torque limit: [`CfRnnDsc`], the command-filtered variant (second-order
 //! [`CommandFilter`]s, compensating signals, the limit as the last filter), with a
 //! [`StartPlan`] that the actuator can follow, and [`CompositeController::with_limits`]

@@ -1,0 +1,69 @@
+//! `SpRnnDsc::output` and `advance` (and the plan feedforward) must not allocate
+//! after construction. A counting global allocator that counts only on the
+//! measuring thread (the test harness's own threads may allocate at any time).
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use rnn_dsc::{ControlLaw, ControllerInputs, SpRnnDsc, SpRnnDscParams};
+
+struct Counting;
+
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    /// Set on the thread whose allocations are counted.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if COUNTING.with(Cell::get) {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        System.alloc(layout)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        System.dealloc(ptr, layout)
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        System.realloc(ptr, layout, new_size)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn singular_perturbation_law_does_not_allocate_on_the_step_path() {
+    for n in [1usize, 2, 7] {
+        let nominal = vec![(1.1, 0.98, 2.0); n];
+        let mut p = SpRnnDscParams::from_nominal(&nominal, 50.0);
+        p.rate = 20.0; // adapt on every n (the n >= 2 default does not)
+        let mut law: Box<dyn ControlLaw> = Box::new(SpRnnDsc::new(p).unwrap());
+        let x: Vec<f64> = (0..4 * n).map(|i| 0.01 * i as f64).collect();
+        let r: Vec<f64> = (0..3 * n).map(|i| 0.02 * i as f64).collect();
+        let mut u = vec![0.0; n];
+        let before = ALLOCS.load(Ordering::SeqCst);
+        COUNTING.with(|c| c.set(true));
+        for k in 0..100 {
+            let t = k as f64 * 1e-3;
+            for i in 0..n {
+                law.set_plan_point(i, Some((1.0, [0.1, 0.2, 0.3, 0.4], 0.5)));
+            }
+            let inp = ControllerInputs::from_state(t, &x, &r[..n], &r[n..2 * n], &r[2 * n..]);
+            law.set_step(1e-3).unwrap();
+            law.output(&inp, &mut u).unwrap();
+            law.advance(1e-3).unwrap();
+        }
+        COUNTING.with(|c| c.set(false));
+        let after = ALLOCS.load(Ordering::SeqCst);
+        assert_eq!(after, before, "n = {n}: {} allocations", after - before);
+    }
+}
