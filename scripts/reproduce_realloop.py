@@ -5,8 +5,10 @@ and controller (scripts/realloop.py over cosim.py; the sensors' defaults are
 the acceptance's: 2^18 counts/rev on q, qf, white noise 1e-5 rad and
 1e-2 rad/s; delay_samples 0 or 1), on the validation set
 of realloop-study/SETS.md (sensor seeds 2000.., weight seeds 0..): the
-command-filtered RNN-DSC as the acceptance sets it (defaults, u_max[1] = 50,
-command_filtered = true, gamma, seed), the composite's defaults and the tuned
+RNN-DSC as the acceptance sets it (defaults, u_max[1] = 50,
+command_filtered = true, gamma, seed: the singular-perturbation RNN-DSC,
+cf_law = 1) and the previous command-filtered law (cf_law = 2), the
+composite's defaults and the tuned
 composite (wn 15, K_v 30, K_i 300, T_t 0.1), each with measured and with
 estimated velocities (velocity_estimation = true). Writes
 target/repro/realloop.json, the figures and the REALLOOP block through
@@ -38,18 +40,32 @@ STUDY = os.path.join(ROOT, "target", "release", "realloop-study")
 # the network ablations of realloop-study/STUDY.md, section 5.
 ABLATIONS = [("none", ["g1=0", "g2=0"]), ("bias-only", ["hidden=1", "init_hidden=0", "g1=10", "g2=10"]),
              ("RNN", []), ("RNN+hidden", ["gain_hidden=1e-3"])]
+# The same for the singular-perturbation RNN-DSC (realloop-study/STUDY.md, section 9c):
+# validation plants, h = 1e-3, noisy sensors (seed 2000), gamma 0.2, the planned start.
+SP_ABLATIONS = [("none", ["k_i=0", "hidden=0"]), ("integrator only", ["hidden=0"]),
+                ("bias-only", ["k_i=0", "hidden=1", "init_hidden=0", "init_alpha=0", "rate=200"]),
+                ("RNN", ["k_i=0"]), ("RNN + integrator (defaults)", [])]
+SP_LEARNING_PLANTS = ["payload", "Kx0.7mx1.4", "coulomb"]
 BEGIN, END = "<!-- BEGIN REALLOOP GENERATED -->", "<!-- END REALLOOP GENERATED -->"
 # scripts/floor.py: nominal plant, u_max = 50, pieces of 1 ms (h = 1e-4, 1e-3) / 2 ms (2e-3).
 FLOOR = {1e-4: 7.0836e-5, 1e-3: 7.0836e-5, 2e-3: 7.0842e-5}
 T_END = 10.0
 LIMIT = {"u_max[1]": 50.0}
 TUNED = {**LIMIT, "omega_n[1]": 15.0, "K_v[1]": 30.0, "K_i[1]": 300.0, "T_t[1]": 0.1}
-CF = {**LIMIT, "command_filtered": True}
+# command_filtered = true: the singular-perturbation RNN-DSC (default, cf_law = 1) and the
+# command-filtered backstepping law of the previous releases (cf_law = 2).
+SP = {**LIMIT, "command_filtered": True}
+CF = {**LIMIT, "command_filtered": True, "cf_law": 2}
 EST = {"velocity_estimation": True}
 CONTROLLERS = [
-    ("RNN-DSC (CF) gamma 0.25", "RnnDscController", {**CF, "gamma": 0.25}, True),
-    ("RNN-DSC (CF) gamma 0.2", "RnnDscController", {**CF, "gamma": 0.2}, True),
-    ("RNN-DSC (CF) gamma 0.2, estimated velocities", "RnnDscController", {**CF, "gamma": 0.2, **EST}, True),
+    ("RNN-DSC (SP, default) gamma 0.25", "RnnDscController", {**SP, "gamma": 0.25}, True),
+    ("RNN-DSC (SP, default) gamma 0.2", "RnnDscController", {**SP, "gamma": 0.2}, True),
+    ("RNN-DSC (SP, default) gamma 0.2, estimated velocities", "RnnDscController",
+     {**SP, "gamma": 0.2, **EST}, True),
+    ("RNN-DSC (CF, cf_law 2) gamma 0.25", "RnnDscController", {**CF, "gamma": 0.25}, True),
+    ("RNN-DSC (CF, cf_law 2) gamma 0.2", "RnnDscController", {**CF, "gamma": 0.2}, True),
+    ("RNN-DSC (CF, cf_law 2) gamma 0.2, estimated velocities", "RnnDscController",
+     {**CF, "gamma": 0.2, **EST}, True),
     ("composite", "CompositeController", LIMIT, False),
     ("composite, estimated velocities", "CompositeController", {**LIMIT, **EST}, False),
     ("tuned composite", "CompositeController", TUNED, False),
@@ -96,8 +112,8 @@ def figure(rows):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    for ax, (label, name, params, seeded) in zip(axes, [CONTROLLERS[1], CONTROLLERS[6]]):
+    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    for ax, (label, name, params, seeded) in zip(axes, [CONTROLLERS[1], CONTROLLERS[4], CONTROLLERS[9]]):
         p = {**params, "seed": 0} if seeded else params
         r = loop(name, p, 1e-4, 3.0, seed=2000)
         u, t = r["u"][:, 0], r["t"]
@@ -143,6 +159,22 @@ def learning(plant="Kx0.7mx1.4"):
     return curves, "realloop_learning.png"
 
 
+def learning_sp():
+    """MSE per period of the singular-perturbation RNN-DSC's ablations (Rust harness)."""
+    import subprocess
+    out = {}
+    for plant in SP_LEARNING_PLANTS:
+        for name, keys in SP_ABLATIONS:
+            text = subprocess.run([STUDY, "ctl=sp", "plan=1", f"plant={plant}", "h=1e-3", "seed0=2000",
+                                   "seeds=1", "gamma=0.2", "t_end=60", f"window={np.pi}", "verbose=1", *keys],
+                                  cwd=ROOT, check=True, capture_output=True, text=True).stdout
+            line = text.splitlines()[0]
+            w = [float(x) for x in line.split("windows ", 1)[1].split()]
+            theta = line.split("theta ", 1)[1].split(" H1")[0]
+            out[f"{plant} / {name}"] = {"mse_per_period": w, "theta_max/end (net, u_I)": theta}
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=20)
@@ -160,8 +192,9 @@ def run(seeds: int = 20) -> str:
     rows = [run_row(*c, h, d, seeds) for h, d in LOOPS for c in CONTROLLERS]
     fig = figure(rows)
     curves, lfig = learning()
+    sp_curves = learning_sp()
     with open(os.path.join(OUT, "realloop.json"), "w") as f:
-        json.dump({"rows": rows, "learning": curves}, f, indent=1)
+        json.dump({"rows": rows, "learning": curves, "learning_sp": sp_curves}, f, indent=1)
     lines = [
         "<!-- GENERATED by scripts/reproduce_realloop.py: do not edit by hand -->", "",
         f"Through fmpy, JointSensors.fmu between plant and controller (its defaults: 2^18 counts/rev "
@@ -183,7 +216,16 @@ def run(seeds: int = 20) -> str:
     for name, c in curves.items():
         m = c["mse_per_period"]
         lines.append(f"| {name} | {m[0]:.3e} | {m[1]:.3e} | {m[9]:.3e} | {m[18]:.3e} | {c['theta_max/end']} |")
-    lines += ["", f"![learning curves](figures/{lfig})"]
+    lines += ["", f"![learning curves](figures/{lfig})", "",
+              "Learning curves of the singular-perturbation RNN-DSC (realloop-study, h = 1e-3 s, noisy "
+              "sensors, gamma 0.2, 60 s, the planned start; MSE per period of sin 2t; ablations of "
+              "realloop-study/STUDY.md, section 9c):", "",
+              "| plant / network | period 1 | period 2 | period 10 | period 18 | mean of periods 2-18 |",
+              "|---|---|---|---|---|---|"]
+    for name, c in sp_curves.items():
+        m = c["mse_per_period"]
+        lines.append(f"| {name} | {m[0]:.3e} | {m[1]:.3e} | {m[9]:.3e} | {m[17]:.3e} | "
+                     f"{float(np.mean(m[1:18])):.3e} |")
     text = "\n".join(lines)
     reproduce_docs.block(BEGIN, END, text)
     reproduce_docs.timing(f"reproduce_realloop.py: {time.perf_counter() - t0:.0f} s for "

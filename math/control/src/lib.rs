@@ -1,6 +1,10 @@
 //! Robust dynamic surface control of flexible-joint robots with recurrent
 //! neural networks (RNN-DSC), plus a singular-perturbation composite baseline.
 //!
+//! For a real loop (noisy, quantized measurements, steps of 1e-4 to 2e-3 s, a torque
+//! limit): [`SpRnnDsc`], the RNN-DSC on the singular-perturbation slow model with the
+//! composite's fast term, the nominal model as feedforward and the network on the residual.
+//!
 //! For a torque limit: [`CfRnnDsc`], the command-filtered variant (second-order
 //! [`CommandFilter`]s, compensating signals, the limit as the last filter), with a
 //! [`StartPlan`] that the actuator can follow, and [`CompositeController::with_limits`]
@@ -33,6 +37,7 @@ mod law;
 mod reference;
 mod rng;
 mod rnn;
+mod sp_dsc;
 mod start;
 
 pub use cf_dsc::{CfRnnDsc, CfRnnDscParams, CfSignals};
@@ -49,6 +54,7 @@ pub use law::{CloneLaw, ControlLaw};
 pub use reference::SineReference;
 pub use rng::SplitMix64;
 pub use rnn::{InitScales, RecurrentNet};
+pub use sp_dsc::{SpRnnDsc, SpRnnDscParams};
 pub use start::{NominalJoint, StartParams, StartPlan};
 
 use std::fmt;
