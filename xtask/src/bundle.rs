@@ -194,6 +194,23 @@ impl RobotDefaults {
         (k_nom, t)
     }
 
+    /// The joints (0-based) whose RnnDsc s4 loop, sampled at h = 1e-4 s (the
+    /// smallest step of the contract's range), has `h c G2 >= 2`
+    /// ([`JointModel::sampled_motor_loop`], c of `RnnDscParams::for_joints`), with
+    /// that value: the derived law is unstable there (FlexJointArm7: joints
+    /// 5-7; docs/robots.md).
+    fn unsampleable_motor_loops(&self, k_nom: &[f64]) -> Vec<(usize, f64)> {
+        let gamma = rnn_dsc::RnnDscParams::for_joints(self.joints.len(), 100.0).gamma;
+        let c = 0.5 + 0.5 / (gamma * gamma);
+        self.joints
+            .iter()
+            .zip(k_nom)
+            .map(|(j, &k)| j.sampled_motor_loop(k, c, 1e-4))
+            .enumerate()
+            .filter(|(_, r)| *r >= 2.0)
+            .collect()
+    }
+
     /// `[defaults]` of the composite archive: the slow model M_ii(0) + J_i, Mgl_i,
     /// Fv_i + B_i, and the single link's gains rescaled to each joint's elastic mode
     /// (omega_n = 0.3 w_e, K_v = 0.6 J w_e; on the paper robot, w_e = 33.2 rad/s:
@@ -262,6 +279,19 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
         (d, robot.links, toml::Table::new(), toml::Table::new())
     };
     let (k_nom, mut rnn) = d.rnn_dsc(&links);
+    let unstable = d.unsampleable_motor_loops(&k_nom);
+    if !unstable.is_empty() {
+        let list: Vec<String> = unstable
+            .iter()
+            .map(|(i, r)| format!("joint {} ({r:.2})", i + 1))
+            .collect();
+        eprintln!(
+            "xtask: warning: {id}_RnnDsc: h c K_nom / J >= 2 at h = 1e-4 s on {}: the \
+             paper's law with these defaults is unstable on this robot (docs/robots.md, \
+             \"Controller defaults for a URDF arm\"); use {id}_Composite",
+            list.join(", ")
+        );
+    }
     rnn.extend(rnn_extra);
     let mut comp = d.composite(&links);
     comp.extend(comp_extra);
@@ -538,6 +568,8 @@ mod tests {
                 );
             }
         }
+        // Every joint's sampled s4 loop is inside its limit (joint 3: 1.27).
+        assert!(d.unsampleable_motor_loops(&k_nom).is_empty());
         // Joint 3 of the example is the capped one (K_nom = K = 150).
         assert_eq!(k_nom[2], 150.0);
         assert!((g[2] - 0.446).abs() < 1e-3, "{}", g[2]);
@@ -573,6 +605,24 @@ mod tests {
             assert_eq!(get("ref_offset")[i], q0[i]);
             assert_eq!(get("u_max")[i], file.joint[i].u_max.unwrap());
         }
+        // The RnnDsc's sampled s4 loop is past its limit on the wrist joints
+        // (h c K_nom / J by hand from the archive's K_nom, c = 8.5): the bundler
+        // says so.
+        let d = RobotDefaults::spatial(&robot, &q0);
+        let k_nom: Vec<f64> = d.joints.iter().map(JointModel::k_nom).collect();
+        let by_hand: Vec<f64> = (0..7)
+            .map(|i| 1e-4 * 8.5 * k_nom[i] / robot.drives[i].j)
+            .collect();
+        let flagged = d.unsampleable_motor_loops(&k_nom);
+        assert_eq!(
+            flagged.iter().map(|(i, _)| *i).collect::<Vec<_>>(),
+            vec![4, 5, 6],
+            "{by_hand:?}"
+        );
+        for (i, r) in flagged {
+            assert!((r - by_hand[i]).abs() < 1e-12);
+        }
+        assert!(by_hand[..4].iter().all(|r| *r < 1.0), "{by_hand:?}");
         // M(q0) differs from M(0): the rule does read the start pose.
         let m0 = flexjoint_dynamics::spatial::spatial_mass_matrix(&robot, &[0.0; 7]);
         assert!((m0[(1, 1)] - m[(1, 1)]).abs() > 0.1 * m[(1, 1)]);

@@ -101,6 +101,16 @@ impl JointModel {
         }
     }
 
+    /// `h c G2 = h c K_nom / J`: the RNN-DSC's s4 loop (gain `c G2`) sampled every
+    /// `h`, for the H-infinity gain `c`. At 2 a sampled first-order loop is at its
+    /// stability limit; the paper's robot has 0.13 (h = 1e-4, c = 13). On
+    /// FlexJointArm7 the rule of [`JointModel::k_nom`] gives 2.4, 2.7, 5.5 on
+    /// joints 5-7, and the linearised closed loop there is unstable (spectral
+    /// radius 1.40, 1.69, 4.54; studies/src/bin/arm7.rs, docs/robots.md).
+    pub fn sampled_motor_loop(&self, k_nom: f64, c: f64, h: f64) -> f64 {
+        h * c * k_nom / self.j
+    }
+
     /// Frequency of the joint's elastic mode, `w_e = sqrt(K (1/M_ii(0) + 1/J))` (rad/s).
     pub fn elastic_frequency(&self) -> f64 {
         (self.k * (1.0 / self.m_diag + 1.0 / self.j)).sqrt()

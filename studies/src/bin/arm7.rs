@@ -1,0 +1,471 @@
+//! docs/robots.md, "The derived RnnDsc on FlexJointArm7": why the paper's law
+//! (FlexJointArm7_RnnDsc) does not track the 7-joint arm, measured.
+//!
+//! `cargo xtask bundle && cargo run --release -p studies --bin arm7 > target/study-arm7.txt`
+//! (about 40 s: 27 closed-loop runs of 5 s through the archives).
+//!
+//! 1. The per-joint quantities the derivation reads (`JointNominals::spatial_at`,
+//!    `JointModel`, as `cargo xtask bundle` computes them) and how far the
+//!    inertias move over the reference box `q0 +- 0.5 rad`.
+//! 2. The law linearised with its networks' outputs frozen at 0: plant
+//!    `M(q) q'' = K (qf - q) - Fv q'`, `J qf'' = u - K (qf - q) - B qf'` (the
+//!    arm's full mass matrix at a configuration, gravity stiffness left out),
+//!    sampled with zero-order hold at h = 1e-4 s, the DSC filters stepped
+//!    exactly as `RnnDsc::advance` does: the spectral radius of the 49-state
+//!    closed loop (< 1: stable; `exp(-c h) = 0.99915` is the s1/s3 rate c).
+//! 3. Closed loops through the archives (`flexjoint_cosim::run`, 5 s, h = 1e-4,
+//!    the archive's built-in reference 0.5 sin 2t around q0 unless said):
+//!    the archive defaults, and the rule variants with parameters set as an
+//!    FMI user would; per-joint MSE, divergence, |u| after 0.5 s.
+
+use flexjoint_cosim::{run, Config, Target, Value};
+use flexjoint_dynamics::spatial::{spatial_mass_matrix, SpatialRobot};
+use flexjoint_dynamics::JointNominals;
+use fmu_plant::config::RobotFile;
+use nalgebra::DMatrix;
+use rnn_dsc::{JointModel, RnnDscParams};
+use std::path::PathBuf;
+
+const H: f64 = 1e-4;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn load_arm() -> (SpatialRobot, Vec<f64>) {
+    let dir = root().join("robots");
+    let text = std::fs::read_to_string(dir.join("arm7.toml")).expect("robots/arm7.toml");
+    let file = RobotFile::parse(&text).expect("arm7.toml parses");
+    let urdf = std::fs::read_to_string(dir.join("arm7.urdf")).expect("robots/arm7.urdf");
+    let robot = file.spatial(&urdf).expect("arm7.urdf builds");
+    robot.validate().expect("arm7 is physical");
+    (robot, file.start_angles())
+}
+
+/// `1 / (M^-1)_ii` per joint.
+fn m_eff(m: &DMatrix<f64>) -> Vec<f64> {
+    let inv = m.clone().cholesky().expect("M(q) > 0").inverse();
+    (0..m.nrows()).map(|i| 1.0 / inv[(i, i)]).collect()
+}
+
+/// Configurations of the reference box: q0 + 0.5 sin(2t) at 8 instants of a
+/// period and 12 deterministic corners-and-inside points.
+fn reference_box(q0: &[f64]) -> Vec<Vec<f64>> {
+    let mut v = vec![q0.to_vec()];
+    for k in 1..9 {
+        let s = 0.5 * (std::f64::consts::PI * k as f64 / 8.0).sin();
+        v.push(q0.iter().map(|q| q + s).collect());
+    }
+    let mut rng = rnn_dsc::SplitMix64::new(7);
+    for _ in 0..12 {
+        v.push(q0.iter().map(|q| q + rng.symmetric(0.5)).collect());
+    }
+    v
+}
+
+/// The per-joint DSC gains of one design: `K_nom`, `gain_s2` and the scalar `c`, `tau`.
+#[derive(Clone)]
+struct Design {
+    name: String,
+    k_nom: Vec<f64>,
+    gain_s2: Vec<f64>,
+    c: f64,
+    tau: f64,
+}
+
+impl Design {
+    /// The archive's rule (`JointModel::k_nom`, `gain_s2`), gamma and tau of `RnnDscParams::for_joints(7)`.
+    fn archive(joints: &[JointModel]) -> Design {
+        let p = RnnDscParams::for_joints(joints.len(), 100.0);
+        let k_nom: Vec<f64> = joints.iter().map(JointModel::k_nom).collect();
+        let gain_s2 = joints
+            .iter()
+            .zip(&k_nom)
+            .map(|(j, &k)| j.gain_s2(k))
+            .collect();
+        Design {
+            name: "archive rule".into(),
+            k_nom,
+            gain_s2,
+            c: 0.5 + 0.5 / (p.gamma * p.gamma),
+            tau: p.tau2,
+        }
+    }
+
+    /// The sampled-loop rule: `h c G2 = rho` on every joint (`K_nom = rho J / (h c)`,
+    /// capped at K), `gain_s2` keeping `c G2 / (c gain_s2 G1) = 10`.
+    fn rho(joints: &[JointModel], rho: f64) -> Design {
+        let base = Design::archive(joints);
+        let c = base.c;
+        let k_nom: Vec<f64> = joints
+            .iter()
+            .map(|j| (rho * j.j / (H * c)).min(j.k))
+            .collect();
+        let gain_s2 = joints
+            .iter()
+            .zip(&k_nom)
+            .map(|(j, &kn)| {
+                let (g1, g2) = (j.k / (j.m_eff * kn), kn / j.j);
+                (g2 / (10.0 * g1)).min(1.0)
+            })
+            .collect();
+        Design {
+            name: format!("h c G2 = {rho}"),
+            k_nom,
+            gain_s2,
+            ..base
+        }
+    }
+
+    fn settings(&self) -> Vec<(Target, String, Value)> {
+        let mut s = Vec::new();
+        for i in 0..self.k_nom.len() {
+            let c = Target::Controller;
+            s.push((c, format!("K_nom[{}]", i + 1), Value::Number(self.k_nom[i])));
+            s.push((
+                c,
+                format!("gain_s2[{}]", i + 1),
+                Value::Number(self.gain_s2[i]),
+            ));
+        }
+        s
+    }
+}
+
+/// Spectral radius of the linearised, sampled closed loop of `d` on the arm with
+/// mass matrix `m` (state `[q, q', qf, qf', x2d, x3d, x4d]`, 7 n).
+fn spectral_radius(d: &Design, joints: &[JointModel], m: &DMatrix<f64>) -> f64 {
+    let n = joints.len();
+    let minv = m.clone().cholesky().unwrap().inverse();
+    // Continuous plant with the torque as input: A (4n x 4n), B (4n x n), exactly sampled.
+    let mut big = DMatrix::zeros(5 * n, 5 * n);
+    for i in 0..n {
+        let jm = &joints[i];
+        big[(i, n + i)] = 1.0;
+        big[(2 * n + i, 3 * n + i)] = 1.0;
+        for k in 0..n {
+            let kk = joints[k].k;
+            big[(n + i, k)] = -minv[(i, k)] * kk;
+            big[(n + i, n + k)] = -minv[(i, k)] * joints[k].fv;
+            big[(n + i, 2 * n + k)] = minv[(i, k)] * kk;
+        }
+        big[(3 * n + i, i)] = jm.k / jm.j;
+        big[(3 * n + i, 2 * n + i)] = -jm.k / jm.j;
+        big[(3 * n + i, 3 * n + i)] = -jm.b / jm.j;
+        big[(3 * n + i, 4 * n + i)] = 1.0 / jm.j;
+    }
+    let e = (big * H).exp();
+    let (ad, bd) = (
+        e.view((0, 0), (4 * n, 4 * n)),
+        e.view((0, 4 * n), (4 * n, n)),
+    );
+    // The law as rows over the closed-loop state z (7n): u = L z, x_bar = X_m z.
+    let nz = 7 * n;
+    let unit = |k: usize| {
+        let mut r = vec![0.0; nz];
+        r[k] = 1.0;
+        r
+    };
+    let lin = |a: &[f64], fa: f64, b: &[f64], fb: f64| -> Vec<f64> {
+        a.iter().zip(b).map(|(x, y)| fa * x + fb * y).collect()
+    };
+    let (c, tau) = (d.c, d.tau);
+    let mut law = vec![vec![0.0; nz]; n];
+    let mut xbar = [
+        vec![vec![0.0; nz]; n],
+        vec![vec![0.0; nz]; n],
+        vec![vec![0.0; nz]; n],
+    ];
+    for i in 0..n {
+        let (q, dq, qf, dqf) = (unit(i), unit(n + i), unit(2 * n + i), unit(3 * n + i));
+        let (x2d, x3d, x4d) = (unit(4 * n + i), unit(5 * n + i), unit(6 * n + i));
+        let s1 = q;
+        let x2b = lin(&s1, -c, &s1, 0.0);
+        let s2 = lin(&dq, 1.0, &x2d, -1.0);
+        let x3b = lin(&s2, -c * d.gain_s2[i], &s1, -1.0);
+        let dx3 = lin(&x3b, 1.0 / tau, &x3d, -1.0 / tau);
+        let s3 = lin(&qf, d.k_nom[i], &x3d, -1.0);
+        let x4b = lin(&lin(&s3, -c, &s2, -1.0), 1.0, &dx3, 1.0);
+        let s4 = lin(&dqf, d.k_nom[i], &x4d, -1.0);
+        law[i] = lin(&s4, -c, &s3, -1.0);
+        xbar[0][i] = x2b;
+        xbar[1][i] = x3b;
+        xbar[2][i] = x4b;
+    }
+    let a = (-H / tau).exp();
+    let mut cl = DMatrix::zeros(nz, nz);
+    for r in 0..4 * n {
+        for col in 0..4 * n {
+            cl[(r, col)] = ad[(r, col)];
+        }
+        for j in 0..n {
+            for col in 0..nz {
+                cl[(r, col)] += bd[(r, j)] * law[j][col];
+            }
+        }
+    }
+    for (m, rows) in xbar.iter().enumerate() {
+        for (i, row) in rows.iter().enumerate() {
+            let r = (4 + m) * n + i;
+            for (col, x) in row.iter().enumerate() {
+                cl[(r, col)] = (1.0 - a) * x;
+            }
+            cl[(r, r)] += a;
+        }
+    }
+    cl.complex_eigenvalues()
+        .iter()
+        .map(|z| z.norm())
+        .fold(0.0, f64::max)
+}
+
+fn fmt(v: &[f64], f: impl Fn(f64) -> String) -> String {
+    v.iter().map(|x| f(*x)).collect::<Vec<_>>().join(" ")
+}
+
+fn e3(x: f64) -> String {
+    format!("{x:.2e}")
+}
+
+fn fmu(name: &str) -> PathBuf {
+    let p = root().join("target/fmu").join(format!("{name}.fmu"));
+    assert!(p.exists(), "{}: run cargo xtask bundle first", p.display());
+    p
+}
+
+/// One closed loop through the archives; prints a table row.
+fn closed_loop(what: &str, extra: Vec<(Target, String, Value)>) {
+    let mut cfg = Config::new(fmu("FlexJointArm7_RnnDsc"), fmu("FlexJointArm7"));
+    cfg.t_end = 5.0;
+    cfg.h = H;
+    cfg.record = true;
+    cfg.settings = extra;
+    let o = run(&cfg).unwrap_or_else(|e| panic!("{what}: {e}"));
+    let s = o.series.as_ref().expect("recorded");
+    let n = s.n;
+    let k = s.t.len().max(1);
+    let mut mse = vec![0.0; n];
+    for (q, qd) in s.q.chunks(n).zip(s.q_d.chunks(n)) {
+        for i in 0..n {
+            mse[i] += (q[i] - qd[i]).powi(2) / k as f64;
+        }
+    }
+    let state = match o.lost_at.or(o.discarded_at) {
+        Some(t) => format!("lost at {t:.3} s"),
+        None => "bounded".into(),
+    };
+    let late = o
+        .max_abs_u_after_0_5s
+        .map_or("-".into(), |u| format!("{u:.3e}"));
+    println!(
+        "| {what} | {state} | {} | {} | {late} |",
+        o.mse.map_or("-".into(), e3),
+        fmt(&mse, e3)
+    );
+}
+
+fn set(name: &str, v: f64) -> (Target, String, Value) {
+    (Target::Either, name.to_string(), Value::Number(v))
+}
+
+fn per_joint(name: &str, n: usize, v: f64, target: Target) -> Vec<(Target, String, Value)> {
+    (1..=n)
+        .map(|i| (target, format!("{name}[{i}]"), Value::Number(v)))
+        .collect()
+}
+
+fn main() {
+    let (robot, q0) = load_arm();
+    let n = robot.n();
+    let nominal = JointNominals::spatial_at(&robot, &q0);
+    let joints = JointModel::of_spatial(&nominal, &robot);
+    let archive = Design::archive(&joints);
+
+    println!("# FlexJointArm7: the derived RnnDsc (studies/src/bin/arm7.rs)\n");
+    println!("## 1. Per-joint quantities at q0 and over the reference box q0 +- 0.5 rad\n");
+    let boxq = reference_box(&q0);
+    let meffs: Vec<Vec<f64>> = boxq
+        .iter()
+        .map(|q| m_eff(&spatial_mass_matrix(&robot, q)))
+        .collect();
+    let m0 = m_eff(&spatial_mass_matrix(&robot, &vec![0.0; n]));
+    let lo: Vec<f64> = (0..n)
+        .map(|i| meffs.iter().map(|m| m[i]).fold(f64::INFINITY, f64::min))
+        .collect();
+    let hi: Vec<f64> = (0..n)
+        .map(|i| meffs.iter().map(|m| m[i]).fold(0.0, f64::max))
+        .collect();
+    println!("| joint | M_ii(q0) | m_eff(q0) | m_eff box min..max | m_eff(0) | K | J | K_nom (archive) | G1 = K/(m_eff K_nom) | G2 = K_nom/J | G1 G2 | h c G2 |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for (i, j) in joints.iter().enumerate() {
+        let kn = archive.k_nom[i];
+        let (g1, g2) = (j.k / (j.m_eff * kn), kn / j.j);
+        println!(
+            "| {} | {:.4} | {:.4} | {:.4}..{:.4} | {:.4} | {} | {} | {:.1} | {:.1} | {:.1} | {:.2e} | {:.2} |",
+            i + 1,
+            j.m_diag,
+            j.m_eff,
+            lo[i],
+            hi[i],
+            m0[i],
+            j.k,
+            j.j,
+            kn,
+            g1,
+            g2,
+            g1 * g2,
+            H * archive.c * g2
+        );
+    }
+    println!(
+        "\nc = 1/2 + 1/(2 gamma^2) = {} (gamma {}), tau2..4 = {} s. Paper robot: G1 = 10, G2 = 100, G1 G2 = 1e3, h c G2 = 0.13.\n",
+        archive.c,
+        RnnDscParams::for_joints(n, 100.0).gamma,
+        archive.tau
+    );
+
+    println!("## 2. Linearised sampled closed loop, networks frozen at 0: spectral radius\n");
+    println!("| design | K_nom | gain_s2 | at q0 | worst over the box | at q = 0 |");
+    println!("|---|---|---|---|---|---|");
+    let mut designs = vec![archive.clone()];
+    for rho in [0.05, 0.13, 0.3, 0.5] {
+        designs.push(Design::rho(&joints, rho));
+    }
+    let m_q0 = spatial_mass_matrix(&robot, &q0);
+    let m_zero = spatial_mass_matrix(&robot, &vec![0.0; n]);
+    for d in &designs {
+        let worst = boxq
+            .iter()
+            .map(|q| spectral_radius(d, &joints, &spatial_mass_matrix(&robot, q)))
+            .fold(0.0, f64::max);
+        println!(
+            "| {} | {} | {} | {:.5} | {:.5} | {:.5} |",
+            d.name,
+            fmt(&d.k_nom, |x| format!("{x:.0}")),
+            fmt(&d.gain_s2, |x| format!("{x:.3}")),
+            spectral_radius(d, &joints, &m_q0),
+            worst,
+            spectral_radius(d, &joints, &m_zero)
+        );
+    }
+    // The same per joint, decoupled (each joint alone on m_eff(q0)).
+    println!("\nPer joint alone (m_eff(q0), the other joints' coupling left out), archive rule:");
+    let per: Vec<f64> = (0..n)
+        .map(|i| {
+            let one = Design {
+                name: String::new(),
+                k_nom: vec![archive.k_nom[i]],
+                gain_s2: vec![archive.gain_s2[i]],
+                ..archive.clone()
+            };
+            let m = DMatrix::from_element(1, 1, joints[i].m_eff);
+            spectral_radius(&one, &joints[i..i + 1], &m)
+        })
+        .collect();
+    println!("{}\n", fmt(&per, |x| format!("{x:.4}")));
+
+    println!("## 3. Closed loops through the archives (5 s, h = 1e-4)\n");
+    println!("| configuration | outcome | MSE | MSE per joint 1..7 | max \\|u\\| t > 0.5 s |");
+    println!("|---|---|---|---|---|");
+    closed_loop("archive defaults", vec![]);
+    for k in [0.5, 2.0] {
+        let s = archive
+            .k_nom
+            .iter()
+            .enumerate()
+            .map(|(i, kn)| {
+                (
+                    Target::Controller,
+                    format!("K_nom[{}]", i + 1),
+                    Value::Number(kn * k),
+                )
+            })
+            .collect();
+        closed_loop(&format!("archive, K_nom x{k}"), s);
+    }
+    // A second arm: the same Panda with a 1 kg tool payload 0.1 m out on link 7
+    // (plant parameters; the controller keeps the nominal arm's defaults).
+    let payload = || {
+        vec![
+            (Target::Plant, "payload_m".to_string(), Value::Number(1.0)),
+            (
+                Target::Plant,
+                "payload_com_z".to_string(),
+                Value::Number(0.1),
+            ),
+        ]
+    };
+    closed_loop("archive defaults, 1 kg payload", payload());
+    let rules = [0.13, 0.3];
+    for &rho in &rules {
+        let d = Design::rho(&joints, rho);
+        for (g1, g2) in [
+            (300.0, 100.0),
+            (10.0, 1.0),
+            (3.0, 1.0),
+            (1.0, 1.0),
+            (0.0, 0.0),
+        ] {
+            let mut s = d.settings();
+            s.push(set("Gamma1", g1));
+            s.push(set("Gamma2", g2));
+            closed_loop(&format!("{}, Gamma1 {g1}, Gamma2 {g2}", d.name), s);
+        }
+    }
+    for &rho in &rules {
+        let mut s = Design::rho(&joints, rho).settings();
+        s.push(set("Gamma1", 3.0));
+        s.push(set("Gamma2", 1.0));
+        s.extend(payload());
+        closed_loop(
+            &format!("h c G2 = {rho}, Gamma1 3, Gamma2 1, 1 kg payload"),
+            s,
+        );
+    }
+    // No torque limit: the saturation is not what limits the loop.
+    for &rho in &rules {
+        let d = Design::rho(&joints, rho);
+        let mut s = d.settings();
+        s.push(set("Gamma1", 3.0));
+        s.push(set("Gamma2", 1.0));
+        s.extend(per_joint("u_max", n, f64::INFINITY, Target::Controller));
+        closed_loop(&format!("{}, Gamma1 3, Gamma2 1, no u_max", d.name), s);
+    }
+    // Nets frozen at 0 (no learning), no limit: the law's linear part alone
+    // drives K_nom qf to 0, i.e. the arm away from q0 towards q = 0.
+    for &rho in &rules {
+        let d = Design::rho(&joints, rho);
+        let mut s = d.settings();
+        for name in ["Gamma1", "Gamma2", "init_omega"] {
+            s.push(set(name, 0.0));
+        }
+        s.extend(per_joint("ref_amplitude", n, 0.0, Target::Controller));
+        s.extend(per_joint("u_max", n, f64::INFINITY, Target::Controller));
+        s.push((Target::Plant, "g".into(), Value::Number(0.0)));
+        closed_loop(
+            &format!(
+                "{}, networks 0 and frozen, holding q0, g = 0, no u_max",
+                d.name
+            ),
+            s,
+        );
+    }
+    // Start at q = 0 with the reference centred there, g = 0: nothing to learn but the motion.
+    for &rho in &rules {
+        let d = Design::rho(&joints, rho);
+        let mut s = d.settings();
+        s.push(set("Gamma1", 3.0));
+        s.push(set("Gamma2", 1.0));
+        s.extend(per_joint("ref_offset", n, 0.0, Target::Controller));
+        s.extend(per_joint("q", n, 0.0, Target::Plant));
+        s.extend(per_joint("qf", n, 0.0, Target::Plant));
+        s.push((Target::Plant, "g".into(), Value::Number(0.0)));
+        closed_loop(
+            &format!(
+                "{}, Gamma1 3, Gamma2 1, arm and reference at q = 0, g = 0",
+                d.name
+            ),
+            s,
+        );
+    }
+}
