@@ -5,7 +5,10 @@
 //! file. Measured (docs/robots.md): MSE 8.8e-5 over all joints, worst
 //! joint 4 with 5.1e-4; the bound 1e-3 is the issue's acceptance. With
 //! the planar chains' rule (omega_n = 0.3 w_e) the same loop saturates and
-//! holds MSE 2.2e-2 even without reference motion.
+//! holds MSE 2.2e-2 even without reference motion. The derived RnnDsc does
+//! not track this arm (lost at 2.96 s; docs/robots.md, "The derived RnnDsc
+//! on FlexJointArm7", `cargo run --release -p studies --bin arm7`), so it
+//! has no tracking test here.
 
 #[path = "common/archives.rs"]
 mod archives;
