@@ -422,6 +422,41 @@ fn main() {
             s,
         );
     }
+    // The filters (one tau for all three, all joints) and the command-filtered
+    // variant (its nominal G1 = K / (m_eff K_nom) as nom_I = m_eff K_nom / K, G2 = K_nom / nom_J).
+    let d13 = Design::rho(&joints, 0.13);
+    for tau in [3e-5, 2.5e-4, 1e-3] {
+        let mut s = d13.settings();
+        s.push(set("Gamma1", 3.0));
+        s.push(set("Gamma2", 1.0));
+        for name in ["tau2", "tau3", "tau4"] {
+            s.push(set(name, tau));
+        }
+        closed_loop(
+            &format!("h c G2 = 0.13, Gamma1 3, Gamma2 1, tau {tau:e}"),
+            s,
+        );
+    }
+    for (g1, g2) in [(3.0, 1.0), (300.0, 100.0)] {
+        let mut s = d13.settings();
+        s.push((
+            Target::Controller,
+            "command_filtered".into(),
+            Value::Bool(true),
+        ));
+        s.push(set("cf_Gamma1", g1));
+        s.push(set("cf_Gamma2", g2));
+        for (i, j) in joints.iter().enumerate() {
+            let c = Target::Controller;
+            let nom_i = j.m_eff * d13.k_nom[i] / j.k;
+            s.push((c, format!("nom_I[{}]", i + 1), Value::Number(nom_i)));
+            s.push((c, format!("nom_J[{}]", i + 1), Value::Number(j.j)));
+        }
+        closed_loop(
+            &format!("h c G2 = 0.13, command_filtered, cf_Gamma1 {g1}, cf_Gamma2 {g2}"),
+            s,
+        );
+    }
     // No torque limit: the saturation is not what limits the loop.
     for &rho in &rules {
         let d = Design::rho(&joints, rho);
