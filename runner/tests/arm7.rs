@@ -14,7 +14,7 @@
 mod archives;
 
 use archives::archive;
-use flexjoint_cosim::{run, Config};
+use flexjoint_cosim::{run, Config, Target, Value};
 
 #[test]
 fn derived_composite_tracks_the_seven_joint_arm_with_its_defaults() {
@@ -27,4 +27,52 @@ fn derived_composite_tracks_the_seven_joint_arm_with_its_defaults() {
     let mse = o.mse.expect("not discarded");
     eprintln!("FlexJointArm7_Composite: MSE {mse:.3e}");
     assert!(mse.is_finite() && mse > 0.0 && mse <= 1e-3, "MSE {mse:.3e}");
+}
+
+/// Validation arms for the composite's 0.15 w_e rule, which was chosen on the
+/// nominal Panda (docs/robots.md): the same defaults, the plant changed as a
+/// user studying payload or drive identification error would change it.
+/// Measured: 1 kg payload 0.1 m out on link 7 1.40e-4, 2 kg 2.04e-4, every
+/// K x0.8 8.83e-5, x1.25 8.82e-5.
+#[test]
+fn derived_composite_tracks_changed_arms_with_the_nominal_defaults() {
+    let stiffness = [1e4, 1e4, 8e3, 8e3, 3e3, 3e3, 3e3];
+    let cases: Vec<(&str, Vec<(String, f64)>)> = vec![
+        (
+            "2 kg payload",
+            vec![("payload_m".into(), 2.0), ("payload_com_z".into(), 0.1)],
+        ),
+        (
+            "K x0.8",
+            (0..7)
+                .map(|i| (format!("K[{}]", i + 1), 0.8 * stiffness[i]))
+                .collect(),
+        ),
+        (
+            "K x1.25",
+            (0..7)
+                .map(|i| (format!("K[{}]", i + 1), 1.25 * stiffness[i]))
+                .collect(),
+        ),
+    ];
+    for (what, plant) in cases {
+        let mut cfg = Config::new(archive("FlexJointArm7_Composite"), archive("FlexJointArm7"));
+        cfg.t_end = 5.0;
+        cfg.h = 1e-4;
+        for (name, v) in plant {
+            cfg = cfg.set(Target::Plant, &name, Value::Number(v));
+        }
+        let o = run(&cfg).unwrap_or_else(|e| panic!("{what}: {e}"));
+        assert!(
+            !o.diverged,
+            "{what}: diverged at {:?}: {}",
+            o.lost_at, o.message
+        );
+        let mse = o.mse.expect("not discarded");
+        eprintln!("FlexJointArm7_Composite, {what}: MSE {mse:.3e}");
+        assert!(
+            mse.is_finite() && mse > 0.0 && mse <= 1e-3,
+            "{what}: MSE {mse:.3e}"
+        );
+    }
 }
