@@ -1,6 +1,7 @@
 //! The hot path: state derivatives of the flexible-joint robot by the
 //! articulated-body algorithm (link side) plus the diagonal motor side.
 
+use crate::flexible::{drive_torques, split_derivative, split_state};
 use crate::params::Robot;
 
 /// External inputs, each of length n: motor torques `u`, link load torques
@@ -82,14 +83,8 @@ pub fn derivatives(robot: &Robot, ws: &mut Workspace, x: &[f64], inp: &Inputs, d
     );
     let links = &robot.links[..n];
     let wl = &mut ws.links[..n];
-    let (q, rest) = x.split_at(n);
-    let (dq, rest) = rest.split_at(n);
-    let (qf, dqf) = rest.split_at(n);
-    let (dx_q, rest) = dx.split_at_mut(n);
-    let (dx_dq, rest) = rest.split_at_mut(n);
-    let (dx_qf, dx_dqf) = rest.split_at_mut(n);
-    dx_q.copy_from_slice(dq);
-    dx_qf.copy_from_slice(dqf);
+    let (q, dq, qf, dqf) = split_state(x, n);
+    let (dx_dq, dx_dqf) = split_derivative(dx, dq, dqf);
     let veps_inv = 1.0 / robot.coulomb_velocity;
 
     // Motor side (diagonal) and pass 1 of ABA: kinematics, velocity products, joint torques.
@@ -98,14 +93,13 @@ pub fn derivatives(robot: &Robot, ws: &mut Workspace, x: &[f64], inp: &Inputs, d
     for i in 0..n {
         let link = &links[i];
         let w_ = &mut wl[i];
-        let (qi, dqi, qfi, dqfi) = (q[i], dq[i], qf[i], dqf[i]);
-        let spring = link.k * (qfi - qi);
-        dx_dqf[i] = (inp.u[i] - link.b * dqfi - spring - inp.tau_e[i]) / link.j;
-        let mut fric = link.fv * dqi;
-        if link.fc != 0.0 {
-            fric += link.fc * (dqi * veps_inv).tanh();
-        }
-        w_.tau = spring - fric - inp.tau_l[i];
+        let (qi, dqi) = (q[i], dq[i]);
+        (dx_dqf[i], w_.tau) = drive_torques(
+            &link.drive(),
+            [qi, dqi, qf[i], dqf[i]],
+            [inp.u[i], inp.tau_l[i], inp.tau_e[i]],
+            veps_inv,
+        );
 
         let (s, c) = qi.sin_cos();
         w_.s = s;

@@ -47,6 +47,7 @@
 
 mod aba;
 mod energy;
+mod flexible;
 mod integrate;
 mod nominal;
 mod params;

@@ -30,6 +30,20 @@ pub struct Link {
     pub fc: f64,
 }
 
+impl Link {
+    /// The flexible-joint drive of this link's joint (its last five fields).
+    #[inline(always)]
+    pub(crate) fn drive(&self) -> crate::spatial::Drive {
+        crate::spatial::Drive {
+            k: self.k,
+            j: self.j,
+            b: self.b,
+            fv: self.fv,
+            fc: self.fc,
+        }
+    }
+}
+
 /// An n-link planar flexible-joint robot: the links from the base outwards plus
 /// the global parameters.
 #[derive(Debug, Clone, PartialEq)]

@@ -5,11 +5,24 @@
 
 use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
-pub(crate) trait Scalar:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+/// The scalars the dynamics algorithms run on: `f64`, or the forward-mode
+/// [`Dual`] so that the same code gives exact directional derivatives.
+pub trait Scalar:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + std::fmt::Debug
 {
     fn cst(x: f64) -> Self;
     fn sin_cos(self) -> (Self, Self);
+    fn tanh(self) -> Self;
+    /// The value (real part).
+    fn re(self) -> f64;
 }
 
 impl Scalar for f64 {
@@ -20,6 +33,14 @@ impl Scalar for f64 {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         f64::sin_cos(self)
+    }
+    #[inline(always)]
+    fn tanh(self) -> Self {
+        f64::tanh(self)
+    }
+    #[inline(always)]
+    fn re(self) -> f64 {
+        self
     }
 }
 
@@ -111,6 +132,18 @@ impl Scalar for Dual {
                 du: -s * self.du,
             },
         )
+    }
+    #[inline]
+    fn tanh(self) -> Self {
+        let t = self.re.tanh();
+        Dual {
+            re: t,
+            du: (1.0 - t * t) * self.du,
+        }
+    }
+    #[inline]
+    fn re(self) -> f64 {
+        self.re
     }
 }
 

@@ -2,9 +2,10 @@
 //! algorithm (Featherstone, table 7.1) for the link side, the diagonal motor
 //! side, in O(n) and without allocation.
 
-use super::algebra::{dot3, Force, Inertia, Motion, Real, Transform};
+use super::algebra::{dot3, Force, Inertia, Motion, Scalar, Transform};
 use super::model::{joint_transform, SpatialRobot};
 use crate::aba::Inputs;
+use crate::flexible::{drive_torques, split_derivative, split_state};
 use crate::scalar::Dual;
 
 /// Per-joint scratch of the articulated-body algorithm.
@@ -28,7 +29,7 @@ pub(crate) struct AbaJoint<T> {
     pub tau: T,
 }
 
-impl<T: Real> AbaJoint<T> {
+impl<T: Scalar> AbaJoint<T> {
     fn new() -> Self {
         AbaJoint {
             xup: Transform::identity(),
@@ -87,7 +88,7 @@ impl SpatialWorkspace {
 /// The flexible-joint model on the articulated-body algorithm, generic in
 /// the scalar; `u`, `tau_l`, `tau_e` are the inputs.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn aba_flexible<T: Real>(
+pub(crate) fn aba_flexible<T: Scalar>(
     robot: &SpatialRobot,
     wj: &mut [AbaJoint<T>],
     x: &[T],
@@ -106,30 +107,22 @@ pub(crate) fn aba_flexible<T: Real>(
             && tau_e.len() == n,
         "spatial_derivatives: dimension mismatch"
     );
-    let (q, rest) = x.split_at(n);
-    let (dq, rest) = rest.split_at(n);
-    let (qf, dqf) = rest.split_at(n);
-    let (dx_q, rest) = dx.split_at_mut(n);
-    let (dx_dq, rest) = rest.split_at_mut(n);
-    let (dx_qf, dx_dqf) = rest.split_at_mut(n);
-    dx_q.copy_from_slice(dq);
-    dx_qf.copy_from_slice(dqf);
+    let (q, dq, qf, dqf) = split_state(x, n);
+    let (dx_dq, dx_dqf) = split_derivative(dx, dq, dqf);
     let veps_inv = T::cst(1.0 / robot.coulomb_velocity);
 
     // Motor side, and pass 1 (base to tip): X_up, v_i, c_i, I^A_i = I_i,
     // p^A_i = v_i x* I_i v_i, the joint torque tau_i.
     let mut v_parent = Motion::<T>::zero();
     for i in 0..n {
-        let d = &robot.drives[i];
         let joint = &robot.joints[i];
         let w = &mut wj[i];
-        let spring = T::cst(d.k) * (qf[i] - q[i]);
-        dx_dqf[i] = (u[i] - T::cst(d.b) * dqf[i] - spring - tau_e[i]) / T::cst(d.j);
-        let mut fric = T::cst(d.fv) * dq[i];
-        if d.fc != 0.0 {
-            fric += T::cst(d.fc) * (dq[i] * veps_inv).tanh();
-        }
-        w.tau = spring - fric - tau_l[i];
+        (dx_dqf[i], w.tau) = drive_torques(
+            &robot.drives[i],
+            [q[i], dq[i], qf[i], dqf[i]],
+            [u[i], tau_l[i], tau_e[i]],
+            veps_inv,
+        );
 
         w.xup = joint_transform(joint, q[i]);
         let s = Motion {

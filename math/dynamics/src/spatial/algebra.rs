@@ -3,82 +3,10 @@
 //! `[n; f]` (angular part first), Plücker transforms `X = rot(E) xlt(r)`,
 //! the cross products `crm` / `crf`, and spatial inertias.
 //!
-//! Generic over the scalar ([`Real`]: `f64` or the forward-mode [`Dual`]) so
+//! Generic over the scalar ([`Scalar`]: `f64` or the forward-mode `Dual`) so
 //! that the same algorithms give exact directional derivatives.
 
-use crate::scalar::Dual;
-use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
-
-/// The scalars the spatial algorithms run on.
-pub trait Real:
-    Copy
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
-    + AddAssign
-    + SubAssign
-    + std::fmt::Debug
-{
-    fn cst(x: f64) -> Self;
-    fn sin_cos(self) -> (Self, Self);
-    fn tanh(self) -> Self;
-    /// The value (real part).
-    fn re(self) -> f64;
-}
-
-impl Real for f64 {
-    #[inline(always)]
-    fn cst(x: f64) -> Self {
-        x
-    }
-    #[inline(always)]
-    fn sin_cos(self) -> (Self, Self) {
-        f64::sin_cos(self)
-    }
-    #[inline(always)]
-    fn tanh(self) -> Self {
-        f64::tanh(self)
-    }
-    #[inline(always)]
-    fn re(self) -> f64 {
-        self
-    }
-}
-
-impl Real for Dual {
-    #[inline]
-    fn cst(x: f64) -> Self {
-        Dual { re: x, du: 0.0 }
-    }
-    #[inline]
-    fn sin_cos(self) -> (Self, Self) {
-        let (s, c) = self.re.sin_cos();
-        (
-            Dual {
-                re: s,
-                du: c * self.du,
-            },
-            Dual {
-                re: c,
-                du: -s * self.du,
-            },
-        )
-    }
-    #[inline]
-    fn tanh(self) -> Self {
-        let t = self.re.tanh();
-        Dual {
-            re: t,
-            du: (1.0 - t * t) * self.du,
-        }
-    }
-    #[inline]
-    fn re(self) -> f64 {
-        self.re
-    }
-}
+pub use crate::scalar::Scalar;
 
 /// A 3-vector.
 pub type V3<T> = [T; 3];
@@ -86,32 +14,32 @@ pub type V3<T> = [T; 3];
 pub type M3<T> = [[T; 3]; 3];
 
 #[inline(always)]
-pub fn zero3<T: Real>() -> V3<T> {
+pub fn zero3<T: Scalar>() -> V3<T> {
     [T::cst(0.0); 3]
 }
 
 #[inline(always)]
-pub fn add3<T: Real>(a: V3<T>, b: V3<T>) -> V3<T> {
+pub fn add3<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
 #[inline(always)]
-pub fn sub3<T: Real>(a: V3<T>, b: V3<T>) -> V3<T> {
+pub fn sub3<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 #[inline(always)]
-pub fn scale3<T: Real>(s: T, a: V3<T>) -> V3<T> {
+pub fn scale3<T: Scalar>(s: T, a: V3<T>) -> V3<T> {
     [s * a[0], s * a[1], s * a[2]]
 }
 
 #[inline(always)]
-pub fn dot3<T: Real>(a: V3<T>, b: V3<T>) -> T {
+pub fn dot3<T: Scalar>(a: V3<T>, b: V3<T>) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 #[inline(always)]
-pub fn cross3<T: Real>(a: V3<T>, b: V3<T>) -> V3<T> {
+pub fn cross3<T: Scalar>(a: V3<T>, b: V3<T>) -> V3<T> {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -121,13 +49,13 @@ pub fn cross3<T: Real>(a: V3<T>, b: V3<T>) -> V3<T> {
 
 /// `E a`.
 #[inline(always)]
-pub fn mat_vec3<T: Real>(e: &M3<T>, a: V3<T>) -> V3<T> {
+pub fn mat_vec3<T: Scalar>(e: &M3<T>, a: V3<T>) -> V3<T> {
     [dot3(e[0], a), dot3(e[1], a), dot3(e[2], a)]
 }
 
 /// `E^T a`.
 #[inline(always)]
-pub fn mat_t_vec3<T: Real>(e: &M3<T>, a: V3<T>) -> V3<T> {
+pub fn mat_t_vec3<T: Scalar>(e: &M3<T>, a: V3<T>) -> V3<T> {
     [
         e[0][0] * a[0] + e[1][0] * a[1] + e[2][0] * a[2],
         e[0][1] * a[0] + e[1][1] * a[1] + e[2][1] * a[2],
@@ -136,7 +64,7 @@ pub fn mat_t_vec3<T: Real>(e: &M3<T>, a: V3<T>) -> V3<T> {
 }
 
 /// `A B`.
-pub fn mat_mul3<T: Real>(a: &M3<T>, b: &M3<T>) -> M3<T> {
+pub fn mat_mul3<T: Scalar>(a: &M3<T>, b: &M3<T>) -> M3<T> {
     let mut o = [[T::cst(0.0); 3]; 3];
     for (r, row) in o.iter_mut().enumerate() {
         for (c, x) in row.iter_mut().enumerate() {
@@ -147,7 +75,7 @@ pub fn mat_mul3<T: Real>(a: &M3<T>, b: &M3<T>) -> M3<T> {
 }
 
 /// `A^T`.
-pub fn transpose3<T: Real>(a: &M3<T>) -> M3<T> {
+pub fn transpose3<T: Scalar>(a: &M3<T>) -> M3<T> {
     let mut o = *a;
     for (r, row) in o.iter_mut().enumerate() {
         for (c, x) in row.iter_mut().enumerate() {
@@ -171,7 +99,7 @@ pub struct Force<T> {
     pub f: V3<T>,
 }
 
-impl<T: Real> Motion<T> {
+impl<T: Scalar> Motion<T> {
     pub fn zero() -> Self {
         Motion {
             w: zero3(),
@@ -220,7 +148,7 @@ impl<T: Real> Motion<T> {
     }
 }
 
-impl<T: Real> Force<T> {
+impl<T: Scalar> Force<T> {
     pub fn zero() -> Self {
         Force {
             n: zero3(),
@@ -262,7 +190,7 @@ pub struct Transform<T> {
     pub r: V3<T>,
 }
 
-impl<T: Real> Transform<T> {
+impl<T: Scalar> Transform<T> {
     pub fn identity() -> Self {
         let (o, z) = (T::cst(1.0), T::cst(0.0));
         Transform {
@@ -328,7 +256,7 @@ pub struct Inertia<T> {
     pub d: M3<T>,
 }
 
-impl<T: Real> Inertia<T> {
+impl<T: Scalar> Inertia<T> {
     pub fn zero() -> Self {
         let z = [[T::cst(0.0); 3]; 3];
         Inertia { a: z, b: z, d: z }

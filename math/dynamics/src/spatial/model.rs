@@ -4,7 +4,7 @@
 //! drive of each joint. The per-evaluation scratch lives in
 //! [`SpatialWorkspace`](super::SpatialWorkspace).
 
-use super::algebra::{Inertia, Real, Transform, M3, V3};
+use super::algebra::{Inertia, Scalar, Transform, M3, V3};
 use crate::params::{ParamError, Robot};
 use nalgebra::{Matrix3, SymmetricEigen};
 
@@ -42,7 +42,7 @@ impl Inertial {
     }
 
     /// The spatial inertia about the link frame's origin.
-    pub fn spatial<T: Real>(&self) -> Inertia<T> {
+    pub fn spatial<T: Scalar>(&self) -> Inertia<T> {
         let t = self.tensor();
         let ic = t.map(|row| row.map(T::cst));
         Inertia::rigid_body(T::cst(self.m), self.com.map(T::cst), &ic)
@@ -194,7 +194,7 @@ impl SpatialRobot {
 
     /// Spatial inertia of body i (payload included on the last one).
     #[inline]
-    pub fn body_inertia<T: Real>(&self, i: usize) -> Inertia<T> {
+    pub fn body_inertia<T: Scalar>(&self, i: usize) -> Inertia<T> {
         let body = self.links[i].spatial::<T>();
         if i + 1 == self.links.len() && self.payload.m != 0.0 {
             let z = [[T::cst(0.0); 3]; 3];
@@ -293,7 +293,7 @@ impl SpatialRobot {
 
 /// `E_J = R(axis, q)^T`: the joint's rotation as a Plücker `E` (Rodrigues).
 #[inline(always)]
-pub fn joint_rotation<T: Real>(axis: V3<f64>, q: T) -> M3<T> {
+pub fn joint_rotation<T: Scalar>(axis: V3<f64>, q: T) -> M3<T> {
     let (s, c) = q.sin_cos();
     let a = axis.map(T::cst);
     let one_c = T::cst(1.0) - c;
@@ -318,7 +318,7 @@ pub fn joint_rotation<T: Real>(axis: V3<f64>, q: T) -> M3<T> {
 
 /// `X_up = X_J(q) X_tree`: from the parent's frame to joint i's moved frame.
 #[inline(always)]
-pub fn joint_transform<T: Real>(joint: &SpatialJoint, q: T) -> Transform<T> {
+pub fn joint_transform<T: Scalar>(joint: &SpatialJoint, q: T) -> Transform<T> {
     let ej = joint_rotation(joint.axis, q);
     let et = joint.tree.e.map(|row| row.map(T::cst));
     Transform {
