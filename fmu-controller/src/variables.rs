@@ -218,17 +218,8 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
             model_name: model_identifier.to_string(),
             model_identifier: model_identifier.to_string(),
             description,
-            capabilities: Capabilities {
-                model_exchange: false,
-                provides_directional_derivative: false,
-                ..Capabilities::ALL
-            },
-            default_experiment: Some(DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                tolerance: None,
-                step_size: 1e-4,
-            }),
+            capabilities: Capabilities::CO_SIMULATION,
+            default_experiment: Some(DefaultExperiment::new(10.0, 1e-4)),
         },
         ModelStructure {
             outputs,

@@ -28,160 +28,49 @@ impl<L> Param<L> {
     }
 }
 
+/// Builds a parameter table, one `name unit what => field;` line an entry
+/// (`field` a path in the entry, e.g. `com[0]`); `drive` appends the five
+/// flexible-joint drive entries, whose fields are named alike in the planar
+/// [`Link`] and the spatial [`Drive`].
+macro_rules! table {
+    (drive; $($entry:tt)*) => {
+        table!(
+            $($entry)*
+            "K" "N.m/rad" "joint stiffness" => k;
+            "J" "kg.m2" "motor inertia (link side)" => j;
+            "B" "N.m.s/rad" "motor-side viscous damping" => b;
+            "Fv" "N.m.s/rad" "link-side viscous friction" => fv;
+            "Fc" "N.m" "link-side Coulomb friction (smoothed by tanh(dq/coulomb_velocity))" => fc;
+        )
+    };
+    ($($name:literal $unit:literal $what:literal => $field:ident $([$i:literal])?;)*) => {
+        [$(Param { name: $name, unit: $unit, what: $what, field: |e| &mut e.$field$([$i])? }),*]
+    };
+}
+
 /// The planar chain's link parameters, in the contract's order.
-pub const LINK: [Param<Link>; 9] = [
-    Param {
-        name: "m",
-        unit: "kg",
-        what: "link mass",
-        field: |l| &mut l.m,
-    },
-    Param {
-        name: "l",
-        unit: "m",
-        what: "link length, joint i to joint i+1",
-        field: |l| &mut l.l,
-    },
-    Param {
-        name: "lc",
-        unit: "m",
-        what: "joint i to the link's centre of mass",
-        field: |l| &mut l.lc,
-    },
-    Param {
-        name: "I",
-        unit: "kg.m2",
-        what: "link inertia about its centre of mass",
-        field: |l| &mut l.inertia,
-    },
-    Param {
-        name: "K",
-        unit: "N.m/rad",
-        what: "joint stiffness",
-        field: |l| &mut l.k,
-    },
-    Param {
-        name: "J",
-        unit: "kg.m2",
-        what: "motor inertia (link side)",
-        field: |l| &mut l.j,
-    },
-    Param {
-        name: "B",
-        unit: "N.m.s/rad",
-        what: "motor-side viscous damping",
-        field: |l| &mut l.b,
-    },
-    Param {
-        name: "Fv",
-        unit: "N.m.s/rad",
-        what: "link-side viscous friction",
-        field: |l| &mut l.fv,
-    },
-    Param {
-        name: "Fc",
-        unit: "N.m",
-        what: "link-side Coulomb friction (smoothed by tanh(dq/coulomb_velocity))",
-        field: |l| &mut l.fc,
-    },
-];
+pub const LINK: [Param<Link>; 9] = table!(drive;
+    "m" "kg" "link mass" => m;
+    "l" "m" "link length, joint i to joint i+1" => l;
+    "lc" "m" "joint i to the link's centre of mass" => lc;
+    "I" "kg.m2" "link inertia about its centre of mass" => inertia;
+);
 
 /// The flexible-joint drive of a spatial arm's joint (the same quantities
 /// as the planar chain's last five).
-pub const DRIVE: [Param<Drive>; 5] = [
-    Param {
-        name: "K",
-        unit: "N.m/rad",
-        what: "joint stiffness",
-        field: |d| &mut d.k,
-    },
-    Param {
-        name: "J",
-        unit: "kg.m2",
-        what: "motor inertia (link side)",
-        field: |d| &mut d.j,
-    },
-    Param {
-        name: "B",
-        unit: "N.m.s/rad",
-        what: "motor-side viscous damping",
-        field: |d| &mut d.b,
-    },
-    Param {
-        name: "Fv",
-        unit: "N.m.s/rad",
-        what: "link-side viscous friction",
-        field: |d| &mut d.fv,
-    },
-    Param {
-        name: "Fc",
-        unit: "N.m",
-        what: "link-side Coulomb friction (smoothed by tanh(dq/coulomb_velocity))",
-        field: |d| &mut d.fc,
-    },
-];
+pub const DRIVE: [Param<Drive>; 5] = table!(drive;);
 
 /// The inertial parameters of a spatial arm's link (start values from the
 /// URDF), in the link's frame.
-pub const INERTIAL: [Param<Inertial>; 10] = [
-    Param {
-        name: "m",
-        unit: "kg",
-        what: "link mass",
-        field: |l| &mut l.m,
-    },
-    Param {
-        name: "com_x",
-        unit: "m",
-        what: "centre of mass, x in the link frame",
-        field: |l| &mut l.com[0],
-    },
-    Param {
-        name: "com_y",
-        unit: "m",
-        what: "centre of mass, y in the link frame",
-        field: |l| &mut l.com[1],
-    },
-    Param {
-        name: "com_z",
-        unit: "m",
-        what: "centre of mass, z in the link frame",
-        field: |l| &mut l.com[2],
-    },
-    Param {
-        name: "Ixx",
-        unit: "kg.m2",
-        what: "inertia about the centre of mass, xx (link-frame axes)",
-        field: |l| &mut l.inertia[0],
-    },
-    Param {
-        name: "Ixy",
-        unit: "kg.m2",
-        what: "inertia about the centre of mass, xy (link-frame axes)",
-        field: |l| &mut l.inertia[1],
-    },
-    Param {
-        name: "Ixz",
-        unit: "kg.m2",
-        what: "inertia about the centre of mass, xz (link-frame axes)",
-        field: |l| &mut l.inertia[2],
-    },
-    Param {
-        name: "Iyy",
-        unit: "kg.m2",
-        what: "inertia about the centre of mass, yy (link-frame axes)",
-        field: |l| &mut l.inertia[3],
-    },
-    Param {
-        name: "Iyz",
-        unit: "kg.m2",
-        what: "inertia about the centre of mass, yz (link-frame axes)",
-        field: |l| &mut l.inertia[4],
-    },
-    Param {
-        name: "Izz",
-        unit: "kg.m2",
-        what: "inertia about the centre of mass, zz (link-frame axes)",
-        field: |l| &mut l.inertia[5],
-    },
-];
+pub const INERTIAL: [Param<Inertial>; 10] = table!(
+    "m" "kg" "link mass" => m;
+    "com_x" "m" "centre of mass, x in the link frame" => com[0];
+    "com_y" "m" "centre of mass, y in the link frame" => com[1];
+    "com_z" "m" "centre of mass, z in the link frame" => com[2];
+    "Ixx" "kg.m2" "inertia about the centre of mass, xx (link-frame axes)" => inertia[0];
+    "Ixy" "kg.m2" "inertia about the centre of mass, xy (link-frame axes)" => inertia[1];
+    "Ixz" "kg.m2" "inertia about the centre of mass, xz (link-frame axes)" => inertia[2];
+    "Iyy" "kg.m2" "inertia about the centre of mass, yy (link-frame axes)" => inertia[3];
+    "Iyz" "kg.m2" "inertia about the centre of mass, yz (link-frame axes)" => inertia[4];
+    "Izz" "kg.m2" "inertia about the centre of mass, zz (link-frame axes)" => inertia[5];
+);

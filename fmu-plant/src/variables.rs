@@ -331,20 +331,8 @@ fn finish(
             model_name: model_identifier.clone(),
             model_identifier,
             description,
-            capabilities: Capabilities {
-                model_exchange: true,
-                co_simulation: true,
-                can_get_and_set_fmu_state: true,
-                can_serialize_fmu_state: true,
-                can_handle_variable_communication_step_size: true,
-                provides_directional_derivative: true,
-            },
-            default_experiment: Some(DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                tolerance: None,
-                step_size: 1e-3,
-            }),
+            capabilities: Capabilities::ALL,
+            default_experiment: Some(DefaultExperiment::new(10.0, 1e-3)),
         },
         ModelStructure {
             outputs,

@@ -223,20 +223,8 @@ pub fn table(model_identifier: &str, p: &SensorParams) -> Table<SensorVar> {
             description: format!(
                 "Joint sensors for {n} flexible joint(s): encoder quantization, white noise, bias and a delay of whole communication steps on q, dq, qf, dqf; velocities measured or differenced from the encoder positions"
             ),
-            capabilities: Capabilities {
-                model_exchange: false,
-                co_simulation: true,
-                can_get_and_set_fmu_state: true,
-                can_serialize_fmu_state: true,
-                can_handle_variable_communication_step_size: true,
-                provides_directional_derivative: false,
-            },
-            default_experiment: Some(DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                tolerance: None,
-                step_size: 1e-4,
-            }),
+            capabilities: Capabilities::CO_SIMULATION,
+            default_experiment: Some(DefaultExperiment::new(10.0, 1e-4)),
         },
         structure,
         GENERATION_TOOL,

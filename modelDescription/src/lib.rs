@@ -178,6 +178,14 @@ impl Capabilities {
         can_handle_variable_communication_step_size: true,
         provides_directional_derivative: true,
     };
+
+    /// Co-Simulation only, with every optional capability but directional
+    /// derivatives.
+    pub const CO_SIMULATION: Capabilities = Capabilities {
+        model_exchange: false,
+        provides_directional_derivative: false,
+        ..Capabilities::ALL
+    };
 }
 
 /// `<DefaultExperiment>`.
@@ -187,6 +195,18 @@ pub struct DefaultExperiment {
     pub stop_time: f64,
     pub tolerance: Option<f64>,
     pub step_size: f64,
+}
+
+impl DefaultExperiment {
+    /// From time 0 to `stop_time` with steps of `step_size`, no tolerance.
+    pub fn new(stop_time: f64, step_size: f64) -> Self {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time,
+            tolerance: None,
+            step_size,
+        }
+    }
 }
 
 /// The whole `modelDescription.xml`.
