@@ -104,6 +104,85 @@ def _close(unit: _Unit) -> None:
     shutil.rmtree(unit.unzipdir, ignore_errors=True)
 
 
+class _Metrics:
+    """The closed-loop metrics, sample by sample: sum of e^2 and max |e| over
+    the joints (e = q - q_d), the first sample with |e| > e_limit, max |u|
+    over the whole run and after 0.5, 1 and 6 s, and (with record) the
+    traces of q, q_d and u."""
+
+    def __init__(self, n: int, h: float, steps: int, e_limit: float, record: bool):
+        self.n, self.h, self.steps, self.e_limit = n, h, steps, e_limit
+        self.sum_e2 = self.max_e = self.max_u = self.max_u_late = self.max_u_1s = self.max_u_6s = 0.0
+        self.lost_at = None
+        self.late = int(math.ceil(0.5 / h - 1e-9))
+        self.late_1s = int(math.ceil(1.0 / h - 1e-9))
+        self.late_6s = int(math.ceil(6.0 / h - 1e-9))
+        self.record = record
+        if record:
+            self.q = np.empty((steps, n))
+            self.q_d = np.empty((steps, n))
+            self.u = np.empty((steps, n))
+
+    def sample(self, k: int, t: float, q, q_d, u) -> None:
+        """Sample k at time t: q, q_d, u each a sequence of n values."""
+        sum_e2, max_e, lost_at = self.sum_e2, self.max_e, self.lost_at
+        max_u, max_u_late, max_u_1s, max_u_6s = self.max_u, self.max_u_late, self.max_u_1s, self.max_u_6s
+        for i in range(self.n):
+            e = q[i] - q_d[i]
+            sum_e2 += e * e
+            if abs(e) > max_e:
+                max_e = abs(e)
+                if max_e > self.e_limit and lost_at is None:
+                    lost_at = t
+            a = abs(u[i])
+            if a > max_u:
+                max_u = a
+            if k >= self.late and a > max_u_late:
+                max_u_late = a
+            if k >= self.late_1s and a > max_u_1s:
+                max_u_1s = a
+            if k >= self.late_6s and a > max_u_6s:
+                max_u_6s = a
+        self.sum_e2, self.max_e, self.lost_at = sum_e2, max_e, lost_at
+        self.max_u, self.max_u_late, self.max_u_1s, self.max_u_6s = max_u, max_u_late, max_u_1s, max_u_6s
+        if self.record:
+            self.q[k] = q
+            self.q_d[k] = q_d
+            self.u[k] = u
+
+    def result(self, diverged_at: Optional[float], message: str) -> tuple:
+        """The run's result dict (without traces) and the number of samples
+        done; diverged_at is the time of a refused call (None: none)."""
+        h, steps, lost_at = self.h, self.steps, self.lost_at
+        done = steps if diverged_at is None else int(round(diverged_at / h)) + 1
+        discarded = diverged_at is not None
+        if not discarded and lost_at is not None:
+            message = f"|e| exceeded {self.e_limit} rad at t = {lost_at:.4f} s"
+        result = {
+            "samples": steps,
+            "dt": h,
+            "n": self.n,
+            "discarded": discarded,
+            "diverged": discarded or lost_at is not None,
+            "diverged_at": lost_at if lost_at is not None else diverged_at,
+            "lost_at": lost_at,
+            "discarded_at": diverged_at,
+            "message": message,
+            "mse": None if discarded else self.sum_e2 / (steps * self.n),
+            "max_abs_e": self.max_e,
+            "max_abs_u": self.max_u,
+            "max_abs_u_after_0_5s": self.max_u_late if done > self.late else None,
+            "max_abs_u_after_1s": self.max_u_1s if done > self.late_1s else None,
+            "max_abs_u_after_6s": self.max_u_6s if done > self.late_6s else None,
+        }
+        return result, done
+
+    def traces(self, done: int) -> dict:
+        """t, q, q_d, u and e = q - q_d of the first `done` samples (record)."""
+        q, q_d = self.q[:done], self.q_d[:done]
+        return dict(t=np.arange(done) * self.h, q=q, q_d=q_d, u=self.u[:done], e=q - q_d)
+
+
 def _vr_array(unit: _Unit, names):
     arr = (ctypes.c_uint * len(names))(*[unit.vrs[n] for n in names])
     return arr
@@ -169,23 +248,9 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
         c_get, c_set, c_step = g["fmi2GetReal"], g["fmi2SetReal"], g["fmi2DoStep"]
         pc, cc = plnt.fmu.component, ctrl.fmu.component
         steps = int(round(t_end / h))
-        t_arr = np.arange(steps) * h
-        if record:
-            q_log = np.empty((steps, n))
-            qd_log = np.empty((steps, n))
-            u_log = np.empty((steps, n))
-            if s_set is not None:
-                qm_log = np.empty((steps, n))
-        sum_e2 = 0.0
-        max_u = 0.0
-        max_u_late = 0.0
-        max_u_1s = 0.0
-        max_u_6s = 0.0
-        max_e = 0.0
-        lost_at = None
-        late = int(math.ceil(0.5 / h - 1e-9))
-        late_1s = int(math.ceil(1.0 / h - 1e-9))
-        late_6s = int(math.ceil(6.0 / h - 1e-9))
+        m = _Metrics(n, h, steps, e_limit, record)
+        if record and s_set is not None:
+            qm_log = np.empty((steps, n))
         diverged_at = None
         message = ""
         for k in range(steps):
@@ -213,28 +278,9 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
             if tau_l is not None:
                 tl[:] = list(tau_l(t))
                 p_set(pc, vr_plant_tl, nn, tl)
-            for i in range(n):
-                e = x[i] - y[n + i]
-                sum_e2 += e * e
-                if abs(e) > max_e:
-                    max_e = abs(e)
-                    if max_e > e_limit and lost_at is None:
-                        lost_at = t
-                a = abs(y[i])
-                if a > max_u:
-                    max_u = a
-                if k >= late and a > max_u_late:
-                    max_u_late = a
-                if k >= late_1s and a > max_u_1s:
-                    max_u_1s = a
-                if k >= late_6s and a > max_u_6s:
-                    max_u_6s = a
-            if record:
-                q_log[k] = x[:n]
-                qd_log[k] = y[n:]
-                u_log[k] = y[:n]
-                if s_set is not None:
-                    qm_log[k] = xm[:n]
+            m.sample(k, t, x[:n], y[n:], y[:n])
+            if record and s_set is not None:
+                qm_log[k] = xm[:n]
             sc = c_step(cc, ctypes.c_double(t), ctypes.c_double(h), 1)
             if s_set is not None and s_step(sc_, ctypes.c_double(t), ctypes.c_double(h), 1) > WARNING:
                 diverged_at = t
@@ -246,30 +292,9 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
                 logs = [m for _, m in ctrl.log + plnt.log]
                 message = logs[-1] if logs else f"fmi2DoStep status {sc}/{sp}"
                 break
-        done = steps if diverged_at is None else int(round(diverged_at / h)) + 1
-        discarded = diverged_at is not None
-        if not discarded and lost_at is not None:
-            message = f"|e| exceeded {e_limit} rad at t = {lost_at:.4f} s"
-        result = {
-            "samples": steps,
-            "dt": h,
-            "n": n,
-            "discarded": discarded,
-            "diverged": discarded or lost_at is not None,
-            "diverged_at": lost_at if lost_at is not None else diverged_at,
-            "lost_at": lost_at,
-            "discarded_at": diverged_at,
-            "message": message,
-            "mse": None if discarded else sum_e2 / (steps * n),
-            "max_abs_e": max_e,
-            "max_abs_u": max_u,
-            "max_abs_u_after_0_5s": max_u_late if done > late else None,
-            "max_abs_u_after_1s": max_u_1s if done > late_1s else None,
-            "max_abs_u_after_6s": max_u_6s if done > late_6s else None,
-        }
+        result, done = m.result(diverged_at, message)
         if record:
-            result.update(t=t_arr[:done], q=q_log[:done], q_d=qd_log[:done], u=u_log[:done],
-                          e=q_log[:done] - qd_log[:done])
+            result.update(m.traces(done))
             if s_set is not None:
                 result["q_meas"] = qm_log[:done]
         return result
@@ -417,14 +442,8 @@ def run_ssp(ssp: str, h: float = 1e-4, t_end: Optional[float] = None,
         steppers = [(u.fmu._functions["fmi2DoStep"], u.fmu.component) for u in units]
         steps = int(round(t_end / h))
         x, y = bufs[pi], bufs[ci]
-        q_log = np.empty((steps, n)) if record else None
-        qd_log = np.empty((steps, n)) if record else None
-        u_log = np.empty((steps, n)) if record else None
-        sum_e2 = max_u = max_u_late = max_u_1s = max_u_6s = max_e = 0.0
-        lost_at = diverged_at = None
-        late = int(math.ceil(0.5 / h - 1e-9))
-        late_1s = int(math.ceil(1.0 / h - 1e-9))
-        late_6s = int(math.ceil(6.0 / h - 1e-9))
+        m = _Metrics(n, h, steps, e_limit, record)
+        diverged_at = None
         message = ""
         for k in range(steps):
             t = k * h
@@ -442,51 +461,17 @@ def run_ssp(ssp: str, h: float = 1e-4, t_end: Optional[float] = None,
                     break
             if diverged_at is not None:
                 break
-            for i in range(n):
-                e = x[q_s[i]] - y[qd_s[i]]
-                sum_e2 += e * e
-                if abs(e) > max_e:
-                    max_e = abs(e)
-                    if max_e > e_limit and lost_at is None:
-                        lost_at = t
-                a = abs(y[u_s[i]])
-                if a > max_u:
-                    max_u = a
-                if k >= late and a > max_u_late:
-                    max_u_late = a
-                if k >= late_1s and a > max_u_1s:
-                    max_u_1s = a
-                if k >= late_6s and a > max_u_6s:
-                    max_u_6s = a
-            if record:
-                q_log[k] = [x[s] for s in q_s]
-                qd_log[k] = [y[s] for s in qd_s]
-                u_log[k] = [y[s] for s in u_s]
+            m.sample(k, t, [x[s] for s in q_s], [y[s] for s in qd_s], [y[s] for s in u_s])
             status = [step(comp, ctypes.c_double(t), ctypes.c_double(h), 1) for step, comp in steppers]
             if any(s > WARNING for s in status):
                 diverged_at = t
                 logs = [m for u in units for _, m in u.log]
                 message = logs[-1] if logs else "fmi2DoStep status " + "/".join(map(str, status))
                 break
-        done = steps if diverged_at is None else int(round(diverged_at / h)) + 1
-        discarded = diverged_at is not None
-        if not discarded and lost_at is not None:
-            message = f"|e| exceeded {e_limit} rad at t = {lost_at:.4f} s"
-        result = {
-            "samples": steps, "dt": h, "n": n, "discarded": discarded,
-            "diverged": discarded or lost_at is not None,
-            "diverged_at": lost_at if lost_at is not None else diverged_at,
-            "lost_at": lost_at, "discarded_at": diverged_at, "message": message,
-            "mse": None if discarded else sum_e2 / (steps * n),
-            "max_abs_e": max_e, "max_abs_u": max_u,
-            "max_abs_u_after_0_5s": max_u_late if done > late else None,
-            "max_abs_u_after_1s": max_u_1s if done > late_1s else None,
-            "max_abs_u_after_6s": max_u_6s if done > late_6s else None,
-            "order": [names[i] for i in order],
-        }
+        result, done = m.result(diverged_at, message)
+        result["order"] = [names[i] for i in order]
         if record:
-            result.update(t=np.arange(done) * h, q=q_log[:done], q_d=qd_log[:done], u=u_log[:done],
-                          e=q_log[:done] - qd_log[:done])
+            result.update(m.traces(done))
         return result
     finally:
         for u in units:

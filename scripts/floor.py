@@ -72,6 +72,20 @@ def reference(t, amplitude=1.0, omega=2.0, phase=0.0, offset=0.0):
     return offset + amplitude * np.sin(omega * t + phase)
 
 
+def pieces_response(ad, bd, m: int, rows: int, cols: int):
+    """The (rows x cols) matrix whose column c is q at the samples from rest
+    for a unit input held over piece c (samples c m to (c + 1) m - 1)."""
+    x = np.zeros(4)
+    resp = np.empty(rows)
+    for k in range(rows):
+        resp[k] = x[0]
+        x = ad @ x + bd * (1.0 if k < m else 0.0)
+    g = np.zeros((rows, cols))
+    for c in range(cols):
+        g[c * m:, c] = resp[: rows - c * m]
+    return g
+
+
 def solve(u_max: float, p: dict = NOMINAL, h: float = 1e-4, piece: float = 5e-4,
           horizon: float = 1.0, ref: dict | None = None):
     """Bounded least squares over the first `horizon` seconds.
@@ -83,15 +97,7 @@ def solve(u_max: float, p: dict = NOMINAL, h: float = 1e-4, piece: float = 5e-4,
     rows = int(round(horizon / h))
     cols = rows // m
     ad, bd = zoh(p, h)
-    # Response of q at the samples to a unit input held over the first piece.
-    x = np.zeros(4)
-    resp = np.empty(rows)
-    for k in range(rows):
-        resp[k] = x[0]
-        x = ad @ x + bd * (1.0 if k < m else 0.0)
-    g = np.zeros((rows, cols))
-    for c in range(cols):
-        g[c * m:, c] = resp[: rows - c * m]
+    g = pieces_response(ad, bd, m, rows, cols)
     t = np.arange(rows) * h
     qd = reference(t, **ref)
     r = lsq_linear(g, qd, bounds=(-u_max, u_max), method="bvls", tol=1e-12, max_iter=10 * cols)
@@ -200,14 +206,7 @@ def load_step_extra(u_max: float, step: float = 5.0, t_step: float = 5.0, p: dic
     for k in range(rows):
         r_load[k] = x[0]
         x = ad @ x + bl * (step if (k0 + k) * h >= t_step - 1e-12 else 0.0)
-    x = np.zeros(4)
-    resp = np.empty(rows)
-    for k in range(rows):
-        resp[k] = x[0]
-        x = ad @ x + bd * (1.0 if k < m else 0.0)
-    g = np.zeros((rows, cols))
-    for c in range(cols):
-        g[c * m:, c] = resp[: rows - c * m]
+    g = pieces_response(ad, bd, m, rows, cols)
     t = (k0 + np.arange(rows)) * h
     _, ud = feedforward(t, p, ref)
     # Tracking the load also needs the static load torque (through the spring).

@@ -71,34 +71,32 @@ def json_value(v):
     return v
 
 
-def case(name, controller, plant, parameters, seed=None, record=False, **kw):
+# The metrics every case's entry carries, as run_closed_loop returns them.
+CASE_KEYS = ("samples", "diverged", "discarded", "diverged_at", "lost_at", "discarded_at", "message", "mse",
+             "max_abs_e", "max_abs_u", "max_abs_u_after_0_5s")
+
+
+def closed_loop(name, controller, plant, parameters, seed=None, given=None, extra_keys=(), **kw):
+    """Runs one closed loop through fmpy (the archives' defaults but
+    `parameters` and the seed; kw go to run_closed_loop) and returns its
+    results entry without wall_s, the run and its wall time. The entry: name,
+    controller, plant, parameters, `given` (what else the case sets), seed,
+    dt, the metrics CASE_KEYS and then extra_keys."""
     p = dict(parameters)
     if seed is not None:
         p["seed"] = seed
     t0 = time.perf_counter()
-    r = run_closed_loop(fmu(controller), fmu(plant), h=H, t_end=T_END,
-                        controller_parameters=p, record=record, **kw)
+    r = run_closed_loop(fmu(controller), fmu(plant), h=H, t_end=T_END, controller_parameters=p, **kw)
     wall = time.perf_counter() - t0
-    entry = {
-        "name": name,
-        "controller": controller,
-        "plant": plant,
-        "parameters": {k: json_value(v) for k, v in p.items()},
-        "seed": seed,
-        "dt": H,
-        "samples": r["samples"],
-        "diverged": r["diverged"],
-        "discarded": r["discarded"],
-        "diverged_at": r["diverged_at"],
-        "lost_at": r["lost_at"],
-        "discarded_at": r["discarded_at"],
-        "message": r["message"],
-        "mse": r["mse"],
-        "max_abs_e": r["max_abs_e"],
-        "max_abs_u": r["max_abs_u"],
-        "max_abs_u_after_0_5s": r["max_abs_u_after_0_5s"],
-        "wall_s": wall,
-    }
+    entry = {"name": name, "controller": controller, "plant": plant,
+             "parameters": {k: json_value(v) for k, v in p.items()}, **(given or {}), "seed": seed, "dt": H}
+    entry.update((k, r[k]) for k in CASE_KEYS + tuple(extra_keys))
+    return entry, r, wall
+
+
+def case(name, controller, plant, parameters, seed=None, record=False, **kw):
+    entry, r, wall = closed_loop(name, controller, plant, parameters, seed, record=record, **kw)
+    entry["wall_s"] = wall
     print(f"{name:44s} mse={entry['mse']!s:24s} max|u|={entry['max_abs_u']:.4g} "
           f"diverged={entry['diverged']} ({wall:.1f} s)", flush=True)
     return entry, r

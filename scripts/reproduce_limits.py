@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import platform
 import subprocess
@@ -30,11 +29,10 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from cosim import run_closed_loop  # noqa: E402
 import reproduce_docs  # noqa: E402
+from reproduce import closed_loop, fmt  # noqa: E402
 
 ROOT = os.path.dirname(HERE)
-FMU = os.path.join(ROOT, "target", "fmu")
 OUT = os.path.join(ROOT, "target", "repro")
 BEGIN, END = "<!-- BEGIN LIMITS GENERATED -->", "<!-- END LIMITS GENERATED -->"
 
@@ -79,61 +77,23 @@ def slug(s: str) -> str:
     return s.replace(" N.m", "Nm").replace(" ", "_")
 
 
-def fmu(name: str) -> str:
-    path = os.path.join(FMU, name + ".fmu")
-    if not os.path.exists(path):
-        sys.exit(f"{path} is missing: run cargo xtask bundle first")
-    return path
-
-
 def load_step(t):
     return (LOAD if t >= 5.0 - 1e-12 else 0.0,)
 
 
-def json_value(v):
-    if isinstance(v, float) and not math.isfinite(v):
-        return "inf" if v > 0 else "-inf"
-    return v
-
-
 def run_case(name, controller, plant, parameters, seed=None, plant_parameters=None, load=False,
              record=False, group="", variant="nominal", floor=None, own_floor=None):
-    p = dict(parameters)
-    if seed is not None:
-        p["seed"] = seed
-    t0 = time.perf_counter()
-    r = run_closed_loop(fmu(controller), fmu(plant), h=H, t_end=T_END, controller_parameters=p,
-                        plant_parameters=plant_parameters or {}, tau_l=load_step if load else None,
-                        record=record)
-    wall = time.perf_counter() - t0
-    e = {
-        "name": name,
-        "controller": controller,
-        "plant": plant,
-        "parameters": {k: json_value(v) for k, v in p.items()},
-        "plant_parameters": plant_parameters or {},
-        "load_step": {"tau_L": LOAD, "t": 5.0} if load else None,
-        "seed": seed,
-        "dt": H,
-        "samples": r["samples"],
-        "diverged": r["diverged"],
-        "discarded": r["discarded"],
-        "diverged_at": r["diverged_at"],
-        "lost_at": r["lost_at"],
-        "discarded_at": r["discarded_at"],
-        "message": r["message"],
-        "mse": r["mse"],
-        "max_abs_e": r["max_abs_e"],
-        "max_abs_u": r["max_abs_u"],
-        "max_abs_u_after_0_5s": r["max_abs_u_after_0_5s"],
-        "max_abs_u_after_1s": r["max_abs_u_after_1s"],
-        "max_abs_u_after_6s": r["max_abs_u_after_6s"],
-        "limits": {"group": group, "variant": variant, "u_max": U_MAX, "floor": floor,
+    e, r, wall = closed_loop(
+        name, controller, plant, parameters, seed,
+        given={"plant_parameters": plant_parameters or {},
+               "load_step": {"tau_L": LOAD, "t": 5.0} if load else None},
+        extra_keys=("max_abs_u_after_1s", "max_abs_u_after_6s"),
+        plant_parameters=plant_parameters or {}, tau_l=load_step if load else None, record=record)
+    e["limits"] = {"group": group, "variant": variant, "u_max": U_MAX, "floor": floor,
                    "own_floor": own_floor,
                    "ratio": None if r["mse"] is None or floor is None else r["mse"] / floor,
-                   "own_ratio": None if r["mse"] is None or own_floor is None else r["mse"] / own_floor},
-        "wall_s": wall,
-    }
+                   "own_ratio": None if r["mse"] is None or own_floor is None else r["mse"] / own_floor}
+    e["wall_s"] = wall
     print(f"{name:52s} mse={e['mse']!s:24s} max|u|={e['max_abs_u']:.4g} "
           f"|u|>1s={e['max_abs_u_after_1s']!s:.6s} diverged={e['diverged']} ({wall:.1f} s)", flush=True)
     return e, r
@@ -290,16 +250,6 @@ def figures(series):
         fig.tight_layout()
         fig.savefig(os.path.join(OUT, f"{name}.png"), dpi=100)
         plt.close(fig)
-
-
-def fmt(x, digits=3):
-    if x is None:
-        return "-"
-    if isinstance(x, float):
-        if not math.isfinite(x):
-            return "inf"
-        return f"{x:.{digits}g}"
-    return str(x)
 
 
 def stats(sel):

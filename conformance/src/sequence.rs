@@ -14,7 +14,7 @@
 
 use crate::archive::{BaseType, Variable};
 use crate::fmi::*;
-use crate::instance::{Instance, Kind};
+use crate::instance::{Instance, Kind, Record};
 use crate::oracle::{settable, St, F, STANDARD_LOG_CATEGORIES};
 use crate::rng::Rng;
 use std::ffi::{c_char, c_int, CString};
@@ -176,6 +176,54 @@ impl Vars {
     fn of(&self, ty: BaseType) -> Vec<&Variable> {
         self.all.iter().filter(|v| v.ty == ty).collect()
     }
+
+    /// A variable of another type than `ty`, or an unknown value reference
+    /// if the FMU has only this type.
+    fn of_another_type(&self, ty: BaseType, rng: &mut Rng) -> Vr {
+        let other: Vec<&Variable> = self.all.iter().filter(|v| v.ty != ty).collect();
+        if other.is_empty() {
+            self.nvars
+        } else {
+            rng.pick(&other).vr
+        }
+    }
+}
+
+/// The base type fmi2Get{Real,Integer,Boolean,String} / fmi2Set... read or
+/// write.
+fn value_type(f: F) -> BaseType {
+    match f {
+        F::GetReal | F::SetReal => BaseType::Real,
+        F::GetInteger | F::SetInteger => BaseType::Integer,
+        F::GetBoolean | F::SetBoolean => BaseType::Boolean,
+        _ => BaseType::String,
+    }
+}
+
+/// Checks that a message of `status` (fmi2Fatal or fmi2Error) naming `f`
+/// was logged exactly when its category (`logStatusFatal` /
+/// `logStatusError`) is `on`.
+fn logged_iff_on(
+    records: &[Record],
+    status: Status,
+    on: bool,
+    f: F,
+    trace: &str,
+) -> Result<(), String> {
+    let said = records
+        .iter()
+        .any(|r| r.status == status && r.message.contains(&f.c_name()));
+    if on == said {
+        return Ok(());
+    }
+    let (what, category) = if status == FATAL {
+        ("fatal", "logStatusFatal")
+    } else {
+        ("error", "logStatusError")
+    };
+    Err(format!(
+        "{trace}: {what} message logged: {said}, {category} on: {on}"
+    ))
 }
 
 /// A value the model accepts for `v` (inputs in [-1, 1], parameters at
@@ -406,12 +454,7 @@ pub fn random_call(
                 });
             }
             F::GetReal | F::GetInteger | F::GetBoolean | F::GetString => {
-                let ty = match f {
-                    F::GetReal => BaseType::Real,
-                    F::GetInteger => BaseType::Integer,
-                    F::GetBoolean => BaseType::Boolean,
-                    _ => BaseType::String,
-                };
+                let ty = value_type(f);
                 let pool = vars.of(ty);
                 let mut vr: Vec<Vr> = (0..rng.below(4))
                     .filter(|_| !pool.is_empty())
@@ -424,15 +467,7 @@ pub fn random_call(
                         valid = false;
                     }
                     1 => {
-                        // A variable of another type.
-                        let other: Vec<&Variable> =
-                            vars.all.iter().filter(|v| v.ty != ty).collect();
-                        // (an unknown one if the FMU has only this type)
-                        vr.push(if other.is_empty() {
-                            vars.nvars
-                        } else {
-                            rng.pick(&other).vr
-                        });
+                        vr.push(vars.of_another_type(ty, rng));
                         valid = false;
                     }
                     2 if !vr.is_empty() => {
@@ -478,12 +513,7 @@ pub fn random_call(
                 }
             }
             F::SetReal | F::SetInteger | F::SetBoolean | F::SetString => {
-                let ty = match f {
-                    F::SetReal => BaseType::Real,
-                    F::SetInteger => BaseType::Integer,
-                    F::SetBoolean => BaseType::Boolean,
-                    _ => BaseType::String,
-                };
+                let ty = value_type(f);
                 let pool = vars.of(ty);
                 let ok_here: Vec<&Variable> =
                     pool.iter().copied().filter(|v| settable(v, st)).collect();
@@ -516,13 +546,7 @@ pub fn random_call(
                         valid = false;
                     }
                     2 => {
-                        let other: Vec<&Variable> =
-                            vars.all.iter().filter(|v| v.ty != ty).collect();
-                        vr.push(if other.is_empty() {
-                            vars.nvars
-                        } else {
-                            rng.pick(&other).vr
-                        });
+                        vr.push(vars.of_another_type(ty, rng));
                         x.push(0.0);
                         valid = false;
                     }
@@ -879,15 +903,7 @@ pub fn random_call(
                     }
                 ));
             }
-            let said = records
-                .iter()
-                .any(|r| r.status == FATAL && r.message.contains(&f.c_name()));
-            if m.logs(FATAL_CAT) != said {
-                return Err(format!(
-                    "{trace}: fatal message logged: {said}, logStatusFatal on: {}",
-                    m.logs(FATAL_CAT)
-                ));
-            }
+            logged_iff_on(&records, FATAL, m.logs(FATAL_CAT), f, &trace)?;
             if m.armed == Some(f) {
                 m.armed = None;
                 stats.fatal += 1;
@@ -930,15 +946,7 @@ pub fn random_call(
         }
     }
     if status == ERROR {
-        let said = records
-            .iter()
-            .any(|r| r.status == ERROR && r.message.contains(&f.c_name()));
-        if m.logs(ERROR_CAT) != said {
-            return Err(format!(
-                "{trace}: error message logged: {said}, logStatusError on: {}",
-                m.logs(ERROR_CAT)
-            ));
-        }
+        logged_iff_on(&records, ERROR, m.logs(ERROR_CAT), f, &trace)?;
     } else if records.iter().any(|r| r.status >= ERROR && status < ERROR) {
         return Err(format!(
             "{trace}: an error was logged for a successful call: {records:?}"

@@ -68,6 +68,19 @@ def q_error(a: np.ndarray, b: np.ndarray, n: int) -> float:
 # Model Exchange
 
 
+def assert_trajectories_agree(fmu_traj, ref_traj, n: int, label_q: str, label_x: str) -> None:
+    """The FMU's trajectory equals the reference's: q within TOL_RAD, the
+    whole state within 1e-5; records both errors under the labels."""
+    err_q = q_error(fmu_traj, ref_traj, n)
+    err_all = float(np.max(np.abs(fmu_traj - ref_traj)))
+    record_agreement(label_q, err_q)
+    record_agreement(label_x, err_all)
+    # The motion is not trivial (the check would notice a wrong model).
+    assert np.ptp(ref_traj[:, :n], axis=0).min() > 0.1
+    assert err_q < TOL_RAD, f"max |q_fmu - q_ref| = {err_q:.3e}"
+    assert err_all < 1e-5, f"max |x_fmu - x_ref| = {err_all:.3e}"
+
+
 def test_me_trajectory_matches_reference(plant):
     """Drive the ME interface from scipy (DOP853, rtol = atol = 1e-12) with
     continuously time-varying inputs set in every right-hand-side call, and
@@ -91,14 +104,8 @@ def test_me_trajectory_matches_reference(plant):
         me.free()
     ref_traj = ref.simulate_continuous(robot, x0, t_eval, inputs, rtol=RTOL, atol=ATOL)
 
-    err_q = q_error(fmu_traj, ref_traj, n)
-    err_all = float(np.max(np.abs(fmu_traj - ref_traj)))
-    record_agreement(f"{archive.name} ME trajectory max|q err| (3 s)", err_q)
-    record_agreement(f"{archive.name} ME trajectory max|x err| (3 s)", err_all)
-    # The motion is not trivial (the check would notice a wrong model).
-    assert np.ptp(ref_traj[:, :n], axis=0).min() > 0.1
-    assert err_q < TOL_RAD, f"max |q_fmu - q_ref| = {err_q:.3e}"
-    assert err_all < 1e-5, f"max |x_fmu - x_ref| = {err_all:.3e}"
+    assert_trajectories_agree(fmu_traj, ref_traj, n, f"{archive.name} ME trajectory max|q err| (3 s)",
+                              f"{archive.name} ME trajectory max|x err| (3 s)")
 
 
 def random_robot(rng: np.random.Generator, n: int) -> ref.Robot:
@@ -189,13 +196,9 @@ def test_cs_trajectory_matches_zoh_reference(plant, schedule):
         times = variable_steps(np.random.default_rng(7), 2.0)
     fmu_traj = run_cs(archive, times, inputs, values=start_values(archive, x0))
     ref_traj = ref.simulate_zoh(robot, x0, times, inputs)
-    err_q = q_error(fmu_traj, ref_traj, n)
-    err_all = float(np.max(np.abs(fmu_traj - ref_traj)))
-    record_agreement(f"{archive.name} CS {schedule} max|q err| ({times[-1]:.2f} s, {len(times) - 1} steps)", err_q)
-    record_agreement(f"{archive.name} CS {schedule} max|x err|", err_all)
-    assert np.ptp(ref_traj[:, :n], axis=0).min() > 0.1
-    assert err_q < TOL_RAD, f"max |q_fmu - q_ref| = {err_q:.3e}"
-    assert err_all < 1e-5, f"max |x_fmu - x_ref| = {err_all:.3e}"
+    assert_trajectories_agree(fmu_traj, ref_traj, n,
+                              f"{archive.name} CS {schedule} max|q err| ({times[-1]:.2f} s, {len(times) - 1} steps)",
+                              f"{archive.name} CS {schedule} max|x err|")
 
 
 def test_cs_internal_rk4_splits_the_step_into_ceil_h_over_max_step(plant):

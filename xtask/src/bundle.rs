@@ -366,25 +366,44 @@ fn write_archive(a: &Archive, lib: &Path, out_dir: &Path) -> Result<PathBuf, Str
     let binary = fs::read(lib).map_err(|e| format!("{}: {e}", lib.display()))?;
 
     let path = out_dir.join(format!("{}.fmu", a.id));
-    let tmp = out_dir.join(format!(".{}.fmu.tmp", a.id));
-    let file = fs::File::create(&tmp).map_err(|e| e.to_string())?;
+    write_zip(&path, |add| {
+        add("modelDescription.xml", xml.as_bytes())?;
+        add(&format!("binaries/linux64/{}.so", a.id), &binary)?;
+        for (name, text) in &a.resources {
+            add(&format!("resources/{name}"), text.as_bytes())?;
+        }
+        Ok(())
+    })?;
+    fs::write(stage.join("modelDescription.xml"), &xml).map_err(|e| e.to_string())?;
+    Ok(path)
+}
+
+/// Adds one entry (name in the archive, contents) to the archive being written.
+pub(crate) type AddEntry<'a> = dyn FnMut(&str, &[u8]) -> Result<(), String> + 'a;
+
+/// Writes a zip archive (deflated entries, mode 0644) whose entries `fill`
+/// adds, through a temporary file beside `path` renamed at the end, so that
+/// `path` is never a half-written archive.
+pub(crate) fn write_zip(
+    path: &Path,
+    fill: impl FnOnce(&mut AddEntry) -> Result<(), String>,
+) -> Result<(), String> {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.tmp"));
+    let file = fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let mut add = |name: &str, data: &[u8]| -> Result<(), String> {
+    fill(&mut |name: &str, data: &[u8]| {
         zip.start_file(name, opts).map_err(|e| e.to_string())?;
         zip.write_all(data).map_err(|e| e.to_string())
-    };
-    add("modelDescription.xml", xml.as_bytes())?;
-    add(&format!("binaries/linux64/{}.so", a.id), &binary)?;
-    for (name, text) in &a.resources {
-        add(&format!("resources/{name}"), text.as_bytes())?;
-    }
+    })?;
     zip.finish().map_err(|e| e.to_string())?;
-    fs::rename(&tmp, &path).map_err(|e| e.to_string())?;
-    fs::write(stage.join("modelDescription.xml"), &xml).map_err(|e| e.to_string())?;
-    Ok(path)
+    fs::rename(&tmp, path).map_err(|e| e.to_string())
 }
 
 /// Asks the binary for its modelDescription.xml for `resources`.

@@ -16,7 +16,7 @@ use ssp::{
     ParameterBindings, ParameterSet, ParameterValue, SystemStructure, FMU_TYPE, SSV_TYPE,
 };
 use std::fs;
-use std::io::{Read, Write};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 /// Signals from one component to another: (output stem, input stem), each
@@ -261,30 +261,22 @@ pub fn write_all(specs: &[SystemSpec]) -> Result<Vec<PathBuf>, String> {
     for spec in specs {
         let (ssd, files) = structure(spec, &fmu_dir)?;
         let path = out_dir.join(format!("{}.ssp", spec.name));
-        let tmp = out_dir.join(format!(".{}.ssp.tmp", spec.name));
-        let file = fs::File::create(&tmp).map_err(|e| format!("{}: {e}", tmp.display()))?;
-        let mut zip = zip::ZipWriter::new(file);
-        let opts = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated)
-            .unix_permissions(0o644);
-        let mut add = |name: &str, data: &[u8]| -> Result<(), String> {
-            zip.start_file(name, opts).map_err(|e| e.to_string())?;
-            zip.write_all(data).map_err(|e| e.to_string())
-        };
-        add("SystemStructure.ssd", ssd.to_xml().as_bytes())?;
-        for (name, text) in &files {
-            add(name, text.as_bytes())?;
-        }
-        let mut sources: Vec<&str> = spec.components.iter().map(|(_, id)| id.as_str()).collect();
-        sources.sort_unstable();
-        sources.dedup();
-        for id in sources {
-            let fmu = fmu_dir.join(format!("{id}.fmu"));
-            let data = fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-            add(&format!("resources/{id}.fmu"), &data)?;
-        }
-        zip.finish().map_err(|e| e.to_string())?;
-        fs::rename(&tmp, &path).map_err(|e| e.to_string())?;
+        crate::bundle::write_zip(&path, |add| {
+            add("SystemStructure.ssd", ssd.to_xml().as_bytes())?;
+            for (name, text) in &files {
+                add(name, text.as_bytes())?;
+            }
+            let mut sources: Vec<&str> =
+                spec.components.iter().map(|(_, id)| id.as_str()).collect();
+            sources.sort_unstable();
+            sources.dedup();
+            for id in sources {
+                let fmu = fmu_dir.join(format!("{id}.fmu"));
+                let data = fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+                add(&format!("resources/{id}.fmu"), &data)?;
+            }
+            Ok(())
+        })?;
         eprintln!("xtask: wrote {}", path.display());
         written.push(path);
     }

@@ -325,6 +325,20 @@ mod tests {
         net
     }
 
+    /// The input the Jacobian tests evaluate the network at.
+    const CHI: [f64; 5] = [0.3, -1.2, 0.8, 2.0, -0.4];
+
+    /// `random_net(seed)` after a forward pass at [`CHI`], and its Jacobian
+    /// (2 x n_params, row-major).
+    fn evaluated_net(seed: u64) -> (RecurrentNet, Vec<f64>) {
+        let mut net = random_net(seed);
+        let mut y = [0.0; 2];
+        net.forward(&CHI, &mut y);
+        let mut jac = vec![0.0; 2 * net.n_params()];
+        net.jacobian(&mut jac);
+        (net, jac)
+    }
+
     #[test]
     fn layout_and_sizes() {
         let net = RecurrentNet::new(5, 4, 2);
@@ -353,13 +367,8 @@ mod tests {
 
     #[test]
     fn jacobian_matches_central_differences_all_blocks() {
-        let chi = [0.3, -1.2, 0.8, 2.0, -0.4];
-        let mut net = random_net(11);
+        let (net, jac) = evaluated_net(11);
         let p = net.n_params();
-        let mut y = [0.0; 2];
-        net.forward(&chi, &mut y);
-        let mut jac = vec![0.0; 2 * p];
-        net.jacobian(&mut jac);
         let hstep = 1e-6;
         let mut yp = [0.0; 2];
         let mut ym = [0.0; 2];
@@ -369,10 +378,10 @@ mod tests {
             for idx in range.clone() {
                 let mut pert = net.clone();
                 pert.theta_mut()[idx] += hstep;
-                pert.forward(&chi, &mut yp);
+                pert.forward(&CHI, &mut yp);
                 let mut pert = net.clone();
                 pert.theta_mut()[idx] -= hstep;
-                pert.forward(&chi, &mut ym);
+                pert.forward(&CHI, &mut ym);
                 for k in 0..2 {
                     let fd = (yp[k] - ym[k]) / (2.0 * hstep);
                     let an = jac[k * p + idx];
@@ -389,13 +398,8 @@ mod tests {
 
     #[test]
     fn jacobian_transpose_mul_equals_jt_times_s() {
-        let chi = [0.3, -1.2, 0.8, 2.0, -0.4];
-        let mut net = random_net(3);
+        let (net, jac) = evaluated_net(3);
         let p = net.n_params();
-        let mut y = [0.0; 2];
-        net.forward(&chi, &mut y);
-        let mut jac = vec![0.0; 2 * p];
-        net.jacobian(&mut jac);
         let s = [0.7, -1.9];
         let mut g = vec![0.0; p];
         net.jacobian_transpose_mul(&s, &mut g);
@@ -410,11 +414,8 @@ mod tests {
     /// differences above), for every block and per-parameter rates.
     #[test]
     fn adapted_into_is_the_euler_step_of_the_adaptive_law() {
-        let chi = [0.3, -1.2, 0.8, 2.0, -0.4];
-        let mut net = random_net(7);
+        let (mut net, jac) = evaluated_net(7);
         let p = net.n_params();
-        let mut y = [0.0; 2];
-        net.forward(&chi, &mut y);
         let s = [0.7, -1.9];
         let rate: Vec<f64> = (0..p).map(|i| 10.0 + 37.0 * i as f64).collect();
         let h = 1e-4;
@@ -423,8 +424,6 @@ mod tests {
         let want: Vec<f64> = (0..p)
             .map(|i| net.theta()[i] + h * rate[i] * g[i])
             .collect();
-        let mut jac = vec![0.0; 2 * p];
-        net.jacobian(&mut jac);
         let mut out = vec![f64::NAN; p];
         assert!(net.adapted_into(&s, h, &rate, &mut out));
         for i in 0..p {

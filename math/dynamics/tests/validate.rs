@@ -29,44 +29,27 @@ fn presets_are_valid() {
 #[test]
 fn each_invalid_link_parameter_is_named() {
     type Setter = fn(&mut Link, f64);
-    let cases: Vec<(&str, Setter, Vec<f64>)> = vec![
-        (
-            "m",
-            |l, v| l.m = v,
-            vec![0.0, -1.0, f64::NAN, f64::INFINITY],
-        ),
-        (
-            "l",
-            |l, v| l.l = v,
-            vec![0.0, -0.1, f64::NAN, f64::INFINITY],
-        ),
+    // The values each kind of bound must refuse.
+    const NOT_POSITIVE: &[f64] = &[0.0, -1.0, f64::NAN, f64::INFINITY];
+    const NEGATIVE: &[f64] = &[-1e-9, f64::NAN, f64::INFINITY];
+    let cases: [(&str, Setter, &[f64]); 9] = [
+        ("m", |l, v| l.m = v, NOT_POSITIVE),
+        ("l", |l, v| l.l = v, &[0.0, -0.1, f64::NAN, f64::INFINITY]),
         (
             "lc",
             |l, v| l.lc = v,
-            vec![-1e-9, 10.0, f64::NAN, f64::INFINITY],
+            &[-1e-9, 10.0, f64::NAN, f64::INFINITY],
         ),
-        (
-            "I",
-            |l, v| l.inertia = v,
-            vec![0.0, -1.0, f64::NAN, f64::INFINITY],
-        ),
-        (
-            "K",
-            |l, v| l.k = v,
-            vec![0.0, -1.0, f64::NAN, f64::INFINITY],
-        ),
-        (
-            "J",
-            |l, v| l.j = v,
-            vec![0.0, -1.0, f64::NAN, f64::INFINITY],
-        ),
-        ("B", |l, v| l.b = v, vec![-1e-9, f64::NAN, f64::INFINITY]),
-        ("Fv", |l, v| l.fv = v, vec![-1e-9, f64::NAN, f64::INFINITY]),
-        ("Fc", |l, v| l.fc = v, vec![-1e-9, f64::NAN, f64::INFINITY]),
+        ("I", |l, v| l.inertia = v, NOT_POSITIVE),
+        ("K", |l, v| l.k = v, NOT_POSITIVE),
+        ("J", |l, v| l.j = v, NOT_POSITIVE),
+        ("B", |l, v| l.b = v, NEGATIVE),
+        ("Fv", |l, v| l.fv = v, NEGATIVE),
+        ("Fc", |l, v| l.fc = v, NEGATIVE),
     ];
     for (name, set, bad) in &cases {
         for idx in 0..3 {
-            for &v in bad {
+            for &v in *bad {
                 let mut r = three_links();
                 set(&mut r.links[idx], v);
                 expect_err(&r, &format!("{name}[{}]", idx + 1));
