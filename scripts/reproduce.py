@@ -160,12 +160,18 @@ def fmt(x, digits=3):
     return str(x)
 
 
-def main():
+def report_arguments(quick_help: str) -> argparse.ArgumentParser:
+    """The options of every reproduction script: --quick, --no-report, --update-docs."""
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="3 seeds instead of 10 (not for the report)")
+    ap.add_argument("--quick", action="store_true", help=quick_help)
     ap.add_argument("--no-report", action="store_true", help="no generated tables at all")
     ap.add_argument("--update-docs", action="store_true",
                     help="write the generated tables and figures into docs/ where they differ")
+    return ap
+
+
+def main():
+    ap = report_arguments("3 seeds instead of 10 (not for the report)")
     ap.add_argument("--native", metavar="BIN", help="also run every case through this flexjoint-cosim binary")
     args = ap.parse_args()
     reproduce_docs.update = args.update_docs and not (args.quick or args.no_report)

@@ -17,7 +17,6 @@ Every controller parameter not listed in a case is the archive's default.
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import platform
@@ -30,7 +29,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import reproduce_docs  # noqa: E402
-from reproduce import closed_loop, fmt  # noqa: E402
+from reproduce import closed_loop, fmt, report_arguments  # noqa: E402
 
 ROOT = os.path.dirname(HERE)
 OUT = os.path.join(ROOT, "target", "repro")
@@ -372,12 +371,7 @@ def write_report(cases, meta):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="3 seeds / 1 robustness seed (not for the report)")
-    ap.add_argument("--no-report", action="store_true", help="no generated tables at all")
-    ap.add_argument("--update-docs", action="store_true",
-                    help="write the generated tables and figures into docs/ where they differ")
-    args = ap.parse_args()
+    args = report_arguments("3 seeds / 1 robustness seed (not for the report)").parse_args()
     reproduce_docs.update = args.update_docs and not (args.quick or args.no_report)
     os.makedirs(OUT, exist_ok=True)
     path = os.path.join(OUT, "results.json")

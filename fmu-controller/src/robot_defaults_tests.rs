@@ -109,40 +109,29 @@ fn err(defaults: &str) -> String {
 
 #[test]
 fn invalid_defaults_name_the_key() {
-    let e = err("inertia = [1.0, 2.0]");
-    assert!(
-        e.contains("defaults.inertia") && e.contains("3 values"),
-        "{e}"
-    );
-    let e = err("inertia = 1.0");
-    assert!(e.contains("defaults.inertia") && e.contains("array"), "{e}");
-    let e = err("inertia = [1.0, \"x\", 2.0]");
-    assert!(
-        e.contains("defaults.inertia[2]") && e.contains("number"),
-        "{e}"
-    );
-    let e = err("gamma = 0.2");
-    assert!(
-        e.contains("defaults.gamma") && e.contains("composite"),
-        "{e}"
-    );
-    let e = err("law = 1.5");
-    assert!(
-        e.contains("defaults.law") && e.contains("whole number"),
-        "{e}"
-    );
-    let e = err("external_reference = 1");
-    assert!(
-        e.contains("defaults.external_reference") && e.contains("true or false"),
-        "{e}"
-    );
-    let e = err("mgl = [1.0, nan, 1.0]");
-    assert!(e.contains("defaults.mgl"), "{e}");
-    // Values of the right shape but outside the law's range: the variable is named.
-    let e = err("inertia = [1.0, -2.0, 1.0]");
-    assert!(e.contains("[defaults]") && e.contains("inertia"), "{e}");
-    let e = err("ref_amplitude = [0.5, inf, 0.5]");
-    assert!(e.contains("ref_amplitude[2]"), "{e}");
+    // Each line: the bad [defaults] entry, and what the message must say.
+    let cases: [(&str, &[&str]); 9] = [
+        ("inertia = [1.0, 2.0]", &["defaults.inertia", "3 values"]),
+        ("inertia = 1.0", &["defaults.inertia", "array"]),
+        (
+            "inertia = [1.0, \"x\", 2.0]",
+            &["defaults.inertia[2]", "number"],
+        ),
+        ("gamma = 0.2", &["defaults.gamma", "composite"]),
+        ("law = 1.5", &["defaults.law", "whole number"]),
+        (
+            "external_reference = 1",
+            &["defaults.external_reference", "true or false"],
+        ),
+        ("mgl = [1.0, nan, 1.0]", &["defaults.mgl"]),
+        // Values of the right shape but outside the law's range: the variable is named.
+        ("inertia = [1.0, -2.0, 1.0]", &["[defaults]", "inertia"]),
+        ("ref_amplitude = [0.5, inf, 0.5]", &["ref_amplitude[2]"]),
+    ];
+    for (entry, said) in cases {
+        let e = err(entry);
+        assert!(said.iter().all(|s| e.contains(s)), "{entry}: {e}");
+    }
     // An unknown top-level key is still refused (deny_unknown_fields).
     let Err(e) = load("model_identifier = \"X\"\nlaw = \"composite\"\nn = 1\ndefault = 1\n") else {
         panic!("accepted an unknown key")

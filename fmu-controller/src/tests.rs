@@ -9,49 +9,51 @@ fn table_for(law: Law, n: usize) -> Table<CtrlVar> {
 #[test]
 fn contract_names_are_present() {
     let xml = to_xml(&table_for(Law::RnnDsc, 2).description);
-    for name in [
-        "q[2]",
-        "dq[1]",
-        "qf[2]",
-        "dqf[1]",
-        "q_ref[1]",
-        "dq_ref[2]",
-        "ddq_ref[1]",
-        "external_reference",
-        "ref_amplitude[1]",
-        "ref_omega[2]",
-        "ref_phase[1]",
-        "ref_offset[2]",
-        "u[1]",
-        "u[2]",
-        "q_d[1]",
-        "e[2]",
-        "gamma",
-        "tau2",
-        "tau3",
-        "tau4",
-        "Gamma1",
-        "Gamma2",
-        "hidden",
-        "seed",
-        "K_nom[2]",
-        "u_max[1]",
-        "command_filtered",
-    ] {
-        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
-    }
+    assert_declares(
+        &xml,
+        &[
+            "q[2]",
+            "dq[1]",
+            "qf[2]",
+            "dqf[1]",
+            "q_ref[1]",
+            "dq_ref[2]",
+            "ddq_ref[1]",
+            "external_reference",
+            "ref_amplitude[1]",
+            "ref_omega[2]",
+            "ref_phase[1]",
+            "ref_offset[2]",
+            "u[1]",
+            "u[2]",
+            "q_d[1]",
+            "e[2]",
+            "gamma",
+            "tau2",
+            "tau3",
+            "tau4",
+            "Gamma1",
+            "Gamma2",
+            "hidden",
+            "seed",
+            "K_nom[2]",
+            "u_max[1]",
+            "command_filtered",
+        ],
+    );
     let xml = to_xml(&table_for(Law::Composite, 1).description);
-    for name in [
-        "law",
-        "inertia[1]",
-        "mgl[1]",
-        "damping[1]",
-        "omega_n[1]",
-        "zeta[1]",
-        "K_v[1]",
-    ] {
-        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
-    }
+    assert_declares(
+        &xml,
+        &[
+            "law",
+            "inertia[1]",
+            "mgl[1]",
+            "damping[1]",
+            "omega_n[1]",
+            "zeta[1]",
+            "K_v[1]",
+        ],
+    );
 }
 
 #[test]
@@ -60,6 +62,24 @@ fn tables_are_consistent() {
         for n in [1, 2, 3] {
             table_for(law, n).description.check().unwrap();
         }
+    }
+}
+
+/// One semi-implicit Euler step of the paper's single link (K = 100,
+/// Mgl = 0.98, I = 0.1, J = B = Fv = 1), state `[q, dq, qf, dqf]`, `u` held.
+pub(crate) fn paper_link_euler(x: &mut [f64; 4], u: f64, h: f64) {
+    let ddq = (100.0 * (x[2] - x[0]) - 0.98 * x[0].sin() - x[1]) / 0.1;
+    let ddqf = u - x[3] - 100.0 * (x[2] - x[0]);
+    x[1] += h * ddq;
+    x[3] += h * ddqf;
+    x[0] += h * x[1];
+    x[2] += h * x[3];
+}
+
+/// Asserts that `xml` declares a variable of each name.
+fn assert_declares(xml: &str, names: &[&str]) {
+    for name in names {
+        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
     }
 }
 
@@ -81,12 +101,7 @@ fn closed_loop(c: &mut Controller, steps: usize, reads: usize) -> Vec<f64> {
         }
         us.push(u);
         assert_eq!(c.do_step(t, h), StepOutcome::Ok);
-        let ddq = (100.0 * (x[2] - x[0]) - 0.98 * x[0].sin() - x[1]) / 0.1;
-        let ddqf = u - x[3] - 100.0 * (x[2] - x[0]);
-        x[1] += h * ddq;
-        x[3] += h * ddqf;
-        x[0] += h * x[1];
-        x[2] += h * x[3];
+        paper_link_euler(&mut x, u, h);
     }
     us
 }
@@ -217,22 +232,21 @@ fn start_shaping_defaults_and_inactive_cases() {
         assert_eq!(c.get_real(CtrlVar::QCmd(0)), c.get_real(CtrlVar::QD(0)));
     }
     let xml = to_xml(&table_for(Law::RnnDsc, 1).description);
-    for name in [
-        "q_cmd[1]",
-        "cf_omega",
-        "cf_zeta",
-        "cf_kappa",
-        "cf_Gamma1",
-        "cf_Gamma2",
-        "start_shaping",
-        "start_time",
-        "start_margin",
-        "nom_I[1]",
-    ] {
-        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
-    }
+    assert_declares(
+        &xml,
+        &[
+            "q_cmd[1]",
+            "cf_omega",
+            "cf_zeta",
+            "cf_kappa",
+            "cf_Gamma1",
+            "cf_Gamma2",
+            "start_shaping",
+            "start_time",
+            "start_margin",
+            "nom_I[1]",
+        ],
+    );
     let xml = to_xml(&table_for(Law::Composite, 1).description);
-    for name in ["K_i[1]", "T_t[1]", "q_cmd[1]"] {
-        assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
-    }
+    assert_declares(&xml, &["K_i[1]", "T_t[1]", "q_cmd[1]"]);
 }

@@ -99,45 +99,28 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
             tag,
         )
     };
-    let u_index: Vec<usize> = (0..n)
-        .map(|i| {
-            output(
-                &mut b,
-                "u",
-                "N.m",
-                "motor torque command (direct feedthrough)",
-                i,
-                CtrlVar::U(i),
-            )
-        })
-        .collect();
-    let qd_index: Vec<usize> = (0..n)
-        .map(|i| output(&mut b, "q_d", "rad", "reference in use", i, CtrlVar::QD(i)))
-        .collect();
-    let e_index: Vec<usize> = (0..n)
-        .map(|i| {
-            output(
-                &mut b,
-                "e",
-                "rad",
-                "tracking error q - q_d",
-                i,
-                CtrlVar::E(i),
-            )
-        })
-        .collect();
-    let qcmd_index: Vec<usize> = (0..n)
-        .map(|i| {
-            output(
-                &mut b,
-                "q_cmd",
-                "rad",
-                "reference the law tracks: the shaped start (start_shaping), else q_d",
-                i,
-                CtrlVar::QCmd(i),
-            )
-        })
-        .collect();
+    type Tag = fn(usize) -> CtrlVar;
+    let outputs: [(&str, &'static str, &str, Tag); 4] = [
+        (
+            "u",
+            "N.m",
+            "motor torque command (direct feedthrough)",
+            CtrlVar::U,
+        ),
+        ("q_d", "rad", "reference in use", CtrlVar::QD),
+        ("e", "rad", "tracking error q - q_d", CtrlVar::E),
+        (
+            "q_cmd",
+            "rad",
+            "reference the law tracks: the shaped start (start_shaping), else q_d",
+            CtrlVar::QCmd,
+        ),
+    ];
+    let [u_index, qd_index, e_index, qcmd_index] = outputs.map(|(name, unit, what, tag)| {
+        (0..n)
+            .map(|i| output(&mut b, name, unit, what, i, tag(i)))
+            .collect::<Vec<usize>>()
+    });
 
     for slot in 0..p.len() {
         let (d, i) = p.entry(slot);

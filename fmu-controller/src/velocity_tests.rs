@@ -28,12 +28,7 @@ fn run(c: &mut Controller, h: f64, steps: usize, corrupt: f64) -> (Vec<f64>, Vec
         assert_eq!(c.do_step(t, h), StepOutcome::Ok);
         let hs = h / 10.0;
         for _ in 0..10 {
-            let ddq = (100.0 * (x[2] - x[0]) - 0.98 * x[0].sin() - x[1]) / 0.1;
-            let ddqf = u - x[3] - 100.0 * (x[2] - x[0]);
-            x[1] += hs * ddq;
-            x[3] += hs * ddqf;
-            x[0] += hs * x[1];
-            x[2] += hs * x[3];
+            crate::tests::paper_link_euler(&mut x, u, hs);
         }
     }
     (us, es)

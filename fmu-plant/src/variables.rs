@@ -201,39 +201,22 @@ fn states_and_inputs(
             );
         }
     }
-    let u_index: Vec<usize> = (0..n)
-        .map(|i| {
-            b.input(
-                format!("u[{}]", i + 1),
-                format!("motor torque, joint {}", i + 1),
-                Some("N.m"),
-                0.0,
-                PlantVar::U(i),
-            )
-        })
-        .collect();
-    let tau_l_index: Vec<usize> = (0..n)
-        .map(|i| {
-            b.input(
-                format!("tau_L[{}]", i + 1),
-                format!("link-side disturbance torque, joint {}", i + 1),
-                Some("N.m"),
-                0.0,
-                PlantVar::TauL(i),
-            )
-        })
-        .collect();
-    let tau_e_index: Vec<usize> = (0..n)
-        .map(|i| {
-            b.input(
-                format!("tau_E[{}]", i + 1),
-                format!("motor-side disturbance torque, joint {}", i + 1),
-                Some("N.m"),
-                0.0,
-                PlantVar::TauE(i),
-            )
-        })
-        .collect();
+    let mut inputs = |name: &str, what: &str, tag: fn(usize) -> PlantVar| -> Vec<usize> {
+        (0..n)
+            .map(|i| {
+                b.input(
+                    format!("{name}[{}]", i + 1),
+                    format!("{what}, joint {}", i + 1),
+                    Some("N.m"),
+                    0.0,
+                    tag(i),
+                )
+            })
+            .collect()
+    };
+    let u_index = inputs("u", "motor torque", PlantVar::U);
+    let tau_l_index = inputs("tau_L", "link-side disturbance torque", PlantVar::TauL);
+    let tau_e_index = inputs("tau_E", "motor-side disturbance torque", PlantVar::TauE);
     Indices {
         state: state_index,
         der: der_index,

@@ -50,20 +50,7 @@ impl SingleLink {
 
     /// One RK4 step with `u` held.
     pub fn rk4(&self, x: &mut [f64; 4], u: f64, h: f64) {
-        let add = |a: &[f64; 4], b: &[f64; 4], s: f64| {
-            let mut r = [0.0; 4];
-            for i in 0..4 {
-                r[i] = a[i] + s * b[i];
-            }
-            r
-        };
-        let k1 = self.deriv(x, u);
-        let k2 = self.deriv(&add(x, &k1, h / 2.0), u);
-        let k3 = self.deriv(&add(x, &k2, h / 2.0), u);
-        let k4 = self.deriv(&add(x, &k3, h), u);
-        for i in 0..4 {
-            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
+        rk4_step(x, h, |x| self.deriv(x, u));
     }
 }
 
@@ -145,19 +132,24 @@ impl TwoLink {
     }
 
     pub fn rk4(&self, x: &mut [f64; 8], u: &[f64; 2], h: f64) {
-        let add = |a: &[f64; 8], b: &[f64; 8], s: f64| {
-            let mut r = [0.0; 8];
-            for i in 0..8 {
-                r[i] = a[i] + s * b[i];
-            }
-            r
-        };
-        let k1 = self.deriv(x, u);
-        let k2 = self.deriv(&add(x, &k1, h / 2.0), u);
-        let k3 = self.deriv(&add(x, &k2, h / 2.0), u);
-        let k4 = self.deriv(&add(x, &k3, h), u);
-        for i in 0..8 {
-            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        rk4_step(x, h, |x| self.deriv(x, u));
+    }
+}
+
+/// One classical RK4 step of `x' = f(x)` (the input held) over `h`.
+fn rk4_step<const N: usize>(x: &mut [f64; N], h: f64, f: impl Fn(&[f64; N]) -> [f64; N]) {
+    let add = |a: &[f64; N], b: &[f64; N], s: f64| {
+        let mut r = [0.0; N];
+        for i in 0..N {
+            r[i] = a[i] + s * b[i];
         }
+        r
+    };
+    let k1 = f(x);
+    let k2 = f(&add(x, &k1, h / 2.0));
+    let k3 = f(&add(x, &k2, h / 2.0));
+    let k4 = f(&add(x, &k3, h));
+    for i in 0..N {
+        x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
 }
