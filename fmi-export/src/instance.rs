@@ -840,10 +840,7 @@ impl<M: Model> Instance<M> {
 
     pub fn enter_event_mode(&mut self) -> Status {
         const F: &str = "fmi2EnterEventMode";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::ENTER_EVENT_MODE))
-        {
+        if let Err(s) = self.guard_me(F, Allowed::ENTER_EVENT_MODE) {
             return s;
         }
         if let Err(e) = self.check_stop_time(self.run.time, 0.0) {
@@ -856,10 +853,7 @@ impl<M: Model> Instance<M> {
 
     pub fn new_discrete_states(&mut self, info: &mut EventInfo) -> Status {
         const F: &str = "fmi2NewDiscreteStates";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::NEW_DISCRETE_STATES))
-        {
+        if let Err(s) = self.guard_me(F, Allowed::NEW_DISCRETE_STATES) {
             return s;
         }
         info.new_discrete_states_needed = fmi2False;
@@ -873,10 +867,7 @@ impl<M: Model> Instance<M> {
 
     pub fn enter_continuous_time_mode(&mut self) -> Status {
         const F: &str = "fmi2EnterContinuousTimeMode";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::ENTER_CONTINUOUS_TIME_MODE))
-        {
+        if let Err(s) = self.guard_me(F, Allowed::ENTER_CONTINUOUS_TIME_MODE) {
             return s;
         }
         self.run.state = State::ContinuousTimeMode;
@@ -885,10 +876,7 @@ impl<M: Model> Instance<M> {
 
     pub fn completed_integrator_step(&mut self) -> Status {
         const F: &str = "fmi2CompletedIntegratorStep";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::COMPLETED_INTEGRATOR_STEP))
-        {
+        if let Err(s) = self.guard_me(F, Allowed::COMPLETED_INTEGRATOR_STEP) {
             return s;
         }
         // An integrator may evaluate the derivatives past stopTime (CVODE
@@ -902,10 +890,7 @@ impl<M: Model> Instance<M> {
 
     pub fn set_time(&mut self, t: f64) -> Status {
         const F: &str = "fmi2SetTime";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::SET_TIME))
-        {
+        if let Err(s) = self.guard_me(F, Allowed::SET_TIME) {
             return s;
         }
         if !t.is_finite() {
@@ -923,6 +908,13 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// [`guard_me`](Self::guard_me), then a state vector's length `nx`
+    /// checked against the model's number of states.
+    fn guard_me_states(&mut self, func: &str, allowed: Allowed, nx: usize) -> Result<(), Status> {
+        self.guard_me(func, allowed)?;
+        self.check_nx(func, nx)
+    }
+
     fn check_nx(&mut self, func: &str, nx: usize) -> Result<(), Status> {
         let n = self.model.n_states();
         if nx == n {
@@ -937,11 +929,7 @@ impl<M: Model> Instance<M> {
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
         const F: &str = "fmi2SetContinuousStates";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::SET_CONTINUOUS_STATES))
-            .and_then(|_| self.check_nx(F, x.len()))
-        {
+        if let Err(s) = self.guard_me_states(F, Allowed::SET_CONTINUOUS_STATES, x.len()) {
             return s;
         }
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
@@ -953,11 +941,7 @@ impl<M: Model> Instance<M> {
 
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
         const F: &str = "fmi2GetContinuousStates";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::GET_ME_VALUES))
-            .and_then(|_| self.check_nx(F, x.len()))
-        {
+        if let Err(s) = self.guard_me_states(F, Allowed::GET_ME_VALUES, x.len()) {
             return s;
         }
         self.model.get_states(x);
@@ -966,11 +950,7 @@ impl<M: Model> Instance<M> {
 
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
         const F: &str = "fmi2GetDerivatives";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::GET_ME_VALUES))
-            .and_then(|_| self.check_nx(F, dx.len()))
-        {
+        if let Err(s) = self.guard_me_states(F, Allowed::GET_ME_VALUES, dx.len()) {
             return s;
         }
         match self.model.get_derivatives(dx) {
@@ -981,11 +961,7 @@ impl<M: Model> Instance<M> {
 
     pub fn get_nominals(&mut self, x: &mut [f64]) -> Status {
         const F: &str = "fmi2GetNominalsOfContinuousStates";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::GET_NOMINALS))
-            .and_then(|_| self.check_nx(F, x.len()))
-        {
+        if let Err(s) = self.guard_me_states(F, Allowed::GET_NOMINALS, x.len()) {
             return s;
         }
         x.fill(1.0);
@@ -994,10 +970,7 @@ impl<M: Model> Instance<M> {
 
     pub fn get_event_indicators(&mut self, n: usize) -> Status {
         const F: &str = "fmi2GetEventIndicators";
-        if let Err(s) = self
-            .require(F, FmuType::ModelExchange)
-            .and_then(|_| self.guard(F, Allowed::GET_ME_VALUES))
-        {
+        if let Err(s) = self.guard_me(F, Allowed::GET_ME_VALUES) {
             return s;
         }
         if n != 0 {
@@ -1010,10 +983,7 @@ impl<M: Model> Instance<M> {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         const F: &str = "fmi2DoStep";
-        if let Err(s) = self
-            .require(F, FmuType::CoSimulation)
-            .and_then(|_| self.guard(F, Allowed::DO_STEP))
-        {
+        if let Err(s) = self.guard_cs(F, Allowed::DO_STEP) {
             return s;
         }
         if !(h.is_finite() && h > 0.0) {
@@ -1071,6 +1041,15 @@ impl<M: Model> Instance<M> {
         self.guard(func, allowed)
     }
 
+    /// [`guard`](Self::guard) for a Model Exchange function: refused on a
+    /// Co-Simulation instance.
+    pub fn guard_me(&mut self, func: &str, allowed: Allowed) -> Result<(), Status> {
+        self.require(func, FmuType::ModelExchange)?;
+        self.guard(func, allowed)
+    }
+
+    /// [`guard`](Self::guard) for a Co-Simulation function: refused on a
+    /// Model Exchange instance.
     pub fn guard_cs(&mut self, func: &str, allowed: Allowed) -> Result<(), Status> {
         self.require(func, FmuType::CoSimulation)?;
         self.guard(func, allowed)
