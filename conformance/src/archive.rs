@@ -82,21 +82,19 @@ pub fn file_uri(path: &Path) -> String {
 pub use model_description::xml::TypeElement as BaseType;
 
 /// One `<ScalarVariable>`.
-#[derive(Debug, Clone)]
-pub struct Variable {
-    pub name: String,
-    pub vr: u32,
-    pub causality: String,
-    pub variability: String,
-    pub initial: Option<String>,
-    pub ty: BaseType,
-    pub start: Option<String>,
-}
+pub use model_description::xml::ReadVariable as Variable;
 
-impl Variable {
+/// What the harness derives from a variable's attributes.
+pub trait VariableExt {
     /// `initial`, or its default from causality and variability (FMI 2.0,
     /// table of 2.2.7).
-    pub fn effective_initial(&self) -> Option<&str> {
+    fn effective_initial(&self) -> Option<&str>;
+    /// The start value as a number (Booleans as 0 or 1).
+    fn start_f64(&self) -> Option<f64>;
+}
+
+impl VariableExt for Variable {
+    fn effective_initial(&self) -> Option<&str> {
         if let Some(i) = &self.initial {
             return Some(i);
         }
@@ -111,8 +109,8 @@ impl Variable {
         }
     }
 
-    pub fn start_f64(&self) -> Option<f64> {
-        match self.ty {
+    fn start_f64(&self) -> Option<f64> {
+        match self.var_type {
             BaseType::Boolean => self
                 .start
                 .as_deref()
@@ -147,15 +145,7 @@ impl ModelDescription {
             .variables
             .variables
             .into_iter()
-            .map(|v| Variable {
-                name: v.name.into_owned(),
-                vr: v.value_reference,
-                causality: v.causality.into_owned(),
-                variability: v.variability.into_owned(),
-                initial: v.initial.map(|i| i.into_owned()),
-                ty: v.kind.element(),
-                start: v.kind.start_text(),
-            })
+            .map(Variable::from)
             .collect();
         Ok(ModelDescription {
             model_name: doc.model_name.into_owned(),
@@ -191,7 +181,7 @@ impl ModelDescription {
     pub fn vr(&self, name: &str) -> u32 {
         self.by_name(name)
             .unwrap_or_else(|| panic!("{}: no variable {name}", self.model_name))
-            .vr
+            .value_reference
     }
 
     pub fn filter<'a>(
@@ -203,8 +193,8 @@ impl ModelDescription {
 
     /// The value references of the Real inputs, in the file's order.
     pub fn real_inputs(&self) -> Vec<u32> {
-        self.filter(|v| v.causality == "input" && v.ty == BaseType::Real)
-            .map(|v| v.vr)
+        self.filter(|v| v.causality == "input" && v.var_type == BaseType::Real)
+            .map(|v| v.value_reference)
             .collect()
     }
 }

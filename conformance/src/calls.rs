@@ -32,20 +32,20 @@ impl Ctx {
 pub fn real_input(inst: &Instance) -> Vr {
     inst.fmu
         .md
-        .filter(|v| v.causality == "input" && v.ty == BaseType::Real)
+        .filter(|v| v.causality == "input" && v.var_type == BaseType::Real)
         .next()
         .expect("every FMU has a Real input")
-        .vr
+        .value_reference
 }
 
 /// A Real output.
 pub fn real_output(inst: &Instance) -> Vr {
     inst.fmu
         .md
-        .filter(|v| v.causality == "output" && v.ty == BaseType::Real)
+        .filter(|v| v.causality == "output" && v.var_type == BaseType::Real)
         .next()
         .expect("every FMU has a Real output")
-        .vr
+        .value_reference
 }
 
 /// Calls `f` with valid arguments. fmi2SetInteger/Boolean/String and

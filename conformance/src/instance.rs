@@ -163,6 +163,34 @@ pub fn callbacks(sink: &LogSink) -> CallbackFunctions {
     }
 }
 
+/// fmi2Instantiate of `fmu` as `kind` with the archive's resources, `guid`
+/// and the callbacks `cb` (which must outlive the component); the
+/// component, null where the FMU refuses.
+pub fn instantiate(
+    fmu: &Fmu,
+    kind: Kind,
+    name: &str,
+    guid: &str,
+    cb: &CallbackFunctions,
+    logging_on: bool,
+) -> Component {
+    let cname = CString::new(name).unwrap();
+    let guid = CString::new(guid).unwrap();
+    let res = CString::new(fmu.resource_uri()).unwrap();
+    // SAFETY: valid strings; the callbacks outlive the component (the caller's promise).
+    unsafe {
+        (fmu.api.fmi2Instantiate)(
+            cname.as_ptr(),
+            kind.fmi_type(),
+            guid.as_ptr(),
+            res.as_ptr(),
+            cb,
+            0,
+            logging_on as Boolean,
+        )
+    }
+}
+
 /// A live instance; freed on drop.
 pub struct Instance {
     pub fmu: &'static Fmu,
@@ -188,21 +216,7 @@ impl Instance {
     pub fn with_logging(fmu: &'static Fmu, kind: Kind, name: &str, logging_on: bool) -> Instance {
         let log = Box::<LogSink>::default();
         let cb = Box::new(callbacks(&log));
-        let cname = CString::new(name).unwrap();
-        let guid = CString::new(fmu.md.guid.clone()).unwrap();
-        let res = CString::new(fmu.resource_uri()).unwrap();
-        // SAFETY: valid strings and callbacks that outlive the instance.
-        let c = unsafe {
-            (fmu.api.fmi2Instantiate)(
-                cname.as_ptr(),
-                kind.fmi_type(),
-                guid.as_ptr(),
-                res.as_ptr(),
-                &*cb,
-                0,
-                logging_on as Boolean,
-            )
-        };
+        let c = instantiate(fmu, kind, name, &fmu.md.guid, &cb, logging_on);
         assert!(
             !c.is_null(),
             "{} {}: fmi2Instantiate failed: {}",
@@ -351,15 +365,20 @@ impl Instance {
     }
     pub fn deserialize(&self, blob: &[u8]) -> (Status, FmuState) {
         let mut s: FmuState = std::ptr::null_mut();
-        let st = unsafe {
+        let st = self.deserialize_into(blob, &mut s);
+        (st, s)
+    }
+    /// fmi2DeSerializeFMUstate into `state` (null: a new state; else the
+    /// given one, overwritten in place).
+    pub fn deserialize_into(&self, blob: &[u8], state: &mut FmuState) -> Status {
+        unsafe {
             (self.api().fmi2DeSerializeFMUstate)(
                 self.c,
                 blob.as_ptr() as *const c_char,
                 blob.len(),
-                &mut s,
+                state,
             )
-        };
-        (st, s)
+        }
     }
     pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Status {
         let owned: Vec<CString> = categories

@@ -19,7 +19,7 @@ pub mod reference;
 pub mod rng;
 pub mod sequence;
 
-pub use archive::{ModelDescription, Variable, ARCHIVES};
+pub use archive::{ModelDescription, Variable, VariableExt, ARCHIVES};
 pub use fmi::Fmu;
 pub use instance::{Instance, Kind, Record};
 pub use oracle::{St, F};

@@ -3,7 +3,7 @@
 //! written here independently of the export layer so that the harness
 //! checks the layer rather than restating it.
 
-use crate::archive::Variable;
+use crate::archive::{Variable, VariableExt};
 use crate::instance::Kind;
 
 /// The log categories the FMI 2.0 standard proposes for

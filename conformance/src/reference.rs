@@ -20,12 +20,12 @@ fn signal(k: usize, t: f64, variant: u32) -> f64 {
 pub fn run(inst: &Instance, steps: usize, variant: u32) -> Result<Vec<u64>, String> {
     let md = &inst.fmu.md;
     let inputs: Vec<Vr> = md
-        .filter(|v| v.causality == "input" && v.ty == crate::archive::BaseType::Real)
-        .map(|v| v.vr)
+        .filter(|v| v.causality == "input" && v.var_type == crate::archive::BaseType::Real)
+        .map(|v| v.value_reference)
         .collect();
     let outputs: Vec<Vr> = md
-        .filter(|v| v.causality == "output" && v.ty == crate::archive::BaseType::Real)
-        .map(|v| v.vr)
+        .filter(|v| v.causality == "output" && v.var_type == crate::archive::BaseType::Real)
+        .map(|v| v.value_reference)
         .collect();
     inst.initialize(0.0)?;
     let mut bits = Vec::with_capacity(steps * (outputs.len() + md.n_states));

@@ -12,7 +12,7 @@
 //! layer, and a step may still be discarded (fmi2Discard), which the model
 //! follows.
 
-use crate::archive::{BaseType, Variable};
+use crate::archive::{BaseType, Variable, VariableExt};
 use crate::fmi::*;
 use crate::instance::{Instance, Kind, Record};
 use crate::oracle::{settable, St, F, STANDARD_LOG_CATEGORIES};
@@ -174,17 +174,17 @@ impl Vars {
         }
     }
     fn of(&self, ty: BaseType) -> Vec<&Variable> {
-        self.all.iter().filter(|v| v.ty == ty).collect()
+        self.all.iter().filter(|v| v.var_type == ty).collect()
     }
 
     /// A variable of another type than `ty`, or an unknown value reference
     /// if the FMU has only this type.
     fn of_another_type(&self, ty: BaseType, rng: &mut Rng) -> Vr {
-        let other: Vec<&Variable> = self.all.iter().filter(|v| v.ty != ty).collect();
+        let other: Vec<&Variable> = self.all.iter().filter(|v| v.var_type != ty).collect();
         if other.is_empty() {
             self.nvars
         } else {
-            rng.pick(&other).vr
+            rng.pick(&other).value_reference
         }
     }
 }
@@ -458,7 +458,7 @@ pub fn random_call(
                 let pool = vars.of(ty);
                 let mut vr: Vec<Vr> = (0..rng.below(4))
                     .filter(|_| !pool.is_empty())
-                    .map(|_| rng.pick(&pool).vr)
+                    .map(|_| rng.pick(&pool).value_reference)
                     .collect();
                 let mut null_value = false;
                 match rng.below(10) {
@@ -526,7 +526,7 @@ pub fn random_call(
                         chosen.push(*rng.pick(&pool));
                     }
                 }
-                let mut vr: Vec<Vr> = chosen.iter().map(|v| v.vr).collect();
+                let mut vr: Vec<Vr> = chosen.iter().map(|v| v.value_reference).collect();
                 let mut x: Vec<f64> = chosen.iter().map(|v| value_for(v, rng)).collect();
                 // Per the tables a variable is settable only in some states;
                 // the layer checks only once the state allows the function.

@@ -89,8 +89,8 @@ fn arrays_value_references_types_and_causality() {
         let id = format!("{} {}", fmu.id, kind.short());
         let run = running(kind);
         let nvars = fmu.md.variables.len() as u32;
-        let real = vars(fmu, |v| v.ty == BaseType::Real);
-        let input = vars(fmu, |v| v.causality == "input")[0].vr;
+        let real = vars(fmu, |v| v.var_type == BaseType::Real);
+        let input = vars(fmu, |v| v.causality == "input")[0].value_reference;
         let vr1 = [input];
         let mut out = [0.0f64; 4];
         let mut iout = [0i32; 4];
@@ -331,7 +331,7 @@ fn arrays_value_references_types_and_causality() {
             );
         }
         // A value reference of another type.
-        let r = [real[0].vr];
+        let r = [real[0].value_reference];
         err!(run, "fmi2GetInteger on a Real", "fmi2GetInteger", |i| (i
             .api()
             .fmi2GetInteger)(
@@ -368,17 +368,17 @@ fn arrays_value_references_types_and_causality() {
             "fmi2SetBoolean",
             |i| (i.api().fmi2SetBoolean)(i.c, r.as_ptr(), 1, [1].as_ptr())
         );
-        for v in vars(fmu, |v| v.ty != BaseType::Real) {
-            let b = [v.vr];
+        for v in vars(fmu, |v| v.var_type != BaseType::Real) {
+            let b = [v.value_reference];
             err!(
                 run,
-                format!("fmi2GetReal on {:?} {}", v.ty, v.name),
+                format!("fmi2GetReal on {:?} {}", v.var_type, v.name),
                 "fmi2GetReal",
                 |i| (i.api().fmi2GetReal)(i.c, b.as_ptr(), 1, out.as_mut_ptr())
             );
             err!(
                 St::Instantiated,
-                format!("fmi2SetReal on {:?} {}", v.ty, v.name),
+                format!("fmi2SetReal on {:?} {}", v.var_type, v.name),
                 "fmi2SetReal",
                 |i| (i.api().fmi2SetReal)(i.c, b.as_ptr(), 1, [1.0].as_ptr())
             );
@@ -392,8 +392,8 @@ fn arrays_value_references_types_and_causality() {
                 if oracle::settable(v, st) {
                     continue;
                 }
-                let b = [v.vr];
-                let (func, label) = match v.ty {
+                let b = [v.value_reference];
+                let (func, label) = match v.var_type {
                     BaseType::Real => ("fmi2SetReal", "Real"),
                     BaseType::Integer => ("fmi2SetInteger", "Integer"),
                     _ => ("fmi2SetBoolean", "Boolean"),
@@ -402,7 +402,7 @@ fn arrays_value_references_types_and_causality() {
                     "{func} {} ({} {}) in {st:?} [{label}]",
                     v.name, v.causality, v.variability
                 );
-                err!(st, name, func, |i| match v.ty {
+                err!(st, name, func, |i| match v.var_type {
                     BaseType::Real => (i.api().fmi2SetReal)(
                         i.c,
                         b.as_ptr(),
@@ -438,9 +438,9 @@ fn arrays_value_references_types_and_causality() {
             );
         }
         let param = vars(fmu, |v| {
-            v.causality == "parameter" && v.ty == BaseType::Real
+            v.causality == "parameter" && v.var_type == BaseType::Real
         })[0]
-            .vr;
+            .value_reference;
         err!(
             St::Instantiated,
             "fmi2SetReal parameter = NaN",
@@ -656,7 +656,7 @@ fn step_sizes_times_and_model_exchange_arguments() {
                 let outs: Vec<Vr> = fmu
                     .md
                     .filter(|v| v.causality == "output")
-                    .map(|v| v.vr)
+                    .map(|v| v.value_reference)
                     .collect();
                 // Each output is finite, or fmi2Error says it cannot be
                 // computed: never a silently wrong number.
@@ -1013,14 +1013,7 @@ fn fmu_state_arguments() {
         let again = unsafe { (i.api().fmi2GetFMUstate)(i.c, &mut a) }; // overwrite in place
         let (s1, bytes) = i.serialize(a);
         let mut b = a;
-        let s2 = unsafe {
-            (i.api().fmi2DeSerializeFMUstate)(
-                i.c,
-                bytes.as_ptr() as *const c_char,
-                bytes.len(),
-                &mut b,
-            )
-        };
+        let s2 = i.deserialize_into(&bytes, &mut b);
         let s3 = i.set_fmu_state(b);
         let mut null_state: FmuState = null_mut();
         let s4 = i.free_fmu_state(&mut null_state);

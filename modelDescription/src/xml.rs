@@ -313,6 +313,36 @@ pub struct XmlUnknown {
     pub dependencies: Option<String>,
 }
 
+/// A `<ScalarVariable>` as a master reads it: owned, with its type element
+/// and its start value as the XML spells it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReadVariable {
+    pub name: String,
+    pub value_reference: u32,
+    /// As written; FMI's default `local` when absent.
+    pub causality: String,
+    /// As written; FMI's default `continuous` when absent.
+    pub variability: String,
+    /// As written (no default applied).
+    pub initial: Option<String>,
+    pub var_type: TypeElement,
+    pub start: Option<String>,
+}
+
+impl From<XmlScalarVariable<'_>> for ReadVariable {
+    fn from(v: XmlScalarVariable<'_>) -> ReadVariable {
+        ReadVariable {
+            name: v.name.into_owned(),
+            value_reference: v.value_reference,
+            causality: v.causality.into_owned(),
+            variability: v.variability.into_owned(),
+            initial: v.initial.map(Cow::into_owned),
+            var_type: v.kind.element(),
+            start: v.kind.start_text(),
+        }
+    }
+}
+
 /// Which type element a variable has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TypeElement {

@@ -10,18 +10,7 @@ use std::collections::HashMap;
 pub use model_description::xml::TypeElement as VarType;
 
 /// One `<ScalarVariable>`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Variable {
-    pub name: String,
-    pub value_reference: u32,
-    pub var_type: VarType,
-    /// As written (`parameter`, `input`, `output`, `local`, ...); FMI's
-    /// default `local` when absent.
-    pub causality: String,
-    /// As written; FMI's default `continuous` when absent.
-    pub variability: String,
-    pub start: Option<String>,
-}
+pub use model_description::xml::ReadVariable as Variable;
 
 /// The scanned model description.
 #[derive(Debug, Clone, Default)]
@@ -45,14 +34,7 @@ impl ModelDescription {
             .variables
             .variables
             .into_iter()
-            .map(|v| Variable {
-                name: v.name.into_owned(),
-                value_reference: v.value_reference,
-                var_type: v.kind.element(),
-                start: v.kind.start_text(),
-                causality: v.causality.into_owned(),
-                variability: v.variability.into_owned(),
-            })
+            .map(Variable::from)
             .collect();
         let mut md = ModelDescription {
             fmi_version: doc.fmi_version.into_owned(),

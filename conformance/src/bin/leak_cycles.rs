@@ -15,7 +15,6 @@
 use fmi_conformance::archive::BaseType;
 use fmi_conformance::fmi::{ERROR, FATAL, OK};
 use fmi_conformance::*;
-use std::ffi::CString;
 use std::process::ExitCode;
 
 fn check(what: &str, got: i32, want: i32) -> Result<(), String> {
@@ -31,17 +30,17 @@ fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
     let inputs = md.real_inputs();
     let outputs: Vec<u32> = md
         .filter(|v| v.causality == "output")
-        .map(|v| v.vr)
+        .map(|v| v.value_reference)
         .collect();
     let param = md
-        .filter(|v| v.causality == "parameter" && v.ty == BaseType::Real)
+        .filter(|v| v.causality == "parameter" && v.var_type == BaseType::Real)
         .next()
         .unwrap();
     let inst = Instance::with_logging(fmu, kind, &format!("leak{i}"), i.is_multiple_of(10));
     check("fmi2SetupExperiment", inst.setup(0.0, Some(1.0)), OK)?;
     check(
         "fmi2SetReal parameter",
-        inst.set_real(&[param.vr], &[param.start_f64().unwrap()]),
+        inst.set_real(&[param.value_reference], &[param.start_f64().unwrap()]),
         OK,
     )?;
     check("fmi2EnterInitializationMode", inst.enter_init(), OK)?;
@@ -132,20 +131,7 @@ fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
         4 => {
             let sink = instance::LogSink::default();
             let cb = instance::callbacks(&sink);
-            let name = CString::new("bad").unwrap();
-            let guid = CString::new("{not-the-guid}").unwrap();
-            let res = CString::new(fmu.resource_uri()).unwrap();
-            let c = unsafe {
-                (fmu.api.fmi2Instantiate)(
-                    name.as_ptr(),
-                    kind.fmi_type(),
-                    guid.as_ptr(),
-                    res.as_ptr(),
-                    &cb,
-                    0,
-                    1,
-                )
-            };
+            let c = instance::instantiate(fmu, kind, "bad", "{not-the-guid}", &cb, true);
             if !c.is_null() {
                 return Err("fmi2Instantiate accepted a wrong GUID".into());
             }
