@@ -140,13 +140,8 @@ pub struct ModelDescription {
 
 impl ModelDescription {
     pub fn parse(xml: &str) -> Result<ModelDescription, String> {
-        let doc = model_description::from_xml(xml)?;
-        let variables = doc
-            .variables
-            .variables
-            .into_iter()
-            .map(Variable::from)
-            .collect();
+        let mut doc = model_description::from_xml(xml)?;
+        let variables = doc.take_variables();
         Ok(ModelDescription {
             model_name: doc.model_name.into_owned(),
             guid: doc.guid.into_owned(),

@@ -57,23 +57,37 @@ struct Indices {
     tau_e: Vec<usize>,
 }
 
+/// One parameter `name[i]` per row of `table` and entry i of `entries`
+/// (row-major), described as "what, `entry(i)`", tagged `tag(row, i)`.
+fn parameter_rows<L: Clone>(
+    b: &mut TableBuilder<PlantVar>,
+    table: &[params::Param<L>],
+    entries: &[L],
+    tag: fn(usize, usize) -> PlantVar,
+    entry: impl Fn(usize) -> String,
+) {
+    for (row, p) in table.iter().enumerate() {
+        for (i, e) in entries.iter().enumerate() {
+            b.parameter(
+                format!("{}[{}]", p.name, i + 1),
+                format!("{}, {}", p.what, entry(i)),
+                Some(p.unit),
+                p.get(e),
+                tag(row, i),
+            );
+        }
+    }
+}
+
 /// The variable table of the planar chain described by `file`.
 pub fn table(file: &RobotFile) -> Table<PlantVar> {
     let n = file.link.len();
     let robot = file.robot();
     let mut b = TableBuilder::default();
     let ix = states_and_inputs(&mut b, n, "link angle (q = 0: hanging straight down)", &[]);
-    for (row, p) in params::LINK.iter().enumerate() {
-        for (i, link) in robot.links.iter().enumerate() {
-            b.parameter(
-                format!("{}[{}]", p.name, i + 1),
-                format!("{}, link {}", p.what, i + 1),
-                Some(p.unit),
-                p.get(link),
-                PlantVar::Link(row, i),
-            );
-        }
-    }
+    parameter_rows(&mut b, &params::LINK, &robot.links, PlantVar::Link, |i| {
+        format!("link {}", i + 1)
+    });
     b.parameter("g", "gravity (along -y)", Some("m/s2"), file.g, PlantVar::G);
     let default = format!("{n}-link planar flexible-joint robot, M(q)q'' + V q' + G + F + K q + tau_L = K qf, J qf'' + B qf' + K(qf - q) + tau_E = u");
     finish(b, file, robot.coulomb_velocity, &ix, default)
@@ -89,28 +103,20 @@ pub fn spatial_table(file: &RobotFile, robot: &SpatialRobot) -> Table<PlantVar> 
         "joint angle (0: the URDF's zero position)",
         &file.start_angles(),
     );
-    for (row, p) in params::DRIVE.iter().enumerate() {
-        for (i, d) in robot.drives.iter().enumerate() {
-            b.parameter(
-                format!("{}[{}]", p.name, i + 1),
-                format!("{}, joint {} ({})", p.what, i + 1, robot.joints[i].name),
-                Some(p.unit),
-                p.get(d),
-                PlantVar::Drive(row, i),
-            );
-        }
-    }
-    for (row, p) in params::INERTIAL.iter().enumerate() {
-        for (i, l) in robot.links.iter().enumerate() {
-            b.parameter(
-                format!("{}[{}]", p.name, i + 1),
-                format!("{}, link {} ({})", p.what, i + 1, robot.joints[i].link),
-                Some(p.unit),
-                p.get(l),
-                PlantVar::Inertial(row, i),
-            );
-        }
-    }
+    parameter_rows(
+        &mut b,
+        &params::DRIVE,
+        &robot.drives,
+        PlantVar::Drive,
+        |i| format!("joint {} ({})", i + 1, robot.joints[i].name),
+    );
+    parameter_rows(
+        &mut b,
+        &params::INERTIAL,
+        &robot.links,
+        PlantVar::Inertial,
+        |i| format!("link {} ({})", i + 1, robot.joints[i].link),
+    );
     b.parameter(
         "payload_m",
         "tool payload mass (a point mass on the last link)",

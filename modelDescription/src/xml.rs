@@ -343,6 +343,16 @@ impl From<XmlScalarVariable<'_>> for ReadVariable {
     }
 }
 
+impl XmlRoot<'_> {
+    /// Moves the variables out, in the file's order, as [`ReadVariable`]s.
+    pub fn take_variables(&mut self) -> Vec<ReadVariable> {
+        std::mem::take(&mut self.variables.variables)
+            .into_iter()
+            .map(ReadVariable::from)
+            .collect()
+    }
+}
+
 /// Which type element a variable has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TypeElement {

@@ -29,13 +29,8 @@ pub struct ModelDescription {
 impl ModelDescription {
     /// Parses the XML text.
     pub fn parse(xml: &str) -> Result<ModelDescription, String> {
-        let doc = model_description::from_xml(xml)?;
-        let variables = doc
-            .variables
-            .variables
-            .into_iter()
-            .map(Variable::from)
-            .collect();
+        let mut doc = model_description::from_xml(xml)?;
+        let variables = doc.take_variables();
         let mut md = ModelDescription {
             fmi_version: doc.fmi_version.into_owned(),
             model_name: doc.model_name.into_owned(),
