@@ -312,6 +312,18 @@ pub struct Instance {
 unsafe impl Send for Instance {}
 
 impl Instance {
+    /// Calls `f`, one of the functions that take only the instance.
+    fn call(
+        &self,
+        function: &'static str,
+        f: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+    ) -> Result<(), FmiError> {
+        // SAFETY: `f` is the FMU's entry point of that signature and
+        // `self.c` its live instance.
+        let s = unsafe { f(self.c) };
+        self.check(function, s)
+    }
+
     fn check(&self, function: &'static str, s: fmi2Status) -> Result<(), FmiError> {
         let status = Status::from_raw(s);
         if status.is_ok() {
@@ -352,25 +364,27 @@ impl Instance {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), FmiError> {
-        let s = unsafe { (self.loaded.functions.enter_initialization_mode)(self.c) };
-        self.check("fmi2EnterInitializationMode", s)
+        self.call(
+            "fmi2EnterInitializationMode",
+            self.loaded.functions.enter_initialization_mode,
+        )
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
-        let s = unsafe { (self.loaded.functions.exit_initialization_mode)(self.c) };
-        self.check("fmi2ExitInitializationMode", s)
+        self.call(
+            "fmi2ExitInitializationMode",
+            self.loaded.functions.exit_initialization_mode,
+        )
     }
 
     pub fn terminate(&mut self) -> Result<(), FmiError> {
-        let s = unsafe { (self.loaded.functions.terminate)(self.c) };
-        self.check("fmi2Terminate", s)
+        self.call("fmi2Terminate", self.loaded.functions.terminate)
     }
 
     /// fmi2Reset: back to the instantiated state (set-up again with
     /// `setup_experiment` and the initialization calls).
     pub fn reset(&mut self) -> Result<(), FmiError> {
-        let s = unsafe { (self.loaded.functions.reset)(self.c) };
-        self.check("fmi2Reset", s)
+        self.call("fmi2Reset", self.loaded.functions.reset)
     }
 
     /// fmi2GetReal; the status as returned (the hot path does no more).

@@ -34,24 +34,27 @@ pub struct Loaded {
 
 impl Loaded {
     fn fmu(&mut self, p: &str) -> Result<Rc<Fmu>, String> {
-        let p = PathBuf::from(p);
-        if let Some(f) = self.fmus.get(&p) {
-            return Ok(f.clone());
-        }
-        let f = Rc::new(Fmu::load(&p)?);
-        self.fmus.insert(p, f.clone());
-        Ok(f)
+        cached(&mut self.fmus, p, Fmu::load)
     }
 
     fn ssp(&mut self, p: &str) -> Result<Rc<SspArchive>, String> {
-        let p = PathBuf::from(p);
-        if let Some(a) = self.ssps.get(&p) {
-            return Ok(a.clone());
-        }
-        let a = Rc::new(SspArchive::load(&p)?);
-        self.ssps.insert(p, a.clone());
-        Ok(a)
+        cached(&mut self.ssps, p, SspArchive::load)
     }
+}
+
+/// The entry of `cache` for the path `p`, loaded on first use.
+fn cached<T>(
+    cache: &mut HashMap<PathBuf, Rc<T>>,
+    p: &str,
+    load: impl FnOnce(PathBuf) -> Result<T, String>,
+) -> Result<Rc<T>, String> {
+    let p = PathBuf::from(p);
+    if let Some(x) = cache.get(&p) {
+        return Ok(x.clone());
+    }
+    let x = Rc::new(load(p.clone())?);
+    cache.insert(p, x.clone());
+    Ok(x)
 }
 
 /// Runs one case document.
