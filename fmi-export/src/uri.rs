@@ -2,7 +2,16 @@
 //! `file:/abs/path`, percent-encoded. Masters differ; this accepts both
 //! spellings and plain paths.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+/// The text of the file `name` in the resources folder, and its path (for
+/// the messages of whoever parses it); the error names the file.
+pub fn read_resource(resources: &Path, name: &str) -> Result<(PathBuf, String), String> {
+    let path = resources.join(name);
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    Ok((path, text))
+}
 
 /// The local folder named by a resource location.
 pub fn resource_path(location: &str) -> Result<PathBuf, String> {

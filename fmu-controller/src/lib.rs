@@ -253,9 +253,7 @@ impl Model for Controller {
     type Tag = CtrlVar;
 
     fn load(resources: &Path) -> Result<(Self, Table<CtrlVar>), String> {
-        let path = resources.join(RESOURCE_FILE);
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let (path, text) = fmi_export::read_resource(resources, RESOURCE_FILE)?;
         let file: ControllerFile =
             toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         let law = file.law()?;

@@ -201,9 +201,7 @@ impl Model for Plant {
     type Tag = PlantVar;
 
     fn load(resources: &Path) -> Result<(Self, Table<PlantVar>), String> {
-        let path = resources.join(RESOURCE_FILE);
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let (path, text) = fmi_export::read_resource(resources, RESOURCE_FILE)?;
         let file = RobotFile::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         match &file.urdf {
             None => {

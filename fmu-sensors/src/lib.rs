@@ -129,9 +129,7 @@ impl Model for JointSensors {
     type Tag = SensorVar;
 
     fn load(resources: &Path) -> Result<(Self, Table<SensorVar>), String> {
-        let path = resources.join(RESOURCE_FILE);
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let (path, text) = fmi_export::read_resource(resources, RESOURCE_FILE)?;
         let file: SensorsFile =
             toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         if !(1..=64).contains(&file.n) {

@@ -268,9 +268,14 @@ impl Summary {
 
 fn set(cfg: &mut Config, key: &str, v: &str) {
     let f = || v.parse::<f64>().expect("number");
-    let sp = |cfg: &mut Config| match cfg.start {
-        Start::Shaped(s) => s,
-        _ => StartParams::default(),
+    // Sets one field of the shaped start (from the defaults if the start is not shaped yet).
+    let shaped = |cfg: &mut Config, set: &dyn Fn(&mut StartParams)| {
+        let mut s = match cfg.start {
+            Start::Shaped(s) => s,
+            _ => StartParams::default(),
+        };
+        set(&mut s);
+        cfg.start = Start::Shaped(s);
     };
     match key {
         "law" => {
@@ -307,30 +312,10 @@ fn set(cfg: &mut Config, key: &str, v: &str) {
                 _ => Start::Exponential(v.trim_start_matches("exp").parse().expect("expT")),
             }
         }
-        "start_time" => {
-            cfg.start = Start::Shaped(StartParams {
-                time: f(),
-                ..sp(cfg)
-            })
-        }
-        "margin" => {
-            cfg.start = Start::Shaped(StartParams {
-                margin: f(),
-                ..sp(cfg)
-            })
-        }
-        "piece" => {
-            cfg.start = Start::Shaped(StartParams {
-                piece: f(),
-                ..sp(cfg)
-            })
-        }
-        "smooth" => {
-            cfg.start = Start::Shaped(StartParams {
-                smoothing: f(),
-                ..sp(cfg)
-            })
-        }
+        "start_time" => shaped(cfg, &|s| s.time = f()),
+        "margin" => shaped(cfg, &|s| s.margin = f()),
+        "piece" => shaped(cfg, &|s| s.piece = f()),
+        "smooth" => shaped(cfg, &|s| s.smoothing = f()),
         "wn" => cfg.composite.omega_n = vec![f()],
         "czeta" => cfg.composite.zeta = vec![f()],
         "K_v" => cfg.composite.k_v = vec![f()],
@@ -584,19 +569,12 @@ fn search(args: &[String]) {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.first().map(String::as_str) == Some("two") {
-        two_link(&args[1..]);
-        return;
+    match args.first().map(String::as_str) {
+        Some("two") => two_link(&args[1..]),
+        Some("search") => search(&args[1..]),
+        Some("explore") => explore(&args[1..]),
+        _ => full(),
     }
-    if args.first().map(String::as_str) == Some("search") {
-        search(&args[1..]);
-        return;
-    }
-    if args.first().map(String::as_str) == Some("explore") {
-        explore(&args[1..]);
-        return;
-    }
-    full();
 }
 
 fn full() {

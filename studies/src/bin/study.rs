@@ -135,6 +135,15 @@ struct SeedSummary {
     outs: Vec<Outcome>,
 }
 
+/// `base` with `gamma`, for each seed.
+fn seeded(base: &RnnDscParams, gamma: f64) -> impl Fn(u64) -> RnnDscParams + '_ {
+    move |seed| RnnDscParams {
+        gamma,
+        seed,
+        ..base.clone()
+    }
+}
+
 impl SeedSummary {
     fn run(
         seeds: std::ops::Range<u64>,
@@ -288,11 +297,7 @@ fn explore(args: &[String]) {
     }
     println!("{base:?}");
     for gamma in [0.25, 0.2] {
-        let s = SeedSummary::run(0..seeds, SingleLink::scaled(scale), |seed| RnnDscParams {
-            gamma,
-            seed,
-            ..base.clone()
-        });
+        let s = SeedSummary::run(0..seeds, SingleLink::scaled(scale), seeded(&base, gamma));
         println!("gamma {gamma}: {}", s.line());
         if verbose {
             for (i, o) in s.outs.iter().enumerate() {
@@ -309,15 +314,11 @@ fn explore(args: &[String]) {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.first().map(String::as_str) == Some("two") {
-        section_two_link();
-        return;
+    match args.first().map(String::as_str) {
+        Some("two") => section_two_link(),
+        Some("explore") => explore(&args[1..]),
+        _ => full_study(),
     }
-    if args.first().map(String::as_str) == Some("explore") {
-        explore(&args[1..]);
-        return;
-    }
-    full_study();
 }
 
 fn full_study() {
@@ -366,11 +367,7 @@ fn section_default(plant: SingleLink) {
     let d = RnnDscParams::default();
     println!("\n## C. Recommended default (RnnDscParams::default()): {d:?}");
     for gamma in [0.25, 0.2] {
-        let s = SeedSummary::run(0..10, plant, |seed| RnnDscParams {
-            gamma,
-            seed,
-            ..d.clone()
-        });
+        let s = SeedSummary::run(0..10, plant, seeded(&d, gamma));
         println!("gamma {gamma}: seeds 0..9: {}", s.line());
         for (i, o) in s.outs.iter().enumerate() {
             println!(
@@ -381,16 +378,8 @@ fn section_default(plant: SingleLink) {
             );
         }
     }
-    let a = SeedSummary::run(0..10, plant, |seed| RnnDscParams {
-        gamma: 0.25,
-        seed,
-        ..d.clone()
-    });
-    let b = SeedSummary::run(0..10, plant, |seed| RnnDscParams {
-        gamma: 0.2,
-        seed,
-        ..d.clone()
-    });
+    let a = SeedSummary::run(0..10, plant, seeded(&d, 0.25));
+    let b = SeedSummary::run(0..10, plant, seeded(&d, 0.2));
     let pass = a.outs.iter().zip(&b.outs).all(|(x, y)| {
         x.diverged.is_none()
             && y.diverged.is_none()
@@ -403,13 +392,16 @@ fn section_default(plant: SingleLink) {
         if pass { "PASS" } else { "FAIL" }
     );
     for gamma in [0.25, 0.2] {
-        let s = SeedSummary::run(0..20, plant, |seed| RnnDscParams {
-            gamma,
-            seed,
-            ..d.clone()
-        });
+        let s = SeedSummary::run(0..20, plant, seeded(&d, gamma));
         println!("gamma {gamma}: seeds 0..19: {}", s.line());
     }
+}
+
+/// The three filter time constants tau2 = tau3 = tau4 = `tau`.
+fn set_taus(p: &mut RnnDscParams, tau: f64) {
+    p.tau2 = tau;
+    p.tau3 = tau;
+    p.tau4 = tau;
 }
 
 fn section_ablation(plant: SingleLink) {
@@ -465,38 +457,10 @@ fn section_ablation(plant: SingleLink) {
             Box::new(|p| p.init = InitScales::uniform(0.03)),
         ),
         ("alpha_max = inf", Box::new(|p| p.alpha_max = f64::INFINITY)),
-        (
-            "tau = 5e-4",
-            Box::new(|p| {
-                p.tau2 = 5e-4;
-                p.tau3 = 5e-4;
-                p.tau4 = 5e-4;
-            }),
-        ),
-        (
-            "tau = 2e-3",
-            Box::new(|p| {
-                p.tau2 = 2e-3;
-                p.tau3 = 2e-3;
-                p.tau4 = 2e-3;
-            }),
-        ),
-        (
-            "tau = 5e-3",
-            Box::new(|p| {
-                p.tau2 = 5e-3;
-                p.tau3 = 5e-3;
-                p.tau4 = 5e-3;
-            }),
-        ),
-        (
-            "tau = 0.05 (printed)",
-            Box::new(|p| {
-                p.tau2 = 0.05;
-                p.tau3 = 0.05;
-                p.tau4 = 0.05;
-            }),
-        ),
+        ("tau = 5e-4", Box::new(|p| set_taus(p, 5e-4))),
+        ("tau = 2e-3", Box::new(|p| set_taus(p, 2e-3))),
+        ("tau = 5e-3", Box::new(|p| set_taus(p, 5e-3))),
+        ("tau = 0.05 (printed)", Box::new(|p| set_taus(p, 0.05))),
         (
             "filter_init = measured",
             Box::new(|p| p.filter_init = FilterInit::Measured),
@@ -518,11 +482,7 @@ fn section_ablation(plant: SingleLink) {
         let mut base = d.clone();
         edit(&mut base);
         for gamma in [0.25, 0.2] {
-            let s = SeedSummary::run(0..10, plant, |seed| RnnDscParams {
-                gamma,
-                seed,
-                ..base.clone()
-            });
+            let s = SeedSummary::run(0..10, plant, seeded(&base, gamma));
             println!("{name:<38} gamma {gamma:<4}: {}", s.line());
         }
     }
@@ -558,11 +518,7 @@ fn section_robustness() {
     ];
     for (name, plant) in cases {
         for gamma in [0.25, 0.2] {
-            let s = SeedSummary::run(0..10, plant, |seed| RnnDscParams {
-                gamma,
-                seed,
-                ..d.clone()
-            });
+            let s = SeedSummary::run(0..10, plant, seeded(&d, gamma));
             println!("{name:<18} gamma {gamma:<4}: {}", s.line());
         }
     }
