@@ -44,14 +44,6 @@ const SIGNALS: [(&str, &str, &str); N_SIGNALS] = [
     ),
 ];
 
-fn display(unit: &str) -> Option<&'static str> {
-    match unit {
-        "rad" => Some("deg"),
-        "rad/s" => Some("deg/s"),
-        _ => None,
-    }
-}
-
 pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
     let n = p.n;
     let mut b = TableBuilder::default();
@@ -64,14 +56,7 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
                 Causality::Input,
                 Variability::Continuous,
                 None,
-                VarType::Real {
-                    unit: Some(unit),
-                    display_unit: display(unit),
-                    start: Some(0.0),
-                    min: None,
-                    max: None,
-                    derivative: None,
-                },
+                VarType::real_displayed(unit, Some(0.0)),
                 CtrlVar::Input(k * n + i),
             );
         }
@@ -88,14 +73,7 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
             Causality::Output,
             Variability::Continuous,
             Some(Initial::Calculated),
-            VarType::Real {
-                unit: Some(unit),
-                display_unit: display(unit),
-                start: None,
-                min: None,
-                max: None,
-                derivative: None,
-            },
+            VarType::real_displayed(unit, None),
             tag,
         )
     };

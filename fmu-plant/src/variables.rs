@@ -6,8 +6,8 @@ use crate::params;
 use flexjoint_dynamics::spatial::SpatialRobot;
 use fmi_export::{ModelInfo, Table, TableBuilder, GENERATION_TOOL};
 use model_description::{
-    Capabilities, Causality, DefaultExperiment, Initial, ModelStructure, Unknown, VarType,
-    Variability,
+    display_unit, Capabilities, Causality, DefaultExperiment, Initial, ModelStructure, Unknown,
+    VarType, Variability,
 };
 
 /// Which plant quantity a value reference designates. Indices are 0-based
@@ -151,11 +151,6 @@ fn states_and_inputs(
     q_what: &str,
     q0: &[f64],
 ) -> Indices {
-    let deg = |unit: &str| match unit {
-        "rad" => Some("deg"),
-        "rad/s" => Some("deg/s"),
-        _ => None,
-    };
     let mut state_index = vec![0; 4 * n];
     for (block, (name, unit, _, what)) in STATES.iter().enumerate() {
         let what = if block == 0 { q_what } else { what };
@@ -172,14 +167,7 @@ fn states_and_inputs(
                 Causality::Output,
                 Variability::Continuous,
                 Some(Initial::Exact),
-                VarType::Real {
-                    unit: Some(unit),
-                    display_unit: deg(unit),
-                    start: Some(start),
-                    min: None,
-                    max: None,
-                    derivative: None,
-                },
+                VarType::real_displayed(unit, Some(start)),
                 PlantVar::State(k),
             );
         }
@@ -197,7 +185,7 @@ fn states_and_inputs(
                 None,
                 VarType::Real {
                     unit: Some(dunit),
-                    display_unit: deg(dunit),
+                    display_unit: display_unit(dunit),
                     start: None,
                     min: None,
                     max: None,

@@ -81,6 +81,19 @@ impl VarType {
         }
     }
 
+    /// A Real in `unit` shown in [`display_unit`]`(unit)`, with a start
+    /// value and nothing else.
+    pub fn real_displayed(unit: &'static str, start: Option<f64>) -> Self {
+        VarType::Real {
+            unit: Some(unit),
+            display_unit: display_unit(unit),
+            start,
+            min: None,
+            max: None,
+            derivative: None,
+        }
+    }
+
     /// A Real with a unit and a start value and nothing else.
     pub fn real(unit: Option<&'static str>, start: Option<f64>) -> Self {
         VarType::Real {
@@ -301,6 +314,16 @@ impl ModelDescription {
             }
         }
         Ok(())
+    }
+}
+
+/// The display unit the FMUs give their angles and angular velocities
+/// (`deg`, `deg/s`); `None` for other units.
+pub fn display_unit(unit: &str) -> Option<&'static str> {
+    match unit {
+        "rad" => Some("deg"),
+        "rad/s" => Some("deg/s"),
+        _ => None,
     }
 }
 
