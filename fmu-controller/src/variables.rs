@@ -44,14 +44,6 @@ const SIGNALS: [(&str, &str, &str); N_SIGNALS] = [
     ),
 ];
 
-fn display(unit: &str) -> Option<&'static str> {
-    match unit {
-        "rad" => Some("deg"),
-        "rad/s" => Some("deg/s"),
-        _ => None,
-    }
-}
-
 pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
     let n = p.n;
     let mut b = TableBuilder::default();
@@ -64,14 +56,7 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
                 Causality::Input,
                 Variability::Continuous,
                 None,
-                VarType::Real {
-                    unit: Some(unit),
-                    display_unit: display(unit),
-                    start: Some(0.0),
-                    min: None,
-                    max: None,
-                    derivative: None,
-                },
+                VarType::real_displayed(unit, Some(0.0)),
                 CtrlVar::Input(k * n + i),
             );
         }
@@ -88,56 +73,32 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
             Causality::Output,
             Variability::Continuous,
             Some(Initial::Calculated),
-            VarType::Real {
-                unit: Some(unit),
-                display_unit: display(unit),
-                start: None,
-                min: None,
-                max: None,
-                derivative: None,
-            },
+            VarType::real_displayed(unit, None),
             tag,
         )
     };
-    let u_index: Vec<usize> = (0..n)
-        .map(|i| {
-            output(
-                &mut b,
-                "u",
-                "N.m",
-                "motor torque command (direct feedthrough)",
-                i,
-                CtrlVar::U(i),
-            )
-        })
-        .collect();
-    let qd_index: Vec<usize> = (0..n)
-        .map(|i| output(&mut b, "q_d", "rad", "reference in use", i, CtrlVar::QD(i)))
-        .collect();
-    let e_index: Vec<usize> = (0..n)
-        .map(|i| {
-            output(
-                &mut b,
-                "e",
-                "rad",
-                "tracking error q - q_d",
-                i,
-                CtrlVar::E(i),
-            )
-        })
-        .collect();
-    let qcmd_index: Vec<usize> = (0..n)
-        .map(|i| {
-            output(
-                &mut b,
-                "q_cmd",
-                "rad",
-                "reference the law tracks: the shaped start (start_shaping), else q_d",
-                i,
-                CtrlVar::QCmd(i),
-            )
-        })
-        .collect();
+    type Tag = fn(usize) -> CtrlVar;
+    let outputs: [(&str, &'static str, &str, Tag); 4] = [
+        (
+            "u",
+            "N.m",
+            "motor torque command (direct feedthrough)",
+            CtrlVar::U,
+        ),
+        ("q_d", "rad", "reference in use", CtrlVar::QD),
+        ("e", "rad", "tracking error q - q_d", CtrlVar::E),
+        (
+            "q_cmd",
+            "rad",
+            "reference the law tracks: the shaped start (start_shaping), else q_d",
+            CtrlVar::QCmd,
+        ),
+    ];
+    let [u_index, qd_index, e_index, qcmd_index] = outputs.map(|(name, unit, what, tag)| {
+        (0..n)
+            .map(|i| output(&mut b, name, unit, what, i, tag(i)))
+            .collect::<Vec<usize>>()
+    });
 
     for slot in 0..p.len() {
         let (d, i) = p.entry(slot);
@@ -218,17 +179,8 @@ pub fn table(model_identifier: &str, p: &ParamValues) -> Table<CtrlVar> {
             model_name: model_identifier.to_string(),
             model_identifier: model_identifier.to_string(),
             description,
-            capabilities: Capabilities {
-                model_exchange: false,
-                provides_directional_derivative: false,
-                ..Capabilities::ALL
-            },
-            default_experiment: Some(DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                tolerance: None,
-                step_size: 1e-4,
-            }),
+            capabilities: Capabilities::CO_SIMULATION,
+            default_experiment: Some(DefaultExperiment::new(10.0, 1e-4)),
         },
         ModelStructure {
             outputs,

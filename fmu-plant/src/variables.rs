@@ -6,8 +6,8 @@ use crate::params;
 use flexjoint_dynamics::spatial::SpatialRobot;
 use fmi_export::{ModelInfo, Table, TableBuilder, GENERATION_TOOL};
 use model_description::{
-    Capabilities, Causality, DefaultExperiment, Initial, ModelStructure, Unknown, VarType,
-    Variability,
+    display_unit, Capabilities, Causality, DefaultExperiment, Initial, ModelStructure, Unknown,
+    VarType, Variability,
 };
 
 /// Which plant quantity a value reference designates. Indices are 0-based
@@ -57,23 +57,37 @@ struct Indices {
     tau_e: Vec<usize>,
 }
 
+/// One parameter `name[i]` per row of `table` and entry i of `entries`
+/// (row-major), described as "what, `entry(i)`", tagged `tag(row, i)`.
+fn parameter_rows<L: Clone>(
+    b: &mut TableBuilder<PlantVar>,
+    table: &[params::Param<L>],
+    entries: &[L],
+    tag: fn(usize, usize) -> PlantVar,
+    entry: impl Fn(usize) -> String,
+) {
+    for (row, p) in table.iter().enumerate() {
+        for (i, e) in entries.iter().enumerate() {
+            b.parameter(
+                format!("{}[{}]", p.name, i + 1),
+                format!("{}, {}", p.what, entry(i)),
+                Some(p.unit),
+                p.get(e),
+                tag(row, i),
+            );
+        }
+    }
+}
+
 /// The variable table of the planar chain described by `file`.
 pub fn table(file: &RobotFile) -> Table<PlantVar> {
     let n = file.link.len();
     let robot = file.robot();
     let mut b = TableBuilder::default();
     let ix = states_and_inputs(&mut b, n, "link angle (q = 0: hanging straight down)", &[]);
-    for (row, p) in params::LINK.iter().enumerate() {
-        for (i, link) in robot.links.iter().enumerate() {
-            b.parameter(
-                format!("{}[{}]", p.name, i + 1),
-                format!("{}, link {}", p.what, i + 1),
-                Some(p.unit),
-                p.get(link),
-                PlantVar::Link(row, i),
-            );
-        }
-    }
+    parameter_rows(&mut b, &params::LINK, &robot.links, PlantVar::Link, |i| {
+        format!("link {}", i + 1)
+    });
     b.parameter("g", "gravity (along -y)", Some("m/s2"), file.g, PlantVar::G);
     let default = format!("{n}-link planar flexible-joint robot, M(q)q'' + V q' + G + F + K q + tau_L = K qf, J qf'' + B qf' + K(qf - q) + tau_E = u");
     finish(b, file, robot.coulomb_velocity, &ix, default)
@@ -89,28 +103,20 @@ pub fn spatial_table(file: &RobotFile, robot: &SpatialRobot) -> Table<PlantVar> 
         "joint angle (0: the URDF's zero position)",
         &file.start_angles(),
     );
-    for (row, p) in params::DRIVE.iter().enumerate() {
-        for (i, d) in robot.drives.iter().enumerate() {
-            b.parameter(
-                format!("{}[{}]", p.name, i + 1),
-                format!("{}, joint {} ({})", p.what, i + 1, robot.joints[i].name),
-                Some(p.unit),
-                p.get(d),
-                PlantVar::Drive(row, i),
-            );
-        }
-    }
-    for (row, p) in params::INERTIAL.iter().enumerate() {
-        for (i, l) in robot.links.iter().enumerate() {
-            b.parameter(
-                format!("{}[{}]", p.name, i + 1),
-                format!("{}, link {} ({})", p.what, i + 1, robot.joints[i].link),
-                Some(p.unit),
-                p.get(l),
-                PlantVar::Inertial(row, i),
-            );
-        }
-    }
+    parameter_rows(
+        &mut b,
+        &params::DRIVE,
+        &robot.drives,
+        PlantVar::Drive,
+        |i| format!("joint {} ({})", i + 1, robot.joints[i].name),
+    );
+    parameter_rows(
+        &mut b,
+        &params::INERTIAL,
+        &robot.links,
+        PlantVar::Inertial,
+        |i| format!("link {} ({})", i + 1, robot.joints[i].link),
+    );
     b.parameter(
         "payload_m",
         "tool payload mass (a point mass on the last link)",
@@ -145,11 +151,6 @@ fn states_and_inputs(
     q_what: &str,
     q0: &[f64],
 ) -> Indices {
-    let deg = |unit: &str| match unit {
-        "rad" => Some("deg"),
-        "rad/s" => Some("deg/s"),
-        _ => None,
-    };
     let mut state_index = vec![0; 4 * n];
     for (block, (name, unit, _, what)) in STATES.iter().enumerate() {
         let what = if block == 0 { q_what } else { what };
@@ -166,14 +167,7 @@ fn states_and_inputs(
                 Causality::Output,
                 Variability::Continuous,
                 Some(Initial::Exact),
-                VarType::Real {
-                    unit: Some(unit),
-                    display_unit: deg(unit),
-                    start: Some(start),
-                    min: None,
-                    max: None,
-                    derivative: None,
-                },
+                VarType::real_displayed(unit, Some(start)),
                 PlantVar::State(k),
             );
         }
@@ -191,7 +185,7 @@ fn states_and_inputs(
                 None,
                 VarType::Real {
                     unit: Some(dunit),
-                    display_unit: deg(dunit),
+                    display_unit: display_unit(dunit),
                     start: None,
                     min: None,
                     max: None,
@@ -201,39 +195,22 @@ fn states_and_inputs(
             );
         }
     }
-    let u_index: Vec<usize> = (0..n)
-        .map(|i| {
-            b.input(
-                format!("u[{}]", i + 1),
-                format!("motor torque, joint {}", i + 1),
-                Some("N.m"),
-                0.0,
-                PlantVar::U(i),
-            )
-        })
-        .collect();
-    let tau_l_index: Vec<usize> = (0..n)
-        .map(|i| {
-            b.input(
-                format!("tau_L[{}]", i + 1),
-                format!("link-side disturbance torque, joint {}", i + 1),
-                Some("N.m"),
-                0.0,
-                PlantVar::TauL(i),
-            )
-        })
-        .collect();
-    let tau_e_index: Vec<usize> = (0..n)
-        .map(|i| {
-            b.input(
-                format!("tau_E[{}]", i + 1),
-                format!("motor-side disturbance torque, joint {}", i + 1),
-                Some("N.m"),
-                0.0,
-                PlantVar::TauE(i),
-            )
-        })
-        .collect();
+    let mut inputs = |name: &str, what: &str, tag: fn(usize) -> PlantVar| -> Vec<usize> {
+        (0..n)
+            .map(|i| {
+                b.input(
+                    format!("{name}[{}]", i + 1),
+                    format!("{what}, joint {}", i + 1),
+                    Some("N.m"),
+                    0.0,
+                    tag(i),
+                )
+            })
+            .collect()
+    };
+    let u_index = inputs("u", "motor torque", PlantVar::U);
+    let tau_l_index = inputs("tau_L", "link-side disturbance torque", PlantVar::TauL);
+    let tau_e_index = inputs("tau_E", "motor-side disturbance torque", PlantVar::TauE);
     Indices {
         state: state_index,
         der: der_index,
@@ -331,20 +308,8 @@ fn finish(
             model_name: model_identifier.clone(),
             model_identifier,
             description,
-            capabilities: Capabilities {
-                model_exchange: true,
-                co_simulation: true,
-                can_get_and_set_fmu_state: true,
-                can_serialize_fmu_state: true,
-                can_handle_variable_communication_step_size: true,
-                provides_directional_derivative: true,
-            },
-            default_experiment: Some(DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                tolerance: None,
-                step_size: 1e-3,
-            }),
+            capabilities: Capabilities::ALL,
+            default_experiment: Some(DefaultExperiment::new(10.0, 1e-3)),
         },
         ModelStructure {
             outputs,

@@ -81,6 +81,19 @@ impl VarType {
         }
     }
 
+    /// A Real in `unit` shown in [`display_unit`]`(unit)`, with a start
+    /// value and nothing else.
+    pub fn real_displayed(unit: &'static str, start: Option<f64>) -> Self {
+        VarType::Real {
+            unit: Some(unit),
+            display_unit: display_unit(unit),
+            start,
+            min: None,
+            max: None,
+            derivative: None,
+        }
+    }
+
     /// A Real with a unit and a start value and nothing else.
     pub fn real(unit: Option<&'static str>, start: Option<f64>) -> Self {
         VarType::Real {
@@ -178,6 +191,14 @@ impl Capabilities {
         can_handle_variable_communication_step_size: true,
         provides_directional_derivative: true,
     };
+
+    /// Co-Simulation only, with every optional capability but directional
+    /// derivatives.
+    pub const CO_SIMULATION: Capabilities = Capabilities {
+        model_exchange: false,
+        provides_directional_derivative: false,
+        ..Capabilities::ALL
+    };
 }
 
 /// `<DefaultExperiment>`.
@@ -187,6 +208,18 @@ pub struct DefaultExperiment {
     pub stop_time: f64,
     pub tolerance: Option<f64>,
     pub step_size: f64,
+}
+
+impl DefaultExperiment {
+    /// From time 0 to `stop_time` with steps of `step_size`, no tolerance.
+    pub fn new(stop_time: f64, step_size: f64) -> Self {
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time,
+            tolerance: None,
+            step_size,
+        }
+    }
 }
 
 /// The whole `modelDescription.xml`.
@@ -281,6 +314,16 @@ impl ModelDescription {
             }
         }
         Ok(())
+    }
+}
+
+/// The display unit the FMUs give their angles and angular velocities
+/// (`deg`, `deg/s`); `None` for other units.
+pub fn display_unit(unit: &str) -> Option<&'static str> {
+    match unit {
+        "rad" => Some("deg"),
+        "rad/s" => Some("deg/s"),
+        _ => None,
     }
 }
 
