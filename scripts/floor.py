@@ -26,7 +26,8 @@ run, which is an upper bound; the two agree when the horizon is long enough
 (the catch-up takes ~0.1 s). `python scripts/floor.py --study` prints the
 convergence in piece length and horizon.
 
-    python scripts/floor.py [--u-max 50] [--study | --load | --batch < spec.json]
+    python scripts/floor.py [--u-max 50] [--reference sin2t|two-sines] [--h 1e-4] [--piece 5e-4]
+                            [--horizon 1] [--study | --load | --batch < spec.json]
 """
 
 from __future__ import annotations
@@ -68,8 +69,31 @@ def zoh(p: dict, h: float):
     return e[:4, :4], e[:4, 4]
 
 
-def reference(t, amplitude=1.0, omega=2.0, phase=0.0, offset=0.0):
-    return offset + amplitude * np.sin(omega * t + phase)
+# The validation set's second reference (realloop-study/SETS.md): 0.6 sin(1.3 t) + 0.4 sin(3.1 t),
+# in the keys of the controllers' built-in reference (ref_amplitude, ..., ref_amplitude2, ...).
+TWO_SINES = {"amplitude": 0.6, "omega": 1.3, "amplitude2": 0.4, "omega2": 3.1}
+REFERENCES = {"sin2t": {}, "two-sines": TWO_SINES}
+
+
+def derivatives(t, ref: dict | None = None, order: int = 4):
+    """q_d and its derivatives up to `order`, of offset + a sin(w t + ph) + a2 sin(w2 t + ph2)
+    (the keys of `ref`; defaults: sin 2t, no second sine)."""
+    ref = ref or {}
+    t = np.asarray(t, dtype=float)
+    out = [np.full_like(t, ref.get("offset", 0.0))] + [np.zeros_like(t) for _ in range(order)]
+    for a, w, ph in ((ref.get("amplitude", 1.0), ref.get("omega", 2.0), ref.get("phase", 0.0)),
+                     (ref.get("amplitude2", 0.0), ref.get("omega2", 0.0), ref.get("phase2", 0.0))):
+        if a == 0.0:
+            continue
+        s, c = np.sin(w * t + ph), np.cos(w * t + ph)
+        for m in range(order + 1):
+            # the m-th derivative of sin x is s, c, -s, -c, s, ...
+            out[m] = out[m] + a * w ** m * (s, c, -s, -c)[m % 4]
+    return out
+
+
+def reference(t, **ref):
+    return derivatives(t, ref, order=0)[0]
 
 
 def solve(u_max: float, p: dict = NOMINAL, h: float = 1e-4, piece: float = 5e-4,
@@ -101,10 +125,7 @@ def solve(u_max: float, p: dict = NOMINAL, h: float = 1e-4, piece: float = 5e-4,
 
 def feedforward(t, p, ref):
     """Inverse dynamics of the linear model along q_d: (x_d(t), u_d(t))."""
-    a, w, ph, off = ref.get("amplitude", 1.0), ref.get("omega", 2.0), ref.get("phase", 0.0), ref.get("offset", 0.0)
-    s, c = np.sin(w * t + ph), np.cos(w * t + ph)
-    q = off + a * s
-    d = [a * w * c, -a * w ** 2 * s, -a * w ** 3 * c, a * w ** 4 * s]  # q', q'', q''', q''''
+    q, *d = derivatives(t, ref)  # d = [q', q'', q''', q'''']
     i, j, k, mgl, b1, b2 = (p[n] for n in ("I", "J", "K", "Mgl", "B1", "B2"))
     qf = q + (i * d[1] + b1 * d[0] + mgl * q) / k
     dqf = d[0] + (i * d[2] + b1 * d[1] + mgl * d[0]) / k
@@ -244,7 +265,13 @@ def main():
     ap.add_argument("--study", action="store_true", help="convergence in piece length and horizon")
     ap.add_argument("--load", action="store_true", help="the floor's increase from a 5 N.m load step at 5 s")
     ap.add_argument("--batch", action="store_true", help="read a batch spec (JSON) on stdin, write the floors")
+    ap.add_argument("--reference", choices=sorted(REFERENCES), default="sin2t",
+                    help="q_d: sin 2t (default) or two-sines, 0.6 sin(1.3 t) + 0.4 sin(3.1 t)")
+    ap.add_argument("--h", type=float, default=1e-4, help="sample time (s)")
+    ap.add_argument("--piece", type=float, default=5e-4, help="length of the optimised input pieces (s)")
+    ap.add_argument("--horizon", type=float, default=1.0, help="optimised horizon (s)")
     args = ap.parse_args()
+    ref = REFERENCES[args.reference]
     if args.batch:
         json.dump(batch(json.load(sys.stdin)), sys.stdout)
         return
@@ -256,12 +283,13 @@ def main():
     if args.study:
         for piece, horizon in ((2e-3, 1.0), (1e-3, 1.0), (5e-4, 1.0), (5e-4, 0.5), (5e-4, 2.0),
                                (2e-4, 0.5), (1e-4, 0.4)):
-            f = floor(args.u_max, piece=piece, horizon=horizon)
+            f = floor(args.u_max, piece=piece, horizon=horizon, ref=ref)
             print(f"piece {piece:.0e} s horizon {horizon:.1f} s: floor MSE {f['mse']:.4e}, "
                   f"achievable {f['achievable_mse']:.4e}, saturated pieces {f['saturated_pieces']} "
                   f"(last ends at {f['last_saturated_t']:.4f} s), {f['wall_s']:.1f} s", flush=True)
         return
-    f = floor(args.u_max)
+    f = floor(args.u_max, h=args.h, piece=args.piece, horizon=args.horizon, ref=ref)
+    f["reference"] = args.reference
     json.dump(f, sys.stdout, indent=1)
     print()
 

@@ -55,6 +55,10 @@ CF = {"u_max[1]": U_MAX, "command_filtered": True}
 COMPOSITE_TUNED = {"u_max[1]": U_MAX, "law": 2, "omega_n[1]": 15.0, "zeta[1]": 1.0,
                    "K_v[1]": 30.0, "K_i[1]": 300.0, "T_t[1]": 0.1}
 COMPOSITE_DEFAULT = {"u_max[1]": U_MAX}
+# The same start plan as the command-filtered law's (start_shaping) with its torque as the
+# composite's feedforward during the start (start_feedforward; math/control/src/composite.rs).
+PLAN_FF = {"start_shaping": True, "start_feedforward": True}
+COMPOSITE_TUNED_FF = {**COMPOSITE_TUNED, **PLAN_FF}
 
 # Plant variants: FMU parameters of FlexJointPlant.fmu, and the same plant in
 # floor.py's terms. The paper's I = 0.1 is about the joint; the FMU's I[1] is
@@ -247,6 +251,20 @@ def run(cases: list, quick: bool = False, report: bool = True) -> dict:
                             group=f"two_link_{key}")
             mine.append(e)
 
+    # 5. The composite with the start plan's torque as feedforward: the tuned composite on
+    # every plant (a column of the robustness table), the defaults on the nominal plant.
+    # Appended last, so the cases before keep their order in results.json.
+    for label, pp, _ in VARIANTS:
+        e, _ = run_case(f"limit_composite_tuned_ff_{slug(label)}", "CompositeController", "FlexJointPlant",
+                        COMPOSITE_TUNED_FF, plant_parameters=pp, load=label.startswith("tau_L"),
+                        group="composite_tuned_ff", variant=label, floor=f0, own_floor=own[label])
+        mine.append(e)
+    e, _ = run_case("limit_ablation_composite_default_ff", "CompositeController", "FlexJointPlant",
+                    dict(COMPOSITE_DEFAULT, **PLAN_FF), group="ablation_composite_default_ff",
+                    variant="composite defaults, with the start plan's torque as feedforward", floor=f0,
+                    own_floor=f0)
+    mine.append(e)
+
     figures(series)
     cases.extend(mine)
     meta = {"u_max": U_MAX, "floor": fl, "seeds": seeds, "robust_seeds": rseeds, "quick": quick,
@@ -342,7 +360,9 @@ def write_report(cases, meta):
                  f"{fmt(st['worst'])} | {fmt(st['worst'] / f0 if st['worst'] else None)} | <= {TARGET[g]:g} | "
                  f"{meet} of {st['n']} | {fmt(st['peak'], 4)} | {fmt(st['late'])} |")
     for which, label in (("default", "composite, FMU defaults (wn 10, K_v 20, no integrator)"),
-                         ("tuned", "composite, tuned at the limit (wn 15, K_v 30, K_i 300, T_t 0.1)")):
+                         ("tuned", "composite, tuned at the limit (wn 15, K_v 30, K_i 300, T_t 0.1)"),
+                         ("tuned_ff", "composite, tuned, with the start plan's torque as feedforward "
+                                      "(start_shaping, start_feedforward)")):
         c = next(c for c in cases if c["limits"]["group"] == f"composite_{which}" and c["limits"]["variant"] == "nominal")
         L.append(f"| {label} | - | 1 | {0 if c['diverged'] else 1} of 1 | {fmt(c['mse'])} | {fmt(c['mse'])} | "
                  f"{fmt(c['mse'] / f0 if c['mse'] else None)} | - | - | {fmt(c['max_abs_u'], 4)} | "
@@ -355,8 +375,9 @@ def write_report(cases, meta):
              f"loses only {fl['load_anticipated']['extra_mse']:.1g}):")
     L.append("")
     L.append("| plant | own floor | CF gamma 0.25: worst (ratio, own) | CF gamma 0.2: worst (ratio, own) | CF stable "
-             "| CF max abs(u): peak / after 1 s / after 6 s [N.m] | composite defaults: MSE (ratio) | composite tuned: MSE (ratio) |")
-    L.append("|---|---|---|---|---|---|---|---|")
+             "| CF max abs(u): peak / after 1 s / after 6 s [N.m] | composite defaults: MSE (ratio) | composite tuned: MSE (ratio) "
+             "| composite tuned + plan torque: MSE (ratio, own) |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
     for label, _, _ in VARIANTS:
         own = fl["own"][label]
         row = [label, f"{own:.3g}"]
@@ -380,6 +401,9 @@ def write_report(cases, meta):
         for which in ("default", "tuned"):
             c = next(c for c in cases if c["limits"]["group"] == f"composite_{which}" and c["limits"]["variant"] == label)
             row.append(f"{fmt(c['mse'])} ({fmt(c['mse'] / f0 if c['mse'] else None)}x)" + (" diverged" if c["diverged"] else ""))
+        c = next(c for c in cases if c["limits"]["group"] == "composite_tuned_ff" and c["limits"]["variant"] == label)
+        row.append(f"{fmt(c['mse'])} ({fmt(c['mse'] / f0 if c['mse'] else None)}x, "
+                   f"{fmt(c['mse'] / own if c['mse'] else None)}x)" + (" diverged" if c["diverged"] else ""))
         L.append("| " + " | ".join(row) + " |")
     L.append("")
     L.append("Ablations (nominal plant, u_max = 50 N.m):")

@@ -90,6 +90,10 @@ pub struct Controller {
     plan_fixed: bool,
     /// Whether the law tracks a planned start (ParamValues::start_shaping, fixed at initialization).
     shaping: bool,
+    /// Whether the law gets the plan's torque and state as feedforward (start_feedforward),
+    /// with their buffers: x_plan = [q, dq, qf, dqf] (4n), u_plan (n).
+    feedforward: bool,
+    plan_buf: (Vec<f64>, Vec<f64>),
     u: Vec<f64>,
     /// Whether `u` and `reference` belong to the current time and inputs.
     outputs_valid: bool,
@@ -112,6 +116,8 @@ impl Controller {
             plan: None,
             plan_fixed: false,
             shaping: false,
+            feedforward: false,
+            plan_buf: (vec![0.0; 4 * n], vec![0.0; n]),
             u: vec![0.0; n],
             outputs_valid: false,
             time: 0.0,
@@ -166,6 +172,7 @@ impl Controller {
             self.command.copy_from_slice(&self.reference);
         }
         let n = self.n();
+        self.update_feedforward();
         let x = &self.state;
         let c = &self.command;
         let inp = ControllerInputs::from_state(
@@ -184,6 +191,17 @@ impl Controller {
         };
         self.outputs_valid = r.is_ok();
         r
+    }
+
+    /// Passes the planned start's torque and state at the current time to the law
+    /// (start_feedforward; `None` past the plan's end).
+    fn update_feedforward(&mut self) {
+        let (Some(law), Some(plan), true) = (&mut self.law, &self.plan, self.feedforward) else {
+            return;
+        };
+        let (x, u) = &mut self.plan_buf;
+        let active = plan.planned(self.time, x, u);
+        law.set_planned_start(active.then_some((&u[..], &x[..])));
     }
 
     /// The start plan from the measured state `x = [q, q', q_f, q_f', ...]` at `t0`.
@@ -362,6 +380,10 @@ impl Model for Controller {
             None
         };
         self.shaping = self.params.start_shaping();
+        self.feedforward = self
+            .params
+            .start_feedforward()
+            .map_err(|e| fmu_message(&e))?;
         self.refs = self.params.settings.refs.clone();
         if self.shaping {
             // Validate the plan's settings and nominal model now (named errors).

@@ -39,6 +39,8 @@ pub struct Settings {
     pub velocity_estimation: bool,
     /// Bandwidth of the velocity estimator (rad/s).
     pub velocity_bandwidth: f64,
+    /// The composite law takes the start plan's torque as feedforward during the start.
+    pub start_feedforward: bool,
 }
 
 /// How the FMU carries a parameter and where its value lives in [`Settings`]
@@ -203,11 +205,14 @@ const NMRAD: Option<&str> = Some("N.m/rad");
 
 /// Parameters every controller has: the built-in reference, the limit, the start plan.
 pub const COMMON: &[ParamDef] = &[
-    boolean!("external_reference", external_reference, "false: built-in q_d = ref_offset + ref_amplitude sin(ref_omega t + ref_phase); true: q_ref, dq_ref, ddq_ref inputs"),
+    boolean!("external_reference", external_reference, "false: built-in q_d = ref_offset + ref_amplitude sin(ref_omega t + ref_phase) + ref_amplitude2 sin(ref_omega2 t + ref_phase2); true: q_ref, dq_ref, ddq_ref inputs"),
     joint!("ref_amplitude", RAD, Finite, refs[].amplitude, "amplitude of the built-in reference"),
     joint!("ref_omega", Some("rad/s"), Finite, refs[].omega, "angular frequency of the built-in reference"),
     joint!("ref_phase", RAD, Finite, refs[].phase, "phase of the built-in reference"),
     joint!("ref_offset", RAD, Finite, refs[].offset, "offset of the built-in reference"),
+    joint!("ref_amplitude2", RAD, Finite, refs[].amplitude2, "amplitude of the built-in reference's second sine (0: none)"),
+    joint!("ref_omega2", Some("rad/s"), Finite, refs[].omega2, "angular frequency of the built-in reference's second sine"),
+    joint!("ref_phase2", RAD, Finite, refs[].phase2, "phase of the built-in reference's second sine"),
     joint!("u_max", NM, PositiveOrInf, u_max[], "torque limit: |u| <= u_max at every instant (INF: no limit). RnnDsc with command_filtered = false and the composite law without K_i clip the command; the command-filtered law saturates inside its chain (the limit is its last filter); the composite's integrator has back-calculation anti-windup"),
     boolean!("start_shaping", start_shaping, "shaped start (default true for the single-joint RnnDsc, false for the composite law and n >= 2; used when every u_max is finite, the built-in reference is in use and, for RnnDsc, command_filtered = true): the law tracks q_cmd, the nominal model's best start from the measured state at the first sample under |u| <= start_margin u_max, joined to q_d by t0 + 1.2 start_time; q_d and e stay the requested trajectory"),
     real!("start_time", SEC, Positive, start.time, "time after the first sample within which the planned start joins q_d (then a quintic fade of the small residual over start_time / 5)"),
@@ -281,6 +286,7 @@ pub const COMPOSITE: &[ParamDef] = &[
     joint!("K_v", NMS, NonNegative, composite.k_v[], "fast-loop gain of u = u_s + K_v (dq - dqf)"),
     joint!("K_i", None, NonNegative, limits.k_i[], "integral gain of the slow loop, u_I' = inertia K_i e + (u - u_unsat) / T_t (0: no integrator, the law is static)"),
     joint!("T_t", SEC, Positive, limits.t_t[], "back-calculation (anti-windup) time constant of the integral term"),
+    boolean!("start_feedforward", start_feedforward, "with start_shaping = true (needed): while the planned start lasts (t0 <= t < t0 + start_time) the plan's torque replaces the rigid-model feedforward, u = u_plan + u_I + inertia (omega_n^2 e + 2 zeta omega_n de) + K_v ((dq - dqf) - (dq_plan - dqf_plan)), e against q_cmd; false: the law tracks q_cmd with its own feedforward"),
 ];
 
 /// Which control law an FMU carries.
@@ -346,6 +352,7 @@ impl Settings {
             limits: CompositeLimits::none(n),
             velocity_estimation: false,
             velocity_bandwidth: DEFAULT_VELOCITY_BANDWIDTH,
+            start_feedforward: false,
         }
     }
 }
@@ -643,6 +650,19 @@ impl ParamValues {
                 Law::RnnDsc => s.command_filtered,
                 Law::Composite => true,
             }
+    }
+
+    /// Whether the composite law takes the planned start's torque as feedforward
+    /// (start_feedforward; it needs start_shaping = true, and acts while a plan is active).
+    pub fn start_feedforward(&self) -> Result<bool, ParamError> {
+        let s = &self.settings;
+        if s.start_feedforward && !s.start_shaping {
+            return Err(ParamError::new(
+                "start_feedforward",
+                "needs start_shaping = true (the plan whose torque it feeds forward)",
+            ));
+        }
+        Ok(s.start_feedforward && self.start_shaping())
     }
 
     /// Limit and anti-windup of the composite law.

@@ -1,9 +1,9 @@
 //! Singular-perturbation composite controller (baseline of the paper's section 5).
 
-use crate::law::{check_torque_limit, control_law_by_inherent_methods};
+use crate::law::check_torque_limit;
 use crate::{
-    check_finite, check_inputs, check_step, per_joint, positive, ControllerInputs, NonFinite,
-    ParamError,
+    check_finite, check_inputs, check_step, per_joint, positive, ControlLaw, ControllerInputs,
+    NonFinite, ParamError,
 };
 
 /// Slow (rigid-model) control law of the composite controller.
@@ -143,6 +143,12 @@ impl CompositeLimits {
 /// Without an integrator (`k_i = 0`, the default of [`CompositeController::new`])
 /// it is static in the plant state; with one, `u_I` is its only state, advanced
 /// by `advance` with the back-calculation anti-windup of [`CompositeLimits`].
+///
+/// Along a planned start ([`CompositeController::set_planned_start`], e.g. a
+/// [`crate::StartPlan`]) the rigid-model part of `u_s` is replaced by the plan's
+/// torque and the fast term acts on the deflection rate about the plan's:
+/// `u = sat(u_plan + u_I + (I+J) (wn^2 e + 2 zeta wn e') + K_v ((q' - q_f') - (q_p' - q_fp')))`,
+/// with `e = q_d - q` against the reference passed in the inputs (the plan's q_p there).
 #[derive(Debug, Clone)]
 pub struct CompositeController {
     p: CompositeParams,
@@ -152,6 +158,9 @@ pub struct CompositeController {
     /// Held at the last output: e, u, u_unsat.
     held: Vec<f64>,
     t_in: f64,
+    /// The planned start at the current sample: torque u_plan (n) and the planned
+    /// deflection rate q_p' - q_fp' (n); `None` outside a plan. An input, not state.
+    planned: Option<Vec<f64>>,
 }
 
 impl CompositeController {
@@ -175,7 +184,26 @@ impl CompositeController {
             u_i: vec![0.0; n],
             held: vec![0.0; 3 * n],
             t_in: 0.0,
+            planned: None,
         })
+    }
+
+    /// The planned start's feedforward for the following [`CompositeController::output`]
+    /// calls: the plan's nominal torque `u_plan` (n) and state `x_plan = [q, q', qf, qf']`
+    /// (4n) at the current sample, or `None` (no plan, or past its end: the law of
+    /// [`CompositeController::new`]). It is an input like [`ControllerInputs`], held until
+    /// replaced, and not part of the serialised state.
+    pub fn set_planned_start(&mut self, plan: Option<(&[f64], &[f64])>) {
+        let n = self.p.n;
+        self.planned = plan.map(|(u, x)| {
+            assert!(
+                u.len() == n && x.len() == 4 * n,
+                "planned start of {n} joints"
+            );
+            let mut v = u.to_vec();
+            v.extend((0..n).map(|i| x[n + i] - x[3 * n + i]));
+            v
+        });
     }
 
     /// Parameters.
@@ -203,6 +231,7 @@ impl CompositeController {
         self.u_i.fill(0.0);
         self.held.fill(0.0);
         self.t_in = 0.0;
+        self.planned = None;
     }
 
     /// Computes `u` from the current inputs (direct feedthrough).
@@ -216,19 +245,28 @@ impl CompositeController {
             let wn = p.omega_n[i];
             let kp = wn * wn;
             let kd = 2.0 * p.zeta[i] * wn;
-            let grav = p.mgl[i] * inp.q[i].sin();
-            let mut us = match p.law {
-                SlowLaw::PdGravity => grav + p.inertia[i] * (kp * e + kd * de),
-                SlowLaw::ComputedTorque => {
-                    p.inertia[i] * (inp.ddq_d[i] + kd * de + kp * e)
-                        + grav
-                        + p.damping[i] * inp.dq[i]
+            let mut deflection_rate = inp.dq[i] - inp.dqf[i];
+            let mut us = match &self.planned {
+                Some(plan) => {
+                    deflection_rate -= plan[n + i];
+                    plan[i] + p.inertia[i] * (kp * e + kd * de)
+                }
+                None => {
+                    let grav = p.mgl[i] * inp.q[i].sin();
+                    match p.law {
+                        SlowLaw::PdGravity => grav + p.inertia[i] * (kp * e + kd * de),
+                        SlowLaw::ComputedTorque => {
+                            p.inertia[i] * (inp.ddq_d[i] + kd * de + kp * e)
+                                + grav
+                                + p.damping[i] * inp.dq[i]
+                        }
+                    }
                 }
             };
             if self.lim.k_i[i] > 0.0 {
                 us += self.u_i[i];
             }
-            let unsat = us + p.k_v[i] * (inp.dq[i] - inp.dqf[i]);
+            let unsat = us + p.k_v[i] * deflection_rate;
             let lim = self.lim.u_max[i];
             u[i] = unsat.clamp(-lim, lim);
             self.held[i] = e;
@@ -295,7 +333,29 @@ impl CompositeController {
     }
 }
 
-control_law_by_inherent_methods!(CompositeController);
+impl ControlLaw for CompositeController {
+    fn n(&self) -> usize {
+        CompositeController::n(self)
+    }
+    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
+        CompositeController::output(self, inp, u)
+    }
+    fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        CompositeController::advance(self, h)
+    }
+    fn reset(&mut self) {
+        CompositeController::reset(self)
+    }
+    fn write_state(&self, out: &mut Vec<f64>) {
+        CompositeController::write_state(self, out)
+    }
+    fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
+        CompositeController::read_state(self, s)
+    }
+    fn set_planned_start(&mut self, plan: Option<(&[f64], &[f64])>) {
+        CompositeController::set_planned_start(self, plan)
+    }
+}
 
 #[cfg(test)]
 mod tests {
@@ -429,5 +489,120 @@ mod tests {
         let mut u = [0.0];
         let e = c.output(&inputs(&v), &mut u).unwrap_err();
         assert_eq!(e.quantity, "input dq");
+    }
+
+    #[test]
+    fn planned_start_replaces_the_rigid_feedforward_by_the_plans_torque() {
+        for law in [SlowLaw::PdGravity, SlowLaw::ComputedTorque] {
+            let mut c = CompositeController::new(params(law)).unwrap();
+            let mut plain = [0.0];
+            c.output(&inputs(&V), &mut plain).unwrap();
+            // x_plan = [q, q', qf, qf']: planned deflection rate 1.5 - 0.25 = 1.25
+            let (u_plan, x_plan) = ([7.0], [0.3, 1.5, 0.1, 0.25]);
+            c.set_planned_start(Some((&u_plan, &x_plan)));
+            let mut u = [0.0];
+            c.output(&inputs(&V), &mut u).unwrap();
+            // e = 0.1, e' = 0.5: 7 + 1.1 (100 0.1 + 10 0.5) + 20 ((0.5 - 0.4) - 1.25)
+            let want = 7.0 + 1.1 * 15.0 + 20.0 * (0.1 - 1.25);
+            assert!((u[0] - want).abs() < 1e-13, "{law:?}: {} vs {want}", u[0]);
+            // past the plan: the law of `new`, bit for bit
+            c.set_planned_start(None);
+            c.output(&inputs(&V), &mut u).unwrap();
+            assert_eq!(u[0], plain[0]);
+        }
+    }
+
+    /// `x' = A x + b u` of the nominal linearised single link (at q = 0), by RK4.
+    fn linear_link_step(x: &mut [f64; 4], u: f64, h: f64) {
+        let nom = crate::NominalJoint::paper();
+        let f = |x: &[f64; 4]| {
+            let spring = nom.k * (x[2] - x[0]);
+            [
+                x[1],
+                (spring - nom.mgl * x[0] - nom.fv * x[1]) / nom.inertia,
+                x[3],
+                (u - nom.b * x[3] - spring) / nom.j,
+            ]
+        };
+        let add = |x: &[f64; 4], k: &[f64; 4], s: f64| std::array::from_fn(|m| x[m] + s * k[m]);
+        let k1 = f(x);
+        let k2 = f(&add(x, &k1, h / 2.0));
+        let k3 = f(&add(x, &k2, h / 2.0));
+        let k4 = f(&add(x, &k3, h));
+        for m in 0..4 {
+            x[m] += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m]);
+        }
+    }
+
+    /// Runs the tuned composite at 50 N m from rest on the nominal linear link for 0.6 s,
+    /// tracking the start plan (with or without its torque as feedforward); returns the
+    /// mean square of q - q_cmd and the largest |u - u_plan|, both over the plan (0.5 s).
+    fn along_the_plan(feedforward: bool, reference: crate::SineReference) -> (f64, f64) {
+        use crate::{NominalJoint, StartParams, StartPlan};
+        let p = CompositeParams {
+            omega_n: vec![15.0],
+            k_v: vec![30.0],
+            ..CompositeParams::default()
+        };
+        let lim = CompositeLimits {
+            u_max: vec![50.0],
+            k_i: vec![300.0],
+            t_t: vec![0.1],
+        };
+        let mut c = CompositeController::with_limits(p, lim).unwrap();
+        let plan = StartPlan::new(
+            &[NominalJoint::paper()],
+            &[reference],
+            &[50.0],
+            StartParams::default(),
+            0.0,
+            &[0.0],
+            &[0.0],
+            &[0.0],
+            &[0.0],
+        )
+        .unwrap();
+        let h = 1e-4;
+        let mut x = [0.0; 4];
+        let (mut se, mut dev, mut k, mut samples) = (0.0, 0.0f64, 0, 0);
+        let (mut xp, mut up) = ([0.0; 4], [0.0]);
+        while (k as f64) * h < 0.6 {
+            let t = k as f64 * h;
+            let (mut qc, mut dqc, mut ddqc) = ([0.0], [0.0], [0.0]);
+            plan.eval(t, &mut qc, &mut dqc, &mut ddqc);
+            let active = plan.planned(t, &mut xp, &mut up);
+            c.set_planned_start((feedforward && active).then_some((&up[..], &xp[..])));
+            let inp = ControllerInputs::from_state(t, &x, &qc, &dqc, &ddqc);
+            let mut u = [0.0];
+            c.output(&inp, &mut u).unwrap();
+            c.advance(h).unwrap();
+            if active {
+                se += (x[0] - qc[0]).powi(2);
+                samples += 1;
+                assert!((xp[0] - qc[0]).abs() < 1e-12 && (xp[1] - dqc[0]).abs() < 1e-10);
+                dev = dev.max((u[0] - up[0]).abs());
+            }
+            for _ in 0..10 {
+                linear_link_step(&mut x, u[0], h / 10.0);
+            }
+            k += 1;
+        }
+        (se / samples as f64, dev)
+    }
+
+    #[test]
+    fn on_the_nominal_model_the_plans_torque_makes_the_composite_follow_the_plan() {
+        for reference in [
+            crate::SineReference::default(),
+            crate::SineReference::two_sines(),
+        ] {
+            // The plan is the nominal model's exact response to its torque: with it as
+            // feedforward the errors stay at rounding level and u is the plan's torque.
+            let (mse, dev) = along_the_plan(true, reference);
+            assert!(mse < 1e-16 && dev < 1e-6, "{reference:?}: {mse:e} {dev:e}");
+            // Without it the rigid-model feedforward lags the plan (docs/STUDY.md H4).
+            let (mse, dev) = along_the_plan(false, reference);
+            assert!(mse > 1e-6 && dev > 10.0, "{reference:?}: {mse:e} {dev:e}");
+        }
     }
 }

@@ -31,6 +31,11 @@ pub trait ControlLaw: CloneLaw + Send {
     /// Restores a state written by `write_state` of a law of the same kind
     /// and dimensions; anything else is refused with a message.
     fn read_state(&mut self, s: &[f64]) -> Result<(), String>;
+
+    /// A planned start as feedforward for the following `output` calls: the plan's
+    /// nominal torque (n) and state `[q, q', qf, qf']` (4n) at the current sample, or
+    /// `None`. Laws without such a feedforward ignore it (this default).
+    fn set_planned_start(&mut self, _plan: Option<(&[f64], &[f64])>) {}
 }
 
 /// A boxed copy of a control law (for `Box<dyn ControlLaw>: Clone`).

@@ -243,19 +243,6 @@ fn expm(m: &M6, s: f64) -> M6 {
     result
 }
 
-/// Derivatives 0..=4 of `offset + a sin(w t + phase)`.
-fn sine_derivatives(r: &SineReference, t: f64) -> [f64; 5] {
-    let (s, c) = (r.omega * t + r.phase).sin_cos();
-    let (a, w) = (r.amplitude, r.omega);
-    [
-        r.offset + a * s,
-        a * w * c,
-        -a * w * w * s,
-        -a * w * w * w * c,
-        a * w * w * w * w * s,
-    ]
-}
-
 /// Solves `min 1/2 u^T H u - f^T u` over `|u_i| <= 1` (H symmetric positive definite,
 /// row-major n x n) by a primal-dual interior-point method (Mehrotra predictor-corrector).
 pub(crate) fn box_qp(h: &[f64], f: &[f64], n: usize) -> Vec<f64> {
@@ -504,6 +491,31 @@ impl StartPlan {
         self.joints[i].u[k]
     }
 
+    /// The planned nominal state `x = [q, q', qf, qf']` (n each) and input `u` of every
+    /// joint at `t` while the plan lasts (`t0 <= t < t0 + time`: returns true); outside it
+    /// returns false and leaves `x`, `u` as they were. `q`, `q'` are those of
+    /// [`StartPlan::eval`], `u` that of [`StartPlan::input`].
+    pub fn planned(&self, t: f64, x: &mut [f64], u: &mut [f64]) -> bool {
+        let p = &self.params;
+        let tau = t - self.t0;
+        if tau < 0.0 || tau >= p.time {
+            return false;
+        }
+        let n = self.joints.len();
+        // A sample on a piece boundary (up to the rounding of the master's time) takes
+        // the piece that begins there: its input is the one held over the next step.
+        let k = (tau / p.piece + 1e-9) as usize;
+        for (i, jp) in self.joints.iter().enumerate() {
+            let k = k.min(jp.u.len() - 1);
+            let z = matvec(&expm(&jp.m, tau - k as f64 * p.piece), &jp.z[k]);
+            for m in 0..4 {
+                x[m * n + i] = z[m];
+            }
+            u[i] = jp.u[k];
+        }
+        true
+    }
+
     /// Shaped reference `q_cmd`, `q_cmd'`, `q_cmd''` of every joint at `t`.
     pub fn eval(&self, t: f64, q: &mut [f64], dq: &mut [f64], ddq: &mut [f64]) {
         let p = &self.params;
@@ -518,7 +530,7 @@ impl StartPlan {
                 dq[i] = z[1];
                 ddq[i] = dz[1];
             } else {
-                let d = sine_derivatives(&jp.reference, t);
+                let d = jp.reference.derivatives(t);
                 let tb = p.time / 5.0;
                 let x = (tau - p.time) / tb;
                 let (w, dw, ddw) = if x >= 1.0 {
@@ -596,10 +608,10 @@ fn plan_joint(
     }
     // Least squares in the scaled input w = u / limit.
     let qd: Vec<f64> = (0..rows)
-        .map(|r| sine_derivatives(reference, t0 + r as f64 * hs)[0])
+        .map(|r| reference.derivatives(t0 + r as f64 * hs)[0])
         .collect();
     let t_end = t0 + p.time;
-    let d = sine_derivatives(reference, t_end);
+    let d = reference.derivatives(t_end);
     // State on the requested trajectory at T, by the nominal model's inverse dynamics.
     let grav = |q: f64| nom.mgl * (sq0 + cq0 * (q - x0[0]));
     let qf_d = d[0] + (i * d[2] + nom.fv * d[1] + grav(d[0])) / k;
@@ -810,5 +822,86 @@ mod tests {
             ..StartParams::default()
         };
         assert_eq!(bad.validate().unwrap_err().variable, "start_piece");
+    }
+
+    #[test]
+    fn plan_joins_a_two_sine_reference() {
+        let r = SineReference::two_sines();
+        let plan = StartPlan::new(
+            &[NominalJoint::paper()],
+            &[r],
+            &[50.0],
+            StartParams::default(),
+            0.0,
+            &[0.0],
+            &[0.0],
+            &[0.0],
+            &[0.0],
+        )
+        .unwrap();
+        assert!(plan.peak_input(0) <= 45.0 + 1e-9);
+        let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
+        for &t in &[0.5, 0.6] {
+            let (mut a, mut da, mut b, mut db) = ([0.0], [0.0], [0.0], [0.0]);
+            plan.eval(t - 1e-9, &mut a, &mut da, &mut ddq);
+            plan.eval(t + 1e-9, &mut b, &mut db, &mut ddq);
+            assert!((a[0] - b[0]).abs() < 1e-7, "q jump at {t}");
+            assert!((da[0] - db[0]).abs() < 1e-5, "q' jump at {t}");
+        }
+        plan.eval(0.5, &mut q, &mut dq, &mut ddq);
+        let (qd, dqd, _) = r.eval(0.5);
+        assert!((q[0] - qd).abs() < 1e-4 && (dq[0] - dqd).abs() < 1e-3);
+        for &t in &[0.61, 1.0, 7.3] {
+            plan.eval(t, &mut q, &mut dq, &mut ddq);
+            assert_eq!((q[0], dq[0], ddq[0]), r.eval(t), "t {t}");
+        }
+        // The plan's own deviation from q_d over 10 s against the floor of this reference
+        // at 45 N m (`scripts/floor.py --reference two-sines --u-max 45 --piece 1e-3
+        // --horizon 0.5`: 8.287e-5, attained to 4 digits); the plan (5 ms pieces, the
+        // torque-rate term) may cost up to 2 % more.
+        const FLOOR_TWO_SINES_45: f64 = 8.287e-5;
+        let mut se = 0.0;
+        for k in 0..100_000 {
+            let t = k as f64 * 1e-4;
+            plan.eval(t, &mut q, &mut dq, &mut ddq);
+            se += (q[0] - r.eval(t).0).powi(2);
+        }
+        let mse = se / 1e5;
+        assert!(
+            mse > FLOOR_TWO_SINES_45 && mse < 1.02 * FLOOR_TWO_SINES_45,
+            "plan MSE {mse:e}"
+        );
+    }
+
+    #[test]
+    fn planned_state_and_input_are_the_plans() {
+        let plan = nominal_plan(50.0);
+        let (mut x, mut u) = ([0.0; 4], [0.0]);
+        let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
+        for &t in &[0.0, 0.0123, 0.2, 0.4999] {
+            assert!(plan.planned(t, &mut x, &mut u));
+            plan.eval(t, &mut q, &mut dq, &mut ddq);
+            assert!(
+                (x[0] - q[0]).abs() < 1e-12 && (x[1] - dq[0]).abs() < 1e-10,
+                "t {t}"
+            );
+            assert_eq!(u[0], plan.input(0, t));
+            // the nominal model's link equation holds along the plan:
+            // I q'' = K (qf - q) - Mgl q - Fv q' (linearised at q0 = 0)
+            let nom = NominalJoint::paper();
+            let rhs = nom.k * (x[2] - x[0]) - nom.mgl * x[0] - nom.fv * x[1];
+            assert!((nom.inertia * ddq[0] - rhs).abs() < 1e-9, "t {t}");
+        }
+        // on a piece boundary reached by accumulated steps (100 x 1e-4 = 0.00999..),
+        // the piece that begins there
+        let t: f64 = (0..100).fold(0.0, |t, _| t + 1e-4);
+        assert!(t < 0.01);
+        plan.planned(t, &mut x, &mut u);
+        assert_eq!(u[0], plan.input(0, 0.01 + 1e-12));
+        assert_ne!(u[0], plan.input(0, t));
+        // after the plan: false, outputs untouched
+        let (mut x2, mut u2) = ([9.0; 4], [9.0]);
+        assert!(!plan.planned(0.5, &mut x2, &mut u2));
+        assert_eq!((x2, u2), ([9.0; 4], [9.0]));
     }
 }
