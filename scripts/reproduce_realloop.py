@@ -81,6 +81,7 @@ TWO_SINE_LOOPS = [(1e-3, 0, 20, TWO_SINE_CONTROLLERS), (1e-4, 0, 5, TWO_SINE_CON
 
 def run_row(label, name, params, seeded, h, delay, seeds):
     out = []
+    t0 = time.perf_counter()
     for s in range(seeds):
         p = {**params, "seed": s} if seeded else params
         r = loop(name, p, h, T_END, seed=2000 + s, delay=delay)
@@ -93,7 +94,8 @@ def run_row(label, name, params, seeded, h, delay, seeds):
             "ripple": None if div is not None else ripple(r["u"][:, 0], h),
         })
     return {"label": label, "fmu": name, "parameters": params, "h": h, "delay": delay, "runs": out,
-            "floor": FLOOR_TWO_SINES if "ref_amplitude2[1]" in params else FLOOR[h]}
+            "floor": FLOOR_TWO_SINES if "ref_amplitude2[1]" in params else FLOOR[h],
+            "wall_s": time.perf_counter() - t0}
 
 
 def summary(row):
