@@ -253,13 +253,14 @@ def run(cases: list, quick: bool = False, report: bool = True) -> dict:
 
     # 5. The composite with the start plan's torque as feedforward: the tuned composite on
     # every plant (a column of the robustness table), the defaults on the nominal plant.
-    # Appended last, so the cases before keep their order in results.json.
+    # Appended last, so the cases before keep their order in results.json; the names
+    # (limit_plan_ff_*) share no prefix with the groups before.
     for label, pp, _ in VARIANTS:
-        e, _ = run_case(f"limit_composite_tuned_ff_{slug(label)}", "CompositeController", "FlexJointPlant",
+        e, _ = run_case(f"limit_plan_ff_composite_tuned_{slug(label)}", "CompositeController", "FlexJointPlant",
                         COMPOSITE_TUNED_FF, plant_parameters=pp, load=label.startswith("tau_L"),
                         group="composite_tuned_ff", variant=label, floor=f0, own_floor=own[label])
         mine.append(e)
-    e, _ = run_case("limit_ablation_composite_default_ff", "CompositeController", "FlexJointPlant",
+    e, _ = run_case("limit_plan_ff_composite_default", "CompositeController", "FlexJointPlant",
                     dict(COMPOSITE_DEFAULT, **PLAN_FF), group="ablation_composite_default_ff",
                     variant="composite defaults, with the start plan's torque as feedforward", floor=f0,
                     own_floor=f0)

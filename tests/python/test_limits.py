@@ -219,6 +219,21 @@ def test_composite_baseline_runs_at_the_same_limit(limits):
             assert not c["diverged"], c["name"]
 
 
+def test_the_start_plans_torque_as_the_composites_feedforward(limits):
+    """start_feedforward: the tuned composite on every plant with the same start plan as
+    the command-filtered law; on the nominal plant it gains over tracking q_d, and the
+    plan keeps its torque within start_margin u_max = 45 N.m there."""
+    cases, _ = limits
+    sel = robust(cases, "limit_plan_ff_composite_tuned_")
+    assert len(sel) == 10
+    for c in sel:
+        assert c["parameters"]["start_feedforward"] and c["parameters"]["start_shaping"], c["name"]
+        assert c["max_abs_u"] <= U_MAX and not c["diverged"], c["name"]
+    ff, plain = cases["limit_plan_ff_composite_tuned_nominal"], cases["limit_composite_tuned_nominal"]
+    assert ff["mse"] < 0.9 * plain["mse"], (ff["mse"], plain["mse"])
+    assert ff["max_abs_u"] < 45.5
+
+
 def test_the_design_choices_matter(limits):
     """Ablations: the paper's DSC clipped and the networks adapting on the raw
     errors cycle or diverge; no start shaping costs several times the floor."""
