@@ -13,6 +13,7 @@ from fmpy.fmi1 import FMICallException
 
 from fmi_helpers import FMU_DIR, ROOT, Archive, LogCapture, require_archive
 from fmi_helpers import start_slave as start
+from test_controller_fmu import closed_loop
 
 sys.path.insert(0, str(ROOT / "scripts"))
 from cosim import run_closed_loop  # noqa: E402
@@ -96,39 +97,21 @@ def test_start_feedforward_without_start_shaping_is_refused_with_its_name(compos
     assert any("start_feedforward" in m and "start_shaping" in m for m in log.messages(3)), log.text()
 
 
-def closed_loop(ctrl, plant, a_ctrl: Archive, a_plant: Archive, steps: int, t0: float = 0.0,
-                h: float = 1e-3) -> np.ndarray:
-    states = a_plant.state_names()
-    vr_px = [a_plant.vr[s] for s in states]
-    vr_cx = [a_ctrl.vr[s] for s in states]
-    vr_u, vr_pu = [a_ctrl.vr["u[1]"]], [a_plant.vr["u[1]"]]
-    us = []
-    for k in range(steps):
-        t = t0 + k * h
-        ctrl.setReal(vr_cx, plant.getReal(vr_px))
-        u = ctrl.getReal(vr_u)
-        plant.setReal(vr_pu, u)
-        us.append(u[0])
-        ctrl.doStep(t, h)
-        plant.doStep(t, h)
-    return np.array(us)
-
-
 def test_a_saved_state_inside_the_plan_replays_bit_for_bit(composite, plant1):
     params = {**TUNED, **PLAN_FF, **TWO_SINES}
     ctrl, plant = start(composite, params), start(plant1, {})
-    closed_loop(ctrl, plant, composite, plant1, 150)  # 0.15 s: inside the 0.5 s plan
+    closed_loop(ctrl, plant, composite, plant1, 150, h=1e-3)  # 0.15 s: inside the 0.5 s plan
     blob_c = ctrl.serializeFMUstate(ctrl.getFMUstate())
     blob_p = plant.serializeFMUstate(plant.getFMUstate())
-    first = closed_loop(ctrl, plant, composite, plant1, 600, t0=0.15)
+    first = closed_loop(ctrl, plant, composite, plant1, 600, t0=0.15, h=1e-3)
     c2, p2 = start(composite, {}), start(plant1, {})
     c2.setFMUstate(c2.deSerializeFMUstate(blob_c))
     p2.setFMUstate(p2.deSerializeFMUstate(blob_p))
-    again = closed_loop(c2, p2, composite, plant1, 600, t0=0.15)
+    again = closed_loop(c2, p2, composite, plant1, 600, t0=0.15, h=1e-3)
     assert np.array_equal(first, again)
     # The replayed window (the rest of the plan and beyond) differs from the same run
     # without the plan's torque: the restored state did carry the feedforward.
     c3, p3 = start(composite, {**TUNED, **SHAPED, **TWO_SINES}), start(plant1, {})
-    closed_loop(c3, p3, composite, plant1, 150)
-    other = closed_loop(c3, p3, composite, plant1, 600, t0=0.15)
+    closed_loop(c3, p3, composite, plant1, 150, h=1e-3)
+    other = closed_loop(c3, p3, composite, plant1, 600, t0=0.15, h=1e-3)
     assert np.max(np.abs(first - other)) > 1.0

@@ -538,7 +538,6 @@ mod tests {
     /// tracking the start plan (with or without its torque as feedforward); returns the
     /// mean square of q - q_cmd and the largest |u - u_plan|, both over the plan (0.5 s).
     fn along_the_plan(feedforward: bool, reference: crate::SineReference) -> (f64, f64) {
-        use crate::{NominalJoint, StartParams, StartPlan};
         let p = CompositeParams {
             omega_n: vec![15.0],
             k_v: vec![30.0],
@@ -550,18 +549,7 @@ mod tests {
             t_t: vec![0.1],
         };
         let mut c = CompositeController::with_limits(p, lim).unwrap();
-        let plan = StartPlan::new(
-            &[NominalJoint::paper()],
-            &[reference],
-            &[50.0],
-            StartParams::default(),
-            0.0,
-            &[0.0],
-            &[0.0],
-            &[0.0],
-            &[0.0],
-        )
-        .unwrap();
+        let plan = crate::StartPlan::from_rest(reference, 50.0);
         let h = 1e-4;
         let mut x = [0.0; 4];
         let (mut se, mut dev, mut k, mut samples) = (0.0, 0.0f64, 0, 0);

@@ -563,6 +563,27 @@ impl StartPlan {
     }
 }
 
+#[cfg(test)]
+impl StartPlan {
+    /// The plan of the paper's single link from rest at t0 = 0 with the default settings.
+    pub(crate) fn from_rest(reference: SineReference, u_max: f64) -> Self {
+        let z = [0.0];
+        let nominal = [NominalJoint::paper()];
+        Self::new(
+            &nominal,
+            &[reference],
+            &[u_max],
+            StartParams::default(),
+            0.0,
+            &z,
+            &z,
+            &z,
+            &z,
+        )
+        .unwrap()
+    }
+}
+
 fn plan_joint(
     nom: &NominalJoint,
     reference: &SineReference,
@@ -734,29 +755,12 @@ mod tests {
     }
 
     fn nominal_plan(u_max: f64) -> StartPlan {
-        StartPlan::new(
-            &[NominalJoint::paper()],
-            &[SineReference::default()],
-            &[u_max],
-            StartParams::default(),
-            0.0,
-            &[0.0],
-            &[0.0],
-            &[0.0],
-            &[0.0],
-        )
-        .unwrap()
+        StartPlan::from_rest(SineReference::default(), u_max)
     }
 
-    #[test]
-    fn plan_starts_at_rest_respects_the_margin_and_joins_q_d() {
-        let plan = nominal_plan(50.0);
-        assert!(plan.peak_input(0) <= 45.0 + 1e-9);
-        assert!(plan.peak_input(0) > 44.0, "the catch-up uses the budget");
-        let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
-        plan.eval(0.0, &mut q, &mut dq, &mut ddq);
-        assert_eq!((q[0], dq[0]), (0.0, 0.0));
-        // continuity at the plan's end and at the end of the fade
+    /// q_cmd and q_cmd' are continuous at the plan's end and at the end of the fade.
+    fn assert_joins_continuously(plan: &StartPlan) {
+        let mut ddq = [0.0];
         for &t in &[0.5, 0.6] {
             let (mut a, mut da, mut b, mut db) = ([0.0], [0.0], [0.0], [0.0]);
             plan.eval(t - 1e-9, &mut a, &mut da, &mut ddq);
@@ -769,6 +773,17 @@ mod tests {
             );
             assert!((da[0] - db[0]).abs() < 1e-5, "q' jump at {t}");
         }
+    }
+
+    #[test]
+    fn plan_starts_at_rest_respects_the_margin_and_joins_q_d() {
+        let plan = nominal_plan(50.0);
+        assert!(plan.peak_input(0) <= 45.0 + 1e-9);
+        assert!(plan.peak_input(0) > 44.0, "the catch-up uses the budget");
+        let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
+        plan.eval(0.0, &mut q, &mut dq, &mut ddq);
+        assert_eq!((q[0], dq[0]), (0.0, 0.0));
+        assert_joins_continuously(&plan);
         plan.eval(0.5, &mut q, &mut dq, &mut ddq);
         assert!((q[0] - 1.0f64.sin()).abs() < 1e-4, "joined: {}", q[0]);
         plan.eval(0.7, &mut q, &mut dq, &mut ddq);
@@ -827,27 +842,10 @@ mod tests {
     #[test]
     fn plan_joins_a_two_sine_reference() {
         let r = SineReference::two_sines();
-        let plan = StartPlan::new(
-            &[NominalJoint::paper()],
-            &[r],
-            &[50.0],
-            StartParams::default(),
-            0.0,
-            &[0.0],
-            &[0.0],
-            &[0.0],
-            &[0.0],
-        )
-        .unwrap();
+        let plan = StartPlan::from_rest(r, 50.0);
         assert!(plan.peak_input(0) <= 45.0 + 1e-9);
         let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
-        for &t in &[0.5, 0.6] {
-            let (mut a, mut da, mut b, mut db) = ([0.0], [0.0], [0.0], [0.0]);
-            plan.eval(t - 1e-9, &mut a, &mut da, &mut ddq);
-            plan.eval(t + 1e-9, &mut b, &mut db, &mut ddq);
-            assert!((a[0] - b[0]).abs() < 1e-7, "q jump at {t}");
-            assert!((da[0] - db[0]).abs() < 1e-5, "q' jump at {t}");
-        }
+        assert_joins_continuously(&plan);
         plan.eval(0.5, &mut q, &mut dq, &mut ddq);
         let (qd, dqd, _) = r.eval(0.5);
         assert!((q[0] - qd).abs() < 1e-4 && (dq[0] - dqd).abs() < 1e-3);
