@@ -24,6 +24,7 @@ import json
 import os
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
@@ -72,29 +73,71 @@ CONTROLLERS = [
     ("tuned composite, estimated velocities", "CompositeController", {**TUNED, **EST}, False),
 ]
 LOOPS = [(1e-4, 0), (1e-3, 0), (1e-3, 1), (2e-3, 0)]
+# The composite with the RNN-DSC's start plan (start_shaping) and that plan's torque as its
+# feedforward during the start (start_feedforward): one more row in each table above.
+PLAN_FF = {"start_shaping": True, "start_feedforward": True}
+FEEDFORWARD = [("tuned composite + start plan torque, estimated velocities", "CompositeController",
+                {**TUNED, **EST, **PLAN_FF}, False)]
+# The validation set's second reference, q_d = 0.6 sin(1.3 t) + 0.4 sin(3.1 t) (the built-in
+# reference's second sine). Floor: scripts/floor.py --reference two-sines --piece 1e-3 --horizon 0.5
+# (7.2512e-5 with --h 1e-4 and with --h 1e-3).
+TWO_SINES = {"ref_amplitude[1]": 0.6, "ref_omega[1]": 1.3, "ref_amplitude2[1]": 0.4, "ref_omega2[1]": 3.1}
+FLOOR_TWO_SINES = 7.2512e-5
+TWO_SINE_CONTROLLERS = [
+    ("RNN-DSC (SP, default) gamma 0.25", "RnnDscController", {**SP, "gamma": 0.25, **TWO_SINES}, True),
+    ("RNN-DSC (SP, default) gamma 0.2", "RnnDscController", {**SP, "gamma": 0.2, **TWO_SINES}, True),
+    ("RNN-DSC (CF, cf_law 2) gamma 0.25", "RnnDscController", {**CF, "gamma": 0.25, **TWO_SINES}, True),
+    ("RNN-DSC (CF, cf_law 2) gamma 0.2", "RnnDscController", {**CF, "gamma": 0.2, **TWO_SINES}, True),
+    ("composite", "CompositeController", {**LIMIT, **TWO_SINES}, False),
+    ("tuned composite", "CompositeController", {**TUNED, **TWO_SINES}, False),
+    ("tuned composite, estimated velocities", "CompositeController", {**TUNED, **EST, **TWO_SINES}, False),
+    ("tuned composite + start plan torque, estimated velocities", "CompositeController",
+     {**TUNED, **EST, **PLAN_FF, **TWO_SINES}, False),
+]
+# (h, delay, seeds, rows): 20 seeds at 1 kHz; at the acceptance's 1e-4 s the RNN-DSCs only, 5 seeds.
+TWO_SINE_LOOPS = [(1e-3, 0, 20, TWO_SINE_CONTROLLERS), (1e-4, 0, 5, TWO_SINE_CONTROLLERS[:4])]
 
 
-def run_row(label, name, params, seeded, h, delay, seeds):
-    out = []
-    for s in range(seeds):
-        p = {**params, "seed": s} if seeded else params
-        r = loop(name, p, h, T_END, seed=2000 + s, delay=delay)
-        div = r["diverged_at"] if r["diverged"] else None
-        out.append({
-            "seed": s, "diverged_at": div, "message": r["message"],
-            "mse": None if div is not None else r["mse"],
-            "max_abs_u": r["max_abs_u"],
-            "max_abs_u_after_1s": None if div is not None else r["max_abs_u_after_1s"],
-            "ripple": None if div is not None else ripple(r["u"][:, 0], h),
-        })
-    return {"label": label, "fmu": name, "parameters": params, "h": h, "delay": delay, "runs": out}
+def run_one(name, params, h, delay, s):
+    """One closed loop of a row (sensor seed 2000 + s); its summary and its wall time."""
+    t0 = time.perf_counter()
+    r = loop(name, params, h, T_END, seed=2000 + s, delay=delay)
+    div = r["diverged_at"] if r["diverged"] else None
+    return {
+        "seed": s, "diverged_at": div, "message": r["message"],
+        "mse": None if div is not None else r["mse"],
+        "max_abs_u": r["max_abs_u"],
+        "max_abs_u_after_1s": None if div is not None else r["max_abs_u_after_1s"],
+        "ripple": None if div is not None else ripple(r["u"][:, 0], h),
+    }, time.perf_counter() - t0
+
+
+def run_rows(specs):
+    """Rows of (label, name, params, seeded, h, delay, seeds), every closed loop in a
+    process pool of one worker per core (each loop is independent and deterministic)."""
+    jobs = [(k, s) for k, (_, _, _, _, _, _, seeds) in enumerate(specs) for s in range(seeds)]
+    with ProcessPoolExecutor(max_workers=os.cpu_count() or 1) as ex:
+        futures = {}
+        for k, s in jobs:
+            _, name, params, seeded, h, delay, _ = specs[k]
+            p = {**params, "seed": s} if seeded else params
+            futures[(k, s)] = ex.submit(run_one, name, p, h, delay, s)
+        done = {key: f.result() for key, f in futures.items()}
+    rows = []
+    for k, (label, name, params, _, h, delay, seeds) in enumerate(specs):
+        runs = [done[(k, s)] for s in range(seeds)]
+        rows.append({"label": label, "fmu": name, "parameters": params, "h": h, "delay": delay,
+                     "runs": [r for r, _ in runs],
+                     "floor": FLOOR_TWO_SINES if "ref_amplitude2[1]" in params else FLOOR[h],
+                     "wall_s": sum(w for _, w in runs)})
+    return rows
 
 
 def summary(row):
     runs = row["runs"]
     div = [r for r in runs if r["diverged_at"] is not None]
     ok = [r for r in runs if r["diverged_at"] is None]
-    floor = FLOOR[row["h"]]
+    floor = row["floor"]
     cells = [row["label"]]
     if ok:
         worst = max(r["mse"] for r in ok)
@@ -106,6 +149,22 @@ def summary(row):
     cells.append(f"{len(div)}/{len(runs)}" + (f" (first at {min(r['diverged_at'] for r in div):.2f} s)"
                                               if div else ""))
     return "| " + " | ".join(cells) + " |"
+
+
+def two_sine_tables(two):
+    """The tables of the second reference (TWO_SINE_LOOPS)."""
+    lines = [f"The validation set's second reference, q_d = 0.6 sin(1.3 t) + 0.4 sin(3.1 t) (`ref_amplitude2[1] = 0.4`, "
+             f"`ref_omega2[1] = 3.1`; the start plan joins it), same sensors; floor {FLOOR_TWO_SINES:.4e} "
+             f"(scripts/floor.py --reference two-sines).", ""]
+    for h, d, n, _ in TWO_SINE_LOOPS:
+        sel = [r for r in two if r["h"] == h and r["delay"] == d]
+        seeds = len(sel[0]["runs"]) if sel else n
+        lines += [f"**Two sines, h = {h:g} s, delay {d} sample{'s' if d != 1 else ''}, {seeds} seeds**", "",
+                  "| controller | MSE worst | max \\|u\\| after 1 s | ripple (N m) | diverged |",
+                  "|---|---|---|---|---|"]
+        lines += [summary(r) for r in sel]
+        lines.append("")
+    return lines
 
 
 def figure(rows):
@@ -189,12 +248,15 @@ def run(seeds: int = 20) -> str:
     """Runs every row; returns the generated block (staged by reproduce_docs)."""
     os.makedirs(OUT, exist_ok=True)
     t0 = time.perf_counter()
-    rows = [run_row(*c, h, d, seeds) for h, d in LOOPS for c in CONTROLLERS]
+    specs = [(*c, h, d, seeds) for h, d in LOOPS for c in CONTROLLERS + FEEDFORWARD]
+    two_specs = [(*c, h, d, min(n, seeds)) for h, d, n, rs in TWO_SINE_LOOPS for c in rs]
+    all_rows = run_rows(specs + two_specs)
+    rows, two = all_rows[:len(specs)], all_rows[len(specs):]
     fig = figure(rows)
     curves, lfig = learning()
     sp_curves = learning_sp()
     with open(os.path.join(OUT, "realloop.json"), "w") as f:
-        json.dump({"rows": rows, "learning": curves, "learning_sp": sp_curves}, f, indent=1)
+        json.dump({"rows": rows, "two_sines": two, "learning": curves, "learning_sp": sp_curves}, f, indent=1)
     lines = [
         "<!-- GENERATED by scripts/reproduce_realloop.py: do not edit by hand -->", "",
         f"Through fmpy, JointSensors.fmu between plant and controller (its defaults: 2^18 counts/rev "
@@ -208,6 +270,7 @@ def run(seeds: int = 20) -> str:
                   "|---|---|---|---|---|"]
         lines += [summary(r) for r in rows if r["h"] == h and r["delay"] == d]
         lines.append("")
+    lines += two_sine_tables(two)
     lines += [f"![torque under noise](figures/{fig})", "",
               "Learning curves (realloop-study, K x0.7 with m x1.4, exact sensors, h = 1e-4 s, 60 s; "
               "MSE per period of sin 2t; the ablations of realloop-study/STUDY.md, section 5):", "",
@@ -229,7 +292,7 @@ def run(seeds: int = 20) -> str:
     text = "\n".join(lines)
     reproduce_docs.block(BEGIN, END, text)
     reproduce_docs.timing(f"reproduce_realloop.py: {time.perf_counter() - t0:.0f} s for "
-                          f"{sum(len(r['runs']) for r in rows)} closed loops through fmpy")
+                          f"{sum(len(r['runs']) for r in rows + two)} closed loops through fmpy")
     return text
 
 

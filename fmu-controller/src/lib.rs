@@ -10,8 +10,8 @@ mod variables;
 use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
 use params::{fmu_message, Law, ParamValues, Value};
 use rnn_dsc::{
-    CfRnnDsc, CompositeController, ControlLaw, ControllerInputs, NonFinite, RnnDsc, SineReference,
-    SpRnnDsc, StartPlan, VelocityEstimator,
+    CfRnnDsc, CompositeController, ControlLaw, ControllerInputs, NonFinite, PlanPoint, RnnDsc,
+    SineReference, SpRnnDsc, StartPlan, VelocityEstimator,
 };
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -91,6 +91,10 @@ pub struct Controller {
     plan_fixed: bool,
     /// Whether the law tracks a planned start (ParamValues::start_shaping, fixed at initialization).
     shaping: bool,
+    /// Whether the law gets the plan's torque and state as feedforward (start_feedforward),
+    /// with their buffers: x_plan = [q, dq, qf, dqf] (4n), u_plan (n).
+    feedforward: bool,
+    plan_buf: (Vec<f64>, Vec<f64>),
     u: Vec<f64>,
     /// Whether `u` and `reference` belong to the current time and inputs.
     outputs_valid: bool,
@@ -113,6 +117,8 @@ impl Controller {
             plan: None,
             plan_fixed: false,
             shaping: false,
+            feedforward: false,
+            plan_buf: (vec![0.0; 4 * n], vec![0.0; n]),
             u: vec![0.0; n],
             outputs_valid: false,
             time: 0.0,
@@ -151,14 +157,6 @@ impl Controller {
         let (q, rest) = self.command.split_at_mut(n);
         let (dq, ddq) = rest.split_at_mut(n);
         plan.eval(self.time, q, dq, ddq);
-        if let Some(law) = self.law.as_mut().filter(|l| l.uses_plan_feedforward()) {
-            for (i, &ddq_i) in ddq.iter().enumerate() {
-                let point = plan
-                    .nominal_state(i, self.time)
-                    .map(|x| (plan.input(i, self.time), x, ddq_i));
-                law.set_plan_point(i, point);
-            }
-        }
         Ok(())
     }
 
@@ -175,6 +173,7 @@ impl Controller {
             self.command.copy_from_slice(&self.reference);
         }
         let n = self.n();
+        self.update_feedforward();
         let x = &self.state;
         let c = &self.command;
         let inp = ControllerInputs::from_state(
@@ -193,6 +192,23 @@ impl Controller {
         };
         self.outputs_valid = r.is_ok();
         r
+    }
+
+    /// Passes the planned start's torque, state and q'' at the current time to
+    /// the law (`None` past the plan's end): always for a law whose design takes
+    /// it, else with start_feedforward.
+    fn update_feedforward(&mut self) {
+        let (Some(law), Some(plan)) = (&mut self.law, &self.plan) else {
+            return;
+        };
+        if !(self.feedforward || law.uses_plan_feedforward()) {
+            return;
+        }
+        let n = self.params.n;
+        let (x, u) = &mut self.plan_buf;
+        let active = plan.planned(self.time, x, u);
+        let ddq = &self.command[2 * n..3 * n];
+        law.set_planned_start(active.then_some(PlanPoint { u, x, ddq }));
     }
 
     /// The start plan from the measured state `x = [q, q', q_f, q_f', ...]` at `t0`.
@@ -376,6 +392,10 @@ impl Model for Controller {
             None
         };
         self.shaping = self.params.start_shaping();
+        self.feedforward = self
+            .params
+            .start_feedforward()
+            .map_err(|e| fmu_message(&e))?;
         self.refs = self.params.settings.refs.clone();
         if self.shaping {
             // Validate the plan's settings and nominal model now (named errors).

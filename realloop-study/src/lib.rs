@@ -6,9 +6,9 @@
 
 use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 use rnn_dsc::{
-    CfRnnDsc, CfRnnDscParams, CompositeController, CompositeLimits, CompositeParams,
-    ControllerInputs, NominalJoint, SineReference, SlowLaw, SpRnnDsc, SpRnnDscParams, SplitMix64,
-    StartParams, StartPlan, VelocityEstimator,
+    CfRnnDsc, CfRnnDscParams, CompositeController, CompositeLimits, CompositeParams, ControlLaw,
+    ControllerInputs, NominalJoint, PlanPoint, SineReference, SlowLaw, SpRnnDsc, SpRnnDscParams,
+    SplitMix64, StartParams, StartPlan, VelocityEstimator,
 };
 use std::collections::VecDeque;
 
@@ -360,6 +360,7 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
     let mut y = vec![0.0; 4 * n];
     let (mut qd, mut dqd, mut ddqd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let (mut qc, mut dqc, mut ddqc) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (mut plan_x, mut plan_u) = (vec![0.0; 4 * n], vec![0.0; n]);
     let mut plan: Option<StartPlan> = None;
     let mut u = vec![0.0; n];
     let mut u_log = Vec::with_capacity(steps);
@@ -418,10 +419,12 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
         }
         if let (Law::Sp(c), Some(pl)) = (&mut law, plan.as_ref()) {
             if lp.plan_ff {
-                for (i, &ddq) in ddqc.iter().enumerate() {
-                    let pt = pl.nominal_state(i, t).map(|x| (pl.input(i, t), x, ddq));
-                    c.set_plan_point(i, pt);
-                }
+                let active = pl.planned(t, &mut plan_x, &mut plan_u);
+                c.set_planned_start(active.then_some(PlanPoint {
+                    u: &plan_u,
+                    x: &plan_x,
+                    ddq: &ddqc,
+                }));
             }
         }
         let inp = ControllerInputs::from_state(t, &y, &qc, &dqc, &ddqc);

@@ -40,18 +40,30 @@ pub trait ControlLaw: CloneLaw + Send {
         Ok(())
     }
 
-    /// Whether the law uses the planned start's nominal input and state as
-    /// feedforward ([`ControlLaw::set_plan_point`]).
+    /// Whether the law's design takes the planned start as feedforward
+    /// whenever it follows one (other laws take it only when asked, e.g. the
+    /// composite's `start_feedforward`).
     fn uses_plan_feedforward(&self) -> bool {
         false
     }
 
-    /// The planned start's point of joint `i` for the next output: the nominal
-    /// input, the nominal state `[q, q', qf, qf']` and `q''` (`None` after the
-    /// plan). Only called when [`ControlLaw::uses_plan_feedforward`].
-    fn set_plan_point(&mut self, i: usize, point: Option<(f64, [f64; 4], f64)>) {
-        let _ = (i, point);
+    /// The planned start at the current sample as feedforward for the
+    /// following `output` calls, or `None` (no plan, or past its end). Held
+    /// until replaced, not part of the state. Laws without such a feedforward
+    /// ignore it (this default).
+    fn set_planned_start(&mut self, plan: Option<PlanPoint<'_>>) {
+        let _ = plan;
     }
+}
+
+/// A planned start's point at one sample: the nominal input `u` (n), the
+/// nominal state `x = [q, q', qf, qf']` (4n, grouped by quantity) and the
+/// planned `q''` (n).
+#[derive(Debug, Clone, Copy)]
+pub struct PlanPoint<'a> {
+    pub u: &'a [f64],
+    pub x: &'a [f64],
+    pub ddq: &'a [f64],
 }
 
 /// A boxed copy of a control law (for `Box<dyn ControlLaw>: Clone`).

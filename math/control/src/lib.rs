@@ -50,7 +50,7 @@ pub use dsc::{DscSignals, FilterInit, RnnDsc, RnnDscParams};
 pub use estimator::{alpha_beta_gains, VelocityEstimator};
 pub use filter::FirstOrderFilter;
 pub use hinf::HInfinityTerm;
-pub use law::{CloneLaw, ControlLaw};
+pub use law::{CloneLaw, ControlLaw, PlanPoint};
 pub use reference::SineReference;
 pub use rng::SplitMix64;
 pub use rnn::{InitScales, RecurrentNet};

@@ -38,7 +38,7 @@
 //! the first step ([`SpRnnDsc::set_step`]), another step size later is refused.
 
 use crate::hinf::HInfinityTerm;
-use crate::law::check_torque_limit;
+use crate::law::{check_torque_limit, PlanPoint};
 use crate::rng::SplitMix64;
 use crate::rnn::{InitScales, RecurrentNet};
 use crate::{
@@ -619,8 +619,18 @@ impl crate::ControlLaw for SpRnnDsc {
     fn uses_plan_feedforward(&self) -> bool {
         true
     }
-    fn set_plan_point(&mut self, i: usize, point: Option<(f64, [f64; 4], f64)>) {
-        SpRnnDsc::set_plan_point(self, i, point)
+    fn set_planned_start(&mut self, plan: Option<PlanPoint<'_>>) {
+        let n = self.p.n;
+        for i in 0..n {
+            let point = plan.map(|p| {
+                (
+                    p.u[i],
+                    [p.x[i], p.x[n + i], p.x[2 * n + i], p.x[3 * n + i]],
+                    p.ddq[i],
+                )
+            });
+            self.set_plan_point(i, point);
+        }
     }
 }
 

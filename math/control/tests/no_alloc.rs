@@ -6,7 +6,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use rnn_dsc::{ControlLaw, ControllerInputs, SpRnnDsc, SpRnnDscParams};
+use rnn_dsc::{ControlLaw, ControllerInputs, PlanPoint, SpRnnDsc, SpRnnDscParams};
 
 struct Counting;
 
@@ -50,13 +50,16 @@ fn singular_perturbation_law_does_not_allocate_on_the_step_path() {
         let x: Vec<f64> = (0..4 * n).map(|i| 0.01 * i as f64).collect();
         let r: Vec<f64> = (0..3 * n).map(|i| 0.02 * i as f64).collect();
         let mut u = vec![0.0; n];
+        let (plan_u, plan_x, plan_ddq) = (vec![1.0; n], x.clone(), vec![0.5; n]);
         let before = ALLOCS.load(Ordering::SeqCst);
         COUNTING.with(|c| c.set(true));
         for k in 0..100 {
             let t = k as f64 * 1e-3;
-            for i in 0..n {
-                law.set_plan_point(i, Some((1.0, [0.1, 0.2, 0.3, 0.4], 0.5)));
-            }
+            law.set_planned_start(Some(PlanPoint {
+                u: &plan_u,
+                x: &plan_x,
+                ddq: &plan_ddq,
+            }));
             let inp = ControllerInputs::from_state(t, &x, &r[..n], &r[n..2 * n], &r[2 * n..]);
             law.set_step(1e-3).unwrap();
             law.output(&inp, &mut u).unwrap();
