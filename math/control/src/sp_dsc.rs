@@ -28,7 +28,7 @@
 //! residual the network does not represent: the H-infinity bound of the paper's
 //! eq. (42) on the slow subsystem. The fast term damps the elastic mode as in
 //! the composite: the gain from the measured motor velocity to the torque is
-//! `K_v` (30 N m s/rad), not the command-filtered law's `c K_nom` (~1300).
+//! `K_v` (default 40 N m s/rad), not the command-filtered law's `c K_nom` (~1300).
 //!
 //! Step size: the filter and the integrator are advanced exactly over the
 //! communication step (`exp(-h/tau)`), the adaptation by forward Euler; the
@@ -81,7 +81,7 @@ pub struct SpRnnDscParams {
     pub tau_per_step: f64,
     /// Hidden neurons per joint's network (0 = no network) [`sp_hidden`].
     pub hidden: usize,
-    /// Adaptation gain Gamma of the output weights (N m^2 s/rad... per unit O2) [`sp_Gamma`].
+    /// Adaptation gain Gamma of the output weights (N m/rad: N m/s of the weights per rad/s of z2) [`sp_Gamma`].
     pub rate: f64,
     /// sigma-modification (1/s) [`sp_sigma`].
     pub sigma: f64,
