@@ -224,7 +224,7 @@ fn command_filtered_law_with_a_limit_and_the_shaped_start() {
 }
 
 #[test]
-fn singular_perturbation_law_refuses_a_changed_step() {
+fn singular_perturbation_law_rederives_on_a_changed_step() {
     let mut c = Controller::new(Law::RnnDsc, 1);
     for (name, v) in [("u_max", 50.0), ("command_filtered", 1.0)] {
         let s = c.params.slot(name, 0);
@@ -232,10 +232,11 @@ fn singular_perturbation_law_refuses_a_changed_step() {
     }
     c.exit_initialization(0.0).unwrap();
     assert!(matches!(c.do_step(0.0, 1e-3), StepOutcome::Ok));
-    match c.do_step(1e-3, 2e-3) {
-        StepOutcome::Error(m) => assert!(m.contains("changed to 0.002 s"), "{m}"),
-        _ => panic!("a changed step must be refused"),
-    }
+    // canHandleVariableCommunicationStepSize: a changed step is accepted (the law
+    // derives its step-dependent gains again), in both directions.
+    assert!(matches!(c.do_step(1e-3, 2e-3), StepOutcome::Ok));
+    assert!(matches!(c.do_step(3e-3, 5e-4), StepOutcome::Ok));
+    assert!(c.get_real(CtrlVar::U(0)).is_finite());
     // An invalid sp_ parameter is named at initialization.
     let mut c = Controller::new(Law::RnnDsc, 1);
     let s = c.params.slot("command_filtered", 0);

@@ -35,7 +35,7 @@
 //! filter time constant used is `max(tau, tau_per_step h)` and the adaptation
 //! gain `Gamma / (1 + Gamma n2 h / M)` (so the per-step correction
 //! `Gamma |O2|^2 h / M <= 1` for any step, `|O2|^2 <= n2`); both are derived from
-//! the first step ([`SpRnnDsc::set_step`]), another step size later is refused.
+//! the first step ([`SpRnnDsc::set_step`]) and derived again when the step changes.
 
 use crate::hinf::HInfinityTerm;
 use crate::law::{check_torque_limit, PlanPoint};
@@ -297,33 +297,32 @@ impl SpRnnDsc {
         (self.tau, self.rate)
     }
 
-    /// Fixes the communication step: derives the filter time constant
-    /// `max(tau, tau_per_step h)` and the adaptation gain `Gamma / (1 + Gamma n2 h / M_min)`
-    /// at the first call; a different step later is refused with a message.
+    /// Sets the communication step: derives the filter time constant
+    /// `max(tau, tau_per_step h)`, the velocity low-pass pole and the adaptation
+    /// gain `Gamma / (1 + Gamma n2 h / M_min)` at the first call, and again when
+    /// the step changes (the filter, low-pass, integrator and weights carry over:
+    /// they are states of the continuous design, advanced exactly over each step).
     pub fn set_step(&mut self, h: f64) -> Result<(), String> {
         if !(h.is_finite() && h > 0.0) {
             return Err(format!(
                 "communication step must be finite and > 0, got {h}"
             ));
         }
-        if self.h.is_nan() {
-            self.h = h;
-            self.tau = self.p.tau.max(self.p.tau_per_step * h);
-            self.vel_pole = (-self.p.velocity_filter * h).exp();
-            let m_min = self.p.inertia.iter().copied().fold(f64::INFINITY, f64::min);
-            let n2 = self.p.hidden.max(1) as f64;
-            self.rate = self.p.rate / (1.0 + self.p.rate * n2 * h / m_min);
-            self.set_rates();
-            return Ok(());
-        }
-        if (h - self.h).abs() > 1e-9 * self.h {
-            return Err(format!(
-                "the command-filtered RNN-DSC's filter and adaptation gains are derived from \
-                 the first communication step ({} s); the step changed to {h} s (use a fixed step)",
-                self.h
-            ));
+        if self.h.is_nan() || (h - self.h).abs() > 1e-9 * self.h {
+            self.derive(h);
         }
         Ok(())
+    }
+
+    /// The step-dependent quantities for step `h`.
+    fn derive(&mut self, h: f64) {
+        self.h = h;
+        self.tau = self.p.tau.max(self.p.tau_per_step * h);
+        self.vel_pole = (-self.p.velocity_filter * h).exp();
+        let m_min = self.p.inertia.iter().copied().fold(f64::INFINITY, f64::min);
+        let n2 = self.p.hidden.max(1) as f64;
+        self.rate = self.p.rate / (1.0 + self.p.rate * n2 * h / m_min);
+        self.set_rates();
     }
 
     fn set_rates(&mut self) {
@@ -420,9 +419,8 @@ impl SpRnnDsc {
     }
 
     /// Integrates the filter, the integrator and the adaptation over `h` from
-    /// the held values; fixes the step at the first call ([`Self::set_step`]; a
-    /// different step later is a [`NonFinite`] on `h`, the FMU refuses it first
-    /// with the message of `set_step`).
+    /// the held values, with the quantities derived for `h` ([`Self::set_step`];
+    /// a step that is not finite and positive is a [`NonFinite`] on `h`).
     pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
         check_step(h, self.t_in)?;
         if h == 0.0 {
@@ -547,13 +545,12 @@ impl SpRnnDsc {
         let started = s[3] != 0.0;
         let h = s[4];
         if !h.is_nan() {
-            let mut fresh = self.clone();
-            fresh.h = f64::NAN;
-            fresh.set_step(h)?;
-            self.tau = fresh.tau;
-            self.vel_pole = fresh.vel_pole;
-            self.rate = fresh.rate;
-            self.rates = fresh.rates;
+            if !(h.is_finite() && h > 0.0) {
+                return Err(format!(
+                    "communication step in the state must be > 0, got {h}"
+                ));
+            }
+            self.derive(h);
         } else {
             self.tau = self.p.tau;
             self.vel_pole = 0.0;
@@ -752,7 +749,7 @@ mod tests {
     }
 
     #[test]
-    fn step_rule_and_a_changed_step_is_refused() {
+    fn step_rule_and_a_changed_step_is_rederived() {
         let p = SpRnnDscParams::single_link(50.0);
         let mut law = SpRnnDsc::new(p.clone()).unwrap();
         law.set_step(1e-4).unwrap();
@@ -760,12 +757,38 @@ mod tests {
         assert_eq!(tau, p.tau.max(p.tau_per_step * 1e-4));
         assert_eq!(rate, p.rate / (1.0 + p.rate * 10.0 * 1e-4 / 1.1));
         law.set_step(1e-4).unwrap();
-        let e = law.set_step(1e-3).unwrap_err();
-        assert!(e.contains("changed to 0.001 s"), "{e}");
+        // A changed step: the quantities of a law that started with it, the state kept.
+        let v = [[0.1]; 7];
+        let mut u = [0.0];
+        law.output(&inputs(&v, 0.0), &mut u).unwrap();
+        law.advance(1e-4).unwrap();
+        let mut before = Vec::new();
+        law.write_state(&mut before);
+        law.set_step(2e-3).unwrap();
+        let mut fresh = SpRnnDsc::new(p.clone()).unwrap();
+        fresh.set_step(2e-3).unwrap();
+        assert_eq!(law.derived(), fresh.derived());
+        assert_eq!(law.vel_pole, fresh.vel_pole);
+        let mut after = Vec::new();
+        law.write_state(&mut after);
+        assert_eq!(before.len(), after.len());
+        assert_eq!(after[4], 2e-3, "the step in the state");
+        for (k, (a, b)) in before.iter().zip(&after).enumerate() {
+            if k != 4 {
+                assert_eq!(a.to_bits(), b.to_bits(), "state entry {k} kept");
+            }
+        }
+        assert!(law.set_step(-1.0).is_err() && law.set_step(f64::NAN).is_err());
+        let mut law = SpRnnDsc::new(p.clone()).unwrap();
+        law.set_step(1e-4).unwrap();
         let v = [[0.0]; 7];
         let mut u = [0.0];
         law.output(&inputs(&v, 0.0), &mut u).unwrap();
-        assert_eq!(law.advance(1e-3).unwrap_err().quantity, "h");
+        // advance derives them for its own step too.
+        law.advance(1e-3).unwrap();
+        let mut fresh = SpRnnDsc::new(p.clone()).unwrap();
+        fresh.set_step(1e-3).unwrap();
+        assert_eq!(law.derived(), fresh.derived());
         let mut law = SpRnnDsc::new(p.clone()).unwrap();
         law.set_step(2e-3).unwrap();
         assert_eq!(law.derived().0, 4e-3);
