@@ -1,8 +1,9 @@
 """FlexJointArm7 in closed loop through fmpy (scripts/cosim.py's master on
-fmpy's FMU2Slave): the derived composite controller tracks the 7-joint arm
-with its archive defaults, MSE <= 1e-3 over 5 s at h = 1e-4 (the same loop
-as runner/tests/arm7.rs; measured 8.8e-5). The arm starts at the file's q0
-(plant start values) on which the controller's reference is centred.
+fmpy's FMU2Slave): both derived controllers track the 7-joint arm with their
+archive defaults, MSE <= 1e-3 over 5 s at h = 1e-4 (the same loops as
+runner/tests/arm7.rs; measured: composite 8.8e-5, RnnDsc with the
+singular-perturbation law 4.0e-6). The arm starts at the file's q0 (plant
+start values) on which the controllers' reference is centred.
 """
 
 from __future__ import annotations
@@ -28,3 +29,17 @@ def test_derived_composite_tracks_the_seven_joint_arm_through_fmpy():
     # The reference moves every joint by 0.5 rad around q0: the loop tracks
     # motion, not a resting arm.
     assert np.all(np.ptp(r["q_d"], axis=0) > 0.9)
+
+
+def test_derived_rnn_dsc_tracks_the_seven_joint_arm_through_fmpy():
+    plant = str(require_archive(FMU_DIR / "FlexJointArm7.fmu"))
+    ctrl = str(require_archive(FMU_DIR / "FlexJointArm7_RnnDsc.fmu"))
+    r = run_closed_loop(ctrl, plant, h=1e-4, t_end=5.0, record=True)
+    assert not r["diverged"], r["message"]
+    assert r["n"] == 7 and r["samples"] == 50_000
+    mse = r["mse"]
+    assert 0.0 < mse <= 1e-3, mse
+    assert np.all(np.ptp(r["q_d"], axis=0) > 0.9)
+    # Every joint tracks, not only the average (the paper's law lost the wrist).
+    per_joint = np.mean((np.asarray(r["q"]) - np.asarray(r["q_d"])) ** 2, axis=0)
+    assert np.all(per_joint <= 1e-3), per_joint

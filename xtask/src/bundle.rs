@@ -140,6 +140,11 @@ fn default_archives() -> Result<Vec<Archive>, String> {
     Ok(v)
 }
 
+/// `sp_Gamma` of a spatial arm's RnnDsc: the network adapts (the law's default
+/// for n >= 2 is 0). On FlexJointArm7 it lowers the MSE 5-14 % on the nominal
+/// arm and each validation arm (docs/robots.md).
+pub const SPATIAL_SP_GAMMA: f64 = 20.0;
+
 /// Amplitude of the built-in reference of a --robot build, on every joint:
 /// 0.5 rad (the two-link's), not the single link's 1 rad (docs/STUDY.md).
 pub const ROBOT_REF_AMPLITUDE: f64 = 0.5;
@@ -192,6 +197,35 @@ impl RobotDefaults {
         );
         t.insert("gain_s2".into(), floats(&gain_s2));
         (k_nom, t)
+    }
+
+    /// `[defaults]` of a spatial arm's RnnDsc archive beyond [`RobotDefaults::rnn_dsc`]:
+    /// `command_filtered = true` (the singular-perturbation RNN-DSC, `cf_law = 1`)
+    /// with per-joint gains from the composite's slow frequency `w_s = 0.15 w_e`
+    /// ([`JointModel::sp_k1`] and the rest), the slow model `nom_I = M_ii(q0)`,
+    /// `nom_J`, `nom_Fv`, `nom_B` of the drive, `nom_Mgl = 0` (the integrator
+    /// carries the gravity load), the network adapting with `sp_Gamma = 20` (the
+    /// single link's; docs/robots.md, "The derived RnnDsc on a URDF arm").
+    fn sp_rnn_dsc(&self) -> toml::Table {
+        let per =
+            |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
+        let mut t = toml::Table::new();
+        t.insert("command_filtered".into(), toml::Value::Boolean(true));
+        t.insert("nom_I".into(), floats(&self.m_diag));
+        t.insert("nom_J".into(), per(|j| j.j));
+        t.insert("nom_Mgl".into(), floats(&self.mgl));
+        t.insert("nom_Fv".into(), per(|j| j.fv));
+        t.insert("nom_B".into(), per(|j| j.b));
+        t.insert("sp_k1".into(), per(JointModel::sp_k1));
+        t.insert("sp_k2".into(), per(JointModel::sp_k2));
+        t.insert("sp_K_v".into(), per(JointModel::sp_k_v));
+        t.insert("sp_K_i".into(), per(JointModel::sp_k_i));
+        t.insert(
+            "sp_velocity_filter".into(),
+            toml::Value::Float(JointModel::sp_velocity_filter(&self.joints)),
+        );
+        t.insert("sp_Gamma".into(), toml::Value::Float(SPATIAL_SP_GAMMA));
+        t
     }
 
     /// The joints (0-based) whose RnnDsc s4 loop, sampled at h = 1e-4 s (the
@@ -271,7 +305,9 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
             );
         }
         let d = RobotDefaults::spatial(&robot, &q0);
-        (d, links, extra.clone(), extra)
+        let mut rnn = extra.clone();
+        rnn.extend(d.sp_rnn_dsc());
+        (d, links, rnn, extra)
     } else {
         let robot = parsed.robot();
         robot.validate().map_err(|e| at(e.to_string()))?;
@@ -280,7 +316,9 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
     };
     let (k_nom, mut rnn) = d.rnn_dsc(&links);
     let unstable = d.unsampleable_motor_loops(&k_nom);
-    if !unstable.is_empty() {
+    // A spatial arm's RnnDsc runs the singular-perturbation law by default; the
+    // warning is for archives whose default is the paper's law.
+    if !unstable.is_empty() && !parsed.is_spatial() {
         let list: Vec<String> = unstable
             .iter()
             .map(|(i, r)| format!("joint {} ({r:.2})", i + 1))
@@ -642,6 +680,43 @@ mod tests {
             assert!((r - by_hand[i]).abs() < 1e-12);
         }
         assert!(by_hand[..4].iter().all(|r| *r < 1.0), "{by_hand:?}");
+        // The RnnDsc archive runs the singular-perturbation law with gains by hand
+        // from the elastic mode at q0 (w_s = 0.15 w_e).
+        let t: toml::Table = v[1].resources[0].1.parse().unwrap();
+        let r = t["defaults"].as_table().unwrap();
+        assert_eq!(r["command_filtered"].as_bool(), Some(true));
+        let getr = |k: &str| -> Vec<f64> {
+            r[k].as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_float().unwrap())
+                .collect()
+        };
+        let mut ws_max: f64 = 0.0;
+        for i in 0..7 {
+            let dr = &robot.drives[i];
+            let we = (dr.k * (1.0 / m[(i, i)] + 1.0 / dr.j)).sqrt();
+            let ws = 0.15 * we;
+            ws_max = ws_max.max(ws);
+            let close = |k: &str, want: f64| {
+                let got = getr(k)[i];
+                assert!(
+                    (got - want).abs() <= 1e-9 * want,
+                    "{k}[{}] {got} {want}",
+                    i + 1
+                );
+            };
+            close("sp_k1", ws);
+            close("sp_k2", 0.8 * ws);
+            close("sp_K_v", 1.2 * dr.j * we);
+            close("sp_K_i", 0.3 * ws.powi(3));
+            close("nom_I", m[(i, i)]);
+            close("nom_J", dr.j);
+            assert_eq!(getr("nom_Mgl")[i], 0.0);
+        }
+        let vf = r["sp_velocity_filter"].as_float().unwrap();
+        assert!((vf - 10.0 * ws_max).abs() < 1e-9 * vf);
+        assert_eq!(r["sp_Gamma"].as_float(), Some(SPATIAL_SP_GAMMA));
         // M(q0) differs from M(0): the rule does read the start pose.
         let m0 = flexjoint_dynamics::spatial::spatial_mass_matrix(&robot, &[0.0; 7]);
         assert!((m0[(1, 1)] - m[(1, 1)]).abs() > 0.1 * m[(1, 1)]);

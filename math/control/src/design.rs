@@ -136,4 +136,69 @@ impl JointModel {
     pub fn composite_k_v(&self) -> f64 {
         0.6 * self.j * self.elastic_frequency()
     }
+
+    /// The singular-perturbation RNN-DSC's slow-loop frequency `w_s`: the
+    /// composite's, `slow_bandwidth w_e` (0.15 w_e on a spatial arm).
+    pub fn sp_slow_frequency(&self) -> f64 {
+        self.composite_omega_n()
+    }
+
+    /// `sp_k1 = w_s`.
+    pub fn sp_k1(&self) -> f64 {
+        self.sp_slow_frequency()
+    }
+
+    /// `sp_k2 = 0.8 w_s`.
+    pub fn sp_k2(&self) -> f64 {
+        0.8 * self.sp_slow_frequency()
+    }
+
+    /// `sp_K_v = 1.2 J w_e` (twice the composite's fast gain).
+    pub fn sp_k_v(&self) -> f64 {
+        2.0 * self.composite_k_v()
+    }
+
+    /// `sp_K_i = 0.3 w_s^3`.
+    pub fn sp_k_i(&self) -> f64 {
+        0.3 * self.sp_slow_frequency().powi(3)
+    }
+
+    /// `sp_velocity_filter = 10 max_i w_s,i` over the joints (one value for the law).
+    pub fn sp_velocity_filter(joints: &[JointModel]) -> f64 {
+        10.0 * joints
+            .iter()
+            .map(JointModel::sp_slow_frequency)
+            .fold(0.0, f64::max)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The singular-perturbation rule at the paper robot's elastic mode with the
+    /// planar bandwidth gives the law's hand-tuned single-link gains
+    /// (`SpRnnDscParams::single_link`: k1 10, k2 8, K_v 40, K_i 300,
+    /// velocity filter 100) within 1.5 %.
+    #[test]
+    fn sp_rule_at_the_paper_robot_is_the_single_link_tuning() {
+        let j = JointModel {
+            m_diag: 0.1,
+            m_eff: 0.1,
+            mgl: 0.98,
+            k: 100.0,
+            j: 1.0,
+            b: 1.0,
+            fv: 1.0,
+            slow_bandwidth: PLANAR_SLOW_BANDWIDTH,
+        };
+        let p = crate::SpRnnDscParams::single_link(10.0);
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 0.015;
+        assert!(close(j.sp_k1(), p.k1[0]), "{}", j.sp_k1());
+        assert!(close(j.sp_k2(), p.k2[0]), "{}", j.sp_k2());
+        assert!(close(j.sp_k_v(), p.k_v[0]), "{}", j.sp_k_v());
+        assert!(close(j.sp_k_i(), p.k_i[0]), "{}", j.sp_k_i());
+        let vf = JointModel::sp_velocity_filter(&[j]);
+        assert!(close(vf, p.velocity_filter), "{vf}");
+    }
 }

@@ -235,9 +235,13 @@ fn fmu(name: &str) -> PathBuf {
 
 /// One closed loop through the archives; prints a table row.
 fn closed_loop(what: &str, extra: Vec<(Target, String, Value)>) {
+    closed_loop_h(what, extra, H)
+}
+
+fn closed_loop_h(what: &str, extra: Vec<(Target, String, Value)>, h: f64) {
     let mut cfg = Config::new(fmu("FlexJointArm7_RnnDsc"), fmu("FlexJointArm7"));
     cfg.t_end = 5.0;
-    cfg.h = H;
+    cfg.h = h;
     cfg.record = true;
     cfg.settings = extra;
     let o = run(&cfg).unwrap_or_else(|e| panic!("{what}: {e}"));
@@ -274,8 +278,61 @@ fn per_joint(name: &str, n: usize, v: f64, target: Target) -> Vec<(Target, Strin
         .collect()
 }
 
+/// The singular-perturbation law (`command_filtered = true`, `cf_law = 1`) with
+/// per-joint gains set as an FMI user would: the slow frequency `w_s = k_w *
+/// composite_omega_n`, `sp_k1 = w_s`, `sp_k2 = 0.8 w_s`, `sp_K_v = kv * composite_k_v`,
+/// `sp_K_i = ki * w_s^3`, the slow model `nom_I = M_ii(q0)`, `nom_J = J`.
+fn sp_settings(
+    joints: &[JointModel],
+    k_w: f64,
+    kv: f64,
+    ki: f64,
+    vf: f64,
+    gamma: f64,
+) -> Vec<(Target, String, Value)> {
+    let c = Target::Controller;
+    let mut s = vec![(c, "command_filtered".to_string(), Value::Bool(true))];
+    s.push(set("sp_velocity_filter", vf));
+    s.push(set("sp_Gamma", gamma));
+    for (i, j) in joints.iter().enumerate() {
+        let w = k_w * j.composite_omega_n();
+        let mut p =
+            |name: &str, v: f64| s.push((c, format!("{name}[{}]", i + 1), Value::Number(v)));
+        p("nom_I", j.m_diag);
+        p("nom_J", j.j);
+        p("nom_Mgl", 0.0);
+        p("nom_Fv", j.fv);
+        p("nom_B", j.b);
+        p("sp_k1", w);
+        p("sp_k2", 0.8 * w);
+        p("sp_K_v", kv * j.composite_k_v());
+        p("sp_K_i", ki * w * w * w);
+    }
+    s
+}
+
 fn main() {
     let (robot, q0) = load_arm();
+    if std::env::args().nth(1).as_deref() == Some("sp") {
+        let nominal = JointNominals::spatial_at(&robot, &q0);
+        let joints = JointModel::of_spatial(&nominal, &robot);
+        let a: Vec<f64> = std::env::args()
+            .skip(2)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let mut s = sp_settings(&joints, a[0], a[1], a[2], a[3], a[4]);
+        s.push((Target::Plant, "payload_m".into(), Value::Number(a[5])));
+        s.push((Target::Plant, "payload_com_z".into(), Value::Number(0.1)));
+        for (i, j) in joints.iter().enumerate() {
+            s.push((
+                Target::Plant,
+                format!("K[{}]", i + 1),
+                Value::Number(a[6] * j.k),
+            ));
+        }
+        closed_loop_h(&format!("sp {a:?}"), s, a[7]);
+        return;
+    }
     let n = robot.n();
     let nominal = JointNominals::spatial_at(&robot, &q0);
     let joints = JointModel::of_spatial(&nominal, &robot);
