@@ -1,8 +1,11 @@
 //! docs/robots.md, "The derived RnnDsc on FlexJointArm7": why the paper's law
-//! (FlexJointArm7_RnnDsc) does not track the 7-joint arm, measured.
+//! (FlexJointArm7_RnnDsc with command_filtered = false) does not track the
+//! 7-joint arm, and how the archive's default, the singular-perturbation law
+//! with per-joint gains derived from each joint's elastic mode, does; measured.
 //!
 //! `cargo xtask bundle && cargo run --release -p studies --bin arm7 > target/study-arm7.txt`
-//! (about 40 s: 27 closed-loop runs of 5 s through the archives).
+//! (about 40 s: 53 closed-loop runs of 5 s through the archives;
+//! `... --bin arm7 sp` runs section 4 alone).
 //!
 //! 1. The per-joint quantities the derivation reads (`JointNominals::spatial_at`,
 //!    `JointModel`, as `cargo xtask bundle` computes them) and how far the
@@ -17,6 +20,10 @@
 //!    the archive's built-in reference 0.5 sin 2t around q0 unless said):
 //!    the archive defaults, and the rule variants with parameters set as an
 //!    FMI user would; per-joint MSE, divergence, |u| after 0.5 s.
+//! 4. The archive's default law (`command_filtered = true`, `cf_law = 1`, the
+//!    `sp_*` gains of `JointModel::sp_*`): the gains per joint, the rule varied,
+//!    and validation arms (1-2 kg payload, every K x0.8, x1.25) and steps
+//!    (h = 1e-3, 2e-3) with the archive defaults; per-joint MSE and max |u|.
 
 use flexjoint_cosim::{run, Config, Target, Value};
 use flexjoint_dynamics::spatial::{spatial_mass_matrix, SpatialRobot};
@@ -234,11 +241,20 @@ fn fmu(name: &str) -> PathBuf {
 }
 
 /// One closed loop through the archives; prints a table row.
+/// Sections 2-3 study the paper's law: `command_filtered = false` is set first
+/// (the archive's default is the singular-perturbation law, section 4).
 fn closed_loop(what: &str, extra: Vec<(Target, String, Value)>) {
-    closed_loop_h(what, extra, H)
+    let mut s = vec![(
+        Target::Controller,
+        "command_filtered".to_string(),
+        Value::Bool(false),
+    )];
+    s.extend(extra);
+    closed_loop_h(what, s, H, false)
 }
 
-fn closed_loop_h(what: &str, extra: Vec<(Target, String, Value)>, h: f64) {
+/// [`closed_loop`] at step `h`; `per_joint_u`: the last column per joint.
+fn closed_loop_h(what: &str, extra: Vec<(Target, String, Value)>, h: f64, per_joint_u: bool) {
     let mut cfg = Config::new(fmu("FlexJointArm7_RnnDsc"), fmu("FlexJointArm7"));
     cfg.t_end = 5.0;
     cfg.h = h;
@@ -254,6 +270,14 @@ fn closed_loop_h(what: &str, extra: Vec<(Target, String, Value)>, h: f64) {
             mse[i] += (q[i] - qd[i]).powi(2) / k as f64;
         }
     }
+    let mut u_late = vec![0.0f64; n];
+    for (t, u) in s.t.iter().zip(s.u.chunks(n)) {
+        if *t > 0.5 {
+            for i in 0..n {
+                u_late[i] = u_late[i].max(u[i].abs());
+            }
+        }
+    }
     let state = match o.lost_at.or(o.discarded_at) {
         Some(t) => format!("lost at {t:.3} s"),
         None => "bounded".into(),
@@ -261,11 +285,20 @@ fn closed_loop_h(what: &str, extra: Vec<(Target, String, Value)>, h: f64) {
     let late = o
         .max_abs_u_after_0_5s
         .map_or("-".into(), |u| format!("{u:.3e}"));
-    println!(
-        "| {what} | {state} | {} | {} | {late} |",
-        o.mse.map_or("-".into(), e3),
-        fmt(&mse, e3)
-    );
+    if per_joint_u {
+        println!(
+            "| {what} | {state} | {} | {} | {} |",
+            o.mse.map_or("-".into(), e3),
+            fmt(&mse, e3),
+            fmt(&u_late, |x| format!("{x:.1}"))
+        );
+    } else {
+        println!(
+            "| {what} | {state} | {} | {} | {late} |",
+            o.mse.map_or("-".into(), e3),
+            fmt(&mse, e3)
+        );
+    }
 }
 
 fn set(name: &str, v: f64) -> (Target, String, Value) {
@@ -279,58 +312,164 @@ fn per_joint(name: &str, n: usize, v: f64, target: Target) -> Vec<(Target, Strin
 }
 
 /// The singular-perturbation law (`command_filtered = true`, `cf_law = 1`) with
-/// per-joint gains set as an FMI user would: the slow frequency `w_s = k_w *
-/// composite_omega_n`, `sp_k1 = w_s`, `sp_k2 = 0.8 w_s`, `sp_K_v = kv * composite_k_v`,
-/// `sp_K_i = ki * w_s^3`, the slow model `nom_I = M_ii(q0)`, `nom_J = J`.
+/// the archive's rule (xtask/src/bundle.rs, `JointModel::sp_*`) scaled: `sp_k1`,
+/// `sp_k2` by `k_w`, `sp_K_i` by `k_w^3`, `sp_K_v` by `kv`, and the scalar
+/// `sp_velocity_filter`, `sp_Gamma` given; set as an FMI user would.
 fn sp_settings(
     joints: &[JointModel],
     k_w: f64,
     kv: f64,
-    ki: f64,
     vf: f64,
     gamma: f64,
 ) -> Vec<(Target, String, Value)> {
     let c = Target::Controller;
-    let mut s = vec![(c, "command_filtered".to_string(), Value::Bool(true))];
-    s.push(set("sp_velocity_filter", vf));
-    s.push(set("sp_Gamma", gamma));
+    let mut s = vec![set("sp_velocity_filter", vf), set("sp_Gamma", gamma)];
     for (i, j) in joints.iter().enumerate() {
-        let w = k_w * j.composite_omega_n();
         let mut p =
             |name: &str, v: f64| s.push((c, format!("{name}[{}]", i + 1), Value::Number(v)));
-        p("nom_I", j.m_diag);
-        p("nom_J", j.j);
-        p("nom_Mgl", 0.0);
-        p("nom_Fv", j.fv);
-        p("nom_B", j.b);
-        p("sp_k1", w);
-        p("sp_k2", 0.8 * w);
-        p("sp_K_v", kv * j.composite_k_v());
-        p("sp_K_i", ki * w * w * w);
+        p("sp_k1", k_w * j.sp_k1());
+        p("sp_k2", k_w * j.sp_k2());
+        p("sp_K_v", kv * j.sp_k_v());
+        p("sp_K_i", k_w.powi(3) * j.sp_k_i());
     }
     s
 }
 
+/// Section 4: the archive's default law (the singular-perturbation RNN-DSC with
+/// the derived gains), its rule varied, the validation arms and step sizes.
+fn section_sp(joints: &[JointModel]) {
+    let n = joints.len();
+    println!("## 4. The archive's law: singular-perturbation RNN-DSC, derived per-joint gains\n");
+    println!("| joint | w_e (rad/s) | w_s = sp_k1 | sp_k2 | sp_K_v | sp_K_i | nom_I = M_ii(q0) | u_max |");
+    println!("|---|---|---|---|---|---|---|---|");
+    let u_max = [87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0];
+    for (i, j) in joints.iter().enumerate() {
+        println!(
+            "| {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.3e} | {:.4} | {} |",
+            i + 1,
+            j.elastic_frequency(),
+            j.sp_k1(),
+            j.sp_k2(),
+            j.sp_k_v(),
+            j.sp_k_i(),
+            j.m_diag,
+            u_max.get(i).copied().unwrap_or(f64::NAN)
+        );
+    }
+    let vf = JointModel::sp_velocity_filter(joints);
+    println!("\nsp_velocity_filter = 10 max w_s = {vf:.0} rad/s, sp_Gamma = 20.\n");
+    println!(
+        "| configuration | outcome | MSE | MSE per joint 1..7 | max \\|u\\| per joint, t > 0.5 s |"
+    );
+    println!("|---|---|---|---|---|");
+    let row = |what: &str, s: Vec<(Target, String, Value)>, h: f64| closed_loop_h(what, s, h, true);
+    row("archive defaults (tuning arm)", vec![], H);
+    row(
+        "sp_Gamma 0 (integrator alone)",
+        vec![set("sp_Gamma", 0.0)],
+        H,
+    );
+    row(
+        "sp_velocity_filter 100 (the law's default)",
+        vec![set("sp_velocity_filter", 100.0)],
+        H,
+    );
+    row(
+        "sp_velocity_filter 300",
+        vec![set("sp_velocity_filter", 300.0)],
+        H,
+    );
+    row(
+        "sp_velocity_filter INF",
+        vec![set("sp_velocity_filter", f64::INFINITY)],
+        H,
+    );
+    row(
+        "gains x0.5 (w_s = 0.075 w_e)",
+        sp_settings(joints, 0.5, 1.0, vf, 20.0),
+        H,
+    );
+    row(
+        "gains x2 (w_s = 0.3 w_e, the planar rule)",
+        sp_settings(joints, 2.0, 1.0, vf, 20.0),
+        H,
+    );
+    row(
+        "sp_K_v x0.5 (the composite's K_v)",
+        sp_settings(joints, 1.0, 0.5, vf, 20.0),
+        H,
+    );
+    row(
+        "sp_K_v 0 (no fast term)",
+        sp_settings(joints, 1.0, 0.0, vf, 20.0),
+        H,
+    );
+    row(
+        "the law's n >= 2 defaults (k1 10, k2 8, K_v 40, K_i 300, vf 100, Gamma 0)",
+        {
+            let mut s = vec![set("sp_velocity_filter", 100.0), set("sp_Gamma", 0.0)];
+            for (name, v) in [
+                ("sp_k1", 10.0),
+                ("sp_k2", 8.0),
+                ("sp_K_v", 40.0),
+                ("sp_K_i", 300.0),
+            ] {
+                s.extend(per_joint(name, n, v, Target::Controller));
+            }
+            s
+        },
+        H,
+    );
+    let mut x2 = sp_settings(joints, 2.0, 1.0, vf, 20.0);
+    x2.push((Target::Plant, "payload_m".into(), Value::Number(2.0)));
+    x2.push((Target::Plant, "payload_com_z".into(), Value::Number(0.1)));
+    row("gains x2, 2 kg payload", x2, H);
+    row(
+        "gains x2, h = 2e-3",
+        sp_settings(joints, 2.0, 1.0, vf, 20.0),
+        2e-3,
+    );
+    println!("\nValidation (the archive defaults unchanged; the plant or the step changed):\n");
+    println!(
+        "| configuration | outcome | MSE | MSE per joint 1..7 | max \\|u\\| per joint, t > 0.5 s |"
+    );
+    println!("|---|---|---|---|---|");
+    for gamma in [20.0, 0.0] {
+        let g = vec![set("sp_Gamma", gamma)];
+        for m in [1.0, 2.0] {
+            let mut s = g.clone();
+            s.push((Target::Plant, "payload_m".into(), Value::Number(m)));
+            s.push((Target::Plant, "payload_com_z".into(), Value::Number(0.1)));
+            row(
+                &format!("{m} kg payload 0.1 m out on link 7, sp_Gamma {gamma}"),
+                s,
+                H,
+            );
+        }
+        for k in [0.8, 1.25] {
+            let mut s = g.clone();
+            for (i, j) in joints.iter().enumerate() {
+                s.push((
+                    Target::Plant,
+                    format!("K[{}]", i + 1),
+                    Value::Number(k * j.k),
+                ));
+            }
+            row(&format!("every K x{k}, sp_Gamma {gamma}"), s, H);
+        }
+        for h in [1e-3, 2e-3] {
+            row(&format!("h = {h:e}, sp_Gamma {gamma}"), g.clone(), h);
+        }
+    }
+    println!();
+}
+
 fn main() {
     let (robot, q0) = load_arm();
+    // `arm7 sp`: section 4 alone.
     if std::env::args().nth(1).as_deref() == Some("sp") {
         let nominal = JointNominals::spatial_at(&robot, &q0);
-        let joints = JointModel::of_spatial(&nominal, &robot);
-        let a: Vec<f64> = std::env::args()
-            .skip(2)
-            .map(|x| x.parse().unwrap())
-            .collect();
-        let mut s = sp_settings(&joints, a[0], a[1], a[2], a[3], a[4]);
-        s.push((Target::Plant, "payload_m".into(), Value::Number(a[5])));
-        s.push((Target::Plant, "payload_com_z".into(), Value::Number(0.1)));
-        for (i, j) in joints.iter().enumerate() {
-            s.push((
-                Target::Plant,
-                format!("K[{}]", i + 1),
-                Value::Number(a[6] * j.k),
-            ));
-        }
-        closed_loop_h(&format!("sp {a:?}"), s, a[7]);
+        section_sp(&JointModel::of_spatial(&nominal, &robot));
         return;
     }
     let n = robot.n();
@@ -424,7 +563,7 @@ fn main() {
     println!("## 3. Closed loops through the archives (5 s, h = 1e-4)\n");
     println!("| configuration | outcome | MSE | MSE per joint 1..7 | max \\|u\\| t > 0.5 s |");
     println!("|---|---|---|---|---|");
-    closed_loop("archive defaults", vec![]);
+    closed_loop("archive defaults, command_filtered = false", vec![]);
     for k in [0.5, 2.0] {
         let s = archive
             .k_nom
@@ -452,7 +591,10 @@ fn main() {
             ),
         ]
     };
-    closed_loop("archive defaults, 1 kg payload", payload());
+    closed_loop(
+        "archive defaults, command_filtered = false, 1 kg payload",
+        payload(),
+    );
     let rules = [0.13, 0.3];
     for &rho in &rules {
         let d = Design::rho(&joints, rho);
@@ -501,6 +643,7 @@ fn main() {
             "command_filtered".into(),
             Value::Bool(true),
         ));
+        s.push((Target::Controller, "cf_law".into(), Value::Number(2.0)));
         s.push(set("cf_Gamma1", g1));
         s.push(set("cf_Gamma2", g2));
         for (i, j) in joints.iter().enumerate() {
@@ -510,7 +653,7 @@ fn main() {
             s.push((c, format!("nom_J[{}]", i + 1), Value::Number(j.j)));
         }
         closed_loop(
-            &format!("h c G2 = 0.13, command_filtered, cf_Gamma1 {g1}, cf_Gamma2 {g2}"),
+            &format!("h c G2 = 0.13, command_filtered, cf_law 2, cf_Gamma1 {g1}, cf_Gamma2 {g2}"),
             s,
         );
     }
@@ -560,4 +703,5 @@ fn main() {
             s,
         );
     }
+    section_sp(&joints);
 }
