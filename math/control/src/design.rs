@@ -2,7 +2,8 @@
 //!
 //! A robot gives each joint a [`JointModel`] ([`JointModel::of_robot`]): the
 //! link side at rest ([`JointNominals`]) and the joint's drive (K, J, B, Fv).
-//! The rules below turn it into the RNN-DSC's `K_nom` and `gain_s2` and the
+//! The rules below turn it into the RNN-DSC's `K_nom` and `gain_s2`, the
+//! singular-perturbation RNN-DSC's `sp_*` gains (spatial arms' archives) and the
 //! composite baseline's nominal model and gains; the paper's single link is
 //! the fixed point (`K_nom = K = 100`, `gain_s2 = 1`, `omega_n = 9.95`, `K_v = 19.9`).
 
