@@ -1,7 +1,9 @@
 //! Controller cost: one recurrent-network iteration (forward pass +
 //! Jacobian-transpose product + weight update + commit) and one full
 //! controller update (`RnnDsc::output` + `advance`, what one fmi2DoStep of
-//! the controller FMU does) for n = 1, 2, 7 joints and 10, 32 hidden neurons.
+//! the controller FMU does) for n = 1, 2, 7 joints and 10, 32 hidden neurons;
+//! the singular-perturbation RNN-DSC (n = 1, 7), the composite and the
+//! velocity estimator (n = 1).
 //!
 //!   cargo bench -p rnn-dsc        (FLEXJOINT_BENCH_QUICK=1: shorter)
 
@@ -15,7 +17,7 @@ use criterion_config::config;
 use episodes::{timed_in_episodes, tracked_state};
 use rnn_dsc::{
     CompositeController, CompositeParams, ControllerInputs, InitScales, RecurrentNet, RnnDsc,
-    RnnDscParams, SlowLaw, SplitMix64, VelocityEstimator,
+    RnnDscParams, SlowLaw, SpRnnDsc, SpRnnDscParams, SplitMix64, VelocityEstimator,
 };
 use std::time::Duration;
 
@@ -145,6 +147,27 @@ fn control(c: &mut Criterion) {
             black_box(&u);
         })
     });
+    // The singular-perturbation RNN-DSC (command_filtered = true, cf_law = 1), n = 1
+    // with its network (10 hidden) and n = 7 with the network adapting too.
+    for n in [1usize, 7] {
+        let data = rows(n);
+        let mut p = SpRnnDscParams::from_nominal(&vec![(1.1, 0.98, 2.0); n], 50.0);
+        p.rate = 20.0;
+        let mut sp = SpRnnDsc::new(p).unwrap();
+        sp.set_step(H).unwrap();
+        let mut u = vec![0.0; n];
+        let mut j = 0usize;
+        g.bench_function(BenchmarkId::new("sp_rnn_dsc", format!("n{n}_h10")), |b| {
+            b.iter(|| {
+                let r = (j % ROWS) * 7 * n;
+                let inp = inputs(&data[r..r + 7 * n], n, j as f64 * H);
+                sp.output(black_box(&inp), &mut u).unwrap();
+                sp.advance(H).unwrap();
+                j += 1;
+                black_box(&u);
+            })
+        });
+    }
     // The velocity estimator (velocity_estimation) for n = 1: q and qf, two channels.
     let mut est = VelocityEstimator::new(2, 200.0).unwrap();
     est.set_step(H).unwrap();
