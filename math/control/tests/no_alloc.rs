@@ -1,44 +1,11 @@
 //! `SpRnnDsc::output` and `advance` (and the plan feedforward) must not allocate
-//! after construction. A counting global allocator that counts only on the
-//! measuring thread (the test harness's own threads may allocate at any time).
+//! after construction (bench-support/counting_alloc.rs counts the allocations).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
+#[path = "../../../bench-support/counting_alloc.rs"]
+mod counting_alloc;
 
+use counting_alloc::allocations_during;
 use rnn_dsc::{ControlLaw, ControllerInputs, PlanPoint, SpRnnDsc, SpRnnDscParams};
-
-struct Counting;
-
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    /// Set on the thread whose allocations are counted.
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-fn count() {
-    if COUNTING.with(Cell::get) {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        System.alloc(layout)
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout)
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        System.realloc(ptr, layout, new_size)
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
 
 #[test]
 fn singular_perturbation_law_does_not_allocate_on_the_step_path() {
@@ -51,22 +18,20 @@ fn singular_perturbation_law_does_not_allocate_on_the_step_path() {
         let r: Vec<f64> = (0..3 * n).map(|i| 0.02 * i as f64).collect();
         let mut u = vec![0.0; n];
         let (plan_u, plan_x, plan_ddq) = (vec![1.0; n], x.clone(), vec![0.5; n]);
-        let before = ALLOCS.load(Ordering::SeqCst);
-        COUNTING.with(|c| c.set(true));
-        for k in 0..100 {
-            let t = k as f64 * 1e-3;
-            law.set_planned_start(Some(PlanPoint {
-                u: &plan_u,
-                x: &plan_x,
-                ddq: &plan_ddq,
-            }));
-            let inp = ControllerInputs::from_state(t, &x, &r[..n], &r[n..2 * n], &r[2 * n..]);
-            law.set_step(1e-3).unwrap();
-            law.output(&inp, &mut u).unwrap();
-            law.advance(1e-3).unwrap();
-        }
-        COUNTING.with(|c| c.set(false));
-        let after = ALLOCS.load(Ordering::SeqCst);
-        assert_eq!(after, before, "n = {n}: {} allocations", after - before);
+        let allocations = allocations_during(|| {
+            for k in 0..100 {
+                let t = k as f64 * 1e-3;
+                law.set_planned_start(Some(PlanPoint {
+                    u: &plan_u,
+                    x: &plan_x,
+                    ddq: &plan_ddq,
+                }));
+                let inp = ControllerInputs::from_state(t, &x, &r[..n], &r[n..2 * n], &r[2 * n..]);
+                law.set_step(1e-3).unwrap();
+                law.output(&inp, &mut u).unwrap();
+                law.advance(1e-3).unwrap();
+            }
+        });
+        assert_eq!(allocations, 0, "n = {n}: {allocations} allocations");
     }
 }
