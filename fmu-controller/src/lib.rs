@@ -410,13 +410,6 @@ impl Model for Controller {
 
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
         self.time = t;
-        if let Some(e) = &mut self.estimator {
-            // The estimator's gains are derived from the first step; another step
-            // size later is refused (its state is a prediction over that step).
-            if let Err(msg) = e.set_step(h) {
-                return StepOutcome::Error(msg);
-            }
-        }
         if let Some(law) = &mut self.law {
             if let Err(msg) = law.set_step(h) {
                 return StepOutcome::Error(msg);
@@ -433,7 +426,9 @@ impl Model for Controller {
             return StepOutcome::Discard(format!("the control law diverged: {e}"));
         }
         if let Some(e) = &mut self.estimator {
-            e.commit();
+            if let Err(msg) = e.commit(h) {
+                return StepOutcome::Error(msg);
+            }
         }
         if self.plan.is_some() {
             self.plan_fixed = true;

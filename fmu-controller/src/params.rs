@@ -231,7 +231,7 @@ pub const COMMON: &[ParamDef] = &[
     joint!("nom_Mgl", NM, NonNegative, nominal[].mgl, "nominal model: gravity coefficient m g lc (start plan; linearised at the start angle)"),
     joint!("nom_Fv", NMS, NonNegative, nominal[].fv, "nominal model: link-side viscous friction (start plan)"),
     joint!("nom_B", NMS, NonNegative, nominal[].b, "nominal model: motor-side viscous damping (start plan)"),
-    boolean!("velocity_estimation", velocity_estimation, "false: the law uses the dq, dqf inputs; true: they are ignored and the controller estimates the velocities from q, qf (an alpha-beta filter per channel with both poles at exp(-velocity_bandwidth h), h the step of the first fmi2DoStep; a later step of another size is refused)"),
+    boolean!("velocity_estimation", velocity_estimation, "false: the law uses the dq, dqf inputs; true: they are ignored and the controller estimates the velocities from q, qf (an alpha-beta filter per channel with both poles at exp(-velocity_bandwidth h), each prediction over the step actually taken, so the step may change size)"),
     real!("velocity_bandwidth", Some("rad/s"), Positive, velocity_bandwidth, "bandwidth of the velocity estimator (velocity_estimation = true); velocity noise variance sigma_q^2 h velocity_bandwidth^3 / 4 for white position noise sigma_q"),
 ];
 

@@ -1,5 +1,5 @@
-//! velocity_estimation: the velocity inputs are ignored, the step is fixed by
-//! the first fmi2DoStep, the estimator's state is part of the FMU state.
+//! velocity_estimation: the velocity inputs are ignored, each prediction runs
+//! over the step taken, the estimator's state is part of the FMU state.
 
 use super::*;
 
@@ -72,19 +72,42 @@ fn the_composite_tracks_at_1_khz_on_estimated_velocities() {
 }
 
 #[test]
-fn a_changed_step_is_refused_with_estimation() {
-    let mut c = with_estimation(Law::Composite, true);
-    c.exit_initialization(0.0).unwrap();
-    assert_eq!(c.do_step(0.0, 1e-3), StepOutcome::Ok);
-    match c.do_step(1e-3, 2e-3) {
-        StepOutcome::Error(m) => assert!(m.contains("changed from 0.001 s to 0.002 s"), "{m}"),
-        other => panic!("{other:?}"),
+fn a_changed_step_is_followed_with_estimation() {
+    // Positions on a ramp, steps changing size: once the estimator has converged,
+    // the estimated velocities equal the ramp's slope, so the torque equals that of
+    // the same controller fed the exact velocities (it would not if a prediction
+    // spanned another interval than the one taken).
+    let mut est = with_estimation(Law::Composite, true);
+    let mut meas = with_estimation(Law::Composite, false);
+    for c in [&mut est, &mut meas] {
+        c.exit_initialization(0.0).unwrap();
     }
-    // Without estimation the composite takes any step.
-    let mut c = with_estimation(Law::Composite, false);
-    c.exit_initialization(0.0).unwrap();
-    assert_eq!(c.do_step(0.0, 1e-3), StepOutcome::Ok);
-    assert_eq!(c.do_step(1e-3, 2e-3), StepOutcome::Ok);
+    let (q0, v) = (0.3, 1.7);
+    let mut t = 0.0;
+    for k in 0..600 {
+        let h = if k < 300 {
+            1e-3
+        } else {
+            [2e-3, 5e-4, 1.3e-3][k % 3]
+        };
+        let x = [q0 + v * t, v, q0 + v * t, v];
+        for c in [&mut est, &mut meas] {
+            for (j, xj) in x.iter().enumerate() {
+                c.set_real(CtrlVar::Input(j), *xj);
+            }
+        }
+        let (ue, um) = (est.get_real(CtrlVar::U(0)), meas.get_real(CtrlVar::U(0)));
+        if k >= 300 {
+            assert!(
+                (ue - um).abs() < 1e-6 * (1.0 + um.abs()),
+                "step {k}: {ue} vs {um}"
+            );
+        }
+        for c in [&mut est, &mut meas] {
+            assert_eq!(c.do_step(t, h), StepOutcome::Ok);
+        }
+        t += h;
+    }
 }
 
 #[test]
@@ -109,8 +132,15 @@ fn save_restore_includes_the_estimator() {
         a.get_real(CtrlVar::U(0)).to_bits(),
         b.get_real(CtrlVar::U(0)).to_bits()
     );
-    // The restored estimator keeps the step of the first fmi2DoStep.
-    assert!(matches!(b.do_step(0.051, 2e-3), StepOutcome::Error(_)));
+    // The restored estimator predicts over the step of the saved state's last
+    // fmi2DoStep, as the original does.
+    for c in [&mut a, &mut b] {
+        c.set_real(CtrlVar::Input(0), 0.02);
+    }
+    assert_eq!(
+        a.get_real(CtrlVar::U(0)).to_bits(),
+        b.get_real(CtrlVar::U(0)).to_bits()
+    );
 }
 
 #[test]

@@ -16,14 +16,13 @@ fn main() {
         .and_then(|a| a.parse().ok())
         .unwrap_or(100_000);
     let mut e = VelocityEstimator::new(2, 200.0).expect("valid");
-    e.set_step(1e-3).expect("step");
     let (mut p, mut v) = ([0.0; 2], [0.0; 2]);
     let mut acc = 0.0;
     for k in 0..n {
         // A ramp (cheap to generate, so the count is the estimator's).
         let y = k as f64 * 1e-6;
         e.estimate(black_box(&[y, 1.01 * y]), &mut p, &mut v);
-        e.commit();
+        e.commit(1e-3).expect("step");
         acc += v[0];
     }
     println!("{acc}");

@@ -346,9 +346,7 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
     let mut est = if lp.velocity_bandwidth.is_nan() {
         None
     } else {
-        let mut e = VelocityEstimator::new(2 * n, lp.velocity_bandwidth).expect("valid");
-        e.set_step(lp.h).expect("step");
-        Some(e)
+        Some(VelocityEstimator::new(2 * n, lp.velocity_bandwidth).expect("valid"))
     };
     let mut sensors = Sensors::new(lp.sensors);
     let mut x = vec![0.0; 4 * n];
@@ -446,7 +444,7 @@ pub fn run(plant: &PlantSpec, ctl: &CtlSpec, lp: &LoopSpec, window: f64) -> Outc
             }
         };
         if let Some(e) = est.as_mut() {
-            e.commit();
+            e.commit(lp.h).expect("step");
         }
         for v in u.iter_mut() {
             *v = v.clamp(-lp.u_max, lp.u_max);

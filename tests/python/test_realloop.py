@@ -68,16 +68,31 @@ def test_rnn_dsc_ignores_the_velocity_inputs_with_estimation(params):
     assert not np.array_equal(u_c, u_d)
 
 
-def test_a_changed_step_is_refused_with_velocity_estimation():
-    ctrl = _open(str(require_archive(FMU_DIR / "CompositeController.fmu")), "c",
-                 {"velocity_estimation": True})
+def test_a_changed_step_is_followed_with_velocity_estimation():
+    """canHandleVariableCommunicationStepSize with velocity_estimation: positions
+    on a ramp, steps changing size after 0.3 s; once converged, the estimated
+    velocities equal the slope, so u equals that of the same controller fed the
+    exact velocities (each prediction spans the step actually taken)."""
+    path = str(require_archive(FMU_DIR / "CompositeController.fmu"))
+    est = _open(path, "est", {"velocity_estimation": True})
+    meas = _open(path, "meas", {})
     try:
-        ctrl.fmu.doStep(0.0, 1e-3)
-        with pytest.raises(Exception):
-            ctrl.fmu.doStep(1e-3, 2e-3)
-        assert any("changed from 0.001 s to 0.002 s" in m for _, m in ctrl.log), ctrl.log
+        q0, v, t = 0.3, 1.7, 0.0
+        for k in range(600):
+            h = 1e-3 if k < 300 else (2e-3, 5e-4, 1.3e-3)[k % 3]
+            x = {"q[1]": q0 + v * t, "dq[1]": v, "qf[1]": q0 + v * t, "dqf[1]": v}
+            us = []
+            for unit in (est, meas):
+                unit.fmu.setReal([unit.vrs[n] for n in x], list(x.values()))
+                us.append(unit.fmu.getReal([unit.vrs["u[1]"]])[0])
+            if k >= 300:
+                assert abs(us[0] - us[1]) < 1e-6 * (1.0 + abs(us[1])), (k, us)
+            for unit in (est, meas):
+                unit.fmu.doStep(t, h)
+            t += h
     finally:
-        _close(ctrl)
+        _close(est)
+        _close(meas)
 
 
 @pytest.mark.parametrize("gamma", [0.25, 0.2])

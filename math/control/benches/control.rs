@@ -170,14 +170,13 @@ fn control(c: &mut Criterion) {
     }
     // The velocity estimator (velocity_estimation) for n = 1: q and qf, two channels.
     let mut est = VelocityEstimator::new(2, 200.0).unwrap();
-    est.set_step(H).unwrap();
     let (mut p, mut v) = ([0.0; 2], [0.0; 2]);
     let mut j = 0usize;
     g.bench_function(BenchmarkId::new("velocity_estimator", "n1"), |b| {
         b.iter(|| {
             let r = (j % ROWS) * 7;
             est.estimate(black_box(&[data[r], data[r + 2]]), &mut p, &mut v);
-            est.commit();
+            est.commit(H).unwrap();
             j += 1;
             black_box(&v);
         })

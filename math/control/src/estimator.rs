@@ -11,7 +11,10 @@
 //! Timing matches [`crate::ControllerInputs`]: [`VelocityEstimator::estimate`]
 //! uses the position sampled at the current communication point (direct
 //! feedthrough, no extra sample of delay) without changing the persistent
-//! state; [`VelocityEstimator::commit`] then predicts to the next point.
+//! state; [`VelocityEstimator::commit`] then makes it the state and records the
+//! step to the next point, over which the next estimate predicts. A step that
+//! changes size is therefore handled exactly: each prediction runs over the
+//! interval actually taken, with the gains derived for that interval.
 
 use crate::{positive, ParamError};
 
@@ -35,7 +38,8 @@ pub fn alpha_beta_gains(omega_b: f64, h: f64) -> (f64, f64) {
 #[derive(Debug, Clone)]
 pub struct VelocityEstimator {
     omega_b: f64,
-    /// Step the gains were derived for (NaN: not yet fixed).
+    /// Step from the committed sample to the next one, which the gains are
+    /// derived for (NaN before the first commit).
     h: f64,
     alpha: f64,
     beta: f64,
@@ -71,44 +75,29 @@ impl VelocityEstimator {
         self.omega_b
     }
 
-    /// The step the gains are derived for (NaN before the first [`Self::set_step`]).
+    /// The step the next prediction runs over (NaN before the first commit).
     pub fn step(&self) -> f64 {
         self.h
     }
 
-    /// Fixes the communication step and derives the gains from it. A later call
-    /// with a different step is refused: the estimator's gains and its state
-    /// (the prediction `p + h v`) belong to one step size.
-    pub fn set_step(&mut self, h: f64) -> Result<(), String> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "communication step must be finite and > 0, got {h}"
-            ));
-        }
-        if self.h.is_nan() {
+    /// Derives the gains for step `h` unless they are already those of `h`
+    /// (to a relative 1e-9, so a fixed step keeps the bits of its first value).
+    fn derive(&mut self, h: f64) {
+        if self.h.is_nan() || (h - self.h).abs() > 1e-9 * self.h {
             self.h = h;
             (self.alpha, self.beta) = alpha_beta_gains(self.omega_b, h);
-            return Ok(());
         }
-        if (h - self.h).abs() > 1e-9 * self.h {
-            return Err(format!(
-                "velocity_estimation: the communication step changed from {} s to {h} s; \
-                 the estimator's gains are derived from the first step (use a fixed step)",
-                self.h
-            ));
-        }
-        Ok(())
     }
 
     /// Corrected position and velocity estimates for the positions `y` sampled
     /// now, written to `pos`, `vel`; the persistent state is unchanged until
-    /// [`Self::commit`]. Before the step is known (`set_step` not called yet)
-    /// the estimate is `y` and the committed velocity (0 at the start).
+    /// [`Self::commit`]. Before the first commit the estimate is `y` and the
+    /// committed velocity (0 at the start).
     pub fn estimate(&mut self, y: &[f64], pos: &mut [f64], vel: &mut [f64]) {
         let n = self.pos.len();
         assert_eq!(y.len(), n, "y must have one entry per channel");
         for i in 0..n {
-            if !self.started || self.h.is_nan() {
+            if !self.started {
                 self.cur_pos[i] = y[i];
                 self.cur_vel[i] = self.vel[i];
             } else {
@@ -122,24 +111,33 @@ impl VelocityEstimator {
         vel.copy_from_slice(&self.cur_vel);
     }
 
-    /// Makes the estimates of the last [`Self::estimate`] the state (call once per
-    /// communication step, after `set_step`).
-    pub fn commit(&mut self) {
+    /// Makes the estimates of the last [`Self::estimate`] the state, `h` being
+    /// the step to the next communication point (finite, > 0; call once per
+    /// communication step, after the step has succeeded).
+    pub fn commit(&mut self, h: f64) -> Result<(), String> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "communication step must be finite and > 0, got {h}"
+            ));
+        }
+        self.derive(h);
         self.pos.copy_from_slice(&self.cur_pos);
         self.vel.copy_from_slice(&self.cur_vel);
         self.started = true;
+        Ok(())
     }
 
-    /// Back to the state before the first sample (the step stays fixed).
+    /// Back to the state before the first sample.
     pub fn reset(&mut self) {
         self.pos.fill(0.0);
         self.vel.fill(0.0);
         self.cur_pos.fill(0.0);
         self.cur_vel.fill(0.0);
+        self.h = f64::NAN;
         self.started = false;
     }
 
-    /// Persistent state `[h (NaN: not fixed), started, p.., v..]` for FMU state save/restore.
+    /// Persistent state `[h (NaN before the first commit), started, p.., v..]` for FMU state save/restore.
     pub fn write_state(&self, out: &mut Vec<f64>) {
         out.push(self.h);
         out.push(if self.started { 1.0 } else { 0.0 });
@@ -159,7 +157,10 @@ impl VelocityEstimator {
         }
         self.h = f64::NAN;
         if !s[0].is_nan() {
-            self.set_step(s[0])?;
+            if !(s[0].is_finite() && s[0] > 0.0) {
+                return Err(format!("velocity estimator state has step {}", s[0]));
+            }
+            self.derive(s[0]);
         }
         self.started = s[1] != 0.0;
         self.pos.copy_from_slice(&s[2..2 + n]);
@@ -179,7 +180,7 @@ mod tests {
         let (mut p, mut v) = ([0.0], [0.0]);
         for k in 0..steps {
             est.estimate(&[y(k as f64 * h)], &mut p, &mut v);
-            est.commit();
+            est.commit(h).unwrap();
         }
         v[0]
     }
@@ -199,7 +200,6 @@ mod tests {
     fn a_ramp_is_tracked_without_steady_state_error() {
         // Type-2 observer: the velocity of y = 0.3 + 1.7 t converges to 1.7 exactly.
         let mut e = VelocityEstimator::new(1, 300.0).unwrap();
-        e.set_step(1e-3).unwrap();
         let v = run(&mut e, 1e-3, 200, |t| 0.3 + 1.7 * t);
         assert!((v - 1.7).abs() < 1e-9, "{v}");
     }
@@ -212,14 +212,13 @@ mod tests {
         // w: 30 whole periods in the averaged last 10 s.
         let (wb, w, h) = (300.0, std::f64::consts::TAU * 3.0, 1e-4);
         let mut e = VelocityEstimator::new(1, wb).unwrap();
-        e.set_step(h).unwrap();
         let (mut p, mut v) = ([0.0], [0.0]);
         let (mut c, mut s) = (0.0, 0.0);
         let steps = 200_000;
         for k in 0..steps {
             let t = k as f64 * h;
             e.estimate(&[(w * t).sin()], &mut p, &mut v);
-            e.commit();
+            e.commit(h).unwrap();
             if k >= steps / 2 {
                 c += v[0] * (w * t).cos();
                 s += v[0] * (w * t).sin();
@@ -244,7 +243,6 @@ mod tests {
         // sigma^2 h w_b^3 / 4 (integral of |j w w_b^2 / (j w + w_b)^2|^2 sigma^2 h dw / 2 pi).
         let (wb, h, sigma) = (200.0, 1e-4, 1e-5);
         let mut e = VelocityEstimator::new(1, wb).unwrap();
-        e.set_step(h).unwrap();
         let mut rng = SplitMix64::new(5);
         let (mut p, mut v) = ([0.0], [0.0]);
         let mut s2 = 0.0;
@@ -255,7 +253,7 @@ mod tests {
             let u2 = rng.next_f64();
             let n = (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
             e.estimate(&[sigma * n], &mut p, &mut v);
-            e.commit();
+            e.commit(h).unwrap();
             if k > 1000 {
                 s2 += v[0] * v[0];
             }
@@ -266,13 +264,30 @@ mod tests {
     }
 
     #[test]
-    fn a_changed_step_is_refused_with_a_message() {
-        let mut e = VelocityEstimator::new(2, 300.0).unwrap();
-        e.set_step(1e-3).unwrap();
-        e.set_step(1e-3).unwrap();
-        let err = e.set_step(2e-3).unwrap_err();
-        assert!(err.contains("changed from 0.001 s to 0.002 s"), "{err}");
-        assert!(e.set_step(0.0).is_err());
+    fn a_changed_step_is_predicted_over_the_interval_taken() {
+        // On a ramp the converged type-2 observer has zero residual, so every
+        // later estimate stays exact only if each prediction spans the interval
+        // actually taken (predicting over the previous step would leave a
+        // residual of 1.7 (h_new - h_old) and a velocity error of beta / h times it).
+        let y = |t: f64| 0.3 + 1.7 * t;
+        let mut e = VelocityEstimator::new(1, 300.0).unwrap();
+        let (mut p, mut v) = ([0.0], [0.0]);
+        let mut t = 0.0;
+        for k in 0..400 {
+            let h = if k < 200 {
+                1e-3
+            } else {
+                [2e-3, 5e-4, 1.3e-3][k % 3]
+            };
+            e.estimate(&[y(t)], &mut p, &mut v);
+            if k >= 200 {
+                assert!((v[0] - 1.7).abs() < 1e-8, "step {k}: {}", v[0]);
+            }
+            e.commit(h).unwrap();
+            t += h;
+        }
+        assert!(e.commit(0.0).is_err());
+        assert!(e.commit(f64::NAN).is_err());
         let err = VelocityEstimator::new(1, 0.0).unwrap_err();
         assert_eq!(err.variable, "velocity_bandwidth");
     }
@@ -280,7 +295,6 @@ mod tests {
     #[test]
     fn estimate_does_not_change_the_state_and_save_restore_round_trips() {
         let mut e = VelocityEstimator::new(1, 300.0).unwrap();
-        e.set_step(1e-3).unwrap();
         run(&mut e, 1e-3, 50, |t| t * t);
         let mut s = Vec::new();
         e.write_state(&mut s);
