@@ -289,6 +289,11 @@ pub const RNN_DSC: &[ParamDef] = &[
     real!("sp_chi_q", RAD, Positive, sp.chi_q, "singular-perturbation RNN-DSC: scale of the network input q (chi_1 = q / sp_chi_q)"),
     real!("sp_chi_dq", Some("rad/s"), Positive, sp.chi_dq, "singular-perturbation RNN-DSC: scale of the network input dq (chi_2 = dq / sp_chi_dq)"),
     real!("sp_chi_ddq", Some("rad/s2"), Positive, sp.chi_ddq, "singular-perturbation RNN-DSC: scale of the network input ddq_cmd (chi_3 = ddq_cmd / sp_chi_ddq)"),
+    real!("tau_steps_min", None, NonNegative, rnn.tau_steps_min, "step rule (command_filtered = false): the law is the continuous one while every tau2, tau3, tau4 spans at least tau_steps_min communication steps and the sampled loop and adaptation gains are within the four limits below; past that the sampled law: the filter derivatives fed forward are the filters' mean slopes over the step, and the gains past their limits are scaled down to them (G1 = nom_K / (K_nom nom_I), G2 = K_nom / nom_J, c = 1/2 + 1/(2 gamma^2))"),
+    real!("link_loop_gain_max", None, PositiveOrInf, rnn.link_loop_gain_max, "step rule: the largest sampled gain h c gain_s2 G1 of the s2 (link) loop; past it gain_s2 is scaled down (INF: no limit)"),
+    real!("motor_loop_gain_max", None, PositiveOrInf, rnn.motor_loop_gain_max, "step rule: the largest sampled gain h c G2 of the s4 (motor) loop; past it the s4 gain is scaled down (INF: no limit)"),
+    real!("adaptation1_gain_max", None, PositiveOrInf, rnn.adaptation1_gain_max, "step rule: the largest sampled adaptation gain h Gamma1 max G1 of network 1; past it Gamma1 is scaled down (INF: no limit)"),
+    real!("adaptation2_gain_max", None, PositiveOrInf, rnn.adaptation2_gain_max, "step rule: the largest sampled adaptation gain h Gamma2 max G2 of network 2; past it Gamma2 is scaled down (INF: no limit)"),
     joint!("K_nom", NMRAD, Positive, rnn.k_nom[], "nominal joint stiffness of the state map x3 = K_nom qf, x4 = K_nom dqf"),
     joint!("gain_s2", None, Positive, rnn.gain_s2[], "multiplier of the H-infinity gain c on the s2 surface of this joint, v2 = -c gain_s2 s2 - s1 (1 = the paper's law; robot-file builds lower it where G2/G1 < 10, docs/STUDY.md)"),
 ];
@@ -642,6 +647,12 @@ impl ParamValues {
             hidden: s.hidden.max(0) as usize,
             seed: i64::from(s.seed) as u64,
             filter_init: FilterInit::from_code(s.filter_init)?,
+            loop_gains: s
+                .nominal
+                .iter()
+                .zip(&s.rnn.k_nom)
+                .map(|(j, k)| [j.k / (k * j.inertia), k / j.j])
+                .collect(),
             ..s.rnn.clone()
         })
     }

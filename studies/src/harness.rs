@@ -1,6 +1,7 @@
 //! The closed loop every study runs: a plant, a control law, the reference,
 //! the step, and an observer that takes the metrics.
 //!
+//! The law is told the step first (as an FMU's first fmi2DoStep tells it).
 //! At each `t_k = k h` the reference is evaluated, the observer sees the
 //! plant state ([`Observer::before`], which may end the run), the law computes
 //! `u_k` from the state and the reference and advances over `h`, the observer
@@ -52,6 +53,9 @@ pub fn run(
     let n = plant.n();
     let (mut qd, mut dqd, mut ddqd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut u = vec![0.0; n];
+    if let Err(msg) = law.set_step(h) {
+        panic!("the law refuses the step {h} s: {msg}");
+    }
     for k in 0..steps {
         let t = k as f64 * h;
         SineReference::eval_all(refs, t, &mut qd, &mut dqd, &mut ddqd);

@@ -87,6 +87,26 @@ pub struct RnnDscParams {
     /// `G1 = K / (m_eff K_nom)`, `G2 = K_nom / J` have `G2 / G1 < 10`, which keeps
     /// `c4 G2 / (c2 G1)` at the paper robot's 10.
     pub gain_s2: Vec<f64>,
+    /// Nominal loop gains per joint `[G1, G2] = [K / (K_nom M), K_nom / J]` of
+    /// the s2 and s4 loops (M the link inertia about the joint, J the motor
+    /// inertia), for the step rule; empty = not known (no gain caps).
+    pub loop_gains: Vec<[f64; 2]>,
+    /// Step rule: the law stays the continuous one while every filter time
+    /// constant spans at least `tau_steps_min` steps and every sampled loop
+    /// gain `h c G` is at most `loop_gain_max` [`tau_steps_min`].
+    pub tau_steps_min: f64,
+    /// Step rule: the largest sampled loop gain `h c G2` of the s4 (motor)
+    /// loop; past it the surface's gain is scaled down to it [`motor_loop_gain_max`].
+    pub motor_loop_gain_max: f64,
+    /// Step rule: the largest sampled loop gain `h c gain_s2 G1` of the s2
+    /// (link) loop, which the motor loop and the filters lag; past it `gain_s2`
+    /// is scaled down to it [`link_loop_gain_max`].
+    pub link_loop_gain_max: f64,
+    /// Step rule: the largest sampled adaptation gain `h Gamma1 max_i G1_i` of
+    /// network 1; past it Gamma1 is scaled down to it [`adaptation1_gain_max`].
+    pub adaptation1_gain_max: f64,
+    /// Step rule: the same for network 2 with `G2` [`adaptation2_gain_max`].
+    pub adaptation2_gain_max: f64,
 }
 
 impl Default for RnnDscParams {
@@ -111,6 +131,12 @@ impl Default for RnnDscParams {
             seed: 0,
             filter_init: FilterInit::Paper,
             gain_s2: Vec::new(),
+            loop_gains: Vec::new(),
+            tau_steps_min: 2.0,
+            motor_loop_gain_max: 1.5,
+            link_loop_gain_max: 0.3,
+            adaptation1_gain_max: 20.0,
+            adaptation2_gain_max: 7.5,
         }
     }
 }
@@ -138,6 +164,12 @@ impl RnnDscParams {
             seed,
             filter_init: FilterInit::Paper,
             gain_s2: Vec::new(),
+            loop_gains: Vec::new(),
+            tau_steps_min: 2.0,
+            motor_loop_gain_max: 1.5,
+            link_loop_gain_max: 0.3,
+            adaptation1_gain_max: 20.0,
+            adaptation2_gain_max: 7.5,
         }
     }
 
@@ -195,6 +227,17 @@ impl RnnDscParams {
         if !self.gain_s2.is_empty() {
             crate::per_joint("gain_s2", &self.gain_s2, self.n, positive)?;
         }
+        if !self.loop_gains.is_empty() {
+            let g1: Vec<f64> = self.loop_gains.iter().map(|g| g[0]).collect();
+            let g2: Vec<f64> = self.loop_gains.iter().map(|g| g[1]).collect();
+            crate::per_joint("G1", &g1, self.n, positive)?;
+            crate::per_joint("G2", &g2, self.n, positive)?;
+        }
+        non_negative("tau_steps_min", self.tau_steps_min)?;
+        crate::positive_or_infinite("motor_loop_gain_max", self.motor_loop_gain_max)?;
+        crate::positive_or_infinite("link_loop_gain_max", self.link_loop_gain_max)?;
+        crate::positive_or_infinite("adaptation1_gain_max", self.adaptation1_gain_max)?;
+        crate::positive_or_infinite("adaptation2_gain_max", self.adaptation2_gain_max)?;
         Ok(())
     }
 }
@@ -272,6 +315,17 @@ pub struct RnnDsc {
     nets: AdaptiveNets,
     /// Torque limit per joint (`+inf`: none), applied to the output.
     u_max: Vec<f64>,
+    /// The step the step rules were derived for (NaN: none yet).
+    h: f64,
+    /// Whether the step rule runs the sampled law.
+    sampled: bool,
+    /// Per-joint scale of c on the s2 surface in use: `gain_s2`, capped by
+    /// the step rule (empty: 1 on every joint).
+    gain_s2_used: Vec<f64>,
+    /// Per-joint scale of c on the s4 surface from the step rule (empty: 1).
+    gain_s4: Vec<f64>,
+    /// Gamma1, Gamma2 in use (the printed ones, or capped by the step rule).
+    gammas_used: [f64; 2],
     initialized: bool,
     held: HeldInputs,
     // --- cache of the last output() ---
@@ -304,6 +358,11 @@ impl RnnDsc {
             f4: FirstOrderFilter::new(n, params.tau4),
             nets: AdaptiveNets::new(&params),
             u_max,
+            h: f64::NAN,
+            sampled: false,
+            gain_s2_used: Vec::new(),
+            gain_s4: Vec::new(),
+            gammas_used: [params.gamma1, params.gamma2],
             initialized: false,
             held: HeldInputs::new(n),
             cache_valid: false,
@@ -348,9 +407,23 @@ impl RnnDsc {
         self.f2.state_mut().fill(0.0);
         self.f3.state_mut().fill(0.0);
         self.f4.state_mut().fill(0.0);
+        self.clear_step();
         self.initialized = false;
         self.held.clear();
         self.cache_valid = false;
+    }
+
+    /// Back to no derived step: the continuous law.
+    fn clear_step(&mut self) {
+        self.h = f64::NAN;
+        self.sampled = false;
+        for f in [&mut self.f2, &mut self.f3, &mut self.f4] {
+            f.use_mean_slope(None);
+        }
+        self.gain_s2_used.clone_from(&self.p.gain_s2);
+        self.gain_s4.clear();
+        self.nets.set_gains(&self.p, self.p.gamma1, self.p.gamma2);
+        self.gammas_used = [self.p.gamma1, self.p.gamma2];
     }
 
     /// Computes `u` at the current communication point (direct feedthrough).
@@ -418,7 +491,7 @@ impl RnnDsc {
         }
         {
             let (a, b) = sig.s.split_at(1);
-            hinf.stage_scaled(&b[0], Some(&a[0]), &self.p.gain_s2, &mut sig.v[1]);
+            hinf.stage_scaled(&b[0], Some(&a[0]), &self.gain_s2_used, &mut sig.v[1]);
         }
         match oracle.as_deref_mut() {
             Some(o) => {
@@ -468,7 +541,7 @@ impl RnnDsc {
         }
         {
             let (a, b) = sig.s.split_at(3);
-            hinf.stage(&b[0], Some(&a[2]), &mut sig.v[3]);
+            hinf.stage_scaled(&b[0], Some(&a[2]), &self.gain_s4, &mut sig.v[3]);
         }
         let oracle_used = oracle.is_some();
         match oracle {
@@ -484,6 +557,80 @@ impl RnnDsc {
         }
         self.cache_valid = true;
         self.cache_oracle = oracle_used;
+    }
+
+    /// The s2 and s4 gain scales per joint in use (empty: 1 on every joint).
+    pub fn surface_gains(&self) -> (&[f64], &[f64]) {
+        (&self.gain_s2_used, &self.gain_s4)
+    }
+
+    /// Sets the communication step and derives the step rule for it (at the
+    /// first call and again when the step changes; filter outputs and weights
+    /// carry over). The law is the continuous one while it is slow against the
+    /// step: every `tau_i >= tau_steps_min h` and every sampled loop gain
+    /// `h c gain_s2 G1`, `h c G2` at most `loop_gain_max`. Past that it is the
+    /// sampled law: the filter derivatives that feed the next surface are the
+    /// filters' mean slopes over the step (the exact zero-order-hold filter
+    /// moves by that much, the continuous derivative overstates it by
+    /// `(h/tau) / (1 - exp(-h/tau))`), and the s2 and s4 gains are scaled so that
+    /// no sampled loop gain exceeds `loop_gain_max`.
+    pub fn set_step(&mut self, h: f64) -> Result<(), String> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "communication step must be finite and > 0, got {h}"
+            ));
+        }
+        if !self.h.is_nan() && (h - self.h).abs() <= 1e-9 * self.h {
+            return Ok(());
+        }
+        self.clear_step();
+        self.h = h;
+        let (n, c) = (self.p.n, self.hinf.gain());
+        let (lim1, lim2) = (self.p.link_loop_gain_max, self.p.motor_loop_gain_max);
+        let s2 = |i: usize| self.p.gain_s2.get(i).copied().unwrap_or(1.0);
+        let slow_filters = [self.p.tau2, self.p.tau3, self.p.tau4]
+            .iter()
+            .all(|&tau| tau >= self.p.tau_steps_min * h);
+        let slow_loops = self
+            .p
+            .loop_gains
+            .iter()
+            .enumerate()
+            .all(|(i, g)| h * c * s2(i) * g[0] <= lim1 && h * c * g[1] <= lim2);
+        let g_max = |k: usize| self.p.loop_gains.iter().map(|g| g[k]).fold(0.0, f64::max);
+        let adapt_max = [self.p.adaptation1_gain_max, self.p.adaptation2_gain_max];
+        let gamma = [self.p.gamma1, self.p.gamma2];
+        let slow_adaptation = (0..2).all(|k| h * gamma[k] * g_max(k) <= adapt_max[k]);
+        if slow_filters && slow_loops && slow_adaptation {
+            return Ok(());
+        }
+        self.sampled = true;
+        for f in [&mut self.f2, &mut self.f3, &mut self.f4] {
+            f.use_mean_slope(Some(h));
+        }
+        if !self.p.loop_gains.is_empty() {
+            self.gain_s2_used = (0..n)
+                .map(|i| s2(i).min(lim1 / (h * c * self.p.loop_gains[i][0])))
+                .collect();
+            self.gain_s4 = (0..n)
+                .map(|i| (lim2 / (h * c * self.p.loop_gains[i][1])).min(1.0))
+                .collect();
+            let [g1, g2] = [0, 1].map(|k| gamma[k].min(adapt_max[k] / (h * g_max(k))));
+            self.nets.set_gains(&self.p, g1, g2);
+            self.gammas_used = [g1, g2];
+        }
+        self.cache_valid = false;
+        Ok(())
+    }
+
+    /// Gamma1, Gamma2 in use (capped by the step rule where it applies).
+    pub fn adaptation_gains(&self) -> [f64; 2] {
+        self.gammas_used
+    }
+
+    /// Whether the step rule runs the sampled law (see [`Self::set_step`]).
+    pub fn is_sampled(&self) -> bool {
+        self.sampled
     }
 
     /// Integrates the internal state from the last communication point over `h`.
@@ -528,10 +675,11 @@ impl RnnDsc {
     }
 
     fn state_len(&self) -> usize {
-        head_len(self.p.n) + 3 * self.p.n + self.nets.state_len()
+        head_len(self.p.n) + 3 * self.p.n + self.nets.state_len() + 1
     }
 
-    /// Serialises the complete internal state (header, held inputs, filters, weights, hidden states).
+    /// Serialises the complete internal state (header, held inputs, filters,
+    /// weights, hidden states, the step the step rules were derived for).
     pub fn write_state(&self, out: &mut Vec<f64>) {
         out.clear();
         out.reserve(self.state_len());
@@ -546,6 +694,8 @@ impl RnnDsc {
         out.extend_from_slice(self.f3.state());
         out.extend_from_slice(self.f4.state());
         self.nets.write(out);
+        // The step of the step rule; 0 = none derived yet.
+        out.push(if self.h.is_nan() { 0.0 } else { self.h });
     }
 
     /// Restores a state written by [`RnnDsc::write_state`] for the same dimensions.
@@ -564,12 +714,17 @@ impl RnnDsc {
         self.f3.state_mut().copy_from_slice(r.take(n));
         self.f4.state_mut().copy_from_slice(r.take(n));
         self.nets.read(&mut r);
+        let h = r.take(1)[0];
+        self.clear_step();
+        if h != 0.0 {
+            self.set_step(h)?;
+        }
         self.cache_valid = false;
         Ok(())
     }
 }
 
-control_law_by_inherent_methods!(RnnDsc);
+control_law_by_inherent_methods!(RnnDsc, set_step);
 
 #[cfg(test)]
 mod tests {
@@ -606,6 +761,121 @@ mod tests {
             us.push(u[0]);
         }
         us
+    }
+
+    /// The paper link's loop gains `[G1, G2] = [K / (K_nom I), K_nom / J]`.
+    const PAPER_LOOP_GAINS: [f64; 2] = [100.0 / (100.0 * 0.1), 100.0 / 1.0];
+
+    /// Closed loop on the paper link at communication step `h` (the plant in 20
+    /// substeps); the mean squared error over 1 s..t_end and max |u| after 1 s,
+    /// or `None` if the law fails (a non-finite value) or |q| exceeds 100 rad.
+    fn tracking_at(c: &mut RnnDsc, h: f64, t_end: f64) -> Option<(f64, f64)> {
+        c.set_step(h).unwrap();
+        let mut x = [0.0; 4];
+        let (mut se, mut count, mut peak) = (0.0, 0usize, 0.0f64);
+        let steps = (t_end / h).round() as usize;
+        for k in 0..steps {
+            let t = k as f64 * h;
+            let r = (
+                [(2.0 * t).sin()],
+                [2.0 * (2.0 * t).cos()],
+                [-4.0 * (2.0 * t).sin()],
+            );
+            let inp = ControllerInputs::from_state(t, &x, &r.0, &r.1, &r.2);
+            let mut u = [0.0];
+            c.output(&inp, &mut u).ok()?;
+            c.advance(h).ok()?;
+            if x[0].is_nan() || x[0].abs() > 100.0 {
+                return None;
+            }
+            if t >= 1.0 {
+                se += (x[0] - r.0[0]).powi(2);
+                count += 1;
+                peak = peak.max(u[0].abs());
+            }
+            for _ in 0..20 {
+                plant_step(&mut x, u[0], h / 20.0);
+            }
+        }
+        Some((se / count as f64, peak))
+    }
+
+    #[test]
+    fn the_step_rule_keeps_the_paper_law_tracking_at_2_ms() {
+        let with_rule = RnnDscParams {
+            loop_gains: vec![PAPER_LOOP_GAINS],
+            ..RnnDscParams::default()
+        };
+        let (mse, peak) = tracking_at(&mut RnnDsc::new(with_rule.clone()).unwrap(), 2e-3, 4.0)
+            .expect("the sampled law tracks at 2 ms");
+        let (mse_ref, peak_ref) =
+            tracking_at(&mut RnnDsc::new(with_rule.clone()).unwrap(), 1e-4, 4.0).unwrap();
+        // As at the paper's 1e-4 s (where the rule leaves the law as printed).
+        assert!(mse < 1.2 * mse_ref, "mse {mse} vs {mse_ref} at 1e-4 s");
+        assert!(peak < 1.5 * peak_ref, "peak {peak} vs {peak_ref} at 1e-4 s");
+        // The continuous law at the same step diverges.
+        let without = RnnDscParams {
+            tau_steps_min: 0.0,
+            link_loop_gain_max: f64::INFINITY,
+            motor_loop_gain_max: f64::INFINITY,
+            adaptation1_gain_max: f64::INFINITY,
+            adaptation2_gain_max: f64::INFINITY,
+            ..with_rule
+        };
+        let mut c = RnnDsc::new(without).unwrap();
+        let lost = tracking_at(&mut c, 2e-3, 4.0);
+        assert!(lost.is_none_or(|(_, peak)| peak > 1e3), "{lost:?}");
+        assert!(!c.is_sampled());
+    }
+
+    #[test]
+    fn the_step_rule_derives_its_quantities_from_the_step() {
+        let p = RnnDscParams {
+            loop_gains: vec![PAPER_LOOP_GAINS],
+            ..RnnDscParams::default()
+        };
+        let c_inf = 0.5 + 0.5 / (p.gamma * p.gamma);
+        // At the paper's 1e-4 s every loop is slow: the continuous law, bit for bit.
+        let mut a = RnnDsc::new(p.clone()).unwrap();
+        let mut b = RnnDsc::new(p.clone()).unwrap();
+        a.set_step(1e-4).unwrap();
+        assert!(!a.is_sampled());
+        let mut x = [0.0; 4];
+        assert_eq!(
+            run(&mut a, &mut x, 0.0, 300),
+            run(&mut b, &mut [0.0; 4], 0.0, 300)
+        );
+        // At 2 ms: tau = 1e-3 < 2 h, h c G2 = 2.6 > 1.5, h Gamma2 G2 = 20 > 7.5.
+        let h = 2e-3;
+        a.set_step(h).unwrap();
+        assert!(a.is_sampled());
+        let (s2, s4) = a.surface_gains();
+        assert_eq!(s2, [1.0], "h c G1 = 0.26 <= 0.3");
+        assert!((s4[0] - 1.5 / (h * c_inf * 100.0)).abs() < 1e-12, "{s4:?}");
+        let [g1, g2] = a.adaptation_gains();
+        assert_eq!(g1, 500.0, "h Gamma1 G1 = 10 <= 20");
+        assert!((g2 - 7.5 / (h * 100.0)).abs() < 1e-9, "{g2}");
+        // The filter derivatives fed forward are the mean slopes over the step.
+        let v = [0.1, 0.2, 0.5, 0.03, 0.0, 2.0, 0.0];
+        let mut u = [0.0];
+        a.output(&zero_inputs(0.03, &v), &mut u).unwrap();
+        let sig = a.signals();
+        for m in 0..3 {
+            let want = (sig.x_bar[m][0] - sig.x_d[m][0]) * (1.0 - (-h / 1e-3f64).exp()) / h;
+            assert!((sig.x_d_dot[m][0] - want).abs() <= 1e-9 * want.abs().max(1.0));
+        }
+        // A state written at 2 ms restores the derived step; back at 1e-4 s the
+        // continuous law again.
+        let mut saved = Vec::new();
+        a.write_state(&mut saved);
+        let mut r = RnnDsc::new(p).unwrap();
+        r.read_state(&saved).unwrap();
+        assert!(r.is_sampled());
+        assert_eq!(r.surface_gains(), a.surface_gains());
+        a.set_step(1e-4).unwrap();
+        assert!(!a.is_sampled());
+        assert_eq!(a.adaptation_gains(), [500.0, 100.0]);
+        assert!(a.surface_gains().1.is_empty());
     }
 
     /// One joint's inputs `v = [q, q', q_f, q_f', q_d, q_d', q_d'']`.

@@ -100,16 +100,9 @@ impl AdaptiveNets {
         let n = p.n;
         let net1 = RecurrentNet::new(3 * n, p.hidden, n);
         let net2 = RecurrentNet::new(5 * n, p.hidden, n);
-        let rates = |net: &RecurrentNet, g: f64| {
-            let mut r = vec![0.0; net.n_params()];
-            r[net.omega_range()].fill(g * p.gain_omega);
-            r[net.vartheta_range()].fill(g * p.gain_vartheta);
-            r[net.alpha_range()].fill(g * p.gain_alpha);
-            r
-        };
         Self {
-            rate1: rates(&net1, p.gamma1),
-            rate2: rates(&net2, p.gamma2),
+            rate1: Self::rates(&net1, p, p.gamma1),
+            rate2: Self::rates(&net2, p, p.gamma2),
             chi1: vec![0.0; 3 * n],
             chi2: vec![0.0; 5 * n],
             next1: vec![0.0; net1.n_params()],
@@ -121,6 +114,23 @@ impl AdaptiveNets {
             init: p.init,
             seed: p.seed,
         }
+    }
+
+    /// Per-weight adaptation rates of `net` for the gain `g`: `g` times the
+    /// per-layer multipliers of `p`.
+    fn rates(net: &RecurrentNet, p: &RnnDscParams, g: f64) -> Vec<f64> {
+        let mut r = vec![0.0; net.n_params()];
+        r[net.omega_range()].fill(g * p.gain_omega);
+        r[net.vartheta_range()].fill(g * p.gain_vartheta);
+        r[net.alpha_range()].fill(g * p.gain_alpha);
+        r
+    }
+
+    /// Sets the adaptation gains to `Gamma1 = g1`, `Gamma2 = g2` (the weights
+    /// carry over).
+    pub(crate) fn set_gains(&mut self, p: &RnnDscParams, g1: f64, g2: f64) {
+        self.rate1 = Self::rates(&self.net1, p, g1);
+        self.rate2 = Self::rates(&self.net2, p, g2);
     }
 
     /// Initial weights drawn from the seed (network 1 first), projected; hidden states zero.

@@ -12,6 +12,10 @@ pub struct FirstOrderFilter {
     /// fixed h, so the exponential is computed once, not on every step.
     /// Not part of the state (a function of h and tau).
     decay: (f64, f64),
+    /// `Some(g)`: [`Self::derivative_at`] gives the mean slope over a step,
+    /// `(x_bar - x_d) g` with `g = (1 - exp(-h/tau)) / h`; `None`: the
+    /// continuous derivative `(x_bar - x_d) / tau`.
+    mean_slope: Option<f64>,
 }
 
 impl FirstOrderFilter {
@@ -22,6 +26,7 @@ impl FirstOrderFilter {
             tau,
             state: vec![0.0; n],
             decay: (0.0, 1.0),
+            mean_slope: None,
         }
     }
 
@@ -40,10 +45,31 @@ impl FirstOrderFilter {
         &mut self.state
     }
 
-    /// `x_d' = (x_bar - x_d) / tau` for the given state `xd`.
+    /// `Some(h)`: [`Self::derivative_at`] gives the slope of the exact step over
+    /// `h` from `x_d` with `x_bar` held, `(x_bar - x_d) (1 - exp(-h/tau)) / h`
+    /// (what the filter output does on average over the step; the continuous
+    /// derivative as `h / tau -> 0`). `None`: the continuous derivative.
+    pub fn use_mean_slope(&mut self, h: Option<f64>) {
+        self.mean_slope = h.map(|h| {
+            assert!(h > 0.0, "step must be > 0");
+            -(-h / self.tau).exp_m1() / h
+        });
+    }
+
+    /// `x_d' = (x_bar - x_d) / tau` for the given state `xd` (or the mean slope
+    /// over the step, see [`Self::use_mean_slope`]).
     pub fn derivative_at(&self, xd: &[f64], x_bar: &[f64], out: &mut [f64]) {
-        for ((o, &b), &s) in out.iter_mut().zip(x_bar).zip(xd) {
-            *o = (b - s) / self.tau;
+        match self.mean_slope {
+            None => {
+                for ((o, &b), &s) in out.iter_mut().zip(x_bar).zip(xd) {
+                    *o = (b - s) / self.tau;
+                }
+            }
+            Some(g) => {
+                for ((o, &b), &s) in out.iter_mut().zip(x_bar).zip(xd) {
+                    *o = (b - s) * g;
+                }
+            }
         }
     }
 

@@ -87,7 +87,18 @@ impl Clone for Box<dyn ControlLaw> {
 /// Implements [`ControlLaw`] by the law's inherent methods of the same names.
 macro_rules! control_law_by_inherent_methods {
     ($law:ty) => {
+        $crate::law::control_law_by_inherent_methods!($law, {});
+    };
+    ($law:ty, set_step) => {
+        $crate::law::control_law_by_inherent_methods!($law, {
+            fn set_step(&mut self, h: f64) -> Result<(), String> {
+                <$law>::set_step(self, h)
+            }
+        });
+    };
+    ($law:ty, { $($extra:tt)* }) => {
         impl $crate::ControlLaw for $law {
+            $($extra)*
             fn n(&self) -> usize {
                 <$law>::n(self)
             }
