@@ -24,16 +24,20 @@ FMU = os.path.join(ROOT, "target", "fmu")
 
 
 def loop(controller: str, params: dict, h: float, t_end: float, seed: int = 0, delay: int = 0,
-         velocity_bias: float = 0.0, plant: str = "FlexJointPlant", sensors: str = "JointSensors",
-         record: bool = True) -> dict:
+         velocity_bias: float = 0.0, plant: str = "FlexJointPlant", sensors: str | None = "JointSensors",
+         record: bool = True, plant_parameters: dict | None = None) -> dict:
     """cosim.run_closed_loop with the sensors FMU (seed, delay_samples, and a constant
-    bias added to dq, dqf); archives by name from target/fmu/."""
+    bias added to dq, dqf); archives by name from target/fmu/. plant_parameters are set on
+    the plant before its initialization (the controller is not told); sensors=None: the
+    controller reads the plant's state exactly (seed, delay and bias unused)."""
     sp = {"seed": seed, "delay_samples": delay}
     if velocity_bias:
         sp.update({"bias_dq[1]": velocity_bias, "bias_dqf[1]": velocity_bias})
     return run_closed_loop(os.path.join(FMU, f"{controller}.fmu"), os.path.join(FMU, f"{plant}.fmu"),
                            h=h, t_end=t_end, controller_parameters=params, record=record,
-                           sensors=os.path.join(FMU, f"{sensors}.fmu"), sensors_parameters=sp)
+                           plant_parameters=plant_parameters,
+                           sensors=None if sensors is None else os.path.join(FMU, f"{sensors}.fmu"),
+                           sensors_parameters=sp)
 
 
 def ripple(u: np.ndarray, h: float) -> float:

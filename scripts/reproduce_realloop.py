@@ -12,7 +12,11 @@ composite's defaults and the tuned
 composite (wn 15, K_v 30, K_i 300, T_t 0.1), each with measured and with
 estimated velocities (velocity_estimation = true). Writes
 target/repro/realloop.json, the figures and the REALLOOP block through
-scripts/reproduce_docs.py (docs/ only with --update-docs).
+scripts/reproduce_docs.py (docs/ only with --update-docs). Then the rows measured in the
+same loop on plants the controllers are not told about (K x0.7 with m x1.4, a 0.5 kg
+payload, Coulomb friction 1 N m: FlexJointPlant.fmu's parameters, against each plant's own
+floor), 60 s runs (MSE over 10-20 s against 50-60 s) and the two-link RNN-DSC on
+FlexJointPlant2.fmu behind JointSensors2.fmu against its noiseless 1e-4 s run.
 
     python scripts/reproduce_realloop.py [--seeds 20] [--update-docs]
 """
@@ -97,6 +101,36 @@ TWO_SINE_CONTROLLERS = [
 # (h, delay, seeds, rows): 20 seeds at 1 kHz; at the acceptance's 1e-4 s the RNN-DSCs only, 5 seeds.
 TWO_SINE_LOOPS = [(1e-3, 0, 20, TWO_SINE_CONTROLLERS), (1e-4, 0, 5, TWO_SINE_CONTROLLERS[:4])]
 
+# Plants the controllers are not told about (validation set, realloop-study/SETS.md), as
+# FlexJointPlant.fmu parameters; the harness's PlantSpec::single gives the same plants
+# (realloop-study/src/lib.rs): K x0.7 with m x1.4 scales K, m and the inertia I about the
+# centre of mass; the 0.5 kg payload is a point mass at the link tip, where the centre of mass
+# already is (l = lc = 0.1), so only m changes; Coulomb friction Fc = 1 N m (smoothed).
+CHANGED_PLANTS = [("K x0.7 with m x1.4", {"K[1]": 70.0, "m[1]": 1.4, "I[1]": 0.126}),
+                  ("payload 0.5 kg at the link tip", {"m[1]": 1.5}),
+                  ("Coulomb friction Fc = 1 N m", {"Fc[1]": 1.0})]
+# The rows of the tables above that meet the nominal acceptance (the cf_law = 2 rows diverge
+# or saturate there already), the same configurations.
+REAL_CONTROLLERS = [c for c in CONTROLLERS + FEEDFORWARD if c[2].get("cf_law") != 2]
+ACCEPT_OWN = 3.0  # changed plants: MSE within 3x the plant's own floor
+# 60 s at h = 1e-3 with noise: the RNN-DSC and the composites, MSE per 10 s window.
+LONG_T_END, LONG_SEEDS = 60.0, 20
+LONG_CONTROLLERS = [c for c in REAL_CONTROLLERS if c[0] in (
+    "RNN-DSC (SP, default) gamma 0.25", "RNN-DSC (SP, default) gamma 0.2", "composite", "tuned composite",
+    "tuned composite + start plan torque, estimated velocities")]
+WINDOWS = [(10.0, 20.0), (50.0, 60.0)]
+# Two links: RnnDscController2 with both u_max = 50 and command_filtered = true on
+# FlexJointPlant2.fmu behind JointSensors2.fmu at 1e-3 s, against its own 1e-4 s noiseless
+# run (exact measurements, no sensors FMU). There is no two-link composite among the
+# archives of `cargo xtask bundle`.
+TWO_LINK_LIMIT = {"u_max[1]": 50.0, "u_max[2]": 50.0, "command_filtered": True}
+TWO_LINK_CONTROLLERS = [(f"RNN-DSC (SP, default) gamma {g}", "RnnDscController2",
+                         {**TWO_LINK_LIMIT, "gamma": g}, True) for g in (0.25, 0.2)]
+ACCEPT_TWO_LINK = 2.0  # MSE within 2x the 1e-4 s noiseless value
+# The noiseless runs do not depend on the weight seed (the network does not adapt for n >= 2):
+# two seeds show it (the table reports their spread).
+TWO_LINK_EXACT_SEEDS = 2
+
 
 def run_one(name, params, h, delay, s):
     """One closed loop of a row (sensor seed 2000 + s); its summary and its wall time."""
@@ -165,6 +199,175 @@ def two_sine_tables(two):
         lines += [summary(r) for r in sel]
         lines.append("")
     return lines
+
+
+def run_case(case, s):
+    """One closed loop of a case (a dict: fmu, params, seeded, h, t_end, plant,
+    plant_parameters, sensors or None for exact measurements, windows); sensor seed
+    2000 + s, weight seed s. Its summary (u and e over every joint) and its wall time."""
+    t0 = time.perf_counter()
+    p = {**case["params"], "seed": s} if case["seeded"] else case["params"]
+    h = case["h"]
+    r = loop(case["fmu"], p, h, case["t_end"], seed=2000 + s, plant=case["plant"], sensors=case["sensors"],
+             plant_parameters=case["plant_parameters"])
+    div = r["diverged_at"] if r["diverged"] else None
+    out = {"seed": s, "diverged_at": div, "message": r["message"],
+           "mse": None if div is not None else r["mse"], "max_abs_u": r["max_abs_u"],
+           "max_abs_u_after_1s": None if div is not None else r["max_abs_u_after_1s"],
+           "ripple": None if div is not None else max(ripple(r["u"][:, i], h) for i in range(r["n"])),
+           "windows": []}
+    for a, b in case["windows"]:
+        k0, k1 = int(round(a / h)), int(round(b / h))
+        full = div is None and len(r["e"]) >= k1
+        out["windows"].append({"from": a, "to": b,
+                               "mse": float(np.mean(r["e"][k0:k1] ** 2)) if full else None,
+                               "max_abs_u": float(np.max(np.abs(r["u"][k0:k1]))) if full else None})
+    return out, time.perf_counter() - t0
+
+
+def run_cases(cases):
+    """Every seed of every case in a process pool (one worker per core); the rows in the
+    layout of run_rows, with the case's keys."""
+    with ProcessPoolExecutor(max_workers=os.cpu_count() or 1) as ex:
+        futures = {(k, s): ex.submit(run_case, c, s) for k, c in enumerate(cases) for s in range(c["seeds"])}
+        done = {key: f.result() for key, f in futures.items()}
+    rows = []
+    for k, c in enumerate(cases):
+        runs = [done[(k, s)] for s in range(c["seeds"])]
+        rows.append({**c, "parameters": c["params"], "runs": [r for r, _ in runs],
+                     "wall_s": sum(w for _, w in runs)})
+    return rows
+
+
+def own_floors():
+    """Each changed plant's own floor (scripts/floor.py: nominal linearised model with the
+    plant's K, inertia about the joint I + m lc^2 and Mgl = m g lc; u_max 50, pieces of 1 ms,
+    first 0.5 s, samples every 1e-3 s as the loop's). Coulomb friction is not in the linear
+    model: its row uses the nominal floor, a lower bound (friction only adds work)."""
+    import floor as fl
+    out = {}
+    for label, pp in CHANGED_PLANTS:
+        m, lc, i_c = pp.get("m[1]", 1.0), 0.1, pp.get("I[1]", 0.09)
+        p = {"K": pp.get("K[1]", 100.0), "I": i_c + m * lc ** 2, "Mgl": m * 9.8 * lc}
+        out[label] = fl.floor(50.0, p, h=1e-3, piece=1e-3, horizon=0.5, check=False)["mse"]
+    return out
+
+
+def case(row, h, t_end, seeds, plant="FlexJointPlant", plant_parameters=None, sensors="JointSensors",
+         windows=(), floor=None, **extra):
+    label, name, params, seeded = row
+    return {"label": label, "fmu": name, "params": params, "seeded": seeded, "h": h, "delay": 0,
+            "t_end": t_end, "seeds": seeds, "plant": plant, "plant_parameters": plant_parameters or {},
+            "sensors": sensors, "windows": list(windows), "floor": floor, **extra}
+
+
+def real_cases(seeds, long_seeds):
+    """The changed plants, the 60 s runs and the two links, as cases for run_cases."""
+    floors = own_floors()
+    cases = [case(c, 1e-3, T_END, seeds, plant_parameters=pp, floor=floors[label], table="changed",
+                  plant_label=label) for label, pp in CHANGED_PLANTS for c in REAL_CONTROLLERS]
+    cases += [case(c, 1e-3, LONG_T_END, long_seeds, windows=WINDOWS, floor=FLOOR[1e-3], table="long")
+              for c in LONG_CONTROLLERS]
+    cases += [case(c, 1e-3, T_END, seeds, plant="FlexJointPlant2", sensors="JointSensors2", table="two-link")
+              for c in TWO_LINK_CONTROLLERS]
+    cases += [case(c, 1e-4, T_END, min(TWO_LINK_EXACT_SEEDS, seeds), plant="FlexJointPlant2", sensors=None,
+                   table="two-link-exact")
+              for c in TWO_LINK_CONTROLLERS]
+    return cases
+
+
+def worst(runs, key="mse"):
+    ok = [r[key] for r in runs if r["diverged_at"] is None]
+    return max(ok) if ok else None
+
+
+def changed_plant_tables(rows):
+    """One table per changed plant; the acceptance on the RNN-DSC rows (measured velocities)."""
+    lines = [f"Plants changed and not told to the controllers (FlexJointPlant.fmu's parameters; the controllers "
+             f"keep their nominal model), h = 1e-3 s, same sensors, {len(rows[0]['runs'])} seeds, "
+             f"MSE x the changed plant's own floor (scripts/floor.py on its linearised model; Coulomb: the "
+             f"nominal floor, a lower bound). Acceptance: the RNN-DSC within {ACCEPT_OWN:g}x.", ""]
+    for label, pp in CHANGED_PLANTS:
+        sel = [r for r in rows if r["plant_label"] == label]
+        setting = ", ".join(f"`{k} = {v:g}`" for k, v in pp.items())
+        rnn = [r for r in sel if r["fmu"] == "RnnDscController" and "estimated" not in r["label"]]
+        ok = all(not any(x["diverged_at"] is not None for x in r["runs"])
+                 and worst(r["runs"]) <= ACCEPT_OWN * r["floor"] for r in rnn)
+        lines += [f"**{label} ({setting}), own floor {sel[0]['floor']:.4e}: acceptance "
+                  f"{'met' if ok else 'NOT met'}**", "",
+                  "| controller | MSE worst (x own floor) | max \\|u\\| after 1 s | ripple (N m) | diverged |",
+                  "|---|---|---|---|---|"]
+        lines += [summary(r) for r in sel]
+        lines.append("")
+    return lines
+
+
+def long_run_table(rows):
+    """MSE over 10-20 s and 50-60 s of the 60 s runs, per seed and mean; max |u| over 50-60 s."""
+    seeds = len(rows[0]["runs"])
+    lines = [f"60 s at h = 1e-3 s, nominal plant, same sensors, {seeds} seed{'s' if seeds != 1 else ''} (sensor "
+             f"seeds 2000.., weight seeds 0..): MSE over 10-20 s and 50-60 s, the mean and the worst over the "
+             f"seeds, the seeds whose 50-60 s MSE is above their 10-20 s MSE (and the largest such ratio), "
+             f"max \\|u\\| over 50-60 s worst over the seeds. The FMUs do not expose the network's weights "
+             f"(outputs u, q_d, e, q_cmd only): bounded adaptation is read off the late torque and error. "
+             f"Acceptance (the RNN-DSC): no divergence, and over 50-60 s the mean and the worst MSE no higher "
+             f"than over 10-20 s.", "",
+             "| controller | MSE 10-20 s mean / worst | MSE 50-60 s mean / worst | late / early (mean) | "
+             "seeds late > early (max ratio) | max \\|u\\| 50-60 s | diverged | acceptance |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        runs = r["runs"]
+        div = [x for x in runs if x["diverged_at"] is not None]
+        ok = [x for x in runs if x["diverged_at"] is None]
+        if not ok:
+            lines.append(f"| {r['label']} | - | - | - | - | - | {len(div)}/{len(runs)} | NOT met |")
+            continue
+        early = np.array([x["windows"][0]["mse"] for x in ok])
+        late = np.array([x["windows"][1]["mse"] for x in ok])
+        ratio = late / early
+        up = int(np.sum(ratio > 1.0))
+        met = not div and late.mean() <= early.mean() and late.max() <= early.max()
+        verdict = ("met" if met else "NOT met") if r["fmu"] == "RnnDscController" else "-"
+        lines.append(f"| {r['label']} | {early.mean():.3e} / {early.max():.3e} | {late.mean():.3e} / "
+                     f"{late.max():.3e} | {late.mean() / early.mean():.3f} | {up}/{len(ok)}"
+                     + (f" ({ratio.max():.2f})" if up else "")
+                     + f" | {max(x['windows'][1]['max_abs_u'] for x in ok):.1f} | {len(div)}/{len(runs)} | "
+                     f"{verdict} |")
+    lines.append("")
+    return lines
+
+
+def two_link_table(noisy, exact):
+    """The two-link rows: the 1e-3 s noisy MSE against the 1e-4 s noiseless MSE (the lowest
+    over its seeds)."""
+    lines = [f"Two links: RnnDscController2 (`u_max[1] = u_max[2] = 50`, `command_filtered = true`), "
+             f"FlexJointPlant2.fmu, JointSensors2.fmu (defaults) at h = 1e-3 s, {len(noisy[0]['runs'])} seeds, "
+             f"against the same controller at h = 1e-4 s with exact measurements (no sensors FMU; weight seeds "
+             f"0..{len(exact[0]['runs']) - 1}: min - max). Acceptance: no divergence and the noisy MSE within "
+             f"{ACCEPT_TWO_LINK:g}x the noiseless one. No two-link composite archive is built, so no composite "
+             f"row.", "",
+             "| controller | 1e-4 s noiseless MSE | 1e-3 s noisy MSE worst | noisy worst / noiseless | "
+             "max \\|u\\| after 1 s | ripple (N m) | diverged | acceptance |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r, x in zip(noisy, exact):
+        div = sum(1 for q in r["runs"] + x["runs"] if q["diverged_at"] is not None)
+        if div:
+            lines.append(f"| {r['label']} | - | - | - | - | - | {div}/{len(r['runs']) + len(x['runs'])} | NOT met |")
+            continue
+        ref = [q["mse"] for q in x["runs"]]
+        ratio = worst(r["runs"]) / min(ref)
+        lines.append(f"| {r['label']} | {min(ref):.4e} - {max(ref):.4e} | {worst(r['runs']):.3e} | {ratio:.2f} | "
+                     f"{worst(r['runs'], 'max_abs_u_after_1s'):.1f} | {worst(r['runs'], 'ripple'):.3f} | "
+                     f"0/{len(r['runs'])} | {'met' if ratio <= ACCEPT_TWO_LINK else 'NOT met'} |")
+    lines.append("")
+    return lines
+
+
+def real_tables(real):
+    """The tables of real_cases: changed plants, 60 s, two links."""
+    by = lambda t: [r for r in real if r["table"] == t]  # noqa: E731
+    return (changed_plant_tables(by("changed")) + long_run_table(by("long"))
+            + two_link_table(by("two-link"), by("two-link-exact")))
 
 
 def figure(rows):
@@ -252,11 +455,13 @@ def run(seeds: int = 20) -> str:
     two_specs = [(*c, h, d, min(n, seeds)) for h, d, n, rs in TWO_SINE_LOOPS for c in rs]
     all_rows = run_rows(specs + two_specs)
     rows, two = all_rows[:len(specs)], all_rows[len(specs):]
+    real = run_cases(real_cases(seeds, min(LONG_SEEDS, seeds)))
     fig = figure(rows)
     curves, lfig = learning()
     sp_curves = learning_sp()
     with open(os.path.join(OUT, "realloop.json"), "w") as f:
-        json.dump({"rows": rows, "two_sines": two, "learning": curves, "learning_sp": sp_curves}, f, indent=1)
+        json.dump({"rows": rows, "two_sines": two, "real_plants": real, "learning": curves,
+                   "learning_sp": sp_curves}, f, indent=1)
     lines = [
         "<!-- GENERATED by scripts/reproduce_realloop.py: do not edit by hand -->", "",
         f"Through fmpy, JointSensors.fmu between plant and controller (its defaults: 2^18 counts/rev "
@@ -271,6 +476,7 @@ def run(seeds: int = 20) -> str:
         lines += [summary(r) for r in rows if r["h"] == h and r["delay"] == d]
         lines.append("")
     lines += two_sine_tables(two)
+    lines += real_tables(real)
     lines += [f"![torque under noise](figures/{fig})", "",
               "Learning curves (realloop-study, K x0.7 with m x1.4, exact sensors, h = 1e-4 s, 60 s; "
               "MSE per period of sin 2t; the ablations of realloop-study/STUDY.md, section 5):", "",
@@ -292,7 +498,7 @@ def run(seeds: int = 20) -> str:
     text = "\n".join(lines)
     reproduce_docs.block(BEGIN, END, text)
     reproduce_docs.timing(f"reproduce_realloop.py: {time.perf_counter() - t0:.0f} s for "
-                          f"{sum(len(r['runs']) for r in rows + two)} closed loops through fmpy")
+                          f"{sum(len(r['runs']) for r in rows + two + real)} closed loops through fmpy")
     return text
 
 

@@ -112,3 +112,26 @@ def test_two_link_singular_perturbation_rnn_dsc_at_1_khz_with_noise():
     assert np.all(np.abs(r["u"]) <= 50.0)
     k0 = int(round(1.0 / H))
     assert float(np.mean(r["e"][k0:] ** 2)) < 1e-3
+
+
+def test_changed_plant_unknown_to_the_rnn_dsc_within_three_times_its_own_floor():
+    """The acceptance of a changed plant through the FMUs, one validation seed: K x0.7
+    with m x1.4 set on FlexJointPlant.fmu (the controller keeps its nominal model), the
+    RNN-DSC as scripts/reproduce_realloop.py configures it (gamma 0.2, weight seed 0,
+    sensor seed 2000), 10 s at 1 kHz behind the noisy sensors: no divergence, |u| <= 50
+    and the MSE within 3x the changed plant's own floor (scripts/floor.py on that plant;
+    realloop-study, 20 seeds: 2.62x worst)."""
+    for name in ("RnnDscController", "FlexJointPlant", "JointSensors"):
+        require_archive(FMU_DIR / f"{name}.fmu")
+    import reproduce_realloop as rr
+    label, plant = rr.CHANGED_PLANTS[0]
+    _, fmu, params, _ = next(c for c in rr.REAL_CONTROLLERS if c[0] == "RNN-DSC (SP, default) gamma 0.2")
+    own = rr.own_floors()[label]
+    r = real_loop(fmu, {**params, "seed": 0}, H, 10.0, seed=2000, plant_parameters=plant, record=False)
+    assert not r["diverged"], r["message"]
+    assert r["max_abs_u"] <= 50.0
+    assert r["mse"] <= rr.ACCEPT_OWN * own, (r["mse"], own)
+    # The plant change reached the plant: the same loop on the nominal plant tracks
+    # closer than the changed plant's floor allows.
+    nominal = real_loop(fmu, {**params, "seed": 0}, H, 10.0, seed=2000, record=False)
+    assert nominal["mse"] < own < r["mse"], (nominal["mse"], own, r["mse"])
