@@ -253,6 +253,10 @@ def main():
         # REALLOOP GENERATED block and its figures).
         import reproduce_realloop
         reproduce_realloop.run()
+        # 8. Every controller archive with its defaults at 1e-4..2e-3 s
+        # (scripts/reproduce_steps.py; target/repro/steps.json, the STEPS block).
+        import reproduce_steps
+        reproduce_steps.run()
         for png in sorted(os.listdir(OUT)):
             if png.endswith(".png") and not png.startswith("limit_"):
                 reproduce_docs.figure(png)

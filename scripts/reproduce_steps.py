@@ -35,14 +35,15 @@ RNN_SEEDS = (0, 1, 2)
 
 
 def loops():
-    """(controller, plant) archive pairs: the presets, then the robot-file builds."""
+    """(controller, plant) archive pairs: the presets, then the robot-file builds
+    (`<ID>_RnnDsc.fmu`, `<ID>_Composite.fmu` on `<ID>.fmu`)."""
     pairs = [("RnnDscController", "FlexJointPlant"), ("CompositeController", "FlexJointPlant"),
-             ("RnnDscController2", "FlexJointPlant2"), ("CompositeController2", "FlexJointPlant2")]
-    for plant in sorted(glob.glob(os.path.join(FMU, "*_Plant.fmu"))):
-        robot = os.path.basename(plant)[: -len("_Plant.fmu")]
-        for law in ("RnnDsc", "Composite"):
-            if os.path.exists(os.path.join(FMU, f"{robot}_{law}.fmu")):
-                pairs.append((f"{robot}_{law}", f"{robot}_Plant"))
+             ("RnnDscController2", "FlexJointPlant2")]
+    for law in ("RnnDsc", "Composite"):
+        for path in sorted(glob.glob(os.path.join(FMU, f"*_{law}.fmu"))):
+            robot = os.path.basename(path)[: -len(f"_{law}.fmu")]
+            if os.path.exists(os.path.join(FMU, f"{robot}.fmu")):
+                pairs.append((f"{robot}_{law}", robot))
     return pairs
 
 

@@ -181,7 +181,12 @@ impl RobotDefaults {
     }
 
     /// `[defaults]` of the RnnDsc archive: K_nom and gain_s2 per joint
-    /// ([`JointModel::k_nom`], [`JointModel::gain_s2`]), the robot-file reference amplitude.
+    /// ([`JointModel::k_nom`], [`JointModel::gain_s2`]), the robot-file reference
+    /// amplitude, and the nominal model of the file (`nom_I` the inertia with
+    /// the other joints free, `1 / (M^-1)_ii` at rest, as the two-link preset's;
+    /// the drive's `nom_J`, `nom_K`, `nom_Fv`, `nom_B`; `nom_Mgl` the gravity
+    /// stiffness at rest), which the start plan, the command-filtered laws and
+    /// the step rule use.
     fn rnn_dsc(&self, links: &[Link]) -> (Vec<f64>, toml::Table) {
         let k_nom: Vec<f64> = self.joints.iter().map(JointModel::k_nom).collect();
         let gain_s2: Vec<f64> = self
@@ -196,6 +201,14 @@ impl RobotDefaults {
             floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]),
         );
         t.insert("gain_s2".into(), floats(&gain_s2));
+        let per =
+            |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
+        t.insert("nom_I".into(), per(|j| j.m_eff));
+        t.insert("nom_J".into(), per(|j| j.j));
+        t.insert("nom_K".into(), per(|j| j.k));
+        t.insert("nom_Mgl".into(), per(|j| j.mgl));
+        t.insert("nom_Fv".into(), per(|j| j.fv));
+        t.insert("nom_B".into(), per(|j| j.b));
         (k_nom, t)
     }
 

@@ -102,11 +102,10 @@ pub struct RnnDscParams {
     /// (link) loop, which the motor loop and the filters lag; past it `gain_s2`
     /// is scaled down to it [`link_loop_gain_max`].
     pub link_loop_gain_max: f64,
-    /// Step rule: the largest sampled adaptation gain `h Gamma1 max_i G1_i` of
-    /// network 1; past it Gamma1 is scaled down to it [`adaptation1_gain_max`].
-    pub adaptation1_gain_max: f64,
-    /// Step rule: the same for network 2 with `G2` [`adaptation2_gain_max`].
-    pub adaptation2_gain_max: f64,
+    /// Step rule: the largest sampled adaptation gain `h Gamma_k max_i G_k,i`
+    /// of network k (`G1` for network 1, `G2` for network 2); past it Gamma_k is
+    /// scaled down to it [`adaptation_gain_max`].
+    pub adaptation_gain_max: f64,
 }
 
 impl Default for RnnDscParams {
@@ -135,8 +134,7 @@ impl Default for RnnDscParams {
             tau_steps_min: 2.0,
             motor_loop_gain_max: 1.5,
             link_loop_gain_max: 0.3,
-            adaptation1_gain_max: 20.0,
-            adaptation2_gain_max: 7.5,
+            adaptation_gain_max: 20.0,
         }
     }
 }
@@ -168,8 +166,7 @@ impl RnnDscParams {
             tau_steps_min: 2.0,
             motor_loop_gain_max: 1.5,
             link_loop_gain_max: 0.3,
-            adaptation1_gain_max: 20.0,
-            adaptation2_gain_max: 7.5,
+            adaptation_gain_max: 20.0,
         }
     }
 
@@ -236,8 +233,7 @@ impl RnnDscParams {
         non_negative("tau_steps_min", self.tau_steps_min)?;
         crate::positive_or_infinite("motor_loop_gain_max", self.motor_loop_gain_max)?;
         crate::positive_or_infinite("link_loop_gain_max", self.link_loop_gain_max)?;
-        crate::positive_or_infinite("adaptation1_gain_max", self.adaptation1_gain_max)?;
-        crate::positive_or_infinite("adaptation2_gain_max", self.adaptation2_gain_max)?;
+        crate::positive_or_infinite("adaptation_gain_max", self.adaptation_gain_max)?;
         Ok(())
     }
 }
@@ -598,9 +594,9 @@ impl RnnDsc {
             .enumerate()
             .all(|(i, g)| h * c * s2(i) * g[0] <= lim1 && h * c * g[1] <= lim2);
         let g_max = |k: usize| self.p.loop_gains.iter().map(|g| g[k]).fold(0.0, f64::max);
-        let adapt_max = [self.p.adaptation1_gain_max, self.p.adaptation2_gain_max];
+        let adapt_max = self.p.adaptation_gain_max;
         let gamma = [self.p.gamma1, self.p.gamma2];
-        let slow_adaptation = (0..2).all(|k| h * gamma[k] * g_max(k) <= adapt_max[k]);
+        let slow_adaptation = (0..2).all(|k| h * gamma[k] * g_max(k) <= adapt_max);
         if slow_filters && slow_loops && slow_adaptation {
             return Ok(());
         }
@@ -615,7 +611,7 @@ impl RnnDsc {
             self.gain_s4 = (0..n)
                 .map(|i| (lim2 / (h * c * self.p.loop_gains[i][1])).min(1.0))
                 .collect();
-            let [g1, g2] = [0, 1].map(|k| gamma[k].min(adapt_max[k] / (h * g_max(k))));
+            let [g1, g2] = [0, 1].map(|k| gamma[k].min(adapt_max / (h * g_max(k))));
             self.nets.set_gains(&self.p, g1, g2);
             self.gammas_used = [g1, g2];
         }
@@ -818,8 +814,7 @@ mod tests {
             tau_steps_min: 0.0,
             link_loop_gain_max: f64::INFINITY,
             motor_loop_gain_max: f64::INFINITY,
-            adaptation1_gain_max: f64::INFINITY,
-            adaptation2_gain_max: f64::INFINITY,
+            adaptation_gain_max: f64::INFINITY,
             ..with_rule
         };
         let mut c = RnnDsc::new(without).unwrap();
@@ -845,7 +840,8 @@ mod tests {
             run(&mut a, &mut x, 0.0, 300),
             run(&mut b, &mut [0.0; 4], 0.0, 300)
         );
-        // At 2 ms: tau = 1e-3 < 2 h, h c G2 = 2.6 > 1.5, h Gamma2 G2 = 20 > 7.5.
+        // At 2 ms: tau = 1e-3 < 2 h, h c G2 = 2.6 > 1.5, h Gamma2 G2 = 20 (at the
+        // limit: unchanged), h Gamma1 G1 = 10.
         let h = 2e-3;
         a.set_step(h).unwrap();
         assert!(a.is_sampled());
@@ -854,7 +850,19 @@ mod tests {
         assert!((s4[0] - 1.5 / (h * c_inf * 100.0)).abs() < 1e-12, "{s4:?}");
         let [g1, g2] = a.adaptation_gains();
         assert_eq!(g1, 500.0, "h Gamma1 G1 = 10 <= 20");
-        assert!((g2 - 7.5 / (h * 100.0)).abs() < 1e-9, "{g2}");
+        assert_eq!(g2, 100.0, "h Gamma2 G2 = 20 <= 20");
+        // A light link (G1 = 104, the two-link preset's distal joint): the s2 gain
+        // and Gamma1 are capped at their sampled limits.
+        let mut light = RnnDsc::new(RnnDscParams {
+            loop_gains: vec![[104.0, 100.0]],
+            ..p.clone()
+        })
+        .unwrap();
+        light.set_step(h).unwrap();
+        let want_s2 = 0.3 / (h * c_inf * 104.0);
+        assert!((light.surface_gains().0[0] - want_s2).abs() < 1e-12);
+        let want_g1 = 20.0 / (h * 104.0);
+        assert!((light.adaptation_gains()[0] - want_g1).abs() < 1e-9);
         // The filter derivatives fed forward are the mean slopes over the step.
         let v = [0.1, 0.2, 0.5, 0.03, 0.0, 2.0, 0.0];
         let mut u = [0.0];

@@ -57,8 +57,7 @@ fn main() {
                 tau_steps_min: get("tau_steps_min", base.tau_steps_min),
                 motor_loop_gain_max: get("motor_loop_gain_max", base.motor_loop_gain_max),
                 link_loop_gain_max: get("link_loop_gain_max", base.link_loop_gain_max),
-                adaptation1_gain_max: get("adaptation1_gain_max", base.adaptation1_gain_max),
-                adaptation2_gain_max: get("adaptation2_gain_max", base.adaptation2_gain_max),
+                adaptation_gain_max: get("adaptation_gain_max", base.adaptation_gain_max),
                 gain_s2: match kv.get("gain_s2") {
                     Some(v) => v.split(',').map(|x| x.parse().expect("gain_s2")).collect(),
                     None => base.gain_s2.clone(),

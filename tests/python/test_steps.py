@@ -1,0 +1,68 @@
+"""Every controller archive works with its defaults at the slowest step of the
+contract's range, 2e-3 s (issue 10, item 3): the two-FMU loop through fmpy,
+exact measurements, the built-in reference, only the seed set. The full table
+(1e-4..2e-3 s, 10 s, three seeds) is scripts/reproduce_steps.py's."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fmi_helpers import FMU_DIR, require_archive
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from cosim import run_closed_loop  # noqa: E402
+
+H, T_END = 2e-3, 4.0
+
+
+def _run(controller, plant, h, params=None):
+    c = require_archive(FMU_DIR / f"{controller}.fmu")
+    p = require_archive(FMU_DIR / f"{plant}.fmu")
+    return run_closed_loop(str(c), str(p), h=h, t_end=T_END, controller_parameters=params or {},
+                           record=True)
+
+
+# The RnnDsc archives run the paper's law by default (command_filtered = false):
+# without the step rule it diverges at 2 ms on both presets within 0.1 s.
+@pytest.mark.parametrize("controller,plant", [
+    ("RnnDscController", "FlexJointPlant"), ("RnnDscController2", "FlexJointPlant2"),
+    ("CompositeController", "FlexJointPlant"),
+    ("FlexJointArm7_RnnDsc", "FlexJointArm7"), ("FlexJointArm7_Composite", "FlexJointArm7"),
+    ("FlexJointPlant3_Composite", "FlexJointPlant3"),
+])
+def test_defaults_track_at_2_ms(controller, plant):
+    r = _run(controller, plant, H)
+    assert not r["diverged"], r["message"]
+    k0 = int(round(1.0 / H))
+    mse_late = float(np.mean(r["e"][k0:] ** 2))
+    # After the start every archive tracks to within a few 1e-3 rad RMS (the
+    # two-link RnnDsc, whose Gamma1 the rule lowers most, to 1.6e-3 over 10 s)
+    # with no torque bursts.
+    assert mse_late < 5e-3, mse_late
+    assert r["max_abs_u_after_1s"] < 50.0, r["max_abs_u_after_1s"]
+
+
+def test_the_step_rule_is_what_keeps_the_paper_law_at_2_ms():
+    off = {"tau_steps_min": 0.0, "link_loop_gain_max": float("inf"),
+           "motor_loop_gain_max": float("inf"), "adaptation_gain_max": float("inf")}
+    r = _run("RnnDscController", "FlexJointPlant", H, off)
+    assert r["diverged"] or r["max_abs_u_after_1s"] > 1e3
+
+
+def test_at_1e_4_the_step_rule_leaves_the_paper_law_as_printed():
+    # Every loop of the single-link defaults is slow against 1e-4 s: the continuous law, bit for bit.
+    a = run_closed_loop(str(require_archive(FMU_DIR / "RnnDscController.fmu")),
+                        str(require_archive(FMU_DIR / "FlexJointPlant.fmu")), h=1e-4, t_end=0.5,
+                        controller_parameters={}, record=True)
+    off = {"tau_steps_min": 0.0, "link_loop_gain_max": float("inf"),
+           "motor_loop_gain_max": float("inf"), "adaptation_gain_max": float("inf")}
+    b = run_closed_loop(str(require_archive(FMU_DIR / "RnnDscController.fmu")),
+                        str(require_archive(FMU_DIR / "FlexJointPlant.fmu")), h=1e-4, t_end=0.5,
+                        controller_parameters=off, record=True)
+    assert np.array_equal(a["u"], b["u"])
