@@ -28,13 +28,15 @@ def _run(controller, plant, h, params=None):
                            record=True)
 
 
-# The RnnDsc archives run the paper's law by default (command_filtered = false):
-# without the step rule it diverges at 2 ms on both presets within 0.1 s.
+# The preset RnnDsc archives run the paper's law by default (command_filtered =
+# false): without the step rule it diverges at 2 ms on both presets within 0.1 s;
+# the robot-file builds of three joints or more and the spatial arm run the
+# singular-perturbation law.
 @pytest.mark.parametrize("controller,plant", [
     ("RnnDscController", "FlexJointPlant"), ("RnnDscController2", "FlexJointPlant2"),
     ("CompositeController", "FlexJointPlant"),
     ("FlexJointArm7_RnnDsc", "FlexJointArm7"), ("FlexJointArm7_Composite", "FlexJointArm7"),
-    ("FlexJointPlant3_Composite", "FlexJointPlant3"),
+    ("FlexJointPlant3_RnnDsc", "FlexJointPlant3"), ("FlexJointPlant3_Composite", "FlexJointPlant3"),
 ])
 def test_defaults_track_at_2_ms(controller, plant):
     r = _run(controller, plant, H)

@@ -212,11 +212,13 @@ impl RobotDefaults {
         (k_nom, t)
     }
 
-    /// `[defaults]` of a spatial arm's RnnDsc archive beyond [`RobotDefaults::rnn_dsc`]:
+    /// `[defaults]` of a spatial arm's (or a planar chain of three joints or
+    /// more) RnnDsc archive beyond [`RobotDefaults::rnn_dsc`]:
     /// `command_filtered = true` (the singular-perturbation RNN-DSC, `cf_law = 1`)
-    /// with per-joint gains from the composite's slow frequency `w_s = 0.15 w_e`
-    /// ([`JointModel::sp_k1`] and the rest), the slow model `nom_I = M_ii(q0)`,
-    /// `nom_J`, `nom_Fv`, `nom_B` of the drive, `nom_Mgl = 0` (the integrator
+    /// with per-joint gains from the composite's slow frequency `w_s` (0.15 w_e
+    /// on a spatial arm, 0.3 w_e on a planar chain; [`JointModel::sp_k1`] and the
+    /// rest), the slow model `nom_I = M_ii(q0)`, `nom_J`, `nom_Fv`, `nom_B` of the
+    /// drive, `nom_Mgl` the gravity stiffness (0 on a spatial arm: the integrator
     /// carries the gravity load), the network adapting with `sp_Gamma = 20` (the
     /// single link's; docs/robots.md, "The derived RnnDsc on a URDF arm").
     fn sp_rnn_dsc(&self) -> toml::Table {
@@ -325,13 +327,25 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
         let robot = parsed.robot();
         robot.validate().map_err(|e| at(e.to_string()))?;
         let d = RobotDefaults::new(&robot);
-        (d, robot.links, toml::Table::new(), toml::Table::new())
+        // From three joints on, the paper's law with the derived defaults
+        // (tau = 1e-4) is at the sampling limit of 1e-4 s already and its step
+        // rule cannot hold it at 2e-3 s; the singular-perturbation law with the
+        // planar slow frequency 0.3 w_e tracks at every step (docs/reproduction.md,
+        // "Every controller with its defaults at every step").
+        let rnn = if robot.n() >= 3 {
+            d.sp_rnn_dsc()
+        } else {
+            toml::Table::new()
+        };
+        (d, robot.links, rnn, toml::Table::new())
     };
     let (k_nom, mut rnn) = d.rnn_dsc(&links);
     let unstable = d.unsampleable_motor_loops(&k_nom);
-    // A spatial arm's RnnDsc runs the singular-perturbation law by default; the
-    // warning is for archives whose default is the paper's law.
-    if !unstable.is_empty() && !parsed.is_spatial() {
+    // A spatial arm's RnnDsc and a planar one of three joints or more run the
+    // singular-perturbation law by default; the warning is for archives whose
+    // default is the paper's law.
+    let paper_law = !rnn_extra.contains_key("command_filtered");
+    if !unstable.is_empty() && paper_law {
         let list: Vec<String> = unstable
             .iter()
             .map(|(i, r)| format!("joint {} ({r:.2})", i + 1))

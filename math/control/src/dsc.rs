@@ -537,7 +537,11 @@ impl RnnDsc {
         }
         {
             let (a, b) = sig.s.split_at(3);
-            hinf.stage_scaled(&b[0], Some(&a[2]), &self.gain_s4, &mut sig.v[3]);
+            if self.gain_s4.is_empty() {
+                hinf.stage(&b[0], Some(&a[2]), &mut sig.v[3]);
+            } else {
+                hinf.stage_scaled(&b[0], Some(&a[2]), &self.gain_s4, &mut sig.v[3]);
+            }
         }
         let oracle_used = oracle.is_some();
         match oracle {

@@ -31,6 +31,7 @@ impl HInfinityTerm {
     }
 
     /// One stage: `v_i = -c s_i - s_prev` (`s_prev = None` for stage 1).
+    #[inline]
     pub fn stage(&self, s_i: &[f64], s_prev: Option<&[f64]>, v_i: &mut [f64]) {
         for (k, (v, &s)) in v_i.iter_mut().zip(s_i).enumerate() {
             *v = -self.c * s - s_prev.map_or(0.0, |p| p[k]);
@@ -40,6 +41,7 @@ impl HInfinityTerm {
     /// One stage with the gain scaled per joint: `v_i = -(c scale_k) s_i - s_prev`;
     /// an empty `scale` is [`Self::stage`] (for `scale_k = 1` the two give the
     /// same bits).
+    #[inline]
     pub fn stage_scaled(
         &self,
         s_i: &[f64],
