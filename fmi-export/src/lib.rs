@@ -20,7 +20,7 @@ pub use instance::{Instance, Run};
 pub use model_description;
 pub use state_io::{StateReader, StateWriter};
 pub use table::{ModelInfo, TableBuilder};
-pub use uri::{read_resource, resource_path};
+pub use uri::{check_joint_count, parse_resource, read_resource, resource_path, MAX_JOINTS};
 
 use model_description::ModelDescription;
 use std::path::Path;

@@ -13,6 +13,34 @@ pub fn read_resource(resources: &Path, name: &str) -> Result<(PathBuf, String), 
     Ok((path, text))
 }
 
+/// The largest number of joints an FMU's resource file may declare.
+pub const MAX_JOINTS: usize = 64;
+
+/// The file `name` of the resources folder read by `parse`, and its path; a
+/// parse error is prefixed by the path.
+pub fn parse_resource<T, E: std::fmt::Display>(
+    resources: &Path,
+    name: &str,
+    parse: impl FnOnce(&str) -> Result<T, E>,
+) -> Result<(PathBuf, T), String> {
+    let (path, text) = read_resource(resources, name)?;
+    let value = parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok((path, value))
+}
+
+/// Checks the number of joints `n` a resource file at `path` declares:
+/// `1..=MAX_JOINTS`; the error names the file.
+pub fn check_joint_count(path: &Path, n: usize) -> Result<(), String> {
+    if (1..=MAX_JOINTS).contains(&n) {
+        Ok(())
+    } else {
+        Err(format!(
+            "{}: n = {n} must be in 1..={MAX_JOINTS}",
+            path.display()
+        ))
+    }
+}
+
 /// The local folder named by a resource location.
 pub fn resource_path(location: &str) -> Result<PathBuf, String> {
     let rest = if let Some(r) = location.strip_prefix("file://") {

@@ -278,17 +278,10 @@ impl Model for Controller {
     type Tag = CtrlVar;
 
     fn load(resources: &Path) -> Result<(Self, Table<CtrlVar>), String> {
-        let (path, text) = fmi_export::read_resource(resources, RESOURCE_FILE)?;
-        let file: ControllerFile =
-            toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let (path, file): (_, ControllerFile) =
+            fmi_export::parse_resource(resources, RESOURCE_FILE, toml::from_str)?;
         let law = file.law()?;
-        if !(1..=64).contains(&file.n) {
-            return Err(format!(
-                "{}: n = {} must be in 1..=64",
-                path.display(),
-                file.n
-            ));
-        }
+        fmi_export::check_joint_count(&path, file.n)?;
         let mut c = Controller::new(law, file.n);
         if let Some(k) = &file.k_nom {
             if law != Law::RnnDsc || k.len() != file.n {

@@ -316,8 +316,7 @@ impl Model for Plant {
     type Tag = PlantVar;
 
     fn load(resources: &Path) -> Result<(Self, Table<PlantVar>), String> {
-        let (path, text) = fmi_export::read_resource(resources, RESOURCE_FILE)?;
-        let file = RobotFile::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let (path, file) = fmi_export::parse_resource(resources, RESOURCE_FILE, RobotFile::parse)?;
         match &file.urdf {
             None => {
                 let table = variables::table(&file);

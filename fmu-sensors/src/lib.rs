@@ -129,16 +129,9 @@ impl Model for JointSensors {
     type Tag = SensorVar;
 
     fn load(resources: &Path) -> Result<(Self, Table<SensorVar>), String> {
-        let (path, text) = fmi_export::read_resource(resources, RESOURCE_FILE)?;
-        let file: SensorsFile =
-            toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-        if !(1..=64).contains(&file.n) {
-            return Err(format!(
-                "{}: n = {} must be in 1..=64",
-                path.display(),
-                file.n
-            ));
-        }
+        let (path, file): (_, SensorsFile) =
+            fmi_export::parse_resource(resources, RESOURCE_FILE, toml::from_str)?;
+        fmi_export::check_joint_count(&path, file.n)?;
         let s = JointSensors::new(file.n);
         let table = variables::table(&file.model_identifier, &s.params);
         Ok((s, table))
