@@ -91,9 +91,8 @@ pub struct Controller {
     plan_fixed: bool,
     /// Whether the law tracks a planned start (ParamValues::start_shaping, fixed at initialization).
     shaping: bool,
-    /// Whether the law gets the plan's torque and state as feedforward (start_feedforward),
-    /// with their buffers: x_plan = [q, dq, qf, dqf] (4n), u_plan (n).
-    feedforward: bool,
+    /// The buffers of the plan's state and torque passed to a law that takes
+    /// them as feedforward: x_plan = [q, dq, qf, dqf] (4n), u_plan (n).
     plan_buf: (Vec<f64>, Vec<f64>),
     u: Vec<f64>,
     /// Whether `u` and `reference` belong to the current time and inputs.
@@ -117,7 +116,6 @@ impl Controller {
             plan: None,
             plan_fixed: false,
             shaping: false,
-            feedforward: false,
             plan_buf: (vec![0.0; 4 * n], vec![0.0; n]),
             u: vec![0.0; n],
             outputs_valid: false,
@@ -195,13 +193,13 @@ impl Controller {
     }
 
     /// Passes the planned start's torque, state and q'' at the current time to
-    /// the law (`None` past the plan's end): always for a law whose design takes
-    /// it, else with start_feedforward.
+    /// a law that takes them ([`ControlLaw::uses_plan_feedforward`]; `None` past
+    /// the plan's end).
     fn update_feedforward(&mut self) {
         let (Some(law), Some(plan)) = (&mut self.law, &self.plan) else {
             return;
         };
-        if !(self.feedforward || law.uses_plan_feedforward()) {
+        if !law.uses_plan_feedforward() {
             return;
         }
         let n = self.params.n;
@@ -370,7 +368,11 @@ impl Model for Controller {
                 let p = self.params.composite().map_err(|e| fmu_message(&e))?;
                 let l = self.params.composite_limits();
                 let law = CompositeController::with_limits(p, l).map_err(|e| fmu_message(&e))?;
-                (LawKind::Composite, Box::new(law))
+                let ff = self
+                    .params
+                    .start_feedforward()
+                    .map_err(|e| fmu_message(&e))?;
+                (LawKind::Composite, Box::new(law.with_plan_feedforward(ff)))
             }
         };
         self.law = Some(law);
@@ -385,10 +387,6 @@ impl Model for Controller {
             None
         };
         self.shaping = self.params.start_shaping();
-        self.feedforward = self
-            .params
-            .start_feedforward()
-            .map_err(|e| fmu_message(&e))?;
         self.refs = self.params.settings.refs.clone();
         if self.shaping {
             // Validate the plan's settings and nominal model now (named errors).

@@ -6,7 +6,7 @@
 //! the math crate's parameter structs all go through these declarations.
 
 use rnn_dsc::{CfRnnDscParams, CompositeLimits, NominalJoint, SpRnnDscParams, StartParams};
-use rnn_dsc::{CompositeParams, RnnDscParams, SineReference, SlowLaw};
+use rnn_dsc::{CompositeParams, RnnDscParams, SineReference, SlowLaw, SlowModel};
 use rnn_dsc::{FilterInit, ParamError};
 
 /// Every controller parameter's value, typed, in the structs of the math crate.
@@ -302,9 +302,9 @@ pub const COMPOSITE: &[ParamDef] = &[
         " (PD+gravity) or 2 (computed torque)",
         "slow law: 1 = PD plus gravity compensation, 2 = computed torque"
     ),
-    joint!("inertia", KGM2, Positive, composite.inertia[], "nominal rigid inertia I + J of the slow model"),
-    joint!("mgl", NM, NonNegative, composite.mgl[], "nominal gravity coefficient Mgl of the slow model"),
-    joint!("damping", NMS, NonNegative, composite.damping[], "nominal viscous damping Fv + B of the slow model"),
+    joint!("inertia", KGM2, Positive, composite.slow.inertia[], "nominal rigid inertia I + J of the slow model"),
+    joint!("mgl", NM, NonNegative, composite.slow.mgl[], "nominal gravity coefficient Mgl of the slow model"),
+    joint!("damping", NMS, NonNegative, composite.slow.damping[], "nominal viscous damping Fv + B of the slow model"),
     joint!("omega_n", Some("1/s"), Positive, composite.omega_n[], "slow-loop natural frequency"),
     joint!("zeta", None, Positive, composite.zeta[], "slow-loop damping ratio"),
     joint!("K_v", NMS, NonNegative, composite.k_v[], "fast-loop gain of u = u_s + K_v (dq - dqf)"),
@@ -345,7 +345,6 @@ impl Settings {
         };
         let cf = CfRnnDscParams::for_joints(n, 100.0, DEFAULT_U_MAX);
         let c = CompositeParams::single_link(SlowLaw::ComputedTorque);
-        let each = |v: &[f64]| vec![v[0]; n];
         Settings {
             external_reference: false,
             refs: vec![SineReference::default(); n],
@@ -363,24 +362,12 @@ impl Settings {
             command_filtered: false,
             cf,
             cf_law: 1,
-            sp: SpRnnDscParams::from_nominal(
-                &NominalJoint::for_joints(n)
-                    .iter()
-                    .map(|j| (j.inertia + j.j, j.mgl, j.fv + j.b))
-                    .collect::<Vec<_>>(),
+            sp: SpRnnDscParams::from_slow_model(
+                SlowModel::of_joints(&NominalJoint::for_joints(n)),
                 DEFAULT_U_MAX,
             ),
             law: c.law.code(),
-            composite: CompositeParams {
-                n,
-                inertia: each(&c.inertia),
-                mgl: each(&c.mgl),
-                damping: each(&c.damping),
-                omega_n: each(&c.omega_n),
-                zeta: each(&c.zeta),
-                k_v: each(&c.k_v),
-                ..c
-            },
+            composite: c.for_joints(n),
             limits: CompositeLimits::none(n),
             velocity_estimation: false,
             velocity_bandwidth: DEFAULT_VELOCITY_BANDWIDTH,
@@ -679,9 +666,7 @@ impl ParamValues {
         let p = SpRnnDscParams {
             n: self.n,
             gamma: s.rnn.gamma,
-            inertia: s.nominal.iter().map(|j| j.inertia + j.j).collect(),
-            mgl: s.nominal.iter().map(|j| j.mgl).collect(),
-            damping: s.nominal.iter().map(|j| j.fv + j.b).collect(),
+            slow: SlowModel::of_joints(&s.nominal),
             u_max: s.u_max.clone(),
             hidden: s.hidden.max(0) as usize,
             seed: i64::from(s.seed) as u64,

@@ -39,7 +39,7 @@ fn defaults_are_parsed_and_applied() {
     // Untouched parameters keep the built-in defaults.
     assert_eq!(c.params.joints("zeta"), [1.0; 3]);
     let p = c.params.composite().unwrap();
-    assert_eq!(p.mgl, [20.6, 4.9, 0.49]);
+    assert_eq!(p.slow.mgl, [20.6, 4.9, 0.49]);
     // The file round-trips through the serde struct.
     let f: ControllerFile = toml::from_str(COMPOSITE3).unwrap();
     let back: ControllerFile = toml::from_str(&toml::to_string(&f).unwrap()).unwrap();

@@ -94,12 +94,11 @@ fn main() {
                 }),
                 "sp" => {
                     // The FMU's defaults: the nominal model of NominalJoint::for_joints(n).
-                    let nom: Vec<(f64, f64, f64)> =
-                        rnn_dsc::NominalJoint::for_joints(plant.robot.n())
-                            .iter()
-                            .map(|j| (j.inertia + j.j, j.mgl, j.fv + j.b))
-                            .collect();
-                    let mut p = rnn_dsc::SpRnnDscParams::from_nominal(&nom, get("u_max", 50.0));
+                    let nom = rnn_dsc::NominalJoint::for_joints(plant.robot.n());
+                    let mut p = rnn_dsc::SpRnnDscParams::from_slow_model(
+                        rnn_dsc::SlowModel::of_joints(&nom),
+                        get("u_max", 50.0),
+                    );
                     let nj = nom.len();
                     p.gamma = gamma;
                     p.seed = s;
@@ -122,8 +121,8 @@ fn main() {
                     p.chi_dq = get("chi_dq", p.chi_dq);
                     p.chi_ddq = get("chi_ddq", p.chi_ddq);
                     if get("nonom", 0.0) != 0.0 {
-                        p.mgl = vec![0.0; nj];
-                        p.damping = vec![0.0; nj];
+                        p.slow.mgl = vec![0.0; nj];
+                        p.slow.damping = vec![0.0; nj];
                     }
                     CtlSpec::Sp(Box::new(p))
                 }

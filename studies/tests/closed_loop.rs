@@ -119,26 +119,14 @@ fn two_joint_defaults_stay_bounded_on_the_2r_arm() {
 /// the acceptance in-process (the FMU runs are in tests/python/test_limits.py).
 #[test]
 fn command_filtered_respects_the_limit_and_tracks_near_the_floor() {
-    use rnn_dsc::{CfRnnDsc, CfRnnDscParams, NominalJoint, StartParams, StartPlan};
+    use rnn_dsc::{CfRnnDsc, CfRnnDscParams, StartPlan};
     let plant = SingleLink::paper();
     let r = SineReference::default();
     for (gamma, target) in [(0.25, 1.2e-4), (0.2, 1.0e-4)] {
         let mut p = CfRnnDscParams::single_link(50.0);
         p.base.gamma = gamma;
         let mut c = CfRnnDsc::new(p).unwrap();
-        let z = [0.0];
-        let plan = StartPlan::new(
-            &[NominalJoint::paper()],
-            &[r],
-            &[50.0],
-            StartParams::default(),
-            0.0,
-            &z,
-            &z,
-            &z,
-            &z,
-        )
-        .unwrap();
+        let plan = StartPlan::from_rest(r, 50.0).unwrap();
         let mut x = [0.0; 4];
         let (mut se, mut peak, mut late) = (0.0, 0.0f64, 0.0f64);
         let steps = 100_000;

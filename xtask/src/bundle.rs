@@ -253,9 +253,10 @@ impl RobotDefaults {
         let mut t = toml::Table::new();
         let per =
             |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
-        t.insert("inertia".into(), per(JointModel::composite_inertia));
-        t.insert("mgl".into(), floats(&self.mgl));
-        t.insert("damping".into(), per(JointModel::composite_damping));
+        let slow = JointModel::slow_model(&self.joints);
+        t.insert("inertia".into(), floats(&slow.inertia));
+        t.insert("mgl".into(), floats(&slow.mgl));
+        t.insert("damping".into(), floats(&slow.damping));
         t.insert("omega_n".into(), per(JointModel::composite_omega_n));
         t.insert("K_v".into(), per(JointModel::composite_k_v));
         t.insert(
@@ -632,6 +633,16 @@ mod tests {
         assert!((g[2] - 0.446).abs() < 1e-3, "{}", g[2]);
     }
 
+    /// The array of numbers `key` of a `[defaults]` table.
+    fn reals(defaults: &toml::Table, key: &str) -> Vec<f64> {
+        defaults[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_float().unwrap())
+            .collect()
+    }
+
     /// A URDF arm's defaults read the inertia at the start pose q0 of the
     /// file (CRBA of the spatial arm), centre the reference on q0 and take
     /// u_max from the file; the composite's bandwidth is SPATIAL_SLOW_BANDWIDTH
@@ -646,13 +657,7 @@ mod tests {
         let m = flexjoint_dynamics::spatial::spatial_mass_matrix(&robot, &q0);
         let t: toml::Table = v[2].resources[0].1.parse().unwrap();
         let d = t["defaults"].as_table().unwrap();
-        let get = |k: &str| -> Vec<f64> {
-            d[k].as_array()
-                .unwrap()
-                .iter()
-                .map(|x| x.as_float().unwrap())
-                .collect()
-        };
+        let get = |k: &str| reals(d, k);
         for i in 0..7 {
             let dr = &robot.drives[i];
             assert!((get("inertia")[i] - (m[(i, i)] + dr.j)).abs() < 1e-12);
@@ -685,13 +690,7 @@ mod tests {
         let t: toml::Table = v[1].resources[0].1.parse().unwrap();
         let r = t["defaults"].as_table().unwrap();
         assert_eq!(r["command_filtered"].as_bool(), Some(true));
-        let getr = |k: &str| -> Vec<f64> {
-            r[k].as_array()
-                .unwrap()
-                .iter()
-                .map(|x| x.as_float().unwrap())
-                .collect()
-        };
+        let getr = |k: &str| reals(r, k);
         let mut ws_max: f64 = 0.0;
         for i in 0..7 {
             let dr = &robot.drives[i];

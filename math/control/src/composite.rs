@@ -1,9 +1,9 @@
 //! Singular-perturbation composite controller (baseline of the paper's section 5).
 
-use crate::law::{check_torque_limit, PlanPoint};
+use crate::law::{back_calculated, check_torque_limit, control_law_by_inherent_methods, PlanPoint};
 use crate::{
-    check_finite, check_inputs, check_step, per_joint, positive, ControlLaw, ControllerInputs,
-    NonFinite, ParamError,
+    check_finite, check_inputs, check_step, per_joint, positive, ControllerInputs, NonFinite,
+    ParamError, SlowModel,
 };
 
 /// Slow (rigid-model) control law of the composite controller.
@@ -44,12 +44,8 @@ pub struct CompositeParams {
     pub n: usize,
     /// Slow control law.
     pub law: SlowLaw,
-    /// Nominal rigid inertia I + J (kg m^2).
-    pub inertia: Vec<f64>,
-    /// Nominal gravity coefficient Mgl (N m).
-    pub mgl: Vec<f64>,
-    /// Nominal viscous damping Fv + B (N m s/rad).
-    pub damping: Vec<f64>,
+    /// The nominal slow model the law compensates.
+    pub slow: SlowModel,
     /// Slow-loop natural frequency wn (rad/s).
     pub omega_n: Vec<f64>,
     /// Slow-loop damping ratio zeta.
@@ -76,12 +72,23 @@ impl CompositeParams {
         Self {
             n: 1,
             law,
-            inertia: vec![1.1],
-            mgl: vec![0.98],
-            damping: vec![2.0],
+            slow: SlowModel::from_nominal(&[(1.1, 0.98, 2.0)]),
             omega_n: vec![wn],
             zeta: vec![zeta],
             k_v: vec![kv],
+        }
+    }
+
+    /// The first joint's model and gains on each of `n` joints.
+    pub fn for_joints(&self, n: usize) -> Self {
+        let each = |v: &[f64]| vec![v[0]; n];
+        Self {
+            n,
+            law: self.law,
+            slow: self.slow.repeated(n),
+            omega_n: each(&self.omega_n),
+            zeta: each(&self.zeta),
+            k_v: each(&self.k_v),
         }
     }
 
@@ -91,9 +98,7 @@ impl CompositeParams {
             return Err(ParamError::new("n", "must be >= 1"));
         }
         let nn = crate::non_negative;
-        per_joint("inertia", &self.inertia, self.n, positive)?;
-        per_joint("mgl", &self.mgl, self.n, nn)?;
-        per_joint("damping", &self.damping, self.n, nn)?;
+        self.slow.validate(self.n)?;
         per_joint("omega_n", &self.omega_n, self.n, positive)?;
         per_joint("zeta", &self.zeta, self.n, positive)?;
         per_joint("K_v", &self.k_v, self.n, nn)?;
@@ -161,6 +166,9 @@ pub struct CompositeController {
     /// The planned start at the current sample: torque u_plan (n) and the planned
     /// deflection rate q_p' - q_fp' (n); `None` outside a plan. An input, not state.
     planned: Option<Vec<f64>>,
+    /// Whether the law takes a planned start's torque as feedforward at the
+    /// co-simulation interface ([`crate::ControlLaw::uses_plan_feedforward`]).
+    plan_feedforward: bool,
 }
 
 impl CompositeController {
@@ -185,7 +193,16 @@ impl CompositeController {
             held: vec![0.0; 3 * n],
             t_in: 0.0,
             planned: None,
+            plan_feedforward: false,
         })
+    }
+
+    /// The controller that asks for the planned start's torque as feedforward
+    /// ([`crate::ControlLaw::uses_plan_feedforward`]) when `on`; off by default, where
+    /// the law tracks a planned start with its own rigid-model feedforward.
+    pub fn with_plan_feedforward(mut self, on: bool) -> Self {
+        self.plan_feedforward = on;
+        self
     }
 
     /// The planned start's feedforward for the following [`CompositeController::output`]
@@ -249,19 +266,17 @@ impl CompositeController {
             let mut us = match &self.planned {
                 Some(plan) => {
                     deflection_rate -= plan[n + i];
-                    plan[i] + p.inertia[i] * (kp * e + kd * de)
+                    plan[i] + p.slow.inertia[i] * (kp * e + kd * de)
                 }
-                None => {
-                    let grav = p.mgl[i] * inp.q[i].sin();
-                    match p.law {
-                        SlowLaw::PdGravity => grav + p.inertia[i] * (kp * e + kd * de),
-                        SlowLaw::ComputedTorque => {
-                            p.inertia[i] * (inp.ddq_d[i] + kd * de + kp * e)
-                                + grav
-                                + p.damping[i] * inp.dq[i]
-                        }
+                None => match p.law {
+                    SlowLaw::PdGravity => {
+                        p.slow.gravity(i, inp.q[i]) + p.slow.inertia[i] * (kp * e + kd * de)
                     }
-                }
+                    SlowLaw::ComputedTorque => {
+                        let ddq = inp.ddq_d[i] + kd * de + kp * e;
+                        p.slow.inverse_dynamics(i, inp.q[i], inp.dq[i], ddq)
+                    }
+                },
             };
             if self.lim.k_i[i] > 0.0 {
                 us += self.u_i[i];
@@ -289,17 +304,8 @@ impl CompositeController {
                 continue;
             }
             let (e, u, unsat) = (self.held[i], self.held[n + i], self.held[2 * n + i]);
-            let drive = self.p.inertia[i] * ki * e;
-            if u != unsat {
-                // u_I' = drive + (u - (rest + u_I)) / t_t, rest = unsat - u_I
-                let tt = self.lim.t_t[i];
-                let rest = unsat - self.u_i[i];
-                let target = tt * drive + u - rest;
-                let a = (-h / tt).exp();
-                next[i] = self.u_i[i] * a + target * (1.0 - a);
-            } else {
-                next[i] = self.u_i[i] + h * drive;
-            }
+            let drive = self.p.slow.inertia[i] * ki * e;
+            next[i] = back_calculated(self.u_i[i], drive, u, unsat, self.lim.t_t[i], h);
         }
         check_finite(&next, "u_I", self.t_in)?;
         self.u_i = next;
@@ -333,33 +339,19 @@ impl CompositeController {
     }
 }
 
-impl ControlLaw for CompositeController {
-    fn n(&self) -> usize {
-        CompositeController::n(self)
-    }
-    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
-        CompositeController::output(self, inp, u)
-    }
-    fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
-        CompositeController::advance(self, h)
-    }
-    fn reset(&mut self) {
-        CompositeController::reset(self)
-    }
-    fn write_state(&self, out: &mut Vec<f64>) {
-        CompositeController::write_state(self, out)
-    }
-    fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
-        CompositeController::read_state(self, s)
+control_law_by_inherent_methods!(CompositeController, {
+    fn uses_plan_feedforward(&self) -> bool {
+        self.plan_feedforward
     }
     fn set_planned_start(&mut self, plan: Option<PlanPoint<'_>>) {
         CompositeController::set_planned_start(self, plan.map(|p| (p.u, p.x)))
     }
-}
+});
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ControlLaw;
 
     fn inputs<'a>(v: &'a [[f64; 1]; 7]) -> ControllerInputs<'a> {
         ControllerInputs {
@@ -376,14 +368,8 @@ mod tests {
 
     fn params(law: SlowLaw) -> CompositeParams {
         CompositeParams {
-            n: 1,
-            law,
-            inertia: vec![1.1],
-            mgl: vec![0.98],
-            damping: vec![2.0],
-            omega_n: vec![10.0],
             zeta: vec![0.5],
-            k_v: vec![20.0],
+            ..CompositeParams::single_link(law)
         }
     }
 
@@ -417,7 +403,7 @@ mod tests {
         let e = CompositeController::new(p).unwrap_err();
         assert_eq!((e.variable, e.joint), ("K_v", Some(0)));
         let mut p = params(SlowLaw::PdGravity);
-        p.inertia = vec![1.0, 2.0];
+        p.slow.inertia = vec![1.0, 2.0];
         assert_eq!(CompositeController::new(p).unwrap_err().variable, "inertia");
         assert_eq!(SlowLaw::from_code(3).unwrap_err().variable, "law");
     }
@@ -512,6 +498,15 @@ mod tests {
         }
     }
 
+    #[test]
+    fn the_composite_asks_for_the_plans_torque_only_when_built_to() {
+        let c = CompositeController::new(params(SlowLaw::ComputedTorque)).unwrap();
+        let boxed: Box<dyn ControlLaw> = Box::new(c.clone());
+        assert!(!boxed.uses_plan_feedforward());
+        let boxed: Box<dyn ControlLaw> = Box::new(c.with_plan_feedforward(true));
+        assert!(boxed.uses_plan_feedforward());
+    }
+
     /// `x' = A x + b u` of the nominal linearised single link (at q = 0), by RK4.
     fn linear_link_step(x: &mut [f64; 4], u: f64, h: f64) {
         let nom = crate::NominalJoint::paper();
@@ -549,7 +544,7 @@ mod tests {
             t_t: vec![0.1],
         };
         let mut c = CompositeController::with_limits(p, lim).unwrap();
-        let plan = crate::StartPlan::from_rest(reference, 50.0);
+        let plan = crate::StartPlan::from_rest(reference, 50.0).unwrap();
         let h = 1e-4;
         let mut x = [0.0; 4];
         let (mut se, mut dev, mut k, mut samples) = (0.0, 0.0f64, 0, 0);

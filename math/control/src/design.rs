@@ -10,6 +10,8 @@
 use flexjoint_dynamics::spatial::{Drive, SpatialRobot};
 use flexjoint_dynamics::{JointNominals, Robot};
 
+use crate::SlowModel;
+
 /// The composite's slow-loop frequency as a fraction of each joint's elastic
 /// mode on a planar chain: the single link's tuning (`omega_n = 9.95` at
 /// `w_e = 33.2 rad/s`).
@@ -125,6 +127,16 @@ impl JointModel {
     /// The composite's slow-model damping `Fv + B`.
     pub fn composite_damping(&self) -> f64 {
         self.fv + self.b
+    }
+
+    /// The slow model of `joints` (the composite's and the singular-perturbation
+    /// RNN-DSC's): inertia `M_ii(0) + J`, `Mgl`, damping `Fv + B` per joint.
+    pub fn slow_model(joints: &[JointModel]) -> SlowModel {
+        SlowModel {
+            inertia: joints.iter().map(JointModel::composite_inertia).collect(),
+            mgl: joints.iter().map(|j| j.mgl).collect(),
+            damping: joints.iter().map(JointModel::composite_damping).collect(),
+        }
     }
 
     /// The composite's slow-loop frequency, the elastic mode scaled:

@@ -40,9 +40,9 @@ pub trait ControlLaw: CloneLaw + Send {
         Ok(())
     }
 
-    /// Whether the law's design takes the planned start as feedforward
-    /// whenever it follows one (other laws take it only when asked, e.g. the
-    /// composite's `start_feedforward`).
+    /// Whether the law takes the planned start as feedforward whenever it
+    /// follows one: by design (the singular-perturbation RNN-DSC) or as built
+    /// (`CompositeController::with_plan_feedforward`); the default, no.
     fn uses_plan_feedforward(&self) -> bool {
         false
     }
@@ -84,9 +84,10 @@ impl Clone for Box<dyn ControlLaw> {
     }
 }
 
-/// Implements [`ControlLaw`] by the law's inherent methods of the same names.
+/// Implements [`ControlLaw`] by the law's inherent methods of the same names;
+/// the trait's provided methods the law overrides follow in braces.
 macro_rules! control_law_by_inherent_methods {
-    ($law:ty) => {
+    ($law:ty $(, { $($more:tt)* })?) => {
         impl $crate::ControlLaw for $law {
             fn n(&self) -> usize {
                 <$law>::n(self)
@@ -110,6 +111,7 @@ macro_rules! control_law_by_inherent_methods {
             fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
                 <$law>::read_state(self, s)
             }
+            $($($more)*)?
         }
     };
 }
@@ -125,5 +127,21 @@ pub(crate) fn check_torque_limit(u_max: &[f64], n: usize) -> Result<(), ParamErr
 pub(crate) fn apply_torque_limit(u_max: &[f64], u: &mut [f64]) {
     for (u, &lim) in u.iter_mut().zip(u_max) {
         *u = u.clamp(-lim, lim);
+    }
+}
+
+/// The integral term `u_I` after `h` under `u_I' = drive + (u - u_unsat) / t_t`
+/// with `u`, `u_unsat` held (back-calculation anti-windup): exact while
+/// saturated (`u != u_unsat`, where `u_unsat - u_I` is held and `u_I` is a
+/// first-order lag towards `t_t drive + u - (u_unsat - u_I)`), by Euler otherwise.
+#[inline]
+pub(crate) fn back_calculated(u_i: f64, drive: f64, u: f64, unsat: f64, t_t: f64, h: f64) -> f64 {
+    if u != unsat {
+        let rest = unsat - u_i;
+        let target = t_t * drive + u - rest;
+        let a = (-h / t_t).exp();
+        u_i * a + target * (1.0 - a)
+    } else {
+        u_i + h * drive
     }
 }

@@ -37,6 +37,7 @@ mod law;
 mod reference;
 mod rng;
 mod rnn;
+mod slow;
 mod sp_dsc;
 mod start;
 
@@ -54,6 +55,7 @@ pub use law::{CloneLaw, ControlLaw, PlanPoint};
 pub use reference::SineReference;
 pub use rng::SplitMix64;
 pub use rnn::{InitScales, RecurrentNet};
+pub use slow::SlowModel;
 pub use sp_dsc::{SpRnnDsc, SpRnnDscParams};
 pub use start::{NominalJoint, StartParams, StartPlan};
 

@@ -38,12 +38,12 @@
 //! the first step ([`SpRnnDsc::set_step`]) and derived again when the step changes.
 
 use crate::hinf::HInfinityTerm;
-use crate::law::{check_torque_limit, PlanPoint};
+use crate::law::{back_calculated, check_torque_limit, control_law_by_inherent_methods, PlanPoint};
 use crate::rng::SplitMix64;
 use crate::rnn::{InitScales, RecurrentNet};
 use crate::{
     check_finite, check_inputs, check_step, non_negative, per_joint, positive, ControllerInputs,
-    NonFinite, ParamError,
+    NonFinite, ParamError, SlowModel,
 };
 
 /// Parameters of [`SpRnnDsc`]; vectors have one entry per joint. FMU variable
@@ -54,12 +54,8 @@ pub struct SpRnnDscParams {
     pub n: usize,
     /// H-infinity attenuation level gamma (`c = 1/2 + 1/(2 gamma^2)`) [`gamma`].
     pub gamma: f64,
-    /// Nominal rigid inertia I + J (kg m^2) [`inertia`].
-    pub inertia: Vec<f64>,
-    /// Nominal gravity coefficient Mgl (N m) [`mgl`].
-    pub mgl: Vec<f64>,
-    /// Nominal viscous damping Fv + B (N m s/rad) [`damping`].
-    pub damping: Vec<f64>,
+    /// The nominal slow model: `M`, the feedforward `H_nom` and the integrator's scale.
+    pub slow: SlowModel,
     /// Gain of the first surface (1/s) [`sp_k1`].
     pub k1: Vec<f64>,
     /// Gain of the second surface (1/s) [`sp_k2`].
@@ -111,13 +107,17 @@ impl SpRnnDscParams {
     /// Defaults for joints with nominal `(I + J, Mgl, Fv + B)` each (for `n >= 2`
     /// the network does not adapt, `rate = 0`).
     pub fn from_nominal(nominal: &[(f64, f64, f64)], u_max: f64) -> Self {
-        let n = nominal.len();
+        Self::from_slow_model(SlowModel::from_nominal(nominal), u_max)
+    }
+
+    /// Defaults for the joints of the slow model `slow` (for `n >= 2` the
+    /// network does not adapt, `rate = 0`).
+    pub fn from_slow_model(slow: SlowModel, u_max: f64) -> Self {
+        let n = slow.inertia.len();
         Self {
             n,
             gamma: 0.2,
-            inertia: nominal.iter().map(|x| x.0).collect(),
-            mgl: nominal.iter().map(|x| x.1).collect(),
-            damping: nominal.iter().map(|x| x.2).collect(),
+            slow,
             k1: vec![10.0; n],
             k2: vec![8.0; n],
             k_v: vec![40.0; n],
@@ -154,9 +154,7 @@ impl SpRnnDscParams {
             return Err(ParamError::new("n", "must be >= 1"));
         }
         positive("gamma", self.gamma)?;
-        per_joint("inertia", &self.inertia, n, positive)?;
-        per_joint("mgl", &self.mgl, n, non_negative)?;
-        per_joint("damping", &self.damping, n, non_negative)?;
+        self.slow.validate(n)?;
         per_joint("sp_k1", &self.k1, n, positive)?;
         per_joint("sp_k2", &self.k2, n, positive)?;
         per_joint("K_v", &self.k_v, n, non_negative)?;
@@ -319,7 +317,13 @@ impl SpRnnDsc {
         self.h = h;
         self.tau = self.p.tau.max(self.p.tau_per_step * h);
         self.vel_pole = (-self.p.velocity_filter * h).exp();
-        let m_min = self.p.inertia.iter().copied().fold(f64::INFINITY, f64::min);
+        let m_min = self
+            .p
+            .slow
+            .inertia
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
         let n2 = self.p.hidden.max(1) as f64;
         self.rate = self.p.rate / (1.0 + self.p.rate * n2 * h / m_min);
         self.set_rates();
@@ -363,10 +367,7 @@ impl SpRnnDsc {
         self.ff[i] = match point {
             None => 0.0,
             Some((u_p, x, ddq)) => {
-                u_p - (p.inertia[i] * ddq
-                    + p.mgl[i] * x[0].sin()
-                    + p.damping[i] * x[1]
-                    + p.k_v[i] * (x[1] - x[3]))
+                u_p - (p.slow.inverse_dynamics(i, x[0], x[1], ddq) + p.k_v[i] * (x[1] - x[3]))
             }
         };
     }
@@ -391,7 +392,7 @@ impl SpRnnDsc {
         }
         for i in 0..n {
             let (dq, dqf) = (self.vel_out[i], self.vel_out[n + i]);
-            let m = p.inertia[i];
+            let m = p.slow.inertia[i];
             let z1 = inp.q[i] - inp.q_d[i];
             let a1 = inp.dq_d[i] - p.k1[i] * z1;
             let dx2c = (a1 - self.x2c[i]) / self.tau;
@@ -401,7 +402,7 @@ impl SpRnnDsc {
             if p.hidden > 0 {
                 self.nets[i].forward(&chi, &mut dhat);
             }
-            let h_nom = p.mgl[i] * inp.q[i].sin() + p.damping[i] * dq;
+            let h_nom = p.slow.torque(i, inp.q[i], dq);
             let u_s = m * (dx2c - p.k2[i] * z2 - z1) - self.c * z2 + h_nom + dhat[0] + self.u_i[i];
             let unsat = u_s + p.k_v[i] * (dq - dqf) + self.ff[i];
             let lim = p.u_max[i];
@@ -468,18 +469,8 @@ impl SpRnnDsc {
             self.u_i_next[i] = if ki <= 0.0 {
                 0.0
             } else {
-                let drive = -p.inertia[i] * ki * hd.z1;
-                if hd.u != hd.unsat {
-                    // Saturated: u_I is a first-order lag towards its back-calculated
-                    // target (exact over the step), as the composite's integrator.
-                    let tt = p.t_t[i];
-                    let rest = hd.unsat - self.u_i[i];
-                    let target = tt * drive + hd.u - rest;
-                    let a = (-h / tt).exp();
-                    self.u_i[i] * a + target * (1.0 - a)
-                } else {
-                    self.u_i[i] + h * drive
-                }
+                let drive = -p.slow.inertia[i] * ki * hd.z1;
+                back_calculated(self.u_i[i], drive, hd.u, hd.unsat, p.t_t[i], h)
             };
         }
         check_finite(&self.u_i_next, "u_I", self.t_in)?;
@@ -591,25 +582,7 @@ impl SpRnnDsc {
     }
 }
 
-impl crate::ControlLaw for SpRnnDsc {
-    fn n(&self) -> usize {
-        SpRnnDsc::n(self)
-    }
-    fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
-        SpRnnDsc::output(self, inp, u)
-    }
-    fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
-        SpRnnDsc::advance(self, h)
-    }
-    fn reset(&mut self) {
-        SpRnnDsc::reset(self)
-    }
-    fn write_state(&self, out: &mut Vec<f64>) {
-        SpRnnDsc::write_state(self, out)
-    }
-    fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
-        SpRnnDsc::read_state(self, s)
-    }
+control_law_by_inherent_methods!(SpRnnDsc, {
     fn set_step(&mut self, h: f64) -> Result<(), String> {
         SpRnnDsc::set_step(self, h)
     }
@@ -629,7 +602,7 @@ impl crate::ControlLaw for SpRnnDsc {
             self.set_plan_point(i, point);
         }
     }
-}
+});
 
 #[cfg(test)]
 mod tests {
@@ -827,7 +800,7 @@ mod tests {
     /// |omega| and the largest |q - q_d| over 50-60 s.
     fn noisy_rigid_run(hidden: usize) -> (f64, f64) {
         let mut p = SpRnnDscParams::single_link(50.0);
-        p.mgl = vec![0.0];
+        p.slow.mgl = vec![0.0];
         p.hidden = hidden;
         let mut law = SpRnnDsc::new(p.clone()).unwrap();
         let mut rng = SplitMix64::new(7);

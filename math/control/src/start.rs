@@ -563,10 +563,11 @@ impl StartPlan {
     }
 }
 
-#[cfg(test)]
 impl StartPlan {
-    /// The plan of the paper's single link from rest at t0 = 0 with the default settings.
-    pub(crate) fn from_rest(reference: SineReference, u_max: f64) -> Self {
+    /// The plan of the paper's single link ([`NominalJoint::paper`]) from rest
+    /// at t0 = 0 with the default settings, towards `reference` under the
+    /// torque limit `u_max`; an invalid limit is the error of [`StartPlan::new`].
+    pub fn from_rest(reference: SineReference, u_max: f64) -> Result<Self, crate::ParamError> {
         let z = [0.0];
         let nominal = [NominalJoint::paper()];
         Self::new(
@@ -580,7 +581,6 @@ impl StartPlan {
             &z,
             &z,
         )
-        .unwrap()
     }
 }
 
@@ -755,7 +755,7 @@ mod tests {
     }
 
     fn nominal_plan(u_max: f64) -> StartPlan {
-        StartPlan::from_rest(SineReference::default(), u_max)
+        StartPlan::from_rest(SineReference::default(), u_max).unwrap()
     }
 
     /// q_cmd and q_cmd' are continuous at the plan's end and at the end of the fade.
@@ -842,7 +842,7 @@ mod tests {
     #[test]
     fn plan_joins_a_two_sine_reference() {
         let r = SineReference::two_sines();
-        let plan = StartPlan::from_rest(r, 50.0);
+        let plan = StartPlan::from_rest(r, 50.0).unwrap();
         assert!(plan.peak_input(0) <= 45.0 + 1e-9);
         let (mut q, mut dq, mut ddq) = ([0.0], [0.0], [0.0]);
         assert_joins_continuously(&plan);

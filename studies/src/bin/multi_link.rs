@@ -27,7 +27,7 @@ use flexjoint_dynamics::{JointNominals, Robot};
 use fmu_plant::config::RobotFile;
 use rnn_dsc::{
     CompositeController, CompositeParams, ControlLaw, ControllerInputs, JointModel, NonFinite,
-    RecurrentNet, RnnDsc, RnnDscParams, SineReference, SlowLaw, SplitMix64,
+    RecurrentNet, RnnDsc, RnnDscParams, SineReference, SlowLaw, SlowModel, SplitMix64,
 };
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -267,18 +267,8 @@ fn old_for_joints(n: usize) -> RnnDscParams {
 fn comp_old(robot: &Robot) -> Config {
     let n = robot.n();
     let s = CompositeParams::single_link(SlowLaw::ComputedTorque);
-    let v = |x: &[f64]| vec![x[0]; n];
     Config {
-        law: Law::Comp(CompositeParams {
-            n,
-            law: s.law,
-            inertia: v(&s.inertia),
-            mgl: v(&s.mgl),
-            damping: v(&s.damping),
-            omega_n: v(&s.omega_n),
-            zeta: v(&s.zeta),
-            k_v: v(&s.k_v),
-        }),
+        law: Law::Comp(s.for_joints(n)),
         refs: paper_refs(n),
     }
 }
@@ -293,10 +283,7 @@ fn comp_from_robot(robot: &Robot, which: &str) -> CompositeParams {
         "eff" => nom.m_eff.clone(),
         other => panic!("nominal={other}: paper, diag or eff"),
     };
-    let s = CompositeParams::single_link(SlowLaw::ComputedTorque);
-    CompositeParams {
-        n,
-        law: s.law,
+    let slow = SlowModel {
         inertia: base
             .iter()
             .zip(&robot.links)
@@ -304,9 +291,10 @@ fn comp_from_robot(robot: &Robot, which: &str) -> CompositeParams {
             .collect(),
         mgl: nom.mgl.clone(),
         damping: robot.links.iter().map(|l| l.fv + l.b).collect(),
-        omega_n: vec![s.omega_n[0]; n],
-        zeta: vec![s.zeta[0]; n],
-        k_v: vec![s.k_v[0]; n],
+    };
+    CompositeParams {
+        slow,
+        ..CompositeParams::single_link(SlowLaw::ComputedTorque).for_joints(n)
     }
 }
 
@@ -447,10 +435,9 @@ fn configure(robot: &Robot, kv: &BTreeMap<String, String>) -> Config {
                 if w == "paper" {
                     let o = comp_old(robot);
                     let Law::Comp(o) = o.law else { unreachable!() };
-                    (p.inertia, p.mgl, p.damping) = (o.inertia, o.mgl, o.damping);
+                    p.slow = o.slow;
                 } else {
-                    let o = comp_from_robot(robot, w);
-                    (p.inertia, p.mgl, p.damping) = (o.inertia, o.mgl, o.damping);
+                    p.slow = comp_from_robot(robot, w).slow;
                 }
             }
             for (k, v) in kv {
