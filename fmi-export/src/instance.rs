@@ -1155,14 +1155,7 @@ mod tests {
             BaseType::String,
         ];
         let mut cases = 0;
-        for c in [
-            Parameter,
-            CalculatedParameter,
-            Input,
-            Output,
-            Local,
-            Independent,
-        ] {
+        for c in Causality::ALL {
             for va in [Constant, Fixed, Tunable, Discrete, Continuous] {
                 for init in [
                     None,

@@ -125,22 +125,30 @@ fn save_restore_replays_bit_for_bit() {
     let mut a = Controller::new(Law::RnnDsc, 1);
     a.exit_initialization(0.0).unwrap();
     closed_loop(&mut a, 50, 1);
-    let mut w = StateWriter::default();
-    a.save(&mut w);
-    let mut b = Controller::new(Law::RnnDsc, 1);
-    b.restore(&mut StateReader::new(&w.bytes)).unwrap();
+    let mut b = restored(&a, Law::RnnDsc);
     let mut a2 = a.clone();
     for c in [&mut a2, &mut b] {
         c.set_real(CtrlVar::Input(0), 0.01);
     }
-    assert_eq!(
-        a2.get_real(CtrlVar::U(0)).to_bits(),
-        b.get_real(CtrlVar::U(0)).to_bits()
-    );
+    assert_same_u(&mut a2, &mut b);
     assert_eq!(a2.do_step(50e-4, 1e-4), StepOutcome::Ok);
     assert_eq!(b.do_step(50e-4, 1e-4), StepOutcome::Ok);
+    assert_same_u(&mut a2, &mut b);
+}
+
+/// A controller of `law` restored from `c`'s saved FMU state.
+pub(crate) fn restored(c: &Controller, law: Law) -> Controller {
+    let mut w = StateWriter::default();
+    c.save(&mut w);
+    let mut d = Controller::new(law, 1);
+    d.restore(&mut StateReader::new(&w.bytes)).unwrap();
+    d
+}
+
+/// Asserts that two controllers give the same u[1] to the bit.
+pub(crate) fn assert_same_u(a: &mut Controller, b: &mut Controller) {
     assert_eq!(
-        a2.get_real(CtrlVar::U(0)).to_bits(),
+        a.get_real(CtrlVar::U(0)).to_bits(),
         b.get_real(CtrlVar::U(0)).to_bits()
     );
 }
@@ -211,15 +219,9 @@ fn command_filtered_law_with_a_limit_and_the_shaped_start() {
             "{qc} vs {qd}"
         );
         // Save/restore rebuilds the plan from its start state.
-        let mut w = StateWriter::default();
-        c.save(&mut w);
-        let mut d = Controller::new(Law::RnnDsc, 1);
-        d.restore(&mut StateReader::new(&w.bytes)).unwrap();
+        let mut d = restored(&c, Law::RnnDsc);
         assert_eq!(d.get_real(CtrlVar::QCmd(0)).to_bits(), qc.to_bits());
-        assert_eq!(
-            d.get_real(CtrlVar::U(0)).to_bits(),
-            c.get_real(CtrlVar::U(0)).to_bits()
-        );
+        assert_same_u(&mut d, &mut c);
     }
 }
 

@@ -2,6 +2,7 @@
 //! the first fmi2DoStep, the estimator's state is part of the FMU state.
 
 use super::*;
+use crate::tests::{assert_same_u, restored};
 
 fn with_estimation(law: Law, on: bool) -> Controller {
     let mut c = Controller::new(law, 1);
@@ -92,23 +93,14 @@ fn save_restore_includes_the_estimator() {
     let mut a = with_estimation(Law::RnnDsc, true);
     a.exit_initialization(0.0).unwrap();
     run(&mut a, 1e-3, 50, 0.0);
-    let mut w = StateWriter::default();
-    a.save(&mut w);
-    let mut b = Controller::new(Law::RnnDsc, 1);
-    b.restore(&mut StateReader::new(&w.bytes)).unwrap();
+    let mut b = restored(&a, Law::RnnDsc);
     for c in [&mut a, &mut b] {
         c.set_real(CtrlVar::Input(0), 0.01);
     }
-    assert_eq!(
-        a.get_real(CtrlVar::U(0)).to_bits(),
-        b.get_real(CtrlVar::U(0)).to_bits()
-    );
+    assert_same_u(&mut a, &mut b);
     assert_eq!(a.do_step(0.05, 1e-3), StepOutcome::Ok);
     assert_eq!(b.do_step(0.05, 1e-3), StepOutcome::Ok);
-    assert_eq!(
-        a.get_real(CtrlVar::U(0)).to_bits(),
-        b.get_real(CtrlVar::U(0)).to_bits()
-    );
+    assert_same_u(&mut a, &mut b);
     // The restored estimator keeps the step of the first fmi2DoStep.
     assert!(matches!(b.do_step(0.051, 2e-3), StepOutcome::Error(_)));
 }

@@ -22,6 +22,18 @@ pub enum Causality {
     Independent,
 }
 
+impl Causality {
+    /// Every causality, in the standard's order.
+    pub const ALL: [Causality; 6] = [
+        Causality::Parameter,
+        Causality::CalculatedParameter,
+        Causality::Input,
+        Causality::Output,
+        Causality::Local,
+        Causality::Independent,
+    ];
+}
+
 /// `variability` of a ScalarVariable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {

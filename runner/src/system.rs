@@ -48,27 +48,18 @@ pub struct System<'a> {
 /// The contract's loop for `n` joints with the controller as component 0
 /// and the plant as 1: plant q, dq, qf, dqf -> controller, controller u -> plant.
 pub fn closed_loop_wires(n: usize) -> Vec<Wire> {
+    // Each wire connects the variables of one name.
+    let wire = |from, to, v: String| Wire {
+        from,
+        start: v.clone(),
+        to,
+        end: v,
+    };
     let mut wires = Vec::new();
     for s in ["q", "dq", "qf", "dqf"] {
-        for i in 1..=n {
-            let v = format!("{s}[{i}]");
-            wires.push(Wire {
-                from: 1,
-                start: v.clone(),
-                to: 0,
-                end: v,
-            });
-        }
+        wires.extend((1..=n).map(|i| wire(1, 0, format!("{s}[{i}]"))));
     }
-    for i in 1..=n {
-        let v = format!("u[{i}]");
-        wires.push(Wire {
-            from: 0,
-            start: v.clone(),
-            to: 1,
-            end: v,
-        });
-    }
+    wires.extend((1..=n).map(|i| wire(0, 1, format!("u[{i}]"))));
     wires
 }
 

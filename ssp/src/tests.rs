@@ -1,41 +1,41 @@
 use super::*;
 
+/// An FMU component `name` of the archive `source` with `connectors`, no parameter bindings.
+fn fmu(name: &str, source: &str, connectors: Vec<Connector>) -> Component {
+    Component {
+        name: name.into(),
+        component_type: Some(FMU_TYPE.into()),
+        source: source.into(),
+        connectors: Connectors { connectors },
+        parameter_bindings: ParameterBindings::default(),
+    }
+}
+
 fn example() -> SystemStructure {
     let mut s = SystemStructure::new("Loop");
-    s.system.elements.components = vec![
-        Component {
-            name: "plant".into(),
-            component_type: Some(FMU_TYPE.into()),
-            source: "resources/P.fmu".into(),
-            connectors: Connectors {
-                connectors: vec![
-                    Connector::real("q[1]", Kind::Output, Some("rad")),
-                    Connector::real("u[1]", Kind::Input, Some("N.m")),
-                ],
-            },
-            parameter_bindings: ParameterBindings::default(),
+    let plant = vec![
+        Connector::real("q[1]", Kind::Output, Some("rad")),
+        Connector::real("u[1]", Kind::Input, Some("N.m")),
+    ];
+    let controller = vec![
+        Connector::real("q[1]", Kind::Input, Some("rad")),
+        Connector::real("u[1]", Kind::Output, Some("N.m")),
+        Connector {
+            name: "mode".into(),
+            kind: Kind::Input,
+            connector_type: Some(ConnectorType::Integer {}),
         },
+    ];
+    s.system.elements.components = vec![
+        fmu("plant", "resources/P.fmu", plant),
         Component {
-            name: "controller".into(),
-            component_type: Some(FMU_TYPE.into()),
-            source: "resources/C.fmu".into(),
-            connectors: Connectors {
-                connectors: vec![
-                    Connector::real("q[1]", Kind::Input, Some("rad")),
-                    Connector::real("u[1]", Kind::Output, Some("N.m")),
-                    Connector {
-                        name: "mode".into(),
-                        kind: Kind::Input,
-                        connector_type: Some(ConnectorType::Integer {}),
-                    },
-                ],
-            },
             parameter_bindings: ParameterBindings {
                 bindings: vec![ParameterBinding {
                     binding_type: Some(SSV_TYPE.into()),
                     source: "resources/controller.ssv".into(),
                 }],
             },
+            ..fmu("controller", "resources/C.fmu", controller)
         },
     ];
     s.system.connections.connections = vec![

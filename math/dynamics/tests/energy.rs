@@ -21,17 +21,7 @@ fn undamped(mut robot: Robot, g: f64) -> Robot {
 /// like h^5 here: 5e-5 s keeps the stiffest random robot below 1e-9) and returns
 /// max |E(t) - E(0)| / (sum of |energy parts| at t = 0).
 fn energy_drift(robot: &Robot, x0: &[f64], h: f64) -> (f64, f64) {
-    let n = robot.n();
-    let mut ws = Workspace::new(n);
-    let mut rk = Rk4::new(4 * n);
-    let z = vec![0.0; n];
-    let inp = Inputs {
-        u: &z,
-        tau_l: &z,
-        tau_e: &z,
-    };
-    let mut x = x0.to_vec();
-    let parts = energy(robot, &x);
+    let parts = energy(robot, x0);
     let e0 = parts.total();
     // The gravity zero level is arbitrary (the base height), so the total can be
     // near zero; measure the drift relative to the magnitude of the energy parts.
@@ -39,11 +29,11 @@ fn energy_drift(robot: &Robot, x0: &[f64], h: f64) -> (f64, f64) {
     let steps = (10.0 / h).round() as usize;
     let mut worst = 0.0f64;
     let mut moved = 0.0f64;
-    for _ in 0..steps {
-        rk.step(robot, &mut ws, &mut x, &inp, h);
-        worst = worst.max((energy(robot, &x).total() - e0).abs());
+    let z = vec![0.0; robot.n()];
+    integrate(robot, x0, &z, h, steps, |x| {
+        worst = worst.max((energy(robot, x).total() - e0).abs());
         moved = moved.max((x[0] - x0[0]).abs());
-    }
+    });
     eprintln!("E0 = {e0}, scale = {scale}, drift {:e}", worst / scale);
     (worst / scale, moved)
 }
@@ -72,14 +62,18 @@ fn robots_for(n: usize) -> Vec<Robot> {
     v
 }
 
-#[test]
-fn energy_conserved_without_gravity_and_damping() {
+/// The robots of [`robots_for`] (1 to 3 joints) without damping under gravity `g`
+/// move and keep their energy; `gravity_at_start` checks the gravity energy at x0.
+fn assert_conserved_without_damping(g: f64, gravity_at_start: fn(f64) -> bool) {
     for n in 1..=3 {
         for robot in robots_for(n) {
-            let robot = undamped(robot, 0.0);
+            let robot = undamped(robot, g);
             let x0 = initial_state(n);
-            let e = energy(&robot, &x0);
-            assert_eq!(e.gravity, 0.0);
+            let e = energy(&robot, &x0).gravity;
+            assert!(
+                gravity_at_start(e),
+                "n={n}: gravity energy {e} at the start"
+            );
             let (drift, moved) = energy_drift(&robot, &x0, 5e-5);
             assert!(moved > 0.1, "the arm should move");
             assert!(drift < 1e-9, "n={n}: relative energy drift {drift:e}");
@@ -88,39 +82,25 @@ fn energy_conserved_without_gravity_and_damping() {
 }
 
 #[test]
+fn energy_conserved_without_gravity_and_damping() {
+    assert_conserved_without_damping(0.0, |e| e == 0.0);
+}
+
+#[test]
 fn energy_conserved_with_gravity_without_damping() {
-    for n in 1..=3 {
-        for robot in robots_for(n) {
-            let robot = undamped(robot, 9.81);
-            let x0 = initial_state(n);
-            assert!(energy(&robot, &x0).gravity != 0.0);
-            let (drift, moved) = energy_drift(&robot, &x0, 5e-5);
-            assert!(moved > 0.1, "the arm should move");
-            assert!(drift < 1e-9, "n={n}: relative energy drift {drift:e}");
-        }
-    }
+    assert_conserved_without_damping(9.81, |e| e != 0.0);
 }
 
 #[test]
 fn energy_decays_with_damping_and_no_input() {
     let robot = Robot::two_link_preset();
-    let n = 2;
-    let mut ws = Workspace::new(n);
-    let mut rk = Rk4::new(4 * n);
-    let z = [0.0; 2];
-    let inp = Inputs {
-        u: &z,
-        tau_l: &z,
-        tau_e: &z,
-    };
-    let mut x = initial_state(n);
-    let mut e_prev = energy(&robot, &x).total();
-    for _ in 0..1000 {
-        rk.step(&robot, &mut ws, &mut x, &inp, 1e-3);
-        let e = energy(&robot, &x).total();
+    let x0 = initial_state(2);
+    let mut e_prev = energy(&robot, &x0).total();
+    integrate(&robot, &x0, &[0.0; 2], 1e-3, 1000, |x| {
+        let e = energy(&robot, x).total();
         assert!(e <= e_prev + 1e-12, "energy rose: {e_prev} -> {e}");
         e_prev = e;
-    }
+    });
 }
 
 #[test]

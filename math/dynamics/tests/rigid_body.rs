@@ -206,44 +206,58 @@ fn two_link_closed_form(
     (m, v, gv)
 }
 
-#[test]
-fn two_link_equals_textbook_closed_form() {
-    let mut rng = Rng::new(7);
-    let mut robots = vec![Robot::two_link_preset()];
-    for _ in 0..30 {
-        robots.push(random_robot(&mut rng, 2));
-    }
+/// Calls `check` with `states` random states of `preset` and of each of `count`
+/// random robots of as many joints, and the generator (for random inputs): one
+/// generator seeded with `seed` draws the robots first, then the states.
+fn for_random_states(
+    seed: u64,
+    preset: Robot,
+    count: usize,
+    states: usize,
+    mut check: impl FnMut(&Robot, &[f64], &mut Rng),
+) {
+    let mut rng = Rng::new(seed);
+    let n = preset.n();
+    let mut robots = vec![preset];
+    robots.extend((0..count).map(|_| random_robot(&mut rng, n)));
     for robot in &robots {
-        for _ in 0..10 {
-            let x = random_state(&mut rng, 2);
-            let (q, dq, qf, dqf) = (&x[0..2], &x[2..4], &x[4..6], &x[6..8]);
-            let (mc, vc, gc) = two_link_closed_form(robot, q, dq);
-            assert!(mat_rel_err(&mass_matrix(robot, q), &mc) < 1e-12);
-            assert!(mat_rel_err(&coriolis_matrix(robot, q, dq), &vc) < 1e-12);
-            assert!(rel_err(gravity_vector(robot, q).as_slice(), gc.as_slice()) < 1e-12);
-
-            let (u, tl, te) = random_inputs(&mut rng, 2);
-            let dx = run_derivatives(robot, &x, &u, &tl, &te);
-            let k = |i: usize| robot.links[i].k;
-            let fr = |i: usize| {
-                let l = &robot.links[i];
-                l.fv * dq[i] + l.fc * (dq[i] / robot.coulomb_velocity).tanh()
-            };
-            let rhs = DVector::from_column_slice(&[
-                k(0) * (qf[0] - q[0]) - fr(0) - tl[0],
-                k(1) * (qf[1] - q[1]) - fr(1) - tl[1],
-            ]) - &vc * dv(dq)
-                - &gc;
-            let qdd = mc.clone().lu().solve(&rhs).unwrap();
-            let mut want = vec![dq[0], dq[1], qdd[0], qdd[1], dqf[0], dqf[1]];
-            for i in 0..2 {
-                let l = &robot.links[i];
-                want.push((u[i] - l.b * dqf[i] - l.k * (qf[i] - q[i]) - te[i]) / l.j);
-            }
-            let err = rel_err(&dx, &want);
-            assert!(err < 1e-12, "2-link derivatives rel err {err}");
+        for _ in 0..states {
+            let x = random_state(&mut rng, n);
+            check(robot, &x, &mut rng);
         }
     }
+}
+
+#[test]
+fn two_link_equals_textbook_closed_form() {
+    for_random_states(7, Robot::two_link_preset(), 30, 10, |robot, x, rng| {
+        let (q, dq, qf, dqf) = (&x[0..2], &x[2..4], &x[4..6], &x[6..8]);
+        let (mc, vc, gc) = two_link_closed_form(robot, q, dq);
+        assert!(mat_rel_err(&mass_matrix(robot, q), &mc) < 1e-12);
+        assert!(mat_rel_err(&coriolis_matrix(robot, q, dq), &vc) < 1e-12);
+        assert!(rel_err(gravity_vector(robot, q).as_slice(), gc.as_slice()) < 1e-12);
+
+        let (u, tl, te) = random_inputs(rng, 2);
+        let dx = run_derivatives(robot, x, &u, &tl, &te);
+        let k = |i: usize| robot.links[i].k;
+        let fr = |i: usize| {
+            let l = &robot.links[i];
+            l.fv * dq[i] + l.fc * (dq[i] / robot.coulomb_velocity).tanh()
+        };
+        let rhs = DVector::from_column_slice(&[
+            k(0) * (qf[0] - q[0]) - fr(0) - tl[0],
+            k(1) * (qf[1] - q[1]) - fr(1) - tl[1],
+        ]) - &vc * dv(dq)
+            - &gc;
+        let qdd = mc.clone().lu().solve(&rhs).unwrap();
+        let mut want = vec![dq[0], dq[1], qdd[0], qdd[1], dqf[0], dqf[1]];
+        for i in 0..2 {
+            let l = &robot.links[i];
+            want.push((u[i] - l.b * dqf[i] - l.k * (qf[i] - q[i]) - te[i]) / l.j);
+        }
+        let err = rel_err(&dx, &want);
+        assert!(err < 1e-12, "2-link derivatives rel err {err}");
+    });
 }
 
 /// The paper's single-link model:
@@ -262,26 +276,18 @@ fn paper_single_link_dx(robot: &Robot, x: &[f64], u: f64, tl: f64, te: f64) -> [
 
 #[test]
 fn single_link_equals_paper_model() {
-    let mut rng = Rng::new(8);
-    let mut robots = vec![Robot::paper_single_link()];
-    for _ in 0..50 {
-        robots.push(random_robot(&mut rng, 1));
-    }
-    for robot in &robots {
-        for _ in 0..20 {
-            let x = random_state(&mut rng, 1);
-            let (u, tl, te) = random_inputs(&mut rng, 1);
-            let dx = run_derivatives(robot, &x, &u, &tl, &te);
-            let want = paper_single_link_dx(robot, &x, u[0], tl[0], te[0]);
-            assert!(rel_err(&dx, &want) < 1e-12, "{dx:?} vs {want:?}");
-            let l = &robot.links[0];
-            let m = mass_matrix(robot, &x[..1]);
-            assert!((m[(0, 0)] - (l.inertia + l.m * l.lc * l.lc)).abs() < 1e-14);
-            let g = gravity_vector(robot, &x[..1]);
-            assert!((g[0] - l.m * robot.g * l.lc * x[0].sin()).abs() < 1e-12);
-            assert_eq!(coriolis_matrix(robot, &x[..1], &x[1..2])[(0, 0)], 0.0);
-        }
-    }
+    for_random_states(8, Robot::paper_single_link(), 50, 20, |robot, x, rng| {
+        let (u, tl, te) = random_inputs(rng, 1);
+        let dx = run_derivatives(robot, x, &u, &tl, &te);
+        let want = paper_single_link_dx(robot, x, u[0], tl[0], te[0]);
+        assert!(rel_err(&dx, &want) < 1e-12, "{dx:?} vs {want:?}");
+        let l = &robot.links[0];
+        let m = mass_matrix(robot, &x[..1]);
+        assert!((m[(0, 0)] - (l.inertia + l.m * l.lc * l.lc)).abs() < 1e-14);
+        let g = gravity_vector(robot, &x[..1]);
+        assert!((g[0] - l.m * robot.g * l.lc * x[0].sin()).abs() < 1e-12);
+        assert_eq!(coriolis_matrix(robot, &x[..1], &x[1..2])[(0, 0)], 0.0);
+    });
 }
 
 #[test]

@@ -1,23 +1,12 @@
 //! Convergence order of the classical Runge-Kutta integrator.
 
+mod common;
+
 use flexjoint_dynamics::*;
 
 fn run(robot: &Robot, x0: &[f64], u: &[f64], h: f64, t_end: f64) -> Vec<f64> {
-    let n = robot.n();
-    let mut ws = Workspace::new(n);
-    let mut rk = Rk4::new(4 * n);
-    let z = vec![0.0; n];
-    let inp = Inputs {
-        u,
-        tau_l: &z,
-        tau_e: &z,
-    };
-    let mut x = x0.to_vec();
     let steps = (t_end / h).round() as usize;
-    for _ in 0..steps {
-        rk.step(robot, &mut ws, &mut x, &inp, h);
-    }
-    x
+    common::integrate(robot, x0, u, h, steps, |_| {})
 }
 
 fn err(a: &[f64], b: &[f64]) -> f64 {

@@ -364,46 +364,32 @@ fn section_sp(joints: &[JointModel]) {
     println!("|---|---|---|---|---|");
     let row = |what: &str, s: Vec<(Target, String, Value)>, h: f64| closed_loop_h(what, s, h, true);
     row("archive defaults (tuning arm)", vec![], H);
-    row(
-        "sp_Gamma 0 (integrator alone)",
-        vec![set("sp_Gamma", 0.0)],
-        H,
-    );
-    row(
-        "sp_velocity_filter 100 (the law's default)",
-        vec![set("sp_velocity_filter", 100.0)],
-        H,
-    );
-    row(
-        "sp_velocity_filter 300",
-        vec![set("sp_velocity_filter", 300.0)],
-        H,
-    );
-    row(
-        "sp_velocity_filter INF",
-        vec![set("sp_velocity_filter", f64::INFINITY)],
-        H,
-    );
-    row(
-        "gains x0.5 (w_s = 0.075 w_e)",
-        sp_settings(joints, 0.5, 1.0, vf, 20.0),
-        H,
-    );
-    row(
-        "gains x2 (w_s = 0.3 w_e, the planar rule)",
-        sp_settings(joints, 2.0, 1.0, vf, 20.0),
-        H,
-    );
-    row(
-        "sp_K_v x0.5 (the composite's K_v)",
-        sp_settings(joints, 1.0, 0.5, vf, 20.0),
-        H,
-    );
-    row(
-        "sp_K_v 0 (no fast term)",
-        sp_settings(joints, 1.0, 0.0, vf, 20.0),
-        H,
-    );
+    // One scalar parameter changed: (label, parameter, value).
+    for (what, name, v) in [
+        ("sp_Gamma 0 (integrator alone)", "sp_Gamma", 0.0),
+        (
+            "sp_velocity_filter 100 (the law's default)",
+            "sp_velocity_filter",
+            100.0,
+        ),
+        ("sp_velocity_filter 300", "sp_velocity_filter", 300.0),
+        (
+            "sp_velocity_filter INF",
+            "sp_velocity_filter",
+            f64::INFINITY,
+        ),
+    ] {
+        row(what, vec![set(name, v)], H);
+    }
+    // The rule's gains and fast term scaled: (label, gains factor, sp_K_v factor).
+    for (what, k_w, k_v_w) in [
+        ("gains x0.5 (w_s = 0.075 w_e)", 0.5, 1.0),
+        ("gains x2 (w_s = 0.3 w_e, the planar rule)", 2.0, 1.0),
+        ("sp_K_v x0.5 (the composite's K_v)", 1.0, 0.5),
+        ("sp_K_v 0 (no fast term)", 1.0, 0.0),
+    ] {
+        row(what, sp_settings(joints, k_w, k_v_w, vf, 20.0), H);
+    }
     row(
         "the law's n >= 2 defaults (k1 10, k2 8, K_v 40, K_i 300, vf 100, Gamma 0)",
         {

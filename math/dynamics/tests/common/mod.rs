@@ -1,8 +1,8 @@
-//! Shared helpers for the integration tests: a tiny deterministic PRNG and
-//! random robots / states (no external crates needed).
+//! Shared helpers for the integration tests: a tiny deterministic PRNG,
+//! random robots / states (no external crates needed) and an RK4 run.
 #![allow(dead_code)]
 
-use flexjoint_dynamics::{Link, Robot};
+use flexjoint_dynamics::{Inputs, Link, Rk4, Robot, Workspace};
 use nalgebra::{DMatrix, DVector};
 
 /// SplitMix64: deterministic, good enough for test sampling.
@@ -91,4 +91,31 @@ pub fn mat_rel_err(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
 
 pub fn dv(v: &[f64]) -> DVector<f64> {
     DVector::from_column_slice(v)
+}
+
+/// `steps` RK4 steps of `h` from `x0` with the motor torques `u` and no
+/// external torques; `each` sees the state after every step. Returns the last state.
+pub fn integrate(
+    robot: &Robot,
+    x0: &[f64],
+    u: &[f64],
+    h: f64,
+    steps: usize,
+    mut each: impl FnMut(&[f64]),
+) -> Vec<f64> {
+    let n = robot.n();
+    let mut ws = Workspace::new(n);
+    let mut rk = Rk4::new(4 * n);
+    let z = vec![0.0; n];
+    let inp = Inputs {
+        u,
+        tau_l: &z,
+        tau_e: &z,
+    };
+    let mut x = x0.to_vec();
+    for _ in 0..steps {
+        rk.step(robot, &mut ws, &mut x, &inp, h);
+        each(&x);
+    }
+    x
 }
