@@ -244,6 +244,16 @@ def main():
     print(reproduce_docs.summary())
 
 
+def learning_rows(curves: dict, last: int, extra) -> list:
+    """The rows of a learning-curve table: per curve its name, the MSE of periods 1, 2, 10 and
+    last + 1, then extra(curve, mse_per_period)."""
+    rows = []
+    for name, c in curves.items():
+        m = c["mse_per_period"]
+        rows.append(f"| {name} | {m[0]:.3e} | {m[1]:.3e} | {m[9]:.3e} | {m[last]:.3e} | {extra(c, m)} |")
+    return rows
+
+
 def run(seeds: int = 20) -> str:
     """Runs every row; returns the generated block (staged by reproduce_docs)."""
     os.makedirs(OUT, exist_ok=True)
@@ -276,19 +286,14 @@ def run(seeds: int = 20) -> str:
               "MSE per period of sin 2t; the ablations of realloop-study/STUDY.md, section 5):", "",
               "| network | period 1 | period 2 | period 10 | period 19 | max / end weight norms (net 1, net 2) |",
               "|---|---|---|---|---|---|"]
-    for name, c in curves.items():
-        m = c["mse_per_period"]
-        lines.append(f"| {name} | {m[0]:.3e} | {m[1]:.3e} | {m[9]:.3e} | {m[18]:.3e} | {c['theta_max/end']} |")
+    lines += learning_rows(curves, 18, lambda c, m: c["theta_max/end"])
     lines += ["", f"![learning curves](figures/{lfig})", "",
               "Learning curves of the singular-perturbation RNN-DSC (realloop-study, h = 1e-3 s, noisy "
               "sensors, gamma 0.2, 60 s, the planned start; MSE per period of sin 2t; ablations of "
               "realloop-study/STUDY.md, section 9c):", "",
               "| plant / network | period 1 | period 2 | period 10 | period 18 | mean of periods 2-18 |",
               "|---|---|---|---|---|---|"]
-    for name, c in sp_curves.items():
-        m = c["mse_per_period"]
-        lines.append(f"| {name} | {m[0]:.3e} | {m[1]:.3e} | {m[9]:.3e} | {m[17]:.3e} | "
-                     f"{float(np.mean(m[1:18])):.3e} |")
+    lines += learning_rows(sp_curves, 17, lambda c, m: f"{float(np.mean(m[1:18])):.3e}")
     text = "\n".join(lines)
     reproduce_docs.block(BEGIN, END, text)
     reproduce_docs.timing(f"reproduce_realloop.py: {time.perf_counter() - t0:.0f} s for "
