@@ -724,7 +724,11 @@ impl RnnDsc {
     }
 }
 
-control_law_by_inherent_methods!(RnnDsc, set_step);
+control_law_by_inherent_methods!(RnnDsc, {
+    fn set_step(&mut self, h: f64) -> Result<(), String> {
+        RnnDsc::set_step(self, h)
+    }
+});
 
 #[cfg(test)]
 mod tests {
