@@ -171,12 +171,15 @@ def test_a_separately_started_scheduler_with_two_workers_gives_the_same_rows(loc
 
 
 def test_diverged_and_refused_cases_are_rows_with_their_messages(tmp_path, runner):
+    # Gamma1 = 1e7 makes the paper's law diverge; its step rule would cap the
+    # adaptation gain (adaptation_gain_max), so the cap is set out of reach here.
     (tmp_path / "s.toml").write_text("""
 controller = "RnnDscController"
 plant = "FlexJointPlant"
 t_end = 1.0
 [set]
 Gamma1 = 1e7
+adaptation_gain_max = 1e12
 "plant.K[1]" = 1.0
 [grid]
 gamma = [-1.0, 50.0]
