@@ -121,11 +121,17 @@ LONG_CONTROLLERS = [c for c in REAL_CONTROLLERS if c[0] in (
 WINDOWS = [(10.0, 20.0), (50.0, 60.0)]
 # Two links: RnnDscController2 with both u_max = 50 and command_filtered = true on
 # FlexJointPlant2.fmu behind JointSensors2.fmu at 1e-3 s, against its own 1e-4 s noiseless
-# run (exact measurements, no sensors FMU). There is no two-link composite among the
-# archives of `cargo xtask bundle`.
-TWO_LINK_LIMIT = {"u_max[1]": 50.0, "u_max[2]": 50.0, "command_filtered": True}
+# run (exact measurements, no sensors FMU); beside it CompositeController2 (the two-link
+# composite, defaults derived from robots/two-link.toml) with its defaults and tuned by
+# scripts/tune_composite2.py on its own tuning set (sensor seeds 3000..3002; best of 96:
+# joint 1 omega_n x1.5, K_v x2; joint 2 omega_n x1, K_v x0.5; no integrator).
+TWO_LINK_LIMIT = {"u_max[1]": 50.0, "u_max[2]": 50.0}
+TWO_LINK_TUNED = {**TWO_LINK_LIMIT, "omega_n[1]": 9.305383, "K_v[1]": 24.814355, "omega_n[2]": 18.426558,
+                  "K_v[2]": 18.426558}
 TWO_LINK_CONTROLLERS = [(f"RNN-DSC (SP, default) gamma {g}", "RnnDscController2",
-                         {**TWO_LINK_LIMIT, "gamma": g}, True) for g in (0.25, 0.2)]
+                         {**TWO_LINK_LIMIT, "command_filtered": True, "gamma": g}, True) for g in (0.25, 0.2)]
+TWO_LINK_CONTROLLERS += [("composite", "CompositeController2", TWO_LINK_LIMIT, False),
+                         ("tuned composite", "CompositeController2", TWO_LINK_TUNED, False)]
 ACCEPT_TWO_LINK = 2.0  # MSE within 2x the 1e-4 s noiseless value
 # The noiseless runs do not depend on the weight seed (the network does not adapt for n >= 2):
 # two seeds show it (the table reports their spread).
@@ -340,26 +346,39 @@ def long_run_table(rows):
 def two_link_table(noisy, exact):
     """The two-link rows: the 1e-3 s noisy MSE against the 1e-4 s noiseless MSE (the lowest
     over its seeds)."""
-    lines = [f"Two links: RnnDscController2 (`u_max[1] = u_max[2] = 50`, `command_filtered = true`), "
-             f"FlexJointPlant2.fmu, JointSensors2.fmu (defaults) at h = 1e-3 s, {len(noisy[0]['runs'])} seeds, "
-             f"against the same controller at h = 1e-4 s with exact measurements (no sensors FMU; weight seeds "
-             f"0..{len(exact[0]['runs']) - 1}: min - max). Acceptance: no divergence and the noisy MSE within "
-             f"{ACCEPT_TWO_LINK:g}x the noiseless one. No two-link composite archive is built, so no composite "
-             f"row.", "",
+    composite = next(r for r in noisy if r["label"] == "composite")
+    ripple_ref = worst(composite["runs"], "ripple")
+    lines = [f"Two links (`u_max[1] = u_max[2] = 50`): RnnDscController2 (`command_filtered = true`) and "
+             f"CompositeController2 (defaults, and tuned by scripts/tune_composite2.py on sensor seeds "
+             f"3000..3002), FlexJointPlant2.fmu, JointSensors2.fmu (defaults) at h = 1e-3 s, "
+             f"{len(noisy[0]['runs'])} seeds, against the same controller at h = 1e-4 s with exact measurements "
+             f"(no sensors FMU; weight seeds 0..{len(exact[0]['runs']) - 1}: min - max). Acceptance (the "
+             f"RNN-DSC): no divergence, the noisy MSE within {ACCEPT_TWO_LINK:g}x the noiseless one, and the "
+             f"ripple within 2x the default composite's ({ripple_ref:.3f} N m).", "",
              "| controller | 1e-4 s noiseless MSE | 1e-3 s noisy MSE worst | noisy worst / noiseless | "
              "max \\|u\\| after 1 s | ripple (N m) | diverged | acceptance |",
              "|---|---|---|---|---|---|---|---|"]
     for r, x in zip(noisy, exact):
+        rnn = r["fmu"] == "RnnDscController2"
         div = sum(1 for q in r["runs"] + x["runs"] if q["diverged_at"] is not None)
         if div:
-            lines.append(f"| {r['label']} | - | - | - | - | - | {div}/{len(r['runs']) + len(x['runs'])} | NOT met |")
+            lines.append(f"| {r['label']} | - | - | - | - | - | {div}/{len(r['runs']) + len(x['runs'])} | "
+                         f"{'NOT met' if rnn else '-'} |")
             continue
         ref = [q["mse"] for q in x["runs"]]
         ratio = worst(r["runs"]) / min(ref)
+        met = ratio <= ACCEPT_TWO_LINK and worst(r["runs"], "ripple") <= 2.0 * ripple_ref
         lines.append(f"| {r['label']} | {min(ref):.4e} - {max(ref):.4e} | {worst(r['runs']):.3e} | {ratio:.2f} | "
                      f"{worst(r['runs'], 'max_abs_u_after_1s'):.1f} | {worst(r['runs'], 'ripple'):.3f} | "
-                     f"0/{len(r['runs'])} | {'met' if ratio <= ACCEPT_TWO_LINK else 'NOT met'} |")
+                     f"0/{len(r['runs'])} | {('met' if met else 'NOT met') if rnn else '-'} |")
     lines.append("")
+    tracked = [r for r in noisy if worst(r["runs"]) is not None]
+    rnn = [worst(r["runs"]) for r in tracked if r["fmu"] == "RnnDscController2"]
+    best = min(tracked, key=lambda r: worst(r["runs"]), default=None)
+    if best is not None and best["fmu"] != "RnnDscController2":
+        lines += [f"On two links the {best['label']} tracks better than the RNN-DSC in this loop (worst noisy MSE "
+                  f"{worst(best['runs']):.3e} against the RNN-DSC's best "
+                  + (f"{min(rnn):.3e})." if rnn else "none: every RNN-DSC row diverged)."), ""]
     return lines
 
 

@@ -4,7 +4,10 @@ real controllers and co-simulations (issue 10, item 3), through fmpy.
 Each controller of target/fmu/ on its plant (the two-FMU loop of the
 contract, exact measurements), its defaults unchanged but for `seed`
 (RnnDsc archives: weight seeds 0, 1, 2), the built-in reference, 10 s, at
-h = 1e-4, 2e-4, 5e-4, 1e-3, 1.5e-3 and 2e-3 s. Writes target/repro/steps.json
+h = 1e-4, 2e-4, 5e-4, 1e-3, 1.5e-3 and 2e-3 s; then the same behind the
+sensor archive of its plant (JointSensors, JointSensors2, `<ID>_Sensors`, their
+defaults: 2^18 counts/rev, 1e-5 rad, 1e-2 rad/s; sensor seeds 2000 + weight
+seed) at h = 1e-4, 1e-3 and 2e-3 s. Writes target/repro/steps.json
 and the STEPS block of docs/reproduction.md through scripts/reproduce_docs.py
 (docs/ only with --update-docs).
 
@@ -24,12 +27,14 @@ from concurrent.futures import ProcessPoolExecutor
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reproduce_docs  # noqa: E402
 from cosim import run_closed_loop  # noqa: E402
+from realloop import ripple  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FMU = os.path.join(ROOT, "target", "fmu")
 OUT = os.path.join(ROOT, "target", "repro")
 BEGIN, END = "<!-- BEGIN STEPS GENERATED -->", "<!-- END STEPS GENERATED -->"
 STEPS = (1e-4, 2e-4, 5e-4, 1e-3, 1.5e-3, 2e-3)
+NOISY_STEPS = (1e-4, 1e-3, 2e-3)
 T_END = 10.0
 RNN_SEEDS = (0, 1, 2)
 
@@ -38,7 +43,7 @@ def loops():
     """(controller, plant) archive pairs: the presets, then the robot-file builds
     (`<ID>_RnnDsc.fmu`, `<ID>_Composite.fmu` on `<ID>.fmu`)."""
     pairs = [("RnnDscController", "FlexJointPlant"), ("CompositeController", "FlexJointPlant"),
-             ("RnnDscController2", "FlexJointPlant2")]
+             ("RnnDscController2", "FlexJointPlant2"), ("CompositeController2", "FlexJointPlant2")]
     for law in ("RnnDsc", "Composite"):
         for path in sorted(glob.glob(os.path.join(FMU, f"*_{law}.fmu"))):
             robot = os.path.basename(path)[: -len(f"_{law}.fmu")]
@@ -47,15 +52,27 @@ def loops():
     return pairs
 
 
-def run_one(controller, plant, h, seed):
-    """One closed loop; its summary."""
+def sensors_of(plant):
+    """The sensor archive for a plant's joints."""
+    return {"FlexJointPlant": "JointSensors", "FlexJointPlant2": "JointSensors2"}.get(plant, f"{plant}_Sensors")
+
+
+def run_one(controller, plant, h, seed, sensors=None):
+    """One closed loop (behind `sensors`, sensor seed 2000 + weight seed, if given); its
+    summary, with the torque ripple behind sensors."""
     params = {} if seed is None else {"seed": seed}
+    noisy = sensors is not None
     r = run_closed_loop(os.path.join(FMU, controller + ".fmu"), os.path.join(FMU, plant + ".fmu"),
-                        h=h, t_end=T_END, controller_parameters=params, record=False)
-    return {"seed": seed, "diverged": bool(r["diverged"]),
-            "diverged_at": r["diverged_at"] if r["diverged"] else None,
-            "message": r["message"], "mse": None if r["diverged"] else r["mse"],
-            "max_abs_u_after_1s": None if r["diverged"] else r["max_abs_u_after_1s"]}
+                        h=h, t_end=T_END, controller_parameters=params, record=noisy,
+                        sensors=os.path.join(FMU, sensors + ".fmu") if noisy else None,
+                        sensors_parameters={"seed": 2000 + (seed or 0)} if noisy else None)
+    ok = not r["diverged"]
+    out = {"seed": seed, "diverged": not ok, "diverged_at": None if ok else r["diverged_at"],
+           "message": r["message"], "mse": r["mse"] if ok else None,
+           "max_abs_u_after_1s": r["max_abs_u_after_1s"] if ok else None}
+    if noisy:
+        out["ripple"] = max(ripple(r["u"][:, i], h) for i in range(r["n"])) if ok else None
+    return out
 
 
 def run() -> str:
@@ -66,15 +83,16 @@ def run() -> str:
     jobs = []
     for c, p in pairs:
         seeds = RNN_SEEDS if "RnnDsc" in c else (None,)
-        jobs += [(c, p, h, s) for h in STEPS for s in seeds]
+        jobs += [(c, p, h, s, None) for h in STEPS for s in seeds]
+        jobs += [(c, p, h, s, sensors_of(p)) for h in NOISY_STEPS for s in seeds]
     with ProcessPoolExecutor(max_workers=os.cpu_count() or 1) as ex:
         results = list(ex.map(run_one, *zip(*jobs)))
     rows = {}
-    for (c, p, h, _), r in zip(jobs, results):
-        rows.setdefault((c, p), {}).setdefault(h, []).append(r)
+    for (c, p, h, _, sensors), r in zip(jobs, results):
+        rows.setdefault((c, p, sensors), {}).setdefault(h, []).append(r)
     with open(os.path.join(OUT, "steps.json"), "w") as f:
-        json.dump([{"controller": c, "plant": p, "h": h, "runs": runs}
-                   for (c, p), by_h in rows.items() for h, runs in by_h.items()], f, indent=1)
+        json.dump([{"controller": c, "plant": p, "sensors": sensors, "h": h, "runs": runs}
+                   for (c, p, sensors), by_h in rows.items() for h, runs in by_h.items()], f, indent=1)
 
     def cell(runs):
         lost = [r for r in runs if r["diverged"]]
@@ -82,6 +100,8 @@ def run() -> str:
             return f"diverged {len(lost)}/{len(runs)}"
         mse = max(r["mse"] for r in runs)
         u = max(r["max_abs_u_after_1s"] for r in runs)
+        if "ripple" in runs[0]:
+            return f"{mse:.2e} / {u:.1f} / {max(r['ripple'] for r in runs):.2f}"
         return f"{mse:.2e} / {u:.1f}"
 
     lines = ["<!-- GENERATED by scripts/reproduce_steps.py: do not edit by hand -->", "",
@@ -91,8 +111,18 @@ def run() -> str:
              f"1 s (N m).", "",
              "| controller | plant | " + " | ".join(f"h = {h:g} s" for h in STEPS) + " |",
              "|---|---|" + "---|" * len(STEPS)]
-    for (c, p), by_h in rows.items():
-        lines.append(f"| {c} | {p} | " + " | ".join(cell(by_h[h]) for h in STEPS) + " |")
+    for (c, p, sensors), by_h in rows.items():
+        if sensors is None:
+            lines.append(f"| {c} | {p} | " + " | ".join(cell(by_h[h]) for h in STEPS) + " |")
+    lines += ["", f"The same behind the sensor archive of the plant (its defaults: 2^18 counts/rev on q and "
+              f"qf, white noise 1e-5 rad and 1e-2 rad/s; sensor seeds 2000, 2001, 2002 with the weight "
+              f"seeds, 2000 for the composites). Each cell: MSE / max \\|u\\| after 1 s (N m) / torque "
+              f"ripple (N m, RMS of u minus its 20 ms moving average after 1 s, the worst joint).", "",
+              "| controller | plant + sensors | " + " | ".join(f"h = {h:g} s" for h in NOISY_STEPS) + " |",
+              "|---|---|" + "---|" * len(NOISY_STEPS)]
+    for (c, p, sensors), by_h in rows.items():
+        if sensors is not None:
+            lines.append(f"| {c} | {p} + {sensors} | " + " | ".join(cell(by_h[h]) for h in NOISY_STEPS) + " |")
     text = "\n".join(lines)
     reproduce_docs.block(BEGIN, END, text)
     reproduce_docs.timing(f"reproduce_steps.py: {time.perf_counter() - t0:.0f} s for "

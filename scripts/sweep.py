@@ -129,6 +129,9 @@ def _check_value(value, vtype: str, key: str):
                 value = float(value)
             except ValueError:
                 raise SpecError(f"{key}: {value!r} is not a number (the variable is Real)") from None
+        if math.isnan(value):
+            raise SpecError(f"{key}: nan is not a value (the variable is Real; inf is allowed where "
+                            f"the variable takes it)")
         return float(value)
     if vtype in ("Integer", "Enumeration"):
         if isinstance(value, bool) or not isinstance(value, int):
@@ -240,10 +243,18 @@ def cases(spec: dict) -> list[dict]:
     return out
 
 
+def _json_value(v):
+    """A setting as JSON carries it: an infinite Real as the text "inf" / "-inf",
+    which the runner converts by the variable's type (JSON has no infinity)."""
+    if isinstance(v, float) and math.isinf(v):
+        return "inf" if v > 0 else "-inf"
+    return v
+
+
 def case_document(spec: dict, case: dict) -> dict:
     """The runner's --serve line of a case."""
     doc = {"id": case["id"], "h": spec["h"], "e_limit": spec["e_limit"],
-           "settings": [[k, v] for k, v in case["values"].items()]}
+           "settings": [[k, _json_value(v)] for k, v in case["values"].items()]}
     for k in ("ssp", "controller", "plant", "t_end"):
         if k in spec:
             doc[k] = spec[k]
@@ -377,6 +388,8 @@ def run(spec_path: Path, runner: str, out: Path, workers: int | None, scheduler:
                 done = len(have)
                 for fut in as_completed(futures):
                     res = fut.result()
+                    if res.get("id") not in by_id:
+                        raise SpecError(f"the runner answered a case it was not given: {res!r}")
                     row = row_of(by_id[res["id"]], res)
                     w.writerow(row)
                     f.flush()

@@ -7,14 +7,16 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 /// The archives of `cargo xtask bundle`: the contract's seven FMUs, the
-/// robot-file example (three links; its controllers carry a `[defaults]`
-/// table read at fmi2Instantiate) and the 7-joint URDF arm.
-pub const ARCHIVES: [&str; 15] = [
+/// two-link composite, the robot-file example (three links; its controllers
+/// and CompositeController2 carry a `[defaults]` table read at
+/// fmi2Instantiate) and the 7-joint URDF arm.
+pub const ARCHIVES: [&str; 16] = [
     "FlexJointPlant",
     "FlexJointPlant2",
     "RnnDscController",
     "RnnDscController2",
     "CompositeController",
+    "CompositeController2",
     "JointSensors",
     "JointSensors2",
     "FlexJointPlant3",

@@ -12,12 +12,13 @@ use std::process::Command;
 
 /// The archives `cargo xtask bundle` builds by default (the last three from
 /// the robot-file example, with defaults derived from the file).
-const DEFAULT: [&str; 8] = [
+const DEFAULT: [&str; 9] = [
     "FlexJointPlant",
     "FlexJointPlant2",
     "RnnDscController",
     "RnnDscController2",
     "CompositeController",
+    "CompositeController2",
     "FlexJointPlant3",
     "FlexJointPlant3_RnnDsc",
     "FlexJointPlant3_Composite",

@@ -150,3 +150,28 @@ def test_changed_plant_unknown_to_the_rnn_dsc_within_three_times_its_own_floor()
     # closer than the changed plant's floor allows.
     nominal = real_loop(fmu, {**params, "seed": 0}, H, 10.0, seed=2000, record=False)
     assert nominal["mse"] < own < r["mse"], (nominal["mse"], own, r["mse"])
+
+
+@pytest.mark.parametrize("controller,params", [
+    ("CompositeController2", {}),
+    ("RnnDscController2", {"command_filtered": True, "gamma": 0.2}),
+])
+def test_two_link_controllers_at_1_khz_with_noise(controller, params):
+    """Both two-link controllers (CompositeController2 with the defaults derived
+    from robots/two-link.toml) behind JointSensors2.fmu at 1 kHz track as with
+    exact measurements at 1e-4 s, within the torque limit and with little ripple."""
+    for name in (controller, "FlexJointPlant2", "JointSensors2"):
+        require_archive(FMU_DIR / f"{name}.fmu")
+    p = {"u_max[1]": 50.0, "u_max[2]": 50.0, **params}
+    t_end, k0 = 3.0, int(round(1.0 / H))
+    noisy = real_loop(controller, p, H, t_end, seed=2000, plant="FlexJointPlant2", sensors="JointSensors2")
+    exact = real_loop(controller, p, 1e-4, t_end, plant="FlexJointPlant2", sensors=None)
+    assert not noisy["diverged"] and not exact["diverged"], (noisy["message"], exact["message"])
+    late = float(np.mean(noisy["e"][k0:] ** 2))
+    late_exact = float(np.mean(exact["e"][10 * k0:] ** 2))
+    # Both joints track after the start (sin 2t of 1 rad: an MSE of 2e-3 is
+    # an RMS error of 0.045 rad), and the noise adds at most 20 % to the error.
+    assert late < 2e-3, late
+    assert late < 1.2 * late_exact, (late, late_exact)
+    assert np.all(np.abs(noisy["u"]) <= 50.0)
+    assert max(ripple(noisy["u"][:, i], H) for i in range(2)) < 0.5

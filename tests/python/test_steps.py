@@ -34,7 +34,7 @@ def _run(controller, plant, h, params=None):
 # singular-perturbation law.
 @pytest.mark.parametrize("controller,plant", [
     ("RnnDscController", "FlexJointPlant"), ("RnnDscController2", "FlexJointPlant2"),
-    ("CompositeController", "FlexJointPlant"),
+    ("CompositeController", "FlexJointPlant"), ("CompositeController2", "FlexJointPlant2"),
     ("FlexJointArm7_RnnDsc", "FlexJointArm7"), ("FlexJointArm7_Composite", "FlexJointArm7"),
     ("FlexJointPlant3_RnnDsc", "FlexJointPlant3"), ("FlexJointPlant3_Composite", "FlexJointPlant3"),
 ])

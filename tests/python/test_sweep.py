@@ -192,6 +192,20 @@ gamma = [-1.0, 50.0]
     assert diverged["mse"] == ""
 
 
+def test_an_infinite_setting_reaches_the_fmu_and_nan_is_refused(tmp_path, runner):
+    # TOML's inf is a valid value of the limits (INF: no limit); JSON has no
+    # infinity, so the sweep sends it as text. The run with u_max[1] = inf is the
+    # run without a limit: the same row as the default's.
+    spec = 'controller = "RnnDscController"\nplant = "FlexJointPlant"\nt_end = 0.5\n[grid]\n'
+    (tmp_path / "s.toml").write_text(spec + '"u_max[1]" = [inf, 1e300]\n')
+    sweep_cli(tmp_path / "s.toml", tmp_path / "o", "--workers", "1")
+    unlimited, huge = rows(tmp_path / "o")
+    assert unlimited["u_max[1]"] == "inf" and unlimited["message"] == huge["message"] == ""
+    assert unlimited["mse"] != "" and unlimited["mse"] == huge["mse"]
+    with pytest.raises(sweep.SpecError, match=r'grid\."u_max\[1\]": nan is not a value'):
+        sweep.load_spec(spec + '"u_max[1]" = [nan]\n')
+
+
 BAD = [
     ('"plant.nope[1]" = [1.0]', "grid.\"plant.nope[1]\"", "nope"),
     ('gamma = []', "grid.\"gamma\"", "empty grid"),

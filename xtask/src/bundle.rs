@@ -127,6 +127,7 @@ fn default_archives() -> Result<Vec<Archive>, String> {
         controller_archive("RnnDscController", "rnn-dsc", 1, None, None),
         controller_archive("RnnDscController2", "rnn-dsc", 2, None, None),
         controller_archive("CompositeController", "composite", 1, None, None),
+        preset_composite(&r.join("two-link.toml"), "CompositeController2")?,
         sensors_archive("JointSensors", 1),
         sensors_archive("JointSensors2", 2),
     ];
@@ -138,6 +139,42 @@ fn default_archives() -> Result<Vec<Archive>, String> {
     )?);
     v.extend(robot_archives(&root().join(ARM7_FILE), ARM7_ID)?);
     Ok(v)
+}
+
+/// The composite baseline for a preset plant built without a robot-file suffix
+/// (`CompositeController2` for FlexJointPlant2): the `[defaults]` derived from
+/// the preset's robot file as for a robot-file build ([`RobotDefaults::composite`]
+/// and the file's nominal model), with the preset's own built-in reference (the
+/// one RnnDscController2 tracks), so that both controllers of the plant track
+/// the same q_d.
+fn preset_composite(file: &Path, id: &str) -> Result<Archive, String> {
+    let at = |e: String| format!("{}: {e}", file.display());
+    let robot = RobotFile::parse(&read(file)?).map_err(at)?.robot();
+    robot.validate().map_err(|e| at(e.to_string()))?;
+    let d = RobotDefaults::new(&robot);
+    let (_, rnn) = d.rnn_dsc();
+    let mut comp = d.composite();
+    comp.extend(nominal_of(&rnn));
+    Ok(controller_archive(
+        id,
+        "composite",
+        robot.n(),
+        None,
+        Some(comp),
+    ))
+}
+
+/// The controller parameters of the nominal model the start plan reads.
+const NOMINAL_KEYS: [&str; 6] = ["nom_I", "nom_J", "nom_K", "nom_Mgl", "nom_Fv", "nom_B"];
+
+/// The nominal-model entries (`nom_*`) of a `[defaults]` table, for the
+/// composite archive of the same build: the start plan (`start_shaping`) of
+/// either controller then plans with the same model, the file's.
+fn nominal_of(defaults: &toml::Table) -> toml::Table {
+    NOMINAL_KEYS
+        .iter()
+        .filter_map(|&k| defaults.get(k).map(|v| (k.to_string(), v.clone())))
+        .collect()
 }
 
 /// `sp_Gamma` of a spatial arm's RnnDsc: the network adapts (the law's default
@@ -181,13 +218,12 @@ impl RobotDefaults {
     }
 
     /// `[defaults]` of the RnnDsc archive: K_nom and gain_s2 per joint
-    /// ([`JointModel::k_nom`], [`JointModel::gain_s2`]), the robot-file reference
-    /// amplitude, and the nominal model of the file (`nom_I` the inertia with
+    /// ([`JointModel::k_nom`], [`JointModel::gain_s2`]) and the nominal model of the file (`nom_I` the inertia with
     /// the other joints free, `1 / (M^-1)_ii` at rest, as the two-link preset's;
     /// the drive's `nom_J`, `nom_K`, `nom_Fv`, `nom_B`; `nom_Mgl` the gravity
     /// stiffness at rest), which the start plan, the command-filtered laws and
     /// the step rule use.
-    fn rnn_dsc(&self, links: &[Link]) -> (Vec<f64>, toml::Table) {
+    fn rnn_dsc(&self) -> (Vec<f64>, toml::Table) {
         let k_nom: Vec<f64> = self.joints.iter().map(JointModel::k_nom).collect();
         let gain_s2: Vec<f64> = self
             .joints
@@ -196,10 +232,6 @@ impl RobotDefaults {
             .map(|(j, &k)| j.gain_s2(k))
             .collect();
         let mut t = toml::Table::new();
-        t.insert(
-            "ref_amplitude".into(),
-            floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]),
-        );
         t.insert("gain_s2".into(), floats(&gain_s2));
         let per =
             |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
@@ -264,7 +296,7 @@ impl RobotDefaults {
     /// Fv_i + B_i, and the single link's gains rescaled to each joint's elastic mode
     /// (omega_n = 0.3 w_e, K_v = 0.6 J w_e; on the paper robot, w_e = 33.2 rad/s:
     /// omega_n = 9.95, K_v = 19.9).
-    fn composite(&self, links: &[Link]) -> toml::Table {
+    fn composite(&self) -> toml::Table {
         let mut t = toml::Table::new();
         let per =
             |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
@@ -274,10 +306,6 @@ impl RobotDefaults {
         t.insert("damping".into(), floats(&slow.damping));
         t.insert("omega_n".into(), per(JointModel::composite_omega_n));
         t.insert("K_v".into(), per(JointModel::composite_k_v));
-        t.insert(
-            "ref_amplitude".into(),
-            floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]),
-        );
         t
     }
 }
@@ -340,7 +368,7 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
         };
         (d, robot.links, rnn, toml::Table::new())
     };
-    let (k_nom, mut rnn) = d.rnn_dsc(&links);
+    let (k_nom, mut rnn) = d.rnn_dsc();
     let unstable = d.unsampleable_motor_loops(&k_nom);
     // A spatial arm's RnnDsc and a planar one of three joints or more run the
     // singular-perturbation law by default; the warning is for archives whose
@@ -359,8 +387,13 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
         );
     }
     rnn.extend(rnn_extra);
-    let mut comp = d.composite(&links);
+    let mut comp = d.composite();
     comp.extend(comp_extra);
+    comp.extend(nominal_of(&rnn));
+    let reference = floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]);
+    for defaults in [&mut rnn, &mut comp] {
+        defaults.insert("ref_amplitude".into(), reference.clone());
+    }
     let n = links.len();
     Ok(vec![
         plant,
@@ -538,11 +571,11 @@ mod tests {
         let d = RobotDefaults::new(&robot);
         assert!((d.m_diag[0] - 0.1).abs() < 1e-15 && (d.m_eff[0] - 0.1).abs() < 1e-15);
         assert!((d.mgl[0] - 0.98).abs() < 1e-15);
-        let (k, rnn) = d.rnn_dsc(&robot.links);
+        let (k, rnn) = d.rnn_dsc();
         assert!((k[0] - 100.0).abs() < 1e-9, "{k:?}");
         let g = rnn["gain_s2"].as_array().unwrap()[0].as_float().unwrap();
         assert!((g - 1.0).abs() < 1e-12, "{g}");
-        let c = d.composite(&robot.links);
+        let c = d.composite();
         let first = |key: &str| c[key].as_array().unwrap()[0].as_float().unwrap();
         assert!((first("inertia") - 1.1).abs() < 1e-12);
         assert!((first("damping") - 2.0).abs() < 1e-15);
@@ -628,7 +661,7 @@ mod tests {
         let text = fs::read_to_string(root().join(THREE_LINK_FILE)).unwrap();
         let robot = RobotFile::parse(&text).unwrap().robot();
         let d = RobotDefaults::new(&robot);
-        let (k_nom, rnn) = d.rnn_dsc(&robot.links);
+        let (k_nom, rnn) = d.rnn_dsc();
         let g: Vec<f64> = rnn["gain_s2"]
             .as_array()
             .unwrap()
@@ -658,6 +691,47 @@ mod tests {
         // Joint 3 of the example is the capped one (K_nom = K = 150).
         assert_eq!(k_nom[2], 150.0);
         assert!((g[2] - 0.446).abs() < 1e-3, "{}", g[2]);
+    }
+
+    /// CompositeController2 plans with the nominal model RnnDscController2 has
+    /// built in (the two-link preset's closed form, `NominalJoint::for_joints(2)`),
+    /// its slow model is M_ii(0) + J_i, and it keeps the preset's reference.
+    #[test]
+    fn two_link_composite_carries_the_presets_nominal_model() {
+        let a =
+            preset_composite(&root().join("robots/two-link.toml"), "CompositeController2").unwrap();
+        let c: toml::Table = a.resources[0].1.parse().unwrap();
+        assert_eq!(c["n"].as_integer(), Some(2));
+        let d = c["defaults"].as_table().unwrap();
+        let preset = rnn_dsc::NominalJoint::for_joints(2);
+        let fields: [(&str, fn(&rnn_dsc::NominalJoint) -> f64); 6] = [
+            ("nom_I", |j| j.inertia),
+            ("nom_J", |j| j.j),
+            ("nom_K", |j| j.k),
+            ("nom_Mgl", |j| j.mgl),
+            ("nom_Fv", |j| j.fv),
+            ("nom_B", |j| j.b),
+        ];
+        for (key, field) in fields {
+            for (i, (got, p)) in reals(d, key).iter().zip(&preset).enumerate() {
+                assert!(
+                    (got - field(p)).abs() <= 1e-12 * field(p).abs(),
+                    "{key}[{}]: {got} against {}",
+                    i + 1,
+                    field(p)
+                );
+            }
+        }
+        // M(0) of the 2R preset by hand: M_11 = I1 + I2 + m1 c1^2 + m2 (l1^2 + c2^2 + 2 l1 c2).
+        let (m1, m2, l1, l2) = (2.0, 0.85, 0.35, 0.31);
+        let (c1, c2) = (l1 / 2.0, l2 / 2.0);
+        let (i1, i2) = (m1 * l1 * l1 / 12.0, m2 * l2 * l2 / 12.0);
+        let m11 = i1 + i2 + m1 * c1 * c1 + m2 * (l1 * l1 + c2 * c2 + 2.0 * l1 * c2);
+        let m22 = i2 + m2 * c2 * c2;
+        let inertia = reals(d, "inertia");
+        assert!((inertia[0] - (m11 + 1.0)).abs() < 1e-12, "{inertia:?}");
+        assert!((inertia[1] - (m22 + 1.0)).abs() < 1e-12, "{inertia:?}");
+        assert!(!d.contains_key("ref_amplitude"));
     }
 
     /// The array of numbers `key` of a `[defaults]` table.

@@ -67,8 +67,8 @@ impl NominalJoint {
     /// Defaults for `n` joints: the paper's single link for `n = 1`; for `n >= 2` the
     /// two-link preset of the contract (m = (2, 0.85) kg, l = (0.35, 0.31) m, lc = l/2,
     /// I = m l^2/12, K = 100, J = 1, B = Fv = 1) at q = 0, each joint seen alone:
-    /// inertia `1 / (M(0)^-1)_ii` (0.1075, 0.00961 kg m^2) and gravity stiffness
-    /// `dG_i/dq_i` (6.35, 1.29 N m); joints beyond the second repeat the second.
+    /// inertia `1 / (M(0)^-1)_ii` (0.1077, 0.00961 kg m^2) and gravity stiffness
+    /// `dG_i/dq_i` (7.64, 1.29 N m); joints beyond the second repeat the second.
     pub fn for_joints(n: usize) -> Vec<Self> {
         if n == 1 {
             return vec![Self::paper()];
