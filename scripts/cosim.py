@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import ctypes
 import math
+import os
 import shutil
 from dataclasses import dataclass
 from typing import Callable, Dict, Optional
@@ -477,3 +478,15 @@ def run_ssp(ssp: str, h: float = 1e-4, t_end: Optional[float] = None,
         for u in units:
             _close(u)
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def map_parallel(fn: Callable, jobs, workers: Optional[int] = None) -> list:
+    """[fn(*args) for args in jobs], in a process pool of `workers` (default: one per
+    core). Each closed loop is independent and deterministic, so the results do not
+    depend on the pool; `fn` must be a module-level function (it is pickled)."""
+    from concurrent.futures import ProcessPoolExecutor
+    jobs = list(jobs)
+    if not jobs:
+        return []
+    with ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1) as ex:
+        return list(ex.map(fn, *zip(*jobs)))

@@ -28,12 +28,12 @@ import json
 import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reproduce_docs  # noqa: E402
+from cosim import map_parallel  # noqa: E402
 from realloop import loop, ripple  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
@@ -156,13 +156,12 @@ def run_rows(specs):
     """Rows of (label, name, params, seeded, h, delay, seeds), every closed loop in a
     process pool of one worker per core (each loop is independent and deterministic)."""
     jobs = [(k, s) for k, (_, _, _, _, _, _, seeds) in enumerate(specs) for s in range(seeds)]
-    with ProcessPoolExecutor(max_workers=os.cpu_count() or 1) as ex:
-        futures = {}
-        for k, s in jobs:
-            _, name, params, seeded, h, delay, _ = specs[k]
-            p = {**params, "seed": s} if seeded else params
-            futures[(k, s)] = ex.submit(run_one, name, p, h, delay, s)
-        done = {key: f.result() for key, f in futures.items()}
+
+    def args(k, s):
+        _, name, params, seeded, h, delay, _ = specs[k]
+        return name, {**params, "seed": s} if seeded else params, h, delay, s
+
+    done = dict(zip(jobs, map_parallel(run_one, [args(k, s) for k, s in jobs])))
     rows = []
     for k, (label, name, params, _, h, delay, seeds) in enumerate(specs):
         runs = [done[(k, s)] for s in range(seeds)]
@@ -234,9 +233,8 @@ def run_case(case, s):
 def run_cases(cases):
     """Every seed of every case in a process pool (one worker per core); the rows in the
     layout of run_rows, with the case's keys."""
-    with ProcessPoolExecutor(max_workers=os.cpu_count() or 1) as ex:
-        futures = {(k, s): ex.submit(run_case, c, s) for k, c in enumerate(cases) for s in range(c["seeds"])}
-        done = {key: f.result() for key, f in futures.items()}
+    jobs = [(k, s) for k, c in enumerate(cases) for s in range(c["seeds"])]
+    done = dict(zip(jobs, map_parallel(run_case, [(cases[k], s) for k, s in jobs])))
     rows = []
     for k, c in enumerate(cases):
         runs = [done[(k, s)] for s in range(c["seeds"])]

@@ -22,11 +22,10 @@ import json
 import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reproduce_docs  # noqa: E402
-from cosim import run_closed_loop  # noqa: E402
+from cosim import map_parallel, run_closed_loop  # noqa: E402
 from realloop import ripple  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
@@ -85,8 +84,7 @@ def run() -> str:
         seeds = RNN_SEEDS if "RnnDsc" in c else (None,)
         jobs += [(c, p, h, s, None) for h in STEPS for s in seeds]
         jobs += [(c, p, h, s, sensors_of(p)) for h in NOISY_STEPS for s in seeds]
-    with ProcessPoolExecutor(max_workers=os.cpu_count() or 1) as ex:
-        results = list(ex.map(run_one, *zip(*jobs)))
+    results = map_parallel(run_one, jobs)
     rows = {}
     for (c, p, h, _, sensors), r in zip(jobs, results):
         rows.setdefault((c, p, sensors), {}).setdefault(h, []).append(r)

@@ -31,9 +31,9 @@ import argparse
 import itertools
 import os
 import sys
-from concurrent.futures import ProcessPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cosim import map_parallel  # noqa: E402
 from realloop import loop, ripple  # noqa: E402
 
 ARCHIVE = "CompositeController2"
@@ -86,8 +86,7 @@ def main() -> None:
     base = defaults()
     grid = list(itertools.product(OMEGA_SCALE[0], K_V_SCALE[0], OMEGA_SCALE[1], K_V_SCALE[1], K_I_REL))
     params = [setting(base, *g) for g in grid]
-    with ProcessPoolExecutor(max_workers=args.jobs) as ex:
-        results = list(ex.map(evaluate, params))
+    results = map_parallel(evaluate, [(p,) for p in params], workers=args.jobs)
     def admissible(r: dict) -> bool:
         return r["mse"] is not None and r["ripple"] <= RIPPLE_MAX
 
