@@ -251,30 +251,22 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
         m = _Metrics(n, h, steps, e_limit, record)
         if record and s_set is not None:
             qm_log = np.empty((steps, n))
-        diverged_at = None
-        message = ""
-        for k in range(steps):
-            t = k * h
+
+        def step(k, t):
+            """One communication step; the failure message, or None."""
             if p_get(pc, vr_plant_x, nx, x) > WARNING:
-                diverged_at, message = t, "plant fmi2GetReal failed"
-                break
+                return "plant fmi2GetReal failed"
+            measured = x
             if s_set is not None:
                 if s_set(sc_, vr_sens_in, nx, x) > WARNING or s_get(sc_, vr_sens_out, nx, xm) > WARNING:
-                    diverged_at, message = t, "sensors fmi2SetReal/fmi2GetReal failed: " + (
-                        sens.log[-1][1] if sens.log else "")
-                    break
-                if c_set(cc, vr_ctrl_x, nx, xm) > WARNING:
-                    diverged_at, message = t, "controller fmi2SetReal failed"
-                    break
-            elif c_set(cc, vr_ctrl_x, nx, x) > WARNING:
-                diverged_at, message = t, "controller fmi2SetReal failed"
-                break
+                    return "sensors fmi2SetReal/fmi2GetReal failed: " + (sens.log[-1][1] if sens.log else "")
+                measured = xm
+            if c_set(cc, vr_ctrl_x, nx, measured) > WARNING:
+                return "controller fmi2SetReal failed"
             if c_get(cc, vr_ctrl_out, ny, y) > WARNING:
-                diverged_at, message = t, "controller fmi2GetReal failed"
-                break
+                return "controller fmi2GetReal failed"
             if p_set(pc, vr_plant_u, nn, y) > WARNING:
-                diverged_at, message = t, "plant fmi2SetReal(u) failed"
-                break
+                return "plant fmi2SetReal(u) failed"
             if tau_l is not None:
                 tl[:] = list(tau_l(t))
                 p_set(pc, vr_plant_tl, nn, tl)
@@ -283,14 +275,20 @@ def run_closed_loop(controller: str, plant: str, h: float = 1e-4, t_end: float =
                 qm_log[k] = xm[:n]
             sc = c_step(cc, ctypes.c_double(t), ctypes.c_double(h), 1)
             if s_set is not None and s_step(sc_, ctypes.c_double(t), ctypes.c_double(h), 1) > WARNING:
-                diverged_at = t
-                message = sens.log[-1][1] if sens.log else "sensors fmi2DoStep failed"
-                break
+                return sens.log[-1][1] if sens.log else "sensors fmi2DoStep failed"
             sp = p_step(pc, ctypes.c_double(t), ctypes.c_double(h), 1)
             if sc > WARNING or sp > WARNING:
-                diverged_at = t
                 logs = [m for _, m in ctrl.log + plnt.log]
-                message = logs[-1] if logs else f"fmi2DoStep status {sc}/{sp}"
+                return logs[-1] if logs else f"fmi2DoStep status {sc}/{sp}"
+            return None
+
+        diverged_at = None
+        message = ""
+        for k in range(steps):
+            t = k * h
+            failure = step(k, t)
+            if failure is not None:
+                diverged_at, message = t, failure
                 break
         result, done = m.result(diverged_at, message)
         if record:

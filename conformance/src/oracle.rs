@@ -186,25 +186,13 @@ impl F {
     /// The columns with an entry (x or a footnote) in the standard's
     /// tables, ME and CS together (their states are disjoint).
     pub fn allowed_states(self) -> &'static [St] {
-        const ALIVE: &[St] = &[
-            Instantiated,
-            InitializationMode,
-            EventMode,
-            ContinuousTimeMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-        ];
-        const GET: &[St] = &[
-            InitializationMode,
-            EventMode,
-            ContinuousTimeMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-        ];
+        // Every state but Fatal (the last of `St::ALL`).
+        const ALIVE: &[St] = St::ALL.split_last().unwrap().1;
+        // Every state but Instantiated (the first) and Fatal.
+        const GET: &[St] = ALIVE.split_first().unwrap().1;
+        const _: () = assert!(
+            matches!(St::ALL[0], Instantiated) && matches!(St::ALL[St::ALL.len() - 1], Fatal)
+        );
         const ME_GET: &[St] = &[
             InitializationMode,
             EventMode,

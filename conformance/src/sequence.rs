@@ -251,42 +251,43 @@ pub fn random_call(
     let c = inst.c;
     let kind = m.kind;
     // Pick the function: the lifecycle ones of the interface more often.
-    let life: &[F] = match kind {
-        Kind::CoSimulation => &[
-            F::SetupExperiment,
-            F::EnterInitializationMode,
-            F::ExitInitializationMode,
-            F::DoStep,
-            F::DoStep,
-            F::DoStep,
-            F::SetReal,
-            F::SetReal,
-            F::GetReal,
-            F::Terminate,
-            F::Reset,
-            F::GetFMUstate,
-            F::SetFMUstate,
-            F::GetRealStatus,
-        ],
-        Kind::ModelExchange => &[
-            F::SetupExperiment,
-            F::EnterInitializationMode,
-            F::ExitInitializationMode,
-            F::NewDiscreteStates,
-            F::EnterContinuousTimeMode,
-            F::SetTime,
-            F::SetTime,
-            F::SetContinuousStates,
-            F::GetDerivatives,
-            F::CompletedIntegratorStep,
-            F::EnterEventMode,
-            F::SetReal,
-            F::GetReal,
-            F::Terminate,
-            F::Reset,
-            F::GetFMUstate,
-            F::SetFMUstate,
-        ],
+    const SETUP: [F; 3] = [
+        F::SetupExperiment,
+        F::EnterInitializationMode,
+        F::ExitInitializationMode,
+    ];
+    // The calls of both interfaces after their own stepping ones.
+    const BOTH: [F; 6] = [
+        F::SetReal,
+        F::GetReal,
+        F::Terminate,
+        F::Reset,
+        F::GetFMUstate,
+        F::SetFMUstate,
+    ];
+    let life: Vec<F> = match kind {
+        Kind::CoSimulation => [
+            &SETUP[..],
+            &[F::DoStep, F::DoStep, F::DoStep, F::SetReal],
+            &BOTH,
+            &[F::GetRealStatus],
+        ]
+        .concat(),
+        Kind::ModelExchange => [
+            &SETUP[..],
+            &[
+                F::NewDiscreteStates,
+                F::EnterContinuousTimeMode,
+                F::SetTime,
+                F::SetTime,
+                F::SetContinuousStates,
+                F::GetDerivatives,
+                F::CompletedIntegratorStep,
+                F::EnterEventMode,
+            ],
+            &BOTH,
+        ]
+        .concat(),
     };
     // Mostly calls the state allows (so that every state is visited
     // often), the lifecycle ones preferred; otherwise any function.

@@ -198,6 +198,26 @@ macro_rules! __fmi2_array_function {
     };
 }
 
+/// For [`export_fmu_functions!`]: the fmi2GetXXX and fmi2SetXXX functions
+/// of each variable type, `(vr, n, value)` into the instance's methods.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_get_set_functions {
+    ($($get:ident, $set:ident: $ty:ty => $get_method:ident, $set_method:ident;)+) => {
+        $(
+            $crate::__fmi2_array_function!($get(vr: *const fmi2ValueReference, n: usize, value: *mut $ty) {
+                vr = slice(vr, n, "vr");
+                value = slice_mut(value, n, "value");
+            } -> $get_method);
+
+            $crate::__fmi2_array_function!($set(vr: *const fmi2ValueReference, n: usize, value: *const $ty) {
+                vr = slice(vr, n, "vr");
+                value = slice(value, n, "value");
+            } -> $set_method);
+        )+
+    };
+}
+
 /// For [`export_fmu_functions!`]: an fmi2Get*Status function; with a
 /// `kind => value` the one kind of status this type reports and how to
 /// read it, without it none (fmi2Discard after the checks).
@@ -500,66 +520,11 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2Reset", |i| i.reset()).raw()
             }
 
-            $crate::__fmi2_array_function!(fmi2GetReal(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) {
-                vr = slice(vr, n, "vr");
-                value = slice_mut(value, n, "value");
-            } -> get_real);
-
-            $crate::__fmi2_array_function!(fmi2GetInteger(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) {
-                vr = slice(vr, n, "vr");
-                value = slice_mut(value, n, "value");
-            } -> get_integer);
-
-            $crate::__fmi2_array_function!(fmi2GetBoolean(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean) {
-                vr = slice(vr, n, "vr");
-                value = slice_mut(value, n, "value");
-            } -> get_boolean);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetString";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let _ = try_arg!(inst, F, slice_mut(value, n, "value"));
-                    inst.get_or_set_string(F, vr, Allowed::GET_VALUES)
-                })
-                .raw()
-            }
-
-            $crate::__fmi2_array_function!(fmi2SetReal(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) {
-                vr = slice(vr, n, "vr");
-                value = slice(value, n, "value");
-            } -> set_real);
-
-            $crate::__fmi2_array_function!(fmi2SetInteger(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) {
-                vr = slice(vr, n, "vr");
-                value = slice(value, n, "value");
-            } -> set_integer);
-
-            $crate::__fmi2_array_function!(fmi2SetBoolean(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) {
-                vr = slice(vr, n, "vr");
-                value = slice(value, n, "value");
-            } -> set_boolean);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2String,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetString";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let _ = try_arg!(inst, F, slice(value, n, "value"));
-                    inst.get_or_set_string(F, vr, Allowed::SET_DISCRETE_VALUES)
-                })
-                .raw()
+            $crate::__fmi2_get_set_functions! {
+                fmi2GetReal, fmi2SetReal: fmi2Real => get_real, set_real;
+                fmi2GetInteger, fmi2SetInteger: fmi2Integer => get_integer, set_integer;
+                fmi2GetBoolean, fmi2SetBoolean: fmi2Boolean => get_boolean, set_boolean;
+                fmi2GetString, fmi2SetString: fmi2String => get_string, set_string;
             }
 
             #[no_mangle]

@@ -5,9 +5,19 @@
 use crate::fsm::{Allowed, State};
 use crate::logging::{Category, Log};
 use crate::state_io::Snapshot;
-use crate::types::{fmi2False, EventInfo, FmuType, Status};
+use crate::types::{fmi2False, fmi2String, EventInfo, FmuType, Status};
 use crate::{resource_path, Model, StepOutcome, Table};
 use model_description::{BaseType, Causality, Initial, ScalarVariable, VarType, Variability};
+
+/// Returns the refusal's status from the enclosing function when a guard
+/// (`Result<(), Status>`) refuses the call.
+macro_rules! try_status {
+    ($guard:expr) => {
+        if let Err(s) = $guard {
+            return s;
+        }
+    };
+}
 
 /// Marks live instances, so that a stale or foreign pointer is reported
 /// instead of used (best effort: the standard makes such calls undefined).
@@ -379,9 +389,7 @@ impl<M: Model> Instance<M> {
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
         const F: &str = "fmi2SetDebugLogging";
-        if let Err(s) = self.guard(F, Allowed::SET_DEBUG_LOGGING) {
-            return s;
-        }
+        try_status!(self.guard(F, Allowed::SET_DEBUG_LOGGING));
         match self.log.set(on, categories) {
             Ok(()) => Status::Ok,
             Err(e) => self.fail(F, e),
@@ -390,9 +398,7 @@ impl<M: Model> Instance<M> {
 
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
         const F: &str = "fmi2SetupExperiment";
-        if let Err(s) = self.guard(F, Allowed::SETUP_EXPERIMENT) {
-            return s;
-        }
+        try_status!(self.guard(F, Allowed::SETUP_EXPERIMENT));
         if !start_time.is_finite() {
             return self.fail(F, format!("startTime {start_time} is not finite"));
         }
@@ -427,9 +433,7 @@ impl<M: Model> Instance<M> {
 
     pub fn enter_initialization_mode(&mut self) -> Status {
         const F: &str = "fmi2EnterInitializationMode";
-        if let Err(s) = self.guard(F, Allowed::ENTER_INITIALIZATION_MODE) {
-            return s;
-        }
+        try_status!(self.guard(F, Allowed::ENTER_INITIALIZATION_MODE));
         self.run.time = self.run.start_time;
         self.model.set_time(self.run.time);
         self.run.state = State::InitializationMode;
@@ -438,9 +442,7 @@ impl<M: Model> Instance<M> {
 
     pub fn exit_initialization_mode(&mut self) -> Status {
         const F: &str = "fmi2ExitInitializationMode";
-        if let Err(s) = self.guard(F, Allowed::EXIT_INITIALIZATION_MODE) {
-            return s;
-        }
+        try_status!(self.guard(F, Allowed::EXIT_INITIALIZATION_MODE));
         if let Err(e) = self.model.exit_initialization(self.run.start_time) {
             return self.fail(F, e);
         }
@@ -454,18 +456,14 @@ impl<M: Model> Instance<M> {
 
     pub fn terminate(&mut self) -> Status {
         const F: &str = "fmi2Terminate";
-        if let Err(s) = self.guard(F, Allowed::TERMINATE) {
-            return s;
-        }
+        try_status!(self.guard(F, Allowed::TERMINATE));
         self.run.state = State::Terminated;
         Status::Ok
     }
 
     pub fn reset(&mut self) -> Status {
         const F: &str = "fmi2Reset";
-        if let Err(s) = self.guard(F, Allowed::RESET) {
-            return s;
-        }
+        try_status!(self.guard(F, Allowed::RESET));
         self.model = self.initial.clone();
         self.run = Run::INSTANTIATED;
         self.event("reset to the instantiated state");
@@ -482,9 +480,7 @@ impl<M: Model> Instance<M> {
         out: &mut [T],
         mut get: impl FnMut(&mut Self, u32, M::Tag) -> Result<T, Status>,
     ) -> Status {
-        if let Err(s) = self.guard(func, Allowed::GET_VALUES) {
-            return s;
-        }
+        try_status!(self.guard(func, Allowed::GET_VALUES));
         for (&r, o) in vr.iter().zip(out.iter_mut()) {
             match self.variable(func, r, ty).and_then(|tag| get(self, r, tag)) {
                 Ok(x) => *o = x,
@@ -535,12 +531,20 @@ impl<M: Model> Instance<M> {
         )
     }
 
+    /// fmi2GetString: see [`Self::get_or_set_string`].
+    pub fn get_string(&mut self, vr: &[u32], _value: &mut [fmi2String]) -> Status {
+        self.get_or_set_string("fmi2GetString", vr, Allowed::GET_VALUES)
+    }
+
+    /// fmi2SetString: see [`Self::get_or_set_string`].
+    pub fn set_string(&mut self, vr: &[u32], _value: &[fmi2String]) -> Status {
+        self.get_or_set_string("fmi2SetString", vr, Allowed::SET_DISCRETE_VALUES)
+    }
+
     /// The project's FMUs have no String variables: any value reference is
     /// an error (unknown, or of another type).
-    pub fn get_or_set_string(&mut self, func: &str, vr: &[u32], allowed: Allowed) -> Status {
-        if let Err(s) = self.guard(func, allowed) {
-            return s;
-        }
+    fn get_or_set_string(&mut self, func: &str, vr: &[u32], allowed: Allowed) -> Status {
+        try_status!(self.guard(func, allowed));
         if let Some(&r) = vr.first() {
             return match self.variable(func, r, BaseType::String) {
                 Ok(_) => unreachable!("no String variables"),
@@ -562,20 +566,15 @@ impl<M: Model> Instance<M> {
         values: &[T],
         mut set: impl FnMut(&mut Self, u32, M::Tag, T) -> Result<(), Status>,
     ) -> Status {
-        if let Err(s) = self.guard(func, allowed) {
-            return s;
-        }
+        try_status!(self.guard(func, allowed));
         for (&r, &x) in vr.iter().zip(values) {
             let tag = match self.variable(func, r, ty) {
                 Ok(t) => t,
                 Err(s) => return s,
             };
-            if let Err(s) = self
+            try_status!(self
                 .check_settable(func, r)
-                .and_then(|()| set(self, r, tag, x))
-            {
-                return s;
-            }
+                .and_then(|()| set(self, r, tag, x)));
         }
         Status::Ok
     }
@@ -840,9 +839,7 @@ impl<M: Model> Instance<M> {
 
     pub fn enter_event_mode(&mut self) -> Status {
         const F: &str = "fmi2EnterEventMode";
-        if let Err(s) = self.guard_me(F, Allowed::ENTER_EVENT_MODE) {
-            return s;
-        }
+        try_status!(self.guard_me(F, Allowed::ENTER_EVENT_MODE));
         if let Err(e) = self.check_stop_time(self.run.time, 0.0) {
             return self.fail(F, e);
         }
@@ -853,9 +850,7 @@ impl<M: Model> Instance<M> {
 
     pub fn new_discrete_states(&mut self, info: &mut EventInfo) -> Status {
         const F: &str = "fmi2NewDiscreteStates";
-        if let Err(s) = self.guard_me(F, Allowed::NEW_DISCRETE_STATES) {
-            return s;
-        }
+        try_status!(self.guard_me(F, Allowed::NEW_DISCRETE_STATES));
         info.new_discrete_states_needed = fmi2False;
         info.terminate_simulation = fmi2False;
         info.nominals_of_continuous_states_changed = fmi2False;
@@ -867,18 +862,14 @@ impl<M: Model> Instance<M> {
 
     pub fn enter_continuous_time_mode(&mut self) -> Status {
         const F: &str = "fmi2EnterContinuousTimeMode";
-        if let Err(s) = self.guard_me(F, Allowed::ENTER_CONTINUOUS_TIME_MODE) {
-            return s;
-        }
+        try_status!(self.guard_me(F, Allowed::ENTER_CONTINUOUS_TIME_MODE));
         self.run.state = State::ContinuousTimeMode;
         Status::Ok
     }
 
     pub fn completed_integrator_step(&mut self) -> Status {
         const F: &str = "fmi2CompletedIntegratorStep";
-        if let Err(s) = self.guard_me(F, Allowed::COMPLETED_INTEGRATOR_STEP) {
-            return s;
-        }
+        try_status!(self.guard_me(F, Allowed::COMPLETED_INTEGRATOR_STEP));
         // An integrator may evaluate the derivatives past stopTime (CVODE
         // does); completing a step there is computing past it.
         if let Err(e) = self.check_stop_time(self.run.time, 0.0) {
@@ -890,9 +881,7 @@ impl<M: Model> Instance<M> {
 
     pub fn set_time(&mut self, t: f64) -> Status {
         const F: &str = "fmi2SetTime";
-        if let Err(s) = self.guard_me(F, Allowed::SET_TIME) {
-            return s;
-        }
+        try_status!(self.guard_me(F, Allowed::SET_TIME));
         if !t.is_finite() {
             return self.fail(F, format!("time {t} is not finite"));
         }
@@ -929,9 +918,7 @@ impl<M: Model> Instance<M> {
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
         const F: &str = "fmi2SetContinuousStates";
-        if let Err(s) = self.guard_me_states(F, Allowed::SET_CONTINUOUS_STATES, x.len()) {
-            return s;
-        }
+        try_status!(self.guard_me_states(F, Allowed::SET_CONTINUOUS_STATES, x.len()));
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return self.fail(F, format!("state {} = {} is not finite", i + 1, x[i]));
         }
@@ -941,18 +928,14 @@ impl<M: Model> Instance<M> {
 
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
         const F: &str = "fmi2GetContinuousStates";
-        if let Err(s) = self.guard_me_states(F, Allowed::GET_ME_VALUES, x.len()) {
-            return s;
-        }
+        try_status!(self.guard_me_states(F, Allowed::GET_ME_VALUES, x.len()));
         self.model.get_states(x);
         Status::Ok
     }
 
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
         const F: &str = "fmi2GetDerivatives";
-        if let Err(s) = self.guard_me_states(F, Allowed::GET_ME_VALUES, dx.len()) {
-            return s;
-        }
+        try_status!(self.guard_me_states(F, Allowed::GET_ME_VALUES, dx.len()));
         match self.model.get_derivatives(dx) {
             Ok(()) => Status::Ok,
             Err(e) => self.fail(F, e),
@@ -961,18 +944,14 @@ impl<M: Model> Instance<M> {
 
     pub fn get_nominals(&mut self, x: &mut [f64]) -> Status {
         const F: &str = "fmi2GetNominalsOfContinuousStates";
-        if let Err(s) = self.guard_me_states(F, Allowed::GET_NOMINALS, x.len()) {
-            return s;
-        }
+        try_status!(self.guard_me_states(F, Allowed::GET_NOMINALS, x.len()));
         x.fill(1.0);
         Status::Ok
     }
 
     pub fn get_event_indicators(&mut self, n: usize) -> Status {
         const F: &str = "fmi2GetEventIndicators";
-        if let Err(s) = self.guard_me(F, Allowed::GET_ME_VALUES) {
-            return s;
-        }
+        try_status!(self.guard_me(F, Allowed::GET_ME_VALUES));
         if n != 0 {
             return self.fail(F, format!("ni = {n}, the model has no event indicators"));
         }
@@ -983,9 +962,7 @@ impl<M: Model> Instance<M> {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         const F: &str = "fmi2DoStep";
-        if let Err(s) = self.guard_cs(F, Allowed::DO_STEP) {
-            return s;
-        }
+        try_status!(self.guard_cs(F, Allowed::DO_STEP));
         if !(h.is_finite() && h > 0.0) {
             return self.fail(
                 F,
@@ -1065,9 +1042,7 @@ impl<M: Model> Instance<M> {
         allowed: Allowed,
         why: &str,
     ) -> Status {
-        if let Err(s) = self.guard_for(func, interface, allowed) {
-            return s;
-        }
+        try_status!(self.guard_for(func, interface, allowed));
         self.fail(func, why)
     }
 
@@ -1077,9 +1052,7 @@ impl<M: Model> Instance<M> {
     /// value), fmi2Discard for the others (no asynchronous step, so no
     /// pending status, and no Integer or String status at all).
     pub fn status_query(&mut self, func: &str, value_is_null: bool, known_kind: bool) -> Status {
-        if let Err(s) = self.guard_cs(func, Allowed::GET_STATUS) {
-            return s;
-        }
+        try_status!(self.guard_cs(func, Allowed::GET_STATUS));
         if value_is_null {
             return self.fail(func, "value is NULL");
         }

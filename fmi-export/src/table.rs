@@ -78,26 +78,6 @@ impl<T> TableBuilder<T> {
         )
     }
 
-    /// A continuous Real input with start value.
-    pub fn input(
-        &mut self,
-        name: impl Into<String>,
-        description: impl Into<String>,
-        unit: Option<&'static str>,
-        start: f64,
-        tag: T,
-    ) -> usize {
-        self.add(
-            name,
-            description,
-            Causality::Input,
-            Variability::Continuous,
-            None,
-            VarType::real(unit, Some(start)),
-            tag,
-        )
-    }
-
     pub fn finish(
         self,
         info: ModelInfo,

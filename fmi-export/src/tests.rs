@@ -64,7 +64,15 @@ impl Model for Toy {
             panic!("toy: load panics");
         }
         let mut b = TableBuilder::default();
-        b.input("u", "input", None, 0.0, Tag::U);
+        b.add(
+            "u",
+            "input",
+            Causality::Input,
+            Variability::Continuous,
+            None,
+            VarType::real(None, Some(0.0)),
+            Tag::U,
+        );
         b.parameter("x0", "start", None, 0.0, Tag::X0);
         let state = |i| {
             (

@@ -198,11 +198,13 @@ fn states_and_inputs(
     let mut inputs = |name: &str, what: &str, tag: fn(usize) -> PlantVar| -> Vec<usize> {
         (0..n)
             .map(|i| {
-                b.input(
+                b.add(
                     format!("{name}[{}]", i + 1),
                     format!("{what}, joint {}", i + 1),
-                    Some("N.m"),
-                    0.0,
+                    Causality::Input,
+                    Variability::Continuous,
+                    None,
+                    VarType::real(Some("N.m"), Some(0.0)),
                     tag(i),
                 )
             })

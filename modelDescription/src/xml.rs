@@ -58,32 +58,38 @@ pub struct XmlRoot<'a> {
     pub structure: XmlStructure,
 }
 
-#[derive(Debug, Serialize, Deserialize)]
-pub struct XmlMe<'a> {
-    #[serde(rename = "@modelIdentifier")]
-    pub model_identifier: Cow<'a, str>,
-    #[serde(rename = "@needsExecutionTool", default)]
-    pub needs_execution_tool: bool,
-    #[serde(rename = "@completedIntegratorStepNotNeeded", default)]
-    pub completed_integrator_step_not_needed: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
-    pub once_per_process: bool,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions", default)]
-    pub no_memory_management: bool,
-    #[serde(rename = "@canGetAndSetFMUstate", default)]
-    pub get_set_state: bool,
-    #[serde(rename = "@canSerializeFMUstate", default)]
-    pub serialize_state: bool,
-    #[serde(rename = "@providesDirectionalDerivative", default)]
-    pub directional_derivative: bool,
+/// Declares the element of one interface (`<ModelExchange>`,
+/// `<CoSimulation>`): its own attributes between `needsExecutionTool` and
+/// the capability flags both interfaces share, in the schema's order.
+macro_rules! interface_element {
+    ($name:ident { $(#[$attr:meta] pub $field:ident: $ty:ty,)* }) => {
+        #[derive(Debug, Serialize, Deserialize)]
+        pub struct $name<'a> {
+            #[serde(rename = "@modelIdentifier")]
+            pub model_identifier: Cow<'a, str>,
+            #[serde(rename = "@needsExecutionTool", default)]
+            pub needs_execution_tool: bool,
+            $(#[$attr] pub $field: $ty,)*
+            #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
+            pub once_per_process: bool,
+            #[serde(rename = "@canNotUseMemoryManagementFunctions", default)]
+            pub no_memory_management: bool,
+            #[serde(rename = "@canGetAndSetFMUstate", default)]
+            pub get_set_state: bool,
+            #[serde(rename = "@canSerializeFMUstate", default)]
+            pub serialize_state: bool,
+            #[serde(rename = "@providesDirectionalDerivative", default)]
+            pub directional_derivative: bool,
+        }
+    };
 }
 
-#[derive(Debug, Serialize, Deserialize)]
-pub struct XmlCs<'a> {
-    #[serde(rename = "@modelIdentifier")]
-    pub model_identifier: Cow<'a, str>,
-    #[serde(rename = "@needsExecutionTool", default)]
-    pub needs_execution_tool: bool,
+interface_element!(XmlMe {
+    #[serde(rename = "@completedIntegratorStepNotNeeded", default)]
+    pub completed_integrator_step_not_needed: bool,
+});
+
+interface_element!(XmlCs {
     #[serde(rename = "@canHandleVariableCommunicationStepSize", default)]
     pub variable_step: bool,
     #[serde(rename = "@canInterpolateInputs", default)]
@@ -92,17 +98,7 @@ pub struct XmlCs<'a> {
     pub max_output_derivative_order: u32,
     #[serde(rename = "@canRunAsynchronuously", default)]
     pub asynchronous: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
-    pub once_per_process: bool,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions", default)]
-    pub no_memory_management: bool,
-    #[serde(rename = "@canGetAndSetFMUstate", default)]
-    pub get_set_state: bool,
-    #[serde(rename = "@canSerializeFMUstate", default)]
-    pub serialize_state: bool,
-    #[serde(rename = "@providesDirectionalDerivative", default)]
-    pub directional_derivative: bool,
-}
+});
 
 #[derive(Debug, Serialize, Default)]
 struct XmlUnits {
@@ -614,11 +610,18 @@ pub(crate) fn to_xml_with_guid(md: &ModelDescription, guid: &str) -> String {
             initial_unknowns: unknowns(&md.structure.initial_unknowns),
         },
     };
+    document(&root, "the model description")
+}
+
+/// The XML text of `root` with its XML declaration, indented by two spaces
+/// (`what` names it should the types ever not serialize).
+pub fn document<T: Serialize>(root: &T, what: &str) -> String {
     let mut body = String::new();
     let mut ser = quick_xml::se::Serializer::new(&mut body);
     ser.indent(' ', 2);
-    root.serialize(ser)
-        .expect("the model description is always serializable");
+    if let Err(e) = root.serialize(ser) {
+        panic!("{what} is always serializable: {e}");
+    }
     format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
 }
 

@@ -18,12 +18,7 @@ impl std::error::Error for XmlError {}
 
 /// The document with its XML declaration, indented by two spaces.
 pub(crate) fn write<T: Serialize>(root: &T) -> String {
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::new(&mut body);
-    ser.indent(' ', 2);
-    root.serialize(ser)
-        .expect("the SSP types are always serializable");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    model_description::xml::document(root, "the SSP types")
 }
 
 /// Reads a document; `what` names it in the error.

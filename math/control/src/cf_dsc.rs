@@ -172,6 +172,30 @@ impl CfSignals {
             u: z(),
         }
     }
+
+    /// Filter output `x_c[m]`, `dx_c[m]` at this point: the stored state of
+    /// `f`, or at the first sample the start of `FilterInit` with zero
+    /// derivative (`x_c = alpha[m]` as in the paper, or the measured state).
+    #[inline]
+    fn filter(
+        &mut self,
+        m: usize,
+        f: &CommandFilter,
+        initialized: bool,
+        start: FilterInit,
+        measured: impl Fn(usize) -> f64,
+    ) {
+        for i in 0..self.x_c[m].len() {
+            self.x_c[m][i] = filter_start(
+                initialized,
+                start,
+                f.value()[i],
+                self.alpha[m][i],
+                measured(i),
+            );
+            self.dx_c[m][i] = if initialized { f.derivative()[i] } else { 0.0 };
+        }
+    }
 }
 
 const CF_STATE_TAG: f64 = 2_024_003.0;
@@ -335,15 +359,7 @@ impl CfRnnDsc {
             sig.v[0][i] = sig.z[0][i] - sig.xi[0][i];
             sig.alpha[0][i] = -c * sig.v[0][i] - kappa * sig.xi[0][i] + inp.dq_d[i];
         }
-        filter_output(
-            &self.f[0],
-            init,
-            start,
-            &sig.alpha[0],
-            |i| inp.dq[i],
-            &mut sig.x_c[0],
-            &mut sig.dx_c[0],
-        );
+        sig.filter(0, &self.f[0], init, start, |i| inp.dq[i]);
         // Step 2: z2 = q' - x2c, alpha2 = -c v2 - kappa xi2 - v1 - H1hat.
         for i in 0..n {
             sig.z[1][i] = inp.dq[i] - sig.x_c[0][i];
@@ -356,15 +372,7 @@ impl CfRnnDsc {
             sig.alpha[1][i] =
                 -c2 * sig.v[1][i] - kappa * sig.xi[1][i] - sig.v[0][i] - sig.h_hat[0][i];
         }
-        filter_output(
-            &self.f[1],
-            init,
-            start,
-            &sig.alpha[1],
-            |i| k[i] * inp.qf[i],
-            &mut sig.x_c[1],
-            &mut sig.dx_c[1],
-        );
+        sig.filter(1, &self.f[1], init, start, |i| k[i] * inp.qf[i]);
         // Step 3: z3 = K qf - x3c, alpha3 = -c v3 - kappa xi3 - v2 + x3c'.
         for i in 0..n {
             sig.z[2][i] = k[i] * inp.qf[i] - sig.x_c[1][i];
@@ -373,15 +381,7 @@ impl CfRnnDsc {
                 -c * self.p.gains_s34()[0] * sig.v[2][i] - kappa * sig.xi[2][i] - sig.v[1][i]
                     + sig.dx_c[1][i];
         }
-        filter_output(
-            &self.f[2],
-            init,
-            start,
-            &sig.alpha[2],
-            |i| k[i] * inp.dqf[i],
-            &mut sig.x_c[2],
-            &mut sig.dx_c[2],
-        );
+        sig.filter(2, &self.f[2], init, start, |i| k[i] * inp.dqf[i]);
         // Step 4: z4 = K qf' - x4c, u0 = -c v4 - kappa xi4 - v3 - H2hat, u = sat(u0).
         for i in 0..n {
             sig.z[3][i] = k[i] * inp.dqf[i] - sig.x_c[2][i];
@@ -521,24 +521,6 @@ impl CfRnnDsc {
 }
 
 control_law_by_inherent_methods!(CfRnnDsc);
-
-/// Filter output at this point: the stored state, or at the first sample the
-/// start of `FilterInit` with zero derivative (`x_c = alpha` as in the paper,
-/// or the measured state).
-fn filter_output(
-    f: &CommandFilter,
-    initialized: bool,
-    start: FilterInit,
-    alpha: &[f64],
-    measured: impl Fn(usize) -> f64,
-    x: &mut [f64],
-    dx: &mut [f64],
-) {
-    for i in 0..x.len() {
-        x[i] = filter_start(initialized, start, f.value()[i], alpha[i], measured(i));
-        dx[i] = if initialized { f.derivative()[i] } else { 0.0 };
-    }
-}
 
 #[cfg(test)]
 mod tests {

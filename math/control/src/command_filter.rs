@@ -136,52 +136,36 @@ impl CommandFilter {
             self.gam = gam;
             self.cache_h = h;
         }
-        let (p, g) = (self.phi, self.gam);
         if self.rate.is_finite() {
-            self.step_rate_limited(x0, v0, alpha, h, pos, vel);
+            // Rate-limited: 8 substeps; in each, the linear filter's exact step if the
+            // rate demand `omega / (2 zeta) (alpha - x_c)` is within the limit at its
+            // start, else the exact solution of `x_c'' = 2 zeta omega (+-rate - x_c')`.
+            const SUB: usize = 8;
+            let hs = h / SUB as f64;
+            let (phi, gam) = Self::discretise(self.omega, self.zeta, hs);
+            let a = 2.0 * self.zeta * self.omega;
+            let e = (-a * hs).exp();
+            for i in 0..x0.len() {
+                let (mut x, mut v) = (x0[i], v0[i]);
+                for _ in 0..SUB {
+                    let demand = self.omega / (2.0 * self.zeta) * (alpha[i] - x);
+                    if demand.abs() <= self.rate {
+                        (x, v) = linear_step(&phi, &gam, x, v, alpha[i]);
+                    } else {
+                        let r = self.rate * demand.signum();
+                        // v' = a (r - v): v = r + (v0 - r) e^{-a t}; x = x0 + r t + (v0 - r)(1 - e^{-a t}) / a
+                        x += r * hs + (v - r) * (1.0 - e) / a;
+                        v = r + (v - r) * e;
+                    }
+                }
+                pos[i] = x;
+                vel[i] = v;
+            }
             return;
         }
+        let (p, g) = (self.phi, self.gam);
         for i in 0..x0.len() {
-            let (x, v) = (x0[i], v0[i]);
-            pos[i] = p[0][0] * x + p[0][1] * v + g[0] * alpha[i];
-            vel[i] = p[1][0] * x + p[1][1] * v + g[1] * alpha[i];
-        }
-    }
-
-    /// Rate-limited step: 8 substeps; in each, the linear filter's exact step if the
-    /// rate demand `omega / (2 zeta) (alpha - x_c)` is within the limit at its start,
-    /// else the exact solution of `x_c'' = 2 zeta omega (+-rate - x_c')`.
-    fn step_rate_limited(
-        &self,
-        x0: &[f64],
-        v0: &[f64],
-        alpha: &[f64],
-        h: f64,
-        pos: &mut [f64],
-        vel: &mut [f64],
-    ) {
-        const SUB: usize = 8;
-        let hs = h / SUB as f64;
-        let (phi, gam) = Self::discretise(self.omega, self.zeta, hs);
-        let a = 2.0 * self.zeta * self.omega;
-        let e = (-a * hs).exp();
-        for i in 0..x0.len() {
-            let (mut x, mut v) = (x0[i], v0[i]);
-            for _ in 0..SUB {
-                let demand = self.omega / (2.0 * self.zeta) * (alpha[i] - x);
-                if demand.abs() <= self.rate {
-                    let xn = phi[0][0] * x + phi[0][1] * v + gam[0] * alpha[i];
-                    v = phi[1][0] * x + phi[1][1] * v + gam[1] * alpha[i];
-                    x = xn;
-                } else {
-                    let r = self.rate * demand.signum();
-                    // v' = a (r - v): v = r + (v0 - r) e^{-a t}; x = x0 + r t + (v0 - r)(1 - e^{-a t}) / a
-                    x += r * hs + (v - r) * (1.0 - e) / a;
-                    v = r + (v - r) * e;
-                }
-            }
-            pos[i] = x;
-            vel[i] = v;
+            (pos[i], vel[i]) = linear_step(&p, &g, x0[i], v0[i], alpha[i]);
         }
     }
 
@@ -189,6 +173,15 @@ impl CommandFilter {
     pub fn state_mut(&mut self) -> (&mut [f64], &mut [f64]) {
         (&mut self.pos, &mut self.vel)
     }
+}
+
+/// The linear filter's exact step `(x, v) -> phi (x, v) + gam alpha`.
+#[inline]
+fn linear_step(phi: &[[f64; 2]; 2], gam: &[f64; 2], x: f64, v: f64, alpha: f64) -> (f64, f64) {
+    (
+        phi[0][0] * x + phi[0][1] * v + gam[0] * alpha,
+        phi[1][0] * x + phi[1][1] * v + gam[1] * alpha,
+    )
 }
 
 #[cfg(test)]

@@ -266,6 +266,55 @@ impl DscSignals {
             h_hat: zeros(n),
         }
     }
+
+    /// The filter output `x_d[m]` at this point (the stored state of `f`, or at
+    /// the first sample the start of `FilterInit` from `x_bar[m]` or the
+    /// measured value) and its derivative `x_d_dot[m]`.
+    #[inline]
+    fn filter(
+        &mut self,
+        m: usize,
+        f: &FirstOrderFilter,
+        initialized: bool,
+        start: FilterInit,
+        measured: impl Fn(usize) -> f64,
+    ) {
+        for i in 0..self.x_d[m].len() {
+            self.x_d[m][i] = filter_start(
+                initialized,
+                start,
+                f.state()[i],
+                self.x_bar[m][i],
+                measured(i),
+            );
+        }
+        f.derivative_at(&self.x_d[m], &self.x_bar[m], &mut self.x_d_dot[m]);
+    }
+}
+
+/// `H1hat` (`m = 0`) or `H2hat` (`m = 1`) into `sig.h_hat[m]`: the oracle's
+/// value if one is given, else the networks'.
+#[inline]
+fn network_term<'o>(
+    nets: &mut AdaptiveNets,
+    oracle: Option<&mut (dyn HOracle + 'o)>,
+    m: usize,
+    inp: &ControllerInputs,
+    sig: &mut DscSignals,
+) {
+    match oracle {
+        Some(o) => {
+            let mut h = std::mem::take(&mut sig.h_hat[m]);
+            if m == 0 {
+                o.h1(inp, sig, &mut h);
+            } else {
+                o.h2(inp, sig, &mut h);
+            }
+            sig.h_hat[m] = h;
+        }
+        None if m == 0 => nets.h1(inp, &mut sig.h_hat[0]),
+        None => nets.h2(inp, &mut sig.h_hat[1]),
+    }
 }
 
 /// Replaces the two networks by known functions (studies with an exact model;
@@ -475,83 +524,42 @@ impl RnnDsc {
         hinf.stage(&sig.s[0], None, &mut sig.v[0]);
         for i in 0..n {
             sig.x_bar[0][i] = sig.v[0][i] + inp.dq_d[i];
-            sig.x_d[0][i] =
-                filter_start(init, start, self.f2.state()[i], sig.x_bar[0][i], inp.dq[i]);
         }
-        self.f2
-            .derivative_at(&sig.x_d[0], &sig.x_bar[0], &mut sig.x_d_dot[0]);
+        sig.filter(0, &self.f2, init, start, |i| inp.dq[i]);
 
         // Step 2: s2, v2, H1hat, x3bar, x3d.
         for i in 0..n {
             sig.s[1][i] = inp.dq[i] - sig.x_d[0][i];
         }
-        {
-            let (a, b) = sig.s.split_at(1);
-            hinf.stage_scaled(&b[0], Some(&a[0]), &self.gain_s2_used, &mut sig.v[1]);
-        }
-        match oracle.as_deref_mut() {
-            Some(o) => {
-                let mut h = std::mem::take(&mut sig.h_hat[0]);
-                o.h1(inp, sig, &mut h);
-                sig.h_hat[0] = h;
-            }
-            None => self.nets.h1(inp, &mut sig.h_hat[0]),
-        }
+        hinf.stage_scaled(
+            &sig.s[1],
+            Some(&sig.s[0]),
+            &self.gain_s2_used,
+            &mut sig.v[1],
+        );
+        network_term(&mut self.nets, oracle.as_deref_mut(), 0, inp, sig);
         for i in 0..n {
             sig.x_bar[1][i] = sig.v[1][i] - sig.h_hat[0][i];
-            sig.x_d[1][i] = filter_start(
-                init,
-                start,
-                self.f3.state()[i],
-                sig.x_bar[1][i],
-                k[i] * inp.qf[i],
-            );
         }
-        self.f3
-            .derivative_at(&sig.x_d[1], &sig.x_bar[1], &mut sig.x_d_dot[1]);
+        sig.filter(1, &self.f3, init, start, |i| k[i] * inp.qf[i]);
 
         // Step 3: s3, v3, x4bar, x4d.
         for i in 0..n {
             sig.s[2][i] = k[i] * inp.qf[i] - sig.x_d[1][i];
         }
-        {
-            let (a, b) = sig.s.split_at(2);
-            hinf.stage(&b[0], Some(&a[1]), &mut sig.v[2]);
-        }
+        hinf.stage(&sig.s[2], Some(&sig.s[1]), &mut sig.v[2]);
         for i in 0..n {
             sig.x_bar[2][i] = sig.v[2][i] + sig.x_d_dot[1][i];
-            sig.x_d[2][i] = filter_start(
-                init,
-                start,
-                self.f4.state()[i],
-                sig.x_bar[2][i],
-                k[i] * inp.dqf[i],
-            );
         }
-        self.f4
-            .derivative_at(&sig.x_d[2], &sig.x_bar[2], &mut sig.x_d_dot[2]);
+        sig.filter(2, &self.f4, init, start, |i| k[i] * inp.dqf[i]);
 
         // Step 4: s4, v4, H2hat, u.
         for i in 0..n {
             sig.s[3][i] = k[i] * inp.dqf[i] - sig.x_d[2][i];
         }
-        {
-            let (a, b) = sig.s.split_at(3);
-            if self.gain_s4.is_empty() {
-                hinf.stage(&b[0], Some(&a[2]), &mut sig.v[3]);
-            } else {
-                hinf.stage_scaled(&b[0], Some(&a[2]), &self.gain_s4, &mut sig.v[3]);
-            }
-        }
+        hinf.stage_scaled(&sig.s[3], Some(&sig.s[2]), &self.gain_s4, &mut sig.v[3]);
         let oracle_used = oracle.is_some();
-        match oracle {
-            Some(o) => {
-                let mut h = std::mem::take(&mut sig.h_hat[1]);
-                o.h2(inp, sig, &mut h);
-                sig.h_hat[1] = h;
-            }
-            None => self.nets.h2(inp, &mut sig.h_hat[1]),
-        }
+        network_term(&mut self.nets, oracle, 1, inp, sig);
         for i in 0..n {
             self.u[i] = sig.v[3][i] - sig.h_hat[1][i];
         }
