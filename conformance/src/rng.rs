@@ -1,22 +1,16 @@
-//! The harness's own seeded generator (SplitMix64): reproducible
-//! sequences from a printed seed, no dependency.
+//! The harness's seeded generator: reproducible sequences from a printed
+//! seed. The generator itself (SplitMix64) is the one file the workspace
+//! writes it in, included by path so that the harness depends on no other
+//! crate of the project.
 
-#[derive(Debug, Clone)]
-pub struct Rng(u64);
+#[allow(dead_code)] // the harness draws through `Rng`
+#[path = "../../math/control/src/rng.rs"]
+mod splitmix;
+
+/// The harness's draws on top of SplitMix64's.
+pub use splitmix::SplitMix64 as Rng;
 
 impl Rng {
-    pub fn new(seed: u64) -> Rng {
-        Rng(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
     /// Uniform in 0..n (n > 0).
     pub fn below(&mut self, n: usize) -> usize {
         (self.next_u64() % n as u64) as usize
@@ -24,7 +18,7 @@ impl Rng {
 
     /// Uniform in [0, 1).
     pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+        self.next_f64()
     }
 
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {

@@ -163,6 +163,17 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mu
     }
 }
 
+/// The `fmi2FMUstate*` argument of the FMU-state functions, or an error if
+/// it is NULL.
+///
+/// # Safety
+/// A non-NULL `p` must point to a writable `fmi2FMUstate`.
+#[doc(hidden)]
+pub unsafe fn state_arg<'a>(p: *mut fmi2FMUstate) -> Result<&'a mut fmi2FMUstate, String> {
+    p.as_mut()
+        .ok_or_else(|| "the FMUstate argument (fmi2FMUstate*) is NULL".to_string())
+}
+
 /// `Ok` value, or fail the call with the error's message.
 #[doc(hidden)]
 #[macro_export]
@@ -282,7 +293,7 @@ macro_rules! export_fmu_functions {
         #[allow(non_snake_case, unused_imports, clippy::missing_safety_doc)]
         pub mod fmi2_functions {
             use super::*;
-            use $crate::abi::{self, slice, slice_mut, with, with_allowed, Allowed};
+            use $crate::abi::{self, slice, slice_mut, state_arg, with, with_allowed, Allowed};
             use $crate::types::*;
             use $crate::__fmi2_try as try_arg;
             use ::std::ffi::{c_char, CStr, CString};
@@ -534,9 +545,7 @@ macro_rules! export_fmu_functions {
             ) -> fmi2Status {
                 const F: &str = "fmi2GetFMUstate";
                 with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
-                    if state.is_null() {
-                        return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
-                    }
+                    let state = try_arg!(inst, F, state_arg(state));
                     if (*state).is_null() {
                         *state = inst.new_state() as fmi2FMUstate;
                     } else if !inst.snapshot_into(*state) {
@@ -570,9 +579,7 @@ macro_rules! export_fmu_functions {
             ) -> fmi2Status {
                 const F: &str = "fmi2FreeFMUstate";
                 with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
-                    if state.is_null() {
-                        return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
-                    }
+                    let state = try_arg!(inst, F, state_arg(state));
                     if (*state).is_null() {
                         return Status::Ok;
                     }
@@ -645,9 +652,7 @@ macro_rules! export_fmu_functions {
             ) -> fmi2Status {
                 const F: &str = "fmi2DeSerializeFMUstate";
                 with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
-                    if state.is_null() {
-                        return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
-                    }
+                    let state = try_arg!(inst, F, state_arg(state));
                     let data = try_arg!(inst, F, slice(bytes as *const u8, size, "serializedState"));
                     let snap = try_arg!(inst, F, inst.deserialize(data));
                     // Into the given state if it is one of ours, else a new

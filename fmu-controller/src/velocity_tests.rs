@@ -86,11 +86,7 @@ fn a_changed_step_is_followed_with_estimation() {
     let (q0, v) = (0.3, 1.7);
     let mut t = 0.0;
     for k in 0..600 {
-        let h = if k < 300 {
-            1e-3
-        } else {
-            [2e-3, 5e-4, 1.3e-3][k % 3]
-        };
+        let h = rnn_dsc::changing_step(k, 300);
         let x = [q0 + v * t, v, q0 + v * t, v];
         for c in [&mut est, &mut meas] {
             for (j, xj) in x.iter().enumerate() {

@@ -120,39 +120,51 @@ pub fn table(model_identifier: &str, p: &SensorParams) -> Table<SensorVar> {
             SensorVar::Counts(k),
         );
     }
-    for k in 0..4 * n {
-        let (block, i) = (k / n, k % n + 1);
-        let velocity_note = if block % 2 == 1 {
-            " (used when velocity_source = 1)"
-        } else {
-            ""
-        };
-        param(
-            &mut b,
-            format!("{}[{i}]", sigma_name(block)),
-            format!(
-                "standard deviation of the white noise on {}[{i}]{velocity_note}",
-                SIGNALS[block]
-            ),
-            real(unit(block), Some(p.sigma[k]), Some(0.0)),
-            SensorVar::Sigma(k),
-        );
-    }
-    for k in 0..4 * n {
-        let (block, i) = (k / n, k % n + 1);
-        let note = if block % 2 == 0 {
-            " (encoder zero offset, added before quantization)"
-        } else {
-            " (used when velocity_source = 1)"
-        };
-        param(
-            &mut b,
-            format!("{}[{i}]", bias_name(block)),
-            format!("constant bias on {}[{i}]{note}", SIGNALS[block]),
-            real(unit(block), Some(p.bias[k]), None),
-            SensorVar::Bias(k),
-        );
-    }
+    // A parameter per signal (layout [q, dq, qf, dqf]): its name, the
+    // description `{what} <signal>[i]{note}`, start `values[k]`, the minimum.
+    let per_signal = |b: &mut TableBuilder<SensorVar>,
+                      name: fn(usize) -> &'static str,
+                      what: &str,
+                      note: fn(usize) -> &'static str,
+                      values: &[f64],
+                      min: Option<f64>,
+                      tag: fn(usize) -> SensorVar| {
+        for k in 0..4 * n {
+            let (block, i) = (k / n, k % n + 1);
+            param(
+                b,
+                format!("{}[{i}]", name(block)),
+                format!("{what} {}[{i}]{}", SIGNALS[block], note(block)),
+                real(unit(block), Some(values[k]), min),
+                tag(k),
+            );
+        }
+    };
+    const VELOCITY_NOTE: &str = " (used when velocity_source = 1)";
+    per_signal(
+        &mut b,
+        sigma_name,
+        "standard deviation of the white noise on",
+        |block| if block % 2 == 1 { VELOCITY_NOTE } else { "" },
+        &p.sigma,
+        Some(0.0),
+        SensorVar::Sigma,
+    );
+    per_signal(
+        &mut b,
+        bias_name,
+        "constant bias on",
+        |block| {
+            if block % 2 == 0 {
+                " (encoder zero offset, added before quantization)"
+            } else {
+                VELOCITY_NOTE
+            }
+        },
+        &p.bias,
+        None,
+        SensorVar::Bias,
+    );
     param(
         &mut b,
         "delay_samples".into(),

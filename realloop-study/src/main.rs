@@ -8,33 +8,27 @@
 //! (sensor seed base), `gamma`, `window`.
 
 use realloop_study::{run, CfTweak, CtlSpec, LoopSpec, PlantSpec, SensorSpec};
-use std::collections::HashMap;
+
+#[allow(dead_code)] // what this program does not use of it
+#[path = "../../studies/src/args.rs"]
+mod key_values;
+use key_values::KeyValues;
 
 const FLOOR: f64 = 7.0835e-5;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let kv: HashMap<String, String> = args
-        .iter()
-        .filter_map(|a| {
-            a.split_once('=')
-                .map(|(k, v)| (k.to_string(), v.to_string()))
-        })
-        .collect();
-    let get = |k: &str, d: f64| kv.get(k).map(|v| v.parse::<f64>().expect(k)).unwrap_or(d);
+    let kv = KeyValues::new(&args);
+    let get = |k: &str, d: f64| kv.num(k, d);
     let gammas: Vec<f64> = match kv.get("gamma") {
         Some(g) => vec![g.parse().unwrap()],
         None => vec![0.25, 0.2],
     };
-    let ctl = kv
-        .get("ctl")
-        .map(String::as_str)
-        .unwrap_or("cf")
-        .to_string();
-    let plant = if kv.get("plant").map(String::as_str) == Some("2R") {
+    let ctl = kv.get("ctl").unwrap_or("cf").to_string();
+    let plant = if kv.get("plant") == Some("2R") {
         PlantSpec::two_link()
     } else {
-        PlantSpec::single(kv.get("plant").map(String::as_str).unwrap_or("nominal"))
+        PlantSpec::single(kv.get("plant").unwrap_or("nominal"))
     };
     let h = get("h", 1e-4);
     let seeds = get("seeds", 5.0) as u64;

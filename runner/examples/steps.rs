@@ -44,6 +44,24 @@ fn state_row(t: f64) -> [f64; 4] {
     [q, dq, q + 0.001, dq]
 }
 
+/// `steps` samples of the archive `name` (n = 1, its defaults) through the C
+/// ABI: set q, dq, qf, dqf from [`state_row`], get `outputs`, fmi2DoStep.
+fn abi_samples(name: &str, instance: &str, outputs: &[&str], steps: usize) -> Vec<f64> {
+    let fmu = Fmu::load(archive(name)).unwrap();
+    let mut c = fmu.instantiate(instance, false).unwrap();
+    init(&mut c, &[]);
+    let vr_in = c.vrs(&["q[1]", "dq[1]", "qf[1]", "dqf[1]"]).unwrap();
+    let vr_out = c.vrs(outputs).unwrap();
+    let mut y = vec![0.0; outputs.len()];
+    for k in 0..steps {
+        let t = k as f64 * H;
+        c.set_real_raw(&vr_in, &state_row(t));
+        c.get_real_raw(&vr_out, &mut y);
+        assert!(c.do_step_raw(t, H).is_ok());
+    }
+    y
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mode = args.first().map(String::as_str).unwrap_or("");
@@ -90,21 +108,13 @@ fn main() {
             black_box(run_system(&a.system().unwrap(), &cfg).unwrap());
         }
         "ctrl-abi" => {
-            let steps = num(1);
-            let cf = Fmu::load(archive("RnnDscController")).unwrap();
-            let mut c = cf.instantiate("controller", false).unwrap();
-            init(&mut c, &[]);
-            let vr_in = c.vrs(&["q[1]", "dq[1]", "qf[1]", "dqf[1]"]).unwrap();
-            let vr_out = c.vrs(&["u[1]", "q_d[1]"]).unwrap();
-            let mut y = [0.0; 2];
-            for k in 0..steps {
-                let t = k as f64 * H;
-                let x = state_row(t);
-                c.set_real_raw(&vr_in, &x);
-                c.get_real_raw(&vr_out, &mut y);
-                assert!(c.do_step_raw(t, H).is_ok());
-            }
-            black_box(y);
+            let outputs = ["u[1]", "q_d[1]"];
+            black_box(abi_samples(
+                "RnnDscController",
+                "controller",
+                &outputs,
+                num(1),
+            ));
         }
         "ctrl-inproc" => {
             let steps = num(1);
@@ -149,22 +159,8 @@ fn main() {
             black_box(x);
         }
         "sensors-abi" => {
-            let steps = num(1);
-            let sf = Fmu::load(archive("JointSensors")).unwrap();
-            let mut s = sf.instantiate("sensors", false).unwrap();
-            init(&mut s, &[]);
-            let vr_in = s.vrs(&["q[1]", "dq[1]", "qf[1]", "dqf[1]"]).unwrap();
-            let vr_out = s
-                .vrs(&["q_meas[1]", "dq_meas[1]", "qf_meas[1]", "dqf_meas[1]"])
-                .unwrap();
-            let mut y = [0.0; 4];
-            for k in 0..steps {
-                let t = k as f64 * H;
-                s.set_real_raw(&vr_in, &state_row(t));
-                s.get_real_raw(&vr_out, &mut y);
-                assert!(s.do_step_raw(t, H).is_ok());
-            }
-            black_box(y);
+            let outputs = ["q_meas[1]", "dq_meas[1]", "qf_meas[1]", "dqf_meas[1]"];
+            black_box(abi_samples("JointSensors", "sensors", &outputs, num(1)));
         }
         "sensors-inproc" => {
             let steps = num(1);

@@ -2,5 +2,6 @@
 //! robot), `src/bin/limits.rs` (torque limits), `src/bin/multi_link.rs`
 //! (robot files with n >= 3), and the plants they share.
 
+pub mod args;
 pub mod harness;
 pub mod plants;

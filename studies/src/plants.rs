@@ -1,6 +1,7 @@
 //! The studies' single-link and two-link plants (RK4 of the rigid-link
 //! flexible-joint equations, the input held over each step).
 
+use flexjoint_dynamics::rk4_array_step;
 use rnn_dsc::SineReference;
 
 /// Single-link flexible joint, paper eqs. (50)-(51):
@@ -50,7 +51,7 @@ impl SingleLink {
 
     /// One RK4 step with `u` held.
     pub fn rk4(&self, x: &mut [f64; 4], u: f64, h: f64) {
-        rk4_step(x, h, |x| self.deriv(x, u));
+        rk4_array_step(x, h, |x| self.deriv(x, u));
     }
 }
 
@@ -132,24 +133,6 @@ impl TwoLink {
     }
 
     pub fn rk4(&self, x: &mut [f64; 8], u: &[f64; 2], h: f64) {
-        rk4_step(x, h, |x| self.deriv(x, u));
-    }
-}
-
-/// One classical RK4 step of `x' = f(x)` (the input held) over `h`.
-fn rk4_step<const N: usize>(x: &mut [f64; N], h: f64, f: impl Fn(&[f64; N]) -> [f64; N]) {
-    let add = |a: &[f64; N], b: &[f64; N], s: f64| {
-        let mut r = [0.0; N];
-        for i in 0..N {
-            r[i] = a[i] + s * b[i];
-        }
-        r
-    };
-    let k1 = f(x);
-    let k2 = f(&add(x, &k1, h / 2.0));
-    let k3 = f(&add(x, &k2, h / 2.0));
-    let k4 = f(&add(x, &k3, h));
-    for i in 0..N {
-        x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        rk4_array_step(x, h, |x| self.deriv(x, u));
     }
 }

@@ -519,14 +519,7 @@ mod tests {
                 (u - nom.b * x[3] - spring) / nom.j,
             ]
         };
-        let add = |x: &[f64; 4], k: &[f64; 4], s: f64| std::array::from_fn(|m| x[m] + s * k[m]);
-        let k1 = f(x);
-        let k2 = f(&add(x, &k1, h / 2.0));
-        let k3 = f(&add(x, &k2, h / 2.0));
-        let k4 = f(&add(x, &k3, h));
-        for m in 0..4 {
-            x[m] += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m]);
-        }
+        flexjoint_dynamics::rk4_array_step(x, h, f);
     }
 
     /// Runs the tuned composite at 50 N m from rest on the nominal linear link for 0.6 s,

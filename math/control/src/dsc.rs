@@ -142,15 +142,14 @@ impl Default for RnnDscParams {
 impl RnnDscParams {
     /// The paper's printed configuration (section 5): tau = 0.05, Gamma1 = Gamma2 = 1000,
     /// 10 hidden neurons, all weights random in [-1, 1], no per-layer gains, no projection.
+    /// The single joint, `K_nom`, network size, filter start and step rule are
+    /// those of [`RnnDscParams::default`].
     pub fn paper(gamma: f64, seed: u64) -> Self {
         Self {
-            n: 1,
-            k_nom: vec![100.0],
             gamma,
             tau2: 0.05,
             tau3: 0.05,
             tau4: 0.05,
-            hidden: 10,
             gamma1: 1000.0,
             gamma2: 1000.0,
             gain_omega: 1.0,
@@ -160,13 +159,7 @@ impl RnnDscParams {
             omega_max: f64::INFINITY,
             init: InitScales::uniform(1.0),
             seed,
-            filter_init: FilterInit::Paper,
-            gain_s2: Vec::new(),
-            loop_gains: Vec::new(),
-            tau_steps_min: 2.0,
-            motor_loop_gain_max: 1.5,
-            link_loop_gain_max: 0.3,
-            adaptation_gain_max: 20.0,
+            ..Self::default()
         }
     }
 
@@ -1011,11 +1004,7 @@ mod tests {
 
     #[test]
     fn output_is_repeatable_and_does_not_change_state() {
-        let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
-        let mut x = [0.0; 4];
-        run(&mut c, &mut x, 0.0, 100);
-        let mut before = Vec::new();
-        c.write_state(&mut before);
+        let (mut c, x, before) = after_steps(100);
         let v = [x[0], x[1], x[2], x[3], 0.5, 1.0, 0.0];
         let (mut u1, mut u2) = ([0.0], [0.0]);
         c.output(
@@ -1033,13 +1022,20 @@ mod tests {
         assert_eq!(before[5 + 7..], after[5 + 7..]);
     }
 
-    #[test]
-    fn save_restore_replays_bit_for_bit() {
+    /// The default law after `steps` steps of the loop from rest, the plant's
+    /// state and the law's written state.
+    fn after_steps(steps: usize) -> (RnnDsc, [f64; 4], Vec<f64>) {
         let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
         let mut x = [0.0; 4];
-        run(&mut c, &mut x, 0.0, 3000);
-        let mut saved = Vec::new();
-        c.write_state(&mut saved);
+        run(&mut c, &mut x, 0.0, steps);
+        let mut state = Vec::new();
+        c.write_state(&mut state);
+        (c, x, state)
+    }
+
+    #[test]
+    fn save_restore_replays_bit_for_bit() {
+        let (mut c, mut x, saved) = after_steps(3000);
         let x_saved = x;
         let us_a = run(&mut c, &mut x, 0.3, 2000);
         let x_a = x;

@@ -171,6 +171,18 @@ impl VelocityEstimator {
     }
 }
 
+/// Step `k` of a schedule that changes the communication step: `steady`
+/// steps of 1 ms, then 2, 0.5 and 1.3 ms by `k % 3` (for tests of laws and
+/// FMUs that must follow a changed step; no part of a law).
+#[doc(hidden)]
+pub fn changing_step(k: usize, steady: usize) -> f64 {
+    if k < steady {
+        1e-3
+    } else {
+        [2e-3, 5e-4, 1.3e-3][k % 3]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -274,11 +286,7 @@ mod tests {
         let (mut p, mut v) = ([0.0], [0.0]);
         let mut t = 0.0;
         for k in 0..400 {
-            let h = if k < 200 {
-                1e-3
-            } else {
-                [2e-3, 5e-4, 1.3e-3][k % 3]
-            };
+            let h = changing_step(k, 200);
             e.estimate(&[y(t)], &mut p, &mut v);
             if k >= 200 {
                 assert!((v[0] - 1.7).abs() < 1e-8, "step {k}: {}", v[0]);

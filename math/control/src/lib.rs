@@ -48,7 +48,7 @@ pub use design::{JointModel, PLANAR_SLOW_BANDWIDTH, SPATIAL_SLOW_BANDWIDTH};
 #[cfg(feature = "study-hooks")]
 pub use dsc::HOracle;
 pub use dsc::{DscSignals, FilterInit, RnnDsc, RnnDscParams};
-pub use estimator::{alpha_beta_gains, VelocityEstimator};
+pub use estimator::{alpha_beta_gains, changing_step, VelocityEstimator};
 pub use filter::FirstOrderFilter;
 pub use hinf::HInfinityTerm;
 pub use law::{CloneLaw, ControlLaw, PlanPoint};

@@ -8,7 +8,7 @@ use flexjoint_dynamics::*;
 
 #[path = "../../../bench-support/plant_fixture.rs"]
 mod plant_fixture;
-use plant_fixture::ConstantTorque;
+use plant_fixture::Stepping;
 
 fn main() {
     for n in [1usize, 2, 7, 12, 32] {
@@ -19,28 +19,30 @@ fn main() {
         };
         let last = *robot.links.last().unwrap();
         robot.links.resize(n, last);
-        let mut ws = Workspace::new(n);
-        let mut rk = Rk4::new(4 * n);
-        let mut x: Vec<f64> = (0..4 * n).map(|i| 0.01 * i as f64).collect();
-        let mut dx = vec![0.0; 4 * n];
-        let torque = ConstantTorque::new(n, 0.1);
-        let inp = torque.inputs();
+        let mut s = Stepping::new(n, 0.01, 0.1);
+        let inp = s.torque.inputs();
         let iters = 20_000_000 / (n + 4);
         // warm-up
         for _ in 0..iters / 10 {
-            derivatives(&robot, &mut ws, black_box(&x), &inp, &mut dx);
+            derivatives(&robot, &mut s.ws, black_box(&s.x), &inp, &mut s.dx);
         }
         let t = Instant::now();
         for i in 0..iters {
-            x[0] = 1e-9 * i as f64;
-            derivatives(&robot, &mut ws, black_box(&x), black_box(&inp), &mut dx);
-            black_box(&dx);
+            s.x[0] = 1e-9 * i as f64;
+            derivatives(
+                &robot,
+                &mut s.ws,
+                black_box(&s.x),
+                black_box(&inp),
+                &mut s.dx,
+            );
+            black_box(&s.dx);
         }
         let per = t.elapsed().as_secs_f64() / iters as f64;
         let t = Instant::now();
         let steps = iters / 4;
         for _ in 0..steps {
-            rk.step(&robot, &mut ws, black_box(&mut x), &inp, 1e-4);
+            s.rk.step(&robot, &mut s.ws, black_box(&mut s.x), &inp, 1e-4);
         }
         let per_step = t.elapsed().as_secs_f64() / steps as f64;
         println!(

@@ -82,3 +82,23 @@ impl Rk4 {
         }
     }
 }
+
+/// One classical RK4 step over `h` of a small system `x' = f(x)` held in an
+/// array (the input held), summed as `k1 + 2 k2 + 2 k3 + k4`: the reference
+/// plants of the tests and studies.
+pub fn rk4_array_step<const N: usize>(x: &mut [f64; N], h: f64, f: impl Fn(&[f64; N]) -> [f64; N]) {
+    let add = |a: &[f64; N], b: &[f64; N], s: f64| -> [f64; N] {
+        let mut r = [0.0; N];
+        for i in 0..N {
+            r[i] = a[i] + s * b[i];
+        }
+        r
+    };
+    let k1 = f(x);
+    let k2 = f(&add(x, &k1, h / 2.0));
+    let k3 = f(&add(x, &k2, h / 2.0));
+    let k4 = f(&add(x, &k3, h));
+    for i in 0..N {
+        x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+}

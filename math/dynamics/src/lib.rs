@@ -57,7 +57,7 @@ pub mod spatial;
 
 pub use aba::{derivatives, Inputs, Workspace};
 pub use energy::{energy, Energy};
-pub use integrate::Rk4;
+pub use integrate::{rk4_array_step, Rk4};
 pub use nominal::JointNominals;
 pub use params::{Link, ParamError, Robot, DEFAULT_COULOMB_VELOCITY};
 pub use rigid::{

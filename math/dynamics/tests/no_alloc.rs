@@ -8,7 +8,7 @@ mod counting_alloc;
 #[path = "../../../bench-support/plant_fixture.rs"]
 mod plant_fixture;
 use counting_alloc::allocations_during;
-use plant_fixture::ConstantTorque;
+use plant_fixture::Stepping;
 
 #[test]
 fn hot_path_does_not_allocate() {
@@ -17,19 +17,15 @@ fn hot_path_does_not_allocate() {
         let link = robot.links[1];
         robot.links.resize(n, link);
         robot.links[0].fc = 0.3; // exercise the Coulomb branch too
-        let mut ws = Workspace::new(n);
-        let mut rk = Rk4::new(4 * n);
-        let mut x: Vec<f64> = (0..4 * n).map(|i| 0.1 * i as f64).collect();
-        let mut dx = vec![0.0; 4 * n];
-        let torque = ConstantTorque::new(n, 0.5);
-        let inp = torque.inputs();
+        let mut s = Stepping::new(n, 0.1, 0.5);
+        let inp = s.torque.inputs();
         let allocated = allocations_during(|| {
             for _ in 0..100 {
-                derivatives(&robot, &mut ws, &x, &inp, &mut dx);
-                rk.step(&robot, &mut ws, &mut x, &inp, 1e-3);
+                derivatives(&robot, &mut s.ws, &s.x, &inp, &mut s.dx);
+                s.rk.step(&robot, &mut s.ws, &mut s.x, &inp, 1e-3);
             }
         });
         assert_eq!(allocated, 0, "n={n}: hot path allocated");
-        assert!(x.iter().all(|v| v.is_finite()));
+        assert!(s.x.iter().all(|v| v.is_finite()));
     }
 }

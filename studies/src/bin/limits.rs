@@ -9,6 +9,7 @@ use rnn_dsc::{
     ControllerInputs, NominalJoint, RnnDsc, RnnDscParams, SineReference, SlowLaw, StartParams,
     StartPlan,
 };
+use studies::args::KeyValues;
 use studies::plants::{SingleLink, TwoLink};
 
 const H: f64 = 1e-4;
@@ -48,20 +49,7 @@ impl Plant {
             d[1] -= tl / self.p.i;
             d
         };
-        let add = |a: &[f64; 4], b: &[f64; 4], s: f64| {
-            let mut r = [0.0; 4];
-            for i in 0..4 {
-                r[i] = a[i] + s * b[i];
-            }
-            r
-        };
-        let k1 = f(x);
-        let k2 = f(&add(x, &k1, H / 2.0));
-        let k3 = f(&add(x, &k2, H / 2.0));
-        let k4 = f(&add(x, &k3, H));
-        for i in 0..4 {
-            x[i] += H / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
+        flexjoint_dynamics::rk4_array_step(x, H, f);
     }
 }
 
@@ -399,8 +387,7 @@ fn explore(args: &[String]) {
     let mut plant = Plant::nominal();
     let mut gammas = vec![0.25, 0.2];
     let mut robust = false;
-    for a in args {
-        let (k, v) = a.split_once('=').expect("key=value");
+    for (k, v) in KeyValues::strict(args).iter() {
         match k {
             "seeds" => seeds = v.parse().unwrap(),
             "plant" => plant = variant(v),
@@ -448,8 +435,7 @@ fn two_link(args: &[String]) {
     let mut shaped = true;
     let mut every = 0.0;
     let mut nom = NominalJoint::for_joints(2);
-    for a in args {
-        let (k, v) = a.split_once('=').expect("key=value");
+    for (k, v) in KeyValues::strict(args).iter() {
         match k {
             "nomI1" => nom[0].inertia = v.parse().unwrap(),
             "nomI2" => nom[1].inertia = v.parse().unwrap(),
@@ -520,8 +506,7 @@ fn search(args: &[String]) {
     let mut n = 40;
     let mut seed = 1;
     let mut base = Config::cf_default();
-    for a in args {
-        let (k, v) = a.split_once('=').expect("key=value");
+    for (k, v) in KeyValues::strict(args).iter() {
         match k {
             "n" => n = v.parse().unwrap(),
             "seed" => seed = v.parse().unwrap(),

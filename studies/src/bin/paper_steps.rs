@@ -7,15 +7,12 @@
 
 use flexjoint_dynamics::Robot;
 use rnn_dsc::{NominalJoint, RnnDsc, RnnDscParams, SineReference};
-use std::collections::HashMap;
+use studies::args::KeyValues;
 use studies::harness::{self, first_step_at, RobotPlant, Tracking};
 
 fn main() {
-    let kv: HashMap<String, String> = std::env::args()
-        .skip(1)
-        .filter_map(|a| a.split_once('=').map(|(k, v)| (k.into(), v.into())))
-        .collect();
-    let get = |k: &str, d: f64| kv.get(k).map_or(d, |v| v.parse().expect(k));
+    let kv = KeyValues::new(std::env::args().skip(1));
+    let get = |k: &str, d: f64| kv.num(k, d);
     let n = get("n", 1.0) as usize;
     let seeds = get("seeds", 5.0) as u64;
     let t_end = get("t_end", 10.0);
@@ -28,7 +25,7 @@ fn main() {
     let gamma = get("gamma", base.gamma);
     let seed0 = get("seed0", 0.0) as u64;
     // `ref=two-sines`: the validation set's 0.6 sin 1.3t + 0.4 sin 3.1t.
-    let reference = match kv.get("ref").map(String::as_str) {
+    let reference = match kv.get("ref") {
         Some("two-sines") => SineReference {
             amplitude: 0.6,
             omega: 1.3,

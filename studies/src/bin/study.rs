@@ -8,6 +8,7 @@ use rnn_dsc::{
     CompositeController, CompositeParams, ControlLaw, ControllerInputs, DscSignals, FilterInit,
     HOracle, InitScales, NonFinite, RnnDsc, RnnDscParams, SineReference, SlowLaw,
 };
+use studies::args::KeyValues;
 use studies::harness::{first_step_at, run, Simulated, Tracking};
 use studies::plants::{SingleLink, TwoLink};
 
@@ -197,28 +198,18 @@ impl SeedSummary {
 fn set(p: &mut RnnDscParams, key: &str, v: &str) {
     let f = || v.parse::<f64>().expect("number");
     match key {
-        "tau" => {
-            p.tau2 = f();
-            p.tau3 = f();
-            p.tau4 = f();
-        }
+        "tau" => set_taus(p, f()),
         "tau2" => p.tau2 = f(),
         "tau3" => p.tau3 = f(),
         "tau4" => p.tau4 = f(),
         "hidden" => p.hidden = f() as usize,
-        "Gamma" => {
-            p.gamma1 = f();
-            p.gamma2 = f();
-        }
+        "Gamma" => set_gammas(p, f()),
         "Gamma1" => p.gamma1 = f(),
         "Gamma2" => p.gamma2 = f(),
         "gain_omega" => p.gain_omega = f(),
         "gain_vartheta" => p.gain_vartheta = f(),
         "gain_alpha" => p.gain_alpha = f(),
-        "gain_hidden" => {
-            p.gain_vartheta = f();
-            p.gain_alpha = f();
-        }
+        "gain_hidden" => set_hidden_gains(p, f()),
         "alpha_max" => p.alpha_max = f(),
         "omega_max" => p.omega_max = f(),
         "init" => p.init = InitScales::uniform(f()),
@@ -274,8 +265,7 @@ fn explore(args: &[String]) {
     let mut seeds = 10u64;
     let mut scale = 1.0;
     let mut verbose = false;
-    for a in args {
-        let (k, v) = a.split_once('=').expect("key=value");
+    for (k, v) in KeyValues::strict(args).iter() {
         match k {
             "seeds" => seeds = v.parse().unwrap(),
             "verbose" => verbose = v == "1",
@@ -404,6 +394,18 @@ fn set_taus(p: &mut RnnDscParams, tau: f64) {
     p.tau4 = tau;
 }
 
+/// The adaptation gains Gamma1 = Gamma2 = `g`.
+fn set_gammas(p: &mut RnnDscParams, g: f64) {
+    p.gamma1 = g;
+    p.gamma2 = g;
+}
+
+/// The hidden-layer adaptation gains (`gain_vartheta`, `gain_alpha`) = `g`.
+fn set_hidden_gains(p: &mut RnnDscParams, g: f64) {
+    p.gain_vartheta = g;
+    p.gain_alpha = g;
+}
+
 fn section_ablation(plant: SingleLink) {
     println!("\n## D. One change at a time from the default (seeds 0..9)");
     let d = RnnDscParams::default();
@@ -418,31 +420,19 @@ fn section_ablation(plant: SingleLink) {
         ("Gamma2 = 1000 (printed)", Box::new(|p| p.gamma2 = 1000.0)),
         (
             "Gamma1 = Gamma2 = 1000 (printed)",
-            Box::new(|p| {
-                p.gamma1 = 1000.0;
-                p.gamma2 = 1000.0;
-            }),
+            Box::new(|p| set_gammas(p, 1000.0)),
         ),
         (
             "hidden-layer gains x1 (printed)",
-            Box::new(|p| {
-                p.gain_vartheta = 1.0;
-                p.gain_alpha = 1.0;
-            }),
+            Box::new(|p| set_hidden_gains(p, 1.0)),
         ),
         (
             "hidden-layer gains x1e-2",
-            Box::new(|p| {
-                p.gain_vartheta = 1e-2;
-                p.gain_alpha = 1e-2;
-            }),
+            Box::new(|p| set_hidden_gains(p, 1e-2)),
         ),
         (
             "hidden-layer gains 0",
-            Box::new(|p| {
-                p.gain_vartheta = 0.0;
-                p.gain_alpha = 0.0;
-            }),
+            Box::new(|p| set_hidden_gains(p, 0.0)),
         ),
         (
             "init U(-1,1) (printed scale)",
@@ -470,10 +460,8 @@ fn section_ablation(plant: SingleLink) {
         (
             "printed gains+init, default tau/bound",
             Box::new(|p| {
-                p.gamma1 = 1000.0;
-                p.gamma2 = 1000.0;
-                p.gain_vartheta = 1.0;
-                p.gain_alpha = 1.0;
+                set_gammas(p, 1000.0);
+                set_hidden_gains(p, 1.0);
                 p.init = InitScales::uniform(1.0);
             }),
         ),
@@ -610,8 +598,7 @@ fn section_two_link() {
                     (p.tau2, p.tau3, p.tau4) = (tau, tau, tau);
                 }
                 if let Ok(extra) = std::env::var("TWO_ARGS") {
-                    for a in extra.split_whitespace() {
-                        let (k, v) = a.split_once('=').unwrap();
+                    for (k, v) in KeyValues::strict(extra.split_whitespace()).iter() {
                         set(&mut p, k, v);
                     }
                 }

@@ -5,23 +5,17 @@
 use flexjoint_dynamics::{Inputs, Link, Rk4, Robot, Workspace};
 use nalgebra::{DMatrix, DVector};
 
-/// SplitMix64: deterministic, good enough for test sampling.
-pub struct Rng(u64);
+#[path = "../../../control/src/rng.rs"]
+mod splitmix;
+
+/// SplitMix64 (the workspace's one copy, included by path): deterministic,
+/// good enough for test sampling.
+pub use splitmix::SplitMix64 as Rng;
 
 impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
     /// Uniform in [0, 1).
     pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+        self.next_f64()
     }
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.unit()
