@@ -129,13 +129,13 @@ pub fn table(model_identifier: &str, p: &SensorParams) -> Table<SensorVar> {
                       values: &[f64],
                       min: Option<f64>,
                       tag: fn(usize) -> SensorVar| {
-        for k in 0..4 * n {
+        for (k, &value) in values[..4 * n].iter().enumerate() {
             let (block, i) = (k / n, k % n + 1);
             param(
                 b,
                 format!("{}[{i}]", name(block)),
                 format!("{what} {}[{i}]{}", SIGNALS[block], note(block)),
-                real(unit(block), Some(values[k]), min),
+                real(unit(block), Some(value), min),
                 tag(k),
             );
         }

@@ -259,30 +259,6 @@ impl DscSignals {
             h_hat: zeros(n),
         }
     }
-
-    /// The filter output `x_d[m]` at this point (the stored state of `f`, or at
-    /// the first sample the start of `FilterInit` from `x_bar[m]` or the
-    /// measured value) and its derivative `x_d_dot[m]`.
-    #[inline]
-    fn filter(
-        &mut self,
-        m: usize,
-        f: &FirstOrderFilter,
-        initialized: bool,
-        start: FilterInit,
-        measured: impl Fn(usize) -> f64,
-    ) {
-        for i in 0..self.x_d[m].len() {
-            self.x_d[m][i] = filter_start(
-                initialized,
-                start,
-                f.state()[i],
-                self.x_bar[m][i],
-                measured(i),
-            );
-        }
-        f.derivative_at(&self.x_d[m], &self.x_bar[m], &mut self.x_d_dot[m]);
-    }
 }
 
 /// `H1hat` (`m = 0`) or `H2hat` (`m = 1`) into `sig.h_hat[m]`: the oracle's
@@ -517,40 +493,67 @@ impl RnnDsc {
         hinf.stage(&sig.s[0], None, &mut sig.v[0]);
         for i in 0..n {
             sig.x_bar[0][i] = sig.v[0][i] + inp.dq_d[i];
+            sig.x_d[0][i] =
+                filter_start(init, start, self.f2.state()[i], sig.x_bar[0][i], inp.dq[i]);
         }
-        sig.filter(0, &self.f2, init, start, |i| inp.dq[i]);
+        self.f2
+            .derivative_at(&sig.x_d[0], &sig.x_bar[0], &mut sig.x_d_dot[0]);
 
         // Step 2: s2, v2, H1hat, x3bar, x3d.
         for i in 0..n {
             sig.s[1][i] = inp.dq[i] - sig.x_d[0][i];
         }
-        hinf.stage_scaled(
-            &sig.s[1],
-            Some(&sig.s[0]),
-            &self.gain_s2_used,
-            &mut sig.v[1],
-        );
+        {
+            let (a, b) = sig.s.split_at(1);
+            hinf.stage_scaled(&b[0], Some(&a[0]), &self.gain_s2_used, &mut sig.v[1]);
+        }
         network_term(&mut self.nets, oracle.as_deref_mut(), 0, inp, sig);
         for i in 0..n {
             sig.x_bar[1][i] = sig.v[1][i] - sig.h_hat[0][i];
+            sig.x_d[1][i] = filter_start(
+                init,
+                start,
+                self.f3.state()[i],
+                sig.x_bar[1][i],
+                k[i] * inp.qf[i],
+            );
         }
-        sig.filter(1, &self.f3, init, start, |i| k[i] * inp.qf[i]);
+        self.f3
+            .derivative_at(&sig.x_d[1], &sig.x_bar[1], &mut sig.x_d_dot[1]);
 
         // Step 3: s3, v3, x4bar, x4d.
         for i in 0..n {
             sig.s[2][i] = k[i] * inp.qf[i] - sig.x_d[1][i];
         }
-        hinf.stage(&sig.s[2], Some(&sig.s[1]), &mut sig.v[2]);
+        {
+            let (a, b) = sig.s.split_at(2);
+            hinf.stage(&b[0], Some(&a[1]), &mut sig.v[2]);
+        }
         for i in 0..n {
             sig.x_bar[2][i] = sig.v[2][i] + sig.x_d_dot[1][i];
+            sig.x_d[2][i] = filter_start(
+                init,
+                start,
+                self.f4.state()[i],
+                sig.x_bar[2][i],
+                k[i] * inp.dqf[i],
+            );
         }
-        sig.filter(2, &self.f4, init, start, |i| k[i] * inp.dqf[i]);
+        self.f4
+            .derivative_at(&sig.x_d[2], &sig.x_bar[2], &mut sig.x_d_dot[2]);
 
         // Step 4: s4, v4, H2hat, u.
         for i in 0..n {
             sig.s[3][i] = k[i] * inp.dqf[i] - sig.x_d[2][i];
         }
-        hinf.stage_scaled(&sig.s[3], Some(&sig.s[2]), &self.gain_s4, &mut sig.v[3]);
+        {
+            let (a, b) = sig.s.split_at(3);
+            if self.gain_s4.is_empty() {
+                hinf.stage(&b[0], Some(&a[2]), &mut sig.v[3]);
+            } else {
+                hinf.stage_scaled(&b[0], Some(&a[2]), &self.gain_s4, &mut sig.v[3]);
+            }
+        }
         let oracle_used = oracle.is_some();
         network_term(&mut self.nets, oracle, 1, inp, sig);
         for i in 0..n {
