@@ -163,6 +163,17 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mu
     }
 }
 
+/// The `fmi2FMUstate*` argument of the FMU-state functions, or an error if
+/// it is NULL.
+///
+/// # Safety
+/// A non-NULL `p` must point to a writable `fmi2FMUstate`.
+#[doc(hidden)]
+pub unsafe fn state_arg<'a>(p: *mut fmi2FMUstate) -> Result<&'a mut fmi2FMUstate, String> {
+    p.as_mut()
+        .ok_or_else(|| "the FMUstate argument (fmi2FMUstate*) is NULL".to_string())
+}
+
 /// `Ok` value, or fail the call with the error's message.
 #[doc(hidden)]
 #[macro_export]
@@ -195,6 +206,26 @@ macro_rules! __fmi2_array_function {
             })
             .raw()
         }
+    };
+}
+
+/// For [`export_fmu_functions!`]: the fmi2GetXXX and fmi2SetXXX functions
+/// of each variable type, `(vr, n, value)` into the instance's methods.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_get_set_functions {
+    ($($get:ident, $set:ident: $ty:ty => $get_method:ident, $set_method:ident;)+) => {
+        $(
+            $crate::__fmi2_array_function!($get(vr: *const fmi2ValueReference, n: usize, value: *mut $ty) {
+                vr = slice(vr, n, "vr");
+                value = slice_mut(value, n, "value");
+            } -> $get_method);
+
+            $crate::__fmi2_array_function!($set(vr: *const fmi2ValueReference, n: usize, value: *const $ty) {
+                vr = slice(vr, n, "vr");
+                value = slice(value, n, "value");
+            } -> $set_method);
+        )+
     };
 }
 
@@ -262,7 +293,7 @@ macro_rules! export_fmu_functions {
         #[allow(non_snake_case, unused_imports, clippy::missing_safety_doc)]
         pub mod fmi2_functions {
             use super::*;
-            use $crate::abi::{self, slice, slice_mut, with, with_allowed, Allowed};
+            use $crate::abi::{self, slice, slice_mut, state_arg, with, with_allowed, Allowed};
             use $crate::types::*;
             use $crate::__fmi2_try as try_arg;
             use ::std::ffi::{c_char, CStr, CString};
@@ -500,66 +531,11 @@ macro_rules! export_fmu_functions {
                 with::<M>(c, "fmi2Reset", |i| i.reset()).raw()
             }
 
-            $crate::__fmi2_array_function!(fmi2GetReal(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) {
-                vr = slice(vr, n, "vr");
-                value = slice_mut(value, n, "value");
-            } -> get_real);
-
-            $crate::__fmi2_array_function!(fmi2GetInteger(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) {
-                vr = slice(vr, n, "vr");
-                value = slice_mut(value, n, "value");
-            } -> get_integer);
-
-            $crate::__fmi2_array_function!(fmi2GetBoolean(vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean) {
-                vr = slice(vr, n, "vr");
-                value = slice_mut(value, n, "value");
-            } -> get_boolean);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                const F: &str = "fmi2GetString";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let _ = try_arg!(inst, F, slice_mut(value, n, "value"));
-                    inst.get_or_set_string(F, vr, Allowed::GET_VALUES)
-                })
-                .raw()
-            }
-
-            $crate::__fmi2_array_function!(fmi2SetReal(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) {
-                vr = slice(vr, n, "vr");
-                value = slice(value, n, "value");
-            } -> set_real);
-
-            $crate::__fmi2_array_function!(fmi2SetInteger(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) {
-                vr = slice(vr, n, "vr");
-                value = slice(value, n, "value");
-            } -> set_integer);
-
-            $crate::__fmi2_array_function!(fmi2SetBoolean(vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) {
-                vr = slice(vr, n, "vr");
-                value = slice(value, n, "value");
-            } -> set_boolean);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2String,
-            ) -> fmi2Status {
-                const F: &str = "fmi2SetString";
-                with::<M>(c, F, |inst| {
-                    let vr = try_arg!(inst, F, slice(vr, n, "vr"));
-                    let _ = try_arg!(inst, F, slice(value, n, "value"));
-                    inst.get_or_set_string(F, vr, Allowed::SET_DISCRETE_VALUES)
-                })
-                .raw()
+            $crate::__fmi2_get_set_functions! {
+                fmi2GetReal, fmi2SetReal: fmi2Real => get_real, set_real;
+                fmi2GetInteger, fmi2SetInteger: fmi2Integer => get_integer, set_integer;
+                fmi2GetBoolean, fmi2SetBoolean: fmi2Boolean => get_boolean, set_boolean;
+                fmi2GetString, fmi2SetString: fmi2String => get_string, set_string;
             }
 
             #[no_mangle]
@@ -569,9 +545,7 @@ macro_rules! export_fmu_functions {
             ) -> fmi2Status {
                 const F: &str = "fmi2GetFMUstate";
                 with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
-                    if state.is_null() {
-                        return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
-                    }
+                    let state = try_arg!(inst, F, state_arg(state));
                     if (*state).is_null() {
                         *state = inst.new_state() as fmi2FMUstate;
                     } else if !inst.snapshot_into(*state) {
@@ -605,9 +579,7 @@ macro_rules! export_fmu_functions {
             ) -> fmi2Status {
                 const F: &str = "fmi2FreeFMUstate";
                 with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
-                    if state.is_null() {
-                        return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
-                    }
+                    let state = try_arg!(inst, F, state_arg(state));
                     if (*state).is_null() {
                         return Status::Ok;
                     }
@@ -680,9 +652,7 @@ macro_rules! export_fmu_functions {
             ) -> fmi2Status {
                 const F: &str = "fmi2DeSerializeFMUstate";
                 with_allowed::<M>(c, F, Allowed::FMU_STATE, |inst| {
-                    if state.is_null() {
-                        return inst.fail(F, "the FMUstate argument (fmi2FMUstate*) is NULL");
-                    }
+                    let state = try_arg!(inst, F, state_arg(state));
                     let data = try_arg!(inst, F, slice(bytes as *const u8, size, "serializedState"));
                     let snap = try_arg!(inst, F, inst.deserialize(data));
                     // Into the given state if it is one of ours, else a new

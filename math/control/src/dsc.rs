@@ -142,15 +142,14 @@ impl Default for RnnDscParams {
 impl RnnDscParams {
     /// The paper's printed configuration (section 5): tau = 0.05, Gamma1 = Gamma2 = 1000,
     /// 10 hidden neurons, all weights random in [-1, 1], no per-layer gains, no projection.
+    /// The single joint, `K_nom`, network size, filter start and step rule are
+    /// those of [`RnnDscParams::default`].
     pub fn paper(gamma: f64, seed: u64) -> Self {
         Self {
-            n: 1,
-            k_nom: vec![100.0],
             gamma,
             tau2: 0.05,
             tau3: 0.05,
             tau4: 0.05,
-            hidden: 10,
             gamma1: 1000.0,
             gamma2: 1000.0,
             gain_omega: 1.0,
@@ -160,13 +159,7 @@ impl RnnDscParams {
             omega_max: f64::INFINITY,
             init: InitScales::uniform(1.0),
             seed,
-            filter_init: FilterInit::Paper,
-            gain_s2: Vec::new(),
-            loop_gains: Vec::new(),
-            tau_steps_min: 2.0,
-            motor_loop_gain_max: 1.5,
-            link_loop_gain_max: 0.3,
-            adaptation_gain_max: 20.0,
+            ..Self::default()
         }
     }
 
@@ -265,6 +258,31 @@ impl DscSignals {
             x_d_dot: zeros(n),
             h_hat: zeros(n),
         }
+    }
+}
+
+/// `H1hat` (`m = 0`) or `H2hat` (`m = 1`) into `sig.h_hat[m]`: the oracle's
+/// value if one is given, else the networks'.
+#[inline]
+fn network_term<'o>(
+    nets: &mut AdaptiveNets,
+    oracle: Option<&mut (dyn HOracle + 'o)>,
+    m: usize,
+    inp: &ControllerInputs,
+    sig: &mut DscSignals,
+) {
+    match oracle {
+        Some(o) => {
+            let mut h = std::mem::take(&mut sig.h_hat[m]);
+            if m == 0 {
+                o.h1(inp, sig, &mut h);
+            } else {
+                o.h2(inp, sig, &mut h);
+            }
+            sig.h_hat[m] = h;
+        }
+        None if m == 0 => nets.h1(inp, &mut sig.h_hat[0]),
+        None => nets.h2(inp, &mut sig.h_hat[1]),
     }
 }
 
@@ -489,14 +507,7 @@ impl RnnDsc {
             let (a, b) = sig.s.split_at(1);
             hinf.stage_scaled(&b[0], Some(&a[0]), &self.gain_s2_used, &mut sig.v[1]);
         }
-        match oracle.as_deref_mut() {
-            Some(o) => {
-                let mut h = std::mem::take(&mut sig.h_hat[0]);
-                o.h1(inp, sig, &mut h);
-                sig.h_hat[0] = h;
-            }
-            None => self.nets.h1(inp, &mut sig.h_hat[0]),
-        }
+        network_term(&mut self.nets, oracle.as_deref_mut(), 0, inp, sig);
         for i in 0..n {
             sig.x_bar[1][i] = sig.v[1][i] - sig.h_hat[0][i];
             sig.x_d[1][i] = filter_start(
@@ -544,14 +555,7 @@ impl RnnDsc {
             }
         }
         let oracle_used = oracle.is_some();
-        match oracle {
-            Some(o) => {
-                let mut h = std::mem::take(&mut sig.h_hat[1]);
-                o.h2(inp, sig, &mut h);
-                sig.h_hat[1] = h;
-            }
-            None => self.nets.h2(inp, &mut sig.h_hat[1]),
-        }
+        network_term(&mut self.nets, oracle, 1, inp, sig);
         for i in 0..n {
             self.u[i] = sig.v[3][i] - sig.h_hat[1][i];
         }
@@ -1003,11 +1007,7 @@ mod tests {
 
     #[test]
     fn output_is_repeatable_and_does_not_change_state() {
-        let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
-        let mut x = [0.0; 4];
-        run(&mut c, &mut x, 0.0, 100);
-        let mut before = Vec::new();
-        c.write_state(&mut before);
+        let (mut c, x, before) = after_steps(100);
         let v = [x[0], x[1], x[2], x[3], 0.5, 1.0, 0.0];
         let (mut u1, mut u2) = ([0.0], [0.0]);
         c.output(
@@ -1025,13 +1025,20 @@ mod tests {
         assert_eq!(before[5 + 7..], after[5 + 7..]);
     }
 
-    #[test]
-    fn save_restore_replays_bit_for_bit() {
+    /// The default law after `steps` steps of the loop from rest, the plant's
+    /// state and the law's written state.
+    fn after_steps(steps: usize) -> (RnnDsc, [f64; 4], Vec<f64>) {
         let mut c = RnnDsc::new(RnnDscParams::default()).unwrap();
         let mut x = [0.0; 4];
-        run(&mut c, &mut x, 0.0, 3000);
-        let mut saved = Vec::new();
-        c.write_state(&mut saved);
+        run(&mut c, &mut x, 0.0, steps);
+        let mut state = Vec::new();
+        c.write_state(&mut state);
+        (c, x, state)
+    }
+
+    #[test]
+    fn save_restore_replays_bit_for_bit() {
+        let (mut c, mut x, saved) = after_steps(3000);
         let x_saved = x;
         let us_a = run(&mut c, &mut x, 0.3, 2000);
         let x_a = x;
