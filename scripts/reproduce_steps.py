@@ -106,21 +106,24 @@ def run() -> str:
              f"Every controller archive with its defaults (only `seed` set: 0, 1, 2 for the RNN-DSC "
              f"archives, worst of the three) on its plant, exact measurements, the built-in reference, "
              f"{T_END:g} s, through fmpy. Each cell: MSE over the joints and the run / max \\|u\\| after "
-             f"1 s (N m).", "",
-             "| controller | plant | " + " | ".join(f"h = {h:g} s" for h in STEPS) + " |",
-             "|---|---|" + "---|" * len(STEPS)]
-    for (c, p, sensors), by_h in rows.items():
-        if sensors is None:
-            lines.append(f"| {c} | {p} | " + " | ".join(cell(by_h[h]) for h in STEPS) + " |")
+             f"1 s (N m).", ""]
+
+    def table(behind_sensors, steps):
+        """The rows with or without sensors, one column per step."""
+        out = ["| controller | plant" + (" + sensors" if behind_sensors else "") + " | "
+               + " | ".join(f"h = {h:g} s" for h in steps) + " |", "|---|---|" + "---|" * len(steps)]
+        for (c, p, sensors), by_h in rows.items():
+            if (sensors is not None) == behind_sensors:
+                loop = f"{p} + {sensors}" if behind_sensors else p
+                out.append(f"| {c} | {loop} | " + " | ".join(cell(by_h[h]) for h in steps) + " |")
+        return out
+
+    lines += table(False, STEPS)
     lines += ["", f"The same behind the sensor archive of the plant (its defaults: 2^18 counts/rev on q and "
               f"qf, white noise 1e-5 rad and 1e-2 rad/s; sensor seeds 2000, 2001, 2002 with the weight "
               f"seeds, 2000 for the composites). Each cell: MSE / max \\|u\\| after 1 s (N m) / torque "
-              f"ripple (N m, RMS of u minus its 20 ms moving average after 1 s, the worst joint).", "",
-              "| controller | plant + sensors | " + " | ".join(f"h = {h:g} s" for h in NOISY_STEPS) + " |",
-              "|---|---|" + "---|" * len(NOISY_STEPS)]
-    for (c, p, sensors), by_h in rows.items():
-        if sensors is not None:
-            lines.append(f"| {c} | {p} + {sensors} | " + " | ".join(cell(by_h[h]) for h in NOISY_STEPS) + " |")
+              f"ripple (N m, RMS of u minus its 20 ms moving average after 1 s, the worst joint).", ""]
+    lines += table(True, NOISY_STEPS)
     text = "\n".join(lines)
     reproduce_docs.block(BEGIN, END, text)
     reproduce_docs.timing(f"reproduce_steps.py: {time.perf_counter() - t0:.0f} s for "

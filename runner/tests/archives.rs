@@ -10,19 +10,14 @@ use flexjoint_cosim::{run, Config, Fmu, Target, Value};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The archives `cargo xtask bundle` builds by default (the last three from
-/// the robot-file example, with defaults derived from the file).
-const DEFAULT: [&str; 9] = [
-    "FlexJointPlant",
-    "FlexJointPlant2",
-    "RnnDscController",
-    "RnnDscController2",
-    "CompositeController",
-    "CompositeController2",
-    "FlexJointPlant3",
-    "FlexJointPlant3_RnnDsc",
-    "FlexJointPlant3_Composite",
-];
+/// The archives `cargo xtask bundle` builds by default, plants and
+/// controllers (the conformance harness's list, without the sensor models).
+fn default_set() -> Vec<&'static str> {
+    fmi_conformance::ARCHIVES
+        .into_iter()
+        .filter(|id| !is_sensors(Path::new(id)))
+        .collect()
+}
 
 fn stem(p: &Path) -> &str {
     p.file_stem().and_then(|s| s.to_str()).unwrap_or("")
@@ -30,7 +25,7 @@ fn stem(p: &Path) -> &str {
 
 fn all_archives() -> Vec<PathBuf> {
     // The default set must be there; robot-file builds come on top.
-    for name in DEFAULT {
+    for name in default_set() {
         archive(name);
     }
     let mut v: Vec<PathBuf> = std::fs::read_dir(fmu_dir())
@@ -84,7 +79,7 @@ fn runs_every_archive_in_target_fmu() {
             let what = format!("{} + {}", c.display(), p.display());
             assert_eq!(o.samples, 2000, "{what}");
             assert_eq!(o.n, *np, "{what}");
-            let default_pair = DEFAULT.contains(&stem(c)) && DEFAULT.contains(&stem(p));
+            let default_pair = default_set().contains(&stem(c)) && default_set().contains(&stem(p));
             if default_pair {
                 assert!(!o.diverged, "{what}: {}", o.message);
             } else if o.diverged {
