@@ -704,21 +704,21 @@ mod tests {
         assert_eq!(c["n"].as_integer(), Some(2));
         let d = c["defaults"].as_table().unwrap();
         let preset = rnn_dsc::NominalJoint::for_joints(2);
-        let fields: [(&str, fn(&rnn_dsc::NominalJoint) -> f64); 6] = [
-            ("nom_I", |j| j.inertia),
-            ("nom_J", |j| j.j),
-            ("nom_K", |j| j.k),
-            ("nom_Mgl", |j| j.mgl),
-            ("nom_Fv", |j| j.fv),
-            ("nom_B", |j| j.b),
+        let per_joint = |f: fn(&rnn_dsc::NominalJoint) -> f64| preset.iter().map(f).collect();
+        let expected: [(&str, Vec<f64>); 6] = [
+            ("nom_I", per_joint(|j| j.inertia)),
+            ("nom_J", per_joint(|j| j.j)),
+            ("nom_K", per_joint(|j| j.k)),
+            ("nom_Mgl", per_joint(|j| j.mgl)),
+            ("nom_Fv", per_joint(|j| j.fv)),
+            ("nom_B", per_joint(|j| j.b)),
         ];
-        for (key, field) in fields {
-            for (i, (got, p)) in reals(d, key).iter().zip(&preset).enumerate() {
+        for (key, want) in expected {
+            for (i, (got, want)) in reals(d, key).iter().zip(&want).enumerate() {
                 assert!(
-                    (got - field(p)).abs() <= 1e-12 * field(p).abs(),
-                    "{key}[{}]: {got} against {}",
-                    i + 1,
-                    field(p)
+                    (got - want).abs() <= 1e-12 * want.abs(),
+                    "{key}[{}]: {got} against {want}",
+                    i + 1
                 );
             }
         }
