@@ -463,7 +463,7 @@ pub fn build(archives: &[Archive]) -> Result<Vec<PathBuf>, String> {
     }
     run(&mut cmd)?;
     let out_dir = root().join("target/fmu");
-    fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let mut written = Vec::new();
     for a in archives {
         let lib = root()
@@ -480,9 +480,11 @@ fn write_archive(a: &Archive, lib: &Path, out_dir: &Path) -> Result<PathBuf, Str
     let stage = out_dir.join(".stage").join(&a.id);
     let _ = fs::remove_dir_all(&stage);
     let res = stage.join("resources");
-    fs::create_dir_all(&res).map_err(|e| e.to_string())?;
+    let at = |p: &Path, e: std::io::Error| format!("{}: {e}", p.display());
+    fs::create_dir_all(&res).map_err(|e| at(&res, e))?;
     for (name, text) in &a.resources {
-        fs::write(res.join(name), text).map_err(|e| e.to_string())?;
+        let file = res.join(name);
+        fs::write(&file, text).map_err(|e| at(&file, e))?;
     }
     let xml = model_description(lib, &res)?;
     let id_attr = format!("modelIdentifier=\"{}\"", a.id);
@@ -503,7 +505,8 @@ fn write_archive(a: &Archive, lib: &Path, out_dir: &Path) -> Result<PathBuf, Str
         }
         Ok(())
     })?;
-    fs::write(stage.join("modelDescription.xml"), &xml).map_err(|e| e.to_string())?;
+    let staged = stage.join("modelDescription.xml");
+    fs::write(&staged, &xml).map_err(|e| at(&staged, e))?;
     Ok(path)
 }
 
@@ -532,7 +535,7 @@ pub(crate) fn write_zip(
         zip.write_all(data).map_err(|e| e.to_string())
     })?;
     zip.finish().map_err(|e| e.to_string())?;
-    fs::rename(&tmp, path).map_err(|e| e.to_string())
+    fs::rename(&tmp, path).map_err(|e| format!("{} -> {}: {e}", tmp.display(), path.display()))
 }
 
 /// Asks the binary for its modelDescription.xml for `resources`.
