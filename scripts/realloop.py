@@ -46,3 +46,8 @@ def ripple(u: np.ndarray, h: float) -> float:
     avg = np.convolve(u, np.ones(m) / m, mode="same")
     k0 = int(round(1.0 / h))
     return float(np.sqrt(np.mean((u - avg)[k0:-m] ** 2)))
+
+
+def worst_ripple(r: dict, h: float) -> float:
+    """The largest ripple over the joints of a recorded run (run_closed_loop's dict)."""
+    return max(ripple(r["u"][:, i], h) for i in range(r["n"]))

@@ -34,7 +34,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reproduce_docs  # noqa: E402
 from cosim import map_parallel  # noqa: E402
-from realloop import loop, ripple  # noqa: E402
+from realloop import loop, ripple, worst_ripple  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FMU = os.path.join(ROOT, "target", "fmu")
@@ -219,7 +219,7 @@ def run_case(case, s):
     out = {"seed": s, "diverged_at": div, "message": r["message"],
            "mse": None if div is not None else r["mse"], "max_abs_u": r["max_abs_u"],
            "max_abs_u_after_1s": None if div is not None else r["max_abs_u_after_1s"],
-           "ripple": None if div is not None else max(ripple(r["u"][:, i], h) for i in range(r["n"])),
+           "ripple": None if div is not None else worst_ripple(r, h),
            "windows": []}
     for a, b in case["windows"]:
         k0, k1 = int(round(a / h)), int(round(b / h))

@@ -26,7 +26,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reproduce_docs  # noqa: E402
 from cosim import map_parallel, run_closed_loop  # noqa: E402
-from realloop import ripple  # noqa: E402
+from realloop import worst_ripple  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 FMU = os.path.join(ROOT, "target", "fmu")
@@ -70,7 +70,7 @@ def run_one(controller, plant, h, seed, sensors=None):
            "message": r["message"], "mse": r["mse"] if ok else None,
            "max_abs_u_after_1s": r["max_abs_u_after_1s"] if ok else None}
     if noisy:
-        out["ripple"] = max(ripple(r["u"][:, i], h) for i in range(r["n"])) if ok else None
+        out["ripple"] = worst_ripple(r, h) if ok else None
     return out
 
 

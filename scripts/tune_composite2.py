@@ -34,7 +34,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cosim import map_parallel  # noqa: E402
-from realloop import loop, ripple  # noqa: E402
+from realloop import loop, worst_ripple  # noqa: E402
 
 ARCHIVE = "CompositeController2"
 LIMIT = {"u_max[1]": 50.0, "u_max[2]": 50.0}
@@ -75,7 +75,7 @@ def evaluate(p: dict) -> dict:
         if r["diverged"] or r["mse"] is None:
             return {"mse": None, "ripple": None}
         mse.append(r["mse"])
-        rip.append(max(ripple(r["u"][:, i], H) for i in range(r["n"])))
+        rip.append(worst_ripple(r, H))
     return {"mse": max(mse), "ripple": max(rip)}
 
 
