@@ -257,6 +257,10 @@ def main():
         # (scripts/reproduce_steps.py; target/repro/steps.json, the STEPS block).
         import reproduce_steps
         reproduce_steps.run()
+        # 9. Where the sensors' noise enters the RNN-DSC's torque, both laws
+        # (scripts/reproduce_noise.py; target/repro/noise.json, the NOISE block).
+        import reproduce_noise
+        reproduce_noise.run()
         for png in sorted(os.listdir(OUT)):
             if png.endswith(".png") and not png.startswith("limit_"):
                 reproduce_docs.figure(png)

@@ -1,0 +1,198 @@
+"""The RNN-DSC's noise gain: where measurement noise enters the torque, for the
+paper's law and the command-filtered variant, beside the composite (issue 10,
+item 4), through fmpy.
+
+1. Per measurement channel: the acceptance's sensor noise (JointSensors: 1e-5 rad
+   on q, qf; 1e-2 rad/s on dq, dqf) on one channel at a time, scaled by 0.1 (the
+   paper's law stays in its linear range there), or the 2^18-count encoders
+   alone; RnnDscController (defaults: the paper's law), the same with
+   `command_filtered = true` (the singular-perturbation law), CompositeController;
+   h = 1e-4 and 1e-3 s. Cell: the torque ripple (N m) and the noise gain it
+   implies (ripple / sigma); beside it the ripple with exact measurements.
+2. The paper's law (defaults) behind JointSensors with every white-noise sigma
+   scaled by 0.01, 0.1 and 1 (no quantization): the torque ripple per unit of
+   scale (linear in the noise where it is constant along the row).
+3. The paper's law's own noise knobs, the filter time constant
+   tau = tau2 = tau3 = tau4 and the attenuation level gamma (c = 1/2 + 1/(2 gamma^2)),
+   at h = 1e-4 s: MSE and ripple with exact measurements and behind the
+   acceptance's sensors; with the leading-order estimate of the link-velocity
+   noise gain c^2 sqrt(a / (2 - a)) / tau, a = 1 - exp(-h / tau) (dq -> c s2 ->
+   the filter derivative (x3bar - x3d) / tau3 -> the x4d filter -> c s4).
+
+Weight seed 0, sensor seed 2000, nominal plant, sin 2t, 10 s. Writes
+target/repro/noise.json and the NOISE block of docs/reproduction.md through
+scripts/reproduce_docs.py (docs/ only with --update-docs).
+
+    python scripts/reproduce_noise.py [--update-docs]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import reproduce_docs  # noqa: E402
+from cosim import map_parallel, run_closed_loop  # noqa: E402
+from realloop import worst_ripple  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+FMU = os.path.join(ROOT, "target", "fmu")
+OUT = os.path.join(ROOT, "target", "repro")
+BEGIN, END = "<!-- BEGIN NOISE GENERATED -->", "<!-- END NOISE GENERATED -->"
+T_END = 10.0
+SENSOR_SEED = 2000
+# The acceptance's sensors (JointSensors' defaults): white-noise sigma per channel.
+SIGMA = {"q": 1e-5, "qf": 1e-5, "dq": 1e-2, "dqf": 1e-2}
+COUNTS = 2.0 ** 18
+CHANNEL_SCALE = 0.1
+UNIT = {"q": "rad", "qf": "rad", "dq": "rad/s", "dqf": "rad/s"}
+CONTROLLERS = (("RnnDscController", {}, "RNN-DSC, paper's law (defaults)"),
+               ("RnnDscController", {"command_filtered": True}, "RNN-DSC, `command_filtered = true`"),
+               ("CompositeController", {}, "composite (defaults)"))
+STEPS = (1e-4, 1e-3)
+TAUS = (1e-3, 3e-3, 1e-2, 5e-2)
+GAMMAS = (0.2, 0.25, 0.5)
+H_KNOBS = 1e-4
+SCALES = (0.01, 0.1, 1.0)
+
+
+def quiet_sensors() -> dict:
+    """JointSensors with every noise source off."""
+    p = {f"sigma_{c}[1]": 0.0 for c in SIGMA}
+    p.update({"counts_q[1]": 0.0, "counts_qf[1]": 0.0, "seed": SENSOR_SEED})
+    return p
+
+
+def channel_sensors(channel: str) -> dict:
+    """One channel's white noise (scaled), or `counts`: the encoders alone."""
+    p = quiet_sensors()
+    if channel == "counts":
+        p.update({"counts_q[1]": COUNTS, "counts_qf[1]": COUNTS})
+    else:
+        p[f"sigma_{channel}[1]"] = CHANNEL_SCALE * SIGMA[channel]
+    return p
+
+
+def scaled_sensors(scale: float) -> dict:
+    """Every white-noise sigma times `scale`, no quantization."""
+    p = quiet_sensors()
+    p.update({f"sigma_{c}[1]": scale * SIGMA[c] for c in SIGMA})
+    return p
+
+
+def run_one(controller: str, params: dict, h: float, sensors: dict | None) -> dict:
+    """One closed loop on FlexJointPlant behind JointSensors (`sensors` its parameters;
+    None: no sensors, the controller reads the plant exactly); its MSE and torque ripple."""
+    r = run_closed_loop(os.path.join(FMU, controller + ".fmu"), os.path.join(FMU, "FlexJointPlant.fmu"),
+                        h=h, t_end=T_END, controller_parameters=params, record=True,
+                        sensors=None if sensors is None else os.path.join(FMU, "JointSensors.fmu"),
+                        sensors_parameters=sensors)
+    ok = not r["diverged"]
+    out = {"diverged": not ok, "diverged_at": None if ok else r["diverged_at"],
+           "mse": r["mse"] if ok else None, "ripple": worst_ripple(r, h) if ok else None}
+    return out
+
+
+def gain_estimate(gamma: float, tau: float, h: float) -> float:
+    """Leading-order link-velocity noise gain of the paper's law (N m per rad/s):
+    c^2 sqrt(a / (2 - a)) / tau, the path dq -> c s2 -> (x3bar - x3d) / tau3 -> x4d -> c s4."""
+    c = 0.5 + 0.5 / gamma**2
+    a = 1.0 - math.exp(-h / tau)
+    return c * c * math.sqrt(a / (2.0 - a)) / tau
+
+
+def run() -> str:
+    """Runs both parts; returns the generated block."""
+    os.makedirs(OUT, exist_ok=True)
+    t0 = time.perf_counter()
+    channels = ("q", "qf", "dq", "dqf", "counts", None)
+    jobs1 = [(c, p, h, None if ch is None else channel_sensors(ch))
+             for c, p, _ in CONTROLLERS for h in STEPS for ch in channels]
+    jobs_s = [("RnnDscController", {}, h, scaled_sensors(s)) for h in STEPS for s in SCALES]
+    knobs = [(tau, g) for g in GAMMAS for tau in TAUS]
+    jobs2 = []
+    for tau, g in knobs:
+        p = {"tau2": tau, "tau3": tau, "tau4": tau, "gamma": g}
+        jobs2 += [("RnnDscController", p, H_KNOBS, None), ("RnnDscController", p, H_KNOBS, {"seed": SENSOR_SEED})]
+    results = map_parallel(run_one, jobs1 + jobs_s + jobs2)
+    r1, rs = results[: len(jobs1)], results[len(jobs1): len(jobs1) + len(jobs_s)]
+    r2 = results[len(jobs1) + len(jobs_s):]
+    with open(os.path.join(OUT, "noise.json"), "w") as f:
+        json.dump({"channels": [{"controller": c, "parameters": p, "h": h, "sensors": s, "run": r}
+                                for (c, p, h, s), r in zip(jobs1, r1)],
+                   "scales": [{"h": h, "sensors": s, "run": r} for (_, _, h, s), r in zip(jobs_s, rs)],
+                   "knobs": [{"parameters": p, "h": h, "sensors": s, "run": r}
+                             for (_, p, h, s), r in zip(jobs2, r2)]}, f, indent=1)
+
+    def ripple_cell(r, sigma):
+        if r["diverged"]:
+            return f"diverged at {r['diverged_at']:.3g} s"
+        return f"{r['ripple']:.3g}" + ("" if sigma is None else f" ({r['ripple'] / sigma:.3g})")
+
+    lines = ["<!-- GENERATED by scripts/reproduce_noise.py: do not edit by hand -->", "",
+             f"Where the sensors' noise enters the torque (FlexJointPlant behind JointSensors, sin 2t, "
+             f"{T_END:g} s, weight seed 0, sensor seed {SENSOR_SEED}). One channel at a time: "
+             f"{CHANNEL_SCALE:g} x the acceptance's white noise on it (sigma "
+             + ", ".join(f"{CHANNEL_SCALE * SIGMA[c]:g} {UNIT[c]} on {c}" for c in SIGMA)
+             + "), or the 2^18-count encoders on q and qf alone. Cell: torque ripple in N m (RMS of "
+             "u minus its 20 ms moving average after 1 s) and, in brackets, the noise gain it implies "
+             "(ripple / sigma, N m per rad or per rad/s); last column the ripple with exact measurements "
+             "(the law's own, without noise).", "",
+             "| controller | h (s) | " + " | ".join(f"noise on {c}" for c in SIGMA)
+             + " | encoders alone | exact |",
+             "|---|---|" + "---|" * (len(SIGMA) + 2)]
+    k = 0
+    for _, _, label in CONTROLLERS:
+        for h in STEPS:
+            cells = []
+            for ch in channels:
+                cells.append(ripple_cell(r1[k], CHANNEL_SCALE * SIGMA[ch] if ch in SIGMA else None))
+                k += 1
+            lines.append(f"| {label} | {h:g} | " + " | ".join(cells) + " |")
+    lines += ["", "The paper's law (defaults) behind JointSensors with every white-noise sigma scaled "
+              "(no quantization). Cell: ripple (N m) and, in brackets, ripple / scale.", "",
+              "| h (s) | " + " | ".join(f"scale {s:g}" for s in SCALES) + " |", "|---|" + "---|" * len(SCALES)]
+    for i, h in enumerate(STEPS):
+        cells = [ripple_cell(rs[i * len(SCALES) + j], s) for j, s in enumerate(SCALES)]
+        lines.append(f"| {h:g} | " + " | ".join(cells) + " |")
+    lines += ["", f"The paper's law's own noise knobs at h = {H_KNOBS:g} s: the filter time constant "
+              "tau = tau2 = tau3 = tau4 (default 1e-3 s; the paper prints 0.05 s) and gamma (default 0.2). "
+              "Exact: the controller reads the plant; noisy: behind JointSensors' defaults (the acceptance's "
+              "sensors). Ripple exact: the law's own, without noise. Estimate: the leading-order link-velocity noise gain c^2 sqrt(a / (2 - a)) / tau, "
+              "a = 1 - exp(-h / tau), times sigma_dq = 1e-2 rad/s, a ripple in N m.", "",
+              "| gamma | tau (s) | MSE exact | ripple exact (N m) | MSE noisy | ripple noisy (N m) "
+              "| estimate (N m) |",
+              "|---|---|---|---|---|---|---|"]
+    for i, (tau, g) in enumerate(knobs):
+        exact, noisy = r2[2 * i], r2[2 * i + 1]
+
+        def mse(r):
+            return f"diverged at {r['diverged_at']:.3g} s" if r["diverged"] else f"{r['mse']:.2e}"
+        def rip(r):
+            return "-" if r["diverged"] else f"{r['ripple']:.3g}"
+        est = gain_estimate(g, tau, H_KNOBS) * SIGMA["dq"]
+        lines.append(f"| {g:g} | {tau:g} | {mse(exact)} | {rip(exact)} | {mse(noisy)} | {rip(noisy)} "
+                     f"| {est:.3g} |")
+    text = "\n".join(lines)
+    reproduce_docs.block(BEGIN, END, text)
+    reproduce_docs.timing(f"reproduce_noise.py: {time.perf_counter() - t0:.0f} s for "
+                          f"{len(results)} closed loops through fmpy")
+    return text
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--update-docs", action="store_true", help="write docs/ where the content differs")
+    args = ap.parse_args()
+    reproduce_docs.update = args.update_docs
+    print(run())
+    print(reproduce_docs.summary())
+
+
+if __name__ == "__main__":
+    main()
