@@ -295,6 +295,7 @@ pub const RNN_DSC: &[ParamDef] = &[
     real!("adaptation_gain_max", None, PositiveOrInf, rnn.adaptation_gain_max, "step rule: the largest sampled adaptation gain h Gamma_k max G_k of network k (G1 for network 1, G2 for network 2); past it Gamma_k is scaled down (INF: no limit)"),
     joint!("K_nom", NMRAD, Positive, rnn.k_nom[], "nominal joint stiffness of the state map x3 = K_nom qf, x4 = K_nom dqf"),
     joint!("gain_s2", None, Positive, rnn.gain_s2[], "multiplier of the H-infinity gain c on the s2 surface of this joint, v2 = -c gain_s2 s2 - s1 (1 = the paper's law; robot-file builds lower it where G2/G1 < 10, docs/STUDY.md)"),
+    real!("sp_motor_loop_gain_max", None, PositiveOrInf, sp.motor_loop_gain_max, "singular-perturbation RNN-DSC, step rule: the largest sampled motor-loop gain h sp_K_v / nom_J; past it the fast gain used is sp_motor_loop_gain_max nom_J / h (the sampled motor-velocity loop's pole 1 - h K_v / J: 1 deadbeat, past it oscillating; INF: no limit)"),
 ];
 
 /// Parameters of the composite (singular-perturbation) baseline.
@@ -366,10 +367,7 @@ impl Settings {
             command_filtered: false,
             cf,
             cf_law: 1,
-            sp: SpRnnDscParams::from_slow_model(
-                SlowModel::of_joints(&NominalJoint::for_joints(n)),
-                DEFAULT_U_MAX,
-            ),
+            sp: SpRnnDscParams::from_joints(&NominalJoint::for_joints(n), DEFAULT_U_MAX),
             law: c.law.code(),
             composite: c.for_joints(n),
             limits: CompositeLimits::none(n),
@@ -670,13 +668,15 @@ impl ParamValues {
 
     /// The singular-perturbation RNN-DSC's parameters (command_filtered, cf_law = 1):
     /// its own values, gamma, hidden, seed, u_max and the nominal model
-    /// (`inertia = nom_I + nom_J`, `mgl = nom_Mgl`, `damping = nom_Fv + nom_B`).
+    /// (`inertia = nom_I + nom_J`, `mgl = nom_Mgl`, `damping = nom_Fv + nom_B`,
+    /// `motor_inertia = nom_J`).
     pub fn sp_rnn_dsc(&self) -> Result<SpRnnDscParams, ParamError> {
         let s = &self.settings;
         let p = SpRnnDscParams {
             n: self.n,
             gamma: s.rnn.gamma,
             slow: SlowModel::of_joints(&s.nominal),
+            motor_inertia: s.nominal.iter().map(|j| j.j).collect(),
             u_max: s.u_max.clone(),
             hidden: s.hidden.max(0) as usize,
             seed: i64::from(s.seed) as u64,

@@ -68,3 +68,25 @@ def test_at_1e_4_the_step_rule_leaves_the_paper_law_as_printed():
                         str(require_archive(FMU_DIR / "FlexJointPlant.fmu")), h=1e-4, t_end=0.5,
                         controller_parameters=off, record=True)
     assert np.array_equal(a["u"], b["u"])
+
+
+def _worst_ripple(r, h):
+    from realloop import worst_ripple
+    return worst_ripple(r, h)
+
+
+def test_the_fast_gain_rule_keeps_the_arms_motor_loops_quiet_at_2_ms():
+    # Panda joint 7: sp_K_v 143 N m s/rad on nom_J 0.15 kg m^2, h K_v / J = 1.9 at 2 ms
+    # (the sampled motor loop's pole at -0.9 without the rule).
+    on = _run("FlexJointArm7_RnnDsc", "FlexJointArm7", H)
+    off = _run("FlexJointArm7_RnnDsc", "FlexJointArm7", H, {"sp_motor_loop_gain_max": float("inf")})
+    assert not on["diverged"] and not off["diverged"]
+    assert _worst_ripple(on, H) < 0.5, _worst_ripple(on, H)
+    assert _worst_ripple(off, H) > 3.0, _worst_ripple(off, H)
+
+
+def test_below_its_limit_the_fast_gain_rule_leaves_the_law_unchanged():
+    # At 1 ms every joint of the arm has h sp_K_v / nom_J <= 0.95 < 1: bit for bit.
+    a = _run("FlexJointArm7_RnnDsc", "FlexJointArm7", 1e-3)
+    b = _run("FlexJointArm7_RnnDsc", "FlexJointArm7", 1e-3, {"sp_motor_loop_gain_max": float("inf")})
+    assert np.array_equal(a["u"], b["u"])

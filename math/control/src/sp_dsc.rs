@@ -34,8 +34,10 @@
 //! communication step (`exp(-h/tau)`), the adaptation by forward Euler; the
 //! filter time constant used is `max(tau, tau_per_step h)` and the adaptation
 //! gain `Gamma / (1 + Gamma n2 h / M)` (so the per-step correction
-//! `Gamma |O2|^2 h / M <= 1` for any step, `|O2|^2 <= n2`); both are derived from
-//! the first step ([`SpRnnDsc::set_step`]) and derived again when the step changes.
+//! `Gamma |O2|^2 h / M <= 1` for any step, `|O2|^2 <= n2`), and the fast gain in
+//! use `min(K_v, motor_loop_gain_max J / h)` (the sampled motor-velocity loop stays
+//! overdamped); all are derived from the first step ([`SpRnnDsc::set_step`]) and
+//! derived again when the step changes.
 
 use crate::hinf::HInfinityTerm;
 use crate::law::{back_calculated, check_torque_limit, control_law_by_inherent_methods, PlanPoint};
@@ -43,7 +45,7 @@ use crate::rng::SplitMix64;
 use crate::rnn::{InitScales, RecurrentNet};
 use crate::{
     check_finite, check_inputs, check_step, non_negative, per_joint, positive, ControllerInputs,
-    NonFinite, ParamError, SlowModel,
+    NominalJoint, NonFinite, ParamError, SlowModel,
 };
 
 /// Parameters of [`SpRnnDsc`]; vectors have one entry per joint. FMU variable
@@ -60,12 +62,20 @@ pub struct SpRnnDscParams {
     pub k1: Vec<f64>,
     /// Gain of the second surface (1/s) [`sp_k2`].
     pub k2: Vec<f64>,
-    /// Fast (elastic) damping gain K_v (N m s/rad) [`K_v`].
+    /// Fast (elastic) damping gain K_v (N m s/rad) [`sp_K_v`].
     pub k_v: Vec<f64>,
-    /// Integral gain (1/s^3, scaled by `inertia`); 0 = none [`K_i`].
+    /// Integral gain (1/s^3, scaled by `inertia`); 0 = none [`sp_K_i`].
     pub k_i: Vec<f64>,
-    /// Back-calculation time constant of the integrator (s) [`T_t`].
+    /// Back-calculation time constant of the integrator (s) [`sp_T_t`].
     pub t_t: Vec<f64>,
+    /// Nominal motor inertia J per joint (kg m^2), the inertia the fast term
+    /// `K_v (q' - qf')` acts on [`nom_J`].
+    pub motor_inertia: Vec<f64>,
+    /// Step rule: the largest sampled motor-loop gain `h K_v / J`; past it the
+    /// K_v in use is `motor_loop_gain_max J / h` (the sampled motor-velocity loop
+    /// `J qf'' = -K_v qf' + ...` has its pole at `1 - h K_v / J`: at 1 deadbeat,
+    /// past it oscillating, past 2 unstable) [`sp_motor_loop_gain_max`].
+    pub motor_loop_gain_max: f64,
     /// Torque limit (N m), `+inf` = none [`u_max`].
     pub u_max: Vec<f64>,
     /// Bandwidth of the law's first-order low-pass on the measured velocities
@@ -101,20 +111,35 @@ impl SpRnnDscParams {
     /// Single-link defaults (the nominal model of the paper's robot, the gains of
     /// realloop-study/STUDY.md section 9).
     pub fn single_link(u_max: f64) -> Self {
-        Self::from_nominal(&[(1.1, 0.98, 2.0)], u_max)
+        Self::from_joints(&[NominalJoint::paper()], u_max)
+    }
+
+    /// Defaults for nominal flexible joints: the slow model `I + J`, `Mgl`,
+    /// `Fv + B` and the motor inertias `J` (for `n >= 2` the network does not
+    /// adapt, `rate = 0`).
+    pub fn from_joints(joints: &[NominalJoint], u_max: f64) -> Self {
+        Self {
+            motor_inertia: joints.iter().map(|j| j.j).collect(),
+            ..Self::from_slow_model(SlowModel::of_joints(joints), u_max)
+        }
     }
 
     /// Defaults for joints with nominal `(I + J, Mgl, Fv + B)` each (for `n >= 2`
-    /// the network does not adapt, `rate = 0`).
+    /// the network does not adapt, `rate = 0`); without the motor inertias the
+    /// slow inertias `I + J` stand for them (an upper bound: the step rule on K_v
+    /// then acts at a larger step).
     pub fn from_nominal(nominal: &[(f64, f64, f64)], u_max: f64) -> Self {
         Self::from_slow_model(SlowModel::from_nominal(nominal), u_max)
     }
 
     /// Defaults for the joints of the slow model `slow` (for `n >= 2` the
-    /// network does not adapt, `rate = 0`).
+    /// network does not adapt, `rate = 0`; the motor inertias as in
+    /// [`Self::from_nominal`]).
     pub fn from_slow_model(slow: SlowModel, u_max: f64) -> Self {
         let n = slow.inertia.len();
         Self {
+            motor_inertia: slow.inertia.clone(),
+            motor_loop_gain_max: 1.0,
             n,
             gamma: 0.2,
             slow,
@@ -157,9 +182,11 @@ impl SpRnnDscParams {
         self.slow.validate(n)?;
         per_joint("sp_k1", &self.k1, n, positive)?;
         per_joint("sp_k2", &self.k2, n, positive)?;
-        per_joint("K_v", &self.k_v, n, non_negative)?;
-        per_joint("K_i", &self.k_i, n, non_negative)?;
-        per_joint("T_t", &self.t_t, n, positive)?;
+        per_joint("sp_K_v", &self.k_v, n, non_negative)?;
+        per_joint("sp_K_i", &self.k_i, n, non_negative)?;
+        per_joint("sp_T_t", &self.t_t, n, positive)?;
+        per_joint("nom_J", &self.motor_inertia, n, positive)?;
+        crate::positive_or_infinite("sp_motor_loop_gain_max", self.motor_loop_gain_max)?;
         check_torque_limit(&self.u_max, n)?;
         crate::positive_or_infinite("sp_velocity_filter", self.velocity_filter)?;
         positive("sp_tau", self.tau)?;
@@ -213,6 +240,8 @@ pub struct SpRnnDsc {
     vel_out: Vec<f64>,
     /// Pole of the velocity low-pass over one step, `exp(-velocity_filter h)`.
     vel_pole: f64,
+    /// K_v in use per joint (the step rule's, [`SpRnnDscParams::motor_loop_gain_max`]).
+    k_v: Vec<f64>,
     /// DSC filter state x2c.
     x2c: Vec<f64>,
     /// Integral term u_I.
@@ -249,6 +278,7 @@ impl SpRnnDsc {
             vel: vec![0.0; 2 * n],
             vel_out: vec![0.0; 2 * n],
             vel_pole: 0.0,
+            k_v: params.k_v.clone(),
             x2c: vec![0.0; n],
             u_i: vec![0.0; n],
             u_i_next: vec![0.0; n],
@@ -295,9 +325,15 @@ impl SpRnnDsc {
         (self.tau, self.rate)
     }
 
+    /// The fast gains K_v in use per joint (derived from the step).
+    pub fn fast_gains(&self) -> &[f64] {
+        &self.k_v
+    }
+
     /// Sets the communication step: derives the filter time constant
-    /// `max(tau, tau_per_step h)`, the velocity low-pass pole and the adaptation
-    /// gain `Gamma / (1 + Gamma n2 h / M_min)` at the first call, and again when
+    /// `max(tau, tau_per_step h)`, the velocity low-pass pole, the fast gain
+    /// `min(K_v, motor_loop_gain_max J / h)` and the adaptation gain
+    /// `Gamma / (1 + Gamma n2 h / M_min)` at the first call, and again when
     /// the step changes (the filter, low-pass, integrator and weights carry over:
     /// they are states of the continuous design, advanced exactly over each step).
     pub fn set_step(&mut self, h: f64) -> Result<(), String> {
@@ -317,6 +353,15 @@ impl SpRnnDsc {
         self.h = h;
         self.tau = self.p.tau.max(self.p.tau_per_step * h);
         self.vel_pole = (-self.p.velocity_filter * h).exp();
+        let gain_max = self.p.motor_loop_gain_max;
+        for ((k_v, &k), &j) in self
+            .k_v
+            .iter_mut()
+            .zip(&self.p.k_v)
+            .zip(&self.p.motor_inertia)
+        {
+            *k_v = k.min(gain_max * j / h);
+        }
         let m_min = self
             .p
             .slow
@@ -326,6 +371,16 @@ impl SpRnnDsc {
             .fold(f64::INFINITY, f64::min);
         let n2 = self.p.hidden.max(1) as f64;
         self.rate = self.p.rate / (1.0 + self.p.rate * n2 * h / m_min);
+        self.set_rates();
+    }
+
+    /// The step-dependent quantities before a step is known: the parameters' own
+    /// values, no velocity low-pass.
+    fn underive(&mut self) {
+        self.tau = self.p.tau;
+        self.vel_pole = 0.0;
+        self.k_v.copy_from_slice(&self.p.k_v);
+        self.rate = self.p.rate;
         self.set_rates();
     }
 
@@ -345,15 +400,12 @@ impl SpRnnDsc {
         self.x2c.fill(0.0);
         self.vel.fill(0.0);
         self.vel_out.fill(0.0);
-        self.vel_pole = 0.0;
         self.u_i.fill(0.0);
         self.ff.fill(0.0);
         self.held.fill(Held::default());
         self.started = false;
         self.h = f64::NAN;
-        self.tau = self.p.tau;
-        self.rate = self.p.rate;
-        self.set_rates();
+        self.underive();
         self.t_in = 0.0;
     }
 
@@ -367,7 +419,7 @@ impl SpRnnDsc {
         self.ff[i] = match point {
             None => 0.0,
             Some((u_p, x, ddq)) => {
-                u_p - (p.slow.inverse_dynamics(i, x[0], x[1], ddq) + p.k_v[i] * (x[1] - x[3]))
+                u_p - (p.slow.inverse_dynamics(i, x[0], x[1], ddq) + self.k_v[i] * (x[1] - x[3]))
             }
         };
     }
@@ -404,7 +456,7 @@ impl SpRnnDsc {
             }
             let h_nom = p.slow.torque(i, inp.q[i], dq);
             let u_s = m * (dx2c - p.k2[i] * z2 - z1) - self.c * z2 + h_nom + dhat[0] + self.u_i[i];
-            let unsat = u_s + p.k_v[i] * (dq - dqf) + self.ff[i];
+            let unsat = u_s + self.k_v[i] * (dq - dqf) + self.ff[i];
             let lim = p.u_max[i];
             u[i] = unsat.clamp(-lim, lim);
             self.held[i] = Held {
@@ -543,10 +595,7 @@ impl SpRnnDsc {
             }
             self.derive(h);
         } else {
-            self.tau = self.p.tau;
-            self.vel_pole = 0.0;
-            self.rate = self.p.rate;
-            self.set_rates();
+            self.underive();
         }
         self.h = h;
         self.started = started;
@@ -719,6 +768,62 @@ mod tests {
                 "gamma {gamma}: V(1 s) = {v_end}, V(0) = {v0}"
             );
         }
+    }
+
+    #[test]
+    fn the_fast_gain_is_held_to_the_sampled_motor_loop_limit() {
+        // K_v 40 on J = 1: h K_v / J = 0.04 at 1e-3 s, 2 at 0.05 s.
+        let p = SpRnnDscParams::single_link(f64::INFINITY);
+        assert_eq!(
+            (p.k_v[0], p.motor_inertia[0], p.motor_loop_gain_max),
+            (40.0, 1.0, 1.0)
+        );
+        let mut law = SpRnnDsc::new(p.clone()).unwrap();
+        assert_eq!(law.fast_gains(), &[40.0], "no step yet: the parameter");
+        law.set_step(1e-3).unwrap();
+        assert_eq!(
+            law.fast_gains()[0].to_bits(),
+            40.0f64.to_bits(),
+            "below the limit: unchanged"
+        );
+        law.set_step(0.05).unwrap();
+        assert_eq!(law.fast_gains(), &[1.0 * 1.0 / 0.05]);
+        // The torque's fast term uses it: u moves by (K_v - 20) (dq - dqf) against
+        // a law without the rule.
+        let mut v = [[0.0]; 7];
+        v[1] = [0.3]; // dq
+        v[3] = [-0.2]; // dqf
+        let mut unlimited = SpRnnDsc::new(SpRnnDscParams {
+            motor_loop_gain_max: f64::INFINITY,
+            ..p.clone()
+        })
+        .unwrap();
+        unlimited.set_step(0.05).unwrap();
+        assert_eq!(unlimited.fast_gains(), &[40.0]);
+        let (mut u, mut w) = ([0.0], [0.0]);
+        law.output(&inputs(&v, 0.0), &mut u).unwrap();
+        unlimited.output(&inputs(&v, 0.0), &mut w).unwrap();
+        assert!(
+            (w[0] - u[0] - 20.0 * 0.5).abs() < 1e-12,
+            "{} {}",
+            w[0],
+            u[0]
+        );
+        // A restored state carries the step, so the gain is derived again; reset forgets it.
+        law.advance(0.05).unwrap();
+        let mut state = Vec::new();
+        law.write_state(&mut state);
+        let mut restored = SpRnnDsc::new(p.clone()).unwrap();
+        restored.read_state(&state).unwrap();
+        assert_eq!(restored.fast_gains(), &[20.0]);
+        law.reset();
+        assert_eq!(law.fast_gains(), &[40.0]);
+        // A motor inertia per joint is required and positive.
+        let bad = SpRnnDscParams {
+            motor_inertia: vec![0.0],
+            ..p
+        };
+        assert_eq!(bad.validate().unwrap_err().variable, "nom_J");
     }
 
     #[test]
