@@ -35,8 +35,8 @@
 //! filter time constant used is `max(tau, tau_per_step h)` and the adaptation
 //! gain `Gamma / (1 + Gamma n2 h / M)` (so the per-step correction
 //! `Gamma |O2|^2 h / M <= 1` for any step, `|O2|^2 <= n2`), and the fast gain in
-//! use `min(K_v, motor_loop_gain_max J / h)` (the sampled motor-velocity loop stays
-//! overdamped); all are derived from the first step ([`SpRnnDsc::set_step`]) and
+//! use `min(K_v, motor_loop_gain_max J / h)` (at the default limit 1 the sampled
+//! motor-velocity loop has no oscillating pole); all are derived from the first step ([`SpRnnDsc::set_step`]) and
 //! derived again when the step changes.
 
 use crate::hinf::HInfinityTerm;
