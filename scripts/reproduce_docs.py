@@ -18,10 +18,14 @@ target/repro/timings.txt (and meta of target/repro/results.json).
 
 from __future__ import annotations
 
+import argparse
 import os
 import shutil
+import time
+from typing import Callable
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FMU = os.path.join(ROOT, "target", "fmu")
 DOC = os.path.join(ROOT, "docs", "reproduction.md")
 FIGDIR = os.path.join(ROOT, "docs", "figures")
 OUT = os.path.join(ROOT, "target", "repro")
@@ -92,6 +96,16 @@ def timing(line: str) -> None:
         f.write("\n".join(_timings) + "\n")
 
 
+def stage_block(begin: str, end: str, lines: list[str], stage: str, t0: float, loops: int) -> str:
+    """A stage's end: its lines joined into the block between `begin` and `end`
+    (staged as by `block`), its wall time since `t0` (time.perf_counter) for
+    `loops` closed loops recorded; returns the block."""
+    text = "\n".join(lines)
+    block(begin, end, text)
+    timing(f"{stage}: {time.perf_counter() - t0:.0f} s for {loops} closed loops through fmpy")
+    return text
+
+
 def summary() -> str:
     """Whether docs/ agrees with this run, and what to do if not."""
     stale = []
@@ -105,3 +119,14 @@ def summary() -> str:
     shown = ", ".join(stale[:4]) + (f" and {len(stale) - 4} more" if len(stale) > 4 else "")
     return (f"{shown} differ from this run (its version: {STAGED} and the PNGs in {OUT}); "
             "`cargo xtask reproduce --update-docs` writes them")
+
+
+def main(run: Callable[[], str]) -> None:
+    """The command line of a stage that writes one block: `run()` returns the block;
+    --update-docs writes docs/ where the content differs."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--update-docs", action="store_true", help="write docs/ where the content differs")
+    global update
+    update = ap.parse_args().update_docs
+    print(run())
+    print(summary())

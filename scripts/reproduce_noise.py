@@ -28,7 +28,6 @@ scripts/reproduce_docs.py (docs/ only with --update-docs).
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import os
@@ -40,9 +39,7 @@ import reproduce_docs  # noqa: E402
 from cosim import map_parallel, run_closed_loop  # noqa: E402
 from realloop import worst_ripple  # noqa: E402
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
-FMU = os.path.join(ROOT, "target", "fmu")
-OUT = os.path.join(ROOT, "target", "repro")
+FMU, OUT = reproduce_docs.FMU, reproduce_docs.OUT
 BEGIN, END = "<!-- BEGIN NOISE GENERATED -->", "<!-- END NOISE GENERATED -->"
 T_END = 10.0
 SENSOR_SEED = 2000
@@ -178,21 +175,8 @@ def run() -> str:
         est = gain_estimate(g, tau, H_KNOBS) * SIGMA["dq"]
         lines.append(f"| {g:g} | {tau:g} | {mse(exact)} | {rip(exact)} | {mse(noisy)} | {rip(noisy)} "
                      f"| {est:.3g} |")
-    text = "\n".join(lines)
-    reproduce_docs.block(BEGIN, END, text)
-    reproduce_docs.timing(f"reproduce_noise.py: {time.perf_counter() - t0:.0f} s for "
-                          f"{len(results)} closed loops through fmpy")
-    return text
-
-
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--update-docs", action="store_true", help="write docs/ where the content differs")
-    args = ap.parse_args()
-    reproduce_docs.update = args.update_docs
-    print(run())
-    print(reproduce_docs.summary())
+    return reproduce_docs.stage_block(BEGIN, END, lines, "reproduce_noise.py", t0, len(results))
 
 
 if __name__ == "__main__":
-    main()
+    reproduce_docs.main(run)

@@ -517,11 +517,8 @@ def run(seeds: int = 20) -> str:
               "| plant / network | period 1 | period 2 | period 10 | period 18 | mean of periods 2-18 |",
               "|---|---|---|---|---|---|"]
     lines += learning_rows(sp_curves, 17, lambda c, m: f"{float(np.mean(m[1:18])):.3e}")
-    text = "\n".join(lines)
-    reproduce_docs.block(BEGIN, END, text)
-    reproduce_docs.timing(f"reproduce_realloop.py: {time.perf_counter() - t0:.0f} s for "
-                          f"{sum(len(r['runs']) for r in rows + two + real)} closed loops through fmpy")
-    return text
+    return reproduce_docs.stage_block(BEGIN, END, lines, "reproduce_realloop.py", t0,
+                                      sum(len(r["runs"]) for r in rows + two + real))
 
 
 if __name__ == "__main__":

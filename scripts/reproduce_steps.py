@@ -16,7 +16,6 @@ and the STEPS block of docs/reproduction.md through scripts/reproduce_docs.py
 
 from __future__ import annotations
 
-import argparse
 import glob
 import json
 import os
@@ -28,9 +27,7 @@ import reproduce_docs  # noqa: E402
 from cosim import map_parallel, run_closed_loop  # noqa: E402
 from realloop import worst_ripple  # noqa: E402
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
-FMU = os.path.join(ROOT, "target", "fmu")
-OUT = os.path.join(ROOT, "target", "repro")
+FMU, OUT = reproduce_docs.FMU, reproduce_docs.OUT
 BEGIN, END = "<!-- BEGIN STEPS GENERATED -->", "<!-- END STEPS GENERATED -->"
 STEPS = (1e-4, 2e-4, 5e-4, 1e-3, 1.5e-3, 2e-3)
 NOISY_STEPS = (1e-4, 1e-3, 2e-3)
@@ -124,21 +121,8 @@ def run() -> str:
               f"seeds, 2000 for the composites). Each cell: MSE / max \\|u\\| after 1 s (N m) / torque "
               f"ripple (N m, RMS of u minus its 20 ms moving average after 1 s, the worst joint).", ""]
     lines += table(True, NOISY_STEPS)
-    text = "\n".join(lines)
-    reproduce_docs.block(BEGIN, END, text)
-    reproduce_docs.timing(f"reproduce_steps.py: {time.perf_counter() - t0:.0f} s for "
-                          f"{len(jobs)} closed loops through fmpy")
-    return text
-
-
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--update-docs", action="store_true", help="write docs/ where the content differs")
-    args = ap.parse_args()
-    reproduce_docs.update = args.update_docs
-    print(run())
-    print(reproduce_docs.summary())
+    return reproduce_docs.stage_block(BEGIN, END, lines, "reproduce_steps.py", t0, len(jobs))
 
 
 if __name__ == "__main__":
-    main()
+    reproduce_docs.main(run)
