@@ -17,7 +17,8 @@ item 4), through fmpy.
    at h = 1e-4 s: MSE and ripple with exact measurements and behind the
    acceptance's sensors; with the leading-order estimate of the link-velocity
    noise gain c^2 sqrt(a / (2 - a)) / tau, a = 1 - exp(-h / tau) (dq -> c s2 ->
-   the filter derivative (x3bar - x3d) / tau3 -> the x4d filter -> c s4).
+   the filter derivative (x3bar - x3d) / tau3 -> the x4d filter -> c s4); then
+   its per-surface gains, gain_s2 and the s4 scale (through motor_loop_gain_max).
 
 Weight seed 0, sensor seed 2000, nominal plant, sin 2t, 10 s. Writes
 target/repro/noise.json and the NOISE block of docs/reproduction.md through
@@ -54,6 +55,11 @@ CONTROLLERS = (("RnnDscController", {}, "RNN-DSC, paper's law (defaults)"),
 STEPS = (1e-4, 1e-3)
 TAUS = (1e-3, 3e-3, 1e-2, 5e-2)
 GAMMAS = (0.2, 0.25, 0.5)
+# Per-surface gains: gain_s2 (c's multiplier on s2) and the s4 scale, set through the
+# step rule's motor cap: gain_s4 = min(1, motor_loop_gain_max / (h c G2)), h c G2 = 0.13
+# for the defaults at 1e-4 s (c = 13, G2 = K_nom / nom_J = 100 1/s).
+GAIN_S2 = (1.0, 0.3, 0.1, 0.03)
+MOTOR_CAPS = (1.5, 0.04, 0.013)
 H_KNOBS = 1e-4
 SCALES = (0.01, 0.1, 1.0)
 
@@ -104,7 +110,7 @@ def gain_estimate(gamma: float, tau: float, h: float) -> float:
 
 
 def run() -> str:
-    """Runs both parts; returns the generated block."""
+    """Runs every part; returns the generated block."""
     os.makedirs(OUT, exist_ok=True)
     t0 = time.perf_counter()
     channels = ("q", "qf", "dq", "dqf", "counts", None)
@@ -112,13 +118,16 @@ def run() -> str:
              for c, p, _ in CONTROLLERS for h in STEPS for ch in channels]
     jobs_s = [("RnnDscController", {}, h, scaled_sensors(s)) for h in STEPS for s in SCALES]
     knobs = [(tau, g) for g in GAMMAS for tau in TAUS]
+    surfaces = [(g2, cap) for g2 in GAIN_S2 for cap in MOTOR_CAPS]
+    settings = [{"tau2": tau, "tau3": tau, "tau4": tau, "gamma": g} for tau, g in knobs]
+    settings += [{"gain_s2[1]": g2, "motor_loop_gain_max": cap} for g2, cap in surfaces]
     jobs2 = []
-    for tau, g in knobs:
-        p = {"tau2": tau, "tau3": tau, "tau4": tau, "gamma": g}
+    for p in settings:
         jobs2 += [("RnnDscController", p, H_KNOBS, None), ("RnnDscController", p, H_KNOBS, {"seed": SENSOR_SEED})]
     results = map_parallel(run_one, jobs1 + jobs_s + jobs2)
     r1, rs = results[: len(jobs1)], results[len(jobs1): len(jobs1) + len(jobs_s)]
     r2 = results[len(jobs1) + len(jobs_s):]
+    pairs = [(r2[2 * i], r2[2 * i + 1]) for i in range(len(settings))]
     with open(os.path.join(OUT, "noise.json"), "w") as f:
         json.dump({"channels": [{"controller": c, "parameters": p, "h": h, "sensors": s, "run": r}
                                 for (c, p, h, s), r in zip(jobs1, r1)],
@@ -165,16 +174,26 @@ def run() -> str:
               "| gamma | tau (s) | MSE exact | ripple exact (N m) | MSE noisy | ripple noisy (N m) "
               "| estimate (N m) |",
               "|---|---|---|---|---|---|---|"]
-    for i, (tau, g) in enumerate(knobs):
-        exact, noisy = r2[2 * i], r2[2 * i + 1]
+    def mse(r):
+        return f"diverged at {r['diverged_at']:.3g} s" if r["diverged"] else f"{r['mse']:.2e}"
 
-        def mse(r):
-            return f"diverged at {r['diverged_at']:.3g} s" if r["diverged"] else f"{r['mse']:.2e}"
-        def rip(r):
-            return "-" if r["diverged"] else f"{r['ripple']:.3g}"
+    def rip(r):
+        return "-" if r["diverged"] else f"{r['ripple']:.3g}"
+
+    def measured(exact, noisy):
+        return f"{mse(exact)} | {rip(exact)} | {mse(noisy)} | {rip(noisy)}"
+
+    for (tau, g), (exact, noisy) in zip(knobs, pairs):
         est = gain_estimate(g, tau, H_KNOBS) * SIGMA["dq"]
-        lines.append(f"| {g:g} | {tau:g} | {mse(exact)} | {rip(exact)} | {mse(noisy)} | {rip(noisy)} "
-                     f"| {est:.3g} |")
+        lines.append(f"| {g:g} | {tau:g} | {measured(exact, noisy)} | {est:.3g} |")
+    c_g2 = H_KNOBS * (0.5 + 0.5 / 0.2**2) * 100.0
+    lines += ["", f"Its per-surface gains at h = {H_KNOBS:g} s (gamma 0.2, tau 1e-3 s): `gain_s2[1]`, c's "
+              "multiplier on the s2 surface, and c's scale on the s4 surface, set through the step rule's "
+              f"`motor_loop_gain_max` (s4 scale = min(1, motor_loop_gain_max / (h c G2)), h c G2 = {c_g2:.2g}).",
+              "", "| gain_s2 | s4 scale (motor_loop_gain_max) | MSE exact | ripple exact (N m) | MSE noisy "
+              "| ripple noisy (N m) |", "|---|---|---|---|---|---|"]
+    for (g2, cap), (exact, noisy) in zip(surfaces, pairs[len(knobs):]):
+        lines.append(f"| {g2:g} | {min(1.0, cap / c_g2):.2g} ({cap:g}) | {measured(exact, noisy)} |")
     return reproduce_docs.stage_block(BEGIN, END, lines, "reproduce_noise.py", t0, len(results))
 
 
