@@ -349,6 +349,9 @@ impl Model for Controller {
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
         self.params.validate().map_err(|e| fmu_message(&e))?;
+        // The velocity estimator's bandwidth: the parameter, and for the paper's law
+        // at least its motor-loop bandwidth (a slower estimate destabilizes it).
+        let mut velocity_bandwidth = self.params.settings.velocity_bandwidth;
         let (kind, law): (LawKind, Box<dyn ControlLaw>) = match self.params.law {
             Law::RnnDsc
                 if self.params.settings.command_filtered && self.params.settings.cf_law == 1 =>
@@ -364,6 +367,9 @@ impl Model for Controller {
             }
             Law::RnnDsc => {
                 let p = self.params.rnn_dsc().map_err(|e| fmu_message(&e))?;
+                if let Some(w) = p.motor_loop_bandwidth() {
+                    velocity_bandwidth = velocity_bandwidth.max(w);
+                }
                 let law = RnnDsc::with_limit(p, self.params.settings.u_max.clone())
                     .map_err(|e| fmu_message(&e))?;
                 (LawKind::RnnDsc, Box::new(law))
@@ -385,7 +391,7 @@ impl Model for Controller {
         let s = &self.params.settings;
         self.estimator = if s.velocity_estimation {
             Some(
-                VelocityEstimator::new(2 * self.params.n, s.velocity_bandwidth)
+                VelocityEstimator::new(2 * self.params.n, velocity_bandwidth)
                     .map_err(|e| fmu_message(&e))?,
             )
         } else {

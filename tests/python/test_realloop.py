@@ -68,6 +68,21 @@ def test_rnn_dsc_ignores_the_velocity_inputs_with_estimation(params):
     assert not np.array_equal(u_c, u_d)
 
 
+@pytest.mark.parametrize("h", [1e-4, 1e-3])
+def test_the_paper_law_tracks_on_estimated_velocities_from_exact_positions(h):
+    # With the estimator at the default 200 rad/s the paper's law, whose motor loop
+    # runs at c K_nom / nom_J = 1300 rad/s, diverged within 0.1 s; the estimator
+    # now runs at least at that bandwidth for this law.
+    exact = {"sensors": None, "t_end": 3.0}
+    est = real_loop("RnnDscController", {"velocity_estimation": True}, h, **exact)
+    meas = real_loop("RnnDscController", {}, h, **exact)
+    assert not est["diverged"], est["message"]
+    assert est["mse"] < 1.1 * meas["mse"], (est["mse"], meas["mse"])
+    # A bandwidth set above that one is used as set.
+    fast = real_loop("RnnDscController", {"velocity_estimation": True, "velocity_bandwidth": 3000.0}, h, **exact)
+    assert not np.array_equal(fast["u"], est["u"])
+
+
 def test_a_changed_step_is_followed_with_velocity_estimation():
     """canHandleVariableCommunicationStepSize with velocity_estimation: positions
     on a ramp, steps changing size after 0.3 s; once converged, the estimated
