@@ -20,6 +20,14 @@ pub use variables::CtrlVar;
 /// Name of the configuration inside the archive's `resources/`.
 pub const RESOURCE_FILE: &str = "controller.toml";
 
+/// With the paper's law (command_filtered = false) the velocity estimator runs at
+/// least at this many times 1/h (both poles at most exp(-6) per step h): the
+/// law's motor loop (c K_nom / nom_J = 1300 rad/s at the single-link defaults)
+/// does not tolerate an estimate lagging by more than about a step (at the
+/// default 200 rad/s both presets diverged within 0.1 s on exact positions, the
+/// two-link also at 3000 rad/s and 1e-4 s).
+pub const PAPER_LAW_ESTIMATOR_BANDWIDTH_PER_STEP: f64 = 6.0;
+
 /// `resources/controller.toml`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -349,9 +357,6 @@ impl Model for Controller {
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
         self.params.validate().map_err(|e| fmu_message(&e))?;
-        // The velocity estimator's bandwidth: the parameter, and for the paper's law
-        // at least its motor-loop bandwidth (a slower estimate destabilizes it).
-        let mut velocity_bandwidth = self.params.settings.velocity_bandwidth;
         let (kind, law): (LawKind, Box<dyn ControlLaw>) = match self.params.law {
             Law::RnnDsc
                 if self.params.settings.command_filtered && self.params.settings.cf_law == 1 =>
@@ -367,9 +372,6 @@ impl Model for Controller {
             }
             Law::RnnDsc => {
                 let p = self.params.rnn_dsc().map_err(|e| fmu_message(&e))?;
-                if let Some(w) = p.motor_loop_bandwidth() {
-                    velocity_bandwidth = velocity_bandwidth.max(w);
-                }
                 let law = RnnDsc::with_limit(p, self.params.settings.u_max.clone())
                     .map_err(|e| fmu_message(&e))?;
                 (LawKind::RnnDsc, Box::new(law))
@@ -391,8 +393,12 @@ impl Model for Controller {
         let s = &self.params.settings;
         self.estimator = if s.velocity_estimation {
             Some(
-                VelocityEstimator::new(2 * self.params.n, velocity_bandwidth)
-                    .map_err(|e| fmu_message(&e))?,
+                VelocityEstimator::new(2 * self.params.n, s.velocity_bandwidth)
+                    .map_err(|e| fmu_message(&e))?
+                    .with_bandwidth_per_step(match kind {
+                        LawKind::RnnDsc => PAPER_LAW_ESTIMATOR_BANDWIDTH_PER_STEP,
+                        _ => 0.0,
+                    }),
             )
         } else {
             None

@@ -232,7 +232,7 @@ pub const COMMON: &[ParamDef] = &[
     joint!("nom_Fv", NMS, NonNegative, nominal[].fv, "nominal model: link-side viscous friction (start plan)"),
     joint!("nom_B", NMS, NonNegative, nominal[].b, "nominal model: motor-side viscous damping (start plan)"),
     boolean!("velocity_estimation", velocity_estimation, "false: the law uses the dq, dqf inputs; true: they are ignored and the controller estimates the velocities from q, qf (an alpha-beta filter per channel with both poles at exp(-velocity_bandwidth h), each prediction over the step actually taken, so the step may change size)"),
-    real!("velocity_bandwidth", Some("rad/s"), Positive, velocity_bandwidth, "bandwidth of the velocity estimator (velocity_estimation = true); velocity noise variance sigma_q^2 h velocity_bandwidth^3 / 4 for white position noise sigma_q; with the paper's law (command_filtered = false) the estimator runs at least at that law's motor-loop bandwidth c max(K_nom / nom_J) (1300 rad/s at the single-link defaults), since a slower estimate destabilizes it"),
+    real!("velocity_bandwidth", Some("rad/s"), Positive, velocity_bandwidth, "bandwidth of the velocity estimator (velocity_estimation = true); velocity noise variance sigma_q^2 h velocity_bandwidth^3 / 4 for white position noise sigma_q; with the paper's law (command_filtered = false) the estimator runs at least at 6 / h at step h (both poles at most exp(-6) per step), since an estimate lagging by more than about a step destabilizes that law"),
 ];
 
 /// Default bandwidth of the velocity estimator (rad/s): the best worst case of the tuned

@@ -68,18 +68,19 @@ def test_rnn_dsc_ignores_the_velocity_inputs_with_estimation(params):
     assert not np.array_equal(u_c, u_d)
 
 
-@pytest.mark.parametrize("h", [1e-4, 1e-3])
-def test_the_paper_law_tracks_on_estimated_velocities_from_exact_positions(h):
-    # With the estimator at the default 200 rad/s the paper's law, whose motor loop
-    # runs at c K_nom / nom_J = 1300 rad/s, diverged within 0.1 s; the estimator
-    # now runs at least at that bandwidth for this law.
-    exact = {"sensors": None, "t_end": 3.0}
-    est = real_loop("RnnDscController", {"velocity_estimation": True}, h, **exact)
-    meas = real_loop("RnnDscController", {}, h, **exact)
+@pytest.mark.parametrize("controller,plant", [("RnnDscController", "FlexJointPlant"),
+                                              ("RnnDscController2", "FlexJointPlant2")])
+@pytest.mark.parametrize("h", [1e-4, 2e-3])
+def test_the_paper_law_tracks_on_estimated_velocities_from_exact_positions(controller, plant, h):
+    # At the default velocity_bandwidth (200 rad/s) the paper's law diverged within
+    # 0.1 s on both presets; for that law the estimator runs at least at 6 / h.
+    exact = {"sensors": None, "t_end": 3.0, "plant": plant}
+    est = real_loop(controller, {"velocity_estimation": True}, h, **exact)
+    meas = real_loop(controller, {}, h, **exact)
     assert not est["diverged"], est["message"]
     assert est["mse"] < 1.1 * meas["mse"], (est["mse"], meas["mse"])
-    # A bandwidth set above that one is used as set.
-    fast = real_loop("RnnDscController", {"velocity_estimation": True, "velocity_bandwidth": 3000.0}, h, **exact)
+    # A bandwidth set above 6 / h is used as set.
+    fast = real_loop(controller, {"velocity_estimation": True, "velocity_bandwidth": 20.0 / h}, h, **exact)
     assert not np.array_equal(fast["u"], est["u"])
 
 

@@ -229,15 +229,6 @@ impl RnnDscParams {
         crate::positive_or_infinite("adaptation_gain_max", self.adaptation_gain_max)?;
         Ok(())
     }
-
-    /// The bandwidth of the motor (s4) loop, `c max_i G2_i = c max_i K_nom_i / J_i`
-    /// (rad/s; 1300 at the single-link defaults), or `None` without the nominal
-    /// loop gains. A velocity estimate that lags by more than this loop's time
-    /// constant destabilizes the law.
-    pub fn motor_loop_bandwidth(&self) -> Option<f64> {
-        let g2 = self.loop_gains.iter().map(|g| g[1]).reduce(f64::max)?;
-        Some(HInfinityTerm::new(self.gamma).gain() * g2)
-    }
 }
 
 /// Intermediate DSC signals of the last `output` call (each an n-vector).
@@ -1012,20 +1003,6 @@ mod tests {
         for m in 1..4 {
             assert!(c.signals().s[m][0].abs() < 1e-15);
         }
-    }
-
-    #[test]
-    fn motor_loop_bandwidth_is_c_times_the_largest_motor_loop_gain() {
-        // gamma 0.2: c = 1/2 + 1/(2 0.04) = 13; G2 = K_nom / J per joint.
-        let p = RnnDscParams {
-            n: 2,
-            k_nom: vec![100.0; 2],
-            loop_gains: vec![[10.0, 100.0], [20.0, 60.0]],
-            ..RnnDscParams::default()
-        };
-        assert!((p.motor_loop_bandwidth().unwrap() - 1300.0).abs() < 1e-9);
-        let none = RnnDscParams::default();
-        assert_eq!(none.motor_loop_bandwidth(), None);
     }
 
     #[test]

@@ -38,6 +38,9 @@ pub fn alpha_beta_gains(omega_b: f64, h: f64) -> (f64, f64) {
 #[derive(Debug, Clone)]
 pub struct VelocityEstimator {
     omega_b: f64,
+    /// The smallest bandwidth in units of 1/h: the gains at step `h` are those of
+    /// `max(omega_b, per_step / h)` (0: `omega_b` at every step).
+    per_step: f64,
     /// Step from the committed sample to the next one, which the gains are
     /// derived for (NaN before the first commit).
     h: f64,
@@ -59,6 +62,7 @@ impl VelocityEstimator {
         positive("velocity_bandwidth", omega_b)?;
         Ok(Self {
             omega_b,
+            per_step: 0.0,
             h: f64::NAN,
             alpha: 0.0,
             beta: 0.0,
@@ -70,9 +74,22 @@ impl VelocityEstimator {
         })
     }
 
-    /// Bandwidth (rad/s).
+    /// The same estimator running at least at `per_step / h` at step `h` (both
+    /// poles at most `exp(-per_step)` per step: for a law that does not tolerate
+    /// an estimate lagging by more than about a step).
+    pub fn with_bandwidth_per_step(mut self, per_step: f64) -> Self {
+        self.per_step = per_step;
+        self
+    }
+
+    /// Bandwidth (rad/s), the parameter.
     pub fn bandwidth(&self) -> f64 {
         self.omega_b
+    }
+
+    /// The bandwidth the gains at step `h` are derived for (rad/s).
+    pub fn bandwidth_at(&self, h: f64) -> f64 {
+        self.omega_b.max(self.per_step / h)
     }
 
     /// The step the next prediction runs over (NaN before the first commit).
@@ -85,7 +102,7 @@ impl VelocityEstimator {
     fn derive(&mut self, h: f64) {
         if self.h.is_nan() || (h - self.h).abs() > 1e-9 * self.h {
             self.h = h;
-            (self.alpha, self.beta) = alpha_beta_gains(self.omega_b, h);
+            (self.alpha, self.beta) = alpha_beta_gains(self.bandwidth_at(h), h);
         }
     }
 
@@ -195,6 +212,23 @@ mod tests {
             est.commit(h).unwrap();
         }
         v[0]
+    }
+
+    #[test]
+    fn a_bandwidth_per_step_raises_the_bandwidth_at_short_steps_only() {
+        let est = VelocityEstimator::new(1, 200.0).unwrap().with_bandwidth_per_step(6.0);
+        assert_eq!(est.bandwidth(), 200.0);
+        assert_eq!(est.bandwidth_at(1e-3), 6000.0);
+        assert_eq!(est.bandwidth_at(0.1), 200.0);
+        // The gains are those of the raised bandwidth: same estimates as an
+        // estimator of that bandwidth, bit for bit.
+        let ramp = |t: f64| 0.3 + 1.7 * t + 0.2 * (5.0 * t).sin();
+        let mut raised = est.clone();
+        let mut plain = VelocityEstimator::new(1, 6000.0).unwrap();
+        let (a, b) = (run(&mut raised, 1e-3, 50, ramp), run(&mut plain, 1e-3, 50, ramp));
+        assert_eq!(a.to_bits(), b.to_bits());
+        let mut slow = VelocityEstimator::new(1, 200.0).unwrap();
+        assert_ne!(run(&mut slow, 1e-3, 50, ramp).to_bits(), a.to_bits());
     }
 
     #[test]
