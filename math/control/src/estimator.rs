@@ -216,7 +216,9 @@ mod tests {
 
     #[test]
     fn a_bandwidth_per_step_raises_the_bandwidth_at_short_steps_only() {
-        let est = VelocityEstimator::new(1, 200.0).unwrap().with_bandwidth_per_step(6.0);
+        let est = VelocityEstimator::new(1, 200.0)
+            .unwrap()
+            .with_bandwidth_per_step(6.0);
         assert_eq!(est.bandwidth(), 200.0);
         assert_eq!(est.bandwidth_at(1e-3), 6000.0);
         assert_eq!(est.bandwidth_at(0.1), 200.0);
@@ -225,7 +227,10 @@ mod tests {
         let ramp = |t: f64| 0.3 + 1.7 * t + 0.2 * (5.0 * t).sin();
         let mut raised = est.clone();
         let mut plain = VelocityEstimator::new(1, 6000.0).unwrap();
-        let (a, b) = (run(&mut raised, 1e-3, 50, ramp), run(&mut plain, 1e-3, 50, ramp));
+        let (a, b) = (
+            run(&mut raised, 1e-3, 50, ramp),
+            run(&mut plain, 1e-3, 50, ramp),
+        );
         assert_eq!(a.to_bits(), b.to_bits());
         let mut slow = VelocityEstimator::new(1, 200.0).unwrap();
         assert_ne!(run(&mut slow, 1e-3, 50, ramp).to_bits(), a.to_bits());
