@@ -142,8 +142,9 @@ fn check_catches_table_mistakes() {
 }
 
 /// What `to_xml` writes, `from_xml` reads back into the same structs:
-/// interfaces, categories, every variable with its type, start value
-/// (exactly, infinities included) and attributes, and the model structure.
+/// interfaces, unit definitions, categories, every variable with its type,
+/// start value (exactly, infinities included) and attributes, and the model
+/// structure.
 #[test]
 fn the_written_xml_reads_back() {
     let md = sample();
@@ -167,6 +168,27 @@ fn the_written_xml_reads_back() {
         .collect();
     let expected: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
     assert_eq!(names, expected);
+    assert_eq!(doc.units.units.len(), md.units.len());
+    for (read, u) in doc.units.units.iter().zip(&md.units) {
+        let (r, b) = (&read.base, &u.base);
+        assert_eq!(read.name, u.name);
+        assert_eq!(
+            [r.kg, r.m, r.s, r.a, r.k, r.mol, r.cd, r.rad],
+            [b.kg, b.m, b.s, b.a, b.k, b.mol, b.cd, b.rad]
+        );
+        assert_eq!((r.factor.0, r.offset.0), (b.factor, b.offset));
+        let display: Vec<_> = read
+            .display
+            .iter()
+            .map(|d| (&*d.name, d.factor.0, d.offset.0))
+            .collect();
+        let expected: Vec<_> = u
+            .display
+            .iter()
+            .map(|d| (d.name, d.factor, d.offset))
+            .collect();
+        assert_eq!(display, expected);
+    }
     assert_eq!(doc.variables.variables.len(), md.variables.len());
     for (read, v) in doc.variables.variables.iter().zip(&md.variables) {
         assert_eq!(read.name, v.name);
@@ -206,6 +228,20 @@ fn the_written_xml_reads_back() {
     }
     assert_eq!(doc.structure.derivatives.unknowns.len(), 1);
     assert_eq!(doc.structure.derivatives.unknowns[0].index, 2);
+    let deps: Vec<_> = doc
+        .structure
+        .outputs
+        .unknowns
+        .iter()
+        .map(|u| u.dependency_indices().unwrap())
+        .collect();
+    let expected: Vec<_> = md
+        .structure
+        .outputs
+        .iter()
+        .map(|u| u.dependencies.clone())
+        .collect();
+    assert_eq!(deps, expected);
 }
 
 #[test]

@@ -1,10 +1,10 @@
 //! `modelDescription.xml` with serde and quick-xml: a [`ModelDescription`]
 //! is written through these structs (they mirror the schema's element
 //! order), and a master reads an archive's XML back into the same structs
-//! ([`from_xml`]). Reading keeps what a master needs (interfaces, log
-//! categories, variables, model structure) and tolerates the attributes
-//! the schema makes optional; the unit definitions and the default
-//! experiment are written only.
+//! ([`from_xml`]). Reading keeps what a master needs (interfaces, unit
+//! definitions, log categories, variables, model structure) and tolerates
+//! the attributes the schema makes optional; the default experiment is
+//! written only.
 
 use crate::{
     Causality, Initial, ModelDescription, ScalarVariable, Unit, Unknown, VarType, Variability,
@@ -42,8 +42,8 @@ pub struct XmlRoot<'a> {
         default
     )]
     pub co_simulation: Option<XmlCs<'a>>,
-    #[serde(rename = "UnitDefinitions", skip_deserializing)]
-    units: XmlUnits,
+    #[serde(rename = "UnitDefinitions", default)]
+    pub units: XmlUnits<'a>,
     #[serde(rename = "LogCategories", default)]
     pub log_categories: XmlLogCategories<'a>,
     #[serde(
@@ -100,54 +100,78 @@ interface_element!(XmlCs {
     pub asynchronous: bool,
 });
 
-#[derive(Debug, Serialize, Default)]
-struct XmlUnits {
-    #[serde(rename = "Unit")]
-    units: Vec<XmlUnit>,
+/// `<UnitDefinitions>`.
+#[derive(Debug, Serialize, Deserialize, Default)]
+pub struct XmlUnits<'a> {
+    #[serde(rename = "Unit", default)]
+    pub units: Vec<XmlUnit<'a>>,
 }
 
-#[derive(Debug, Serialize)]
-struct XmlUnit {
+/// `<Unit>`: its name, its SI base units and its display units.
+#[derive(Debug, Serialize, Deserialize)]
+pub struct XmlUnit<'a> {
     #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base: XmlBaseUnit,
-    #[serde(rename = "DisplayUnit")]
-    display: Vec<XmlDisplayUnit>,
+    pub name: Cow<'a, str>,
+    #[serde(rename = "BaseUnit", default)]
+    pub base: XmlBaseUnit,
+    #[serde(rename = "DisplayUnit", default)]
+    pub display: Vec<XmlDisplayUnit<'a>>,
 }
 
-#[derive(Debug, Serialize)]
-struct XmlBaseUnit {
+/// `<BaseUnit>`: exponents of the SI base units and rad, factor and
+/// offset; an attribute left out reads as the standard's default (0, a
+/// factor of 1) and is left out when it has that value.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(default)]
+pub struct XmlBaseUnit {
     #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
+    pub kg: i32,
     #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
+    pub m: i32,
     #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
+    pub s: i32,
     #[serde(rename = "@A", skip_serializing_if = "is_zero")]
-    a: i32,
+    pub a: i32,
     #[serde(rename = "@K", skip_serializing_if = "is_zero")]
-    k: i32,
+    pub k: i32,
     #[serde(rename = "@mol", skip_serializing_if = "is_zero")]
-    mol: i32,
+    pub mol: i32,
     #[serde(rename = "@cd", skip_serializing_if = "is_zero")]
-    cd: i32,
+    pub cd: i32,
     #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
+    pub rad: i32,
     #[serde(rename = "@factor", skip_serializing_if = "is_one")]
-    factor: XmlReal,
+    pub factor: XmlReal,
     #[serde(rename = "@offset", skip_serializing_if = "is_zero_real")]
-    offset: XmlReal,
+    pub offset: XmlReal,
 }
 
-#[derive(Debug, Serialize)]
-struct XmlDisplayUnit {
+impl Default for XmlBaseUnit {
+    fn default() -> Self {
+        XmlBaseUnit {
+            kg: 0,
+            m: 0,
+            s: 0,
+            a: 0,
+            k: 0,
+            mol: 0,
+            cd: 0,
+            rad: 0,
+            factor: XmlReal(1.0),
+            offset: XmlReal(0.0),
+        }
+    }
+}
+
+/// `<DisplayUnit>`.
+#[derive(Debug, Serialize, Deserialize)]
+pub struct XmlDisplayUnit<'a> {
     #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@factor")]
-    factor: XmlReal,
-    #[serde(rename = "@offset", skip_serializing_if = "is_zero_real")]
-    offset: XmlReal,
+    pub name: Cow<'a, str>,
+    #[serde(rename = "@factor", default = "XmlReal::one")]
+    pub factor: XmlReal,
+    #[serde(rename = "@offset", skip_serializing_if = "is_zero_real", default)]
+    pub offset: XmlReal,
 }
 
 /// `<LogCategories>`.
@@ -309,6 +333,17 @@ pub struct XmlUnknown {
     pub dependencies: Option<String>,
 }
 
+impl XmlUnknown {
+    /// The 1-based indices of `dependencies`; `None` when the attribute is
+    /// left out (the unknown may depend on every known).
+    pub fn dependency_indices(&self) -> Result<Option<Vec<usize>>, std::num::ParseIntError> {
+        self.dependencies
+            .as_deref()
+            .map(|d| d.split_whitespace().map(str::parse).collect())
+            .transpose()
+    }
+}
+
 /// A `<ScalarVariable>` as a master reads it: owned, with its type element
 /// and its start value as the XML spells it.
 #[derive(Debug, Clone, PartialEq)]
@@ -322,6 +357,8 @@ pub struct ReadVariable {
     /// As written (no default applied).
     pub initial: Option<String>,
     pub var_type: TypeElement,
+    /// The `unit` of a Real.
+    pub unit: Option<String>,
     pub start: Option<String>,
 }
 
@@ -334,6 +371,10 @@ impl From<XmlScalarVariable<'_>> for ReadVariable {
             variability: v.variability.into_owned(),
             initial: v.initial.map(Cow::into_owned),
             var_type: v.kind.element(),
+            unit: match &v.kind {
+                XmlType::Real { unit, .. } => unit.as_deref().map(str::to_string),
+                _ => None,
+            },
             start: v.kind.start_text(),
         }
     }
@@ -386,8 +427,14 @@ impl XmlType<'_> {
 
 /// A real number written so that it reads back to the same f64 (shortest
 /// round-trip form) and with the XML Schema spelling of infinities.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct XmlReal(pub f64);
+
+impl XmlReal {
+    fn one() -> XmlReal {
+        XmlReal(1.0)
+    }
+}
 
 impl<'de> Deserialize<'de> for XmlReal {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
@@ -465,10 +512,10 @@ fn initial(i: Initial) -> &'static str {
     }
 }
 
-fn unit(u: &Unit) -> XmlUnit {
+fn unit(u: &Unit) -> XmlUnit<'static> {
     let b = &u.base;
     XmlUnit {
-        name: u.name,
+        name: Cow::Borrowed(u.name),
         base: XmlBaseUnit {
             kg: b.kg,
             m: b.m,
@@ -485,7 +532,7 @@ fn unit(u: &Unit) -> XmlUnit {
             .display
             .iter()
             .map(|d| XmlDisplayUnit {
-                name: d.name,
+                name: Cow::Borrowed(d.name),
                 factor: XmlReal(d.factor),
                 offset: XmlReal(d.offset),
             })

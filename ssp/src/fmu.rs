@@ -5,7 +5,7 @@
 //! order the components.
 
 use crate::{BaseUnit, Connector, ConnectorType, Kind, Unit, XmlError};
-use serde::Deserialize;
+use model_description::xml::{TypeElement, XmlUnit};
 
 /// What [`Interface::parse`] reads.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -28,129 +28,34 @@ pub struct Variable {
     pub var_type: ConnectorType,
 }
 
-#[derive(Deserialize)]
-struct XmlMd {
-    #[serde(rename = "@modelName", default)]
-    model_name: String,
-    #[serde(rename = "UnitDefinitions", default)]
-    units: Option<XmlUnits>,
-    #[serde(rename = "ModelVariables")]
-    variables: XmlVariables,
-    #[serde(rename = "ModelStructure", default)]
-    structure: Option<XmlStructure>,
-}
-
-#[derive(Deserialize)]
-struct XmlUnits {
-    #[serde(rename = "Unit", default)]
-    units: Vec<XmlUnit>,
-}
-
-#[derive(Deserialize)]
-struct XmlUnit {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "BaseUnit", default)]
-    base_unit: Option<BaseUnit>,
-}
-
-#[derive(Deserialize)]
-struct XmlVariables {
-    #[serde(rename = "ScalarVariable", default)]
-    variables: Vec<XmlVariable>,
-}
-
-#[derive(Deserialize)]
-struct XmlVariable {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@causality", default)]
-    causality: Option<String>,
-    #[serde(rename = "Real", default)]
-    real: Option<XmlReal>,
-    #[serde(rename = "Integer", default)]
-    integer: Option<Empty>,
-    #[serde(rename = "Enumeration", default)]
-    enumeration: Option<Empty>,
-    #[serde(rename = "Boolean", default)]
-    boolean: Option<Empty>,
-    #[serde(rename = "String", default)]
-    string: Option<Empty>,
-}
-
-#[derive(Deserialize)]
-struct XmlReal {
-    #[serde(rename = "@unit", default)]
-    unit: Option<String>,
-}
-
-#[derive(Deserialize)]
-struct Empty {}
-
-#[derive(Deserialize)]
-struct XmlStructure {
-    #[serde(rename = "Outputs", default)]
-    outputs: Option<XmlUnknowns>,
-}
-
-#[derive(Deserialize)]
-struct XmlUnknowns {
-    #[serde(rename = "Unknown", default)]
-    unknowns: Vec<XmlUnknown>,
-}
-
-#[derive(Deserialize)]
-struct XmlUnknown {
-    #[serde(rename = "@index")]
-    index: usize,
-    #[serde(rename = "@dependencies", default)]
-    dependencies: Option<String>,
-}
-
 impl Interface {
-    /// Reads the text of `modelDescription.xml`; `what` names it in errors.
+    /// Reads the text of `modelDescription.xml` (through the
+    /// `model-description` crate's types); `what` names it in errors.
     pub fn parse(xml: &str, what: &str) -> Result<Interface, XmlError> {
-        let md: XmlMd = crate::xml::read(xml, what)?;
-        let mut variables = Vec::with_capacity(md.variables.variables.len());
-        for v in md.variables.variables {
-            let var_type = if let Some(r) = v.real {
-                ConnectorType::Real { unit: r.unit }
-            } else if v.integer.is_some() || v.enumeration.is_some() {
-                ConnectorType::Integer {}
-            } else if v.boolean.is_some() {
-                ConnectorType::Boolean {}
-            } else if v.string.is_some() {
-                ConnectorType::String {}
-            } else {
-                return Err(XmlError(format!("{what}: {}: no type element", v.name)));
-            };
-            variables.push(Variable {
+        let mut md =
+            model_description::from_xml(xml).map_err(|e| XmlError(format!("{what}: {e}")))?;
+        let variables: Vec<Variable> = md
+            .take_variables()
+            .into_iter()
+            .map(|v| Variable {
+                var_type: match v.var_type {
+                    TypeElement::Real => ConnectorType::Real { unit: v.unit },
+                    TypeElement::Integer | TypeElement::Enumeration => ConnectorType::Integer {},
+                    TypeElement::Boolean => ConnectorType::Boolean {},
+                    TypeElement::String => ConnectorType::String {},
+                },
                 name: v.name,
-                causality: v.causality.unwrap_or_else(|| "local".into()),
-                var_type,
-            });
-        }
-        let mut outputs = Vec::new();
-        for u in md
-            .structure
-            .and_then(|s| s.outputs)
-            .map(|o| o.unknowns)
-            .unwrap_or_default()
-        {
-            let deps = match u.dependencies {
-                None => None,
-                Some(d) => Some(
-                    d.split_whitespace()
-                        .map(|x| x.parse::<usize>())
-                        .collect::<Result<Vec<_>, _>>()
-                        .map_err(|e| {
-                            XmlError(format!(
-                                "{what}: Unknown index={}: dependencies: {e}",
-                                u.index
-                            ))
-                        })?,
-                ),
-            };
+                causality: v.causality,
+            })
+            .collect();
+        let mut outputs = Vec::with_capacity(md.structure.outputs.unknowns.len());
+        for u in &md.structure.outputs.unknowns {
+            let deps = u.dependency_indices().map_err(|e| {
+                XmlError(format!(
+                    "{what}: Unknown index={}: dependencies: {e}",
+                    u.index
+                ))
+            })?;
             if u.index == 0 || u.index > variables.len() {
                 return Err(XmlError(format!(
                     "{what}: Outputs/Unknown index={} is not a variable",
@@ -159,18 +64,9 @@ impl Interface {
             }
             outputs.push((u.index, deps));
         }
-        let units = md
-            .units
-            .map(|u| u.units)
-            .unwrap_or_default()
-            .into_iter()
-            .map(|u| Unit {
-                name: u.name,
-                base_unit: u.base_unit.unwrap_or_default(),
-            })
-            .collect();
+        let units = md.units.units.into_iter().map(unit).collect();
         Ok(Interface {
-            model_name: md.model_name,
+            model_name: md.model_name.into_owned(),
             variables,
             units,
             outputs,
@@ -213,5 +109,27 @@ impl Interface {
                     .is_some_and(|v| v.causality == "input")
             }),
         }
+    }
+}
+
+/// A `<Unit>` as SSP writes it: the attributes at the standard's default
+/// (exponent 0, factor 1, offset 0) left out.
+fn unit(u: XmlUnit<'_>) -> Unit {
+    let b = u.base;
+    let exponent = |x: i32| (x != 0).then_some(x);
+    Unit {
+        name: u.name.into_owned(),
+        base_unit: BaseUnit {
+            kg: exponent(b.kg),
+            m: exponent(b.m),
+            s: exponent(b.s),
+            a: exponent(b.a),
+            k: exponent(b.k),
+            mol: exponent(b.mol),
+            cd: exponent(b.cd),
+            rad: exponent(b.rad),
+            factor: (b.factor.0 != 1.0).then_some(b.factor.0),
+            offset: (b.offset.0 != 0.0).then_some(b.offset.0),
+        },
     }
 }
