@@ -409,6 +409,18 @@ struct JointPlan {
     r1: f64,
 }
 
+impl JointPlan {
+    /// The piece in force `tau` after the plan's first sample (pieces of `piece`
+    /// seconds; a `tau` past the last piece stays in it) and the time into that
+    /// piece. `snap` takes a `tau` within 1e-9 pieces before a boundary as on it.
+    #[inline]
+    fn piece_at(&self, tau: f64, piece: f64, snap: bool) -> (usize, f64) {
+        let x = tau / piece;
+        let k = (if snap { x + 1e-9 } else { x } as usize).min(self.u.len() - 1);
+        (k, tau - k as f64 * piece)
+    }
+}
+
 /// Shaped start references for all joints (see the module documentation).
 #[derive(Debug, Clone)]
 pub struct StartPlan {
@@ -487,8 +499,8 @@ impl StartPlan {
         if tau < 0.0 || tau >= self.params.time {
             return 0.0;
         }
-        let k = ((tau / self.params.piece) as usize).min(self.joints[i].u.len() - 1);
-        self.joints[i].u[k]
+        let jp = &self.joints[i];
+        jp.u[jp.piece_at(tau, self.params.piece, false).0]
     }
 
     /// The planned nominal state `x = [q, q', qf, qf']` (n each) and input `u` of every
@@ -502,12 +514,12 @@ impl StartPlan {
             return false;
         }
         let n = self.joints.len();
-        // A sample on a piece boundary (up to the rounding of the master's time) takes
-        // the piece that begins there: its input is the one held over the next step.
-        let k = (tau / p.piece + 1e-9) as usize;
         for (i, jp) in self.joints.iter().enumerate() {
-            let k = k.min(jp.u.len() - 1);
-            let z = matvec(&expm(&jp.m, tau - k as f64 * p.piece), &jp.z[k]);
+            // A sample on a piece boundary (up to the rounding of the master's time)
+            // takes the piece that begins there: its input is the one held over the
+            // next step.
+            let (k, s) = jp.piece_at(tau, p.piece, true);
+            let z = matvec(&expm(&jp.m, s), &jp.z[k]);
             for m in 0..4 {
                 x[m * n + i] = z[m];
             }
@@ -522,8 +534,7 @@ impl StartPlan {
         let tau = (t - self.t0).max(0.0);
         for (i, jp) in self.joints.iter().enumerate() {
             if tau < p.time {
-                let k = ((tau / p.piece) as usize).min(jp.u.len() - 1);
-                let s = tau - k as f64 * p.piece;
+                let (k, s) = jp.piece_at(tau, p.piece, false);
                 let z = matvec(&expm(&jp.m, s), &jp.z[k]);
                 let dz = matvec(&jp.m, &z);
                 q[i] = z[0];
