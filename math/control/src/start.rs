@@ -32,6 +32,7 @@
 //! continuously differentiable and equal to `q_d` from `T + time / 5` on.
 
 use crate::SineReference;
+use nalgebra::{Matrix6, Vector6};
 
 /// Nominal single-joint flexible model used to plan the start.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -163,82 +164,39 @@ impl StartParams {
     }
 }
 
-// The start plan's linear algebra (the 6x6 product, the Taylor matrix
-// exponential below and the Cholesky solve of `box_qp`) is written here on
-// purpose rather than taken from nalgebra: the plans, and through them every
-// shaped-start case of the reproduction, depend on these exact floating-point
-// results. Measured against nalgebra 0.33 on matrices of the plan's form (three
-// joint models, steps 2e-3 ... 5e-2 s) and on SPD systems of n = 3 ... 12:
-// `Matrix6::exp` (a Pade approximant) differs in the last bits in 207 of 324
-// entries and `Cholesky::solve` in 7 of 28, so switching would change the
-// reproduction's numbers; the products agreed bit for bit, but they only
-// serve the exponential here. The crate therefore does not depend on nalgebra.
-type M6 = [[f64; 6]; 6];
-
-fn matmul(a: &M6, b: &M6) -> M6 {
-    let mut c = [[0.0; 6]; 6];
-    for i in 0..6 {
-        for k in 0..6 {
-            let aik = a[i][k];
-            if aik != 0.0 {
-                for j in 0..6 {
-                    c[i][j] += aik * b[k][j];
-                }
-            }
-        }
-    }
-    c
-}
-
-fn matvec(a: &M6, z: &[f64; 6]) -> [f64; 6] {
-    let mut r = [0.0; 6];
-    for i in 0..6 {
-        r[i] = (0..6).map(|j| a[i][j] * z[j]).sum();
-    }
-    r
-}
+// The 6x6 transition matrices are nalgebra's fixed-size matrices (their
+// products are those of a plain row-by-column loop, bit for bit). The
+// exponential stays a Taylor polynomial with scaling and squaring rather than
+// nalgebra's `Matrix6::exp` (a Pade approximant), and the box QP below keeps
+// its own Cholesky factorization rather than nalgebra's `Cholesky`: every
+// shaped start of the reproduction depends on the plans' exact bits, and the
+// bounded least-squares optimum magnifies last-bit changes. Over 72 plans
+// (1-3 joints, both built-in references, u_max 5-200 N m, pieces 1e-3 to
+// 2.5e-2 s, from rest and from moving states) nalgebra's exp moves the
+// planned inputs by up to 1.4e-2 N m and the shaped q_cmd by up to 2.2e-8 rad,
+// its Cholesky by up to 1.5e-2 N m and 1.6e-8 rad.
+type M6 = Matrix6<f64>;
+type V6 = Vector6<f64>;
 
 /// `exp(m s)` by scaling and squaring with a degree-16 Taylor polynomial.
 fn expm(m: &M6, s: f64) -> M6 {
-    let norm = m
-        .iter()
-        .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
-        .fold(0.0, f64::max)
-        * s.abs();
+    // The infinity norm: the largest row sum of |m|.
+    let norm = m.abs().column_sum().max() * s.abs();
     let squarings = if norm > 0.25 {
         (norm / 0.25).log2().ceil() as i32
     } else {
         0
     };
-    let scale = s / 2f64.powi(squarings);
-    let mut a = *m;
-    for r in a.iter_mut() {
-        for x in r.iter_mut() {
-            *x *= scale;
-        }
-    }
-    let mut result = [[0.0; 6]; 6];
-    let mut term = [[0.0; 6]; 6];
-    for i in 0..6 {
-        result[i][i] = 1.0;
-        term[i][i] = 1.0;
-    }
+    let a = m * (s / 2f64.powi(squarings));
+    let mut result = M6::identity();
+    let mut term = M6::identity();
     for k in 1..=16 {
-        term = matmul(&term, &a);
-        let f = 1.0 / k as f64;
-        for r in term.iter_mut() {
-            for x in r.iter_mut() {
-                *x *= f;
-            }
-        }
-        for i in 0..6 {
-            for j in 0..6 {
-                result[i][j] += term[i][j];
-            }
-        }
+        term *= a;
+        term *= 1.0 / k as f64;
+        result += term;
     }
     for _ in 0..squarings {
-        result = matmul(&result, &result);
+        result = result * result;
     }
     result
 }
@@ -403,7 +361,7 @@ struct JointPlan {
     /// Piece inputs (N m).
     u: Vec<f64>,
     /// z at the start of each piece (u entry = that piece's input).
-    z: Vec<[f64; 6]>,
+    z: Vec<V6>,
     /// Terminal residual of q and q' against q_d at T.
     r0: f64,
     r1: f64,
@@ -519,7 +477,7 @@ impl StartPlan {
             // takes the piece that begins there: its input is the one held over the
             // next step.
             let (k, s) = jp.piece_at(tau, p.piece, true);
-            let z = matvec(&expm(&jp.m, s), &jp.z[k]);
+            let z = expm(&jp.m, s) * jp.z[k];
             for m in 0..4 {
                 x[m * n + i] = z[m];
             }
@@ -535,8 +493,8 @@ impl StartPlan {
         for (i, jp) in self.joints.iter().enumerate() {
             if tau < p.time {
                 let (k, s) = jp.piece_at(tau, p.piece, false);
-                let z = matvec(&expm(&jp.m, s), &jp.z[k]);
-                let dz = matvec(&jp.m, &z);
+                let z = expm(&jp.m, s) * jp.z[k];
+                let dz = jp.m * z;
                 q[i] = z[0];
                 dq[i] = z[1];
                 ddq[i] = dz[1];
@@ -605,17 +563,17 @@ fn plan_joint(
 ) -> JointPlan {
     let (i, j, k) = (nom.inertia, nom.j, nom.k);
     let (sq0, cq0) = x0[0].sin_cos();
-    let mut m = [[0.0; 6]; 6];
-    m[0][1] = 1.0;
-    m[1][0] = -(k + nom.mgl * cq0) / i;
-    m[1][1] = -nom.fv / i;
-    m[1][2] = k / i;
-    m[1][4] = -nom.mgl * (sq0 - x0[0] * cq0) / i;
-    m[2][3] = 1.0;
-    m[3][0] = k / j;
-    m[3][2] = -k / j;
-    m[3][3] = -nom.b / j;
-    m[3][5] = 1.0 / j;
+    let mut m = M6::zeros();
+    m[(0, 1)] = 1.0;
+    m[(1, 0)] = -(k + nom.mgl * cq0) / i;
+    m[(1, 1)] = -nom.fv / i;
+    m[(1, 2)] = k / i;
+    m[(1, 4)] = -nom.mgl * (sq0 - x0[0] * cq0) / i;
+    m[(2, 3)] = 1.0;
+    m[(3, 0)] = k / j;
+    m[(3, 2)] = -k / j;
+    m[(3, 3)] = -nom.b / j;
+    m[(3, 5)] = 1.0 / j;
 
     let pieces = p.pieces();
     const SUB: usize = 5;
@@ -623,20 +581,20 @@ fn plan_joint(
     let hs = p.piece / SUB as f64;
     let phi_s = expm(&m, hs);
     // Free response (input 0) and unit-piece response at the samples.
-    let mut free = vec![[0.0; 6]; rows + 1];
-    let mut z = [x0[0], x0[1], x0[2], x0[3], 1.0, 0.0];
+    let mut free = vec![V6::zeros(); rows + 1];
+    let mut z = V6::new(x0[0], x0[1], x0[2], x0[3], 1.0, 0.0);
     for row in free.iter_mut() {
         *row = z;
-        z = matvec(&phi_s, &z);
+        z = phi_s * z;
     }
-    let mut unit = vec![[0.0; 6]; rows + 1];
-    let mut z = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    let mut unit = vec![V6::zeros(); rows + 1];
+    let mut z = V6::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
     for (r, row) in unit.iter_mut().enumerate() {
         if r == SUB {
             z[5] = 0.0;
         }
         *row = z;
-        z = matvec(&phi_s, &z);
+        z = phi_s * z;
     }
     // Least squares in the scaled input w = u / limit.
     let qd: Vec<f64> = (0..rows)
@@ -704,11 +662,11 @@ fn plan_joint(
     // States at the piece boundaries, exactly.
     let phi_p = expm(&m, p.piece);
     let mut zs = Vec::with_capacity(pieces + 1);
-    let mut z = [x0[0], x0[1], x0[2], x0[3], 1.0, 0.0];
+    let mut z = V6::new(x0[0], x0[1], x0[2], x0[3], 1.0, 0.0);
     for &uk in &u {
         z[5] = uk;
         zs.push(z);
-        z = matvec(&phi_p, &z);
+        z = phi_p * z;
     }
     z[5] = 0.0;
     zs.push(z);
@@ -730,16 +688,16 @@ mod tests {
 
     #[test]
     fn expm_matches_known_rotation_and_decay() {
-        let mut m = [[0.0; 6]; 6];
-        m[0][1] = 1.0;
-        m[1][0] = -4.0; // x'' = -4 x: cos 2t
-        m[2][2] = -3.0;
+        let mut m = M6::zeros();
+        m[(0, 1)] = 1.0;
+        m[(1, 0)] = -4.0; // x'' = -4 x: cos 2t
+        m[(2, 2)] = -3.0;
         let e = expm(&m, 0.7);
-        assert!((e[0][0] - (1.4f64).cos()).abs() < 1e-13);
-        assert!((e[0][1] - (1.4f64).sin() / 2.0).abs() < 1e-13);
-        assert!((e[2][2] - (-2.1f64).exp()).abs() < 1e-13);
+        assert!((e[(0, 0)] - (1.4f64).cos()).abs() < 1e-13);
+        assert!((e[(0, 1)] - (1.4f64).sin() / 2.0).abs() < 1e-13);
+        assert!((e[(2, 2)] - (-2.1f64).exp()).abs() < 1e-13);
         let e = expm(&m, 50.0);
-        assert!((e[0][0] - (100.0f64).cos()).abs() < 1e-9);
+        assert!((e[(0, 0)] - (100.0f64).cos()).abs() < 1e-9);
     }
 
     #[test]
