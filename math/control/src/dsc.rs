@@ -329,17 +329,8 @@ pub struct RnnDsc {
     nets: AdaptiveNets,
     /// Torque limit per joint (`+inf`: none), applied to the output.
     u_max: Vec<f64>,
-    /// The step the step rules were derived for (NaN: none yet).
-    h: f64,
-    /// Whether the step rule runs the sampled law.
-    sampled: bool,
-    /// Per-joint scale of c on the s2 surface in use: `gain_s2`, capped by
-    /// the step rule (empty: 1 on every joint).
-    gain_s2_used: Vec<f64>,
-    /// Per-joint scale of c on the s4 surface from the step rule (empty: 1).
-    gain_s4: Vec<f64>,
-    /// Gamma1, Gamma2 in use (the printed ones, or capped by the step rule).
-    gammas_used: [f64; 2],
+    /// What the step rule derived from the communication step.
+    rule: StepRule,
     initialized: bool,
     held: HeldInputs,
     // --- cache of the last output() ---
@@ -372,11 +363,7 @@ impl RnnDsc {
             f4: FirstOrderFilter::new(n, params.tau4),
             nets: AdaptiveNets::new(&params),
             u_max,
-            h: f64::NAN,
-            sampled: false,
-            gain_s2_used: Vec::new(),
-            gain_s4: Vec::new(),
-            gammas_used: [params.gamma1, params.gamma2],
+            rule: StepRule::continuous(&params),
             initialized: false,
             held: HeldInputs::new(n),
             cache_valid: false,
@@ -429,15 +416,18 @@ impl RnnDsc {
 
     /// Back to no derived step: the continuous law.
     fn clear_step(&mut self) {
-        self.h = f64::NAN;
-        self.sampled = false;
+        self.rule.clear(&self.p);
+        self.apply_step_rule();
+    }
+
+    /// Gives the filters and the networks' adaptation what the step rule says.
+    fn apply_step_rule(&mut self) {
+        let mean_slope = self.rule.sampled.then_some(self.rule.h);
         for f in [&mut self.f2, &mut self.f3, &mut self.f4] {
-            f.use_mean_slope(None);
+            f.use_mean_slope(mean_slope);
         }
-        self.gain_s2_used.clone_from(&self.p.gain_s2);
-        self.gain_s4.clear();
-        self.nets.set_gains(&self.p, self.p.gamma1, self.p.gamma2);
-        self.gammas_used = [self.p.gamma1, self.p.gamma2];
+        let [g1, g2] = self.rule.gammas;
+        self.nets.set_gains(&self.p, g1, g2);
     }
 
     /// Computes `u` at the current communication point (direct feedthrough).
@@ -505,7 +495,7 @@ impl RnnDsc {
         }
         {
             let (a, b) = sig.s.split_at(1);
-            hinf.stage_scaled(&b[0], Some(&a[0]), &self.gain_s2_used, &mut sig.v[1]);
+            hinf.stage_scaled(&b[0], Some(&a[0]), &self.rule.gain_s2, &mut sig.v[1]);
         }
         network_term(&mut self.nets, oracle.as_deref_mut(), 0, inp, sig);
         for i in 0..n {
@@ -548,10 +538,10 @@ impl RnnDsc {
         }
         {
             let (a, b) = sig.s.split_at(3);
-            if self.gain_s4.is_empty() {
+            if self.rule.gain_s4.is_empty() {
                 hinf.stage(&b[0], Some(&a[2]), &mut sig.v[3]);
             } else {
-                hinf.stage_scaled(&b[0], Some(&a[2]), &self.gain_s4, &mut sig.v[3]);
+                hinf.stage_scaled(&b[0], Some(&a[2]), &self.rule.gain_s4, &mut sig.v[3]);
             }
         }
         let oracle_used = oracle.is_some();
@@ -565,7 +555,7 @@ impl RnnDsc {
 
     /// The s2 and s4 gain scales per joint in use (empty: 1 on every joint).
     pub fn surface_gains(&self) -> (&[f64], &[f64]) {
-        (&self.gain_s2_used, &self.gain_s4)
+        (&self.rule.gain_s2, &self.rule.gain_s4)
     }
 
     /// Sets the communication step and derives the step rule for it (at the
@@ -584,57 +574,25 @@ impl RnnDsc {
                 "communication step must be finite and > 0, got {h}"
             ));
         }
-        if !self.h.is_nan() && (h - self.h).abs() <= 1e-9 * self.h {
+        if !self.rule.h.is_nan() && (h - self.rule.h).abs() <= 1e-9 * self.rule.h {
             return Ok(());
         }
-        self.clear_step();
-        self.h = h;
-        let (n, c) = (self.p.n, self.hinf.gain());
-        let (lim1, lim2) = (self.p.link_loop_gain_max, self.p.motor_loop_gain_max);
-        let s2 = |i: usize| self.p.gain_s2.get(i).copied().unwrap_or(1.0);
-        let slow_filters = [self.p.tau2, self.p.tau3, self.p.tau4]
-            .iter()
-            .all(|&tau| tau >= self.p.tau_steps_min * h);
-        let slow_loops = self
-            .p
-            .loop_gains
-            .iter()
-            .enumerate()
-            .all(|(i, g)| h * c * s2(i) * g[0] <= lim1 && h * c * g[1] <= lim2);
-        let g_max = |k: usize| self.p.loop_gains.iter().map(|g| g[k]).fold(0.0, f64::max);
-        let adapt_max = self.p.adaptation_gain_max;
-        let gamma = [self.p.gamma1, self.p.gamma2];
-        let slow_adaptation = (0..2).all(|k| h * gamma[k] * g_max(k) <= adapt_max);
-        if slow_filters && slow_loops && slow_adaptation {
-            return Ok(());
+        self.rule.derive(&self.p, self.hinf.gain(), h);
+        self.apply_step_rule();
+        if self.rule.sampled {
+            self.cache_valid = false;
         }
-        self.sampled = true;
-        for f in [&mut self.f2, &mut self.f3, &mut self.f4] {
-            f.use_mean_slope(Some(h));
-        }
-        if !self.p.loop_gains.is_empty() {
-            self.gain_s2_used = (0..n)
-                .map(|i| s2(i).min(lim1 / (h * c * self.p.loop_gains[i][0])))
-                .collect();
-            self.gain_s4 = (0..n)
-                .map(|i| (lim2 / (h * c * self.p.loop_gains[i][1])).min(1.0))
-                .collect();
-            let [g1, g2] = [0, 1].map(|k| gamma[k].min(adapt_max / (h * g_max(k))));
-            self.nets.set_gains(&self.p, g1, g2);
-            self.gammas_used = [g1, g2];
-        }
-        self.cache_valid = false;
         Ok(())
     }
 
     /// Gamma1, Gamma2 in use (capped by the step rule where it applies).
     pub fn adaptation_gains(&self) -> [f64; 2] {
-        self.gammas_used
+        self.rule.gammas
     }
 
     /// Whether the step rule runs the sampled law (see [`Self::set_step`]).
     pub fn is_sampled(&self) -> bool {
-        self.sampled
+        self.rule.sampled
     }
 
     /// Integrates the internal state from the last communication point over `h`.
@@ -699,7 +657,11 @@ impl RnnDsc {
         out.extend_from_slice(self.f4.state());
         self.nets.write(out);
         // The step of the step rule; 0 = none derived yet.
-        out.push(if self.h.is_nan() { 0.0 } else { self.h });
+        out.push(if self.rule.h.is_nan() {
+            0.0
+        } else {
+            self.rule.h
+        });
     }
 
     /// Restores a state written by [`RnnDsc::write_state`] for the same dimensions.
@@ -725,6 +687,80 @@ impl RnnDsc {
         }
         self.cache_valid = false;
         Ok(())
+    }
+}
+
+/// What [`RnnDsc::set_step`] derives from the communication step: whether
+/// the law runs sampled, and the gains it runs with.
+#[derive(Debug, Clone)]
+struct StepRule {
+    /// The step the rule was derived for (NaN: none yet).
+    h: f64,
+    /// Whether the law runs sampled (the filters feed their mean slopes forward).
+    sampled: bool,
+    /// Per-joint scale of c on the s2 surface: `gain_s2`, capped by the
+    /// rule (empty: 1 on every joint).
+    gain_s2: Vec<f64>,
+    /// Per-joint scale of c on the s4 surface (empty: 1 on every joint).
+    gain_s4: Vec<f64>,
+    /// Gamma1, Gamma2 in use (the printed ones, or capped by the rule).
+    gammas: [f64; 2],
+}
+
+impl StepRule {
+    /// No step derived: the continuous law with the printed gains.
+    fn continuous(p: &RnnDscParams) -> Self {
+        StepRule {
+            h: f64::NAN,
+            sampled: false,
+            gain_s2: p.gain_s2.clone(),
+            gain_s4: Vec::new(),
+            gammas: [p.gamma1, p.gamma2],
+        }
+    }
+
+    /// Back to [`Self::continuous`], keeping the vectors' storage.
+    fn clear(&mut self, p: &RnnDscParams) {
+        self.h = f64::NAN;
+        self.sampled = false;
+        self.gain_s2.clone_from(&p.gain_s2);
+        self.gain_s4.clear();
+        self.gammas = [p.gamma1, p.gamma2];
+    }
+
+    /// The rule for the step `h` with the H-infinity gain `c` (see
+    /// [`RnnDsc::set_step`]).
+    fn derive(&mut self, p: &RnnDscParams, c: f64, h: f64) {
+        self.clear(p);
+        self.h = h;
+        let n = p.n;
+        let (lim1, lim2) = (p.link_loop_gain_max, p.motor_loop_gain_max);
+        let s2 = |i: usize| p.gain_s2.get(i).copied().unwrap_or(1.0);
+        let slow_filters = [p.tau2, p.tau3, p.tau4]
+            .iter()
+            .all(|&tau| tau >= p.tau_steps_min * h);
+        let slow_loops = p
+            .loop_gains
+            .iter()
+            .enumerate()
+            .all(|(i, g)| h * c * s2(i) * g[0] <= lim1 && h * c * g[1] <= lim2);
+        let g_max = |k: usize| p.loop_gains.iter().map(|g| g[k]).fold(0.0, f64::max);
+        let adapt_max = p.adaptation_gain_max;
+        let gamma = [p.gamma1, p.gamma2];
+        let slow_adaptation = (0..2).all(|k| h * gamma[k] * g_max(k) <= adapt_max);
+        if slow_filters && slow_loops && slow_adaptation {
+            return;
+        }
+        self.sampled = true;
+        if !p.loop_gains.is_empty() {
+            self.gain_s2 = (0..n)
+                .map(|i| s2(i).min(lim1 / (h * c * p.loop_gains[i][0])))
+                .collect();
+            self.gain_s4 = (0..n)
+                .map(|i| (lim2 / (h * c * p.loop_gains[i][1])).min(1.0))
+                .collect();
+            self.gammas = [0, 1].map(|k| gamma[k].min(adapt_max / (h * g_max(k))));
+        }
     }
 }
 
