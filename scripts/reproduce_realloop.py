@@ -33,6 +33,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reproduce_docs  # noqa: E402
+import tune_composite2  # noqa: E402
 from cosim import map_parallel  # noqa: E402
 from realloop import loop, ripple, worst_ripple  # noqa: E402
 
@@ -122,16 +123,24 @@ WINDOWS = [(10.0, 20.0), (50.0, 60.0)]
 # Two links: RnnDscController2 with both u_max = 50 and command_filtered = true on
 # FlexJointPlant2.fmu behind JointSensors2.fmu at 1e-3 s, against its own 1e-4 s noiseless
 # run (exact measurements, no sensors FMU); beside it CompositeController2 (the two-link
-# composite, defaults derived from robots/two-link.toml) with its defaults and tuned by
-# scripts/tune_composite2.py on its own tuning set (sensor seeds 3000..3002; best of 96:
-# joint 1 omega_n x1.5, K_v x2; joint 2 omega_n x1, K_v x0.5; no integrator).
-TWO_LINK_LIMIT = {"u_max[1]": 50.0, "u_max[2]": 50.0}
-TWO_LINK_TUNED = {**TWO_LINK_LIMIT, "omega_n[1]": 9.305383, "K_v[1]": 24.814355, "omega_n[2]": 18.426558,
-                  "K_v[2]": 18.426558}
-TWO_LINK_CONTROLLERS = [(f"RNN-DSC (SP, default) gamma {g}", "RnnDscController2",
-                         {**TWO_LINK_LIMIT, "command_filtered": True, "gamma": g}, True) for g in (0.25, 0.2)]
-TWO_LINK_CONTROLLERS += [("composite", "CompositeController2", TWO_LINK_LIMIT, False),
-                         ("tuned composite", "CompositeController2", TWO_LINK_TUNED, False)]
+# composite, defaults derived from robots/two-link.toml) with its defaults and tuned: the
+# best point of scripts/tune_composite2.py's grid on its own tuning set (sensor seeds
+# 3000..3002; best of 96): joint 1 omega_n x1.5, K_v x2; joint 2 omega_n x1, K_v x0.5; no
+# integrator.
+TWO_LINK_LIMIT = tune_composite2.LIMIT
+TWO_LINK_TUNED_POINT = (1.5, 2.0, 1.0, 0.5, 0.0)
+
+
+def two_link_controllers():
+    """The two-link rows' controllers: (label, archive, parameters, seeded). The tuned
+    composite's gains scale the archive's defaults (read from target/fmu/) at the grid point."""
+    tuned = tune_composite2.setting(tune_composite2.defaults(), *TWO_LINK_TUNED_POINT)
+    return [(f"RNN-DSC (SP, default) gamma {g}", "RnnDscController2",
+             {**TWO_LINK_LIMIT, "command_filtered": True, "gamma": g}, True) for g in (0.25, 0.2)] + [
+        ("composite", "CompositeController2", TWO_LINK_LIMIT, False),
+        ("tuned composite", "CompositeController2", tuned, False)]
+
+
 ACCEPT_TWO_LINK = 2.0  # MSE within 2x the 1e-4 s noiseless value
 # The noiseless runs do not depend on the weight seed (the network does not adapt for n >= 2):
 # two seeds show it (the table reports their spread).
@@ -272,11 +281,12 @@ def real_cases(seeds, long_seeds):
                   plant_label=label) for label, pp in CHANGED_PLANTS for c in REAL_CONTROLLERS]
     cases += [case(c, 1e-3, LONG_T_END, long_seeds, windows=WINDOWS, floor=FLOOR[1e-3], table="long")
               for c in LONG_CONTROLLERS]
+    two_link = two_link_controllers()
     cases += [case(c, 1e-3, T_END, seeds, plant="FlexJointPlant2", sensors="JointSensors2", table="two-link")
-              for c in TWO_LINK_CONTROLLERS]
+              for c in two_link]
     cases += [case(c, 1e-4, T_END, min(TWO_LINK_EXACT_SEEDS, seeds), plant="FlexJointPlant2", sensors=None,
                    table="two-link-exact")
-              for c in TWO_LINK_CONTROLLERS]
+              for c in two_link]
     return cases
 
 
