@@ -152,9 +152,8 @@ fn preset_composite(file: &Path, id: &str) -> Result<Archive, String> {
     let robot = RobotFile::parse(&read(file)?).map_err(at)?.robot();
     robot.validate().map_err(|e| at(e.to_string()))?;
     let d = RobotDefaults::new(&robot);
-    let (_, rnn) = d.rnn_dsc();
     let mut comp = d.composite();
-    comp.extend(nominal_of(&rnn));
+    comp.extend(d.nominal_model(&d.m_eff));
     Ok(controller_archive(
         id,
         "composite",
@@ -162,19 +161,6 @@ fn preset_composite(file: &Path, id: &str) -> Result<Archive, String> {
         None,
         Some(comp),
     ))
-}
-
-/// The controller parameters of the nominal model the start plan reads.
-const NOMINAL_KEYS: [&str; 6] = ["nom_I", "nom_J", "nom_K", "nom_Mgl", "nom_Fv", "nom_B"];
-
-/// The nominal-model entries (`nom_*`) of a `[defaults]` table, for the
-/// composite archive of the same build: the start plan (`start_shaping`) of
-/// either controller then plans with the same model, the file's.
-fn nominal_of(defaults: &toml::Table) -> toml::Table {
-    NOMINAL_KEYS
-        .iter()
-        .filter_map(|&k| defaults.get(k).map(|v| (k.to_string(), v.clone())))
-        .collect()
 }
 
 /// `sp_Gamma` of a spatial arm's RnnDsc: the network adapts (the law's default
@@ -217,12 +203,30 @@ impl RobotDefaults {
         RobotDefaults { nominal, joints }
     }
 
+    /// The nominal model of the file as controller parameters (`nom_*` per
+    /// joint), which the start plan, the command-filtered laws and the step
+    /// rule read: `nom_I` the link inertia given (`m_eff`, `1 / (M^-1)_ii` at
+    /// rest with the other joints free, as the two-link preset's, for the
+    /// paper's law; `m_diag`, `M_ii(q0)`, the slow model of the
+    /// singular-perturbation law), the drive's `nom_J`, `nom_K`, `nom_Fv`,
+    /// `nom_B`, and `nom_Mgl` the gravity stiffness. Both controller archives
+    /// of a build carry the same one, so their start plans agree.
+    fn nominal_model(&self, inertia: &[f64]) -> toml::Table {
+        let per =
+            |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
+        let mut t = toml::Table::new();
+        t.insert("nom_I".into(), floats(inertia));
+        t.insert("nom_J".into(), per(|j| j.j));
+        t.insert("nom_K".into(), per(|j| j.k));
+        t.insert("nom_Mgl".into(), floats(&self.mgl));
+        t.insert("nom_Fv".into(), per(|j| j.fv));
+        t.insert("nom_B".into(), per(|j| j.b));
+        t
+    }
+
     /// `[defaults]` of the RnnDsc archive: K_nom and gain_s2 per joint
-    /// ([`JointModel::k_nom`], [`JointModel::gain_s2`]) and the nominal model of the file (`nom_I` the inertia with
-    /// the other joints free, `1 / (M^-1)_ii` at rest, as the two-link preset's;
-    /// the drive's `nom_J`, `nom_K`, `nom_Fv`, `nom_B`; `nom_Mgl` the gravity
-    /// stiffness at rest), which the start plan, the command-filtered laws and
-    /// the step rule use.
+    /// ([`JointModel::k_nom`], [`JointModel::gain_s2`]); the nominal model
+    /// comes from [`RobotDefaults::nominal_model`].
     fn rnn_dsc(&self) -> (Vec<f64>, toml::Table) {
         let k_nom: Vec<f64> = self.joints.iter().map(JointModel::k_nom).collect();
         let gain_s2: Vec<f64> = self
@@ -233,14 +237,6 @@ impl RobotDefaults {
             .collect();
         let mut t = toml::Table::new();
         t.insert("gain_s2".into(), floats(&gain_s2));
-        let per =
-            |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
-        t.insert("nom_I".into(), per(|j| j.m_eff));
-        t.insert("nom_J".into(), per(|j| j.j));
-        t.insert("nom_K".into(), per(|j| j.k));
-        t.insert("nom_Mgl".into(), per(|j| j.mgl));
-        t.insert("nom_Fv".into(), per(|j| j.fv));
-        t.insert("nom_B".into(), per(|j| j.b));
         (k_nom, t)
     }
 
@@ -249,20 +245,15 @@ impl RobotDefaults {
     /// `command_filtered = true` (the singular-perturbation RNN-DSC, `cf_law = 1`)
     /// with per-joint gains from the composite's slow frequency `w_s` (0.15 w_e
     /// on a spatial arm, 0.3 w_e on a planar chain; [`JointModel::sp_k1`] and the
-    /// rest), the slow model `nom_I = M_ii(q0)`, `nom_J`, `nom_Fv`, `nom_B` of the
-    /// drive, `nom_Mgl` the gravity stiffness (0 on a spatial arm: the integrator
-    /// carries the gravity load), the network adapting with `sp_Gamma = 20` (the
-    /// single link's; docs/robots.md, "The derived RnnDsc on a URDF arm").
+    /// rest), the network adapting with `sp_Gamma = 20` (the single link's;
+    /// docs/robots.md, "The derived RnnDsc on a URDF arm"). Its nominal model is
+    /// the slow one, [`RobotDefaults::nominal_model`] with `nom_I = M_ii(q0)`
+    /// (`nom_Mgl` is 0 on a spatial arm: the integrator carries the gravity load).
     fn sp_rnn_dsc(&self) -> toml::Table {
         let per =
             |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
         let mut t = toml::Table::new();
         t.insert("command_filtered".into(), toml::Value::Boolean(true));
-        t.insert("nom_I".into(), floats(&self.m_diag));
-        t.insert("nom_J".into(), per(|j| j.j));
-        t.insert("nom_Mgl".into(), floats(&self.mgl));
-        t.insert("nom_Fv".into(), per(|j| j.fv));
-        t.insert("nom_B".into(), per(|j| j.b));
         t.insert("sp_k1".into(), per(JointModel::sp_k1));
         t.insert("sp_k2".into(), per(JointModel::sp_k2));
         t.insert("sp_K_v".into(), per(JointModel::sp_k_v));
@@ -387,9 +378,11 @@ fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
         );
     }
     rnn.extend(rnn_extra);
+    let nominal = d.nominal_model(if paper_law { &d.m_eff } else { &d.m_diag });
+    rnn.extend(nominal.clone());
     let mut comp = d.composite();
     comp.extend(comp_extra);
-    comp.extend(nominal_of(&rnn));
+    comp.extend(nominal);
     let reference = floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]);
     for defaults in [&mut rnn, &mut comp] {
         defaults.insert("ref_amplitude".into(), reference.clone());
