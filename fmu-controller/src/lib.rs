@@ -81,6 +81,9 @@ pub struct Controller {
     /// The control law, built at initialization; it owns the torque limit.
     law: Option<Box<dyn ControlLaw>>,
     kind: Option<LawKind>,
+    /// The step last given to the law's `set_step` (NaN: none since the law
+    /// was built), so that only a changed step calls it.
+    law_step: f64,
     /// q, dq, qf, dqf, q_ref, dq_ref, ddq_ref (n each).
     inputs: Vec<f64>,
     /// The state the law sees: q, dq, qf, dqf from the inputs, the velocities
@@ -115,6 +118,7 @@ impl Controller {
             refs: Vec::new(),
             law: None,
             kind: None,
+            law_step: f64::NAN,
             inputs: vec![0.0; N_SIGNALS * n],
             state: vec![0.0; 4 * n],
             estimator: None,
@@ -385,6 +389,7 @@ impl Model for Controller {
         };
         self.law = Some(law);
         self.kind = Some(kind);
+        self.law_step = f64::NAN;
         let s = &self.params.settings;
         self.estimator = if s.velocity_estimation {
             Some(
@@ -413,11 +418,12 @@ impl Model for Controller {
 
     fn do_step(&mut self, t: f64, h: f64) -> StepOutcome {
         self.time = t;
-        // Every step tells the law its step; a law whose rules depend on the
-        // step re-derives them only when it changes (its own check).
         if let Some(law) = &mut self.law {
-            if let Err(msg) = law.set_step(h) {
-                return StepOutcome::Error(msg);
+            if h.to_bits() != self.law_step.to_bits() {
+                if let Err(msg) = law.set_step(h) {
+                    return StepOutcome::Error(msg);
+                }
+                self.law_step = h;
             }
         }
         if let Err(e) = self.update_outputs() {

@@ -568,24 +568,14 @@ impl RnnDsc {
     /// moves by that much, the continuous derivative overstates it by
     /// `(h/tau) / (1 - exp(-h/tau))`), and the s2 and s4 gains are scaled so that
     /// no sampled loop gain exceeds `loop_gain_max`.
-    #[inline]
     pub fn set_step(&mut self, h: f64) -> Result<(), String> {
-        // The same step again (the usual call, once per step) only compares;
-        // an invalid step is never the rule's.
-        if self.rule.is_for(h) {
-            return Ok(());
-        }
-        self.change_step(h)
-    }
-
-    /// [`Self::set_step`] for a step the rule was not derived for.
-    #[cold]
-    #[inline(never)]
-    fn change_step(&mut self, h: f64) -> Result<(), String> {
         if !(h.is_finite() && h > 0.0) {
             return Err(format!(
                 "communication step must be finite and > 0, got {h}"
             ));
+        }
+        if !self.rule.h.is_nan() && (h - self.rule.h).abs() <= 1e-9 * self.rule.h {
+            return Ok(());
         }
         self.rule.derive(&self.p, self.hinf.gain(), h);
         self.apply_step_rule();
@@ -727,13 +717,6 @@ impl StepRule {
             gain_s4: Vec::new(),
             gammas: [p.gamma1, p.gamma2],
         }
-    }
-
-    /// Whether the rule was derived for the step `h` (up to 1e-9 relative;
-    /// false while none is derived, and for an `h` that is not a step).
-    #[inline]
-    fn is_for(&self, h: f64) -> bool {
-        (h - self.h).abs() <= 1e-9 * self.h
     }
 
     /// Back to [`Self::continuous`], keeping the vectors' storage.
