@@ -82,7 +82,9 @@ pub struct Controller {
     law: Option<Box<dyn ControlLaw>>,
     kind: Option<LawKind>,
     /// The step last given to the law's `set_step` (NaN: none since the law
-    /// was built), so that only a changed step calls it.
+    /// was built), so that only a changed step calls it: the law checks the
+    /// same thing, but calling it every step costs the step path a virtual call
+    /// (+14 instructions per closed-loop step, docs/performance.md).
     law_step: f64,
     /// q, dq, qf, dqf, q_ref, dq_ref, ddq_ref (n each).
     inputs: Vec<f64>,

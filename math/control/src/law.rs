@@ -34,7 +34,9 @@ pub trait ControlLaw: CloneLaw + Send {
 
     /// The communication step `advance` will be called with. A law whose
     /// filters or gains depend on the step derives them at the first call and
-    /// refuses another step size later with a message; the default accepts any.
+    /// again only when the step changes (the same step again costs a
+    /// comparison); an invalid step is refused with a message. The default
+    /// accepts any.
     fn set_step(&mut self, h: f64) -> Result<(), String> {
         let _ = h;
         Ok(())
