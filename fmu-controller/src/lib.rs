@@ -21,11 +21,10 @@ pub use variables::CtrlVar;
 pub const RESOURCE_FILE: &str = "controller.toml";
 
 /// With the paper's law (command_filtered = false) the velocity estimator runs at
-/// least at this many times 1/h (both poles at most exp(-6) per step h): the
+/// least at this many times 1/h (both poles at most exp(-6) per step h): that
 /// law's motor loop (c K_nom / nom_J = 1300 rad/s at the single-link defaults)
-/// does not tolerate an estimate lagging by more than about a step (at the
-/// default 200 rad/s both presets diverged within 0.1 s on exact positions, the
-/// two-link also at 3000 rad/s and 1e-4 s).
+/// does not tolerate an estimate lagging by more than about a step
+/// (docs/reproduction.md, "In a real loop").
 pub const PAPER_LAW_ESTIMATOR_BANDWIDTH_PER_STEP: f64 = 6.0;
 
 /// `resources/controller.toml`.
@@ -84,7 +83,7 @@ pub struct Controller {
     /// The step last given to the law's `set_step` (NaN: none since the law
     /// was built), so that only a changed step calls it: the law checks the
     /// same thing, but calling it every step costs the step path a virtual call
-    /// (+14 instructions per closed-loop step, docs/performance.md).
+    /// (+14 instructions per closed-loop step, runner/benches/callgrind.py).
     law_step: f64,
     /// q, dq, qf, dqf, q_ref, dq_ref, ddq_ref (n each).
     inputs: Vec<f64>,
