@@ -36,7 +36,7 @@ pub struct ControllerFile {
     pub law: String,
     /// Number of joints.
     pub n: usize,
-    /// Start values of K_nom[i] (the robot's stiffness); default 100 N.m/rad.
+    /// Start values of `K_nom[i]` (the robot's stiffness); default 100 N.m/rad.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub k_nom: Option<Vec<f64>>,
     /// `[defaults]`: start values of parameters, replacing the math crate's defaults
