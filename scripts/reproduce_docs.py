@@ -25,7 +25,6 @@ import time
 from typing import Callable
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FMU = os.path.join(ROOT, "target", "fmu")
 DOC = os.path.join(ROOT, "docs", "reproduction.md")
 FIGDIR = os.path.join(ROOT, "docs", "figures")
 OUT = os.path.join(ROOT, "target", "repro")

@@ -38,9 +38,10 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reproduce_docs  # noqa: E402
 from cosim import map_parallel, run_closed_loop  # noqa: E402
+import realloop  # noqa: E402
 from realloop import worst_ripple  # noqa: E402
 
-FMU, OUT = reproduce_docs.FMU, reproduce_docs.OUT
+FMU, OUT = realloop.FMU, reproduce_docs.OUT
 BEGIN, END = "<!-- BEGIN NOISE GENERATED -->", "<!-- END NOISE GENERATED -->"
 T_END = 10.0
 SENSOR_SEED = 2000
@@ -169,7 +170,8 @@ def run() -> str:
     lines += ["", f"The paper's law's own noise knobs at h = {H_KNOBS:g} s: the filter time constant "
               "tau = tau2 = tau3 = tau4 (default 1e-3 s; the paper prints 0.05 s) and gamma (default 0.2). "
               "Exact: the controller reads the plant; noisy: behind JointSensors' defaults (the acceptance's "
-              "sensors). Ripple exact: the law's own, without noise. Estimate: the leading-order link-velocity noise gain c^2 sqrt(a / (2 - a)) / tau, "
+              "sensors). Ripple exact: the law's own, without noise. Estimate: the leading-order "
+              "link-velocity noise gain c^2 sqrt(a / (2 - a)) / tau, "
               "a = 1 - exp(-h / tau), times sigma_dq = 1e-2 rad/s, a ripple in N m.", "",
               "| gamma | tau (s) | MSE exact | ripple exact (N m) | MSE noisy | ripple noisy (N m) "
               "| estimate (N m) |",

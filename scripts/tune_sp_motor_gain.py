@@ -24,9 +24,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cosim import map_parallel, run_closed_loop  # noqa: E402
-from realloop import worst_ripple  # noqa: E402
+from realloop import FMU, worst_ripple  # noqa: E402
 
-FMU = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "target", "fmu")
 ROBOTS = ("FlexJointArm7", "FlexJointPlant3")
 STEPS = (1e-3, 1.5e-3, 2e-3)
 SEEDS = (0, 1, 2)
