@@ -8,7 +8,7 @@ pub mod params;
 mod variables;
 
 use fmi_export::{Model, StateReader, StateWriter, StepOutcome, Table};
-use params::{fmu_message, Law, ParamValues, Value};
+use params::{Law, ParamValues, Value};
 use rnn_dsc::{
     CfRnnDsc, CompositeController, ControlLaw, ControllerInputs, NonFinite, PlanPoint, RnnDsc,
     SineReference, SpRnnDsc, StartPlan, VelocityEstimator,
@@ -237,7 +237,7 @@ impl Controller {
             &x[2 * n..3 * n],
             &x[3 * n..4 * n],
         )
-        .map_err(|e| fmu_message(&e))
+        .map_err(|e| e.to_string())
     }
 
     /// A parameter's value (Integers and Booleans are only parameters).
@@ -357,34 +357,31 @@ impl Model for Controller {
     }
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
-        self.params.validate().map_err(|e| fmu_message(&e))?;
+        self.params.validate().map_err(|e| e.to_string())?;
         let (kind, law): (LawKind, Box<dyn ControlLaw>) = match self.params.law {
             Law::RnnDsc
                 if self.params.settings.command_filtered && self.params.settings.cf_law == 1 =>
             {
-                let p = self.params.sp_rnn_dsc().map_err(|e| fmu_message(&e))?;
-                let law = SpRnnDsc::new(p).map_err(|e| fmu_message(&e))?;
+                let p = self.params.sp_rnn_dsc().map_err(|e| e.to_string())?;
+                let law = SpRnnDsc::new(p).map_err(|e| e.to_string())?;
                 (LawKind::SpRnnDsc, Box::new(law))
             }
             Law::RnnDsc if self.params.settings.command_filtered => {
-                let p = self.params.cf_rnn_dsc().map_err(|e| fmu_message(&e))?;
-                let law = CfRnnDsc::new(p).map_err(|e| fmu_message(&e))?;
+                let p = self.params.cf_rnn_dsc().map_err(|e| e.to_string())?;
+                let law = CfRnnDsc::new(p).map_err(|e| e.to_string())?;
                 (LawKind::CfRnnDsc, Box::new(law))
             }
             Law::RnnDsc => {
-                let p = self.params.rnn_dsc().map_err(|e| fmu_message(&e))?;
+                let p = self.params.rnn_dsc().map_err(|e| e.to_string())?;
                 let law = RnnDsc::with_limit(p, self.params.settings.u_max.clone())
-                    .map_err(|e| fmu_message(&e))?;
+                    .map_err(|e| e.to_string())?;
                 (LawKind::RnnDsc, Box::new(law))
             }
             Law::Composite => {
-                let p = self.params.composite().map_err(|e| fmu_message(&e))?;
+                let p = self.params.composite().map_err(|e| e.to_string())?;
                 let l = self.params.composite_limits();
-                let law = CompositeController::with_limits(p, l).map_err(|e| fmu_message(&e))?;
-                let ff = self
-                    .params
-                    .start_feedforward()
-                    .map_err(|e| fmu_message(&e))?;
+                let law = CompositeController::with_limits(p, l).map_err(|e| e.to_string())?;
+                let ff = self.params.start_feedforward().map_err(|e| e.to_string())?;
                 (LawKind::Composite, Box::new(law.with_plan_feedforward(ff)))
             }
         };
@@ -395,7 +392,7 @@ impl Model for Controller {
         self.estimator = if s.velocity_estimation {
             Some(
                 VelocityEstimator::new(2 * self.params.n, s.velocity_bandwidth)
-                    .map_err(|e| fmu_message(&e))?
+                    .map_err(|e| e.to_string())?
                     .with_bandwidth_per_step(match kind {
                         LawKind::RnnDsc => PAPER_LAW_ESTIMATOR_BANDWIDTH_PER_STEP,
                         _ => 0.0,

@@ -583,12 +583,7 @@ impl ParamValues {
             Law::RnnDsc => self.rnn_dsc().and_then(|p| p.validate()),
             Law::Composite => self.composite().and_then(|p| p.validate()),
         });
-        checked.map_err(|e| {
-            format!(
-                "[defaults] gives an invalid parameter set: {}",
-                fmu_message(&e)
-            )
-        })
+        checked.map_err(|e| format!("[defaults] gives an invalid parameter set: {e}"))
     }
 
     /// Checks every parameter's range (the table's checks) and the start
@@ -725,14 +720,5 @@ impl ParamValues {
             law: SlowLaw::from_code(self.settings.law)?,
             ..self.settings.composite.clone()
         })
-    }
-}
-
-/// The message of a parameter error in the FMU's terms: per-joint parameters
-/// are the variables `name[1]` ... `name[n]`.
-pub fn fmu_message(e: &ParamError) -> String {
-    match e.joint {
-        Some(i) => format!("invalid parameter {}[{}]: {}", e.variable, i + 1, e.reason),
-        None => format!("invalid parameter {}: {}", e.variable, e.reason),
     }
 }

@@ -45,17 +45,7 @@ fn rows(n: usize) -> Vec<f64> {
 }
 
 fn inputs(row: &[f64], n: usize, t: f64) -> ControllerInputs<'_> {
-    let s = |k: usize| &row[k * n..(k + 1) * n];
-    ControllerInputs {
-        t,
-        q: s(0),
-        dq: s(1),
-        qf: s(2),
-        dqf: s(3),
-        q_d: s(4),
-        dq_d: s(5),
-        ddq_d: s(6),
-    }
+    ControllerInputs::from_stacked(t, row, n)
 }
 
 /// `iters` controller updates driven by the replayed rows; returns the

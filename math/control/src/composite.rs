@@ -1,6 +1,7 @@
 //! Singular-perturbation composite controller (baseline of the paper's section 5).
 
 use crate::law::{back_calculated, check_torque_limit, control_law_by_inherent_methods, PlanPoint};
+use crate::state::{write_tag, StateSlice};
 use crate::{
     check_finite, check_inputs, check_step, per_joint, positive, ControllerInputs, NonFinite,
     ParamError, SlowModel,
@@ -314,9 +315,7 @@ impl CompositeController {
 
     /// Serialises the state (header and integral terms).
     pub fn write_state(&self, out: &mut Vec<f64>) {
-        out.clear();
-        out.push(COMPOSITE_STATE_TAG);
-        out.push(self.p.n as f64);
+        write_tag(out, COMPOSITE_STATE_TAG, &[("n", self.p.n)]);
         out.extend_from_slice(&self.u_i);
         out.extend_from_slice(&self.held);
         out.push(self.t_in);
@@ -325,16 +324,16 @@ impl CompositeController {
     /// Restores a state written by [`CompositeController::write_state`].
     pub fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
         let n = self.p.n;
-        if s.len() != 3 + 4 * n || s[0] != COMPOSITE_STATE_TAG || s[1] != n as f64 {
-            return Err(format!(
-                "not a CompositeController state for n = {} (len {})",
-                self.p.n,
-                s.len()
-            ));
-        }
-        self.u_i.copy_from_slice(&s[2..2 + n]);
-        self.held.copy_from_slice(&s[2 + n..2 + 4 * n]);
-        self.t_in = s[2 + 4 * n];
+        let mut r = StateSlice::open(
+            s,
+            COMPOSITE_STATE_TAG,
+            &[("n", n)],
+            3 + 4 * n,
+            "a CompositeController",
+        )?;
+        self.u_i.copy_from_slice(r.take(n));
+        self.held.copy_from_slice(r.take(3 * n));
+        self.t_in = r.next();
         Ok(())
     }
 }
@@ -354,16 +353,7 @@ mod tests {
     use crate::ControlLaw;
 
     fn inputs<'a>(v: &'a [[f64; 1]; 7]) -> ControllerInputs<'a> {
-        ControllerInputs {
-            t: 0.0,
-            q: &v[0],
-            dq: &v[1],
-            qf: &v[2],
-            dqf: &v[3],
-            q_d: &v[4],
-            dq_d: &v[5],
-            ddq_d: &v[6],
-        }
+        ControllerInputs::from_stacked(0.0, v.as_flattened(), 1)
     }
 
     fn params(law: SlowLaw) -> CompositeParams {

@@ -6,6 +6,7 @@
 use crate::dsc::{FilterInit, RnnDscParams};
 use crate::rng::SplitMix64;
 use crate::rnn::{InitScales, RecurrentNet};
+use crate::state::{write_tag, StateSlice};
 use crate::{check_finite, ControllerInputs, NonFinite};
 
 /// `K` zero n-vectors (the per-stage signals and scratch of the DSC variants).
@@ -57,18 +58,7 @@ impl HeldInputs {
 
     /// The held values as controller inputs.
     pub(crate) fn inputs(&self) -> ControllerInputs<'_> {
-        let n = self.n;
-        let sl = |k: usize| &self.values[k * n..(k + 1) * n];
-        ControllerInputs {
-            t: self.t,
-            q: sl(0),
-            dq: sl(1),
-            qf: sl(2),
-            dqf: sl(3),
-            q_d: sl(4),
-            dq_d: sl(5),
-            ddq_d: sl(6),
-        }
+        ControllerInputs::from_stacked(self.t, &self.values, self.n)
     }
 }
 
@@ -246,7 +236,8 @@ pub(crate) fn filter_start(
 /// The common head of a DSC state: `[tag, n, hidden, initialized, t, held inputs]`.
 pub(crate) const HEAD_LEN: usize = 5;
 
-/// Writes the head of a DSC state (see [`HEAD_LEN`]) and the held inputs.
+/// Writes the head of a DSC state (see [`HEAD_LEN`]) and the held inputs,
+/// after clearing `out`.
 pub(crate) fn write_head(
     out: &mut Vec<f64>,
     tag: f64,
@@ -254,9 +245,7 @@ pub(crate) fn write_head(
     initialized: bool,
     held: &HeldInputs,
 ) {
-    out.push(tag);
-    out.push(held.n as f64);
-    out.push(hidden as f64);
+    write_tag(out, tag, &[("n", held.n), ("hidden", hidden)]);
     out.push(if initialized { 1.0 } else { 0.0 });
     out.push(held.t);
     out.extend_from_slice(&held.values);
@@ -274,34 +263,14 @@ pub(crate) fn read_head<'a>(
     held: &mut HeldInputs,
 ) -> Result<StateSlice<'a>, String> {
     let n = held.n;
-    if s.len() != len || s[0] != tag || s[1] != n as f64 || s[2] != hidden as f64 {
-        return Err(format!(
-            "not {what} state for n = {n}, hidden = {hidden} (expected {len} values, got {})",
-            s.len()
-        ));
-    }
-    let mut r = StateSlice { s, pos: 3 };
-    *initialized = r.take(1)[0] != 0.0;
-    held.t = r.take(1)[0];
+    let mut r = StateSlice::open(s, tag, &[("n", n), ("hidden", hidden)], len, what)?;
+    *initialized = r.next() != 0.0;
+    held.t = r.next();
     held.values.copy_from_slice(r.take(SIGNALS * n));
     Ok(r)
 }
 
-/// Length of the head plus held inputs for `n` joints.
+/// Length of a DSC state's head and held inputs.
 pub(crate) fn head_len(n: usize) -> usize {
     HEAD_LEN + SIGNALS * n
-}
-
-/// Reads consecutive pieces of a serialized state.
-pub(crate) struct StateSlice<'a> {
-    s: &'a [f64],
-    pos: usize,
-}
-
-impl<'a> StateSlice<'a> {
-    pub(crate) fn take(&mut self, len: usize) -> &'a [f64] {
-        let r = &self.s[self.pos..self.pos + len];
-        self.pos += len;
-        r
-    }
 }

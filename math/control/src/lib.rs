@@ -40,6 +40,7 @@ mod rnn;
 mod slow;
 mod sp_dsc;
 mod start;
+mod state;
 
 pub use cf_dsc::{CfRnnDsc, CfRnnDscParams, CfSignals};
 pub use command_filter::CommandFilter;
@@ -106,67 +107,27 @@ impl<'a> ControllerInputs<'a> {
             ddq_d,
         }
     }
-}
 
-/// Invalid parameter: its name, the joint for a per-joint parameter, and why.
-///
-/// `variable` is the parameter's name as the FMUs spell it without an index
-/// (e.g. `"tau2"`, `"K_nom"`); `joint` is the 0-based joint index of a
-/// per-joint entry, so the FMU's variable is `K_nom[joint + 1]`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ParamError {
-    /// Parameter name.
-    pub variable: &'static str,
-    /// 0-based joint index of a per-joint entry; `None` for a scalar or for the
-    /// whole vector (e.g. a wrong length).
-    pub joint: Option<usize>,
-    /// Human-readable reason.
-    pub reason: String,
-}
-
-impl ParamError {
-    /// An error of parameter `variable` as a whole.
-    pub fn new(variable: &'static str, reason: impl Into<String>) -> Self {
+    /// The inputs from seven stacked n-blocks,
+    /// `v = [q, q', q_f, q_f', q_d, q_d', q_d'']` (`v.len() = 7 n`).
+    #[inline]
+    pub fn from_stacked(t: f64, v: &'a [f64], n: usize) -> Self {
+        debug_assert_eq!(v.len(), 7 * n, "v must hold seven blocks of {n}");
+        let block = |k: usize| &v[k * n..(k + 1) * n];
         Self {
-            variable,
-            joint: None,
-            reason: reason.into(),
-        }
-    }
-
-    /// An error of entry `joint` (0-based) of the per-joint parameter `variable`.
-    pub fn joint(variable: &'static str, joint: usize, reason: impl Into<String>) -> Self {
-        Self {
-            joint: Some(joint),
-            ..Self::new(variable, reason)
-        }
-    }
-
-    /// The same error for entry `joint` of a per-joint parameter.
-    pub fn at_joint(self, joint: usize) -> Self {
-        Self {
-            joint: Some(joint),
-            ..self
+            t,
+            q: block(0),
+            dq: block(1),
+            qf: block(2),
+            dqf: block(3),
+            q_d: block(4),
+            dq_d: block(5),
+            ddq_d: block(6),
         }
     }
 }
 
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.joint {
-            Some(i) => write!(
-                f,
-                "invalid parameter {} of joint {} (index {i}): {}",
-                self.variable,
-                i + 1,
-                self.reason
-            ),
-            None => write!(f, "invalid parameter {}: {}", self.variable, self.reason),
-        }
-    }
-}
-
-impl std::error::Error for ParamError {}
+pub use flexjoint_dynamics::ParamError;
 
 /// A non-finite (NaN or infinite) value was detected; the controller state is
 /// left as it was before the failing call.

@@ -43,6 +43,7 @@ use crate::hinf::HInfinityTerm;
 use crate::law::{back_calculated, check_torque_limit, control_law_by_inherent_methods, PlanPoint};
 use crate::rng::SplitMix64;
 use crate::rnn::{InitScales, RecurrentNet};
+use crate::state::{write_tag, StateSlice};
 use crate::{
     check_finite, check_inputs, check_step, non_negative, per_joint, positive, ControllerInputs,
     NominalJoint, NonFinite, ParamError, SlowModel,
@@ -545,10 +546,11 @@ impl SpRnnDsc {
 
     /// Serialises the state.
     pub fn write_state(&self, out: &mut Vec<f64>) {
-        out.clear();
-        out.push(SP_STATE_TAG);
-        out.push(self.p.n as f64);
-        out.push(self.p.hidden as f64);
+        write_tag(
+            out,
+            SP_STATE_TAG,
+            &[("n", self.p.n), ("hidden", self.p.hidden)],
+        );
         out.push(if self.started { 1.0 } else { 0.0 });
         out.push(self.h);
         out.push(self.t_in);
@@ -574,19 +576,15 @@ impl SpRnnDsc {
     /// Restores a state written by [`Self::write_state`].
     pub fn read_state(&mut self, s: &[f64]) -> Result<(), String> {
         let n = self.p.n;
-        if s.len() != self.state_len()
-            || s[0] != SP_STATE_TAG
-            || s[1] != n as f64
-            || s[2] != self.p.hidden as f64
-        {
-            return Err(format!(
-                "not a singular-perturbation RNN-DSC state for n = {n}, {} hidden (len {})",
-                self.p.hidden,
-                s.len()
-            ));
-        }
-        let started = s[3] != 0.0;
-        let h = s[4];
+        let mut r = StateSlice::open(
+            s,
+            SP_STATE_TAG,
+            &[("n", n), ("hidden", self.p.hidden)],
+            self.state_len(),
+            "a singular-perturbation RNN-DSC",
+        )?;
+        let started = r.next() != 0.0;
+        let h = r.next();
         if !h.is_nan() {
             if !(h.is_finite() && h > 0.0) {
                 return Err(format!(
@@ -599,33 +597,26 @@ impl SpRnnDsc {
         }
         self.h = h;
         self.started = started;
-        self.t_in = s[5];
-        let mut k = 6;
-        self.x2c.copy_from_slice(&s[k..k + n]);
-        k += n;
-        self.u_i.copy_from_slice(&s[k..k + n]);
-        k += n;
-        self.vel.copy_from_slice(&s[k..k + 2 * n]);
-        k += 2 * n;
-        self.vel_out.copy_from_slice(&s[k..k + 2 * n]);
-        k += 2 * n;
+        self.t_in = r.next();
+        self.x2c.copy_from_slice(r.take(n));
+        self.u_i.copy_from_slice(r.take(n));
+        self.vel.copy_from_slice(r.take(2 * n));
+        self.vel_out.copy_from_slice(r.take(2 * n));
         for hd in &mut self.held {
+            let v = r.take(5);
             *hd = Held {
-                z1: s[k],
-                z2: s[k + 1],
-                a1: s[k + 2],
-                u: s[k + 3],
-                unsat: s[k + 4],
+                z1: v[0],
+                z2: v[1],
+                a1: v[2],
+                u: v[3],
+                unsat: v[4],
             };
-            k += 5;
         }
         for net in &mut self.nets {
             let np = net.n_params();
-            net.theta_mut().copy_from_slice(&s[k..k + np]);
-            k += np;
+            net.theta_mut().copy_from_slice(r.take(np));
             let nh = net.n_hidden();
-            net.hidden_state_mut().copy_from_slice(&s[k..k + nh]);
-            k += nh;
+            net.hidden_state_mut().copy_from_slice(r.take(nh));
         }
         Ok(())
     }
@@ -659,16 +650,7 @@ mod tests {
     use crate::ControlLaw;
 
     fn inputs<'a>(v: &'a [[f64; 1]; 7], t: f64) -> ControllerInputs<'a> {
-        ControllerInputs {
-            t,
-            q: &v[0],
-            dq: &v[1],
-            qf: &v[2],
-            dqf: &v[3],
-            q_d: &v[4],
-            dq_d: &v[5],
-            ddq_d: &v[6],
-        }
+        ControllerInputs::from_stacked(t, v.as_flattened(), 1)
     }
 
     fn plain(gamma: f64) -> SpRnnDscParams {

@@ -56,18 +56,64 @@ pub struct Robot {
     pub coulomb_velocity: f64,
 }
 
-/// A parameter that failed [`Robot::validate`].
+/// An invalid parameter: its name as the FMUs spell it without an index
+/// (`"m"`, `"K_nom"`, `"g"`), the 0-based joint of a per-joint entry (the
+/// FMU variable is then `name[joint + 1]`), and why. Every math crate's
+/// validation returns it; its message names the FMU variable, 1-based.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ParamError {
-    /// The offending variable in FMI structured naming, 1-based: `"m[2]"`, `"lc[1]"`, `"g"`.
-    pub variable: String,
+    /// Parameter name without an index.
+    pub variable: &'static str,
+    /// 0-based joint index of a per-joint entry; `None` for a scalar or for the
+    /// whole vector (e.g. a wrong length).
+    pub joint: Option<usize>,
     /// Human-readable reason.
     pub reason: String,
 }
 
+impl ParamError {
+    /// An error of parameter `variable` as a whole.
+    pub fn new(variable: &'static str, reason: impl Into<String>) -> Self {
+        Self {
+            variable,
+            joint: None,
+            reason: reason.into(),
+        }
+    }
+
+    /// An error of entry `joint` (0-based) of the per-joint parameter `variable`.
+    pub fn joint(variable: &'static str, joint: usize, reason: impl Into<String>) -> Self {
+        Self {
+            joint: Some(joint),
+            ..Self::new(variable, reason)
+        }
+    }
+
+    /// The same error for entry `joint` of a per-joint parameter.
+    pub fn at_joint(self, joint: usize) -> Self {
+        Self {
+            joint: Some(joint),
+            ..self
+        }
+    }
+
+    /// The FMU variable, 1-based: `"K_nom[2]"`, `"g"`.
+    pub fn fmu_variable(&self) -> String {
+        match self.joint {
+            Some(i) => format!("{}[{}]", self.variable, i + 1),
+            None => self.variable.to_string(),
+        }
+    }
+}
+
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid parameter {}: {}", self.variable, self.reason)
+        write!(
+            f,
+            "invalid parameter {}: {}",
+            self.fmu_variable(),
+            self.reason
+        )
     }
 }
 
@@ -140,43 +186,56 @@ impl Robot {
     /// Rules: m, I, K, J > 0 and finite; l > 0 finite; 0 <= lc <= l;
     /// B, Fv, Fc >= 0 finite; g finite; coulomb_velocity > 0 finite; n >= 1.
     pub fn validate(&self) -> Result<(), ParamError> {
-        fn err(variable: String, reason: &str, value: f64) -> Result<(), ParamError> {
-            Err(ParamError {
-                variable,
-                reason: format!("{reason} (got {value})"),
+        fn check(
+            name: &'static str,
+            joint: Option<usize>,
+            ok: bool,
+            rule: &str,
+            v: f64,
+        ) -> Result<(), ParamError> {
+            if ok {
+                return Ok(());
+            }
+            let e = ParamError::new(name, format!("{rule} (got {v})"));
+            Err(match joint {
+                Some(i) => e.at_joint(i),
+                None => e,
             })
         }
-        fn positive(name: &str, i: usize, v: f64) -> Result<(), ParamError> {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                err(format!("{name}[{i}]"), "must be finite and > 0", v)
-            }
+        fn positive(name: &'static str, i: usize, v: f64) -> Result<(), ParamError> {
+            check(
+                name,
+                Some(i),
+                v.is_finite() && v > 0.0,
+                "must be finite and > 0",
+                v,
+            )
         }
-        fn nonneg(name: &str, i: usize, v: f64) -> Result<(), ParamError> {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                err(format!("{name}[{i}]"), "must be finite and >= 0", v)
-            }
+        fn nonneg(name: &'static str, i: usize, v: f64) -> Result<(), ParamError> {
+            check(
+                name,
+                Some(i),
+                v.is_finite() && v >= 0.0,
+                "must be finite and >= 0",
+                v,
+            )
         }
         if self.links.is_empty() {
-            return Err(ParamError {
-                variable: "n".to_string(),
-                reason: "the robot must have at least one link".to_string(),
-            });
+            return Err(ParamError::new(
+                "n",
+                "the robot must have at least one link",
+            ));
         }
-        for (idx, link) in self.links.iter().enumerate() {
-            let i = idx + 1;
+        for (i, link) in self.links.iter().enumerate() {
             positive("m", i, link.m)?;
             positive("l", i, link.l)?;
-            if !(link.lc.is_finite() && link.lc >= 0.0 && link.lc <= link.l) {
-                return err(
-                    format!("lc[{i}]"),
-                    &format!("must satisfy 0 <= lc <= l[{i}] = {}", link.l),
-                    link.lc,
-                );
-            }
+            check(
+                "lc",
+                Some(i),
+                link.lc.is_finite() && link.lc >= 0.0 && link.lc <= link.l,
+                &format!("must satisfy 0 <= lc <= l[{}] = {}", i + 1, link.l),
+                link.lc,
+            )?;
             positive("I", i, link.inertia)?;
             positive("K", i, link.k)?;
             positive("J", i, link.j)?;
@@ -184,13 +243,15 @@ impl Robot {
             nonneg("Fv", i, link.fv)?;
             nonneg("Fc", i, link.fc)?;
         }
-        if !self.g.is_finite() {
-            return err("g".to_string(), "must be finite", self.g);
-        }
+        check("g", None, self.g.is_finite(), "must be finite", self.g)?;
         let v = self.coulomb_velocity;
-        if !(v.is_finite() && v > 0.0) {
-            return err("coulomb_velocity".to_string(), "must be finite and > 0", v);
-        }
+        check(
+            "coulomb_velocity",
+            None,
+            v.is_finite() && v > 0.0,
+            "must be finite and > 0",
+            v,
+        )?;
         Ok(())
     }
 }

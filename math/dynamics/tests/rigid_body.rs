@@ -294,19 +294,11 @@ fn single_link_equals_paper_model() {
 fn presets_have_the_specified_numbers() {
     let r = Robot::paper_single_link();
     assert_eq!(r.n(), 1);
+    // The paper's Table: m, l, lc, I, K, J, B, Fv, Fc.
+    let l = &r.links[0];
     assert_eq!(
-        r.links[0],
-        Link {
-            m: 1.0,
-            l: 0.1,
-            lc: 0.1,
-            inertia: 0.09,
-            k: 100.0,
-            j: 1.0,
-            b: 1.0,
-            fv: 1.0,
-            fc: 0.0
-        }
+        [l.m, l.l, l.lc, l.inertia, l.k, l.j, l.b, l.fv, l.fc],
+        [1.0, 0.1, 0.1, 0.09, 100.0, 1.0, 1.0, 1.0, 0.0]
     );
     assert_eq!(r.g, 9.8);
     assert_eq!(r.coulomb_velocity, 1e-3);

@@ -428,7 +428,7 @@ fn validation_names_the_fmu_variable() {
     let mut robot = random_arm(&mut rng, 3);
     robot.links[1].inertia[5] = 10.0;
     let e = robot.validate().unwrap_err();
-    assert_eq!(e.variable, "Ixx[2]");
+    assert_eq!(e.fmu_variable(), "Ixx[2]");
     assert!(
         e.reason.contains("l1") && e.reason.contains("triangle"),
         "{}",
@@ -436,11 +436,11 @@ fn validation_names_the_fmu_variable() {
     );
     let mut robot = random_arm(&mut rng, 3);
     robot.drives[2].k = 0.0;
-    assert_eq!(robot.validate().unwrap_err().variable, "K[3]");
+    assert_eq!(robot.validate().unwrap_err().fmu_variable(), "K[3]");
     let mut robot = random_arm(&mut rng, 3);
     robot.payload.m = -1.0;
-    assert_eq!(robot.validate().unwrap_err().variable, "payload_m");
+    assert_eq!(robot.validate().unwrap_err().fmu_variable(), "payload_m");
     let mut robot = random_arm(&mut rng, 3);
     robot.links[0].m = f64::NAN;
-    assert_eq!(robot.validate().unwrap_err().variable, "m[1]");
+    assert_eq!(robot.validate().unwrap_err().fmu_variable(), "m[1]");
 }

@@ -12,7 +12,7 @@ fn expect_err(r: &Robot, var: &str) {
     match r.validate() {
         Ok(()) => panic!("expected {var} to be rejected"),
         Err(e) => {
-            assert_eq!(e.variable, var, "{e}");
+            assert_eq!(e.fmu_variable(), var, "{e}");
             assert!(e.to_string().contains(var));
             assert!(!e.reason.is_empty());
         }

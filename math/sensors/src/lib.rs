@@ -25,6 +25,7 @@
 
 pub mod noise;
 
+pub use flexjoint_dynamics::ParamError;
 use noise::NoiseKey;
 use std::fmt;
 
@@ -42,32 +43,6 @@ pub enum VelocitySource {
     /// The difference of successive measured positions over the step.
     Differenced,
 }
-
-/// A parameter outside its range: `name` is the parameter, `joint` its
-/// 0-based joint index for per-joint parameters.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ParamError {
-    pub name: &'static str,
-    pub joint: Option<usize>,
-    pub reason: String,
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.joint {
-            Some(i) => write!(
-                f,
-                "invalid parameter {}[{}]: {}",
-                self.name,
-                i + 1,
-                self.reason
-            ),
-            None => write!(f, "invalid parameter {}: {}", self.name, self.reason),
-        }
-    }
-}
-
-impl std::error::Error for ParamError {}
 
 /// A measurement that is not finite (inputs too large for the quantization
 /// or the differencing): signal block, 0-based joint, value.
@@ -153,11 +128,7 @@ impl SensorParams {
             self.counts.len() == 2 * n && self.sigma.len() == 4 * n && self.bias.len() == 4 * n,
             "parameter vectors of the wrong length for n = {n}"
         );
-        let err = |name, joint, reason: String| ParamError {
-            name,
-            joint: Some(joint),
-            reason,
-        };
+        let err = ParamError::joint;
         for (k, &c) in self.counts.iter().enumerate() {
             let name = ["counts_q", "counts_qf"][k / n];
             if !(c.is_finite() && c >= 0.0 && c.fract() == 0.0 && c <= 2f64.powi(53)) {
@@ -183,14 +154,13 @@ impl SensorParams {
             }
         }
         if self.delay_samples > MAX_DELAY_SAMPLES {
-            return Err(ParamError {
-                name: "delay_samples",
-                joint: None,
-                reason: format!(
+            return Err(ParamError::new(
+                "delay_samples",
+                format!(
                     "{} samples: at most {MAX_DELAY_SAMPLES}",
                     self.delay_samples
                 ),
-            });
+            ));
         }
         Ok(())
     }

@@ -209,13 +209,20 @@ impl SpatialRobot {
     /// (1-based): `"m[3]"`, `"Ixx[2]"`, `"K[7]"`, `"payload_m"`, `"g"`.
     pub fn validate(&self) -> Result<(), ParamError> {
         let n = self.n();
-        let err = |variable: String, reason: String| Err(ParamError { variable, reason });
+        let err = |variable, joint: Option<usize>, reason: String| {
+            let e = ParamError::new(variable, reason);
+            Err(match joint {
+                Some(i) => e.at_joint(i),
+                None => e,
+            })
+        };
         if n == 0 {
-            return err("n".into(), "the robot must have at least one joint".into());
+            return err("n", None, "the robot must have at least one joint".into());
         }
         if self.links.len() != n || self.drives.len() != n {
             return err(
-                "n".into(),
+                "n",
+                None,
                 format!(
                     "{n} joints but {} links and {} drives",
                     self.links.len(),
@@ -224,27 +231,27 @@ impl SpatialRobot {
             );
         }
         for (idx, (l, j)) in self.links.iter().zip(&self.joints).enumerate() {
-            let i = idx + 1;
             if !(l.m.is_finite() && l.m > 0.0) {
                 return err(
-                    format!("m[{i}]"),
+                    "m",
+                    Some(idx),
                     format!("must be finite and > 0 (got {})", l.m),
                 );
             }
-            for (k, c) in ["com_x", "com_y", "com_z"].iter().zip(l.com) {
+            for (k, c) in ["com_x", "com_y", "com_z"].into_iter().zip(l.com) {
                 if !c.is_finite() {
-                    return err(format!("{k}[{i}]"), format!("must be finite (got {c})"));
+                    return err(k, Some(idx), format!("must be finite (got {c})"));
                 }
             }
             if let Err(e) = check_tensor(&l.tensor()) {
                 return err(
-                    format!("Ixx[{i}]"),
-                    format!("inertia of link {i} ({}): {e}", j.link),
+                    "Ixx",
+                    Some(idx),
+                    format!("inertia of link {} ({}): {e}", idx + 1, j.link),
                 );
             }
         }
         for (idx, d) in self.drives.iter().enumerate() {
-            let i = idx + 1;
             for (name, v, strict) in [
                 ("K", d.k, true),
                 ("J", d.j, true),
@@ -256,7 +263,8 @@ impl SpatialRobot {
                 if !ok {
                     let rule = if strict { "> 0" } else { ">= 0" };
                     return err(
-                        format!("{name}[{i}]"),
+                        name,
+                        Some(idx),
                         format!("must be finite and {rule} (got {v})"),
                     );
                 }
@@ -265,25 +273,27 @@ impl SpatialRobot {
         let p = self.payload;
         if !(p.m.is_finite() && p.m >= 0.0) {
             return err(
-                "payload_m".into(),
+                "payload_m",
+                None,
                 format!("must be finite and >= 0 (got {})", p.m),
             );
         }
         for (k, c) in ["payload_com_x", "payload_com_y", "payload_com_z"]
-            .iter()
+            .into_iter()
             .zip(p.com)
         {
             if !c.is_finite() {
-                return err(k.to_string(), format!("must be finite (got {c})"));
+                return err(k, None, format!("must be finite (got {c})"));
             }
         }
         if !self.g.is_finite() {
-            return err("g".into(), format!("must be finite (got {})", self.g));
+            return err("g", None, format!("must be finite (got {})", self.g));
         }
         let v = self.coulomb_velocity;
         if !(v.is_finite() && v > 0.0) {
             return err(
-                "coulomb_velocity".into(),
+                "coulomb_velocity",
+                None,
                 format!("must be finite and > 0 (got {v})"),
             );
         }
