@@ -27,6 +27,48 @@ pub const FMU_TYPE: &str = "application/x-fmu-sharedlibrary";
 /// MIME type of a parameter set (SSP 1.0, 5.6.1).
 pub const SSV_TYPE: &str = "application/x-ssp-parameter-set";
 
+/// Declares the list elements: each a struct whose content is its child
+/// elements `$field` (named `$prefixed` when written, read as `$prefixed` or
+/// `$plain`; none when absent). A list that is optional in its parent is
+/// left out when it [`is_empty`](Connectors::is_empty).
+macro_rules! list_elements {
+    ($(
+        $(#[$doc:meta])*
+        $name:ident { $field:ident: Vec<$item:ty> = $prefixed:literal | $plain:literal }
+    )*) => {$(
+        $(#[$doc])*
+        #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+        pub struct $name {
+            #[serde(rename = $prefixed, alias = $plain, default)]
+            pub $field: Vec<$item>,
+        }
+
+        impl $name {
+            /// Whether the list has no children.
+            pub fn is_empty(&self) -> bool {
+                self.$field.is_empty()
+            }
+        }
+    )*};
+}
+
+list_elements! {
+    /// `<ssd:Elements>`.
+    Elements { components: Vec<Component> = "ssd:Component" | "Component" }
+    /// `<ssd:Connectors>`.
+    Connectors { connectors: Vec<Connector> = "ssd:Connector" | "Connector" }
+    /// `<ssd:ParameterBindings>`.
+    ParameterBindings {
+        bindings: Vec<ParameterBinding> = "ssd:ParameterBinding" | "ParameterBinding"
+    }
+    /// `<ssd:Connections>`.
+    Connections { connections: Vec<Connection> = "ssd:Connection" | "Connection" }
+    /// `<ssc:Units>`.
+    Units { units: Vec<Unit> = "ssc:Unit" | "Unit" }
+    /// `<ssv:Parameters>`.
+    Parameters { parameters: Vec<Parameter> = "ssv:Parameter" | "Parameter" }
+}
+
 /// `<ssd:SystemStructureDescription>`: the root of `SystemStructure.ssd`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename = "ssd:SystemStructureDescription")]
@@ -39,27 +81,16 @@ pub struct SystemStructure {
     pub version: String,
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
     #[serde(rename = "ssd:System", alias = "System")]
     pub system: System,
-    #[serde(
-        rename = "ssd:Units",
-        alias = "Units",
-        default,
-        skip_serializing_if = "Units::is_empty"
-    )]
+    #[serde(rename = "ssd:Units", alias = "Units")]
+    #[serde(default, skip_serializing_if = "Units::is_empty")]
     pub units: Units,
-    #[serde(
-        rename = "ssd:DefaultExperiment",
-        alias = "DefaultExperiment",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "ssd:DefaultExperiment", alias = "DefaultExperiment")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub default_experiment: Option<DefaultExperiment>,
 }
 
@@ -78,28 +109,14 @@ fn ns_ssv() -> String {
 pub struct System {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
     #[serde(rename = "ssd:Elements", alias = "Elements", default)]
     pub elements: Elements,
-    #[serde(
-        rename = "ssd:Connections",
-        alias = "Connections",
-        default,
-        skip_serializing_if = "Connections::is_empty"
-    )]
+    #[serde(rename = "ssd:Connections", alias = "Connections")]
+    #[serde(default, skip_serializing_if = "Connections::is_empty")]
     pub connections: Connections,
-}
-
-/// `<ssd:Elements>`.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct Elements {
-    #[serde(rename = "ssd:Component", alias = "Component", default)]
-    pub components: Vec<Component>,
 }
 
 /// `<ssd:Component>`: one FMU of the system.
@@ -112,33 +129,12 @@ pub struct Component {
     /// URI of the FMU relative to the archive's root, e.g. `resources/X.fmu`.
     #[serde(rename = "@source")]
     pub source: String,
-    #[serde(
-        rename = "ssd:Connectors",
-        alias = "Connectors",
-        default,
-        skip_serializing_if = "Connectors::is_empty"
-    )]
+    #[serde(rename = "ssd:Connectors", alias = "Connectors")]
+    #[serde(default, skip_serializing_if = "Connectors::is_empty")]
     pub connectors: Connectors,
-    #[serde(
-        rename = "ssd:ParameterBindings",
-        alias = "ParameterBindings",
-        default,
-        skip_serializing_if = "ParameterBindings::is_empty"
-    )]
+    #[serde(rename = "ssd:ParameterBindings", alias = "ParameterBindings")]
+    #[serde(default, skip_serializing_if = "ParameterBindings::is_empty")]
     pub parameter_bindings: ParameterBindings,
-}
-
-/// `<ssd:Connectors>`.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct Connectors {
-    #[serde(rename = "ssd:Connector", alias = "Connector", default)]
-    pub connectors: Vec<Connector>,
-}
-
-impl Connectors {
-    pub fn is_empty(&self) -> bool {
-        self.connectors.is_empty()
-    }
 }
 
 /// `kind` of a connector (SSP 1.0, 5.3.4).
@@ -180,19 +176,6 @@ pub enum ConnectorType {
     String {},
 }
 
-/// `<ssd:ParameterBindings>`.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct ParameterBindings {
-    #[serde(rename = "ssd:ParameterBinding", alias = "ParameterBinding", default)]
-    pub bindings: Vec<ParameterBinding>,
-}
-
-impl ParameterBindings {
-    pub fn is_empty(&self) -> bool {
-        self.bindings.is_empty()
-    }
-}
-
 /// `<ssd:ParameterBinding>`: a parameter set applied to the enclosing
 /// component (only external `.ssv` sources are written and read here).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -202,19 +185,6 @@ pub struct ParameterBinding {
     /// URI of the `.ssv` relative to the archive's root.
     #[serde(rename = "@source")]
     pub source: String,
-}
-
-/// `<ssd:Connections>`.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct Connections {
-    #[serde(rename = "ssd:Connection", alias = "Connection", default)]
-    pub connections: Vec<Connection>,
-}
-
-impl Connections {
-    pub fn is_empty(&self) -> bool {
-        self.connections.is_empty()
-    }
 }
 
 /// `<ssd:Connection>`: the value of `start` (an output) drives `end` (an input).
@@ -230,19 +200,6 @@ pub struct Connection {
     pub end_connector: String,
 }
 
-/// `<ssc:Units>`.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct Units {
-    #[serde(rename = "ssc:Unit", alias = "Unit", default)]
-    pub units: Vec<Unit>,
-}
-
-impl Units {
-    pub fn is_empty(&self) -> bool {
-        self.units.is_empty()
-    }
-}
-
 /// `<ssc:Unit>`: a unit by its SI base-unit exponents.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Unit {
@@ -252,29 +209,36 @@ pub struct Unit {
     pub base_unit: BaseUnit,
 }
 
-/// `<ssc:BaseUnit>` (exponents of kg, m, s, A, K, mol, cd, rad; factor, offset).
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct BaseUnit {
-    #[serde(rename = "@kg", default, skip_serializing_if = "Option::is_none")]
-    pub kg: Option<i32>,
-    #[serde(rename = "@m", default, skip_serializing_if = "Option::is_none")]
-    pub m: Option<i32>,
-    #[serde(rename = "@s", default, skip_serializing_if = "Option::is_none")]
-    pub s: Option<i32>,
-    #[serde(rename = "@A", default, skip_serializing_if = "Option::is_none")]
-    pub a: Option<i32>,
-    #[serde(rename = "@K", default, skip_serializing_if = "Option::is_none")]
-    pub k: Option<i32>,
-    #[serde(rename = "@mol", default, skip_serializing_if = "Option::is_none")]
-    pub mol: Option<i32>,
-    #[serde(rename = "@cd", default, skip_serializing_if = "Option::is_none")]
-    pub cd: Option<i32>,
-    #[serde(rename = "@rad", default, skip_serializing_if = "Option::is_none")]
-    pub rad: Option<i32>,
-    #[serde(rename = "@factor", default, skip_serializing_if = "Option::is_none")]
-    pub factor: Option<f64>,
-    #[serde(rename = "@offset", default, skip_serializing_if = "Option::is_none")]
-    pub offset: Option<f64>,
+/// Declares a struct of XML attributes that are all optional: each is read
+/// as `None` when absent and left out when `None`.
+macro_rules! optional_attributes {
+    ($(#[$doc:meta])* $name:ident { $($field:ident: Option<$ty:ty> = $attr:literal,)* }) => {
+        $(#[$doc])*
+        #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+        #[serde(default)]
+        pub struct $name {
+            $(
+                #[serde(rename = $attr, skip_serializing_if = "Option::is_none")]
+                pub $field: Option<$ty>,
+            )*
+        }
+    };
+}
+
+optional_attributes! {
+    /// `<ssc:BaseUnit>` (exponents of kg, m, s, A, K, mol, cd, rad; factor, offset).
+    BaseUnit {
+        kg: Option<i32> = "@kg",
+        m: Option<i32> = "@m",
+        s: Option<i32> = "@s",
+        a: Option<i32> = "@A",
+        k: Option<i32> = "@K",
+        mol: Option<i32> = "@mol",
+        cd: Option<i32> = "@cd",
+        rad: Option<i32> = "@rad",
+        factor: Option<f64> = "@factor",
+        offset: Option<f64> = "@offset",
+    }
 }
 
 /// `<ssd:DefaultExperiment>`: the simulated interval (s).
@@ -300,13 +264,6 @@ pub struct ParameterSet {
     pub name: String,
     #[serde(rename = "ssv:Parameters", alias = "Parameters")]
     pub parameters: Parameters,
-}
-
-/// `<ssv:Parameters>`.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct Parameters {
-    #[serde(rename = "ssv:Parameter", alias = "Parameter", default)]
-    pub parameters: Vec<Parameter>,
 }
 
 /// `<ssv:Parameter>`: a value for the variable `name` of the bound component.
