@@ -100,11 +100,31 @@ interface_element!(XmlCs {
     pub asynchronous: bool,
 });
 
-/// `<UnitDefinitions>`.
-#[derive(Debug, Serialize, Deserialize, Default)]
-pub struct XmlUnits<'a> {
-    #[serde(rename = "Unit", default)]
-    pub units: Vec<XmlUnit<'a>>,
+/// Declares the list elements: each a struct whose content is its child
+/// elements `$field`, named `$tag` (none when absent).
+macro_rules! list_elements {
+    ($(
+        $(#[$doc:meta])*
+        $name:ident$(<$lt:lifetime>)? { $field:ident: Vec<$item:ty> = $tag:literal }
+    )*) => {$(
+        $(#[$doc])*
+        #[derive(Debug, Serialize, Deserialize, Default)]
+        pub struct $name$(<$lt>)? {
+            #[serde(rename = $tag, default)]
+            pub $field: Vec<$item>,
+        }
+    )*};
+}
+
+list_elements! {
+    /// `<UnitDefinitions>`.
+    XmlUnits<'a> { units: Vec<XmlUnit<'a>> = "Unit" }
+    /// `<LogCategories>`.
+    XmlLogCategories<'a> { categories: Vec<XmlCategory<'a>> = "Category" }
+    /// `<ModelVariables>`.
+    XmlVariables<'a> { variables: Vec<XmlScalarVariable<'a>> = "ScalarVariable" }
+    /// `<Outputs>`, `<Derivatives>`, `<InitialUnknowns>`.
+    XmlUnknowns { unknowns: Vec<XmlUnknown> = "Unknown" }
 }
 
 /// `<Unit>`: its name, its SI base units and its display units.
@@ -174,13 +194,6 @@ pub struct XmlDisplayUnit<'a> {
     pub offset: XmlReal,
 }
 
-/// `<LogCategories>`.
-#[derive(Debug, Serialize, Deserialize, Default)]
-pub struct XmlLogCategories<'a> {
-    #[serde(rename = "Category", default)]
-    pub categories: Vec<XmlCategory<'a>>,
-}
-
 #[derive(Debug, Serialize, Deserialize)]
 pub struct XmlCategory<'a> {
     #[serde(rename = "@name")]
@@ -199,13 +212,6 @@ struct XmlDefaultExperiment {
     tolerance: Option<XmlReal>,
     #[serde(rename = "@stepSize")]
     step_size: XmlReal,
-}
-
-/// `<ModelVariables>`.
-#[derive(Debug, Serialize, Deserialize, Default)]
-pub struct XmlVariables<'a> {
-    #[serde(rename = "ScalarVariable", default)]
-    pub variables: Vec<XmlScalarVariable<'a>>,
 }
 
 /// `<ScalarVariable>`; causality and variability as written, with the
@@ -307,12 +313,6 @@ pub struct XmlStructure {
         default
     )]
     pub initial_unknowns: XmlUnknowns,
-}
-
-#[derive(Debug, Serialize, Deserialize, Default)]
-pub struct XmlUnknowns {
-    #[serde(rename = "Unknown", default)]
-    pub unknowns: Vec<XmlUnknown>,
 }
 
 impl XmlUnknowns {
