@@ -12,6 +12,7 @@ use fmi_conformance::fmi::*;
 use fmi_conformance::instance::{callbacks, LogSink};
 use fmi_conformance::*;
 use std::ffi::{c_char, CString};
+use std::fmt::Display;
 use std::ptr::{null, null_mut};
 
 fn vars(fmu: &Fmu, f: impl Fn(&Variable) -> bool) -> Vec<Variable> {
@@ -82,12 +83,126 @@ fn null_and_foreign_instances() {
     );
 }
 
-#[test]
-fn arrays_value_references_types_and_causality() {
+/// One (FMU, interface) under test, with the cases it adds to.
+struct Target<'a> {
+    fmu: &'static Fmu,
+    kind: Kind,
+    /// "<FMU id> <ME|CS>", the prefix of every case name.
+    id: String,
+    cases: &'a mut Cases,
+    /// The name of the instances the calls are made on.
+    name: &'static str,
+    /// Whether the messages of driving an instance to its state are
+    /// cleared before the call, so that only the call's are checked.
+    clear_log: bool,
+}
+
+/// Runs `body` on every target, its calls made on instances named `name`;
+/// returns the cases for [`Cases::finish`].
+fn each_target(name: &'static str, clear_log: bool, mut body: impl FnMut(&mut Target)) -> Cases {
     let mut cases = Cases::default();
     for (fmu, kind) in targets() {
-        let id = format!("{} {}", fmu.id, kind.short());
-        let run = running(kind);
+        body(&mut Target {
+            fmu,
+            kind,
+            id: format!("{} {}", fmu.id, kind.short()),
+            cases: &mut cases,
+            name,
+            clear_log,
+        });
+    }
+    cases
+}
+
+impl Target<'_> {
+    /// One case, named "<id>: `what`".
+    fn check(&mut self, what: &str, ok: bool, detail: impl FnOnce() -> String) {
+        self.cases
+            .check(&format!("{}: {what}", self.id), ok, detail);
+    }
+
+    /// One case that `status` from `inst` is the error [`Cases::error`]
+    /// wants, named "<id>: `what`".
+    fn error(&mut self, what: &str, inst: &Instance, func: &str, status: Status) {
+        self.cases
+            .error(&format!("{}: {what}", self.id), inst, func, status);
+    }
+
+    /// `call` (given the instance and its time) on a new instance driven to
+    /// `state` must be refused as [`Cases::error`] wants; the case is named
+    /// "<id>: `func` `what`".
+    fn refuses(
+        &mut self,
+        state: St,
+        func: &str,
+        what: impl Display,
+        call: impl FnOnce(&Instance, f64) -> Status,
+    ) {
+        let (inst, t) = drive(self.fmu, self.kind, state, self.name).unwrap();
+        if self.clear_log {
+            inst.log.clear();
+        }
+        let s = call(&inst, t);
+        self.error(&format!("{func} {what}"), &inst, func, s);
+    }
+
+    /// `call` on a new instance driven to `state` (named "<name>-ok") must
+    /// return `want`; the case is named "<id>: `func` `what`".
+    fn returns(
+        &mut self,
+        state: St,
+        func: &str,
+        what: impl Display,
+        want: Status,
+        call: impl FnOnce(&Instance, f64) -> Status,
+    ) {
+        let (inst, t) = drive(self.fmu, self.kind, state, &format!("{}-ok", self.name)).unwrap();
+        let s = call(&inst, t);
+        self.check(&format!("{func} {what}"), s == want, || {
+            format!(
+                "returned {}, expected {}: {}",
+                status_name(s),
+                status_name(want),
+                inst.log.text()
+            )
+        });
+    }
+}
+
+/// `refuse! {target; state, what, fmi2X(args); ...}`: one case a row, that
+/// fmi2X called with the component and `args` on an instance driven to
+/// `state` is refused ([`Target::refuses`]); named "fmi2X `what`".
+macro_rules! refuse {
+    ($target:expr; $($state:expr, $what:expr, $func:ident($($arg:expr),* $(,)?);)*) => {
+        $(
+            $target.refuses($state, stringify!($func), $what, |i, _| unsafe {
+                (i.api().$func)(i.c, $($arg),*)
+            });
+        )*
+    };
+}
+
+/// `returns! {target; state, what, fmi2X(args) => want; ...}`: one case a
+/// row, that fmi2X called with the component and `args` on an instance
+/// driven to `state` returns `want` ([`Target::returns`]); named
+/// "fmi2X `what`".
+macro_rules! returns {
+    ($target:expr;
+     $($state:expr, $what:expr, $func:ident($($arg:expr),* $(,)?) => $want:expr;)*) => {
+        $(
+            $target.returns($state, stringify!($func), $what, $want, |i, _| unsafe {
+                (i.api().$func)(i.c, $($arg),*)
+            });
+        )*
+    };
+}
+
+#[test]
+fn arrays_value_references_types_and_causality() {
+    let cases = each_target("args", true, |c| {
+        let (fmu, kind) = (c.fmu, c.kind);
+        // The calls are made while running, setters also just instantiated.
+        let (run, new) = (running(kind), St::Instantiated);
         let nvars = fmu.md.variables.len() as u32;
         let real = vars(fmu, |v| v.var_type == BaseType::Real);
         let input = vars(fmu, |v| v.causality == "input")[0].value_reference;
@@ -95,293 +210,76 @@ fn arrays_value_references_types_and_causality() {
         let mut out = [0.0f64; 4];
         let mut iout = [0i32; 4];
         let mut sout: [*const c_char; 4] = [null(); 4];
-        macro_rules! err {
-            ($state:expr, $name:expr, $func:expr, |$i:ident| $call:expr) => {{
-                let ($i, _t) = drive(fmu, kind, $state, "args").unwrap();
-                $i.log.clear();
-                #[allow(unused_unsafe)]
-                let s = unsafe { $call };
-                cases.error(&format!("{id}: {}", $name), &$i, $func, s);
-            }};
-        }
         // NULL arrays with non-zero counts, and impossible counts.
-        err!(run, "fmi2GetReal vr NULL", "fmi2GetReal", |i| (i
-            .api()
-            .fmi2GetReal)(
-            i.c,
-            null(),
-            1,
-            out.as_mut_ptr()
-        ));
-        err!(run, "fmi2GetReal value NULL", "fmi2GetReal", |i| (i
-            .api()
-            .fmi2GetReal)(
-            i.c,
-            vr1.as_ptr(),
-            1,
-            null_mut()
-        ));
-        err!(run, "fmi2GetReal nvr = SIZE_MAX", "fmi2GetReal", |i| (i
-            .api()
-            .fmi2GetReal)(
-            i.c,
-            vr1.as_ptr(),
-            usize::MAX,
-            out.as_mut_ptr()
-        ));
-        err!(run, "fmi2GetInteger vr NULL", "fmi2GetInteger", |i| (i
-            .api()
-            .fmi2GetInteger)(
-            i.c,
-            null(),
-            2,
-            iout.as_mut_ptr()
-        ));
-        err!(run, "fmi2GetInteger value NULL", "fmi2GetInteger", |i| (i
-            .api()
-            .fmi2GetInteger)(
-            i.c,
-            vr1.as_ptr(),
-            1,
-            null_mut()
-        ));
-        err!(run, "fmi2GetBoolean vr NULL", "fmi2GetBoolean", |i| (i
-            .api()
-            .fmi2GetBoolean)(
-            i.c,
-            null(),
-            3,
-            iout.as_mut_ptr()
-        ));
-        err!(
-            run,
-            "fmi2GetBoolean nvr = SIZE_MAX/4",
-            "fmi2GetBoolean",
-            |i| (i.api().fmi2GetBoolean)(i.c, vr1.as_ptr(), usize::MAX / 4, iout.as_mut_ptr())
-        );
-        err!(run, "fmi2GetString value NULL", "fmi2GetString", |i| (i
-            .api()
-            .fmi2GetString)(
-            i.c,
-            vr1.as_ptr(),
-            1,
-            null_mut()
-        ));
-        err!(
-            St::Instantiated,
-            "fmi2SetReal vr NULL",
-            "fmi2SetReal",
-            |i| (i.api().fmi2SetReal)(i.c, null(), 1, [0.0].as_ptr())
-        );
-        err!(
-            St::Instantiated,
-            "fmi2SetReal value NULL",
-            "fmi2SetReal",
-            |i| (i.api().fmi2SetReal)(i.c, vr1.as_ptr(), 1, null())
-        );
-        err!(
-            St::Instantiated,
-            "fmi2SetReal nvr = SIZE_MAX",
-            "fmi2SetReal",
-            |i| (i.api().fmi2SetReal)(i.c, vr1.as_ptr(), usize::MAX, [0.0].as_ptr())
-        );
-        err!(
-            St::Instantiated,
-            "fmi2SetInteger value NULL",
-            "fmi2SetInteger",
-            |i| (i.api().fmi2SetInteger)(i.c, vr1.as_ptr(), 1, null())
-        );
-        err!(
-            St::Instantiated,
-            "fmi2SetBoolean vr NULL",
-            "fmi2SetBoolean",
-            |i| (i.api().fmi2SetBoolean)(i.c, null(), 1, [1].as_ptr())
-        );
-        err!(
-            St::Instantiated,
-            "fmi2SetString value NULL",
-            "fmi2SetString",
-            |i| (i.api().fmi2SetString)(i.c, vr1.as_ptr(), 1, null())
-        );
-        err!(
-            run,
-            "fmi2SetDebugLogging categories NULL",
-            "fmi2SetDebugLogging",
-            |i| (i.api().fmi2SetDebugLogging)(i.c, 1, 2, null())
-        );
-        err!(
-            run,
-            "fmi2SetDebugLogging category NULL",
-            "fmi2SetDebugLogging",
-            |i| (i.api().fmi2SetDebugLogging)(i.c, 1, 1, [null()].as_ptr())
-        );
-        err!(
-            run,
-            "fmi2GetFMUstate FMUstate NULL",
-            "fmi2GetFMUstate",
-            |i| (i.api().fmi2GetFMUstate)(i.c, null_mut())
-        );
-        err!(
-            run,
-            "fmi2FreeFMUstate FMUstate NULL",
-            "fmi2FreeFMUstate",
-            |i| (i.api().fmi2FreeFMUstate)(i.c, null_mut())
-        );
-        err!(run, "fmi2SetFMUstate NULL", "fmi2SetFMUstate", |i| (i
-            .api()
-            .fmi2SetFMUstate)(
-            i.c,
-            null_mut()
-        ));
-        err!(
-            run,
-            "fmi2DeSerializeFMUstate bytes NULL",
-            "fmi2DeSerializeFMUstate",
-            |i| {
-                let mut s = null_mut();
-                (i.api().fmi2DeSerializeFMUstate)(i.c, null(), 64, &mut s)
-            }
-        );
-        err!(
-            run,
-            "fmi2DeSerializeFMUstate FMUstate NULL",
-            "fmi2DeSerializeFMUstate",
-            |i| {
-                (i.api().fmi2DeSerializeFMUstate)(i.c, [0 as c_char; 8].as_ptr(), 8, null_mut())
-            }
-        );
-        err!(
-            run,
-            "fmi2SerializedFMUstateSize size NULL",
-            "fmi2SerializedFMUstateSize",
-            |i| {
-                let (_, s) = i.get_fmu_state();
-                (i.api().fmi2SerializedFMUstateSize)(i.c, s, null_mut())
-            }
-        );
-        err!(
-            run,
-            "fmi2SerializeFMUstate buffer NULL",
-            "fmi2SerializeFMUstate",
-            |i| {
-                let (_, s) = i.get_fmu_state();
-                (i.api().fmi2SerializeFMUstate)(i.c, s, null_mut(), 1 << 20)
-            }
-        );
+        refuse! {c;
+            run, "vr NULL", fmi2GetReal(null(), 1, out.as_mut_ptr());
+            run, "value NULL", fmi2GetReal(vr1.as_ptr(), 1, null_mut());
+            run, "nvr = SIZE_MAX", fmi2GetReal(vr1.as_ptr(), usize::MAX, out.as_mut_ptr());
+            run, "vr NULL", fmi2GetInteger(null(), 2, iout.as_mut_ptr());
+            run, "value NULL", fmi2GetInteger(vr1.as_ptr(), 1, null_mut());
+            run, "vr NULL", fmi2GetBoolean(null(), 3, iout.as_mut_ptr());
+            run, "nvr = SIZE_MAX/4",
+                fmi2GetBoolean(vr1.as_ptr(), usize::MAX / 4, iout.as_mut_ptr());
+            run, "value NULL", fmi2GetString(vr1.as_ptr(), 1, null_mut());
+            new, "vr NULL", fmi2SetReal(null(), 1, [0.0].as_ptr());
+            new, "value NULL", fmi2SetReal(vr1.as_ptr(), 1, null());
+            new, "nvr = SIZE_MAX", fmi2SetReal(vr1.as_ptr(), usize::MAX, [0.0].as_ptr());
+            new, "value NULL", fmi2SetInteger(vr1.as_ptr(), 1, null());
+            new, "vr NULL", fmi2SetBoolean(null(), 1, [1].as_ptr());
+            new, "value NULL", fmi2SetString(vr1.as_ptr(), 1, null());
+            run, "categories NULL", fmi2SetDebugLogging(1, 2, null());
+            run, "category NULL", fmi2SetDebugLogging(1, 1, [null()].as_ptr());
+            run, "FMUstate NULL", fmi2GetFMUstate(null_mut());
+            run, "FMUstate NULL", fmi2FreeFMUstate(null_mut());
+            run, "NULL", fmi2SetFMUstate(null_mut());
+            run, "bytes NULL", fmi2DeSerializeFMUstate(null(), 64, &mut null_mut());
+            run, "FMUstate NULL", fmi2DeSerializeFMUstate([0; 8].as_ptr(), 8, null_mut());
+        }
+        c.refuses(run, "fmi2SerializedFMUstateSize", "size NULL", |i, _| {
+            let (_, s) = i.get_fmu_state();
+            unsafe { (i.api().fmi2SerializedFMUstateSize)(i.c, s, null_mut()) }
+        });
+        c.refuses(run, "fmi2SerializeFMUstate", "buffer NULL", |i, _| {
+            let (_, s) = i.get_fmu_state();
+            unsafe { (i.api().fmi2SerializeFMUstate)(i.c, s, null_mut(), 1 << 20) }
+        });
         // Unknown value references, every type, getters and setters.
         for bad in [nvars, nvars + 7, u32::MAX] {
             let b = [bad];
-            err!(run, format!("fmi2GetReal vr {bad}"), "fmi2GetReal", |i| (i
-                .api()
-                .fmi2GetReal)(
-                i.c,
-                b.as_ptr(),
-                1,
-                out.as_mut_ptr()
-            ));
-            err!(
-                run,
-                format!("fmi2GetInteger vr {bad}"),
-                "fmi2GetInteger",
-                |i| (i.api().fmi2GetInteger)(i.c, b.as_ptr(), 1, iout.as_mut_ptr())
-            );
-            err!(
-                run,
-                format!("fmi2GetBoolean vr {bad}"),
-                "fmi2GetBoolean",
-                |i| (i.api().fmi2GetBoolean)(i.c, b.as_ptr(), 1, iout.as_mut_ptr())
-            );
-            err!(
-                run,
-                format!("fmi2GetString vr {bad}"),
-                "fmi2GetString",
-                |i| (i.api().fmi2GetString)(i.c, b.as_ptr(), 1, sout.as_mut_ptr())
-            );
-            err!(
-                St::Instantiated,
-                format!("fmi2SetReal vr {bad}"),
-                "fmi2SetReal",
-                |i| (i.api().fmi2SetReal)(i.c, b.as_ptr(), 1, [0.0].as_ptr())
-            );
-            err!(
-                St::Instantiated,
-                format!("fmi2SetInteger vr {bad}"),
-                "fmi2SetInteger",
-                |i| (i.api().fmi2SetInteger)(i.c, b.as_ptr(), 1, [0].as_ptr())
-            );
-            err!(
-                St::Instantiated,
-                format!("fmi2SetBoolean vr {bad}"),
-                "fmi2SetBoolean",
-                |i| (i.api().fmi2SetBoolean)(i.c, b.as_ptr(), 1, [0].as_ptr())
-            );
-            err!(
-                St::Instantiated,
-                format!("fmi2SetString vr {bad}"),
-                "fmi2SetString",
-                |i| (i.api().fmi2SetString)(i.c, b.as_ptr(), 1, [c"x".as_ptr()].as_ptr())
-            );
+            let vr = format!("vr {bad}");
+            refuse! {c;
+                run, &vr, fmi2GetReal(b.as_ptr(), 1, out.as_mut_ptr());
+                run, &vr, fmi2GetInteger(b.as_ptr(), 1, iout.as_mut_ptr());
+                run, &vr, fmi2GetBoolean(b.as_ptr(), 1, iout.as_mut_ptr());
+                run, &vr, fmi2GetString(b.as_ptr(), 1, sout.as_mut_ptr());
+                new, &vr, fmi2SetReal(b.as_ptr(), 1, [0.0].as_ptr());
+                new, &vr, fmi2SetInteger(b.as_ptr(), 1, [0].as_ptr());
+                new, &vr, fmi2SetBoolean(b.as_ptr(), 1, [0].as_ptr());
+                new, &vr, fmi2SetString(b.as_ptr(), 1, [c"x".as_ptr()].as_ptr());
+            }
             // A bad reference after good ones.
             let mixed = [input, input, bad];
-            err!(
-                run,
-                format!("fmi2GetReal [ok, ok, {bad}]"),
-                "fmi2GetReal",
-                |i| (i.api().fmi2GetReal)(i.c, mixed.as_ptr(), 3, out.as_mut_ptr())
-            );
+            refuse! {c;
+                run, format!("[ok, ok, {bad}]"), fmi2GetReal(mixed.as_ptr(), 3, out.as_mut_ptr());
+            }
         }
         // A value reference of another type.
         let r = [real[0].value_reference];
-        err!(run, "fmi2GetInteger on a Real", "fmi2GetInteger", |i| (i
-            .api()
-            .fmi2GetInteger)(
-            i.c,
-            r.as_ptr(),
-            1,
-            iout.as_mut_ptr()
-        ));
-        err!(run, "fmi2GetBoolean on a Real", "fmi2GetBoolean", |i| (i
-            .api()
-            .fmi2GetBoolean)(
-            i.c,
-            r.as_ptr(),
-            1,
-            iout.as_mut_ptr()
-        ));
-        err!(run, "fmi2GetString on a Real", "fmi2GetString", |i| (i
-            .api()
-            .fmi2GetString)(
-            i.c,
-            r.as_ptr(),
-            1,
-            sout.as_mut_ptr()
-        ));
-        err!(
-            St::Instantiated,
-            "fmi2SetInteger on a Real",
-            "fmi2SetInteger",
-            |i| (i.api().fmi2SetInteger)(i.c, r.as_ptr(), 1, [1].as_ptr())
-        );
-        err!(
-            St::Instantiated,
-            "fmi2SetBoolean on a Real",
-            "fmi2SetBoolean",
-            |i| (i.api().fmi2SetBoolean)(i.c, r.as_ptr(), 1, [1].as_ptr())
-        );
+        let on_real = "on a Real";
+        refuse! {c;
+            run, on_real, fmi2GetInteger(r.as_ptr(), 1, iout.as_mut_ptr());
+            run, on_real, fmi2GetBoolean(r.as_ptr(), 1, iout.as_mut_ptr());
+            run, on_real, fmi2GetString(r.as_ptr(), 1, sout.as_mut_ptr());
+            new, on_real, fmi2SetInteger(r.as_ptr(), 1, [1].as_ptr());
+            new, on_real, fmi2SetBoolean(r.as_ptr(), 1, [1].as_ptr());
+        }
         for v in vars(fmu, |v| v.var_type != BaseType::Real) {
             let b = [v.value_reference];
-            err!(
-                run,
-                format!("fmi2GetReal on {:?} {}", v.var_type, v.name),
-                "fmi2GetReal",
-                |i| (i.api().fmi2GetReal)(i.c, b.as_ptr(), 1, out.as_mut_ptr())
-            );
-            err!(
-                St::Instantiated,
-                format!("fmi2SetReal on {:?} {}", v.var_type, v.name),
-                "fmi2SetReal",
-                |i| (i.api().fmi2SetReal)(i.c, b.as_ptr(), 1, [1.0].as_ptr())
-            );
+            let what = format!("on {:?} {}", v.var_type, v.name);
+            refuse! {c;
+                run, &what, fmi2GetReal(b.as_ptr(), 1, out.as_mut_ptr());
+                new, &what, fmi2SetReal(b.as_ptr(), 1, [1.0].as_ptr());
+            }
         }
         // Causality and variability: what may not be set in a state.
         for v in &fmu.md.variables {
@@ -398,29 +296,20 @@ fn arrays_value_references_types_and_causality() {
                     BaseType::Integer => ("fmi2SetInteger", "Integer"),
                     _ => ("fmi2SetBoolean", "Boolean"),
                 };
-                let name = format!(
-                    "{func} {} ({} {}) in {st:?} [{label}]",
+                let what = format!(
+                    "{} ({} {}) in {st:?} [{label}]",
                     v.name, v.causality, v.variability
                 );
-                err!(st, name, func, |i| match v.var_type {
-                    BaseType::Real => (i.api().fmi2SetReal)(
-                        i.c,
-                        b.as_ptr(),
-                        1,
-                        [v.start_f64().unwrap_or(0.0)].as_ptr()
-                    ),
-                    BaseType::Integer => (i.api().fmi2SetInteger)(
-                        i.c,
-                        b.as_ptr(),
-                        1,
-                        [v.start_f64().unwrap_or(0.0) as i32].as_ptr()
-                    ),
-                    _ => (i.api().fmi2SetBoolean)(
-                        i.c,
-                        b.as_ptr(),
-                        1,
-                        [v.start_f64().unwrap_or(0.0) as i32].as_ptr()
-                    ),
+                let start = v.start_f64().unwrap_or(0.0);
+                c.refuses(st, func, what, |i, _| unsafe {
+                    let (api, vr) = (i.api(), b.as_ptr());
+                    match v.var_type {
+                        BaseType::Real => (api.fmi2SetReal)(i.c, vr, 1, [start].as_ptr()),
+                        BaseType::Integer => {
+                            (api.fmi2SetInteger)(i.c, vr, 1, [start as i32].as_ptr())
+                        }
+                        _ => (api.fmi2SetBoolean)(i.c, vr, 1, [start as i32].as_ptr()),
+                    }
                 });
             }
         }
@@ -430,56 +319,24 @@ fn arrays_value_references_types_and_causality() {
             ("+inf", f64::INFINITY),
             ("-inf", f64::NEG_INFINITY),
         ] {
-            err!(
-                run,
-                format!("fmi2SetReal input = {what}"),
-                "fmi2SetReal",
-                |i| (i.api().fmi2SetReal)(i.c, vr1.as_ptr(), 1, [x].as_ptr())
-            );
+            refuse! {c; run, format!("input = {what}"), fmi2SetReal(vr1.as_ptr(), 1, [x].as_ptr());}
         }
         let param = vars(fmu, |v| {
             v.causality == "parameter" && v.var_type == BaseType::Real
         })[0]
             .value_reference;
-        err!(
-            St::Instantiated,
-            "fmi2SetReal parameter = NaN",
-            "fmi2SetReal",
-            |i| (i.api().fmi2SetReal)(i.c, [param].as_ptr(), 1, [f64::NAN].as_ptr())
-        );
-        // fmi2SetupExperiment.
-        err!(
-            St::Instantiated,
-            "fmi2SetupExperiment startTime NaN",
-            "fmi2SetupExperiment",
-            |i| (i.api().fmi2SetupExperiment)(i.c, 0, 0.0, f64::NAN, 0, 0.0)
-        );
-        err!(
-            St::Instantiated,
-            "fmi2SetupExperiment startTime inf",
-            "fmi2SetupExperiment",
-            |i| (i.api().fmi2SetupExperiment)(i.c, 0, 0.0, f64::INFINITY, 0, 0.0)
-        );
-        err!(
-            St::Instantiated,
-            "fmi2SetupExperiment stopTime < startTime",
-            "fmi2SetupExperiment",
-            |i| (i.api().fmi2SetupExperiment)(i.c, 0, 0.0, 1.0, 1, 0.5)
-        );
-        err!(
-            St::Instantiated,
-            "fmi2SetupExperiment stopTime NaN",
-            "fmi2SetupExperiment",
-            |i| (i.api().fmi2SetupExperiment)(i.c, 0, 0.0, 0.0, 1, f64::NAN)
-        );
-        // fmi2SetDebugLogging with a category the FMU does not declare.
-        err!(
-            run,
-            "fmi2SetDebugLogging unknown category",
-            "fmi2SetDebugLogging",
-            |i| (i.api().fmi2SetDebugLogging)(i.c, 1, 1, [c"logEverything".as_ptr()].as_ptr())
-        );
-    }
+        refuse! {c;
+            new, "parameter = NaN", fmi2SetReal([param].as_ptr(), 1, [f64::NAN].as_ptr());
+            // fmi2SetupExperiment.
+            new, "startTime NaN", fmi2SetupExperiment(0, 0.0, f64::NAN, 0, 0.0);
+            new, "startTime inf", fmi2SetupExperiment(0, 0.0, f64::INFINITY, 0, 0.0);
+            new, "stopTime < startTime", fmi2SetupExperiment(0, 0.0, 1.0, 1, 0.5);
+            new, "stopTime NaN", fmi2SetupExperiment(0, 0.0, 0.0, 1, f64::NAN);
+            // fmi2SetDebugLogging with a category the FMU does not declare.
+            run, "unknown category",
+                fmi2SetDebugLogging(1, 1, [c"logEverything".as_ptr()].as_ptr());
+        }
+    });
     cases.finish(
         "arguments_arrays_vr_types_causality",
         "NULL arrays, impossible counts, unknown and mistyped value references, causality/variability per state, non-finite values, setup and logging arguments",
@@ -488,38 +345,12 @@ fn arrays_value_references_types_and_causality() {
 
 #[test]
 fn step_sizes_times_and_model_exchange_arguments() {
-    let mut cases = Cases::default();
-    for (fmu, kind) in targets() {
-        let id = format!("{} {}", fmu.id, kind.short());
+    let cases = each_target("time", true, |c| {
+        let (fmu, kind) = (c.fmu, c.kind);
         let nx = fmu.md.n_states;
-        macro_rules! err {
-            ($state:expr, $name:expr, $func:expr, |$i:ident, $t:ident| $call:expr) => {{
-                let ($i, $t) = drive(fmu, kind, $state, "time").unwrap();
-                $i.log.clear();
-                #[allow(unused_unsafe)]
-                let s = unsafe { $call };
-                cases.error(&format!("{id}: {}", $name), &$i, $func, s);
-            }};
-        }
-        macro_rules! ok {
-            ($state:expr, $name:expr, $want:expr, |$i:ident, $t:ident| $call:expr) => {{
-                let ($i, $t) = drive(fmu, kind, $state, "time-ok").unwrap();
-                #[allow(unused_unsafe)]
-                let s = unsafe { $call };
-                let want: Status = $want;
-                cases.check(&format!("{id}: {}", $name), s == want, || {
-                    format!(
-                        "returned {}, expected {}: {}",
-                        status_name(s),
-                        status_name(want),
-                        $i.log.text()
-                    )
-                });
-            }};
-        }
         match kind {
             Kind::CoSimulation => {
-                let sc = St::StepComplete;
+                let (sc, step) = (St::StepComplete, "fmi2DoStep");
                 for (what, h) in [
                     ("0", 0.0),
                     ("-1e-3", -1e-3),
@@ -527,33 +358,24 @@ fn step_sizes_times_and_model_exchange_arguments() {
                     ("+inf", f64::INFINITY),
                     ("-0", -0.0),
                 ] {
-                    err!(
-                        sc,
-                        format!("fmi2DoStep h = {what}"),
-                        "fmi2DoStep",
-                        |i, t| i.do_step(t, h)
-                    );
+                    c.refuses(sc, step, format!("h = {what}"), |i, t| i.do_step(t, h));
                 }
-                err!(sc, "fmi2DoStep t = NaN", "fmi2DoStep", |i, t| i
-                    .do_step(f64::NAN + t, 1e-3));
-                err!(sc, "fmi2DoStep t ahead of the FMU", "fmi2DoStep", |i, t| i
-                    .do_step(t + 1.0, 1e-3));
-                err!(sc, "fmi2DoStep t behind the FMU", "fmi2DoStep", |i, t| i
-                    .do_step(t - 1e-3, 1e-3));
-                err!(
-                    St::Instantiated,
-                    "fmi2DoStep before initialization",
-                    "fmi2DoStep",
-                    |i, _t| i.do_step(0.0, 1e-3)
-                );
-                ok!(sc, "fmi2DoStep t off by rounding", OK, |i, t| i
-                    .do_step(t + 1e-15, 1e-3));
-                ok!(
-                    sc,
-                    "fmi2DoStep noSetFMUStatePriorToCurrentPoint = false",
-                    OK,
-                    |i, t| (i.api().fmi2DoStep)(i.c, t, 1e-3, 0)
-                );
+                c.refuses(sc, step, "t = NaN", |i, t| i.do_step(f64::NAN + t, 1e-3));
+                c.refuses(sc, step, "t ahead of the FMU", |i, t| {
+                    i.do_step(t + 1.0, 1e-3)
+                });
+                c.refuses(sc, step, "t behind the FMU", |i, t| {
+                    i.do_step(t - 1e-3, 1e-3)
+                });
+                let before = "before initialization";
+                c.refuses(St::Instantiated, step, before, |i, _| i.do_step(0.0, 1e-3));
+                c.returns(sc, step, "t off by rounding", OK, |i, t| {
+                    i.do_step(t + 1e-15, 1e-3)
+                });
+                let no_prior = "noSetFMUStatePriorToCurrentPoint = false";
+                c.returns(sc, step, no_prior, OK, |i, t| unsafe {
+                    (i.api().fmi2DoStep)(i.c, t, 1e-3, 0)
+                });
                 // Past the stop time given to fmi2SetupExperiment.
                 let stop_case = |h_last: f64| {
                     let inst = Instance::new(fmu, kind, "stop");
@@ -570,77 +392,32 @@ fn step_sizes_times_and_model_exchange_arguments() {
                     (inst, s)
                 };
                 let (inst, s) = stop_case(1e-3); // ends at the stop time (rounded)
-                cases.check(
-                    &format!("{id}: fmi2DoStep ending at stopTime"),
-                    s == OK,
-                    || inst.log.text(),
-                );
+                c.check("fmi2DoStep ending at stopTime", s == OK, || inst.log.text());
                 let (inst, s) = stop_case(2e-3);
-                cases.error(
-                    &format!("{id}: fmi2DoStep ending past stopTime"),
-                    &inst,
-                    "fmi2DoStep",
-                    s,
-                );
+                c.error("fmi2DoStep ending past stopTime", &inst, "fmi2DoStep", s);
                 // Status queries: NULL outputs are errors, kinds that do
                 // not apply are fmi2Discard.
-                err!(sc, "fmi2GetStatus value NULL", "fmi2GetStatus", |i, _t| (i
-                    .api()
-                    .fmi2GetStatus)(
-                    i.c,
-                    DO_STEP_STATUS,
-                    null_mut()
-                ));
-                err!(
-                    sc,
-                    "fmi2GetRealStatus value NULL",
-                    "fmi2GetRealStatus",
-                    |i, _t| (i.api().fmi2GetRealStatus)(i.c, LAST_SUCCESSFUL_TIME, null_mut())
-                );
-                err!(
-                    sc,
-                    "fmi2GetIntegerStatus value NULL",
-                    "fmi2GetIntegerStatus",
-                    |i, _t| (i.api().fmi2GetIntegerStatus)(i.c, DO_STEP_STATUS, null_mut())
-                );
-                err!(
-                    sc,
-                    "fmi2GetBooleanStatus value NULL",
-                    "fmi2GetBooleanStatus",
-                    |i, _t| (i.api().fmi2GetBooleanStatus)(i.c, TERMINATED, null_mut())
-                );
-                err!(
-                    sc,
-                    "fmi2GetStringStatus value NULL",
-                    "fmi2GetStringStatus",
-                    |i, _t| (i.api().fmi2GetStringStatus)(i.c, PENDING_STATUS, null_mut())
-                );
-                for kind_arg in [PENDING_STATUS, LAST_SUCCESSFUL_TIME, TERMINATED, 99, -1] {
-                    let mut v = 0;
-                    ok!(
-                        sc,
-                        format!("fmi2GetStatus kind {kind_arg}"),
-                        DISCARD,
-                        |i, _t| (i.api().fmi2GetStatus)(i.c, kind_arg, &mut v)
-                    );
+                refuse! {c;
+                    sc, "value NULL", fmi2GetStatus(DO_STEP_STATUS, null_mut());
+                    sc, "value NULL", fmi2GetRealStatus(LAST_SUCCESSFUL_TIME, null_mut());
+                    sc, "value NULL", fmi2GetIntegerStatus(DO_STEP_STATUS, null_mut());
+                    sc, "value NULL", fmi2GetBooleanStatus(TERMINATED, null_mut());
+                    sc, "value NULL", fmi2GetStringStatus(PENDING_STATUS, null_mut());
                 }
-                for kind_arg in [DO_STEP_STATUS, PENDING_STATUS, TERMINATED, 99] {
-                    let mut v = 0.0;
-                    ok!(
-                        sc,
-                        format!("fmi2GetRealStatus kind {kind_arg}"),
-                        DISCARD,
-                        |i, _t| (i.api().fmi2GetRealStatus)(i.c, kind_arg, &mut v)
-                    );
+                for k in [PENDING_STATUS, LAST_SUCCESSFUL_TIME, TERMINATED, 99, -1] {
+                    returns! {c;
+                        sc, format!("kind {k}"), fmi2GetStatus(k, &mut 0) => DISCARD;
+                    }
                 }
-                for kind_arg in [DO_STEP_STATUS, LAST_SUCCESSFUL_TIME, 99] {
-                    let mut v = 0;
-                    ok!(
-                        sc,
-                        format!("fmi2GetBooleanStatus kind {kind_arg}"),
-                        DISCARD,
-                        |i, _t| (i.api().fmi2GetBooleanStatus)(i.c, kind_arg, &mut v)
-                    );
+                for k in [DO_STEP_STATUS, PENDING_STATUS, TERMINATED, 99] {
+                    returns! {c;
+                        sc, format!("kind {k}"), fmi2GetRealStatus(k, &mut 0.0) => DISCARD;
+                    }
+                }
+                for k in [DO_STEP_STATUS, LAST_SUCCESSFUL_TIME, 99] {
+                    returns! {c;
+                        sc, format!("kind {k}"), fmi2GetBooleanStatus(k, &mut 0) => DISCARD;
+                    }
                 }
                 // After a discarded step the time is the last successful one.
                 let (inst, t) = drive(fmu, kind, St::StepFailed, "discard").unwrap();
@@ -648,8 +425,8 @@ fn step_sizes_times_and_model_exchange_arguments() {
                 let s = unsafe {
                     (inst.api().fmi2GetRealStatus)(inst.c, LAST_SUCCESSFUL_TIME, &mut last)
                 };
-                cases.check(
-                    &format!("{id}: fmi2LastSuccessfulTime after fmi2Discard"),
+                c.check(
+                    "fmi2LastSuccessfulTime after fmi2Discard",
                     s == OK && last == t,
                     || format!("{} {last} vs {t}", status_name(s)),
                 );
@@ -668,8 +445,8 @@ fn step_sizes_times_and_model_exchange_arguments() {
                         .all()
                         .iter()
                         .any(|r| r.message.contains("non-finite"));
-                    cases.check(
-                        &format!("{id}: output {vr} after fmi2Discard"),
+                    c.check(
+                        &format!("output {vr} after fmi2Discard"),
                         (s == OK && y[0].is_finite()) || (s == ERROR && named),
                         || format!("{} {y:?}: {}", status_name(s), inst.log.text()),
                     );
@@ -681,47 +458,26 @@ fn step_sizes_times_and_model_exchange_arguments() {
             }
             Kind::ModelExchange => {
                 let ct = St::ContinuousTimeMode;
-                err!(ct, "fmi2SetTime NaN", "fmi2SetTime", |i, _t| i
-                    .set_time(f64::NAN));
-                err!(ct, "fmi2SetTime +inf", "fmi2SetTime", |i, _t| i
-                    .set_time(f64::INFINITY));
-                err!(
-                    ct,
-                    "fmi2SetTime before the start",
-                    "fmi2SetTime",
-                    |i, _t| i.set_time(-1e-3)
-                );
-                err!(
-                    ct,
-                    "fmi2SetTime before the last completed step",
-                    "fmi2SetTime",
-                    |i, _t| {
-                        i.set_time(0.02);
-                        i.completed_integrator_step();
-                        i.set_time(0.01)
-                    }
-                );
-                err!(
-                    ct,
-                    "fmi2SetTime before the last event",
-                    "fmi2SetTime",
-                    |i, _t| {
-                        i.set_time(0.02);
-                        (i.api().fmi2EnterEventMode)(i.c);
-                        i.set_time(0.015)
-                    }
-                );
-                ok!(
-                    ct,
-                    "fmi2SetTime back within the current step",
-                    OK,
-                    |i, _t| {
-                        i.set_time(0.02);
-                        i.completed_integrator_step();
-                        i.set_time(0.03);
-                        i.set_time(0.025)
-                    }
-                );
+                let set_time = "fmi2SetTime";
+                c.refuses(ct, set_time, "NaN", |i, _| i.set_time(f64::NAN));
+                c.refuses(ct, set_time, "+inf", |i, _| i.set_time(f64::INFINITY));
+                c.refuses(ct, set_time, "before the start", |i, _| i.set_time(-1e-3));
+                c.refuses(ct, set_time, "before the last completed step", |i, _| {
+                    i.set_time(0.02);
+                    i.completed_integrator_step();
+                    i.set_time(0.01)
+                });
+                c.refuses(ct, set_time, "before the last event", |i, _| {
+                    i.set_time(0.02);
+                    unsafe { (i.api().fmi2EnterEventMode)(i.c) };
+                    i.set_time(0.015)
+                });
+                c.returns(ct, set_time, "back within the current step", OK, |i, _| {
+                    i.set_time(0.02);
+                    i.completed_integrator_step();
+                    i.set_time(0.03);
+                    i.set_time(0.025)
+                });
                 let stop_case = |t_end: f64| {
                     let inst = Instance::new(fmu, kind, "stop");
                     inst.setup(0.0, Some(0.01));
@@ -742,14 +498,14 @@ fn step_sizes_times_and_model_exchange_arguments() {
                     (inst, s1, s)
                 };
                 let (inst, s1, s) = stop_case(0.01);
-                cases.check(
-                    &format!("{id}: derivatives past stopTime, step completed at it"),
+                c.check(
+                    "derivatives past stopTime, step completed at it",
                     s1 == OK && s == OK,
                     || inst.log.text(),
                 );
                 let (inst, _, s) = stop_case(0.02);
-                cases.error(
-                    &format!("{id}: fmi2CompletedIntegratorStep past stopTime"),
+                c.error(
+                    "fmi2CompletedIntegratorStep past stopTime",
                     &inst,
                     "fmi2CompletedIntegratorStep",
                     s,
@@ -757,200 +513,108 @@ fn step_sizes_times_and_model_exchange_arguments() {
                 for wrong in [0, nx - 1, nx + 1, 1000] {
                     let x = vec![0.0; wrong.max(1)];
                     let mut y = vec![0.0; wrong.max(1)];
-                    err!(
-                        ct,
-                        format!("fmi2SetContinuousStates nx = {wrong}"),
-                        "fmi2SetContinuousStates",
-                        |i, _t| (i.api().fmi2SetContinuousStates)(i.c, x.as_ptr(), wrong)
-                    );
-                    err!(
-                        ct,
-                        format!("fmi2GetContinuousStates nx = {wrong}"),
-                        "fmi2GetContinuousStates",
-                        |i, _t| (i.api().fmi2GetContinuousStates)(i.c, y.as_mut_ptr(), wrong)
-                    );
-                    err!(
-                        ct,
-                        format!("fmi2GetDerivatives nx = {wrong}"),
-                        "fmi2GetDerivatives",
-                        |i, _t| (i.api().fmi2GetDerivatives)(i.c, y.as_mut_ptr(), wrong)
-                    );
-                    err!(
-                        ct,
-                        format!("fmi2GetNominalsOfContinuousStates nx = {wrong}"),
-                        "fmi2GetNominalsOfContinuousStates",
-                        |i, _t| (i.api().fmi2GetNominalsOfContinuousStates)(
-                            i.c,
-                            y.as_mut_ptr(),
-                            wrong
-                        )
-                    );
+                    let what = format!("nx = {wrong}");
+                    refuse! {c;
+                        ct, &what, fmi2SetContinuousStates(x.as_ptr(), wrong);
+                        ct, &what, fmi2GetContinuousStates(y.as_mut_ptr(), wrong);
+                        ct, &what, fmi2GetDerivatives(y.as_mut_ptr(), wrong);
+                        ct, &what, fmi2GetNominalsOfContinuousStates(y.as_mut_ptr(), wrong);
+                    }
                 }
-                err!(
-                    ct,
-                    "fmi2SetContinuousStates x NULL",
-                    "fmi2SetContinuousStates",
-                    |i, _t| (i.api().fmi2SetContinuousStates)(i.c, null(), nx)
-                );
-                err!(
-                    ct,
-                    "fmi2GetContinuousStates x NULL",
-                    "fmi2GetContinuousStates",
-                    |i, _t| (i.api().fmi2GetContinuousStates)(i.c, null_mut(), nx)
-                );
-                err!(
-                    ct,
-                    "fmi2GetDerivatives NULL",
-                    "fmi2GetDerivatives",
-                    |i, _t| (i.api().fmi2GetDerivatives)(i.c, null_mut(), nx)
-                );
-                err!(
-                    ct,
-                    "fmi2GetNominalsOfContinuousStates NULL",
-                    "fmi2GetNominalsOfContinuousStates",
-                    |i, _t| (i.api().fmi2GetNominalsOfContinuousStates)(i.c, null_mut(), nx)
-                );
+                refuse! {c;
+                    ct, "x NULL", fmi2SetContinuousStates(null(), nx);
+                    ct, "x NULL", fmi2GetContinuousStates(null_mut(), nx);
+                    ct, "NULL", fmi2GetDerivatives(null_mut(), nx);
+                    ct, "NULL", fmi2GetNominalsOfContinuousStates(null_mut(), nx);
+                }
                 for (what, v) in [("NaN", f64::NAN), ("inf", f64::INFINITY)] {
                     let mut x = vec![0.0; nx];
                     x[nx - 1] = v;
-                    err!(
-                        ct,
-                        format!("fmi2SetContinuousStates x[last] = {what}"),
-                        "fmi2SetContinuousStates",
-                        |i, _t| i.set_states(&x)
-                    );
+                    let what = format!("x[last] = {what}");
+                    c.refuses(ct, "fmi2SetContinuousStates", what, |i, _| i.set_states(&x));
                 }
-                err!(
-                    ct,
-                    "fmi2GetEventIndicators ni = 1",
-                    "fmi2GetEventIndicators",
-                    |i, _t| (i.api().fmi2GetEventIndicators)(i.c, [0.0].as_mut_ptr(), 1)
-                );
-                err!(
-                    ct,
-                    "fmi2GetEventIndicators z NULL, ni = 3",
-                    "fmi2GetEventIndicators",
-                    |i, _t| (i.api().fmi2GetEventIndicators)(i.c, null_mut(), 3)
-                );
-                err!(
-                    St::EventMode,
-                    "fmi2NewDiscreteStates eventInfo NULL",
-                    "fmi2NewDiscreteStates",
-                    |i, _t| (i.api().fmi2NewDiscreteStates)(i.c, null_mut())
-                );
-                err!(
-                    ct,
-                    "fmi2CompletedIntegratorStep outputs NULL",
-                    "fmi2CompletedIntegratorStep",
-                    |i, _t| (i.api().fmi2CompletedIntegratorStep)(i.c, 1, null_mut(), null_mut())
-                );
+                refuse! {c;
+                    ct, "ni = 1", fmi2GetEventIndicators([0.0].as_mut_ptr(), 1);
+                    ct, "z NULL, ni = 3", fmi2GetEventIndicators(null_mut(), 3);
+                }
+                let em = St::EventMode;
+                refuse! {c;
+                    em, "eventInfo NULL", fmi2NewDiscreteStates(null_mut());
+                    ct, "outputs NULL", fmi2CompletedIntegratorStep(1, null_mut(), null_mut());
+                }
                 // Derivatives that overflow are an error, never inf/NaN.
                 let big = vec![1e308; nx];
-                err!(
-                    ct,
-                    "fmi2GetDerivatives overflowing",
-                    "fmi2GetDerivatives",
-                    |i, _t| {
-                        i.set_states(&big);
-                        i.get_derivatives(nx).0
-                    }
-                );
+                c.refuses(ct, "fmi2GetDerivatives", "overflowing", |i, _| {
+                    i.set_states(&big);
+                    i.get_derivatives(nx).0
+                });
             }
         }
-    }
+    });
     cases.finish("arguments_steps_times_me", "fmi2DoStep sizes and points, stopTime, status queries, fmi2SetTime, nx, NULL outputs, non-finite states");
 }
 
 #[test]
 fn fmu_state_arguments() {
-    let mut cases = Cases::default();
     let blob_of = |id: &str| {
         let (i, _) = drive(Fmu::get(id), Kind::CoSimulation, St::StepComplete, "blob").unwrap();
         let (_, s) = i.get_fmu_state();
         i.serialize(s).1
     };
-    for (fmu, kind) in targets() {
-        let id = format!("{} {}", fmu.id, kind.short());
+    let cases = each_target("state", false, |c| {
+        let (fmu, kind) = (c.fmu, c.kind);
         let run = running(kind);
-        macro_rules! err {
-            ($name:expr, $func:expr, |$i:ident| $call:expr) => {{
-                let ($i, _t) = drive(fmu, kind, run, "state").unwrap();
-                #[allow(unused_unsafe)]
-                let s = unsafe { $call };
-                cases.error(&format!("{id}: {}", $name), &$i, $func, s);
-            }};
-        }
         // A pointer that is no state: never dereferenced (the bytes stay).
         let mut fake = [0x5au8; 256];
         let fake_ptr = fake.as_mut_ptr() as FmuState;
-        err!(
-            "fmi2SetFMUstate with a pointer that is no state",
-            "fmi2SetFMUstate",
-            |i| i.set_fmu_state(fake_ptr)
-        );
-        err!(
-            "fmi2FreeFMUstate with a pointer that is no state",
-            "fmi2FreeFMUstate",
-            |i| {
-                let mut p = fake_ptr;
-                i.free_fmu_state(&mut p)
-            }
-        );
-        err!(
-            "fmi2SerializedFMUstateSize of no state",
-            "fmi2SerializedFMUstateSize",
-            |i| {
-                let mut n = 0;
-                (i.api().fmi2SerializedFMUstateSize)(i.c, fake_ptr, &mut n)
-            }
-        );
-        err!(
-            "fmi2GetFMUstate overwriting no state",
-            "fmi2GetFMUstate",
-            |i| {
-                let mut p = fake_ptr;
-                (i.api().fmi2GetFMUstate)(i.c, &mut p)
-            }
-        );
-        cases.check(
-            &format!("{id}: foreign pointers never written"),
+        let no_state = "with a pointer that is no state";
+        c.refuses(run, "fmi2SetFMUstate", no_state, |i, _| {
+            i.set_fmu_state(fake_ptr)
+        });
+        c.refuses(run, "fmi2FreeFMUstate", no_state, |i, _| {
+            let mut p = fake_ptr;
+            i.free_fmu_state(&mut p)
+        });
+        let mut n = 0usize;
+        refuse! {c;
+            run, "of no state", fmi2SerializedFMUstateSize(fake_ptr, &mut n);
+        }
+        let mut p = fake_ptr;
+        refuse! {c;
+            run, "overwriting no state", fmi2GetFMUstate(&mut p);
+        }
+        c.check(
+            "foreign pointers never written",
             fake.iter().all(|&b| b == 0x5a),
             || "bytes changed".into(),
         );
-        err!("fmi2FreeFMUstate twice", "fmi2FreeFMUstate", |i| {
+        c.refuses(run, "fmi2FreeFMUstate", "twice", |i, _| {
             let (_, mut s) = i.get_fmu_state();
             let mut copy = s;
             i.free_fmu_state(&mut s);
             i.free_fmu_state(&mut copy)
         });
-        err!(
-            "fmi2SetFMUstate after fmi2FreeFMUstate",
+        c.refuses(run, "fmi2SetFMUstate", "after fmi2FreeFMUstate", |i, _| {
+            let (_, mut s) = i.get_fmu_state();
+            let copy = s;
+            i.free_fmu_state(&mut s);
+            i.set_fmu_state(copy)
+        });
+        c.refuses(
+            run,
             "fmi2SetFMUstate",
-            |i| {
-                let (_, mut s) = i.get_fmu_state();
-                let copy = s;
-                i.free_fmu_state(&mut s);
-                i.set_fmu_state(copy)
-            }
-        );
-        err!(
-            "fmi2SetFMUstate with another instance's state",
-            "fmi2SetFMUstate",
-            |i| {
+            "with another instance's state",
+            |i, _| {
                 let (other, _) = drive(fmu, kind, run, "other").unwrap();
                 let (_, s) = other.get_fmu_state();
                 i.set_fmu_state(s)
-            }
+            },
         );
-        err!(
-            "fmi2SerializeFMUstate buffer too small",
-            "fmi2SerializeFMUstate",
-            |i| {
-                let (_, s) = i.get_fmu_state();
-                let mut buf = [0 as c_char; 8];
-                (i.api().fmi2SerializeFMUstate)(i.c, s, buf.as_mut_ptr(), buf.len())
-            }
-        );
+        c.refuses(run, "fmi2SerializeFMUstate", "buffer too small", |i, _| {
+            let (_, s) = i.get_fmu_state();
+            let mut buf = [0 as c_char; 8];
+            unsafe { (i.api().fmi2SerializeFMUstate)(i.c, s, buf.as_mut_ptr(), buf.len()) }
+        });
         let blob = {
             let (i, _) = drive(fmu, kind, run, "blob").unwrap();
             let (_, s) = i.get_fmu_state();
@@ -1001,11 +665,9 @@ fn fmu_state_arguments() {
             corrupt.push(("of FlexJointPlant2".into(), i.serialize(s).1));
         }
         for (what, bytes) in &corrupt {
-            err!(
-                format!("fmi2DeSerializeFMUstate {what}"),
-                "fmi2DeSerializeFMUstate",
-                |i| i.deserialize(bytes).0
-            );
+            c.refuses(run, "fmi2DeSerializeFMUstate", what, |i, _| {
+                i.deserialize(bytes).0
+            });
         }
         // Valid uses next to them.
         let (i, _) = drive(fmu, kind, run, "valid").unwrap();
@@ -1019,19 +681,17 @@ fn fmu_state_arguments() {
         let s4 = i.free_fmu_state(&mut null_state);
         let a0 = a;
         let s5 = i.free_fmu_state(&mut a);
-        cases.check(
-            &format!(
-                "{id}: get, overwrite, serialize, deserialize in place, set, free(NULL), free"
-            ),
+        c.check(
+            "get, overwrite, serialize, deserialize in place, set, free(NULL), free",
             [s0, again, s1, s2, s3, s4, s5] == [OK; 7] && b == a0,
             || format!("{:?} a {a0:?} b {b:?}", [s0, again, s1, s2, s3, s4, s5]),
         );
-        cases.check(
-            &format!("{id}: fmi2FreeFMUstate sets the pointer to NULL"),
+        c.check(
+            "fmi2FreeFMUstate sets the pointer to NULL",
             a.is_null(),
             || format!("{a:?}"),
         );
-    }
+    });
     cases.finish("arguments_fmu_state", "foreign, freed and other instances' state pointers, small buffers, corrupt and foreign serialized states");
 }
 
