@@ -695,34 +695,53 @@ fn fmu_state_arguments() {
     cases.finish("arguments_fmu_state", "foreign, freed and other instances' state pointers, small buffers, corrupt and foreign serialized states");
 }
 
-/// fmi2Instantiate with the given arguments; returns the component (freed)
-/// and what was logged.
-#[allow(clippy::too_many_arguments)]
-fn instantiate(
-    fmu: &Fmu,
-    name: Option<&str>,
+/// What fmi2Instantiate is given as its callback functions.
+#[derive(Clone, Copy, PartialEq)]
+enum Callbacks {
+    /// The logger and the memory functions.
+    All,
+    /// `logger` NULL.
+    NoLogger,
+    /// `allocateMemory` and `freeMemory` NULL.
+    NoMemory,
+    /// `functions` NULL.
+    Null,
+}
+
+/// The arguments of an fmi2Instantiate call (`None`: NULL).
+#[derive(Clone, Copy)]
+struct Args<'a> {
+    name: Option<&'a str>,
     fmu_type: i32,
-    guid: Option<&str>,
-    resources: Option<&str>,
-    callbacks_mode: u8,
-) -> (bool, Vec<Record>) {
+    guid: Option<&'a str>,
+    resources: Option<&'a str>,
+    callbacks: Callbacks,
+}
+
+/// fmi2Instantiate with `args`; returns whether it gave a component (then
+/// freed) and what was logged.
+fn instantiate(fmu: &Fmu, args: Args) -> (bool, Vec<Record>) {
     let sink = Box::<LogSink>::default();
     let mut cb = callbacks(&sink);
-    match callbacks_mode {
-        1 => cb.logger = None,
-        2 => {
+    match args.callbacks {
+        Callbacks::NoLogger => cb.logger = None,
+        Callbacks::NoMemory => {
             cb.allocate_memory = None;
             cb.free_memory = None;
         }
-        _ => {}
+        Callbacks::All | Callbacks::Null => {}
     }
-    let cname = name.map(|s| CString::new(s).unwrap());
-    let cguid = guid.map(|s| CString::new(s).unwrap());
-    let cres = resources.map(|s| CString::new(s).unwrap());
+    let cname = args.name.map(|s| CString::new(s).unwrap());
+    let cguid = args.guid.map(|s| CString::new(s).unwrap());
+    let cres = args.resources.map(|s| CString::new(s).unwrap());
     let p = |c: &Option<CString>| c.as_ref().map_or(null(), |c| c.as_ptr());
-    let cbp: *const CallbackFunctions = if callbacks_mode == 3 { null() } else { &cb };
-    let c =
-        unsafe { (fmu.api.fmi2Instantiate)(p(&cname), fmu_type, p(&cguid), p(&cres), cbp, 0, 0) };
+    let cbp: *const CallbackFunctions = if args.callbacks == Callbacks::Null {
+        null()
+    } else {
+        &cb
+    };
+    let (name, ty, guid, res) = (p(&cname), args.fmu_type, p(&cguid), p(&cres));
+    let c = unsafe { (fmu.api.fmi2Instantiate)(name, ty, guid, res, cbp, 0, 0) };
     let ok = !c.is_null();
     if ok {
         unsafe { (fmu.api.fmi2FreeInstance)(c) };
@@ -743,7 +762,6 @@ fn instantiate_arguments() {
         } else {
             Kind::ModelExchange
         };
-        let t = kind.fmi_type();
         let guid = fmu.md.guid.as_str();
         let res = fmu.resource_uri();
         let file = std::fs::read_dir(fmu.resources())
@@ -752,16 +770,18 @@ fn instantiate_arguments() {
             .unwrap()
             .unwrap()
             .file_name();
-        let mut refuse = |what: &str,
-                          name: Option<&str>,
-                          ty: i32,
-                          g: Option<&str>,
-                          r: Option<&str>,
-                          mode: u8,
-                          needle: &str| {
-            let (ok, records) = instantiate(fmu, name, ty, g, r, mode);
-            let logged = mode == 1
-                || mode == 3
+        let valid = Args {
+            name: Some("i"),
+            fmu_type: kind.fmi_type(),
+            guid: Some(guid),
+            resources: Some(&res),
+            callbacks: Callbacks::All,
+        };
+        // `args` must give no component and log an error naming
+        // fmi2Instantiate and `needle` (with a logger to log to).
+        let mut refuse = |what: &str, args: Args, needle: &str| {
+            let (ok, records) = instantiate(fmu, args);
+            let logged = matches!(args.callbacks, Callbacks::NoLogger | Callbacks::Null)
                 || records.iter().any(|r| {
                     r.status == ERROR
                         && r.message.contains("fmi2Instantiate")
@@ -779,190 +799,101 @@ fn instantiate_arguments() {
             );
         };
         // GUID.
-        refuse(
-            "GUID of zeros",
-            Some("i"),
-            t,
-            Some("{00000000-0000-0000-0000-000000000000}"),
-            Some(&res),
-            0,
-            "GUID",
-        );
         let other = if id == "FlexJointPlant" {
             "FlexJointPlant2"
         } else {
             "FlexJointPlant"
         };
         let og = Fmu::get(other).md.guid.clone();
-        refuse(
-            &format!("GUID of {other}"),
-            Some("i"),
-            t,
-            Some(&og),
-            Some(&res),
-            0,
-            "GUID",
-        );
-        refuse("GUID empty", Some("i"), t, Some(""), Some(&res), 0, "GUID");
-        refuse("GUID NULL", Some("i"), t, None, Some(&res), 0, "GUID");
-        refuse(
-            "GUID with one character changed",
-            Some("i"),
-            t,
-            Some(&guid.replacen('-', "_", 1)),
-            Some(&res),
-            0,
-            "GUID",
-        );
+        let of_other = format!("GUID of {other}");
+        let one_changed = guid.replacen('-', "_", 1);
+        for (what, guid) in [
+            (
+                "GUID of zeros",
+                Some("{00000000-0000-0000-0000-000000000000}"),
+            ),
+            (&of_other, Some(&og)),
+            ("GUID empty", Some("")),
+            ("GUID NULL", None),
+            ("GUID with one character changed", Some(&one_changed)),
+        ] {
+            refuse(what, Args { guid, ..valid }, "GUID");
+        }
         // fmuType.
         if !fmu.has_me() {
+            let what = "fmi2ModelExchange for a CS-only binary";
             refuse(
-                "fmi2ModelExchange for a CS-only binary",
-                Some("i"),
-                0,
-                Some(guid),
-                Some(&res),
-                0,
+                what,
+                Args {
+                    fmu_type: 0,
+                    ..valid
+                },
                 "ModelExchange",
             );
         }
-        refuse(
-            "fmuType 2",
-            Some("i"),
-            2,
-            Some(guid),
-            Some(&res),
-            0,
-            "fmuType",
-        );
-        refuse(
-            "fmuType -1",
-            Some("i"),
-            -1,
-            Some(guid),
-            Some(&res),
-            0,
-            "fmuType",
-        );
+        for fmu_type in [2, -1] {
+            refuse(
+                &format!("fmuType {fmu_type}"),
+                Args { fmu_type, ..valid },
+                "fmuType",
+            );
+        }
         // Resource location.
-        refuse(
-            "resource location NULL",
-            Some("i"),
-            t,
-            Some(guid),
-            None,
-            0,
-            "fmuResourceLocation",
-        );
         let missing = archive::file_uri(&base.join("does-not-exist"));
-        refuse(
-            "resource folder missing",
-            Some("i"),
-            t,
-            Some(guid),
-            Some(&missing),
-            0,
-            "cannot",
-        );
         let empty = base.join(format!("{id}-empty"));
         std::fs::create_dir_all(&empty).unwrap();
-        refuse(
-            "resource folder without the file",
-            Some("i"),
-            t,
-            Some(guid),
-            Some(&archive::file_uri(&empty)),
-            0,
-            "cannot",
-        );
         let dir_as_file = base.join(format!("{id}-dir"));
         std::fs::create_dir_all(dir_as_file.join(&file)).unwrap();
-        refuse(
-            "resource file unreadable (a folder)",
-            Some("i"),
-            t,
-            Some(guid),
-            Some(&archive::file_uri(&dir_as_file)),
-            0,
-            "cannot",
-        );
         let garbage = base.join(format!("{id}-garbage"));
         std::fs::create_dir_all(&garbage).unwrap();
         std::fs::write(garbage.join(&file), b"\xff\xfe not = [toml").unwrap();
-        refuse(
-            "resource file garbage",
-            Some("i"),
-            t,
-            Some(guid),
-            Some(&archive::file_uri(&garbage)),
-            0,
-            "cannot",
+        let (empty, dir_as_file, garbage) = (
+            archive::file_uri(&empty),
+            archive::file_uri(&dir_as_file),
+            archive::file_uri(&garbage),
         );
-        refuse(
-            "resource location http://",
-            Some("i"),
-            t,
-            Some(guid),
-            Some("http://example.org/resources"),
-            0,
-            "not a file URI",
-        );
-        refuse(
-            "resource location on a remote host",
-            Some("i"),
-            t,
-            Some(guid),
-            Some("file://server/share/resources"),
-            0,
-            "remote",
-        );
-        refuse(
-            "resource location with a bad escape",
-            Some("i"),
-            t,
-            Some(guid),
-            Some("file:///tmp/%zz"),
-            0,
-            "escape",
-        );
-        refuse(
-            "resource location empty",
-            Some("i"),
-            t,
-            Some(guid),
-            Some(""),
-            0,
-            "empty",
-        );
+        for (what, resources, needle) in [
+            ("location NULL", None::<&str>, "fmuResourceLocation"),
+            ("folder missing", Some(&missing), "cannot"),
+            ("folder without the file", Some(&empty), "cannot"),
+            ("file unreadable (a folder)", Some(&dir_as_file), "cannot"),
+            ("file garbage", Some(&garbage), "cannot"),
+            (
+                "location http://",
+                Some("http://example.org/resources"),
+                "not a file URI",
+            ),
+            (
+                "location on a remote host",
+                Some("file://server/share/resources"),
+                "remote",
+            ),
+            (
+                "location with a bad escape",
+                Some("file:///tmp/%zz"),
+                "escape",
+            ),
+            ("location empty", Some(""), "empty"),
+        ] {
+            refuse(
+                &format!("resource {what}"),
+                Args { resources, ..valid },
+                needle,
+            );
+        }
         // Callbacks and name.
-        refuse(
-            "callbacks NULL",
-            Some("i"),
-            t,
-            Some(guid),
-            Some(&res),
-            3,
-            "",
-        );
-        refuse("logger NULL", Some("i"), t, Some(guid), Some(&res), 1, "");
-        refuse(
-            "instanceName NULL",
-            None,
-            t,
-            Some(guid),
-            Some(&res),
-            0,
-            "instanceName",
-        );
-        refuse(
-            "instanceName empty",
-            Some(""),
-            t,
-            Some(guid),
-            Some(&res),
-            0,
-            "instanceName",
-        );
+        for (what, callbacks) in [
+            ("callbacks NULL", Callbacks::Null),
+            ("logger NULL", Callbacks::NoLogger),
+        ] {
+            refuse(what, Args { callbacks, ..valid }, "");
+        }
+        for (what, name) in [
+            ("instanceName NULL", None),
+            ("instanceName empty", Some("")),
+        ] {
+            refuse(what, Args { name, ..valid }, "instanceName");
+        }
         // Valid spellings.
         let plain = fmu.resources().to_string_lossy().into_owned();
         let short = format!("file:{plain}");
@@ -975,23 +906,30 @@ fn instantiate_arguments() {
             std::fs::copy(fmu.resources().join(&name), spaced.join(&name)).unwrap();
         }
         let spaced_uri = archive::file_uri(&spaced);
-        for (what, r, mode) in [
-            ("file:///", res.as_str(), 0),
-            ("file:/", short.as_str(), 0),
-            ("file://localhost/", localhost.as_str(), 0),
-            ("a plain path", plain.as_str(), 0),
+        let all = Callbacks::All;
+        for (what, r, callbacks) in [
+            ("file:///", res.as_str(), all),
+            ("file:/", short.as_str(), all),
+            ("file://localhost/", localhost.as_str(), all),
+            ("a plain path", plain.as_str(), all),
             (
                 "a percent-encoded path with a space and %",
                 spaced_uri.as_str(),
-                0,
+                all,
             ),
             (
                 "no memory callbacks (canNotUseMemoryManagementFunctions)",
                 res.as_str(),
-                2,
+                Callbacks::NoMemory,
             ),
         ] {
-            let (ok, records) = instantiate(fmu, Some("ok"), t, Some(guid), Some(r), mode);
+            let args = Args {
+                name: Some("ok"),
+                resources: Some(r),
+                callbacks,
+                ..valid
+            };
+            let (ok, records) = instantiate(fmu, args);
             cases.check(&format!("{id}: fmi2Instantiate accepts {what}"), ok, || {
                 format!("{records:?}")
             });
