@@ -20,13 +20,6 @@ pub use variables::CtrlVar;
 /// Name of the configuration inside the archive's `resources/`.
 pub const RESOURCE_FILE: &str = "controller.toml";
 
-/// With the paper's law (command_filtered = false) the velocity estimator runs at
-/// least at this many times 1/h (both poles at most exp(-6) per step h): that
-/// law's motor loop (c K_nom / nom_J = 1300 rad/s at the single-link defaults)
-/// does not tolerate an estimate lagging by more than about a step
-/// (docs/reproduction.md, "In a real loop").
-pub const PAPER_LAW_ESTIMATOR_BANDWIDTH_PER_STEP: f64 = 6.0;
-
 /// `resources/controller.toml`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -385,6 +378,7 @@ impl Model for Controller {
                 (LawKind::Composite, Box::new(law.with_plan_feedforward(ff)))
             }
         };
+        let estimate_floor = law.velocity_estimate_bandwidth_per_step();
         self.law = Some(law);
         self.kind = Some(kind);
         self.law_step = f64::NAN;
@@ -393,10 +387,7 @@ impl Model for Controller {
             Some(
                 VelocityEstimator::new(2 * self.params.n, s.velocity_bandwidth)
                     .map_err(|e| e.to_string())?
-                    .with_bandwidth_per_step(match kind {
-                        LawKind::RnnDsc => PAPER_LAW_ESTIMATOR_BANDWIDTH_PER_STEP,
-                        _ => 0.0,
-                    }),
+                    .with_bandwidth_per_step(estimate_floor),
             )
         } else {
             None

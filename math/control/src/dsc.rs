@@ -344,6 +344,13 @@ pub struct RnnDsc {
 }
 
 impl RnnDsc {
+    /// The least bandwidth (times 1/h) of a velocity estimate this law is
+    /// given: both poles of the estimate at most exp(-6) per step. The law's
+    /// motor loop (c K_nom / nom_J = 1300 rad/s at the single-link defaults)
+    /// does not tolerate an estimate lagging by more than about a step
+    /// (docs/reproduction.md, "In a real loop").
+    pub const ESTIMATE_BANDWIDTH_PER_STEP: f64 = 6.0;
+
     /// Validates `params` and builds the controller in its initial state.
     pub fn new(params: RnnDscParams) -> Result<Self, ParamError> {
         let n = params.n;
@@ -767,6 +774,9 @@ impl StepRule {
 control_law_by_inherent_methods!(RnnDsc, {
     fn set_step(&mut self, h: f64) -> Result<(), String> {
         RnnDsc::set_step(self, h)
+    }
+    fn velocity_estimate_bandwidth_per_step(&self) -> f64 {
+        RnnDsc::ESTIMATE_BANDWIDTH_PER_STEP
     }
 });
 

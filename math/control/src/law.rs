@@ -42,6 +42,14 @@ pub trait ControlLaw: CloneLaw + Send {
         Ok(())
     }
 
+    /// The least bandwidth, in units of 1/h at step h, of a velocity estimate
+    /// that replaces the measured velocities this law is given: a law that
+    /// tolerates no more than about a step of lag in its velocity inputs says
+    /// so here; the default 0 sets no floor.
+    fn velocity_estimate_bandwidth_per_step(&self) -> f64 {
+        0.0
+    }
+
     /// Whether the law takes the planned start as feedforward whenever it
     /// follows one: by design (the singular-perturbation RNN-DSC) or as built
     /// (`CompositeController::with_plan_feedforward`); the default, no.
