@@ -19,8 +19,7 @@ import numpy as np
 
 from cosim import run_closed_loop
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FMU = os.path.join(ROOT, "target", "fmu")
+from paths import FMU
 
 
 def loop(controller: str, params: dict, h: float, t_end: float, seed: int = 0, delay: int = 0,

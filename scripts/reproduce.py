@@ -36,9 +36,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cosim import run_closed_loop  # noqa: E402
 import reproduce_docs  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FMU = os.path.join(ROOT, "target", "fmu")
-OUT = os.path.join(ROOT, "target", "repro")
+from paths import FMU, OUT, ROOT  # noqa: E402
 
 H = 1e-4
 T_END = 10.0

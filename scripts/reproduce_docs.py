@@ -24,10 +24,9 @@ import shutil
 import time
 from typing import Callable
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DOC = os.path.join(ROOT, "docs", "reproduction.md")
+from paths import DOC, OUT, ROOT
+
 FIGDIR = os.path.join(ROOT, "docs", "figures")
-OUT = os.path.join(ROOT, "target", "repro")
 STAGED = os.path.join(OUT, "reproduction.md")
 TIMINGS = os.path.join(OUT, "timings.txt")
 

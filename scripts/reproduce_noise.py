@@ -38,10 +38,9 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reproduce_docs  # noqa: E402
 from cosim import map_parallel, run_closed_loop  # noqa: E402
-import realloop  # noqa: E402
 from realloop import worst_ripple  # noqa: E402
 
-FMU, OUT = realloop.FMU, reproduce_docs.OUT
+from paths import FMU, OUT  # noqa: E402
 BEGIN, END = "<!-- BEGIN NOISE GENERATED -->", "<!-- END NOISE GENERATED -->"
 T_END = 10.0
 SENSOR_SEED = 2000

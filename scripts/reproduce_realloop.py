@@ -37,10 +37,7 @@ import tune_composite2  # noqa: E402
 from cosim import map_parallel  # noqa: E402
 from realloop import loop, ripple, worst_ripple  # noqa: E402
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
-FMU = os.path.join(ROOT, "target", "fmu")
-OUT = os.path.join(ROOT, "target", "repro")
-DOC = os.path.join(ROOT, "docs", "reproduction.md")
+from paths import DOC, FMU, OUT, ROOT  # noqa: E402
 STUDY = os.path.join(ROOT, "target", "release", "realloop-study")
 # Learning curves (realloop-study, exact sensors, h = 1e-4, 60 s, MSE per period pi s):
 # the network ablations of realloop-study/STUDY.md, section 5.

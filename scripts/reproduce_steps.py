@@ -25,10 +25,9 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reproduce_docs  # noqa: E402
 from cosim import map_parallel, run_closed_loop  # noqa: E402
-import realloop  # noqa: E402
 from realloop import worst_ripple  # noqa: E402
 
-FMU, OUT = realloop.FMU, reproduce_docs.OUT
+from paths import FMU, OUT  # noqa: E402
 BEGIN, END = "<!-- BEGIN STEPS GENERATED -->", "<!-- END STEPS GENERATED -->"
 STEPS = (1e-4, 2e-4, 5e-4, 1e-3, 1.5e-3, 2e-3)
 NOISY_STEPS = (1e-4, 1e-3, 2e-3)

@@ -24,7 +24,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cosim import map_parallel, run_closed_loop  # noqa: E402
-from realloop import FMU, worst_ripple  # noqa: E402
+from paths import FMU  # noqa: E402
+from realloop import worst_ripple  # noqa: E402
 
 ROBOTS = ("FlexJointArm7", "FlexJointPlant3")
 STEPS = (1e-3, 1.5e-3, 2e-3)

@@ -1,0 +1,12 @@
+"""Where the scripts find the archives and put their outputs, relative to the
+repository root: one place for every script."""
+
+import os
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The archives `cargo xtask bundle` writes.
+FMU = os.path.join(ROOT, "target", "fmu")
+# Results, staged documents, timings and figures of `cargo xtask reproduce`.
+OUT = os.path.join(ROOT, "target", "repro")
+# The document whose generated blocks the reproduction fills.
+DOC = os.path.join(ROOT, "docs", "reproduction.md")
