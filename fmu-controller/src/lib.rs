@@ -350,31 +350,30 @@ impl Model for Controller {
     }
 
     fn exit_initialization(&mut self, start_time: f64) -> Result<(), String> {
-        self.params.validate().map_err(|e| e.to_string())?;
+        self.params.validate()?;
         let (kind, law): (LawKind, Box<dyn ControlLaw>) = match self.params.law {
             Law::RnnDsc
                 if self.params.settings.command_filtered && self.params.settings.cf_law == 1 =>
             {
-                let p = self.params.sp_rnn_dsc().map_err(|e| e.to_string())?;
-                let law = SpRnnDsc::new(p).map_err(|e| e.to_string())?;
+                let p = self.params.sp_rnn_dsc()?;
+                let law = SpRnnDsc::new(p)?;
                 (LawKind::SpRnnDsc, Box::new(law))
             }
             Law::RnnDsc if self.params.settings.command_filtered => {
-                let p = self.params.cf_rnn_dsc().map_err(|e| e.to_string())?;
-                let law = CfRnnDsc::new(p).map_err(|e| e.to_string())?;
+                let p = self.params.cf_rnn_dsc()?;
+                let law = CfRnnDsc::new(p)?;
                 (LawKind::CfRnnDsc, Box::new(law))
             }
             Law::RnnDsc => {
-                let p = self.params.rnn_dsc().map_err(|e| e.to_string())?;
-                let law = RnnDsc::with_limit(p, self.params.settings.u_max.clone())
-                    .map_err(|e| e.to_string())?;
+                let p = self.params.rnn_dsc()?;
+                let law = RnnDsc::with_limit(p, self.params.settings.u_max.clone())?;
                 (LawKind::RnnDsc, Box::new(law))
             }
             Law::Composite => {
-                let p = self.params.composite().map_err(|e| e.to_string())?;
+                let p = self.params.composite()?;
                 let l = self.params.composite_limits();
-                let law = CompositeController::with_limits(p, l).map_err(|e| e.to_string())?;
-                let ff = self.params.start_feedforward().map_err(|e| e.to_string())?;
+                let law = CompositeController::with_limits(p, l)?;
+                let ff = self.params.start_feedforward()?;
                 (LawKind::Composite, Box::new(law.with_plan_feedforward(ff)))
             }
         };
@@ -385,8 +384,7 @@ impl Model for Controller {
         let s = &self.params.settings;
         self.estimator = if s.velocity_estimation {
             Some(
-                VelocityEstimator::new(2 * self.params.n, s.velocity_bandwidth)
-                    .map_err(|e| e.to_string())?
+                VelocityEstimator::new(2 * self.params.n, s.velocity_bandwidth)?
                     .with_bandwidth_per_step(estimate_floor),
             )
         } else {

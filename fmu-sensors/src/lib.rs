@@ -83,7 +83,7 @@ impl JointSensors {
             seed: self.seed as u32 as u64,
             ..self.params.clone()
         };
-        p.validate().map_err(|e| e.to_string())?;
+        p.validate()?;
         Ok(p)
     }
 
@@ -184,7 +184,7 @@ impl Model for JointSensors {
     /// Checks the parameters and starts the run from the inputs set now:
     /// the delay line holds d measurements of them.
     fn exit_initialization(&mut self, _start_time: f64) -> Result<(), String> {
-        let mut s = Sensors::new(self.checked_params()?).map_err(|e| e.to_string())?;
+        let mut s = Sensors::new(self.checked_params()?)?;
         s.start(&self.inputs).map_err(|e| self.non_finite(e))?;
         self.sensors = Some(s);
         self.outputs_valid = false;
@@ -238,7 +238,7 @@ impl Model for JointSensors {
         self.outputs_valid = false;
         self.sensors = None;
         if r.bool()? {
-            let mut s = Sensors::new(self.checked_params()?).map_err(|e| e.to_string())?;
+            let mut s = Sensors::new(self.checked_params()?)?;
             let state = SensorState {
                 sample: r.u64()?,
                 has_previous: r.bool()?,

@@ -119,6 +119,13 @@ impl fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
+/// The message, for the FMUs' `Result<_, String>` paths (`?` converts).
+impl From<ParamError> for String {
+    fn from(e: ParamError) -> String {
+        e.to_string()
+    }
+}
+
 impl Robot {
     /// Robot with the given links, gravity `g` and the default Coulomb smoothing
     /// velocity [`DEFAULT_COULOMB_VELOCITY`].
@@ -196,10 +203,10 @@ impl Robot {
             if ok {
                 return Ok(());
             }
-            let e = ParamError::new(name, format!("{rule} (got {v})"));
-            Err(match joint {
-                Some(i) => e.at_joint(i),
-                None => e,
+            Err(ParamError {
+                variable: name,
+                joint,
+                reason: format!("{rule} (got {v})"),
             })
         }
         fn positive(name: &'static str, i: usize, v: f64) -> Result<(), ParamError> {
@@ -229,13 +236,10 @@ impl Robot {
         for (i, link) in self.links.iter().enumerate() {
             positive("m", i, link.m)?;
             positive("l", i, link.l)?;
-            check(
-                "lc",
-                Some(i),
-                link.lc.is_finite() && link.lc >= 0.0 && link.lc <= link.l,
-                &format!("must satisfy 0 <= lc <= l[{}] = {}", i + 1, link.l),
-                link.lc,
-            )?;
+            if !(link.lc.is_finite() && link.lc >= 0.0 && link.lc <= link.l) {
+                let rule = format!("must satisfy 0 <= lc <= l[{}] = {}", i + 1, link.l);
+                return check("lc", Some(i), false, &rule, link.lc);
+            }
             positive("I", i, link.inertia)?;
             positive("K", i, link.k)?;
             positive("J", i, link.j)?;

@@ -209,11 +209,11 @@ impl SpatialRobot {
     /// (1-based): `"m[3]"`, `"Ixx[2]"`, `"K[7]"`, `"payload_m"`, `"g"`.
     pub fn validate(&self) -> Result<(), ParamError> {
         let n = self.n();
-        let err = |variable, joint: Option<usize>, reason: String| {
-            let e = ParamError::new(variable, reason);
-            Err(match joint {
-                Some(i) => e.at_joint(i),
-                None => e,
+        let err = |variable, joint, reason| {
+            Err(ParamError {
+                variable,
+                joint,
+                reason,
             })
         };
         if n == 0 {
