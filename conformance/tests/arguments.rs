@@ -1,4 +1,4 @@
-//! Item 2 of the robustness issue: hostile arguments, checked once in the
+//! Hostile arguments, checked once in the
 //! shared layer. Every case must give a clear status (fmi2Error, or NULL
 //! from fmi2Instantiate) and a message naming the function, never a crash;
 //! the valid spellings next to them must keep working.

@@ -1,4 +1,4 @@
-//! Item 5 of the robustness issue: the standard log categories declared in
+//! Logging: the standard log categories declared in
 //! <LogCategories>, filtered by loggingOn and fmi2SetDebugLogging, and
 //! messages escaped for the printf-style logger.
 

@@ -1,4 +1,4 @@
-//! Item 3 of the robustness issue: a panic inside any exported function
+//! Panics: a panic inside any exported function
 //! becomes fmi2Fatal with a message, the host process survives, the
 //! instance accepts only fmi2FreeInstance afterwards, and other instances
 //! are unaffected. The panic is raised by the layer's test hook

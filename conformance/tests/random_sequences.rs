@@ -1,4 +1,4 @@
-//! The randomized sequence test of the robustness issue: per FMU several
+//! Randomized call sequences: per FMU several
 //! thousand seeded sequences of legal and illegal calls (the generator is
 //! the harness's own, `rng::Rng`), each call's status checked against the
 //! standard's state machine, and after each sequence fmi2Reset must give

@@ -1,4 +1,4 @@
-//! Item 1 of the robustness issue: every function in every state of the
+//! The state machine: every function in every state of the
 //! standard's state machine, on every FMU and interface. A call the tables
 //! allow (with valid arguments) returns what the standard says and moves
 //! the machine as the standard says; any other returns fmi2Error, logs a

@@ -1,4 +1,4 @@
-//! Item 4 of the robustness issue: instances are independent. Eight
+//! Threads: instances are independent. Eight
 //! instances of each FMU, stepped concurrently on eight threads, give
 //! exactly (bit for bit) the trajectories they give stepped alone.
 

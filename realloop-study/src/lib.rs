@@ -1,8 +1,8 @@
-//! The controllers of `rnn-dsc` in a real loop (issue 10): the plant of the
+//! The controllers of `rnn-dsc` in a real loop: the plant of the
 //! plant FMU, a sensor model with the JointSensors semantics (quantization,
 //! white noise, a delay of whole communication steps), communication steps of
 //! 1e-4 to 2e-3 s, optional velocity estimation in front of the law, and the
-//! metrics of the issue's acceptance.
+//! metrics of the real-loop acceptance (docs/reproduction.md, "In a real loop").
 
 use flexjoint_dynamics::{derivatives, Inputs, Rk4, Robot, Workspace};
 use rnn_dsc::{

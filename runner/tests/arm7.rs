@@ -3,7 +3,7 @@
 //! defaults through the native runner: 5 s at h = 1e-4, the built-in
 //! reference 0.5 sin(2t) on every joint around the start pose q0 of the
 //! file. Measured (docs/robots.md): MSE 8.8e-5 over all joints, worst
-//! joint 4 with 5.1e-4; the bound 1e-3 is the acceptance. With
+//! joint 4 with 5.1e-4; the bound is 1e-3. With
 //! the planar chains' rule (omega_n = 0.3 w_e) the same loop saturates and
 //! holds MSE 2.2e-2 even without reference motion. The derived RnnDsc runs
 //! the singular-perturbation law (command_filtered = true, cf_law = 1) with

@@ -1,4 +1,4 @@
-//! Leak test of the robustness issue: N cycles per FMU and interface of
+//! Leak test: N cycles per FMU and interface of
 //! instantiate / initialize / step / get, serialize, deserialize, set and
 //! free FMU states / terminate / free instance (every tenth cycle also an
 //! error path, a failed instantiation, a panic; logging on in every
