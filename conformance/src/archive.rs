@@ -122,76 +122,16 @@ impl VariableExt for Variable {
     }
 }
 
-/// What the harness reads from `modelDescription.xml`.
-#[derive(Debug, Clone, Default)]
-pub struct ModelDescription {
-    pub model_name: String,
-    pub guid: String,
-    /// modelIdentifier of `<ModelExchange>`, if present.
-    pub model_exchange: Option<String>,
-    /// modelIdentifier of `<CoSimulation>`, if present.
-    pub co_simulation: Option<String>,
-    pub log_categories: Vec<String>,
-    pub variables: Vec<Variable>,
-    /// Number of `<Derivatives>` unknowns: the continuous states.
-    pub n_states: usize,
-    pub n_event_indicators: usize,
-    /// providesDirectionalDerivative="true" on an interface.
-    pub provides_directional_derivative: bool,
-}
+/// An archive's `modelDescription.xml`: the document and its variables.
+pub use model_description::ReadModelDescription as ModelDescription;
 
-impl ModelDescription {
-    pub fn parse(xml: &str) -> Result<ModelDescription, String> {
-        let mut doc = model_description::from_xml(xml)?;
-        let variables = doc.take_variables();
-        Ok(ModelDescription {
-            model_name: doc.model_name.into_owned(),
-            guid: doc.guid.into_owned(),
-            provides_directional_derivative: doc
-                .model_exchange
-                .as_ref()
-                .is_some_and(|me| me.directional_derivative)
-                || doc
-                    .co_simulation
-                    .as_ref()
-                    .is_some_and(|cs| cs.directional_derivative),
-            model_exchange: doc
-                .model_exchange
-                .map(|me| me.model_identifier.into_owned()),
-            co_simulation: doc.co_simulation.map(|cs| cs.model_identifier.into_owned()),
-            log_categories: doc
-                .log_categories
-                .categories
-                .into_iter()
-                .map(|c| c.name.into_owned())
-                .collect(),
-            variables,
-            n_states: doc.structure.derivatives.unknowns.len(),
-            n_event_indicators: doc.event_indicators as usize,
-        })
-    }
-
-    pub fn by_name(&self, name: &str) -> Option<&Variable> {
-        self.variables.iter().find(|v| v.name == name)
-    }
-
-    pub fn vr(&self, name: &str) -> u32 {
-        self.by_name(name)
-            .unwrap_or_else(|| panic!("{}: no variable {name}", self.model_name))
-            .value_reference
-    }
-
-    pub fn filter<'a>(
-        &'a self,
-        f: impl Fn(&Variable) -> bool + 'a,
-    ) -> impl Iterator<Item = &'a Variable> + 'a {
-        self.variables.iter().filter(move |v| f(v))
-    }
-
-    /// The value references of the Real inputs, in the file's order.
-    pub fn real_inputs(&self) -> Vec<u32> {
-        self.filter(|v| v.causality == "input" && v.var_type == BaseType::Real)
-            .map(|v| v.value_reference)
-            .collect()
-    }
+/// The value references of the Real variables of `causality`, in the
+/// file's order.
+pub fn reals(md: &ModelDescription, causality: &str) -> Vec<u32> {
+    let wanted = |v: &&Variable| v.causality == causality && v.var_type == BaseType::Real;
+    md.variables
+        .iter()
+        .filter(wanted)
+        .map(|v| v.value_reference)
+        .collect()
 }

@@ -32,8 +32,9 @@ impl Ctx {
 pub fn real_input(inst: &Instance) -> Vr {
     inst.fmu
         .md
-        .filter(|v| v.causality == "input" && v.var_type == BaseType::Real)
-        .next()
+        .variables
+        .iter()
+        .find(|v| v.causality == "input" && v.var_type == BaseType::Real)
         .expect("every FMU has a Real input")
         .value_reference
 }
@@ -42,8 +43,9 @@ pub fn real_input(inst: &Instance) -> Vr {
 pub fn real_output(inst: &Instance) -> Vr {
     inst.fmu
         .md
-        .filter(|v| v.causality == "output" && v.var_type == BaseType::Real)
-        .next()
+        .variables
+        .iter()
+        .find(|v| v.causality == "output" && v.var_type == BaseType::Real)
         .expect("every FMU has a Real output")
         .value_reference
 }
@@ -61,7 +63,7 @@ pub fn call_valid(inst: &Instance, f: F, ctx: &mut Ctx) -> Status {
 /// components to the FMU is the point.
 #[allow(clippy::not_unsafe_ptr_arg_deref)]
 pub fn call_with(a: &Api, c: Component, inst: &Instance, f: F, ctx: &mut Ctx) -> Status {
-    let nx = inst.fmu.md.n_states;
+    let nx = inst.fmu.md.n_states();
     let vin = [real_input(inst)];
     let vout = [real_output(inst)];
     let mut r = [0.0f64; 1];
@@ -160,7 +162,7 @@ pub fn call_with(a: &Api, c: Component, inst: &Instance, f: F, ctx: &mut Ctx) ->
 /// return, on an FMU described by `md` (a directional derivative is
 /// supported where the description declares it).
 pub fn expected_when_allowed(f: F, md: &ModelDescription) -> &'static [Status] {
-    if f == F::GetDirectionalDerivative && md.provides_directional_derivative {
+    if f == F::GetDirectionalDerivative && md.provides_directional_derivative() {
         return &[OK];
     }
     if f.unsupported() {

@@ -109,7 +109,7 @@ pub fn drive_from_instantiated(inst: &Instance, target: St) -> Result<f64, Strin
 /// long step makes the plant's state (and the controllers' law) overflow;
 /// the FMU must return fmi2Discard and stay at `t`.
 pub fn force_discard(inst: &Instance, t: f64) -> Result<(), String> {
-    let inputs = inst.fmu.md.real_inputs();
+    let inputs = crate::archive::reals(&inst.fmu.md, "input");
     expect(
         inst,
         "fmi2SetReal (huge inputs)",

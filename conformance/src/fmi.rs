@@ -98,9 +98,9 @@ impl Fmu {
             .map_err(|e| format!("{id}: modelDescription.xml: {e}"))?;
         let md = ModelDescription::parse(&xml)?;
         let mi = md
-            .co_simulation
-            .clone()
-            .or_else(|| md.model_exchange.clone())
+            .co_simulation()
+            .or(md.model_exchange())
+            .map(str::to_string)
             .ok_or_else(|| format!("{id}: neither ModelExchange nor CoSimulation"))?;
         let so = dest.join("binaries/linux64").join(format!("{mi}.so"));
         // SAFETY: loading the FMU binary runs no initialisers of concern
@@ -136,11 +136,11 @@ impl Fmu {
     }
 
     pub fn has_me(&self) -> bool {
-        self.md.model_exchange.is_some()
+        self.md.model_exchange().is_some()
     }
 
     pub fn has_cs(&self) -> bool {
-        self.md.co_simulation.is_some()
+        self.md.co_simulation().is_some()
     }
 }
 

@@ -216,7 +216,7 @@ impl Instance {
     pub fn with_logging(fmu: &'static Fmu, kind: Kind, name: &str, logging_on: bool) -> Instance {
         let log = Box::<LogSink>::default();
         let cb = Box::new(callbacks(&log));
-        let c = instantiate(fmu, kind, name, &fmu.md.guid, &cb, logging_on);
+        let c = instantiate(fmu, kind, name, &fmu.md.doc.guid, &cb, logging_on);
         assert!(
             !c.is_null(),
             "{} {}: fmi2Instantiate failed: {}",

@@ -56,7 +56,7 @@ pub fn check_records(fmu: &Fmu, records: &[Record]) -> Vec<String> {
     records
         .iter()
         .filter_map(|r| {
-            if !fmu.md.log_categories.contains(&r.category) {
+            if !fmu.md.log_categories().contains(&r.category.as_str()) {
                 Some(format!("undeclared category '{}': {}", r.category, r.raw))
             } else if !r.printf_safe {
                 Some(format!("not printf-safe: {}", r.raw))

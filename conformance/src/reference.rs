@@ -19,16 +19,10 @@ fn signal(k: usize, t: f64, variant: u32) -> f64 {
 /// step. The instance is left in StepComplete / ContinuousTimeMode.
 pub fn run(inst: &Instance, steps: usize, variant: u32) -> Result<Vec<u64>, String> {
     let md = &inst.fmu.md;
-    let inputs: Vec<Vr> = md
-        .filter(|v| v.causality == "input" && v.var_type == crate::archive::BaseType::Real)
-        .map(|v| v.value_reference)
-        .collect();
-    let outputs: Vec<Vr> = md
-        .filter(|v| v.causality == "output" && v.var_type == crate::archive::BaseType::Real)
-        .map(|v| v.value_reference)
-        .collect();
+    let inputs: Vec<Vr> = crate::archive::reals(md, "input");
+    let outputs: Vec<Vr> = crate::archive::reals(md, "output");
     inst.initialize(0.0)?;
-    let mut bits = Vec::with_capacity(steps * (outputs.len() + md.n_states));
+    let mut bits = Vec::with_capacity(steps * (outputs.len() + md.n_states()));
     let mut t = 0.0f64;
     let mut u = vec![0.0; inputs.len()];
     let check = |what: &str, s| {
@@ -38,7 +32,7 @@ pub fn run(inst: &Instance, steps: usize, variant: u32) -> Result<Vec<u64>, Stri
             Err(format!("reference {what}: status {s}: {}", inst.log.text()))
         }
     };
-    let n = md.n_states;
+    let n = md.n_states();
     for k in 0..steps {
         for (i, x) in u.iter_mut().enumerate() {
             *x = signal(i, t, variant);

@@ -170,7 +170,7 @@ impl Vars {
         Vars {
             all: inst.fmu.md.variables.clone(),
             nvars: inst.fmu.md.variables.len() as u32,
-            nx: inst.fmu.md.n_states,
+            nx: inst.fmu.md.n_states(),
         }
     }
     fn of(&self, ty: BaseType) -> Vec<&Variable> {
@@ -980,7 +980,7 @@ fn pick_state(m: &Model, rng: &mut Rng) -> FmuState {
 /// StepComplete), then a 1 s step, which must end in fmi2Discard (or, if
 /// the model copes, fmi2OK); past the stop time it is fmi2Error.
 fn diverge(inst: &Instance, m: &mut Model, stats: &mut Stats) -> Result<String, String> {
-    let inputs = inst.fmu.md.real_inputs();
+    let inputs = crate::archive::reals(&inst.fmu.md, "input");
     stats.calls += 2;
     let s = inst.set_real(&inputs, &vec![1e308; inputs.len()]);
     if s != OK {

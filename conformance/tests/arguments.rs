@@ -16,7 +16,7 @@ use std::fmt::Display;
 use std::ptr::{null, null_mut};
 
 fn vars(fmu: &Fmu, f: impl Fn(&Variable) -> bool) -> Vec<Variable> {
-    fmu.md.filter(f).cloned().collect()
+    fmu.md.variables.iter().filter(|v| f(v)).cloned().collect()
 }
 
 #[test]
@@ -347,7 +347,7 @@ fn arrays_value_references_types_and_causality() {
 fn step_sizes_times_and_model_exchange_arguments() {
     let cases = each_target("time", true, |c| {
         let (fmu, kind) = (c.fmu, c.kind);
-        let nx = fmu.md.n_states;
+        let nx = fmu.md.n_states();
         match kind {
             Kind::CoSimulation => {
                 let (sc, step) = (St::StepComplete, "fmi2DoStep");
@@ -432,6 +432,8 @@ fn step_sizes_times_and_model_exchange_arguments() {
                 );
                 let outs: Vec<Vr> = fmu
                     .md
+                    .variables
+                    .iter()
                     .filter(|v| v.causality == "output")
                     .map(|v| v.value_reference)
                     .collect();
@@ -762,7 +764,7 @@ fn instantiate_arguments() {
         } else {
             Kind::ModelExchange
         };
-        let guid = fmu.md.guid.as_str();
+        let guid = fmu.md.doc.guid.as_ref();
         let res = fmu.resource_uri();
         let file = std::fs::read_dir(fmu.resources())
             .unwrap()
@@ -804,7 +806,7 @@ fn instantiate_arguments() {
         } else {
             "FlexJointPlant"
         };
-        let og = Fmu::get(other).md.guid.clone();
+        let og = Fmu::get(other).md.doc.guid.to_string();
         let of_other = format!("GUID of {other}");
         let one_changed = guid.replacen('-', "_", 1);
         for (what, guid) in [

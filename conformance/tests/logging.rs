@@ -68,8 +68,8 @@ fn categories_filtering_and_escaping() {
         let id = format!("{} {}", fmu.id, kind.short());
         cases.check(
             &format!("{id}: <LogCategories> are the standard ones"),
-            fmu.md.log_categories == STANDARD,
-            || format!("{:?}", fmu.md.log_categories),
+            fmu.md.log_categories() == STANDARD,
+            || format!("{:?}", fmu.md.log_categories()),
         );
         let mut c = Logged {
             cases: &mut cases,

@@ -5,8 +5,10 @@
 //! variability checks, the GUID it accepts) and by `cargo xtask bundle`
 //! (the XML written into the archive), so the two cannot drift.
 
+pub mod read;
 pub mod xml;
 
+pub use read::ReadModelDescription;
 pub use xml::{from_xml, to_xml};
 
 use sha2::{Digest, Sha256};

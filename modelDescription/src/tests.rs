@@ -1,4 +1,5 @@
 use super::*;
+use crate::xml::TypeElement;
 
 fn sample() -> ModelDescription {
     ModelDescription {
@@ -250,4 +251,44 @@ fn reading_names_a_wrong_root_and_a_missing_attribute() {
     assert!(e.contains("no <fmiModelDescription> element"), "{e}");
     let e = from_xml(r#"<fmiModelDescription fmiVersion="2.0" modelName="M"/>"#).unwrap_err();
     assert!(e.contains("guid"), "{e}");
+}
+
+const READ_XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{abc}">
+  <CoSimulation modelIdentifier="M_cs"/>
+  <ModelVariables>
+    <ScalarVariable name="q[1]" valueReference="0" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="seed" valueReference="7" causality="parameter" variability="fixed">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="flag &amp; more" valueReference="8" causality="parameter">
+      <Boolean start="false"/>
+    </ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>"#;
+
+#[test]
+fn scans_names_types_and_value_references() {
+    let md = ReadModelDescription::parse(READ_XML).unwrap();
+    assert_eq!(md.doc.guid, "{abc}");
+    assert_eq!(md.co_simulation(), Some("M_cs"));
+    assert_eq!(md.model_exchange(), None);
+    assert_eq!(md.variables.len(), 3);
+    let s = md.variable("seed").unwrap();
+    assert_eq!((s.value_reference, s.var_type), (7, TypeElement::Integer));
+    assert_eq!(s.start.as_deref(), Some("3"));
+    let f = md.variable("flag & more").unwrap();
+    assert_eq!(f.var_type, TypeElement::Boolean);
+    assert_eq!(f.variability, "continuous");
+    assert_eq!(md.count_indexed("q"), 1);
+    assert!(md.vr("nope").unwrap_err().contains("nope"));
+}
+
+#[test]
+fn reading_refuses_a_name_declared_twice() {
+    let twice = READ_XML.replace("name=\"seed\"", "name=\"q[1]\"");
+    let e = ReadModelDescription::parse(&twice).unwrap_err();
+    assert!(e.contains("q[1] is declared twice"), "{e}");
 }

@@ -57,7 +57,7 @@ fn closed_loop(c: &mut Criterion) {
                 let t = Instant::now();
                 let o = run_loop(&mut ctl, &mut plant, &cfg).unwrap();
                 total += t.elapsed();
-                assert!(!o.diverged);
+                assert!(!o.diverged());
                 black_box(o);
             }
             total
@@ -90,7 +90,7 @@ fn closed_loop(c: &mut Criterion) {
             let mut total = Duration::ZERO;
             for _ in 0..iters {
                 let o = run_system(&system, &three).unwrap();
-                assert!(!o.diverged);
+                assert!(!o.diverged());
                 total += Duration::from_secs_f64(o.loop_s);
                 black_box(o);
             }

@@ -137,13 +137,11 @@ pub struct Outcome {
     pub samples: usize,
     pub dt: f64,
     pub n: usize,
-    /// An FMU refused a step (or a get/set failed).
-    pub discarded: bool,
-    /// Discarded, or |e| > e_limit at some sample.
-    pub diverged: bool,
-    pub diverged_at: Option<f64>,
+    /// The first sample at which |e| > e_limit (the run goes on).
     pub lost_at: Option<f64>,
+    /// When an FMU refused a step, or a get/set failed (the run stops).
     pub discarded_at: Option<f64>,
+    /// Why the run stopped or was lost (empty if neither).
     pub message: String,
     /// Mean of e^2 over all samples and joints (None if discarded).
     pub mse: Option<f64>,
@@ -159,6 +157,23 @@ pub struct Outcome {
     /// The stepping loop alone.
     pub loop_s: f64,
     pub series: Option<Series>,
+}
+
+impl Outcome {
+    /// An FMU refused a step (or a get/set failed).
+    pub fn discarded(&self) -> bool {
+        self.discarded_at.is_some()
+    }
+
+    /// Discarded, or |e| > e_limit at some sample.
+    pub fn diverged(&self) -> bool {
+        self.lost_at.is_some() || self.discarded()
+    }
+
+    /// When the run was lost, else when it was discarded.
+    pub fn diverged_at(&self) -> Option<f64> {
+        self.lost_at.or(self.discarded_at)
+    }
 }
 
 /// Loads both archives and runs the closed loop. An `Err` is a set-up
@@ -192,7 +207,7 @@ pub fn run_loop(
 ) -> Result<Outcome, String> {
     let n = plant.md.count_indexed("u");
     if n == 0 {
-        return Err(format!("{}: no inputs u[1..]", plant.md.model_name));
+        return Err(format!("{}: no inputs u[1..]", plant.md.model_name()));
     }
     let topology = Topology::new(
         vec!["controller".into(), "plant".into()],

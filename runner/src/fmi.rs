@@ -115,7 +115,7 @@ struct Loaded {
 /// A loaded archive: its model description and binary.
 pub struct Fmu {
     pub path: PathBuf,
-    pub md: ModelDescription,
+    pub md: Arc<ModelDescription>,
     /// Connectors, units and direct feedthrough (for ordering a system).
     pub interface: ssp::fmu::Interface,
     /// `file://` URI of the unpacked `resources/` folder.
@@ -147,15 +147,15 @@ impl Fmu {
             .map_err(|e| format!("{shown}: modelDescription.xml: {e}"))?;
         let md = ModelDescription::parse(&xml).map_err(|e| format!("{shown}: {e}"))?;
         let interface = ssp::fmu::Interface::parse(&xml, &shown).map_err(|e| e.to_string())?;
-        if md.fmi_version != "2.0" {
+        if md.doc.fmi_version != "2.0" {
             return Err(format!(
                 "{shown}: fmiVersion {:?}, this master runs FMI 2.0",
-                md.fmi_version
+                md.doc.fmi_version
             ));
         }
         let id = md
-            .co_simulation
-            .clone()
+            .co_simulation()
+            .map(str::to_string)
             .ok_or_else(|| format!("{shown}: the FMU has no Co-Simulation interface"))?;
         let so = dir
             .path()
@@ -174,10 +174,11 @@ impl Fmu {
             .map_err(|e| format!("{shown}: cannot load {}: {e}", so.display()))?;
         let functions = unsafe { resolve(&lib) }.map_err(|e| format!("{shown}: {e}"))?;
         let resource_uri = CString::new(file_uri(&dir.path().join("resources"))).unwrap();
-        let guid = CString::new(md.guid.clone()).map_err(|e| format!("{shown}: guid: {e}"))?;
+        let guid =
+            CString::new(md.doc.guid.as_bytes()).map_err(|e| format!("{shown}: guid: {e}"))?;
         Ok(Fmu {
             path,
-            md,
+            md: Arc::new(md),
             interface,
             resource_uri,
             guid,
@@ -302,7 +303,7 @@ fn parse_real(s: &str) -> Option<f64> {
 pub struct Instance {
     c: fmi2Component,
     pub name: String,
-    pub md: ModelDescription,
+    pub md: Arc<ModelDescription>,
     loaded: Arc<Loaded>,
     _callbacks: Box<fmi2CallbackFunctions>,
     sink: Box<LogSink>,
@@ -473,7 +474,7 @@ impl Instance {
         let v = self
             .md
             .variable(name)
-            .ok_or_else(|| format!("{name} is not a variable of {}", self.md.model_name))?
+            .ok_or_else(|| format!("{name} is not a variable of {}", self.md.model_name()))?
             .clone();
         let bad = || format!("{name} ({:?}): cannot use {value}", v.var_type);
         let vr = [v.value_reference];
@@ -517,7 +518,7 @@ impl Instance {
         let v = self
             .md
             .variable(name)
-            .ok_or_else(|| format!("{name} is not a variable of {}", self.md.model_name))?
+            .ok_or_else(|| format!("{name} is not a variable of {}", self.md.model_name()))?
             .clone();
         let vr = [v.value_reference];
         match v.var_type {

@@ -63,7 +63,10 @@ fn list(path: &Path) -> Result<(), String> {
     let md = &fmu.md;
     println!(
         "{} (guid {}, CS {:?}, ME {:?})",
-        md.model_name, md.guid, md.co_simulation, md.model_exchange
+        md.model_name(),
+        md.doc.guid,
+        md.co_simulation(),
+        md.model_exchange()
     );
     for v in &md.variables {
         println!(
@@ -221,7 +224,7 @@ fn main_() -> Result<(), String> {
             o.dt,
             o.max_abs_e,
             o.max_abs_u,
-            o.diverged,
+            o.diverged(),
             if o.message.is_empty() {
                 String::new()
             } else {

@@ -68,7 +68,7 @@ impl<'a> System<'a> {
     pub fn closed_loop(controller: &'a Fmu, plant: &'a Fmu) -> Result<System<'a>, String> {
         let n = plant.md.count_indexed("u");
         if n == 0 {
-            return Err(format!("{}: no inputs u[1..]", plant.md.model_name));
+            return Err(format!("{}: no inputs u[1..]", plant.md.model_name()));
         }
         Ok(System {
             components: vec![
@@ -275,7 +275,7 @@ fn setting_target<'n>(
                     "{name} is a variable of neither {}",
                     insts
                         .iter()
-                        .map(|x| x.md.model_name.as_str())
+                        .map(|x| x.md.model_name())
                         .collect::<Vec<_>>()
                         .join(" nor ")
                 )),
@@ -387,7 +387,7 @@ pub fn run_system_loop(
     };
     let n = insts[pi].md.count_indexed("u");
     if n == 0 {
-        return Err(format!("{}: no inputs u[1..]", insts[pi].md.model_name));
+        return Err(format!("{}: no inputs u[1..]", insts[pi].md.model_name()));
     }
     let mut visits = plan(sys, insts)?;
     let at = |c: usize| visits.iter().position(|v| v.component == c).unwrap();
@@ -436,7 +436,7 @@ pub fn run_system_loop(
     let late = (0.5 / h - 1e-9).ceil() as usize;
     let late_1s = (1.0 / h - 1e-9).ceil() as usize;
     let late_6s = (6.0 / h - 1e-9).ceil() as usize;
-    let mut diverged_at = None;
+    let mut discarded_at = None;
     let mut message = String::new();
     let mut status = vec![Status::Ok; m];
     let t_loop = Instant::now();
@@ -444,14 +444,14 @@ pub fn run_system_loop(
         let t = k as f64 * h;
         for v in visits.iter_mut() {
             if let Err(failure) = v.run(insts, &sys.names) {
-                (diverged_at, message) = (Some(t), failure);
+                (discarded_at, message) = (Some(t), failure);
                 break 'run;
             }
         }
         if let Some((ls, vr, tl)) = load.as_mut() {
             tl.fill(ls.at(t));
             if !insts[pi].set_real_raw(vr, tl).is_ok() {
-                (diverged_at, message) = (Some(t), "plant fmi2SetReal(tau_L) failed".into());
+                (discarded_at, message) = (Some(t), "plant fmi2SetReal(tau_L) failed".into());
                 break;
             }
         }
@@ -491,7 +491,7 @@ pub fn run_system_loop(
             worst = worst.max(*st);
         }
         if worst > Status::Warning {
-            diverged_at = Some(t);
+            discarded_at = Some(t);
             // As cosim.py: the last message of the components' logs in
             // declaration order.
             message = insts
@@ -507,11 +507,11 @@ pub fn run_system_loop(
         }
     }
     let loop_s = t_loop.elapsed().as_secs_f64();
-    let done = match diverged_at {
+    let done = match discarded_at {
         None => steps,
         Some(t) => (t / h).round() as usize + 1,
     };
-    let discarded = diverged_at.is_some();
+    let discarded = discarded_at.is_some();
     if !discarded {
         if let Some(t) = lost_at {
             message = format!("|e| exceeded {:?} rad at t = {t:.4} s", cfg.e_limit);
@@ -527,11 +527,8 @@ pub fn run_system_loop(
         samples: steps,
         dt: h,
         n,
-        discarded,
-        diverged: discarded || lost_at.is_some(),
-        diverged_at: lost_at.or(diverged_at),
         lost_at,
-        discarded_at: diverged_at,
+        discarded_at,
         message,
         mse: (!discarded).then(|| sum_e2 / (steps * n) as f64),
         max_abs_e: max_e,

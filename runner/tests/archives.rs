@@ -60,7 +60,7 @@ fn runs_every_archive_in_target_fmu() {
     for p in all_archives() {
         let fmu = Fmu::load(&p).unwrap_or_else(|e| panic!("{e}"));
         let md = &fmu.md;
-        assert!(md.co_simulation.is_some(), "{}: no CS", p.display());
+        assert!(md.co_simulation().is_some(), "{}: no CS", p.display());
         if md.variable("der(q[1])").is_some() {
             plants.push((p.clone(), md.count_indexed("u")));
         } else {
@@ -81,8 +81,8 @@ fn runs_every_archive_in_target_fmu() {
             assert_eq!(o.n, *np, "{what}");
             let default_pair = default_set().contains(&stem(c)) && default_set().contains(&stem(p));
             if default_pair {
-                assert!(!o.diverged, "{what}: {}", o.message);
-            } else if o.diverged {
+                assert!(!o.diverged(), "{what}: {}", o.message);
+            } else if o.diverged() {
                 // Other robot-file builds (`--robot`) derive their defaults
                 // from the file, which is no guarantee for every robot: the
                 // runner must report the run, not fail.
@@ -95,7 +95,7 @@ fn runs_every_archive_in_target_fmu() {
             if let Some(mse) = o.mse {
                 assert!(mse > 0.0 && !mse.is_nan(), "{what}: mse {mse}");
             } else {
-                assert!(o.discarded && o.discarded_at.is_some(), "{what}");
+                assert!(o.discarded() && o.discarded_at.is_some(), "{what}");
             }
             assert!(o.max_abs_u > 0.0 && o.max_abs_u.is_finite(), "{what}");
             assert!(o.loop_s > 0.0 && o.wall_s >= o.loop_s, "{what}");
@@ -182,8 +182,8 @@ fn a_refused_step_is_reported_not_an_error() {
         cfg = cfg.set(Target::Controller, k, Value::Number(v));
     }
     let o = run(&cfg).unwrap();
-    assert!(o.diverged, "{o:?}");
-    if o.discarded {
+    assert!(o.diverged(), "{o:?}");
+    if o.discarded() {
         assert!(o.mse.is_none() && !o.message.is_empty());
         assert!(o.discarded_at.unwrap() < 10.0);
     }

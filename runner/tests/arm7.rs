@@ -24,7 +24,7 @@ fn derived_composite_tracks_the_seven_joint_arm_with_its_defaults() {
     cfg.t_end = 5.0;
     cfg.h = 1e-4;
     let o = run(&cfg).unwrap_or_else(|e| panic!("{e}"));
-    assert!(!o.diverged, "diverged at {:?}: {}", o.lost_at, o.message);
+    assert!(!o.diverged(), "diverged at {:?}: {}", o.lost_at, o.message);
     assert_eq!((o.n, o.samples), (7, 50_000));
     let mse = o.mse.expect("not discarded");
     eprintln!("FlexJointArm7_Composite: MSE {mse:.3e}");
@@ -44,7 +44,7 @@ fn tracked(ctrl: &str, plant: &[(String, f64)], h: f64) -> (f64, Vec<f64>) {
         cfg = cfg.set(Target::Plant, name, Value::Number(*v));
     }
     let o = run(&cfg).unwrap_or_else(|e| panic!("{e}"));
-    assert!(!o.diverged, "diverged at {:?}: {}", o.lost_at, o.message);
+    assert!(!o.diverged(), "diverged at {:?}: {}", o.lost_at, o.message);
     assert_eq!((o.n, o.samples), (7, (5.0 / h).round() as usize));
     let s = o.series.as_ref().expect("recorded");
     let k = s.t.len() as f64;
@@ -140,9 +140,10 @@ fn derived_composite_tracks_changed_arms_with_the_nominal_defaults() {
         }
         let o = run(&cfg).unwrap_or_else(|e| panic!("{what}: {e}"));
         assert!(
-            !o.diverged,
+            !o.diverged(),
             "{what}: diverged at {:?}: {}",
-            o.lost_at, o.message
+            o.lost_at,
+            o.message
         );
         let mse = o.mse.expect("not discarded");
         eprintln!("FlexJointArm7_Composite, {what}: MSE {mse:.3e}");

@@ -43,10 +43,11 @@ fn track_on(controller: &str, plant: &[(String, f64)], paper_law: bool) -> (Vec<
     cfg.record = true;
     let o = run(&cfg).unwrap_or_else(|e| panic!("{controller}: {e}"));
     assert!(
-        !o.diverged,
+        !o.diverged(),
         "{controller}: diverged at {:?}: {} (a FlexJointPlant3 archive from before the \
          robot-file defaults? rerun cargo xtask bundle)",
-        o.lost_at, o.message
+        o.lost_at,
+        o.message
     );
     assert_eq!((o.n, o.samples), (3, 100_000), "{controller}");
     let s = o.series.expect("recorded");

@@ -21,7 +21,10 @@ fn same(a: &flexjoint_cosim::Outcome, b: &flexjoint_cosim::Outcome) {
     assert_eq!(a.mse.map(f64::to_bits), b.mse.map(f64::to_bits));
     assert_eq!(a.max_abs_u.to_bits(), b.max_abs_u.to_bits());
     assert_eq!(a.max_abs_e.to_bits(), b.max_abs_e.to_bits());
-    assert_eq!((a.samples, a.n, a.diverged), (b.samples, b.n, b.diverged));
+    assert_eq!(
+        (a.samples, a.n, a.diverged()),
+        (b.samples, b.n, b.diverged())
+    );
     assert_eq!(a.message, b.message);
 }
 

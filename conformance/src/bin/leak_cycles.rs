@@ -27,14 +27,17 @@ fn check(what: &str, got: i32, want: i32) -> Result<(), String> {
 
 fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
     let md = &fmu.md;
-    let inputs = md.real_inputs();
+    let inputs = archive::reals(md, "input");
     let outputs: Vec<u32> = md
+        .variables
+        .iter()
         .filter(|v| v.causality == "output")
         .map(|v| v.value_reference)
         .collect();
     let param = md
-        .filter(|v| v.causality == "parameter" && v.var_type == BaseType::Real)
-        .next()
+        .variables
+        .iter()
+        .find(|v| v.causality == "parameter" && v.var_type == BaseType::Real)
         .unwrap();
     let inst = Instance::with_logging(fmu, kind, &format!("leak{i}"), i.is_multiple_of(10));
     check("fmi2SetupExperiment", inst.setup(0.0, Some(1.0)), OK)?;
@@ -45,7 +48,7 @@ fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
     )?;
     check("fmi2EnterInitializationMode", inst.enter_init(), OK)?;
     check("fmi2ExitInitializationMode", inst.exit_init(), OK)?;
-    let n = md.n_states;
+    let n = md.n_states();
     let u: Vec<f64> = inputs.iter().map(|_| 0.1).collect();
     if kind == Kind::ModelExchange {
         let mut info = fmi::EventInfo::default();
