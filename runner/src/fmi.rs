@@ -146,7 +146,7 @@ impl Fmu {
         let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
             .map_err(|e| format!("{shown}: modelDescription.xml: {e}"))?;
         let md = ModelDescription::parse(&xml).map_err(|e| format!("{shown}: {e}"))?;
-        let interface = ssp::fmu::Interface::parse(&xml, &shown).map_err(|e| e.to_string())?;
+        let interface = ssp::fmu::Interface::of(&md, &shown).map_err(|e| e.to_string())?;
         if md.doc.fmi_version != "2.0" {
             return Err(format!(
                 "{shown}: fmiVersion {:?}, this master runs FMI 2.0",

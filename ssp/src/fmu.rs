@@ -6,6 +6,7 @@
 
 use crate::{BaseUnit, Connector, ConnectorType, Kind, Unit, XmlError};
 use model_description::xml::{TypeElement, XmlUnit};
+use model_description::ReadModelDescription;
 
 /// What [`Interface::parse`] reads.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -32,24 +33,32 @@ impl Interface {
     /// Reads the text of `modelDescription.xml` (through the
     /// `model-description` crate's types); `what` names it in errors.
     pub fn parse(xml: &str, what: &str) -> Result<Interface, XmlError> {
-        let mut md =
-            model_description::from_xml(xml).map_err(|e| XmlError(format!("{what}: {e}")))?;
+        let md = ReadModelDescription::parse(xml).map_err(|e| XmlError(format!("{what}: {e}")))?;
+        Interface::of(&md, what)
+    }
+
+    /// The interface of a model description already read; `what` names it
+    /// in errors.
+    pub fn of(md: &ReadModelDescription, what: &str) -> Result<Interface, XmlError> {
         let variables: Vec<Variable> = md
-            .take_variables()
-            .into_iter()
+            .variables
+            .iter()
             .map(|v| Variable {
                 var_type: match v.var_type {
-                    TypeElement::Real => ConnectorType::Real { unit: v.unit },
+                    TypeElement::Real => ConnectorType::Real {
+                        unit: v.unit.clone(),
+                    },
                     TypeElement::Integer | TypeElement::Enumeration => ConnectorType::Integer {},
                     TypeElement::Boolean => ConnectorType::Boolean {},
                     TypeElement::String => ConnectorType::String {},
                 },
-                name: v.name,
-                causality: v.causality,
+                name: v.name.clone(),
+                causality: v.causality.clone(),
             })
             .collect();
-        let mut outputs = Vec::with_capacity(md.structure.outputs.unknowns.len());
-        for u in &md.structure.outputs.unknowns {
+        let unknowns = &md.doc.structure.outputs.unknowns;
+        let mut outputs = Vec::with_capacity(unknowns.len());
+        for u in unknowns {
             let deps = u.dependency_indices().map_err(|e| {
                 XmlError(format!(
                     "{what}: Unknown index={}: dependencies: {e}",
@@ -64,11 +73,10 @@ impl Interface {
             }
             outputs.push((u.index, deps));
         }
-        let units = md.units.units.into_iter().map(unit).collect();
         Ok(Interface {
-            model_name: md.model_name.into_owned(),
+            model_name: md.model_name().to_string(),
             variables,
-            units,
+            units: md.doc.units.units.iter().map(unit).collect(),
             outputs,
         })
     }
@@ -114,11 +122,11 @@ impl Interface {
 
 /// A `<Unit>` as SSP writes it: the attributes at the standard's default
 /// (exponent 0, factor 1, offset 0) left out.
-fn unit(u: XmlUnit<'_>) -> Unit {
-    let b = u.base;
+fn unit(u: &XmlUnit<'_>) -> Unit {
+    let b = &u.base;
     let exponent = |x: i32| (x != 0).then_some(x);
     Unit {
-        name: u.name.into_owned(),
+        name: u.name.to_string(),
         base_unit: BaseUnit {
             kg: exponent(b.kg),
             m: exponent(b.m),
