@@ -191,6 +191,21 @@ fn the_arm7_resources_load_as_a_seven_joint_arm_starting_at_q0() {
         e.contains("Ixx[3]") && e.contains("panda_link3") && e.contains("triangle"),
         "{e}"
     );
+    // A non-finite component is named itself, not as the tensor's Ixx.
+    let (mut p, _) = Plant::load(&dir).unwrap();
+    p.set_real(PlantVar::Inertial(5, 2), f64::INFINITY); // Ixy[3]
+    let e = p.exit_initialization(0.0).unwrap_err();
+    assert!(
+        e.contains("invalid parameter Ixy[3]") && e.contains("finite"),
+        "{e}"
+    );
+    let (mut p, _) = Plant::load(&dir).unwrap();
+    p.set_real(PlantVar::Inertial(7, 2), -1.0); // Iyy[3]
+    let e = p.exit_initialization(0.0).unwrap_err();
+    assert!(
+        e.contains("invalid parameter Iyy[3]") && e.contains("> 0"),
+        "{e}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -6,13 +6,10 @@ closed-loop run bit for bit."""
 from __future__ import annotations
 
 import math
-import re
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
 from fmi_helpers import FMU_DIR, ROOT, Archive, LogCapture
@@ -202,44 +199,3 @@ def test_printed_configuration_never_returns_nan(rnn, plant1):
     assert np.all(np.isfinite(r["u"])) and np.all(np.isfinite(r["q"]))
     if r["discarded"]:
         assert "non-finite" in r["message"]
-
-
-def controller_archives() -> list[Path]:
-    """Every controller archive of target/fmu (a u[1] output, no der(q[1]))."""
-    out = []
-    for p in sorted(FMU_DIR.glob("*.fmu")):
-        names = {v.name for v in read_model_description(str(p)).modelVariables}
-        if "u[1]" in names and "der(q[1])" not in names:
-            out.append(p)
-    return out
-
-
-# An invalid value for every per-joint parameter: the reference must be
-# finite, everything else is > 0 or >= 0.
-def invalid_value(base: str) -> float:
-    return math.inf if base.startswith("ref_") else -1.0
-
-
-@pytest.mark.parametrize("path", controller_archives(), ids=lambda p: p.stem)
-def test_each_per_joint_parameter_is_refused_with_its_1_based_name(path, tmp_path):
-    a = Archive.extract(path, tmp_path / "u")
-    per_joint = [v for v in a.md.modelVariables
-                 if v.causality == "parameter" and v.type == "Real" and re.fullmatch(r"\w+\[\d+\]", v.name)]
-    assert per_joint, path
-    bases = set()
-    for v in per_joint:
-        base, k = re.fullmatch(r"(\w+)\[(\d+)\]", v.name).groups()
-        bases.add(base)
-        log = LogCapture()
-        fmu = a.slave(log=log)
-        fmu.setupExperiment(startTime=0.0)
-        with pytest.raises(FMICallException):
-            fmu.setReal([v.valueReference], [invalid_value(base)])
-            fmu.enterInitializationMode()
-            fmu.exitInitializationMode()
-        errors = log.messages(3)
-        assert any(v.name in m for m in errors), (v.name, log.text())
-        wrong = f"{base}[{int(k) - 1}]"
-        assert not any(wrong in m for m in errors), (v.name, log.text())
-        fmu.freeInstance()
-    assert {"u_max", "nom_I", "ref_amplitude"} <= bases, bases

@@ -22,6 +22,9 @@ pub struct SpatialJoint {
     pub axis: V3<f64>,
 }
 
+/// The FMU names of `Inertial::inertia`'s six components, in its order.
+const INERTIA_COMPONENTS: [&str; 6] = ["Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"];
+
 /// The inertial parameters of one link, in the link's (joint's) frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Inertial {
@@ -238,9 +241,20 @@ impl SpatialRobot {
                     format!("must be finite and > 0 (got {})", l.m),
                 );
             }
-            for (k, c) in ["com_x", "com_y", "com_z"].into_iter().zip(l.com) {
+            let components = ["com_x", "com_y", "com_z"].into_iter().zip(l.com);
+            let moments = INERTIA_COMPONENTS.into_iter().zip(l.inertia);
+            for (k, c) in components.chain(moments) {
                 if !c.is_finite() {
                     return err(k, Some(idx), format!("must be finite (got {c})"));
+                }
+            }
+            // A positive definite tensor has a positive diagonal; checked
+            // first, the moment at fault is named rather than the tensor.
+            for i in [0, 3, 5] {
+                let c = l.inertia[i];
+                if c <= 0.0 {
+                    let name = INERTIA_COMPONENTS[i];
+                    return err(name, Some(idx), format!("must be > 0 (got {c})"));
                 }
             }
             if let Err(e) = check_tensor(&l.tensor()) {
