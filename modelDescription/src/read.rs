@@ -76,12 +76,16 @@ impl ReadModelDescription {
         self.by_name.get(name).map(|&i| &self.variables[i])
     }
 
-    /// The value reference of the variable called `name`, or an error
-    /// naming it and the model.
-    pub fn vr(&self, name: &str) -> Result<u32, String> {
+    /// The variable called `name`, or an error naming it and the model.
+    pub fn require(&self, name: &str) -> Result<&ReadVariable, String> {
         self.variable(name)
-            .map(|v| v.value_reference)
             .ok_or_else(|| format!("{name} is not a variable of {}", self.doc.model_name))
+    }
+
+    /// The value reference of the variable called `name`, or the error of
+    /// [`Self::require`].
+    pub fn vr(&self, name: &str) -> Result<u32, String> {
+        self.require(name).map(|v| v.value_reference)
     }
 
     /// The number of variables named `prefix[i]` for i = 1, 2, ... without

@@ -471,11 +471,7 @@ impl Instance {
 
     /// Sets a variable by name, converting `value` to its type.
     pub fn set_by_name(&mut self, name: &str, value: &Value) -> Result<(), String> {
-        let v = self
-            .md
-            .variable(name)
-            .ok_or_else(|| format!("{name} is not a variable of {}", self.md.model_name()))?
-            .clone();
+        let v = self.md.require(name)?.clone();
         let bad = || format!("{name} ({:?}): cannot use {value}", v.var_type);
         let vr = [v.value_reference];
         let r = match v.var_type {
@@ -515,11 +511,7 @@ impl Instance {
 
     /// Reads a Real, Integer or Boolean variable by name, as f64.
     pub fn get_by_name(&mut self, name: &str) -> Result<f64, String> {
-        let v = self
-            .md
-            .variable(name)
-            .ok_or_else(|| format!("{name} is not a variable of {}", self.md.model_name()))?
-            .clone();
+        let v = self.md.require(name)?.clone();
         let vr = [v.value_reference];
         match v.var_type {
             VarType::Real => {
