@@ -5,10 +5,8 @@
 //! binary serves.
 
 use crate::{cargo, root, run};
-use flexjoint_control::JointModel;
-use flexjoint_dynamics::spatial::SpatialRobot;
+use flexjoint_control::{DefaultValue, Defaults, RobotDesign, Severity};
 use flexjoint_dynamics::RobotFile;
-use flexjoint_dynamics::{JointNominals, Link, Robot};
 use std::ffi::{c_char, CStr, CString};
 use std::fs;
 use std::io::Write;
@@ -123,12 +121,15 @@ fn default_archives() -> Result<Vec<Archive>, String> {
         plant_archive(&r.join("paper-single-link.toml"), "FlexJointPlant")?,
         plant_archive(&r.join("two-link.toml"), "FlexJointPlant2")?,
         controller_archive("RnnDscController", "rnn-dsc", 1, None),
-        controller_archive("RnnDscController2", "rnn-dsc", 2, None),
         controller_archive("CompositeController", "composite", 1, None),
-        preset_composite(&r.join("two-link.toml"), "CompositeController2")?,
         sensors_archive("JointSensors", 1),
         sensors_archive("JointSensors2", 2),
     ];
+    v.extend(preset_controllers(
+        &r.join("two-link.toml"),
+        "RnnDscController2",
+        "CompositeController2",
+    )?);
     // The robot-file example, so that its closed loop is tested on every build
     // (flexjoint-cosim/tests/robot_file.rs).
     v.extend(robot_archives(
@@ -139,208 +140,99 @@ fn default_archives() -> Result<Vec<Archive>, String> {
     Ok(v)
 }
 
-/// The composite baseline for a preset plant built without a robot-file suffix
-/// (`CompositeController2` for FlexJointPlant2): the `[defaults]` derived from
-/// the preset's robot file as for a robot-file build ([`RobotDefaults::composite`]
-/// and the file's nominal model), with the preset's own built-in reference (the
-/// one RnnDscController2 tracks), so that both controllers of the plant track
-/// the same q_d.
-fn preset_composite(file: &Path, id: &str) -> Result<Archive, String> {
+/// The `[defaults]` of a design as the archive's TOML.
+pub fn defaults_table(d: &Defaults) -> toml::Table {
+    d.iter()
+        .map(|(k, v)| {
+            let v = match v {
+                DefaultValue::Real(x) => toml::Value::Float(*x),
+                DefaultValue::PerJoint(x) => floats(x),
+                DefaultValue::Bool(b) => toml::Value::Boolean(*b),
+                DefaultValue::Integer(i) => toml::Value::Integer(*i),
+            };
+            (k.to_string(), v)
+        })
+        .collect()
+}
+
+/// The design rule's view of a robot file (`text`, relative paths from
+/// `file`'s folder): parsed and checked by the plant's own reader, so a bad
+/// file fails here with the variable named. Returns the plant's URDF text too.
+pub fn robot_design(file: &Path, text: &str, urdf: Option<&str>) -> Result<RobotDesign, String> {
     let at = |e: String| format!("{}: {e}", file.display());
-    let robot = RobotFile::parse(&read(file, fmi_export::MAX_RESOURCE_BYTES)?)
-        .map_err(at)?
-        .robot();
-    robot.validate().map_err(|e| at(e.to_string()))?;
-    let d = RobotDefaults::new(&robot);
-    let mut comp = d.composite();
-    comp.extend(d.nominal_model(&d.m_eff));
-    Ok(controller_archive(id, "composite", robot.n(), Some(comp)))
-}
-
-/// `sp_Gamma` of a spatial arm's RnnDsc: the network adapts (the law's default
-/// for n >= 2 is 0). On FlexJointArm7 it lowers the MSE 5-14 % on the nominal
-/// arm and each validation arm (docs/robots.md).
-pub const SPATIAL_SP_GAMMA: f64 = 20.0;
-
-/// Amplitude of the built-in reference of a --robot build, on every joint:
-/// 0.5 rad (the two-link's), not the single link's 1 rad (docs/STUDY.md).
-pub const ROBOT_REF_AMPLITUDE: f64 = 0.5;
-
-/// Per-joint defaults derived from a robot file: the dynamics crate's nominal
-/// quantities at rest ([`JointNominals`]) and the design rules of `flexjoint_control::JointModel`.
-#[derive(Debug, Clone, PartialEq)]
-struct RobotDefaults {
-    nominal: JointNominals,
-    joints: Vec<JointModel>,
-}
-
-impl std::ops::Deref for RobotDefaults {
-    type Target = JointNominals;
-    fn deref(&self) -> &JointNominals {
-        &self.nominal
+    let parsed = RobotFile::parse(text).map_err(at)?;
+    if parsed.is_spatial() {
+        let urdf = urdf.ok_or_else(|| at("a spatial robot file needs its URDF".into()))?;
+        let robot = parsed.spatial(urdf).map_err(at)?;
+        robot.validate().map_err(|e| at(e.to_string()))?;
+        let u_max: Option<Vec<f64>> = parsed.joint.iter().map(|j| j.u_max).collect();
+        Ok(RobotDesign::spatial(&robot, &parsed.start_angles(), u_max))
+    } else {
+        let robot = parsed.robot();
+        robot.validate().map_err(|e| at(e.to_string()))?;
+        Ok(RobotDesign::planar(&robot))
     }
 }
 
-impl RobotDefaults {
-    fn new(robot: &Robot) -> RobotDefaults {
-        let nominal = JointNominals::at_rest(robot);
-        let joints = JointModel::of_nominals(&nominal, robot);
-        RobotDefaults { nominal, joints }
+/// The rule's findings on a design ([`RobotDesign::findings`]): a quantity
+/// the derived controllers cannot work with refuses the build, naming the
+/// joint and the quantity; one outside the region the rule was validated on
+/// is printed as a warning. Returns the warnings.
+pub fn check_design(d: &RobotDesign, file: &Path, id: &str) -> Result<Vec<String>, String> {
+    let mut warnings = Vec::new();
+    let mut refused = Vec::new();
+    for f in d.findings() {
+        match f.severity {
+            Severity::Refuse => refused.push(format!("{f}")),
+            Severity::Warn => {
+                let w = format!("{id}: {f}");
+                eprintln!("warning: {w}");
+                warnings.push(w);
+            }
+        }
     }
+    if refused.is_empty() {
+        Ok(warnings)
+    } else {
+        Err(format!(
+            "{}: the derived controllers of {id} would not hold: {}",
+            file.display(),
+            refused.join("; ")
+        ))
+    }
+}
 
-    /// A spatial arm: the inertia each joint sees at the start configuration
-    /// `q0` (the reference's centre), M(q0) by the arm's CRBA; no gravity
-    /// stiffness (the law's integral action carries the gravity load).
-    fn spatial(robot: &SpatialRobot, q0: &[f64]) -> RobotDefaults {
-        let nominal = JointNominals::spatial_at(robot, q0);
-        let joints = JointModel::of_spatial(&nominal, robot);
-        RobotDefaults { nominal, joints }
-    }
-
-    /// The nominal model of the file as controller parameters (`nom_*` per
-    /// joint), which the start plan, the command-filtered laws and the step
-    /// rule read: `nom_I` the link inertia given (`m_eff`, `1 / (M^-1)_ii` at
-    /// rest with the other joints free, as the two-link preset's, for the
-    /// paper's law; `m_diag`, `M_ii(q0)`, the slow model of the
-    /// singular-perturbation law), the drive's `nom_J`, `nom_K`, `nom_Fv`,
-    /// `nom_B`, and `nom_Mgl` the gravity stiffness. Both controller archives
-    /// of a build carry the same one, so their start plans agree.
-    fn nominal_model(&self, inertia: &[f64]) -> toml::Table {
-        let per =
-            |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
-        let mut t = toml::Table::new();
-        t.insert("nom_I".into(), floats(inertia));
-        t.insert("nom_J".into(), per(|j| j.j));
-        t.insert("nom_K".into(), per(|j| j.k));
-        t.insert("nom_Mgl".into(), floats(&self.mgl));
-        t.insert("nom_Fv".into(), per(|j| j.fv));
-        t.insert("nom_B".into(), per(|j| j.b));
-        t
-    }
-
-    /// `[defaults]` of the RnnDsc archive's paper law (law = 2): `paper.K_nom`
-    /// and `paper.gain_s2` per joint ([`JointModel::k_nom`],
-    /// [`JointModel::gain_s2`]).
-    fn rnn_dsc(&self) -> (Vec<f64>, toml::Table) {
-        let k_nom: Vec<f64> = self.joints.iter().map(JointModel::k_nom).collect();
-        let gain_s2: Vec<f64> = self
-            .joints
-            .iter()
-            .zip(&k_nom)
-            .map(|(j, &k)| j.gain_s2(k))
-            .collect();
-        let mut t = toml::Table::new();
-        t.insert("paper.K_nom".into(), floats(&k_nom));
-        t.insert("paper.gain_s2".into(), floats(&gain_s2));
-        (k_nom, t)
-    }
-
-    /// `[defaults]` of a spatial arm's (or a planar chain of three joints or
-    /// more) RnnDsc archive beyond [`RobotDefaults::rnn_dsc`]:
-    /// `command_filtered = true` (the singular-perturbation RNN-DSC, `cf_law = 1`)
-    /// with per-joint gains from the composite's slow frequency `w_s` (0.15 w_e
-    /// on a spatial arm, 0.3 w_e on a planar chain; [`JointModel::sp_k1`] and the
-    /// rest), the network adapting with `sp_Gamma = 20` (the single link's;
-    /// docs/robots.md, "The derived RnnDsc on a URDF arm"). Its nominal model is
-    /// the slow one, [`RobotDefaults::nominal_model`] with `nom_I = M_ii(q0)`
-    /// (`nom_Mgl` is 0 on a spatial arm: the integrator carries the gravity load).
-    fn sp_rnn_dsc(&self) -> toml::Table {
-        let per =
-            |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
-        let mut t = toml::Table::new();
-        t.insert("sp.k1".into(), per(JointModel::sp_k1));
-        t.insert("sp.k2".into(), per(JointModel::sp_k2));
-        t.insert("sp.K_v".into(), per(JointModel::sp_k_v));
-        t.insert("sp.K_i".into(), per(JointModel::sp_k_i));
-        t.insert(
-            "sp.velocity_filter".into(),
-            toml::Value::Float(JointModel::sp_velocity_filter(&self.joints)),
-        );
-        t.insert("sp.Gamma".into(), toml::Value::Float(SPATIAL_SP_GAMMA));
-        t
-    }
-
-    /// `[defaults]` of the composite archive: the slow model M_ii(0) + J_i, Mgl_i,
-    /// Fv_i + B_i, and the single link's gains rescaled to each joint's elastic mode
-    /// (omega_n = 0.3 w_e, K_v = 0.6 J w_e; on the paper robot, w_e = 33.2 rad/s:
-    /// omega_n = 9.95, K_v = 19.9).
-    fn composite(&self) -> toml::Table {
-        let mut t = toml::Table::new();
-        let per =
-            |f: fn(&JointModel) -> f64| floats(&self.joints.iter().map(f).collect::<Vec<_>>());
-        let slow = JointModel::slow_model(&self.joints);
-        t.insert("inertia".into(), floats(&slow.inertia));
-        t.insert("mgl".into(), floats(&slow.mgl));
-        t.insert("damping".into(), floats(&slow.damping));
-        t.insert("omega_n".into(), per(JointModel::composite_omega_n));
-        t.insert("K_v".into(), per(JointModel::composite_k_v));
-        t
-    }
+/// A preset plant's controllers built without a robot-file suffix
+/// (`RnnDscController2`, `CompositeController2` for FlexJointPlant2): the
+/// `[defaults]` the rule derives from the preset's robot file as for a
+/// robot-file build ([`RobotDesign`]), with the preset's own built-in
+/// reference, so that both controllers of the plant track the same q_d and
+/// plan with the same nominal model.
+fn preset_controllers(file: &Path, rnn_id: &str, comp_id: &str) -> Result<[Archive; 2], String> {
+    let d = robot_design(file, &read(file, fmi_export::MAX_RESOURCE_BYTES)?, None)?;
+    check_design(&d, file, rnn_id)?;
+    let n = d.joints.len();
+    let rnn = defaults_table(&d.preset_defaults(d.rnn_dsc_gains()));
+    let comp = defaults_table(&d.preset_defaults(d.composite_gains()));
+    Ok([
+        controller_archive(rnn_id, "rnn-dsc", n, Some(rnn)),
+        controller_archive(comp_id, "composite", n, Some(comp)),
+    ])
 }
 
 /// The plant of a robot file plus both controllers and the sensors for its
 /// joints: `ID`, `ID_RnnDsc`, `ID_Composite`, `ID_Sensors`, the controllers'
-/// defaults derived from the file
-/// ([`RobotDefaults`]). The file is read by the plant's own parser and checked
-/// like at instantiation, so a bad file fails here with the variable named.
+/// defaults derived from the file ([`RobotDesign`]). The file is read by the
+/// plant's own parser and checked like at instantiation, so a bad file fails
+/// here with the variable named.
 fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
     let plant = plant_archive(file, id)?;
-    let at = |e: String| format!("{}: {e}", file.display());
-    let parsed = RobotFile::parse(&plant.resources[0].1).map_err(at)?;
-    let (d, links, rnn_extra, comp_extra) = if parsed.is_spatial() {
-        let robot = parsed.spatial(&plant.resources[1].1).map_err(at)?;
-        robot.validate().map_err(|e| at(e.to_string()))?;
-        let q0 = parsed.start_angles();
-        // The drive parameters the formulas read, as planar links.
-        let links: Vec<Link> = robot
-            .drives
-            .iter()
-            .map(|dr| Link {
-                m: 0.0,
-                l: 0.0,
-                lc: 0.0,
-                inertia: 0.0,
-                k: dr.k,
-                j: dr.j,
-                b: dr.b,
-                fv: dr.fv,
-                fc: dr.fc,
-            })
-            .collect();
-        let mut extra = toml::Table::new();
-        extra.insert("ref_offset".into(), floats(&q0));
-        let u_max: Vec<Option<f64>> = parsed.joint.iter().map(|j| j.u_max).collect();
-        if u_max.iter().all(Option::is_some) {
-            extra.insert(
-                "u_max".into(),
-                floats(&u_max.iter().map(|u| u.unwrap()).collect::<Vec<_>>()),
-            );
-        }
-        let d = RobotDefaults::spatial(&robot, &q0);
-        let mut rnn = extra.clone();
-        rnn.extend(d.sp_rnn_dsc());
-        (d, links, rnn, extra)
-    } else {
-        let robot = parsed.robot();
-        robot.validate().map_err(|e| at(e.to_string()))?;
-        let d = RobotDefaults::new(&robot);
-        let rnn = d.sp_rnn_dsc();
-        (d, robot.links, rnn, toml::Table::new())
-    };
-    // The real-loop law is every RnnDsc archive's default; the paper's law
-    // (law = 2) keeps its derived K_nom and gain_s2.
-    let (_, mut rnn) = d.rnn_dsc();
-    rnn.extend(rnn_extra);
-    let nominal = d.nominal_model(&d.m_diag);
-    rnn.extend(nominal.clone());
-    let mut comp = d.composite();
-    comp.extend(comp_extra);
-    comp.extend(nominal);
-    let reference = floats(&vec![ROBOT_REF_AMPLITUDE; links.len()]);
-    for defaults in [&mut rnn, &mut comp] {
-        defaults.insert("ref_amplitude".into(), reference.clone());
-    }
-    let n = links.len();
+    let urdf = plant.resources.get(1).map(|r| r.1.as_str());
+    let d = robot_design(file, &plant.resources[0].1, urdf)?;
+    check_design(&d, file, id)?;
+    let n = d.joints.len();
+    let rnn = defaults_table(&d.rnn_dsc_defaults());
+    let comp = defaults_table(&d.composite_defaults());
     Ok(vec![
         plant,
         controller_archive(&format!("{id}_RnnDsc"), "rnn-dsc", n, Some(rnn)),
@@ -503,29 +395,47 @@ fn model_description(lib: &Path, resources: &Path) -> Result<String, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use flexjoint_control::{JointModel, Rule};
+    use flexjoint_dynamics::{Link, Robot};
 
     fn paper_link() -> Link {
         Robot::paper_single_link().links[0]
     }
 
+    /// The `[defaults]` entry `key` of a design, as numbers.
+    fn entry(d: &Defaults, key: &str) -> Vec<f64> {
+        match &d
+            .iter()
+            .find(|(k, _)| *k == key)
+            .unwrap_or_else(|| panic!("{key}"))
+            .1
+        {
+            DefaultValue::PerJoint(v) => v.clone(),
+            DefaultValue::Real(x) => vec![*x],
+            DefaultValue::Bool(b) => vec![f64::from(u8::from(*b))],
+            DefaultValue::Integer(i) => vec![*i as f64],
+        }
+    }
+
     #[test]
     fn robot_defaults_of_the_paper_robot_are_its_nominal_model() {
-        let robot = Robot::paper_single_link();
-        let d = RobotDefaults::new(&robot);
-        assert!((d.m_diag[0] - 0.1).abs() < 1e-15 && (d.m_eff[0] - 0.1).abs() < 1e-15);
-        assert!((d.mgl[0] - 0.98).abs() < 1e-15);
-        let (k, rnn) = d.rnn_dsc();
-        assert!((k[0] - 100.0).abs() < 1e-9, "{k:?}");
-        let g = rnn["paper.gain_s2"].as_array().unwrap()[0]
-            .as_float()
-            .unwrap();
-        assert!((g - 1.0).abs() < 1e-12, "{g}");
-        let c = d.composite();
-        let first = |key: &str| c[key].as_array().unwrap()[0].as_float().unwrap();
-        assert!((first("inertia") - 1.1).abs() < 1e-12);
-        assert!((first("damping") - 2.0).abs() < 1e-15);
-        assert!((first("omega_n") - 9.95).abs() < 0.01);
-        assert!((first("K_v") - 19.9).abs() < 0.01);
+        let d = RobotDesign::planar(&Robot::paper_single_link());
+        let j = d.joints[0];
+        assert!((j.m_diag - 0.1).abs() < 1e-15 && (j.m_eff - 0.1).abs() < 1e-15);
+        assert!((j.mgl - 0.98).abs() < 1e-15);
+        let rnn = d.rnn_dsc_gains();
+        assert!((entry(&rnn, "paper.K_nom")[0] - 100.0).abs() < 1e-9);
+        assert_eq!(entry(&rnn, "paper.gain_s2")[0], 1.0);
+        let c = d.composite_gains();
+        assert!((entry(&c, "inertia")[0] - 1.1).abs() < 1e-12);
+        assert!((entry(&c, "damping")[0] - 2.0).abs() < 1e-15);
+        // The single link is the fixed point of the rule: its elastic mode is
+        // slow enough for the step (w_e h = 0.033) that neither step bound
+        // acts, and the gains are its own tuning.
+        assert!((entry(&c, "omega_n")[0] - 9.95).abs() < 0.01);
+        assert!((entry(&c, "K_v")[0] - 19.9).abs() < 0.01);
+        assert!((entry(&rnn, "sp.k1")[0] - 9.95).abs() < 0.01);
+        assert!((entry(&rnn, "sp.K_v")[0] - 39.8).abs() < 0.01);
     }
 
     #[test]
@@ -538,7 +448,7 @@ mod tests {
             inertia: m * l * l / 12.0,
             ..paper_link()
         };
-        let d = RobotDefaults::new(&Robot::new(vec![rod(2.0, 0.35), rod(0.85, 0.31)], 9.8));
+        let d = RobotDesign::planar(&Robot::new(vec![rod(2.0, 0.35), rod(0.85, 0.31)], 9.8));
         let nom = [
             (2.0 * 0.175 + 0.85 * 0.35 + 0.85 * 0.155) * 9.8,
             0.85 * 0.155 * 9.8,
@@ -551,11 +461,12 @@ mod tests {
         let m12 = i2 + 0.85 * (0.155f64.powi(2) + 0.35 * 0.155);
         let m22 = i2 + 0.85 * 0.155f64.powi(2);
         let det = m11 * m22 - m12 * m12;
-        for (a, b) in d.mgl.iter().zip(nom) {
-            assert!((a - b).abs() < 1e-12, "{a} {b}");
+        for (j, b) in d.joints.iter().zip(nom) {
+            assert!((j.mgl - b).abs() < 1e-12, "{} {b}", j.mgl);
         }
-        assert!((d.m_diag[0] - m11).abs() < 1e-12 && (d.m_diag[1] - m22).abs() < 1e-12);
-        assert!((d.m_eff[0] - det / m22).abs() < 1e-12 && (d.m_eff[1] - det / m11).abs() < 1e-12);
+        let j = &d.joints;
+        assert!((j[0].m_diag - m11).abs() < 1e-12 && (j[1].m_diag - m22).abs() < 1e-12);
+        assert!((j[0].m_eff - det / m22).abs() < 1e-12 && (j[1].m_eff - det / m11).abs() < 1e-12);
     }
 
     /// The closed-form gravity stiffness is the slope of the plant's own
@@ -565,7 +476,7 @@ mod tests {
     fn gravity_stiffness_is_the_slope_of_the_plants_gravity_torque() {
         let text = fs::read_to_string(root().join(THREE_LINK_FILE)).unwrap();
         let robot = RobotFile::parse(&text).unwrap().robot();
-        let d = RobotDefaults::new(&robot);
+        let d = RobotDesign::planar(&robot);
         let eps = 1e-6;
         for i in 0..robot.n() {
             let mut q = vec![0.0; robot.n()];
@@ -574,11 +485,11 @@ mod tests {
             q[i] = -eps;
             let gm = flexjoint_dynamics::gravity_vector(&robot, &q)[i];
             let slope = (gp - gm) / (2.0 * eps);
+            let mgl = d.joints[i].mgl;
             assert!(
-                (slope - d.mgl[i]).abs() < 1e-7 * d.mgl[i],
-                "joint {}: {slope} vs {}",
-                i + 1,
-                d.mgl[i]
+                (slope - mgl).abs() < 1e-7 * mgl,
+                "joint {}: {slope} vs {mgl}",
+                i + 1
             );
         }
     }
@@ -628,16 +539,11 @@ mod tests {
     fn three_link_rnn_dsc_defaults_keep_the_loop_gain_ratio() {
         let text = fs::read_to_string(root().join(THREE_LINK_FILE)).unwrap();
         let robot = RobotFile::parse(&text).unwrap().robot();
-        let d = RobotDefaults::new(&robot);
-        let (k_nom, rnn) = d.rnn_dsc();
-        let g: Vec<f64> = rnn["paper.gain_s2"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|v| v.as_float().unwrap())
-            .collect();
+        let d = RobotDesign::planar(&robot);
+        let rnn = d.rnn_dsc_gains();
+        let (k_nom, g) = (entry(&rnn, "paper.K_nom"), entry(&rnn, "paper.gain_s2"));
         for (i, l) in robot.links.iter().enumerate() {
-            let (g1, g2) = (l.k / (d.m_eff[i] * k_nom[i]), k_nom[i] / l.j);
+            let (g1, g2) = (l.k / (d.joints[i].m_eff * k_nom[i]), k_nom[i] / l.j);
             if k_nom[i] < l.k {
                 assert!(
                     (g2 / g1 - 10.0).abs() < 1e-9,
@@ -659,46 +565,49 @@ mod tests {
         assert!((g[2] - 0.446).abs() < 1e-3, "{}", g[2]);
     }
 
-    /// CompositeController2 plans with the nominal model RnnDscController2 has
-    /// built in (the two-link preset's closed form, `NominalJoint::for_joints(2)`),
-    /// its slow model is M_ii(0) + J_i, and it keeps the preset's reference.
+    /// The two-link preset's controllers (RnnDscController2,
+    /// CompositeController2) carry the rule's defaults on robots/two-link.toml
+    /// and one nominal model, M_ii(0) by hand, and keep the preset's own
+    /// reference.
     #[test]
-    fn two_link_composite_carries_the_presets_nominal_model() {
-        let a =
-            preset_composite(&root().join("robots/two-link.toml"), "CompositeController2").unwrap();
-        let c: toml::Table = a.resources[0].1.parse().unwrap();
-        assert_eq!(c["n"].as_integer(), Some(2));
-        let d = c["defaults"].as_table().unwrap();
-        let preset = flexjoint_control::NominalJoint::for_joints(2);
-        let per_joint =
-            |f: fn(&flexjoint_control::NominalJoint) -> f64| preset.iter().map(f).collect();
-        let expected: [(&str, Vec<f64>); 6] = [
-            ("nom_I", per_joint(|j| j.inertia)),
-            ("nom_J", per_joint(|j| j.j)),
-            ("nom_K", per_joint(|j| j.k)),
-            ("nom_Mgl", per_joint(|j| j.mgl)),
-            ("nom_Fv", per_joint(|j| j.fv)),
-            ("nom_B", per_joint(|j| j.b)),
-        ];
-        for (key, want) in expected {
-            for (i, (got, want)) in reals(d, key).iter().zip(&want).enumerate() {
-                assert!(
-                    (got - want).abs() <= 1e-12 * want.abs(),
-                    "{key}[{}]: {got} against {want}",
-                    i + 1
-                );
-            }
-        }
-        // M(0) of the 2R preset by hand: M_11 = I1 + I2 + m1 c1^2 + m2 (l1^2 + c2^2 + 2 l1 c2).
+    fn two_link_preset_controllers_carry_the_rules_defaults() {
+        let file = root().join("robots/two-link.toml");
+        let [rnn, comp] =
+            preset_controllers(&file, "RnnDscController2", "CompositeController2").unwrap();
+        let d = robot_design(&file, &fs::read_to_string(&file).unwrap(), None).unwrap();
         let (m1, m2, l1, l2) = (2.0, 0.85, 0.35, 0.31);
         let (c1, c2) = (l1 / 2.0, l2 / 2.0);
         let (i1, i2) = (m1 * l1 * l1 / 12.0, m2 * l2 * l2 / 12.0);
         let m11 = i1 + i2 + m1 * c1 * c1 + m2 * (l1 * l1 + c2 * c2 + 2.0 * l1 * c2);
         let m22 = i2 + m2 * c2 * c2;
-        let inertia = reals(d, "inertia");
-        assert!((inertia[0] - (m11 + 1.0)).abs() < 1e-12, "{inertia:?}");
-        assert!((inertia[1] - (m22 + 1.0)).abs() < 1e-12, "{inertia:?}");
-        assert!(!d.contains_key("ref_amplitude"));
+        let mut nominal = Vec::new();
+        for (a, law, gains) in [
+            (&rnn, "rnn-dsc", d.rnn_dsc_gains()),
+            (&comp, "composite", d.composite_gains()),
+        ] {
+            let c: toml::Table = a.resources[0].1.parse().unwrap();
+            assert_eq!(
+                (c["n"].as_integer(), c["law"].as_str()),
+                (Some(2), Some(law))
+            );
+            let t = c["defaults"].as_table().unwrap();
+            assert_eq!(t, &defaults_table(&d.preset_defaults(gains)));
+            assert!(!t.contains_key("ref_amplitude"), "the preset's reference");
+            nominal.push(reals(t, "nom_I"));
+        }
+        assert_eq!(nominal[0], nominal[1], "one nominal model");
+        // nom_I = 1 / (M(0)^-1)_ii by hand: M_11 - M_12^2 / M_22.
+        let m12 = i2 + m2 * (c2 * c2 + l1 * c2);
+        assert!(
+            (nominal[0][0] - (m11 - m12 * m12 / m22)).abs() < 1e-12,
+            "{nominal:?}"
+        );
+        assert!(
+            (nominal[0][1] - (m22 - m12 * m12 / m11)).abs() < 1e-12,
+            "{nominal:?}"
+        );
+        assert!(d.joints[0].m_diag == m11 || (d.joints[0].m_diag - m11).abs() < 1e-12);
+        assert!((d.joints[1].m_diag - m22).abs() < 1e-12);
     }
 
     /// The array of numbers `key` of a `[defaults]` table.
@@ -712,9 +621,9 @@ mod tests {
     }
 
     /// A URDF arm's defaults read the inertia at the start pose q0 of the
-    /// file (CRBA of the spatial arm), centre the reference on q0 and take
-    /// u_max from the file; the composite's bandwidth is SPATIAL_SLOW_BANDWIDTH
-    /// of each joint's elastic mode and its pendulum gravity model is off.
+    /// file (CRBA of the spatial arm) and along the reference's path, centre
+    /// the reference on q0 and take u_max from the file; every gain is the
+    /// rule's ([`Rule`]) on the joint it designs for, by hand here.
     #[test]
     fn arm7_defaults_come_from_the_inertia_at_the_start_pose() {
         let v = robot_archives(&root().join(ARM7_FILE), "FlexJointArm7").unwrap();
@@ -723,53 +632,131 @@ mod tests {
         let q0 = file.start_angles();
         assert!(q0.iter().any(|q| *q != 0.0));
         let m = flexjoint_dynamics::spatial::spatial_mass_matrix(&robot, &q0);
+        let d = RobotDesign::spatial(&robot, &q0, None);
+        let r: Rule = d.rule;
+        let joints: Vec<JointModel> = d.design_joints();
         let t: toml::Table = v[2].resources[0].1.parse().unwrap();
-        let d = t["defaults"].as_table().unwrap();
-        let get = |k: &str| reals(d, k);
-        for i in 0..7 {
-            let dr = &robot.drives[i];
-            assert!((get("inertia")[i] - (m[(i, i)] + dr.j)).abs() < 1e-12);
-            let we = (dr.k * (1.0 / m[(i, i)] + 1.0 / dr.j)).sqrt();
-            assert!(
-                (get("omega_n")[i] - flexjoint_control::SPATIAL_SLOW_BANDWIDTH * we).abs() < 1e-9
-            );
-            assert_eq!(get("mgl")[i], 0.0);
-            assert_eq!(get("ref_offset")[i], q0[i]);
-            assert_eq!(get("u_max")[i], file.joint[i].u_max.unwrap());
-        }
-        // The RnnDsc archive runs the singular-perturbation law with gains by hand
-        // from the elastic mode at q0 (w_s = 0.15 w_e).
+        let c = t["defaults"].as_table().unwrap();
         let t: toml::Table = v[1].resources[0].1.parse().unwrap();
-        let r = t["defaults"].as_table().unwrap();
-        assert!(!r.contains_key("law"), "the default law, the real-loop one");
-        let getr = |k: &str| reals(r, k);
-        let mut ws_max: f64 = 0.0;
+        let s = t["defaults"].as_table().unwrap();
+        assert!(!s.contains_key("law"), "the default law, the real-loop one");
+        let close = |t: &toml::Table, k: &str, i: usize, want: f64| {
+            let got = reals(t, k)[i];
+            assert!(
+                (got - want).abs() <= 1e-9 * want.abs().max(1e-300),
+                "{k}[{}] {got} {want}",
+                i + 1
+            );
+        };
         for i in 0..7 {
             let dr = &robot.drives[i];
-            let we = (dr.k * (1.0 / m[(i, i)] + 1.0 / dr.j)).sqrt();
-            let ws = 0.15 * we;
-            ws_max = ws_max.max(ws);
-            let close = |k: &str, want: f64| {
-                let got = getr(k)[i];
-                assert!(
-                    (got - want).abs() <= 1e-9 * want,
-                    "{k}[{}] {got} {want}",
-                    i + 1
-                );
-            };
-            close("sp.k1", ws);
-            close("sp.k2", 0.8 * ws);
-            close("sp.K_v", 1.2 * dr.j * we);
-            close("sp.K_i", 0.3 * ws.powi(3));
-            close("nom_I", m[(i, i)]);
-            close("nom_J", dr.j);
-            assert_eq!(getr("nom_Mgl")[i], 0.0);
+            assert_eq!(d.joints[i].m_diag, m[(i, i)]);
+            let j = &joints[i];
+            assert!(
+                j.m_diag <= m[(i, i)] + 1e-15,
+                "designed for at most M_ii(q0)"
+            );
+            let we = (dr.k * (1.0 / j.m_diag + 1.0 / dr.j)).sqrt();
+            let ws = (r.slow_fraction * we).min(r.slow_per_step / r.design_step);
+            let kv =
+                |zeta: f64| (2.0 * zeta * dr.j * we).min(r.fast_loop_gain * dr.j / r.design_step);
+            close(c, "inertia", i, j.m_diag + dr.j);
+            close(c, "omega_n", i, ws);
+            close(c, "K_v", i, kv(r.composite_fast_damping));
+            close(c, "K_i", i, r.composite_integral_ratio * ws.powi(3));
+            assert_eq!(reals(c, "mgl")[i], 0.0);
+            close(s, "sp.k1", i, ws);
+            close(s, "sp.k2", i, 0.8 * ws);
+            close(s, "sp.K_v", i, kv(r.fast_damping));
+            close(s, "sp.K_i", i, r.integral_ratio * ws.powi(3));
+            close(s, "nom_I", i, j.m_diag);
+            close(s, "nom_J", i, dr.j);
+            assert_eq!(reals(s, "nom_Mgl")[i], 0.0);
+            for t in [c, s] {
+                assert_eq!(reals(t, "ref_offset")[i], q0[i]);
+                assert_eq!(reals(t, "u_max")[i], file.joint[i].u_max.unwrap());
+            }
         }
-        let vf = r["sp.velocity_filter"].as_float().unwrap();
-        assert!((vf - 10.0 * ws_max).abs() < 1e-9 * vf);
-        assert_eq!(r["sp.Gamma"].as_float(), Some(SPATIAL_SP_GAMMA));
+        assert_eq!(s["sp.Gamma"].as_float(), Some(r.network_gamma));
+        assert_eq!(
+            s["sp.motor_loop_gain_max"].as_float(),
+            Some(r.fast_loop_gain)
+        );
         // M(q0) differs from M(0): the rule does read the start pose.
         let m0 = flexjoint_dynamics::spatial::spatial_mass_matrix(&robot, &[0.0; 7]);
         assert!((m0[(1, 1)] - m[(1, 1)]).abs() > 0.1 * m[(1, 1)]);
+    }
+
+    /// A robot file whose drive cannot hold the arm along the reference (a
+    /// torque limit below the gravity torque) is refused, naming the joint
+    /// and the quantity; one outside the validated region builds with a
+    /// warning naming them; the shipped files build without a refusal.
+    #[test]
+    fn the_bundler_refuses_or_warns_outside_the_rules_region() {
+        let dir = std::env::temp_dir().join(format!("xtask-findings-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let text = fs::read_to_string(root().join(ARM7_FILE)).unwrap();
+        fs::write(
+            dir.join("arm7.urdf"),
+            fs::read_to_string(root().join("robots/arm7.urdf")).unwrap(),
+        )
+        .unwrap();
+        // Joint 4 holds 18.6 N m of gravity at q0 (Gaz et al.'s inertias); 5 N m cannot.
+        let weak = dir.join("weak.toml");
+        let mut n = 0;
+        let edited: String = text
+            .lines()
+            .map(|l| {
+                if l.starts_with("u_max") {
+                    n += 1;
+                    if n == 4 {
+                        return "u_max = 5.0".to_string();
+                    }
+                }
+                l.to_string()
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+        fs::write(&weak, edited).unwrap();
+        let e = robot_archives(&weak, "Weak").err().expect("refused");
+        assert!(
+            e.contains("joint 4") && e.contains("gravity torque") && e.contains("u_max"),
+            "{e}"
+        );
+        // A design step of 1e-2 s puts every elastic mode far past the region.
+        let file = root().join(ARM7_FILE);
+        let mut d = robot_design(
+            &file,
+            &text,
+            Some(&fs::read_to_string(root().join("robots/arm7.urdf")).unwrap()),
+        )
+        .unwrap();
+        assert!(check_design(&d, &file, "FlexJointArm7").unwrap().is_empty());
+        d.rule.design_step = 1e-2;
+        let w = check_design(&d, &file, "FlexJointArm7").unwrap();
+        assert!(
+            w.iter()
+                .any(|w| w.contains("joint 7") && w.contains("h w_e")),
+            "{w:?}"
+        );
+        // The planar presets build, with a warning naming the joint whose
+        // slow loop is below the validated w_s (the two-link's joint 1:
+        // elastic mode 21 rad/s, w_s = 0.3 w_e = 6.6 rad/s on the design
+        // inertia; the three-link's joints 1-3).
+        for (f, joint) in [
+            (THREE_LINK_FILE, "joint 1"),
+            ("robots/two-link.toml", "joint 1"),
+        ] {
+            let p = root().join(f);
+            let d = robot_design(&p, &fs::read_to_string(&p).unwrap(), None).unwrap();
+            let w = check_design(&d, &p, "preset").unwrap();
+            assert!(
+                w.iter().any(|w| w.contains(joint)
+                    && w.contains("w_s = ")
+                    && w.contains("below 25 rad/s")),
+                "{f}: {w:?}"
+            );
+        }
+        let _ = fs::remove_dir_all(&dir);
     }
 }

@@ -2,6 +2,7 @@
 //! the paper.
 //!
 //!   cargo xtask bundle [--robot FILE.toml --name ID]
+//!   cargo xtask families [--quick] [--jobs N]
 //!   cargo xtask interface [--check]
 //!   cargo xtask test [--quick | --full]
 //!   cargo xtask reproduce [--quick] [--update-docs]
@@ -12,6 +13,7 @@
 //!   cargo xtask fuzz [TARGET] [--time S] | --seed-corpus | --list
 
 mod bundle;
+mod families;
 mod fuzz;
 mod interface;
 mod systems;
@@ -51,7 +53,7 @@ fn venv_python() -> Result<PathBuf, String> {
 }
 
 fn usage() -> String {
-    "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | interface [--check] | test [--quick | --full] | reproduce [--quick] [--update-docs] | demo \
+    "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | families [--quick] [--jobs N] | interface [--check] | test [--quick | --full] | reproduce [--quick] [--update-docs] | demo \
      | cosim ARGS (see cargo xtask cosim --help) \
      | sweep SPEC.toml [--workers N] [--scheduler tcp://HOST:PORT] [--out DIR] \
      | bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind] [--no-wall] \
@@ -64,6 +66,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("bundle") => bundle::bundle_cli(&args[1..]).map(|_| ()),
         Some("interface") => interface::interface_cli(&args[1..]),
+        Some("families") => families::families_cli(&args[1..]),
         Some("test") => test(&args[1..]),
         Some("demo") => demo(),
         Some("reproduce") => reproduce(&args[1..]),

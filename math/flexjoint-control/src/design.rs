@@ -185,9 +185,620 @@ impl JointModel {
     }
 }
 
+/// The kind of chain a design is for: the law's view of gravity and the
+/// slow bandwidth differ ([`PLANAR_SLOW_BANDWIDTH`], [`SPATIAL_SLOW_BANDWIDTH`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RobotClass {
+    /// A planar chain in a vertical plane (`[[link]]` robot files).
+    Planar,
+    /// A spatial arm from URDF.
+    Spatial,
+}
+
+/// A start value of a controller parameter, by the archive's parameter name.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DefaultValue {
+    Real(f64),
+    PerJoint(Vec<f64>),
+    Bool(bool),
+    Integer(i64),
+}
+
+/// A controller's `[defaults]`: parameter names and values, in the order set.
+pub type Defaults = Vec<(&'static str, DefaultValue)>;
+
+/// Everything the design rule reads of a robot: its joints' nominal models,
+/// the start pose (the reference's centre) and the drives' torque limits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RobotDesign {
+    pub class: RobotClass,
+    pub joints: Vec<JointModel>,
+    /// Start angles (rad), the centre of the built-in reference; zeros for a
+    /// planar chain.
+    pub q0: Vec<f64>,
+    /// The file's torque limit per joint, when every joint has one.
+    pub u_max: Option<Vec<f64>>,
+    /// The rule's constants.
+    pub rule: Rule,
+    /// The joints along the built-in reference's path.
+    pub path: Vec<PathRange>,
+}
+
+/// What a joint meets along the built-in reference's path `q0 + s`,
+/// `|s| <= ref_amplitude` (every joint moves by the same sine).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathRange {
+    /// The smallest and largest `M_ii(q)` (kg m^2).
+    pub m_diag: (f64, f64),
+    /// The largest `|G_i(q)|`, the gravity torque the joint holds (N m).
+    pub gravity: f64,
+    /// The smallest slow inertia the joint sees with the other joints free,
+    /// `1 / ((M(q) + diag J)^-1)_ii` (kg m^2): the rigid arm with its motors.
+    pub slow_free: f64,
+}
+
+/// Points of the reference's path the survey evaluates.
+const PATH_POINTS: usize = 21;
+
+/// The survey of the path `q0 + s`, `|s| <= amplitude`, from the mass matrix
+/// and gravity torque functions of a robot.
+fn survey(
+    q0: &[f64],
+    j: &[f64],
+    amplitude: f64,
+    mass: impl Fn(&[f64]) -> nalgebra::DMatrix<f64>,
+    gravity: impl Fn(&[f64]) -> nalgebra::DVector<f64>,
+) -> Vec<PathRange> {
+    let n = q0.len();
+    let mut r = vec![
+        PathRange {
+            m_diag: (f64::INFINITY, 0.0),
+            gravity: 0.0,
+            slow_free: f64::INFINITY,
+        };
+        n
+    ];
+    for k in 0..PATH_POINTS {
+        let s = amplitude * (2.0 * k as f64 / (PATH_POINTS - 1) as f64 - 1.0);
+        let q: Vec<f64> = q0.iter().map(|q| q + s).collect();
+        let m = mass(&q);
+        let g = gravity(&q);
+        let mut slow = m.clone();
+        for (i, j) in j.iter().enumerate() {
+            slow[(i, i)] += j;
+        }
+        let inv = slow
+            .cholesky()
+            .expect("M(q) + J is positive definite")
+            .inverse();
+        for (i, p) in r.iter_mut().enumerate() {
+            p.m_diag = (p.m_diag.0.min(m[(i, i)]), p.m_diag.1.max(m[(i, i)]));
+            p.gravity = p.gravity.max(g[i].abs());
+            p.slow_free = p.slow_free.min(1.0 / inv[(i, i)]);
+        }
+    }
+    r
+}
+
+/// The region the rule was validated on (the arm families' range, with
+/// [`RobotDesign::findings`]'s checks).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ValidatedRegion {
+    /// `h w_e`: the elastic mode per design step.
+    pub elastic_step: f64,
+    /// `M_ii / (1 / (M^-1)_ii)` at the start pose.
+    pub coupling: f64,
+    /// The largest ratio of `M_ii + J` along the reference's path.
+    pub inertia_swing: f64,
+    /// The share of `u_max` the gravity torque may take along the path.
+    pub gravity_share: f64,
+    /// The smallest slow-loop frequency `w_s` (rad/s): 36.4 rad/s on the
+    /// families, 27.4 on FlexJointArm7 (within the acceptance's bounds);
+    /// the planar presets' 6.6-10.8 rad/s track 10-30x worse.
+    pub slow_frequency: f64,
+}
+
+/// The validated region.
+pub const VALIDATED: ValidatedRegion = ValidatedRegion {
+    elastic_step: 3.0,
+    coupling: 80.0,
+    inertia_swing: 3.0,
+    gravity_share: 0.9,
+    slow_frequency: 25.0,
+};
+
+/// How serious a finding of [`RobotDesign::findings`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Severity {
+    /// The derived controllers cannot do it: the build is refused.
+    Refuse,
+    /// Outside the region the rule was validated on: the build says so.
+    Warn,
+}
+
+/// A quantity of the derived design outside the region the rule holds on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Finding {
+    pub severity: Severity,
+    /// The joint (0-based), `None` for the robot as a whole.
+    pub joint: Option<usize>,
+    /// What, with the value and the bound.
+    pub message: String,
+}
+
+impl std::fmt::Display for Finding {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.joint {
+            Some(i) => write!(f, "joint {}: {}", i + 1, self.message),
+            None => write!(f, "{}", self.message),
+        }
+    }
+}
+
+/// Amplitude of the built-in reference of a robot-file build, on every
+/// joint (rad).
+pub const ROBOT_REF_AMPLITUDE: f64 = 0.5;
+
+/// Amplitude of a preset's (and a planar chain's survey) built-in reference,
+/// the controllers' default `ref_amplitude` (rad).
+pub const PRESET_REF_AMPLITUDE: f64 = 1.0;
+
+/// `sp_Gamma` of a spatial arm's RnnDsc: the network adapts. Chosen on the
+/// tuning family: against `sp.Gamma = 0` the worst joint's steady MSE is
+/// lower on 30 of its 40 arms (95th percentile 6.0e-7 against 6.8e-7,
+/// largest 1.8e-6 against 2.6e-6) and with a 2 kg payload it does not know
+/// on 22 (95th percentile 5.3e-6 against 9.4e-6; docs/robots.md).
+pub const SPATIAL_SP_GAMMA: f64 = 20.0;
+
+/// `sp_Gamma` of a planar chain of two or more joints' RnnDsc: the network
+/// does not adapt (the law's default, `SpRnnDscParams::for_joints`; a single
+/// link keeps the law's 20). The families hold no planar chain, so this
+/// choice is not the tuning family's: it is the law's, and docs/robots.md
+/// reports it on the planar presets (on the two-link preset the adapting
+/// network raises the worst joint's MSE from 1.3e-4 to 1.8e-2).
+pub const PLANAR_SP_GAMMA: f64 = 0.0;
+
+/// The design rule's constants: how each joint's gains follow from its
+/// elastic mode, the step and the sensors (docs/robots.md, "The design
+/// rule", gives the evidence for each value).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rule {
+    /// The communication step the gains are designed for (s); the laws'
+    /// step domains refuse steps the gains do not hold at.
+    pub design_step: f64,
+    /// The slow loop's frequency as a fraction of the joint's elastic mode,
+    /// `w_s <= slow_fraction w_e` (singular-perturbation separation).
+    pub slow_fraction: f64,
+    /// The slow loop's frequency per step, `w_s <= slow_per_step / design_step`.
+    pub slow_per_step: f64,
+    /// The fast term's damping ratio of the elastic mode, `K_v = 2 zeta J w_e`
+    /// (the singular-perturbation RNN-DSC's).
+    pub fast_damping: f64,
+    /// The composite's fast damping ratio (its own tuning, `K_v = 0.6 J w_e`).
+    pub composite_fast_damping: f64,
+    /// The sampled fast loop's largest gain `h K_v / J`.
+    pub fast_loop_gain: f64,
+    /// The RNN-DSC's velocity low-pass as a multiple of the fastest `w_s`:
+    /// 10, chosen on the tuning family against 20 and 30 (the largest worst
+    /// joint's MSE over the family, Gauss-Seidel: nominal 1.8e-6 against
+    /// 2.1e-5 and 1.0e-4; 2 kg in the file 9.5e-7 against 4.4e-5 and
+    /// 1.7e-4; 2 kg unknown, 95th percentile 5.3e-6 against 1.8e-5 and
+    /// 1.8e-5; Jacobi, nominal: within 1e-5 on 38, 38 and 39 of 40 arms).
+    pub velocity_filter_ratio: f64,
+    /// The RNN-DSC's integral gain `K_i = integral_ratio w_s^3`.
+    pub integral_ratio: f64,
+    /// The composite's integral gain `K_i = composite_integral_ratio w_s^3`.
+    pub composite_integral_ratio: f64,
+    /// The RNN-DSC's network adaptation gain `sp.Gamma` (0: off).
+    pub network_gamma: f64,
+    /// Where between `M_ii(q0)` (0) and its smallest along the reference's
+    /// path (1) the design takes the link inertia (geometric interpolation).
+    pub path_inertia: f64,
+    /// Where between `M_ii + J` (0) and the smallest slow inertia with the
+    /// other joints free along the path (1) the design takes the slow inertia.
+    pub coupled_inertia: f64,
+}
+
+impl Rule {
+    /// The rule for a class of robot.
+    pub fn of_class(class: RobotClass) -> Rule {
+        Rule {
+            design_step: 1e-3,
+            slow_fraction: match class {
+                RobotClass::Planar => PLANAR_SLOW_BANDWIDTH,
+                RobotClass::Spatial => SPATIAL_SLOW_BANDWIDTH,
+            },
+            slow_per_step: 0.1,
+            fast_damping: 0.6,
+            composite_fast_damping: 0.3,
+            fast_loop_gain: 0.25,
+            velocity_filter_ratio: 10.0,
+            integral_ratio: 0.3,
+            composite_integral_ratio: 0.3,
+            network_gamma: match class {
+                RobotClass::Planar => PLANAR_SP_GAMMA,
+                RobotClass::Spatial => SPATIAL_SP_GAMMA,
+            },
+            path_inertia: 1.0,
+            coupled_inertia: 0.5,
+        }
+    }
+
+    /// Sets the constant `name` (the field's name), for studies of the rule.
+    pub fn set(&mut self, name: &str, v: f64) -> Result<(), String> {
+        let f = match name {
+            "design_step" => &mut self.design_step,
+            "slow_fraction" => &mut self.slow_fraction,
+            "slow_per_step" => &mut self.slow_per_step,
+            "fast_damping" => &mut self.fast_damping,
+            "composite_fast_damping" => &mut self.composite_fast_damping,
+            "fast_loop_gain" => &mut self.fast_loop_gain,
+            "velocity_filter_ratio" => &mut self.velocity_filter_ratio,
+            "integral_ratio" => &mut self.integral_ratio,
+            "composite_integral_ratio" => &mut self.composite_integral_ratio,
+            "network_gamma" => &mut self.network_gamma,
+            "path_inertia" => &mut self.path_inertia,
+            "coupled_inertia" => &mut self.coupled_inertia,
+            _ => return Err(format!("no rule constant {name}")),
+        };
+        *f = v;
+        Ok(())
+    }
+
+    /// The slow loop's frequency `w_s` of joint `j` (rad/s).
+    pub fn slow_frequency(&self, j: &JointModel) -> f64 {
+        (self.slow_fraction * j.elastic_frequency()).min(self.slow_per_step / self.design_step)
+    }
+
+    /// A fast gain `2 zeta J w_e`, at most `fast_loop_gain J / design_step`.
+    fn fast_gain(&self, j: &JointModel, zeta: f64) -> f64 {
+        (2.0 * zeta * j.j * j.elastic_frequency()).min(self.fast_loop_gain * j.j / self.design_step)
+    }
+
+    /// The RNN-DSC's `sp.K_v`.
+    pub fn sp_k_v(&self, j: &JointModel) -> f64 {
+        self.fast_gain(j, self.fast_damping)
+    }
+
+    /// The composite's `K_v`.
+    pub fn composite_k_v(&self, j: &JointModel) -> f64 {
+        self.fast_gain(j, self.composite_fast_damping)
+    }
+
+    /// The RNN-DSC's integral gain.
+    pub fn k_i(&self, j: &JointModel) -> f64 {
+        self.integral_ratio * self.slow_frequency(j).powi(3)
+    }
+
+    /// The composite's integral gain.
+    pub fn composite_k_i(&self, j: &JointModel) -> f64 {
+        self.composite_integral_ratio * self.slow_frequency(j).powi(3)
+    }
+}
+
+impl RobotDesign {
+    /// A validated planar chain, its joints at rest (q = 0).
+    pub fn planar(robot: &Robot) -> RobotDesign {
+        let mut rule = Rule::of_class(RobotClass::Planar);
+        if robot.n() == 1 {
+            rule.network_gamma = crate::SpRnnDscParams::for_joints(1).gamma_adapt;
+        }
+        RobotDesign {
+            class: RobotClass::Planar,
+            joints: JointModel::of_robot(robot),
+            q0: vec![0.0; robot.n()],
+            u_max: None,
+            rule,
+            path: survey(
+                &vec![0.0; robot.n()],
+                &robot.links.iter().map(|l| l.j).collect::<Vec<_>>(),
+                PRESET_REF_AMPLITUDE,
+                |q| flexjoint_dynamics::mass_matrix(robot, q),
+                |q| flexjoint_dynamics::gravity_vector(robot, q),
+            ),
+        }
+    }
+
+    /// A validated spatial arm at its start pose `q0` (M(q0) by CRBA), with
+    /// the file's torque limits when every joint has one.
+    pub fn spatial(robot: &SpatialRobot, q0: &[f64], u_max: Option<Vec<f64>>) -> RobotDesign {
+        let nominal = JointNominals::spatial_at(robot, q0);
+        RobotDesign {
+            class: RobotClass::Spatial,
+            joints: JointModel::of_spatial(&nominal, robot),
+            q0: q0.to_vec(),
+            u_max,
+            rule: Rule::of_class(RobotClass::Spatial),
+            path: survey(
+                q0,
+                &robot.drives.iter().map(|d| d.j).collect::<Vec<_>>(),
+                ROBOT_REF_AMPLITUDE,
+                |q| flexjoint_dynamics::spatial::spatial_mass_matrix(robot, q),
+                |q| flexjoint_dynamics::spatial::spatial_gravity(robot, q),
+            ),
+        }
+    }
+
+    /// The joints as the gains are designed for them: the link inertia
+    /// `M_ii` taken between its value at `q0` and its smallest along the
+    /// reference's path ([`Rule::path_inertia`]: 0 at q0, 1 the smallest).
+    pub fn design_joints(&self) -> Vec<JointModel> {
+        let x = self.rule.path_inertia;
+        self.joints
+            .iter()
+            .zip(&self.path)
+            .map(|(j, p)| {
+                let m = j.m_diag.powf(1.0 - x) * p.m_diag.0.min(j.m_diag).powf(x);
+                // The slow inertia with the other joints free, at most M_ii + J.
+                let c = self.rule.coupled_inertia;
+                let free = (p.slow_free.min(m + j.j)).max(1.01 * j.j);
+                let slow = (m + j.j).powf(1.0 - c) * free.powf(c);
+                JointModel {
+                    m_diag: (slow - j.j).max(0.01 * j.j),
+                    ..*j
+                }
+            })
+            .collect()
+    }
+
+    /// The largest slow frequency over the joints.
+    pub fn fastest_slow_frequency(&self) -> f64 {
+        self.design_joints()
+            .iter()
+            .map(|j| self.rule.slow_frequency(j))
+            .fold(0.0, f64::max)
+    }
+
+    fn per(&self, f: impl Fn(&JointModel) -> f64) -> DefaultValue {
+        DefaultValue::PerJoint(self.design_joints().iter().map(f).collect())
+    }
+
+    /// The nominal model (`nom_*` per joint) both controllers plan with.
+    fn nominal(&self, out: &mut Defaults) {
+        out.push(("nom_I", self.per(|j| j.m_diag)));
+        out.push(("nom_J", self.per(|j| j.j)));
+        out.push(("nom_K", self.per(|j| j.k)));
+        out.push(("nom_Mgl", self.per(|j| j.mgl)));
+        out.push(("nom_Fv", self.per(|j| j.fv)));
+        out.push(("nom_B", self.per(|j| j.b)));
+    }
+
+    /// What both archives of a robot-file build share: the reference around
+    /// `q0`, the limit, the nominal model.
+    fn common(&self, out: &mut Defaults) {
+        if self.class == RobotClass::Spatial {
+            out.push(("ref_offset", DefaultValue::PerJoint(self.q0.clone())));
+            if let Some(u) = &self.u_max {
+                out.push(("u_max", DefaultValue::PerJoint(u.clone())));
+            }
+        }
+        self.nominal(out);
+        out.push((
+            "ref_amplitude",
+            DefaultValue::PerJoint(vec![ROBOT_REF_AMPLITUDE; self.joints.len()]),
+        ));
+    }
+
+    /// The RnnDsc archive's gains: the paper's law's `paper.K_nom`,
+    /// `paper.gain_s2` and the singular-perturbation law's `sp.*`.
+    pub fn rnn_dsc_gains(&self) -> Defaults {
+        let r = &self.rule;
+        let k_nom: Vec<f64> = self.joints.iter().map(JointModel::k_nom).collect();
+        let gain_s2 = self
+            .joints
+            .iter()
+            .zip(&k_nom)
+            .map(|(j, &k)| j.gain_s2(k))
+            .collect();
+        vec![
+            ("paper.K_nom", DefaultValue::PerJoint(k_nom)),
+            ("paper.gain_s2", DefaultValue::PerJoint(gain_s2)),
+            ("sp.k1", self.per(|j| r.slow_frequency(j))),
+            ("sp.k2", self.per(|j| 0.8 * r.slow_frequency(j))),
+            ("sp.K_v", self.per(|j| r.sp_k_v(j))),
+            ("sp.K_i", self.per(|j| r.k_i(j))),
+            (
+                "sp.velocity_filter",
+                DefaultValue::Real(r.velocity_filter_ratio * self.fastest_slow_frequency()),
+            ),
+            ("sp.Gamma", DefaultValue::Real(r.network_gamma)),
+            (
+                "sp.motor_loop_gain_max",
+                DefaultValue::Real(r.fast_loop_gain),
+            ),
+        ]
+    }
+
+    /// The composite archive's slow model and gains.
+    pub fn composite_gains(&self) -> Defaults {
+        let r = &self.rule;
+        let slow = JointModel::slow_model(&self.design_joints());
+        vec![
+            ("inertia", DefaultValue::PerJoint(slow.inertia)),
+            ("mgl", DefaultValue::PerJoint(slow.mgl)),
+            ("damping", DefaultValue::PerJoint(slow.damping)),
+            ("omega_n", self.per(|j| r.slow_frequency(j))),
+            ("K_v", self.per(|j| r.composite_k_v(j))),
+            ("K_i", self.per(|j| r.composite_k_i(j))),
+            ("output_timing", DefaultValue::Integer(1)),
+        ]
+    }
+
+    /// Where the derived design leaves the region the rule was validated on,
+    /// or cannot work at all (module documentation of the bounds,
+    /// [`VALIDATED`]).
+    pub fn findings(&self) -> Vec<Finding> {
+        let mut out = Vec::new();
+        let r = &self.rule;
+        let v = &VALIDATED;
+        let warn = |i: usize, message: String| Finding {
+            severity: Severity::Warn,
+            joint: Some(i),
+            message,
+        };
+        match &self.u_max {
+            None if self.class == RobotClass::Spatial => out.push(Finding {
+                severity: Severity::Warn,
+                joint: None,
+                message: "no u_max on every joint: the derived controllers' torque is not limited by the drives (the RNN-DSC's default limit, 50 N m, applies to it)".into(),
+            }),
+            _ => {}
+        }
+        for (i, j) in self.design_joints().iter().enumerate() {
+            let w_s = r.slow_frequency(j);
+            if w_s < v.slow_frequency {
+                out.push(warn(i, format!(
+                    "the slow loop's w_s = {w_s:.1} rad/s (elastic mode {:.1} rad/s), below {} rad/s (validated): the decentralized law leaves the other joints' coupling to a slow loop",
+                    j.elastic_frequency(),
+                    v.slow_frequency
+                )));
+            }
+        }
+        for (i, (j, p)) in self.joints.iter().zip(&self.path).enumerate() {
+            if let Some(u) = &self.u_max {
+                if p.gravity > v.gravity_share * u[i] {
+                    out.push(Finding {
+                        severity: Severity::Refuse,
+                        joint: Some(i),
+                        message: format!(
+                            "the gravity torque along the reference reaches {:.3} N m, more than {} u_max = {:.3} N m: the drive cannot hold the arm and track",
+                            p.gravity, v.gravity_share, v.gravity_share * u[i]
+                        ),
+                    });
+                }
+            }
+            let step_mode = r.design_step * j.elastic_frequency();
+            if step_mode > v.elastic_step {
+                out.push(warn(i, format!(
+                    "h w_e = {step_mode:.2} at the design step h = {} s (elastic mode {:.0} rad/s), above {} (validated)",
+                    r.design_step,
+                    j.elastic_frequency(),
+                    v.elastic_step
+                )));
+            }
+            let coupling = j.m_diag / j.m_eff;
+            if coupling > v.coupling {
+                out.push(warn(i, format!(
+                    "M_ii / (1 / (M^-1)_ii) = {coupling:.1} at q0, above {} (validated): the other joints' coupling dominates this joint's inertia",
+                    v.coupling
+                )));
+            }
+            let swing = (p.m_diag.1 + j.j) / (p.m_diag.0 + j.j);
+            if swing > v.inertia_swing {
+                out.push(warn(i, format!(
+                    "the slow inertia M_ii + J varies by {swing:.2}x along the reference ({:.4} .. {:.4} kg m^2), above {} (validated)",
+                    p.m_diag.0 + j.j,
+                    p.m_diag.1 + j.j,
+                    v.inertia_swing
+                )));
+            }
+        }
+        out
+    }
+
+    /// `[defaults]` of a robot-file build's `ID_RnnDsc`.
+    pub fn rnn_dsc_defaults(&self) -> Defaults {
+        let mut d = self.rnn_dsc_gains();
+        self.common(&mut d);
+        d
+    }
+
+    /// `[defaults]` of a robot-file build's `ID_Composite`.
+    pub fn composite_defaults(&self) -> Defaults {
+        let mut d = self.composite_gains();
+        self.common(&mut d);
+        d
+    }
+
+    /// `[defaults]` of a preset's controllers (`RnnDscController2`,
+    /// `CompositeController2`): the rule's gains, the preset's own built-in
+    /// reference, and the nominal model with `nom_I = 1 / (M^-1)_ii` at q0
+    /// (`m_eff`), the inertia `paper.K_nom`'s rule is derived with: the
+    /// preset's RnnDsc also serves the paper's law (`law = 2`), whose loop
+    /// gains `K / (nom_I K_nom)` need it (with the design inertia the
+    /// paper's law on FlexJointPlant2 is lost at h = 2e-3 within 0.13 s;
+    /// the default law's worst-joint MSE at h = 1e-3 behind sensors is
+    /// 3.4e-4 with it against 3.1e-4).
+    pub fn preset_defaults(&self, gains: Defaults) -> Defaults {
+        let mut d = gains;
+        self.nominal(&mut d);
+        let m_eff = DefaultValue::PerJoint(self.joints.iter().map(|j| j.m_eff).collect());
+        for (name, v) in d.iter_mut() {
+            if *name == "nom_I" {
+                *v = m_eff.clone();
+            }
+        }
+        d
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The paper's single link (`M = I + m lc^2 = 0.1`, K 100, J 1, B 1,
+    /// Fv 1) through the whole rule, against a derivation by hand from the
+    /// rule's statement (docs/robots.md): `w_e = sqrt(K (1/M + 1/J)) =
+    /// sqrt(1100)`; the path and the free slow inertia are `M` and `M + J`
+    /// (one joint), so the design inertia is `M`; `w_s = min(0.3 w_e,
+    /// 0.1 / h)`, `sp.K_v = min(1.2 J w_e, 0.25 J / h)`, the composite's
+    /// `K_v = min(0.6 J w_e, 0.25 J / h)`, `K_i = 0.3 w_s^3`, the velocity
+    /// filter `10 w_s`. With K = 1e5 the step caps take over: `w_s = 100`,
+    /// both `K_v = 250`.
+    #[test]
+    fn the_rule_on_a_single_link_is_the_hand_derivation() {
+        let text = |k: f64| {
+            format!(
+                "g = 9.8\n[[link]]\nm = 1.0\nl = 0.1\nlc = 0.1\nI = 0.09\nK = {k}\nJ = 1.0\nB = 1.0\nFv = 1.0\nFc = 0.0\n"
+            )
+        };
+        for k in [100.0, 1e5] {
+            let robot = flexjoint_dynamics::RobotFile::parse(&text(k))
+                .unwrap()
+                .robot();
+            let d = RobotDesign::planar(&robot);
+            let w_e = (k * (1.0 / 0.1 + 1.0)).sqrt();
+            let h = 1e-3;
+            let w_s = (0.3 * w_e).min(0.1 / h);
+            let sp_kv = (1.2 * w_e).min(0.25 / h);
+            let comp_kv = (0.6 * w_e).min(0.25 / h);
+            let get = |g: &Defaults, name: &str| -> f64 {
+                match &g.iter().find(|(n, _)| *n == name).unwrap().1 {
+                    DefaultValue::PerJoint(v) => v[0],
+                    DefaultValue::Real(x) => *x,
+                    v => panic!("{name}: {v:?}"),
+                }
+            };
+            let close = |a: f64, b: f64, what: &str| {
+                assert!((a / b - 1.0).abs() < 1e-12, "K {k}: {what} {a} by hand {b}")
+            };
+            let rnn = d.rnn_dsc_defaults();
+            close(get(&rnn, "sp.k1"), w_s, "sp.k1");
+            close(get(&rnn, "sp.k2"), 0.8 * w_s, "sp.k2");
+            close(get(&rnn, "sp.K_v"), sp_kv, "sp.K_v");
+            close(get(&rnn, "sp.K_i"), 0.3 * w_s.powi(3), "sp.K_i");
+            close(
+                get(&rnn, "sp.velocity_filter"),
+                10.0 * w_s,
+                "sp.velocity_filter",
+            );
+            close(get(&rnn, "nom_I"), 0.1, "nom_I");
+            assert_eq!(get(&rnn, "sp.Gamma"), 20.0);
+            let comp = d.composite_defaults();
+            close(get(&comp, "inertia"), 1.1, "inertia");
+            close(get(&comp, "damping"), 2.0, "damping");
+            close(get(&comp, "mgl"), 0.98, "mgl");
+            close(get(&comp, "omega_n"), w_s, "omega_n");
+            close(get(&comp, "K_v"), comp_kv, "K_v");
+            close(get(&comp, "K_i"), 0.3 * w_s.powi(3), "K_i");
+            if k == 100.0 {
+                // The paper's composite tuning is the fixed point.
+                assert!((w_s - 9.95).abs() < 5e-3 && (comp_kv - 19.9).abs() < 1e-2);
+            } else {
+                assert_eq!((w_s, sp_kv, comp_kv), (100.0, 250.0, 250.0));
+            }
+        }
+    }
 
     /// The singular-perturbation rule at the paper robot's elastic mode with the
     /// planar bandwidth gives the law's hand-tuned single-link gains

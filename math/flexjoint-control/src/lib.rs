@@ -48,7 +48,11 @@ pub use controller::{
     DEFAULT_VELOCITY_BANDWIDTH, MAX_AGE_STEPS, MAX_RESTARTS, N_SIGNALS, SIGNALS,
     START_CHECK_WINDOW, START_JUMP,
 };
-pub use design::{JointModel, PLANAR_SLOW_BANDWIDTH, SPATIAL_SLOW_BANDWIDTH};
+pub use design::{
+    DefaultValue, Defaults, Finding, JointModel, PathRange, RobotClass, RobotDesign, Rule,
+    Severity, ValidatedRegion, PLANAR_SLOW_BANDWIDTH, PLANAR_SP_GAMMA, PRESET_REF_AMPLITUDE,
+    ROBOT_REF_AMPLITUDE, SPATIAL_SLOW_BANDWIDTH, SPATIAL_SP_GAMMA, VALIDATED,
+};
 #[cfg(feature = "study-hooks")]
 pub use dsc::HOracle;
 pub use dsc::{DscSignals, FilterInit, RnnDsc, RnnDscParams};
