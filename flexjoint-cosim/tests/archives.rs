@@ -249,10 +249,7 @@ fn csv_and_json_output_of_the_binary() {
         .set(Target::Either, "plant.q[2]", Value::Text("0.1".into()));
     let o = run(&Config { t_end: 0.05, ..cfg }).unwrap();
     assert_eq!(json["samples"], 500);
-    // To the last bit but one: serde_json's parser (without its
-    // float_roundtrip feature) may read the shortest decimal 1 ulp off.
-    let (a, b) = (json["mse"].as_f64().unwrap(), o.mse.unwrap());
-    assert!((a - b).abs() <= 2.0 * f64::EPSILON * b.abs(), "{a:e} {b:e}");
+    assert_eq!(json["mse"].as_f64(), o.mse);
     assert_eq!(json["max_abs_u"].as_f64(), Some(o.max_abs_u));
     // A bad argument fails with a message.
     let bad = Command::new(bin)

@@ -745,9 +745,15 @@ pub fn random_call(
                 valid = h.is_finite() && h > 0.0 && t == m.time && !m.past_stop(t + h, 1e-3 * h);
                 desc = format!("{desc}({t}, {h})");
                 status = (api.fmi2DoStep)(c, t, h, 1);
-                legal_statuses = &[OK, DISCARD];
+                // A controller's step may warn: a held dropout, or a restart
+                // from a sample inconsistent with its model.
+                legal_statuses = if crate::archive::takes_dropouts(&inst.fmu.id) {
+                    &[OK, WARNING, DISCARD]
+                } else {
+                    &[OK, DISCARD]
+                };
                 apply = Box::new(move |m, s, _| {
-                    if s == OK {
+                    if s == OK || s == WARNING {
                         m.time = t + h;
                     } else {
                         m.st = St::StepFailed;
