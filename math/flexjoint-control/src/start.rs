@@ -196,12 +196,26 @@ impl StartParams {
 pub(crate) type M6 = Matrix6<f64>;
 type V6 = Vector6<f64>;
 
+/// The most squarings [`expm`] takes: `|m s|` up to 0.25 * 2^64, far past
+/// any model a plan accepts ([`MAX_SUBSTEP_NORM`]); beyond it the result is
+/// not meaningful, and an unbounded count (an infinite norm) would not end.
+const MAX_SQUARINGS: i32 = 64;
+
+/// The largest `|m| * piece / 5` (the infinity norm of the nominal model's
+/// rates over a sample of the plan) a plan accepts: past it the model is
+/// far too fast for the piece, and its transitions lose their accuracy.
+pub(crate) const MAX_SUBSTEP_NORM: f64 = 1e6;
+
+/// The infinity norm of `m`: the largest row sum of `|m|`.
+fn norm_inf(m: &M6) -> f64 {
+    m.abs().column_sum().max()
+}
+
 /// `exp(m s)` by scaling and squaring with a degree-16 Taylor polynomial.
 pub(crate) fn expm(m: &M6, s: f64) -> M6 {
-    // The infinity norm: the largest row sum of |m|.
-    let norm = m.abs().column_sum().max() * s.abs();
+    let norm = norm_inf(m) * s.abs();
     let squarings = if norm > 0.25 {
-        (norm / 0.25).log2().ceil() as i32
+        ((norm / 0.25).log2().ceil() as i32).min(MAX_SQUARINGS)
     } else {
         0
     };
@@ -467,6 +481,19 @@ impl StartPlan {
                     "start shaping needs a finite limit",
                 ));
             }
+            let m = dynamics(&nominal[i], q[i]);
+            let rate = norm_inf(&m) * params.piece / SUBSAMPLES as f64;
+            if !(rate <= MAX_SUBSTEP_NORM) {
+                return Err(crate::ParamError::joint(
+                    "nom_K",
+                    i,
+                    format!(
+                        "the nominal model (nom_I, nom_J, nom_K, nom_B, nom_Fv, nom_Mgl) moves {rate:e} times \
+                         its state within start_piece / {SUBSAMPLES}: too fast for the start plan \
+                         (at most {MAX_SUBSTEP_NORM:e})"
+                    ),
+                ));
+            }
             joints.push(plan_joint(
                 &nominal[i],
                 &refs[i],
@@ -602,6 +629,28 @@ impl StartPlan {
     }
 }
 
+/// Samples of the plan's tracking cost per piece.
+const SUBSAMPLES: usize = 5;
+
+/// The augmented dynamics of `z = [q, q', qf, qf', 1, u]`: the nominal joint
+/// linearised at the measured angle `q0`.
+fn dynamics(nom: &NominalJoint, q0: f64) -> M6 {
+    let (i, j, k) = (nom.inertia, nom.j, nom.k);
+    let (sq0, cq0) = q0.sin_cos();
+    let mut m = M6::zeros();
+    m[(0, 1)] = 1.0;
+    m[(1, 0)] = -(k + nom.mgl * cq0) / i;
+    m[(1, 1)] = -nom.fv / i;
+    m[(1, 2)] = k / i;
+    m[(1, 4)] = -nom.mgl * (sq0 - q0 * cq0) / i;
+    m[(2, 3)] = 1.0;
+    m[(3, 0)] = k / j;
+    m[(3, 2)] = -k / j;
+    m[(3, 3)] = -nom.b / j;
+    m[(3, 5)] = 1.0 / j;
+    m
+}
+
 fn plan_joint(
     nom: &NominalJoint,
     reference: &SineReference,
@@ -610,22 +659,12 @@ fn plan_joint(
     t0: f64,
     x0: [f64; 4],
 ) -> JointPlan {
-    let (i, j, k) = (nom.inertia, nom.j, nom.k);
+    let (i, k) = (nom.inertia, nom.k);
     let (sq0, cq0) = x0[0].sin_cos();
-    let mut m = M6::zeros();
-    m[(0, 1)] = 1.0;
-    m[(1, 0)] = -(k + nom.mgl * cq0) / i;
-    m[(1, 1)] = -nom.fv / i;
-    m[(1, 2)] = k / i;
-    m[(1, 4)] = -nom.mgl * (sq0 - x0[0] * cq0) / i;
-    m[(2, 3)] = 1.0;
-    m[(3, 0)] = k / j;
-    m[(3, 2)] = -k / j;
-    m[(3, 3)] = -nom.b / j;
-    m[(3, 5)] = 1.0 / j;
+    let m = dynamics(nom, x0[0]);
 
     let pieces = p.pieces();
-    const SUB: usize = 5;
+    const SUB: usize = SUBSAMPLES;
     let rows = pieces * SUB;
     let hs = p.piece / SUB as f64;
     let phi_s = expm(&m, hs);
@@ -842,6 +881,29 @@ mod tests {
                 "t {t}"
             );
         }
+    }
+
+    #[test]
+    fn a_nominal_model_too_fast_for_the_piece_is_refused_by_name_not_planned() {
+        // nom_K = 1e300 makes the rates infinite: the exponential's squarings
+        // would not end. The plan is refused naming the joint's nom_K.
+        let z = [0.0];
+        let mut stiff = NominalJoint::paper();
+        stiff.k = 1e300;
+        let e = StartPlan::new(
+            &[stiff],
+            &[SineReference::default()],
+            &[50.0],
+            StartParams::default(),
+            0.0,
+            &z,
+            &z,
+            &z,
+            &z,
+        )
+        .unwrap_err();
+        assert_eq!((e.variable, e.joint), ("nom_K", Some(0)), "{e}");
+        assert!(e.to_string().contains("too fast for the start plan"), "{e}");
     }
 
     #[test]
