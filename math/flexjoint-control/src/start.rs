@@ -483,7 +483,7 @@ impl StartPlan {
             }
             let m = dynamics(&nominal[i], q[i]);
             let rate = norm_inf(&m) * params.piece / SUBSAMPLES as f64;
-            if !(rate <= MAX_SUBSTEP_NORM) {
+            if rate.is_nan() || rate > MAX_SUBSTEP_NORM {
                 return Err(crate::ParamError::joint(
                     "nom_K",
                     i,
