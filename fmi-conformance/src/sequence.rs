@@ -512,7 +512,11 @@ pub fn random_call(
                         // no stamp yet) or what the master set.
                         let may_be_infinite =
                             matches!(var.causality.as_str(), "parameter" | "input");
-                        if v.is_nan() || (v.is_infinite() && !may_be_infinite) {
+                        // A controller's measured input reads back the
+                        // dropout (NaN) it was set to.
+                        let may_be_nan = var.causality == "input"
+                            && crate::archive::takes_dropouts(&inst.fmu.id);
+                        if (v.is_nan() && !may_be_nan) || (v.is_infinite() && !may_be_infinite) {
                             return Err(format!("{desc}: {} = {v} returned with fmi2OK", var.name));
                         }
                     }

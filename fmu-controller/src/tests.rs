@@ -7,13 +7,13 @@ use super::*;
 use flexjoint_control::{LawKind, OutputTiming};
 use model_description::to_xml;
 
-/// Loads a controller from `text` as its `resources/controller.toml`.
+/// Loads a controller from `text` as its `resources/controller.toml`, in a
+/// folder of its own (tests run on parallel threads; two loads of the same
+/// text must not share one).
 fn load(text: &str) -> Result<(ControllerFmu, Table<CtrlVar>), String> {
-    let dir = std::env::temp_dir().join(format!(
-        "fmu-controller-{}-{:x}",
-        std::process::id(),
-        text.len() * 7919 + text.bytes().map(usize::from).sum::<usize>()
-    ));
+    static LOADS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let k = LOADS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("fmu-controller-{}-{k}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join(RESOURCE_FILE), text).unwrap();
     let r = ControllerFmu::load(&dir);

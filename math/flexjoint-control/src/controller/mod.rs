@@ -1197,8 +1197,12 @@ impl Controller {
             // The law's held values and its networks' last forward pass are
             // those of the output that fixed u: computed again from the same
             // state and command (the same u, bit for bit).
-            c.law_output()
-                .map_err(|e| format!("controller state: the law's output: {e}"))?;
+            // A law whose saved state cannot give a finite output again
+            // keeps the saved u (the outputs as they were read).
+            let saved = c.u.clone();
+            if c.law_output().is_err() {
+                c.u.copy_from_slice(&saved);
+            }
         }
         *self = c;
         Ok(())
