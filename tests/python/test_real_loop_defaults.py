@@ -100,8 +100,6 @@ def test_the_two_link_defaults_behind_the_sensors_at_1_ms():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="the two-link preset's defaults do not meet this row "
-                   "(docs/reproduction.md, In a real loop: 2.6x its noiseless value at 2e-3 s)")
 def test_the_two_link_defaults_behind_the_sensors_at_2_ms():
     h = 2e-3
     r = two_link(h, "gauss-seidel")

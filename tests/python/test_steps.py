@@ -81,15 +81,17 @@ def _worst_ripple(r, h):
 
 
 def test_the_fast_gain_rule_keeps_the_arms_motor_loops_quiet_at_2_ms():
-    """Panda joint 7: sp.K_v 143 N m s/rad on nom_J 0.15 kg m^2, h K_v / J = 1.9 at 2 ms
-    (the sampled motor loop's pole at -0.9 without the rule). With exact measurements
-    the sampled law's prediction keeps that loop quiet either way; behind the arm's
-    sensors the measured-velocity noise excites it, and the rule is what damps it."""
+    """Panda joint 7 with a fast motor loop set by hand: sp.K_v[7] = 143 N m s/rad on
+    nom_J 0.15 kg m^2, h K_v / J = 1.9 at 2 ms (the sampled motor loop's pole at -0.9
+    without the rule; the archive's derived 37.5 is at 0.5). With exact measurements the
+    sampled law's prediction keeps that loop quiet either way; behind the arm's sensors the
+    measured-velocity noise excites it, and the rule is what damps it."""
     from flexjoint_fmu.realloop import loop
     for name in ("FlexJointArm7_RnnDsc", "FlexJointArm7", "FlexJointArm7_Sensors"):
         require_archive(FMU_DIR / f"{name}.fmu")
     runs = {}
-    for key, params in (("on", {}), ("off", {"sp.motor_loop_gain_max": float("inf")})):
+    fast = {"sp.K_v[7]": 143.0}
+    for key, params in (("on", fast), ("off", {**fast, "sp.motor_loop_gain_max": float("inf")})):
         runs[key] = loop("FlexJointArm7_RnnDsc", params, H, T_END, seed=2000, plant="FlexJointArm7",
                          sensors="FlexJointArm7_Sensors")
         assert not runs[key]["diverged"], (key, runs[key]["message"])
