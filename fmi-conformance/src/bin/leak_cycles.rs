@@ -26,13 +26,31 @@ fn check(what: &str, got: i32, want: i32) -> Result<(), String> {
     }
 }
 
+/// One cycle on a new instance; a failure carries what the FMU logged.
 fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
+    let inst = Instance::with_logging(fmu, kind, &format!("leak{i}"), i.is_multiple_of(10));
+    let result = cycle_on(&inst, i);
+    let log = inst.log.text();
+    drop(inst); // fmi2FreeInstance
+    result.map_err(|e| {
+        if log.is_empty() {
+            e
+        } else {
+            format!("{e}; the FMU logged:\n{log}")
+        }
+    })
+}
+
+/// The calls of a cycle on `inst`, which is freed by the caller.
+fn cycle_on(inst: &Instance, i: usize) -> Result<(), String> {
+    let (fmu, kind) = (inst.fmu, inst.kind);
     let md = &fmu.md;
     let inputs = archive::reals(md, "input");
-    let outputs: Vec<u32> = md
+    let outputs = archive::reals(md, "output");
+    let integer_outputs: Vec<u32> = md
         .variables
         .iter()
-        .filter(|v| v.causality == "output")
+        .filter(|v| v.causality == "output" && v.var_type == BaseType::Integer)
         .map(|v| v.value_reference)
         .collect();
     let param = md
@@ -40,7 +58,6 @@ fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
         .iter()
         .find(|v| v.causality == "parameter" && v.var_type == BaseType::Real)
         .unwrap();
-    let inst = Instance::with_logging(fmu, kind, &format!("leak{i}"), i.is_multiple_of(10));
     check("fmi2SetupExperiment", inst.setup(0.0, Some(1.0)), OK)?;
     check(
         "fmi2SetReal parameter",
@@ -87,6 +104,7 @@ fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
             }
         }
         check("fmi2GetReal", inst.get_real(&outputs).0, OK)?;
+        check("fmi2GetInteger", inst.get_integer(&integer_outputs).0, OK)?;
     }
     // FMU states: get, serialize, deserialize, set, free both.
     let (s, mut a) = inst.get_fmu_state();
@@ -151,7 +169,6 @@ fn cycle(fmu: &'static Fmu, kind: Kind, i: usize) -> Result<(), String> {
         }
         _ => check("fmi2Terminate", inst.terminate(), OK)?,
     }
-    drop(inst); // fmi2FreeInstance
     Ok(())
 }
 
