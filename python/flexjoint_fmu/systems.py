@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import copy
 import csv
+import glob
 import json
 import math
 import os
@@ -36,6 +37,20 @@ RUNNER = os.environ.get("FLEXJOINT_RUNNER", os.path.join(ROOT, "target", "releas
 TEMPLATE = os.path.join(SSP_DIR, "FlexJointLoopSensors.ssp")
 SSD = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 JOINT1 = re.compile(r"^(\w+)\[1\]$")
+
+
+def controller_plant_pairs() -> list[tuple[str, str]]:
+    """The (controller, plant) archive pairs in target/fmu: the presets, then
+    every robot-file build (`<ID>_RnnDsc.fmu`, `<ID>_Composite.fmu` on
+    `<ID>.fmu`)."""
+    pairs = [("RnnDscController", "FlexJointPlant"), ("CompositeController", "FlexJointPlant"),
+             ("RnnDscController2", "FlexJointPlant2"), ("CompositeController2", "FlexJointPlant2")]
+    for law in ("RnnDsc", "Composite"):
+        for path in sorted(glob.glob(os.path.join(FMU, f"*_{law}.fmu"))):
+            robot = os.path.basename(path)[: -len(f"_{law}.fmu")]
+            if os.path.exists(os.path.join(FMU, f"{robot}.fmu")):
+                pairs.append((f"{robot}_{law}", robot))
+    return pairs
 
 
 def sensors_loop(controller: str, plant: str, sensors: str, n: int, out_dir: str,

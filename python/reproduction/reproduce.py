@@ -34,8 +34,8 @@ import numpy as np
 
 import reproduce_docs
 from flexjoint_fmu import run_closed_loop
-from flexjoint_fmu.laws import paper_law
-from flexjoint_fmu.paths import FMU, OUT, ROOT
+from flexjoint_fmu.laws import PRINTED_PLANT, paper_law, printed
+from flexjoint_fmu.paths import FMU, OUT
 
 H = 1e-4
 T_END = 10.0
@@ -47,25 +47,7 @@ E_LIMIT = 10.0
 # real-loop law) and no torque limit (the default is 50 N.m); every paper.*
 # parameter not set by a case keeps the archive's default.
 PAPER = paper_law()
-# The paper's printed configuration (section 5) in the FMU's parameter
-# names: tau2 = tau3 = tau4 = 0.05, Gamma1 = Gamma2 = 1000 on every weight,
-# 10 hidden neurons, weights random in [-1, 1], no projection; no loop-lost
-# check (e_max = INF: the paper's law has none), so the run goes on until the
-# law's own state overflows and the FMU refuses the step.
-PRINTED = {
-    **PAPER, "e_max": math.inf,
-    "paper.tau2": 0.05, "paper.tau3": 0.05, "paper.tau4": 0.05,
-    "paper.Gamma1": 1000.0, "paper.Gamma2": 1000.0,
-    "paper.gain_omega": 1.0, "paper.gain_vartheta": 1.0, "paper.gain_alpha": 1.0,
-    "paper.alpha_max": math.inf, "paper.omega_max": math.inf,
-    "paper.init_omega": 1.0, "paper.init_vartheta": 1.0, "paper.init_alpha": 1.0,
-    "paper.hidden": 10, "paper.filter_init": 1,
-}
-# The plant of the printed runs without its velocity bound (max_velocity, 1000 rad/s by
-# default, past which the plant refuses the step): the printed law drives the link past it
-# within 0.2 s; without the bound the run goes on to where the law's own state overflows,
-# the failure this configuration is reported for.
-PRINTED_PLANT = {"max_velocity": math.inf}
+PRINTED = printed()
 
 PAPER_MSE = {"gamma=0.25": 3e-4, "gamma=0.2": 1e-4, "composite": 3.2e-3}
 

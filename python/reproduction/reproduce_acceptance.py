@@ -37,7 +37,6 @@ systems through fmpy's simulate_ssp, libcosim and the native runner.
 
 from __future__ import annotations
 
-import argparse
 import glob
 import json
 import math
@@ -52,7 +51,7 @@ from flexjoint_fmu import map_parallel, run_closed_loop
 from flexjoint_fmu import floor as fl
 from flexjoint_fmu.paths import FMU, OUT
 from flexjoint_fmu.realloop import ripple
-from flexjoint_fmu.systems import SSP_DIR, native, sensors_loop
+from flexjoint_fmu.systems import SSP_DIR, controller_plant_pairs, native, sensors_loop
 
 BEGIN, END = "<!-- BEGIN ACCEPTANCE GENERATED -->", "<!-- END ACCEPTANCE GENERATED -->"
 STEPS = (1e-4, 1e-3, 2e-3, 5e-3, 1e-2)
@@ -293,17 +292,6 @@ def dropout_table(res: dict) -> list[str]:
 
 # --- 3. a step of 0.05 s on every controller archive -------------------------------------------
 
-def controller_pairs():
-    pairs = [("RnnDscController", "FlexJointPlant"), ("CompositeController", "FlexJointPlant"),
-             ("RnnDscController2", "FlexJointPlant2"), ("CompositeController2", "FlexJointPlant2")]
-    for law in ("RnnDsc", "Composite"):
-        for path in sorted(glob.glob(os.path.join(FMU, f"*_{law}.fmu"))):
-            robot = os.path.basename(path)[: -len(f"_{law}.fmu")]
-            if os.path.exists(os.path.join(FMU, f"{robot}.fmu")):
-                pairs.append((f"{robot}_{law}", robot))
-    return pairs
-
-
 def coarse_run(controller, plant, order):
     import subprocess
     from flexjoint_fmu.systems import RUNNER
@@ -318,7 +306,7 @@ def coarse_run(controller, plant, order):
 
 
 def part_coarse() -> dict:
-    jobs = [(c, p, o) for c, p in controller_pairs() for o in ORDERS]
+    jobs = [(c, p, o) for c, p in controller_plant_pairs() for o in ORDERS]
     return {f"{c} {p} {o}": r for (c, p, o), r in zip(jobs, map_parallel(coarse_run, jobs))}
 
 
@@ -558,13 +546,7 @@ def run(seeds: int = 20) -> str:
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--seeds", type=int, default=20)
-    ap.add_argument("--update-docs", action="store_true", help="write docs/ where the content differs")
-    args = ap.parse_args()
-    reproduce_docs.update = args.update_docs
-    print(run(args.seeds))
-    print(reproduce_docs.summary())
+    reproduce_docs.main(run, seeds=20)
 
 
 if __name__ == "__main__":

@@ -119,12 +119,16 @@ def summary() -> str:
             "`cargo xtask reproduce --update-docs` writes them")
 
 
-def main(run: Callable[[], str]) -> None:
-    """The command line of a stage that writes one block: `run()` returns the block;
+def main(run: Callable[..., str], seeds: int | None = None) -> None:
+    """The command line of a stage that writes one block: `run()` returns the block
+    (`run(seeds)` with --seeds N, default `seeds`, for a stage given a seed count);
     --update-docs writes docs/ where the content differs."""
     ap = argparse.ArgumentParser()
+    if seeds is not None:
+        ap.add_argument("--seeds", type=int, default=seeds)
     ap.add_argument("--update-docs", action="store_true", help="write docs/ where the content differs")
+    args = ap.parse_args()
     global update
-    update = ap.parse_args().update_docs
-    print(run())
+    update = args.update_docs
+    print(run() if seeds is None else run(args.seeds))
     print(summary())

@@ -31,13 +31,12 @@ python/reproduction/reproduce_docs.py (docs/ only with --update-docs).
 from __future__ import annotations
 
 import json
-import math
 import os
 import time
 
 import reproduce_docs
 from flexjoint_fmu import map_parallel, run_closed_loop
-from flexjoint_fmu.laws import paper_law
+from flexjoint_fmu.laws import paper_law, paper_noise_gain
 from flexjoint_fmu.realloop import worst_ripple
 
 from flexjoint_fmu.paths import FMU, OUT
@@ -101,14 +100,6 @@ def run_one(controller: str, params: dict, h: float, sensors: dict | None) -> di
     out = {"diverged": not ok, "diverged_at": None if ok else r["diverged_at"],
            "mse": r["mse"] if ok else None, "ripple": worst_ripple(r, h) if ok else None}
     return out
-
-
-def gain_estimate(gamma: float, tau: float, h: float) -> float:
-    """Leading-order link-velocity noise gain of the paper's law (N m per rad/s):
-    c^2 sqrt(a / (2 - a)) / tau, the path dq -> c s2 -> (x3bar - x3d) / tau3 -> x4d -> c s4."""
-    c = 0.5 + 0.5 / gamma**2
-    a = 1.0 - math.exp(-h / tau)
-    return c * c * math.sqrt(a / (2.0 - a)) / tau
 
 
 def run() -> str:
@@ -189,7 +180,7 @@ def run() -> str:
         return f"{mse(exact)} | {rip(exact)} | {mse(noisy)} | {rip(noisy)}"
 
     for (tau, g), (exact, noisy) in zip(knobs, pairs):
-        est = gain_estimate(g, tau, H_KNOBS) * SIGMA["dq"]
+        est = paper_noise_gain(g, tau, H_KNOBS) * SIGMA["dq"]
         lines.append(f"| {g:g} | {tau:g} | {measured(exact, noisy)} | {est:.3g} |")
     c_g2 = H_KNOBS * (0.5 + 0.5 / 0.2**2) * 100.0
     lines += ["", f"Its per-surface gains at h = {H_KNOBS:g} s (gamma 0.2, tau 1e-3 s): `paper.gain_s2[1]`, c's "

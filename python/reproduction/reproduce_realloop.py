@@ -25,7 +25,6 @@ FlexJointPlant2.fmu behind JointSensors2.fmu against its noiseless 1e-4 s run.
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import time
@@ -440,13 +439,7 @@ def figure(rows):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--seeds", type=int, default=20)
-    ap.add_argument("--update-docs", action="store_true", help="write docs/ where the content differs")
-    args = ap.parse_args()
-    reproduce_docs.update = args.update_docs
-    print(run(args.seeds))
-    print(reproduce_docs.summary())
+    reproduce_docs.main(run, seeds=20)
 
 
 def run(seeds: int = 20) -> str:

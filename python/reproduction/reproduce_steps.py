@@ -16,7 +16,6 @@ and the STEPS block of docs/reproduction.md through python/reproduction/reproduc
 
 from __future__ import annotations
 
-import glob
 import json
 import os
 import time
@@ -24,6 +23,7 @@ import time
 import reproduce_docs
 from flexjoint_fmu import map_parallel, run_closed_loop
 from flexjoint_fmu.realloop import worst_ripple
+from flexjoint_fmu.systems import controller_plant_pairs
 
 from flexjoint_fmu.paths import FMU, OUT
 BEGIN, END = "<!-- BEGIN STEPS GENERATED -->", "<!-- END STEPS GENERATED -->"
@@ -31,19 +31,6 @@ STEPS = (1e-4, 2e-4, 5e-4, 1e-3, 1.5e-3, 2e-3)
 NOISY_STEPS = (1e-4, 1e-3, 2e-3)
 T_END = 10.0
 RNN_SEEDS = (0, 1, 2)
-
-
-def loops():
-    """(controller, plant) archive pairs: the presets, then the robot-file builds
-    (`<ID>_RnnDsc.fmu`, `<ID>_Composite.fmu` on `<ID>.fmu`)."""
-    pairs = [("RnnDscController", "FlexJointPlant"), ("CompositeController", "FlexJointPlant"),
-             ("RnnDscController2", "FlexJointPlant2"), ("CompositeController2", "FlexJointPlant2")]
-    for law in ("RnnDsc", "Composite"):
-        for path in sorted(glob.glob(os.path.join(FMU, f"*_{law}.fmu"))):
-            robot = os.path.basename(path)[: -len(f"_{law}.fmu")]
-            if os.path.exists(os.path.join(FMU, f"{robot}.fmu")):
-                pairs.append((f"{robot}_{law}", robot))
-    return pairs
 
 
 def sensors_of(plant):
@@ -73,7 +60,7 @@ def run() -> str:
     """Runs every loop at every step; returns the generated block."""
     os.makedirs(OUT, exist_ok=True)
     t0 = time.perf_counter()
-    pairs = loops()
+    pairs = controller_plant_pairs()
     jobs = []
     for c, p in pairs:
         seeds = RNN_SEEDS if "RnnDsc" in c else (None,)
@@ -114,10 +101,10 @@ def run() -> str:
         return out
 
     lines += table(False, STEPS)
-    lines += ["", f"The same behind the sensor archive of the plant (its defaults: 2^18 counts/rev on q and "
-              f"qf, white noise 1e-5 rad and 1e-2 rad/s; sensor seeds 2000, 2001, 2002 with the weight "
-              f"seeds, 2000 for the composites). Each cell: MSE / max \\|u\\| after 1 s (N m) / torque "
-              f"ripple (N m, RMS of u minus its 20 ms moving average after 1 s, the worst joint).", ""]
+    lines += ["", "The same behind the sensor archive of the plant (its defaults: 2^18 counts/rev on q and "
+              "qf, white noise 1e-5 rad and 1e-2 rad/s; sensor seeds 2000, 2001, 2002 with the weight "
+              "seeds, 2000 for the composites). Each cell: MSE / max \\|u\\| after 1 s (N m) / torque "
+              "ripple (N m, RMS of u minus its 20 ms moving average after 1 s, the worst joint).", ""]
     lines += table(True, NOISY_STEPS)
     return reproduce_docs.stage_block(BEGIN, END, lines, "reproduce_steps.py", t0, len(jobs))
 

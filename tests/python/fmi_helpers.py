@@ -246,6 +246,48 @@ def start_slave(a: Archive, params: dict, log: LogCapture | None = None):
     return fmu
 
 
+def cs_closed_loop(ctrl, plant, a_ctrl: Archive, a_plant: Archive, steps: int, t0: float = 0.0,
+                   h: float = 1e-4) -> np.ndarray:
+    """`steps` Gauss-Seidel steps of a single-joint controller instance on a
+    plant instance (the plant's state into the controller, then u into the
+    plant); returns u at each step."""
+    states = a_plant.state_names()
+    vr_px = [a_plant.vr[s] for s in states]
+    vr_cx = [a_ctrl.vr[s] for s in states]
+    vr_u, vr_pu = [a_ctrl.vr["u[1]"]], [a_plant.vr["u[1]"]]
+    us = []
+    for k in range(steps):
+        t = t0 + k * h
+        ctrl.setReal(vr_cx, plant.getReal(vr_px))
+        u = ctrl.getReal(vr_u)
+        plant.setReal(vr_pu, u)
+        us.append(u[0])
+        ctrl.doStep(t, h)
+        plant.doStep(t, h)
+    return np.array(us)
+
+
+def replayed_window(a_ctrl: Archive, a_plant: Archive, params: dict, warm: int, window: int,
+                    h: float = 1e-4) -> np.ndarray:
+    """Runs `warm` steps, saves both FMU states, runs `window` more, and
+    asserts that the window replays bit for bit after fmi2SetFMUstate and in
+    fresh instances through the serialized bytes; returns the window's u."""
+    ctrl, plant = start_slave(a_ctrl, params), start_slave(a_plant, {})
+    cs_closed_loop(ctrl, plant, a_ctrl, a_plant, warm, h=h)
+    sc, sp = ctrl.getFMUstate(), plant.getFMUstate()
+    blob_c, blob_p = ctrl.serializeFMUstate(sc), plant.serializeFMUstate(sp)
+    t0 = warm * h
+    first = cs_closed_loop(ctrl, plant, a_ctrl, a_plant, window, t0=t0, h=h)
+    ctrl.setFMUstate(sc)
+    plant.setFMUstate(sp)
+    assert np.array_equal(first, cs_closed_loop(ctrl, plant, a_ctrl, a_plant, window, t0=t0, h=h))
+    c2, p2 = start_slave(a_ctrl, params), start_slave(a_plant, {})
+    c2.setFMUstate(c2.deSerializeFMUstate(blob_c))
+    p2.setFMUstate(p2.deSerializeFMUstate(blob_p))
+    assert np.array_equal(first, cs_closed_loop(c2, p2, a_ctrl, a_plant, window, t0=t0, h=h))
+    return first
+
+
 def read_states(fmu, archive: Archive) -> np.ndarray:
     vr = archive.vr
     return np.array(fmu.getReal([vr[k] for k in archive.state_names()]))

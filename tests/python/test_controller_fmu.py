@@ -14,7 +14,7 @@ from fmpy.fmi1 import FMICallException
 
 from flexjoint_fmu import run_closed_loop
 from flexjoint_fmu.laws import paper_law
-from fmi_helpers import FMU_DIR, Archive, LogCapture
+from fmi_helpers import FMU_DIR, Archive, LogCapture, cs_closed_loop, replayed_window
 from fmi_helpers import start_slave as start
 
 
@@ -159,42 +159,10 @@ def test_composite_law_by_hand(composite):
     assert u == pytest.approx(hand, rel=1e-13)
 
 
-def closed_loop(ctrl, plant, a_ctrl: Archive, a_plant: Archive, steps: int, t0: float = 0.0, h: float = 1e-4):
-    states = a_plant.state_names()
-    vr_px = [a_plant.vr[s] for s in states]
-    vr_cx = [a_ctrl.vr[s] for s in states]
-    vr_u, vr_pu = [a_ctrl.vr["u[1]"]], [a_plant.vr["u[1]"]]
-    us = []
-    for k in range(steps):
-        t = t0 + k * h
-        ctrl.setReal(vr_cx, plant.getReal(vr_px))
-        u = ctrl.getReal(vr_u)
-        plant.setReal(vr_pu, u)
-        us.append(u[0])
-        ctrl.doStep(t, h)
-        plant.doStep(t, h)
-    return np.array(us)
-
-
 @pytest.mark.parametrize("params", [{"sp.gamma": 0.2, "seed": 3}, {**PAPER, "paper.gamma": 0.2, "seed": 3}],
                          ids=["real-loop law", "paper's law"])
 def test_state_save_restore_replays_the_closed_loop_bit_for_bit(rnn, plant1, params):
-    ctrl, plant = start(rnn, params), start(plant1, {})
-    closed_loop(ctrl, plant, rnn, plant1, 1500)
-    sc, sp = ctrl.getFMUstate(), plant.getFMUstate()
-    blob_c = ctrl.serializeFMUstate(sc)
-    blob_p = plant.serializeFMUstate(sp)
-    first = closed_loop(ctrl, plant, rnn, plant1, 1500, t0=0.15)
-    ctrl.setFMUstate(sc)
-    plant.setFMUstate(sp)
-    again = closed_loop(ctrl, plant, rnn, plant1, 1500, t0=0.15)
-    assert np.array_equal(first, again)
-    # Into fresh instances, through the serialized bytes.
-    c2, p2 = start(rnn, params), start(plant1, {})
-    c2.setFMUstate(c2.deSerializeFMUstate(blob_c))
-    p2.setFMUstate(p2.deSerializeFMUstate(blob_p))
-    fresh = closed_loop(c2, p2, rnn, plant1, 1500, t0=0.15)
-    assert np.array_equal(first, fresh)
+    first = replayed_window(rnn, plant1, params, warm=1500, window=1500)
     # The weights really adapt over this window: the replay is not trivial.
     assert np.ptp(first) > 0.1
 
@@ -211,7 +179,7 @@ def test_seed_makes_the_run_reproducible(rnn, plant1, law):
     """`seed` draws either law's initial weights."""
     def run(seed):
         c, p = start(rnn, {**law, "seed": seed}), start(plant1, {})
-        return closed_loop(c, p, rnn, plant1, 300)
+        return cs_closed_loop(c, p, rnn, plant1, 300)
 
     assert np.array_equal(run(5), run(5))
     assert not np.array_equal(run(5), run(6))

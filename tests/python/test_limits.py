@@ -21,7 +21,7 @@ from fmpy.fmi1 import FMICallException
 from flexjoint_fmu import run_closed_loop
 from flexjoint_fmu import floor
 from flexjoint_fmu.laws import PAPER
-from fmi_helpers import FMU_DIR, LogCapture
+from fmi_helpers import FMU_DIR, LogCapture, replayed_window
 from fmi_helpers import start_slave as start
 
 
@@ -127,38 +127,9 @@ def test_the_plan_starts_from_the_measured_state(rnn):
         assert fmu.getReal([rnn.vr["q_cmd[1]"]])[0] == 0.0, params
 
 
-def closed_loop(ctrl, plant, a_ctrl, a_plant, steps, t0=0.0, h=1e-4):
-    states = a_plant.state_names()
-    vr_px = [a_plant.vr[s] for s in states]
-    vr_cx = [a_ctrl.vr[s] for s in states]
-    us = []
-    for k in range(steps):
-        t = t0 + k * h
-        ctrl.setReal(vr_cx, plant.getReal(vr_px))
-        u = ctrl.getReal([a_ctrl.vr["u[1]"]])
-        plant.setReal([a_plant.vr["u[1]"]], u)
-        us.append(u[0])
-        ctrl.doStep(t, h)
-        plant.doStep(t, h)
-    return np.array(us)
-
-
 def test_state_save_restore_replays_the_limited_loop_bit_for_bit(rnn, plant1):
     """The start plan is rebuilt from the saved start state on restore."""
-    params = {"sp.gamma": 0.2, "seed": 4}
-    ctrl, plant = start(rnn, params), start(plant1, {})
-    closed_loop(ctrl, plant, rnn, plant1, 1000)
-    sc, sp = ctrl.getFMUstate(), plant.getFMUstate()
-    blob_c, blob_p = ctrl.serializeFMUstate(sc), plant.serializeFMUstate(sp)
-    first = closed_loop(ctrl, plant, rnn, plant1, 2000, t0=0.1)
-    ctrl.setFMUstate(sc)
-    plant.setFMUstate(sp)
-    again = closed_loop(ctrl, plant, rnn, plant1, 2000, t0=0.1)
-    assert np.array_equal(first, again)
-    c2, p2 = start(rnn, params), start(plant1, {})
-    c2.setFMUstate(c2.deSerializeFMUstate(blob_c))
-    p2.setFMUstate(p2.deSerializeFMUstate(blob_p))
-    assert np.array_equal(first, closed_loop(c2, p2, rnn, plant1, 2000, t0=0.1))
+    first = replayed_window(rnn, plant1, {"sp.gamma": 0.2, "seed": 4}, warm=1000, window=2000)
     assert np.max(np.abs(first)) == U_MAX  # the replayed window is saturated at times
 
 

@@ -4,12 +4,11 @@ only. The full tables are python/reproduction/reproduce_noise.py's."""
 
 from __future__ import annotations
 
-import math
 
 import pytest
 
 from flexjoint_fmu import run_closed_loop
-from flexjoint_fmu.laws import paper_law
+from flexjoint_fmu.laws import paper_law, paper_noise_gain
 from flexjoint_fmu.realloop import ripple
 from fmi_helpers import FMU_DIR, require_archive
 
@@ -27,14 +26,6 @@ def quiet_sensors() -> dict:
     return p
 
 
-def gain_estimate(gamma: float, tau: float, h: float) -> float:
-    """Leading-order link-velocity noise gain of the paper's law (N m per rad/s):
-    c^2 sqrt(a / (2 - a)) / tau, the path dq -> c s2 -> (x3bar - x3d) / tau3 -> x4d -> c s4."""
-    c = 0.5 + 0.5 / gamma**2
-    a = 1.0 - math.exp(-h / tau)
-    return c * c * math.sqrt(a / (2.0 - a)) / tau
-
-
 def _dq_noise_gain(params: dict) -> float:
     """Torque ripple per rad/s of white noise on the measured link velocity."""
     c = require_archive(FMU_DIR / "RnnDscController.fmu")
@@ -49,13 +40,13 @@ def _dq_noise_gain(params: dict) -> float:
 
 
 # The leading-order path dq -> c s2 -> filter derivative (x3bar - x3d)/tau3 ->
-# x4d filter -> c s4 is derived by hand (gain_estimate); the other
+# x4d filter -> c s4 is derived by hand (flexjoint_fmu.laws.paper_noise_gain); the other
 # paths add to it or cancel part of it, so agreement within a factor 2 is asked.
 # (At tau = 3e-3 s the law oscillates on its own, so only the default tau.)
 @pytest.mark.parametrize("gamma", [0.2, 0.25])
 def test_the_paper_laws_link_velocity_noise_gain_is_the_filter_derivative_path(gamma):
     measured = _dq_noise_gain({**paper_law(), "paper.gamma": gamma})
-    estimate = gain_estimate(gamma, 1e-3, H)
+    estimate = paper_noise_gain(gamma, 1e-3, H)
     assert 0.5 * estimate < measured < 2.0 * estimate, (measured, estimate)
 
 

@@ -18,7 +18,7 @@ import subprocess
 import pytest
 
 from flexjoint_fmu import run_closed_loop
-from flexjoint_fmu.laws import paper_law
+from flexjoint_fmu.laws import PRINTED_PLANT, paper_law, printed
 from fmi_helpers import FMU_DIR, RUNNER, RUNNER_HINT, require_archive
 
 # 13 closed loops of 10 s at 1e-4 s: left out of `cargo xtask test --quick`.
@@ -30,22 +30,7 @@ E_LIMIT = 10.0
 
 # The paper's law as published (law = 2, no torque limit), as the reproduction runs it.
 PAPER = paper_law()
-# The paper's printed configuration (section 5) in the FMU's parameter
-# names: tau2 = tau3 = tau4 = 0.05, Gamma1 = Gamma2 = 1000 on every weight,
-# 10 hidden neurons, weights random in [-1, 1], no projection; and no
-# loop-lost check (e_max = INF), so that the run goes on until the law's own
-# state overflows, as the paper's law has no such check.
-PRINTED = {
-    **PAPER, "e_max": math.inf,
-    "paper.tau2": 0.05, "paper.tau3": 0.05, "paper.tau4": 0.05,
-    "paper.Gamma1": 1000.0, "paper.Gamma2": 1000.0,
-    "paper.gain_omega": 1.0, "paper.gain_vartheta": 1.0, "paper.gain_alpha": 1.0,
-    "paper.alpha_max": math.inf, "paper.omega_max": math.inf,
-    "paper.init_omega": 1.0, "paper.init_vartheta": 1.0, "paper.init_alpha": 1.0,
-    "paper.hidden": 10, "paper.filter_init": 1,
-}
-# ... on the plant without its velocity bound, which the printed law passes within 0.2 s.
-PRINTED_PLANT = {"max_velocity": math.inf}
+PRINTED = printed()
 TWO = {**paper_law(2), "ref_amplitude[1]": 0.5, "ref_amplitude[2]": 0.5, "ref_phase[2]": 1.0}
 LOAD = {"tau_L": 5.0, "t": 5.0}
 TUNED = {"u_max[1]": 50.0, "slow_law": 2, "omega_n[1]": 15.0, "K_v[1]": 30.0, "K_i[1]": 300.0, "T_t[1]": 0.1}
