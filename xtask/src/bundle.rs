@@ -4,6 +4,7 @@
 //! `fmiexport_model_description` entry point), so the XML is the table the
 //! binary serves.
 
+use crate::verify::{check_loops, Loop};
 use crate::{cargo, root, run};
 use flexjoint_control::{DefaultValue, Defaults, RobotDesign, Severity};
 use flexjoint_dynamics::RobotFile;
@@ -225,7 +226,7 @@ fn preset_controllers(file: &Path, rnn_id: &str, comp_id: &str) -> Result<[Archi
 /// defaults derived from the file ([`RobotDesign`]). The file is read by the
 /// plant's own parser and checked like at instantiation, so a bad file fails
 /// here with the variable named.
-fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
+pub fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
     let plant = plant_archive(file, id)?;
     let urdf = plant.resources.get(1).map(|r| r.1.as_str());
     let d = robot_design(file, &plant.resources[0].1, urdf)?;
@@ -259,11 +260,11 @@ pub fn bundle_cli(args: &[String]) -> Result<Vec<PathBuf>, String> {
             other => return Err(format!("bundle: unknown argument {other}")),
         }
     }
-    let (archives, systems) = match (robot, name) {
+    let (archives, systems, loops) = match (robot, name) {
         (None, None) => {
             let a = default_archives()?;
             let ids: Vec<String> = a.iter().map(|a| a.id.clone()).collect();
-            (a, crate::systems::default_systems(&ids))
+            (a, crate::systems::default_systems(&ids), default_loops())
         }
         (Some(file), Some(id)) => {
             if !valid_identifier(&id) {
@@ -274,13 +275,36 @@ pub fn bundle_cli(args: &[String]) -> Result<Vec<PathBuf>, String> {
             (
                 robot_archives(Path::new(&file), &id)?,
                 crate::systems::robot_loops(&id),
+                Loop::of_robot(&id).into_iter().collect(),
             )
         }
         _ => return Err("bundle: --robot and --name go together".into()),
     };
     let written = build(&archives)?;
+    if let Err(e) = check_loops(&loops, &root().join("target/fmu")) {
+        for path in &written {
+            let _ = fs::remove_file(path);
+        }
+        return Err(format!("{e} (its archives are removed)"));
+    }
     crate::systems::write_all(&systems)?;
     Ok(written)
+}
+
+/// The closed loops of the default archives checked after they are built:
+/// each preset controller on its plant, each robot-file build's.
+fn default_loops() -> Vec<Loop> {
+    let mut v: Vec<Loop> = Loop::pair("FlexJointPlant", "RnnDscController", "CompositeController")
+        .into_iter()
+        .chain(Loop::pair(
+            "FlexJointPlant2",
+            "RnnDscController2",
+            "CompositeController2",
+        ))
+        .collect();
+    v.extend(Loop::of_robot(THREE_LINK_ID));
+    v.extend(Loop::of_robot(ARM7_ID));
+    v
 }
 
 /// Builds the packages' release cdylibs and writes the archives.
@@ -294,14 +318,19 @@ pub fn build(archives: &[Archive]) -> Result<Vec<PathBuf>, String> {
         cmd.args(["-p", p]);
     }
     run(&mut cmd)?;
-    let out_dir = root().join("target/fmu");
-    fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    write_archives(archives, &root().join("target/fmu"))
+}
+
+/// Writes the archives into `out_dir` from the packages' release cdylibs
+/// (built by [`build`]).
+pub fn write_archives(archives: &[Archive], out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let mut written = Vec::new();
     for a in archives {
         let lib = root()
             .join("target/release")
             .join(format!("lib{}.so", a.package.replace('-', "_")));
-        let path = write_archive(a, &lib, &out_dir)?;
+        let path = write_archive(a, &lib, out_dir)?;
         eprintln!("xtask: wrote {}", path.display());
         written.push(path);
     }

@@ -17,6 +17,7 @@ mod families;
 mod fuzz;
 mod interface;
 mod systems;
+mod verify;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
