@@ -44,6 +44,16 @@ impl Adapter {
         }
     }
 
+    /// The adapter's name in its targets' names (`fmu_state_plant`,
+    /// `resource_controller`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            Adapter::Plant => "plant",
+            Adapter::Controller => "controller",
+            Adapter::Sensors => "sensors",
+        }
+    }
+
     /// The name of the resource file the binary reads at fmi2Instantiate.
     pub fn resource_file(self) -> &'static str {
         match self {

@@ -23,6 +23,8 @@ pub mod resource;
 pub mod seeds;
 pub mod state;
 
+use archives::Adapter;
+use fmi::Functions;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -41,6 +43,81 @@ pub const TARGETS: [&str; 11] = [
     "ssv",
     "model_description",
 ];
+
+/// The two targets every adapter has: its serialized FMU states
+/// ([`state`]) and its resource file ([`resource`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AdapterTarget {
+    FmuState,
+    Resource,
+}
+
+impl AdapterTarget {
+    /// The target's name for `adapter`, one of [`TARGETS`].
+    pub fn name(self, adapter: Adapter) -> String {
+        let surface = match self {
+            AdapterTarget::FmuState => "fmu_state",
+            AdapterTarget::Resource => "resource",
+        };
+        format!("{surface}_{}", adapter.name())
+    }
+
+    /// Runs one input through `fns`, the fmi2 functions of `adapter`.
+    pub fn run(self, fns: Functions, adapter: Adapter, data: &[u8]) {
+        match self {
+            AdapterTarget::FmuState => state::run(fns, adapter, data),
+            AdapterTarget::Resource => resource::run(fns, adapter, data),
+        }
+    }
+
+    /// Replays the committed inputs of the target through `fns`, with the
+    /// checks of [`replay_checked`].
+    pub fn replay(self, fns: Functions, adapter: Adapter) {
+        replay_checked(&self.name(adapter), |d| self.run(fns, adapter, d));
+    }
+}
+
+/// The libFuzzer entry point of an adapter's target:
+/// `adapter_fuzz_target!(FmuState, fmu_controller, Controller)` runs each
+/// input through [`AdapterTarget::FmuState`] with the fmi2 functions of the
+/// adapter crate `fmu_controller` linked into the binary. The calling
+/// crate depends on `libfuzzer-sys` (this one does not).
+#[macro_export]
+macro_rules! adapter_fuzz_target {
+    ($target:ident, $krate:ident, $adapter:ident) => {
+        ::libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+            $crate::AdapterTarget::$target.run(
+                $crate::in_process!($krate),
+                $crate::archives::Adapter::$adapter,
+                data,
+            );
+        });
+    };
+}
+
+/// The replay tests of an adapter's two targets, `$state_test` and
+/// `$resource_test` (named as the targets), through the fmi2 functions of
+/// the adapter crate `$krate` linked into the test binary.
+#[macro_export]
+macro_rules! adapter_replay_tests {
+    ($krate:ident, $adapter:ident, $state_test:ident, $resource_test:ident) => {
+        #[test]
+        fn $state_test() {
+            $crate::AdapterTarget::FmuState.replay(
+                $crate::in_process!($krate),
+                $crate::archives::Adapter::$adapter,
+            );
+        }
+
+        #[test]
+        fn $resource_test() {
+            $crate::AdapterTarget::Resource.replay(
+                $crate::in_process!($krate),
+                $crate::archives::Adapter::$adapter,
+            );
+        }
+    };
+}
 
 /// `fuzz/` of the workspace.
 pub fn fuzz_dir() -> PathBuf {
@@ -144,4 +221,19 @@ pub fn replay_checked(name: &str, target: impl Fn(&[u8])) {
         "{}: {t:?}",
         file.display()
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_adapter_target_is_a_target() {
+        for adapter in [Adapter::Plant, Adapter::Controller, Adapter::Sensors] {
+            for target in [AdapterTarget::FmuState, AdapterTarget::Resource] {
+                let name = target.name(adapter);
+                assert!(TARGETS.contains(&name.as_str()), "{name}");
+            }
+        }
+    }
 }

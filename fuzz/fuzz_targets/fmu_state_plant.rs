@@ -1,9 +1,4 @@
 //! A serialized FMU state of a plant archive (one selector byte, then the state) through fmi2DeSerializeFMUstate and fmi2SetFMUstate (fuzz_support::state).
 #![no_main]
 
-use fuzz_support::archives::Adapter;
-use libfuzzer_sys::fuzz_target;
-
-fuzz_target!(|data: &[u8]| {
-    fuzz_support::state::run(fuzz_support::in_process!(fmu_plant), Adapter::Plant, data);
-});
+fuzz_support::adapter_fuzz_target!(FmuState, fmu_plant, Plant);
