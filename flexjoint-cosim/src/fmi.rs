@@ -124,19 +124,6 @@ pub struct Fmu {
     loaded: Arc<Loaded>,
 }
 
-fn file_uri(p: &Path) -> String {
-    let mut s = String::from("file://");
-    for b in p.to_string_lossy().bytes() {
-        match b {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => {
-                s.push(b as char)
-            }
-            _ => s.push_str(&format!("%{b:02X}")),
-        }
-    }
-    s
-}
-
 impl Fmu {
     /// Unpacks and loads a Co-Simulation archive.
     pub fn load(path: impl AsRef<Path>) -> Result<Fmu, String> {

@@ -73,19 +73,8 @@ pub fn extract(archive: &Path, dest: &Path) -> Result<(), String> {
         .map_err(|e| format!("extracting {}: {e}", archive.display()))
 }
 
-/// A file URI for a local absolute path, percent-encoding what is not
-/// unreserved (as masters do).
-pub fn file_uri(path: &Path) -> String {
-    let mut s = String::from("file://");
-    for b in path.to_string_lossy().bytes() {
-        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
-            s.push(b as char);
-        } else {
-            s.push_str(&format!("%{b:02X}"));
-        }
-    }
-    s
-}
+/// The `file://` URI of a local path, as a master passes it (fmi2-sys).
+pub use fmi2_sys::file_uri;
 
 /// Which type element a variable has.
 pub use model_description::xml::TypeElement as BaseType;

@@ -209,6 +209,21 @@ pub unsafe extern "C" fn libc_free(p: *mut c_void) {
     free(p)
 }
 
+/// The `file://` URI of a local absolute path, as a master hands
+/// `fmuResourceLocation` to fmi2Instantiate: every byte but the unreserved
+/// ones (ASCII letters and digits, `/-._~`) percent-encoded.
+pub fn file_uri(path: &std::path::Path) -> String {
+    let mut s = String::from("file://");
+    for b in path.to_string_lossy().bytes() {
+        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
+            s.push(b as char);
+        } else {
+            s.push_str(&format!("%{b:02X}"));
+        }
+    }
+    s
+}
+
 // ---- fmi2FunctionTypes.h: the functions -------------------------------------
 
 type C = fmi2Component;
@@ -369,6 +384,12 @@ pub type fmi2GetStringStatusTYPE =
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn file_uri_percent_encodes_all_but_the_unreserved_bytes() {
+        let path = std::path::Path::new("/tmp/a b/%/Ü-._~");
+        assert_eq!(file_uri(path), "file:///tmp/a%20b/%25/%C3%9C-._~");
+    }
 
     #[test]
     fn status_round_trips_and_unknown_values_are_fatal() {

@@ -117,19 +117,7 @@ impl Archive {
     }
 }
 
-/// A file URI for a local absolute path, percent-encoding what is not
-/// unreserved.
-pub fn file_uri(path: &Path) -> String {
-    let mut s = String::from("file://");
-    for b in path.to_string_lossy().bytes() {
-        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
-            s.push(b as char);
-        } else {
-            s.push_str(&format!("%{b:02X}"));
-        }
-    }
-    s
-}
+pub use fmi2_sys::file_uri;
 
 /// The unpacked archives of this process, by (id, with binaries).
 type Cache = Mutex<HashMap<(String, bool), Arc<Archive>>>;
