@@ -130,11 +130,11 @@ impl Fmu {
         let path = path.as_ref().to_path_buf();
         let shown = path.display().to_string();
         let dir = TempDir::unpack(&path, "flexjoint-cosim")?;
-        let xml = model_description::bounded::read_to_string(
-            &dir.path().join("modelDescription.xml"),
+        let xml = dir.read_bounded(
+            "modelDescription.xml",
             model_description::MAX_MODEL_DESCRIPTION_BYTES as u64,
-        )
-        .map_err(|e| format!("{shown}: {e}"))?;
+            &shown,
+        )?;
         let md = ModelDescription::parse(&xml).map_err(|e| format!("{shown}: {e}"))?;
         let interface = ssp::fmu::Interface::of(&md, &shown).map_err(|e| e.to_string())?;
         if md.doc.fmi_version != "2.0" {

@@ -54,11 +54,7 @@ impl SspArchive {
         let path = path.as_ref().to_path_buf();
         let shown = path.display().to_string();
         let dir = TempDir::unpack(&path, "flexjoint-ssp")?;
-        let text = model_description::bounded::read_to_string(
-            &dir.path().join("SystemStructure.ssd"),
-            ssp::MAX_SSD_BYTES as u64,
-        )
-        .map_err(|e| format!("{shown}: {e}"))?;
+        let text = dir.read_bounded("SystemStructure.ssd", ssp::MAX_SSD_BYTES as u64, &shown)?;
         let structure = SystemStructure::from_xml(&text).map_err(|e| format!("{shown}: {e}"))?;
         let mut fmus: Vec<Fmu> = Vec::new();
         let mut sources: Vec<String> = Vec::new();

@@ -32,6 +32,18 @@ impl TempDir {
         Ok(TempDir(dir))
     }
 
+    /// The text of the file `name` of the folder, refused over `max_bytes`;
+    /// errors name the file as `shown` (its archive).
+    pub(crate) fn read_bounded(
+        &self,
+        name: &str,
+        max_bytes: u64,
+        shown: &str,
+    ) -> Result<String, String> {
+        model_description::bounded::read_to_string(&self.path().join(name), max_bytes)
+            .map_err(|e| format!("{shown}: {e}"))
+    }
+
     /// A new folder holding the unpacked zip archive at `archive`; errors
     /// name the archive as `archive.display()`. Refused, before anything
     /// is written: an archive over [`MAX_ARCHIVE_BYTES`] on disk, with more
