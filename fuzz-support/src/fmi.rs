@@ -183,6 +183,12 @@ impl Component {
         s
     }
 
+    /// Panics (a finding) unless `s` is fmi2OK: `what` went wrong, and the
+    /// last message logged says how.
+    pub fn assert_ok(&self, s: Status, what: &str) {
+        assert_eq!(s, Status::Ok, "{what}: {}", self.last_message());
+    }
+
     /// Forgets the messages logged so far.
     pub fn clear_messages(&self) {
         if let Ok(mut m) = self.messages.lock() {

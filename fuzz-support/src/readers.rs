@@ -69,38 +69,54 @@ pub fn urdf(data: &[u8]) {
 
 /// `SystemStructure.ssd` as the runner reads it.
 pub fn ssd(data: &[u8]) {
-    let Some(text) = text(data) else { return };
-    match ssp::SystemStructure::from_xml(text) {
-        Ok(s) => {
+    read_back(
+        "SSD",
+        data,
+        ssp::SystemStructure::from_xml,
+        ssp::SystemStructure::to_xml,
+        |s| {
             // What the runner reads of it: components, their bindings,
             // connections by name, the experiment.
             for c in &s.system.elements.components {
                 let _ = s.component(&c.name);
             }
             let _ = s.default_experiment.map(|d| d.stop_time - d.start_time);
-            // A structure read back writes and reads again.
-            let again = ssp::SystemStructure::from_xml(&s.to_xml());
-            assert!(
-                again.is_ok(),
-                "a read SSD written again is refused: {again:?}"
-            );
-        }
-        Err(e) => assert!(!e.0.is_empty(), "a refused SSD says why"),
-    }
+        },
+    );
 }
 
 /// A `.ssv` parameter set as the runner reads it.
 pub fn ssv(data: &[u8]) {
+    read_back(
+        ".ssv",
+        data,
+        |text| ssp::ParameterSet::from_xml(text, "fuzz.ssv"),
+        ssp::ParameterSet::to_xml,
+        |_| {},
+    );
+}
+
+/// An SSP file of kind `what` through its reader `read`: a refusal says
+/// why; what is read is `used` as the runner uses it, then written with
+/// `write` and read again, which must succeed.
+fn read_back<T: std::fmt::Debug>(
+    what: &str,
+    data: &[u8],
+    read: impl Fn(&str) -> Result<T, ssp::XmlError>,
+    write: impl Fn(&T) -> String,
+    used: impl FnOnce(&T),
+) {
     let Some(text) = text(data) else { return };
-    match ssp::ParameterSet::from_xml(text, "fuzz.ssv") {
-        Ok(p) => {
-            let again = ssp::ParameterSet::from_xml(&p.to_xml(), "again.ssv");
+    match read(text) {
+        Ok(file) => {
+            used(&file);
+            let again = read(&write(&file));
             assert!(
                 again.is_ok(),
-                "a read .ssv written again is refused: {again:?}"
+                "a read {what} written again is refused: {again:?}"
             );
         }
-        Err(e) => assert!(!e.0.is_empty(), "a refused .ssv says why"),
+        Err(e) => assert!(!e.0.is_empty(), "a refused {what} says why"),
     }
 }
 

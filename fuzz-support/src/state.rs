@@ -87,31 +87,16 @@ fn one_state(a: &Archive, c: &Component, fmu_type: FmuType, blob: &[u8]) {
         )
     });
     let s = c.set_state(st);
-    assert_eq!(
-        s,
-        Status::Ok,
-        "{id}: fmi2SetFMUstate of an accepted state: {}",
-        c.last_message()
-    );
+    c.assert_ok(s, &format!("{id}: fmi2SetFMUstate of an accepted state"));
     let (s, got) = c.get_state();
-    assert_eq!(
-        s,
-        Status::Ok,
-        "{id}: fmi2GetFMUstate after set: {}",
-        c.last_message()
-    );
+    c.assert_ok(s, &format!("{id}: fmi2GetFMUstate after set"));
     let again = c.serialize(got).expect("a state just taken serializes");
     assert!(
         first == again,
         "{id}: fmi2SetFMUstate + fmi2GetFMUstate changed the state's bytes"
     );
     let (s, st2) = c.deserialize(&first);
-    assert_eq!(
-        s,
-        Status::Ok,
-        "{id}: a state this FMU serialized is refused: {}",
-        c.last_message()
-    );
+    c.assert_ok(s, &format!("{id}: a state this FMU serialized is refused"));
     let second = c.serialize(st2).expect("a deserialized state serializes");
     assert!(
         first == second,

@@ -8,27 +8,15 @@ use fuzz_support::{readers, replay_checked};
 #[global_allocator]
 static ALLOC: BoundedAlloc = BoundedAlloc;
 
-#[test]
-fn urdf() {
-    replay_checked("urdf", readers::urdf);
+/// One replay test per reader target, named as the target and its
+/// function in [`readers`].
+macro_rules! reader_replay_tests {
+    ($($target:ident),+) => {$(
+        #[test]
+        fn $target() {
+            replay_checked(stringify!($target), readers::$target);
+        }
+    )+};
 }
 
-#[test]
-fn ssp_archive() {
-    replay_checked("ssp_archive", readers::ssp_archive);
-}
-
-#[test]
-fn ssd() {
-    replay_checked("ssd", readers::ssd);
-}
-
-#[test]
-fn ssv() {
-    replay_checked("ssv", readers::ssv);
-}
-
-#[test]
-fn model_description() {
-    replay_checked("model_description", readers::model_description);
-}
+reader_replay_tests!(urdf, ssp_archive, ssd, ssv, model_description);
