@@ -613,10 +613,21 @@ impl StartPlan {
     /// at t0 = 0 with the default settings, towards `reference` under the
     /// torque limit `u_max`; an invalid limit is the error of [`StartPlan::new`].
     pub fn from_rest(reference: SineReference, u_max: f64) -> Result<Self, crate::ParamError> {
+        Self::joint_from_rest(NominalJoint::paper(), reference, u_max)
+    }
+
+    /// The plan of one joint of nominal model `nominal` from rest at t0 = 0
+    /// with the default settings, towards `reference` under the torque
+    /// limit `u_max`; an invalid model or limit is the error of
+    /// [`StartPlan::new`].
+    pub fn joint_from_rest(
+        nominal: NominalJoint,
+        reference: SineReference,
+        u_max: f64,
+    ) -> Result<Self, crate::ParamError> {
         let z = [0.0];
-        let nominal = [NominalJoint::paper()];
         Self::new(
-            &nominal,
+            &[nominal],
             &[reference],
             &[u_max],
             StartParams::default(),
@@ -887,21 +898,9 @@ mod tests {
     fn a_nominal_model_too_fast_for_the_piece_is_refused_by_name_not_planned() {
         // nom_K = 1e300 makes the rates infinite: the exponential's squarings
         // would not end. The plan is refused naming the joint's nom_K.
-        let z = [0.0];
         let mut stiff = NominalJoint::paper();
         stiff.k = 1e300;
-        let e = StartPlan::new(
-            &[stiff],
-            &[SineReference::default()],
-            &[50.0],
-            StartParams::default(),
-            0.0,
-            &z,
-            &z,
-            &z,
-            &z,
-        )
-        .unwrap_err();
+        let e = StartPlan::joint_from_rest(stiff, SineReference::default(), 50.0).unwrap_err();
         assert_eq!((e.variable, e.joint), ("nom_K", Some(0)), "{e}");
         assert!(e.to_string().contains("too fast for the start plan"), "{e}");
     }
