@@ -383,28 +383,18 @@ fn main() {
             .filter_map(|r| r.results[j].as_ref().ok())
             .filter(|o| o.u_ratio() > 1.0 + 1e-12)
             .count();
+        let (kind, arms) = (k.label(), v.len());
+        let (median, p90, p95) = (quantile(&v, 0.5), quantile(&v, 0.9), quantile(&v, 0.95));
+        let max = v.last().copied().unwrap_or(f64::NAN);
+        let within_percent = 100.0 * within as f64 / arms.max(1) as f64;
         if let Some(label) = &a.md {
             println!(
-                "| {label} | {} | {} | {refused} / {warned} | {lost} | {over_u} | {:.1e} | {:.1e} | {:.1e} | {:.1e} | {limit:.0e} | {:.1} % |",
-                k.label(),
-                v.len(),
-                quantile(&v, 0.5),
-                quantile(&v, 0.9),
-                quantile(&v, 0.95),
-                v.last().copied().unwrap_or(f64::NAN),
-                100.0 * within as f64 / v.len().max(1) as f64
+                "| {label} | {kind} | {arms} | {refused} / {warned} | {lost} | {over_u} | {median:.1e} | {p90:.1e} | {p95:.1e} | {max:.1e} | {limit:.0e} | {within_percent:.1} % |"
             );
             continue;
         }
         println!(
-            "{}: {} arms, bundle refuses {refused} and warns on {warned}, lost {lost}, |u| > u_max on {over_u}, worst-joint MSE median {:.2e}, 90% {:.2e}, 95% {:.2e}, max {:.2e}; <= {limit:.0e} on {within} ({:.1} %)",
-            k.label(),
-            v.len(),
-            quantile(&v, 0.5),
-            quantile(&v, 0.9),
-            quantile(&v, 0.95),
-            v.last().copied().unwrap_or(f64::NAN),
-            100.0 * within as f64 / v.len().max(1) as f64
+            "{kind}: {arms} arms, bundle refuses {refused} and warns on {warned}, lost {lost}, |u| > u_max on {over_u}, worst-joint MSE median {median:.2e}, 90% {p90:.2e}, 95% {p95:.2e}, max {max:.2e}; <= {limit:.0e} on {within} ({within_percent:.1} %)"
         );
     }
 }
