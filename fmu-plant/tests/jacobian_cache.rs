@@ -176,40 +176,14 @@ fn changes() -> Vec<Change> {
     ]
 }
 
-/// A parameter change of the model's own kind: K[1] and the mass of link 2
-/// of a planar chain, or those and the payload of a spatial arm.
-fn parameter_changes(spatial: bool) -> Vec<Change> {
+/// The parameter changes of the model's own kind, each moving the
+/// Jacobian, as (name, new value): K[1] and the mass of link 2 of a planar
+/// chain, or those and the payload of a spatial arm.
+fn parameter_changes(spatial: bool) -> &'static [(&'static str, f64)] {
     if spatial {
-        vec![
-            (
-                "fmi2SetReal of K[1]",
-                |p, _| p.set_real(p.parameter("K[1]").unwrap(), 2500.0),
-                true,
-            ),
-            (
-                "fmi2SetReal of m[2]",
-                |p, _| p.set_real(p.parameter("m[2]").unwrap(), 4.0),
-                true,
-            ),
-            (
-                "fmi2SetReal of payload_m",
-                |p, _| p.set_real(p.parameter("payload_m").unwrap(), 1.5),
-                true,
-            ),
-        ]
+        &[("K[1]", 2500.0), ("m[2]", 4.0), ("payload_m", 1.5)]
     } else {
-        vec![
-            (
-                "fmi2SetReal of K[1]",
-                |p, _| p.set_real(p.parameter("K[1]").unwrap(), 250.0),
-                true,
-            ),
-            (
-                "fmi2SetReal of m[2]",
-                |p, _| p.set_real(p.parameter("m[2]").unwrap(), 2.5),
-                true,
-            ),
-        ]
+        &[("K[1]", 250.0), ("m[2]", 2.5)]
     }
 }
 
@@ -225,20 +199,38 @@ fn fresh_copy(p: &Plant, make: fn() -> Plant) -> Plant {
 
 fn check_never_stale(make: fn() -> Plant, spatial: bool) {
     let mut p = make();
+    for (what, change, moves) in changes() {
+        check_change(&mut p, make, what, change, moves);
+    }
+    for &(name, value) in parameter_changes(spatial) {
+        let what = format!("fmi2SetReal of {name}");
+        let change = |p: &mut Plant, _| p.set_real(p.parameter(name).unwrap(), value);
+        check_change(&mut p, make, &what, change, true);
+    }
+}
+
+/// Applies `change` to `p` at a set point and checks that the Jacobian
+/// answered after it is a fresh instance's (and, if the change `moves` it,
+/// differs from the one before).
+fn check_change(
+    p: &mut Plant,
+    make: fn() -> Plant,
+    what: &str,
+    change: impl FnOnce(&mut Plant, usize),
+    moves: bool,
+) {
     let n = p.n_states() / 4;
-    for (what, change, moves) in changes().into_iter().chain(parameter_changes(spatial)) {
-        set_point(&mut p, &point(n, 0.1));
-        let before = columns(&mut p, n);
-        change(&mut p, n);
-        let after = columns(&mut p, n);
-        let want = columns(&mut fresh_copy(&p, make), n);
-        assert_eq!(after, want, "{what}: a kept Jacobian answered");
-        if moves {
-            assert!(
-                max_rel(&after, &before) > 1e-9,
-                "{what} did not change the Jacobian: the check would not see a stale one"
-            );
-        }
+    set_point(p, &point(n, 0.1));
+    let before = columns(p, n);
+    change(p, n);
+    let after = columns(p, n);
+    let want = columns(&mut fresh_copy(p, make), n);
+    assert_eq!(after, want, "{what}: a kept Jacobian answered");
+    if moves {
+        assert!(
+            max_rel(&after, &before) > 1e-9,
+            "{what} did not change the Jacobian: the check would not see a stale one"
+        );
     }
 }
 
