@@ -186,12 +186,7 @@ fn directional_derivative_matches_central_differences() {
         let robot = random_arm(&mut rng, n);
         let mut ws = SpatialWorkspace::new(n);
         let (x, [u, tl, te]) = random_state(&mut rng, n);
-        let (sx, su, sl, se) = (
-            rng.vec(4 * n, -1.0, 1.0),
-            rng.vec(n, -1.0, 1.0),
-            rng.vec(n, -1.0, 1.0),
-            rng.vec(n, -1.0, 1.0),
-        );
+        let (sx, su, sl, se) = common::random_direction(&mut rng, n);
         let inp = Inputs {
             u: &u,
             tau_l: &tl,

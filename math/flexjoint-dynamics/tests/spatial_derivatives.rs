@@ -232,12 +232,7 @@ fn state_jacobian_matches_dual_numbers_and_central_differences() {
                 assert!(e < 1e-11, "n = {n}, {what}: {e:.3e}\n{got:?}\n{want:?}");
                 got.clone()
             };
-            let (sx, su, sl, se) = (
-                rng.vec(4 * n, -1.0, 1.0),
-                rng.vec(n, -1.0, 1.0),
-                rng.vec(n, -1.0, 1.0),
-                rng.vec(n, -1.0, 1.0),
-            );
+            let (sx, su, sl, se) = common::random_direction(&mut rng, n);
             let dense = check(&sx, &su, &sl, &se, "dense seed");
             for k in 0..7 * n {
                 let mut unit = zeros(7 * n);

@@ -55,6 +55,17 @@ pub fn random_inputs(rng: &mut Rng, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) 
     )
 }
 
+/// A random direction of the states and the inputs, every entry in
+/// [-1, 1]: (x of length 4n, then u, tau_L, tau_E of length n).
+pub fn random_direction(rng: &mut Rng, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+    (
+        rng.vec(4 * n, -1.0, 1.0),
+        rng.vec(n, -1.0, 1.0),
+        rng.vec(n, -1.0, 1.0),
+        rng.vec(n, -1.0, 1.0),
+    )
+}
+
 /// Max |a - b| / max(1, |b|) over entries.
 pub fn rel_err(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
