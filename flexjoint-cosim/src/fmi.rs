@@ -124,30 +124,17 @@ pub struct Fmu {
     loaded: Arc<Loaded>,
 }
 
-fn file_uri(p: &Path) -> String {
-    let mut s = String::from("file://");
-    for b in p.to_string_lossy().bytes() {
-        match b {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => {
-                s.push(b as char)
-            }
-            _ => s.push_str(&format!("%{b:02X}")),
-        }
-    }
-    s
-}
-
 impl Fmu {
     /// Unpacks and loads a Co-Simulation archive.
     pub fn load(path: impl AsRef<Path>) -> Result<Fmu, String> {
         let path = path.as_ref().to_path_buf();
         let shown = path.display().to_string();
         let dir = TempDir::unpack(&path, "flexjoint-cosim")?;
-        let xml = model_description::bounded::read_to_string(
-            &dir.path().join("modelDescription.xml"),
+        let xml = dir.read_bounded(
+            "modelDescription.xml",
             model_description::MAX_MODEL_DESCRIPTION_BYTES as u64,
-        )
-        .map_err(|e| format!("{shown}: {e}"))?;
+            &shown,
+        )?;
         let md = ModelDescription::parse(&xml).map_err(|e| format!("{shown}: {e}"))?;
         let interface = ssp::fmu::Interface::of(&md, &shown).map_err(|e| e.to_string())?;
         if md.doc.fmi_version != "2.0" {

@@ -44,6 +44,16 @@ impl Adapter {
         }
     }
 
+    /// The adapter's name in its targets' names (`fmu_state_plant`,
+    /// `resource_controller`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            Adapter::Plant => "plant",
+            Adapter::Controller => "controller",
+            Adapter::Sensors => "sensors",
+        }
+    }
+
     /// The name of the resource file the binary reads at fmi2Instantiate.
     pub fn resource_file(self) -> &'static str {
         match self {
@@ -107,19 +117,7 @@ impl Archive {
     }
 }
 
-/// A file URI for a local absolute path, percent-encoding what is not
-/// unreserved.
-pub fn file_uri(path: &Path) -> String {
-    let mut s = String::from("file://");
-    for b in path.to_string_lossy().bytes() {
-        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
-            s.push(b as char);
-        } else {
-            s.push_str(&format!("%{b:02X}"));
-        }
-    }
-    s
-}
+pub use fmi2_sys::file_uri;
 
 /// The unpacked archives of this process, by (id, with binaries).
 type Cache = Mutex<HashMap<(String, bool), Arc<Archive>>>;
