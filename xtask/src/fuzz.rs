@@ -31,12 +31,9 @@ const LIBFUZZER_OPTIONS: [&str; 3] = [
     "-print_final_stats=1",
 ];
 
-/// A hang is an input that takes more than this (s): 1, but for the
-/// controller states, whose restore may plan a shaped start for seconds
-/// (docs/robustness.md, "Findings", 5, open until the control-law crate
-/// bounds the plan's work); there 10, so that the campaign goes on to
-/// other classes of bug.
-/// libFuzzer's per-input timeout (s): an input that takes longer is a hang.
+/// libFuzzer's per-input timeout (s): an input that takes longer is a hang
+/// (every target, the controller states included since the start plan's
+/// work is bounded: docs/robustness.md, "Findings", 5).
 const TIMEOUT_S: u32 = 1;
 
 fn usage() -> String {
