@@ -7,7 +7,7 @@
 //! (AddressSanitizer); the spec reader of the sweeps (Python) is fuzzed by
 //! atheris in a venv of its own (`fuzz/requirements.txt`). Each campaign
 //! runs at the lowest priority, one at a time, with an input timeout of
-//! 1 s (see [`timeout`]) and libFuzzer's allocation limits; new inputs go to
+//! 1 s ([`TIMEOUT_S`]) and libFuzzer's allocation limits; new inputs go to
 //! `fuzz/corpus/<target>/`, and an input that crashed, hung or allocated
 //! over the limit is copied to `fuzz/regressions/<target>/`, which the
 //! replay tests (`cargo test -p fuzz-support`) then run.
