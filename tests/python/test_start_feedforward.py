@@ -11,9 +11,8 @@ from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
 from flexjoint_fmu import run_closed_loop
-from fmi_helpers import FMU_DIR, Archive, LogCapture, require_archive
+from fmi_helpers import FMU_DIR, Archive, LogCapture, cs_closed_loop as closed_loop, require_archive
 from fmi_helpers import start_slave as start
-from test_controller_fmu import closed_loop
 
 
 LIMIT = {"u_max[1]": 50.0}
