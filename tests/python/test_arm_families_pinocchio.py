@@ -61,13 +61,14 @@ def write_family(out: Path, payload: float, limit: int) -> None:
     assert r.returncode == 0, r.stderr[-3000:]
 
 
-def bundle(toml: Path, name: str) -> list[Path]:
+def bundle(toml: Path, name: str) -> Path:
+    """The plant archive of a robot file (`bundle --plant-only`: no controllers to derive)."""
     r = subprocess.run(
-        ["cargo", "xtask", "bundle", "--robot", str(toml), "--name", name],
+        ["cargo", "xtask", "bundle", "--robot", str(toml), "--name", name, "--plant-only"],
         cwd=ROOT, capture_output=True, text=True,
     )
     assert r.returncode == 0, r.stderr[-3000:]
-    return [FMU_DIR / f"{name}{s}.fmu" for s in ("", "_RnnDsc", "_Composite", "_Sensors")]
+    return FMU_DIR / f"{name}.fmu"
 
 
 def pin_configuration(model, q):
@@ -206,12 +207,12 @@ def test_validation_arm_matches_pinocchio(tmp_path, index, payload):
     name = f"ArmV{index:03d}"
     toml = tmp_path / "family" / f"{name}.toml"
     archive_name = f"Test{name}P{int(payload * 10)}"
-    written = bundle(toml, archive_name)
+    plant = bundle(toml, archive_name)
     try:
-        archive = Archive.extract(written[0], tmp_path / "unzipped")
+        archive = Archive.extract(plant, tmp_path / "unzipped")
         aba, jac = check_archive(archive, np.random.default_rng(index), samples=4)
         record_agreement(f"{name} payload {payload} kg: ME derivatives vs pin.aba (max rel)", aba)
         record_agreement(f"{name} payload {payload} kg: Jacobian vs computeABADerivatives (max rel)", jac)
     finally:
-        for p in written + list((ROOT / "target" / "ssp").glob(f"{archive_name}_*.ssp")):
+        for p in [plant] + list((ROOT / "target" / "ssp").glob(f"{archive_name}_*.ssp")):
             p.unlink(missing_ok=True)

@@ -189,15 +189,16 @@ def random_toml(rng, n: int, urdf_name: str) -> str:
     return "\n".join(out) + "\n"
 
 
-def bundle(toml: Path, name: str) -> list[Path]:
+def bundle(toml: Path, name: str) -> Path:
+    """The plant archive of a robot file (`bundle --plant-only`: no controllers to derive)."""
     r = subprocess.run(
-        ["cargo", "xtask", "bundle", "--robot", str(toml), "--name", name],
+        ["cargo", "xtask", "bundle", "--robot", str(toml), "--name", name, "--plant-only"],
         cwd=ROOT,
         capture_output=True,
         text=True,
     )
     assert r.returncode == 0, r.stderr[-3000:]
-    return [FMU_DIR / f"{name}{s}.fmu" for s in ("", "_RnnDsc", "_Composite", "_Sensors")]
+    return FMU_DIR / f"{name}.fmu"
 
 
 @pytest.mark.parametrize("seed,n", [(1, 1), (2, 3), (3, 5), (4, 7), (5, 9)])
@@ -207,16 +208,16 @@ def test_random_arm_derivatives_equal_pinocchio(tmp_path, seed, n):
     toml_text = random_toml(rng, n, "arm.urdf")
     (tmp_path / "arm.toml").write_text(toml_text)
     name = f"TestRandomArm{seed}"
-    written = bundle(tmp_path / "arm.toml", name)
+    plant = bundle(tmp_path / "arm.toml", name)
     try:
-        archive = Archive.extract(written[0], tmp_path / "unzipped")
-        problems = validate_fmu(str(written[0]))
+        archive = Archive.extract(plant, tmp_path / "unzipped")
+        problems = validate_fmu(str(plant))
         assert not problems, problems
         worst = compare(archive, tmp_path / "arm.urdf", toml_text, rng)
         record_agreement(f"random arm n={n} ME derivatives vs pin.aba (max rel)", worst)
     finally:
         # The bundler also writes the robot's SSP system (target/ssp/ID_Loop.ssp).
-        for p in written + list((ROOT / "target" / "ssp").glob(f"{name}_*.ssp")):
+        for p in [plant] + list((ROOT / "target" / "ssp").glob(f"{name}_*.ssp")):
             p.unlink(missing_ok=True)
 
 

@@ -252,13 +252,18 @@ fn valid_identifier(id: &str) -> bool {
 pub fn bundle_cli(args: &[String]) -> Result<Vec<PathBuf>, String> {
     let mut robot = None;
     let mut name = None;
+    let mut plant_only = false;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--robot" => robot = Some(it.next().ok_or("--robot needs a file")?.clone()),
             "--name" => name = Some(it.next().ok_or("--name needs an identifier")?.clone()),
+            "--plant-only" => plant_only = true,
             other => return Err(format!("bundle: unknown argument {other}")),
         }
+    }
+    if plant_only && robot.is_none() {
+        return Err("bundle: --plant-only goes with --robot FILE --name ID".into());
     }
     let (archives, systems, loops) = match (robot, name) {
         (None, None) => {
@@ -272,14 +277,23 @@ pub fn bundle_cli(args: &[String]) -> Result<Vec<PathBuf>, String> {
                     "--name {id}: must be a C identifier (letters, digits, _)"
                 ));
             }
-            (
-                robot_archives(Path::new(&file), &id)?,
-                crate::systems::robot_loops(&id),
-                Loop::of_robot(&id).into_iter().collect(),
-            )
+            if plant_only {
+                (
+                    vec![plant_archive(Path::new(&file), &id)?],
+                    Vec::new(),
+                    Vec::new(),
+                )
+            } else {
+                (
+                    robot_archives(Path::new(&file), &id)?,
+                    crate::systems::robot_loops(&id),
+                    Loop::of_robot(&id).into_iter().collect(),
+                )
+            }
         }
         _ => return Err("bundle: --robot and --name go together".into()),
     };
+
     let written = build(&archives)?;
     if let Err(e) = check_loops(&loops, &root().join("target/fmu")) {
         for path in &written {
@@ -714,6 +728,14 @@ mod tests {
         // M(q0) differs from M(0): the rule does read the start pose.
         let m0 = flexjoint_dynamics::spatial::spatial_mass_matrix(&robot, &[0.0; 7]);
         assert!((m0[(1, 1)] - m[(1, 1)]).abs() > 0.1 * m[(1, 1)]);
+    }
+
+    /// `--plant-only` builds a robot file's plant alone: without `--robot`
+    /// it is refused before anything is built.
+    #[test]
+    fn plant_only_goes_with_a_robot_file() {
+        let e = bundle_cli(&["--plant-only".to_string()]).unwrap_err();
+        assert!(e.contains("--plant-only goes with --robot"), "{e}");
     }
 
     /// A robot file whose drive cannot hold the arm along the reference (a

@@ -1,7 +1,7 @@
 //! `cargo xtask`: build and package the FMUs, run the tests, reproduce
 //! the paper.
 //!
-//!   cargo xtask bundle [--robot FILE.toml --name ID]
+//!   cargo xtask bundle [--robot FILE.toml --name ID [--plant-only]]
 //!   cargo xtask families [--quick] [--jobs N]
 //!   cargo xtask interface [--check]
 //!   cargo xtask test [--quick | --full]
@@ -54,7 +54,7 @@ fn venv_python() -> Result<PathBuf, String> {
 }
 
 fn usage() -> String {
-    "usage: cargo xtask <bundle [--robot FILE.toml --name ID] | families [--quick] [--jobs N] | interface [--check] | test [--quick | --full] | reproduce [--quick] [--update-docs] | demo \
+    "usage: cargo xtask <bundle [--robot FILE.toml --name ID [--plant-only]] | families [--quick] [--jobs N] | interface [--check] | test [--quick | --full] | reproduce [--quick] [--update-docs] | demo \
      | cosim ARGS (see cargo xtask cosim --help) \
      | sweep SPEC.toml [--workers N] [--scheduler tcp://HOST:PORT] [--out DIR] \
      | bench [--quick] [--no-criterion] [--no-fmpy] [--no-callgrind] [--no-wall] \
