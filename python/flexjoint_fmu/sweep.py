@@ -74,7 +74,11 @@ def _archive(value, key: str, kind: str) -> Path:
     p = Path(value)
     candidates = [p, ROOT / p] if p.suffix == f".{kind}" else [ROOT / "target" / kind / f"{value}.{kind}"]
     for c in candidates:
-        if c.is_file():
+        try:
+            found = c.is_file()
+        except OSError as e:  # a name the file system cannot hold (ENAMETOOLONG, ELOOP)
+            raise SpecError(f"{key} = {value!r}: not a usable archive path ({e.strerror})") from None
+        if found:
             return c.resolve()
     raise SpecError(f"{key} = {value!r}: no such archive ({candidates[-1]}); run cargo xtask bundle first")
 

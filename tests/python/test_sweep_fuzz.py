@@ -57,3 +57,11 @@ def test_a_spec_of_too_many_cases_is_refused_before_they_are_made():
     assert time.perf_counter() - t0 < 5
     ok = BASE + '[random]\nn = 1000000\nseed = 0\n"plant.J[1]" = { uniform = [0.7, 1.3] }\n'
     assert sweep.load_spec(ok)["random"]["n"] == 1_000_000
+
+
+def test_an_archive_name_the_file_system_cannot_hold_is_refused_naming_the_key():
+    """A name past the file system's 255 bytes per component (found by the
+    sweep_spec campaign: the OSError of the path probe escaped the reader)."""
+    name = "RnnDscController" + "7" * 300
+    with pytest.raises(sweep.SpecError, match=r"^controller = 'RnnDscController7+': not a usable archive path \(File name too long\)$"):
+        sweep.load_spec(f'controller = "{name}"\nplant = "FlexJointPlant"\n')
