@@ -37,8 +37,8 @@ const LIBFUZZER_OPTIONS: [&str; 3] = [
 const TIMEOUT_S: u32 = 1;
 
 fn usage() -> String {
-    "usage: cargo xtask fuzz [TARGET] [--time S]   (every target in turn without TARGET; S \
-     seconds each, default 1800)\n       cargo xtask fuzz --seed-corpus   (the seed corpora \
+    "usage: cargo xtask fuzz [TARGET] [--time S] [--runs N]   (every target in turn without \
+     TARGET; S seconds each, default 1800; at most N inputs each, whichever ends first)\n       cargo xtask fuzz --seed-corpus   (the seed corpora \
      from the built archives)\n       cargo xtask fuzz --list"
         .into()
 }
@@ -46,6 +46,7 @@ fn usage() -> String {
 pub fn fuzz_cli(args: &[String]) -> Result<(), String> {
     let mut target = None;
     let mut time = DEFAULT_TIME;
+    let mut runs = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -54,6 +55,13 @@ pub fn fuzz_cli(args: &[String]) -> Result<(), String> {
                 time = v
                     .parse()
                     .map_err(|_| format!("--time {v}: not a whole number of seconds"))?;
+            }
+            "--runs" => {
+                let v = it.next().ok_or("--runs needs a number of inputs")?;
+                let n: u64 = v
+                    .parse()
+                    .map_err(|_| format!("--runs {v}: not a whole number of inputs"))?;
+                runs = Some(n);
             }
             "--seed-corpus" => return seed_corpus(),
             "--list" => {
@@ -76,7 +84,7 @@ pub fn fuzz_cli(args: &[String]) -> Result<(), String> {
     bundle::bundle_cli(&[])?;
     let mut failed = Vec::new();
     for t in &chosen {
-        if let Err(e) = campaign(t, time) {
+        if let Err(e) = campaign(t, time, runs) {
             eprintln!("xtask: fuzz {t}: {e}");
             failed.push(t.clone());
         }
@@ -156,10 +164,11 @@ fn fuzz_python() -> Result<PathBuf, String> {
     Ok(py)
 }
 
-/// One campaign of `time` seconds; its output in `fuzz/logs/<target>.log`
+/// One campaign of `time` seconds, or of `runs` inputs if that ends it
+/// first (libFuzzer's and atheris's `-runs`); its output in `fuzz/logs/<target>.log`
 /// and the fuzzer's final statistics on stderr. An input the fuzzer saved
 /// as a finding is copied to `fuzz/regressions/<target>/` and fails it.
-fn campaign(target: &str, time: u64) -> Result<(), String> {
+fn campaign(target: &str, time: u64, runs: Option<u64>) -> Result<(), String> {
     let corpus = fuzz_dir().join("corpus").join(target);
     let artifacts = fuzz_dir().join("artifacts").join(target);
     let logs = fuzz_dir().join("logs");
@@ -172,6 +181,9 @@ fn campaign(target: &str, time: u64) -> Result<(), String> {
     let mut options: Vec<String> = LIBFUZZER_OPTIONS.iter().map(|s| s.to_string()).collect();
     options.push(format!("-timeout={TIMEOUT_S}"));
     options.push(format!("-max_total_time={time}"));
+    if let Some(n) = runs {
+        options.push(format!("-runs={n}"));
+    }
     options.push(format!("-artifact_prefix={}/", artifacts.display()));
     let mut cmd = if target == SWEEP_TARGET {
         let py = fuzz_python()?;
