@@ -326,6 +326,12 @@ fn urdf_refusals_name_the_joint_or_link() {
     );
     refused(&massless, &["link b", "j2", "inertial"]);
     refused("<robot name=\"x\"><link name=", &["URDF"]);
+    // An attribute in a namespace without a prefix: urdf-rs's XML writer
+    // panics on it; the reader refuses it.
+    refused(
+        &CHAIN.replace("<limit", "<limit :joint=\"1\" xmlns=\"u\""),
+        &["not a valid URDF", "namespace"],
+    );
     refused(
         &CHAIN.replace("axis xyz=\"0 0 1\"/><limit", "axis xyz=\"0 0 0\"/><limit"),
         &["j1", "axis"],
