@@ -327,10 +327,16 @@ fn urdf_refusals_name_the_joint_or_link() {
     refused(&massless, &["link b", "j2", "inertial"]);
     refused("<robot name=\"x\"><link name=", &["URDF"]);
     // An attribute in a namespace without a prefix: urdf-rs's XML writer
-    // panics on it; the reader refuses it.
+    // panics on it; the reader refuses it, naming it.
     refused(
         &CHAIN.replace("<limit", "<limit :joint=\"1\" xmlns=\"u\""),
-        &["not a valid URDF", "namespace"],
+        &["not a valid URDF", "attribute joint of <limit>", "no prefix declared"],
+    );
+    // Nesting deep enough to overflow a recursive reader's stack: refused
+    // from a scan, before any parse.
+    refused(
+        &CHAIN.replace("</robot>", &"<a>".repeat(300_000)),
+        &["not a valid URDF", "300001 deep", "bound of 100"],
     );
     refused(
         &CHAIN.replace("axis xyz=\"0 0 1\"/><limit", "axis xyz=\"0 0 0\"/><limit"),

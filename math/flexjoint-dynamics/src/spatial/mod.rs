@@ -9,6 +9,7 @@ mod derivatives;
 mod model;
 mod rigid;
 mod urdf;
+mod urdf_xml;
 
 pub use aba::{spatial_derivatives, spatial_directional_derivative, InputSeeds, SpatialWorkspace};
 pub use derivatives::{
@@ -18,3 +19,4 @@ pub use derivatives::{
 pub use model::{check_tensor, Drive, Inertial, Payload, SpatialJoint, SpatialRobot};
 pub use rigid::{spatial_energy, spatial_gravity, spatial_mass_matrix, spatial_rnea};
 pub use urdf::{arm_from_urdf, UrdfArm, MAX_URDF_BYTES};
+pub use urdf_xml::MAX_URDF_DEPTH;

@@ -6,6 +6,7 @@
 
 use super::algebra::Transform;
 use super::model::{check_tensor, Inertial, SpatialJoint};
+use super::urdf_xml;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::collections::HashMap;
 
@@ -126,28 +127,6 @@ fn link_body(link: &urdf_rs::Link) -> Result<Option<Body>, String> {
 /// 1 MB; a longer text is refused before it is parsed.
 pub const MAX_URDF_BYTES: usize = 4 << 20;
 
-/// urdf-rs's reading of `text`, with a panic inside the parser (RustyXML
-/// re-serializes the document and panics on an attribute whose namespace
-/// has no declared prefix, such as `:joint="1"` beside `xmlns="..."`)
-/// returned as a refusal: a user's file must not take the plant or the
-/// bundler down.
-fn read_urdf(text: &str) -> Result<urdf_rs::Robot, String> {
-    match std::panic::catch_unwind(|| urdf_rs::read_from_string(text)) {
-        Ok(read) => read.map_err(|e| format!("not a valid URDF: {e}")),
-        Err(payload) => {
-            let why = payload
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "no reason given".into());
-            Err(format!(
-                "not a valid URDF: the XML reader (urdf-rs) failed on it: {why} (an XML \
-                 namespace prefix used without its declaration?)"
-            ))
-        }
-    }
-}
-
 /// Reads a URDF document into the chain of revolute joints it describes.
 pub fn arm_from_urdf(text: &str) -> Result<UrdfArm, String> {
     if text.len() > MAX_URDF_BYTES {
@@ -156,7 +135,8 @@ pub fn arm_from_urdf(text: &str) -> Result<UrdfArm, String> {
             text.len()
         ));
     }
-    let robot = read_urdf(text)?;
+    urdf_xml::check(text)?;
+    let robot = urdf_rs::read_from_string(text).map_err(|e| format!("not a valid URDF: {e}"))?;
     let links: HashMap<&str, &urdf_rs::Link> =
         robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
     if links.len() != robot.links.len() {
