@@ -330,7 +330,11 @@ fn urdf_refusals_name_the_joint_or_link() {
     // panics on it; the reader refuses it, naming it.
     refused(
         &CHAIN.replace("<limit", "<limit :joint=\"1\" xmlns=\"u\""),
-        &["not a valid URDF", "attribute joint of <limit>", "no prefix declared"],
+        &[
+            "not a valid URDF",
+            "attribute joint of <limit>",
+            "no prefix declared",
+        ],
     );
     // Nesting deep enough to overflow a recursive reader's stack: refused
     // from a scan, before any parse.

@@ -137,7 +137,10 @@ mod tests {
     #[test]
     fn depth_counts_open_elements_not_closed_comments_or_values() {
         assert_eq!(nesting_depth(b"<a><b/><c><d></d></c></a>"), 3);
-        assert_eq!(nesting_depth(b"<?xml version='1.0'?><a x='<b>'><!-- <c><d> --></a>"), 1);
+        assert_eq!(
+            nesting_depth(b"<?xml version='1.0'?><a x='<b>'><!-- <c><d> --></a>"),
+            1
+        );
         assert_eq!(nesting_depth(b"<a><![CDATA[<b><c>]]></a>"), 1);
         assert_eq!(nesting_depth(b"<a>".repeat(5).as_slice()), 5);
     }
