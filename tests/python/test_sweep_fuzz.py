@@ -60,8 +60,8 @@ def test_a_spec_of_too_many_cases_is_refused_before_they_are_made():
 
 
 def test_an_archive_name_the_file_system_cannot_hold_is_refused_naming_the_key():
-    """A name past the file system's 255 bytes per component (found by the
-    sweep_spec campaign: the OSError of the path probe escaped the reader)."""
+    """A name past the file system's 255 bytes per component is a SpecError
+    naming the key, not an OSError out of the reader's path probe."""
     name = "RnnDscController" + "7" * 300
     with pytest.raises(sweep.SpecError, match=r"^controller = 'RnnDscController7+': not a usable archive path \(File name too long\)$"):
         sweep.load_spec(f'controller = "{name}"\nplant = "FlexJointPlant"\n')

@@ -50,19 +50,8 @@ pub fn fuzz_cli(args: &[String]) -> Result<(), String> {
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
-            "--time" => {
-                let v = it.next().ok_or("--time needs seconds")?;
-                time = v
-                    .parse()
-                    .map_err(|_| format!("--time {v}: not a whole number of seconds"))?;
-            }
-            "--runs" => {
-                let v = it.next().ok_or("--runs needs a number of inputs")?;
-                let n: u64 = v
-                    .parse()
-                    .map_err(|_| format!("--runs {v}: not a whole number of inputs"))?;
-                runs = Some(n);
-            }
+            "--time" => time = whole_number(it.next(), "--time", "seconds")?,
+            "--runs" => runs = Some(whole_number(it.next(), "--runs", "inputs")?),
             "--seed-corpus" => return seed_corpus(),
             "--list" => {
                 for t in targets()? {
@@ -97,6 +86,13 @@ pub fn fuzz_cli(args: &[String]) -> Result<(), String> {
              cargo test -p fuzz-support)"
         ))
     }
+}
+
+/// The whole number that follows `flag` on the command line.
+fn whole_number(value: Option<&String>, flag: &str, unit: &str) -> Result<u64, String> {
+    let v = value.ok_or_else(|| format!("{flag} needs a number of {unit}"))?;
+    v.parse()
+        .map_err(|_| format!("{flag} {v}: not a whole number of {unit}"))
 }
 
 fn fuzz_dir() -> PathBuf {
