@@ -62,7 +62,7 @@ pub const COMMON: &[ParamDef<ControllerParams>] = &[
     real_param!("start_margin", None, Fraction, start.margin, "fraction of u_max the start plan may use on the nominal model (0 < start_margin <= 1)"),
     real_param!("start_piece", SEC, Positive, start.piece, "length of the start plan's constant-torque pieces (start_time / start_piece a whole number <= 200)"),
     real_param!("start_smoothing", None, NonNegative, start.smoothing, "weight rho of the torque rate in the plan's cost int (q - q_d)^2 dt + rho int (du/dt)^2 dt, in rad2.s2/(N.m)2 (0: the bang-bang bounded least-squares optimum)"),
-    joint_param!("nom_I", KGM2, Positive, nominal[].inertia, "nominal model: link inertia about the joint (start plan, prediction; the RNN-DSC laws' slow inertia nom_I + nom_J and loop gains)"),
+    joint_param!("nom_I", KGM2, Positive, nominal[].inertia, "nominal model: link inertia about the joint (start plan, prediction; the RNN-DSC laws' slow inertia nom_I + nom_J and loop gains, law 2's where paper.loop_inertia is 0)"),
     joint_param!("nom_J", KGM2, Positive, nominal[].j, "nominal model: motor inertia"),
     joint_param!("nom_K", NMRAD, Positive, nominal[].k, "nominal model: joint stiffness"),
     joint_param!("nom_Mgl", NM, NonNegative, nominal[].mgl, "nominal model: gravity coefficient m g lc (the plan linearises it at the start angle)"),
@@ -121,6 +121,7 @@ pub const RNN_DSC: &[ParamDef<ControllerParams>] = &[
     real_param!("paper.adaptation_gain_max", None, PositiveOrInf, paper.adaptation_gain_max, "law 2, step rule: the largest sampled adaptation gain h Gamma_k max G_k of network k; past it Gamma_k is scaled down (INF: no limit)"),
     joint_param!("paper.K_nom", NMRAD, Positive, paper.k_nom[], "law 2: nominal joint stiffness of the state map x3 = K_nom qf, x4 = K_nom dqf"),
     joint_param!("paper.gain_s2", None, Positive, paper.gain_s2[], "law 2: multiplier of the H-infinity gain c on the s2 surface of this joint, v2 = -c gain_s2 s2 - s1 (1 = the paper's law; robot-file builds lower it where G2/G1 < 10)"),
+    joint_param!("paper.loop_inertia", KGM2, NonNegative, paper.loop_inertia[], "law 2, step rule: link inertia M of the s2 loop gain G1 = nom_K / (paper.K_nom M) the step rule limits: the smallest the joint sees, 1/(M^-1)_ii, as paper.K_nom is derived with (0: nom_I)"),
 ];
 
 /// The composite archives: the composite baseline's parameters.

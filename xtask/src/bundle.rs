@@ -610,8 +610,10 @@ mod tests {
 
     /// The two-link preset's controllers (RnnDscController2,
     /// CompositeController2) carry the rule's defaults on robots/two-link.toml
-    /// and one nominal model, M_ii(0) by hand, and keep the preset's own
-    /// reference.
+    /// and one nominal model, that of the design joints (between M_ii(0),
+    /// by hand, and the smallest inertia with the other joint free), keep the
+    /// preset's own reference, and give the paper's law the loop inertia
+    /// 1 / (M(0)^-1)_ii, by hand.
     #[test]
     fn two_link_preset_controllers_carry_the_rules_defaults() {
         let file = root().join("robots/two-link.toml");
@@ -623,6 +625,8 @@ mod tests {
         let (i1, i2) = (m1 * l1 * l1 / 12.0, m2 * l2 * l2 / 12.0);
         let m11 = i1 + i2 + m1 * c1 * c1 + m2 * (l1 * l1 + c2 * c2 + 2.0 * l1 * c2);
         let m22 = i2 + m2 * c2 * c2;
+        let m12 = i2 + m2 * (c2 * c2 + l1 * c2);
+        let m_eff = [m11 - m12 * m12 / m22, m22 - m12 * m12 / m11];
         let mut nominal = Vec::new();
         for (a, law, gains) in [
             (&rnn, "rnn-dsc", d.rnn_dsc_gains()),
@@ -639,18 +643,26 @@ mod tests {
             nominal.push(reals(t, "nom_I"));
         }
         assert_eq!(nominal[0], nominal[1], "one nominal model");
-        // nom_I = 1 / (M(0)^-1)_ii by hand: M_11 - M_12^2 / M_22.
-        let m12 = i2 + m2 * (c2 * c2 + l1 * c2);
-        assert!(
-            (nominal[0][0] - (m11 - m12 * m12 / m22)).abs() < 1e-12,
-            "{nominal:?}"
-        );
-        assert!(
-            (nominal[0][1] - (m22 - m12 * m12 / m11)).abs() < 1e-12,
-            "{nominal:?}"
-        );
-        assert!(d.joints[0].m_diag == m11 || (d.joints[0].m_diag - m11).abs() < 1e-12);
-        assert!((d.joints[1].m_diag - m22).abs() < 1e-12);
+        let design = d.design_joints();
+        for (i, m_ii) in [m11, m22].into_iter().enumerate() {
+            assert!((d.joints[i].m_diag - m_ii).abs() < 1e-12, "joint {}", i + 1);
+            assert_eq!(nominal[0][i], design[i].m_diag, "joint {}", i + 1);
+            assert!(
+                nominal[0][i] <= m_ii + 1e-12 && nominal[0][i] >= m_eff[i] - 1e-12,
+                "joint {}: nom_I {} outside [{}, {m_ii}]",
+                i + 1,
+                nominal[0][i],
+                m_eff[i]
+            );
+        }
+        let c: toml::Table = rnn.resources[0].1.parse().unwrap();
+        let loop_inertia = reals(c["defaults"].as_table().unwrap(), "paper.loop_inertia");
+        for i in 0..2 {
+            assert!(
+                (loop_inertia[i] - m_eff[i]).abs() < 1e-12,
+                "{loop_inertia:?}"
+            );
+        }
     }
 
     /// The array of numbers `key` of a `[defaults]` table.

@@ -580,7 +580,9 @@ impl RobotDesign {
     }
 
     /// The RnnDsc archive's gains: the paper's law's `paper.K_nom`,
-    /// `paper.gain_s2` and the singular-perturbation law's `sp.*`.
+    /// `paper.gain_s2`, the inertia its step rule's loop gains are taken
+    /// with (`paper.loop_inertia = m_eff`, the one `K_nom`'s rule uses) and
+    /// the singular-perturbation law's `sp.*`.
     pub fn rnn_dsc_gains(&self) -> Defaults {
         let r = &self.rule;
         let k_nom: Vec<f64> = self.joints.iter().map(JointModel::k_nom).collect();
@@ -593,6 +595,10 @@ impl RobotDesign {
         vec![
             ("paper.K_nom", DefaultValue::PerJoint(k_nom)),
             ("paper.gain_s2", DefaultValue::PerJoint(gain_s2)),
+            (
+                "paper.loop_inertia",
+                DefaultValue::PerJoint(self.joints.iter().map(|j| j.m_eff).collect()),
+            ),
             ("sp.k1", self.per(|j| r.slow_frequency(j))),
             ("sp.k2", self.per(|j| 0.8 * r.slow_frequency(j))),
             ("sp.K_v", self.per(|j| r.sp_k_v(j))),
@@ -712,22 +718,12 @@ impl RobotDesign {
 
     /// `[defaults]` of a preset's controllers (`RnnDscController2`,
     /// `CompositeController2`): the rule's gains, the preset's own built-in
-    /// reference, and the nominal model with `nom_I = 1 / (M^-1)_ii` at q0
-    /// (`m_eff`), the inertia `paper.K_nom`'s rule is derived with: the
-    /// preset's RnnDsc also serves the paper's law (`law = 2`), whose loop
-    /// gains `K / (nom_I K_nom)` need it (with the design inertia the
-    /// paper's law on FlexJointPlant2 is lost at h = 2e-3 within 0.13 s;
-    /// the default law's worst-joint MSE at h = 1e-3 behind sensors is
-    /// 3.4e-4 with it against 3.1e-4).
+    /// reference, and the nominal model of the design joints, as a
+    /// robot-file build has it (the paper's law keeps `m_eff` for its loop
+    /// gains through `paper.loop_inertia`).
     pub fn preset_defaults(&self, gains: Defaults) -> Defaults {
         let mut d = gains;
         self.nominal(&mut d);
-        let m_eff = DefaultValue::PerJoint(self.joints.iter().map(|j| j.m_eff).collect());
-        for (name, v) in d.iter_mut() {
-            if *name == "nom_I" {
-                *v = m_eff.clone();
-            }
-        }
         d
     }
 }

@@ -87,6 +87,12 @@ pub struct RnnDscParams {
     /// `G1 = K / (m_eff K_nom)`, `G2 = K_nom / J` have `G2 / G1 < 10`, which keeps
     /// `c4 G2 / (c2 G1)` at the paper robot's 10.
     pub gain_s2: Vec<f64>,
+    /// Link inertia `M` per joint of the s2 loop's gain `G1 = K / (K_nom M)`
+    /// in the step rule: the smallest the joint sees on an arm, `1 / (M^-1)_ii`,
+    /// the inertia `K_nom`'s design rule is derived with (the s2 loop is
+    /// fastest there) [`paper.loop_inertia[i]`]. Empty, or 0 on a joint: the
+    /// controller's nominal link inertia `nom_I`.
+    pub loop_inertia: Vec<f64>,
     /// Nominal loop gains per joint `[G1, G2] = [K / (K_nom M), K_nom / J]` of
     /// the s2 and s4 loops (M the link inertia about the joint, J the motor
     /// inertia), for the step rule; empty = not known (no gain caps).
@@ -130,6 +136,7 @@ impl Default for RnnDscParams {
             seed: 0,
             filter_init: FilterInit::Paper,
             gain_s2: Vec::new(),
+            loop_inertia: Vec::new(),
             loop_gains: Vec::new(),
             tau_steps_min: 2.0,
             motor_loop_gain_max: 1.5,
@@ -216,6 +223,14 @@ impl RnnDscParams {
         non_negative("paper.init_alpha", self.init.alpha)?;
         if !self.gain_s2.is_empty() {
             crate::per_joint("paper.gain_s2", &self.gain_s2, self.n, positive)?;
+        }
+        if !self.loop_inertia.is_empty() {
+            crate::per_joint(
+                "paper.loop_inertia",
+                &self.loop_inertia,
+                self.n,
+                non_negative,
+            )?;
         }
         if !self.loop_gains.is_empty() {
             let g1: Vec<f64> = self.loop_gains.iter().map(|g| g[0]).collect();

@@ -204,6 +204,7 @@ impl ControllerParams {
             sp: SpRnnDscParams::for_joints(n),
             paper: RnnDscParams {
                 gain_s2: vec![1.0; n],
+                loop_inertia: vec![0.0; n],
                 ..RnnDscParams::for_joints(n, 100.0)
             },
             composite: slow.for_joints(n),
@@ -260,7 +261,14 @@ impl ControllerParams {
                     .nominal
                     .iter()
                     .zip(&self.paper.k_nom)
-                    .map(|(j, k)| [j.k / (k * j.inertia), k / j.j])
+                    .enumerate()
+                    .map(|(i, (j, k))| {
+                        let m = match self.paper.loop_inertia.get(i) {
+                            Some(&m) if m > 0.0 => m,
+                            _ => j.inertia,
+                        };
+                        [j.k / (k * m), k / j.j]
+                    })
                     .collect();
                 let p = RnnDscParams {
                     n,

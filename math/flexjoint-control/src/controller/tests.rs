@@ -312,3 +312,34 @@ fn state_round_trip_continues_bit_for_bit() {
         assert!(c.read_state(&longer).unwrap_err().contains("after its end"));
     }
 }
+
+/// The paper's law's step rule takes its s2 loop gain with
+/// `paper.loop_inertia` where it is set, else with `nom_I`: 0 and `nom_I`
+/// itself give the same torques bit for bit; at 2e-3 s the paper's joint
+/// has `h c G1` = 0.26 at M = `nom_I` = 0.1, under the cap of 0.3, and a
+/// quarter of that inertia (1.04) is capped, which changes the torque.
+#[test]
+fn the_paper_laws_loop_inertia_is_nom_i_unless_set() {
+    let run = |loop_inertia: f64, h: f64| {
+        let mut p = ControllerParams::rnn_dsc(1);
+        p.law = LawKind::Paper;
+        p.u_max = vec![f64::INFINITY];
+        p.paper.loop_inertia = vec![loop_inertia];
+        let mut c = controller(p);
+        let mut x = [0.0; 4];
+        let mut us = Vec::new();
+        for k in 0..300 {
+            c.set_inputs(&inputs_of(&x));
+            let u = c.u()[0];
+            us.push(u.to_bits());
+            c.step(k as f64 * h, h).unwrap();
+            plant_step(&mut x, u, h);
+        }
+        us
+    };
+    let nom_i = NominalJoint::paper().inertia;
+    for h in [1e-4, 2e-3] {
+        assert_eq!(run(0.0, h), run(nom_i, h), "h = {h}");
+    }
+    assert_ne!(run(0.0, 2e-3), run(0.25 * nom_i, 2e-3));
+}
