@@ -12,7 +12,8 @@
 //!
 //! ```text
 //! z1 = q - q_c,                 a1 = q_c' - k1 z1
-//! tau x2c' + x2c = a1           (first-order DSC filter; x2c' = (a1 - x2c)/tau)
+//! tau w' + w = -k1 z1           (first-order DSC filter on a1's feedback part)
+//! x2c = q_c' + w,  x2c' = q_c'' + w'
 //! z2 = q' - x2c
 //! u_s = M (x2c' - k2 z2 - z1) - c z2 + H_nom(q, q') + Dhat(chi) + u_I
 //! u   = sat_{u_max}(u_s + K_v (q' - q_f'))
@@ -20,6 +21,13 @@
 //! omega' = -Gamma (O2 dz(z2) + sigma omega),  |omega| <= omega_max (projection)
 //! u_I'  = -M k_i z1 + (u - u_unsat) / T_t        (back-calculation anti-windup)
 //! ```
+//!
+//! The command's rates `q_c'`, `q_c''` are known (the reference's, or the
+//! planned start's), so only the feedback part of `a1` is filtered: a filter
+//! on the whole of `a1` lags the command by `tau` (plus half a step when
+//! sampled) and leaves a tracking error in phase with `q_c''` that grows
+//! with the step (on FlexJointPlant2, h = 1e-3 s, exact measurements, the
+//! steady MSE of joint 1 was 9.7e-5 against 1.8e-5 this way).
 //!
 //! `dz` is a dead zone of half-width `dead_zone` (the adaptation stops while
 //! `|z2|` is within the noise). With `y = x2c - a1` and
@@ -31,7 +39,9 @@
 //! `K_v` (default 40 N m s/rad), not the command-filtered law's `c K_nom` (~1300).
 //!
 //! Step size: the filter and the integrator are advanced exactly over the
-//! communication step (`exp(-h/tau)`), the adaptation by forward Euler; the
+//! communication step (`exp(-h/tau)`), `w'` in `u_s` is the filter's mean rate
+//! over that step (`(1 - exp(-h/tau)) / h` per unit of `-k1 z1 - w`, `1/tau`
+//! as h -> 0), the adaptation by forward Euler; the
 //! filter time constant used is `max(tau, tau_per_step h)` and the adaptation
 //! gain `Gamma / (1 + Gamma n2 h / M)` (so the per-step correction
 //! `Gamma |O2|^2 h / M <= 1` for any step, `|O2|^2 <= n2`), and the fast gain in
@@ -215,14 +225,15 @@ impl SpPlant {
     }
 }
 
-const SP_STATE_TAG: f64 = 2_024_004.0;
+const SP_STATE_TAG: f64 = 2_024_005.0;
 
 /// Values of the last `output` the step integrates from, per joint.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct Held {
     z1: f64,
     z2: f64,
-    a1: f64,
+    /// The DSC filter's input, the feedback part `-k1 z1` of `a1`.
+    fb: f64,
     u: f64,
     unsat: f64,
 }
@@ -249,7 +260,7 @@ pub struct SpRnnDsc {
     vel_pole: f64,
     /// K_v in use per joint (the step rule's, [`SpRnnDscParams::motor_loop_gain_max`]).
     k_v: Vec<f64>,
-    /// DSC filter state x2c.
+    /// DSC filter state: the filtered feedback part `w` of `x2c = q_c' + w`.
     x2c: Vec<f64>,
     /// Integral term u_I.
     u_i: Vec<f64>,
@@ -258,12 +269,16 @@ pub struct SpRnnDsc {
     /// Plan feedforward of the next outputs ([`SpRnnDsc::set_plan_point`]).
     ff: Vec<f64>,
     held: Vec<Held>,
-    /// Whether the filter has been started at a1 (first output).
+    /// Whether the filter has been started at its input (first output).
     started: bool,
     /// The communication step the law was derived for (NaN before the first).
     h: f64,
     /// Derived from h: filter time constant and adaptation gain.
     tau: f64,
+    /// Derived from h: the rate of the DSC filter per unit of `-k1 z1 - w`
+    /// as the filter is advanced over a step, `(1 - exp(-h/tau)) / h`
+    /// (`1 / tau` before a step is known).
+    filter_rate: f64,
     rate: f64,
     t_in: f64,
 }
@@ -320,6 +335,7 @@ impl SpRnnDsc {
             started: false,
             h: f64::NAN,
             tau: params.tau,
+            filter_rate: 1.0 / params.tau,
             rate: params.gamma_adapt,
             t_in: 0.0,
             p: params,
@@ -393,6 +409,7 @@ impl SpRnnDsc {
     fn derive(&mut self, h: f64) {
         self.h = h;
         self.tau = self.p.tau.max(self.p.tau_per_step * h);
+        self.filter_rate = -(-h / self.tau).exp_m1() / h;
         self.vel_pole = (-self.p.velocity_filter * h).exp();
         let gain_max = self.p.motor_loop_gain_max;
         for ((k_v, &k), &j) in self
@@ -419,6 +436,7 @@ impl SpRnnDsc {
     /// values, no velocity low-pass.
     fn underive(&mut self) {
         self.tau = self.p.tau;
+        self.filter_rate = 1.0 / self.p.tau;
         self.vel_pole = 0.0;
         self.k_v.copy_from_slice(&self.p.k_v);
         self.rate = self.p.gamma_adapt;
@@ -466,14 +484,14 @@ impl SpRnnDsc {
     }
 
     /// Computes `u` from the inputs (direct feedthrough); the state is unchanged
-    /// (the filter is started at `a1` on the first call after construction).
+    /// (the filter is started at its input on the first call after construction).
     pub fn output(&mut self, inp: &ControllerInputs, u: &mut [f64]) -> Result<(), NonFinite> {
         check_inputs(inp, self.n)?;
         let p = &self.p;
         let n = self.n;
         if !self.started {
             for i in 0..n {
-                self.x2c[i] = inp.dq_d[i] - p.k1[i] * (inp.q[i] - inp.q_d[i]);
+                self.x2c[i] = -p.k1[i] * (inp.q[i] - inp.q_d[i]);
                 self.vel[i] = inp.dq[i];
                 self.vel[n + i] = inp.dqf[i];
             }
@@ -487,9 +505,11 @@ impl SpRnnDsc {
             let (dq, dqf) = (self.vel_out[i], self.vel_out[n + i]);
             let m = self.plant.slow.inertia[i];
             let z1 = inp.q[i] - inp.q_d[i];
-            let a1 = inp.dq_d[i] - p.k1[i] * z1;
-            let dx2c = (a1 - self.x2c[i]) / self.tau;
-            let z2 = dq - self.x2c[i];
+            // The filter carries the feedback part of a1 only; the command's
+            // own rates are known and enter unfiltered.
+            let fb = -p.k1[i] * z1;
+            let dx2c = inp.ddq_d[i] + (fb - self.x2c[i]) * self.filter_rate;
+            let z2 = dq - inp.dq_d[i] - self.x2c[i];
             let chi = [inp.q[i] / p.chi_q, dq / p.chi_dq, inp.ddq_d[i] / p.chi_ddq];
             let mut dhat = [0.0];
             if p.hidden > 0 {
@@ -503,7 +523,7 @@ impl SpRnnDsc {
             self.held[i] = Held {
                 z1,
                 z2,
-                a1,
+                fb,
                 u: u[i],
                 unsat,
             };
@@ -571,7 +591,7 @@ impl SpRnnDsc {
         self.u_i.copy_from_slice(&self.u_i_next);
         for i in 0..n {
             let hd = self.held[i];
-            self.x2c[i] = hd.a1 + (self.x2c[i] - hd.a1) * decay;
+            self.x2c[i] = hd.fb + (self.x2c[i] - hd.fb) * decay;
             if p.hidden > 0 {
                 let net = &mut self.nets[i];
                 net.swap_theta(&mut self.next[i]);
@@ -599,7 +619,7 @@ impl SpRnnDsc {
         out.extend_from_slice(&self.vel);
         out.extend_from_slice(&self.vel_out);
         for h in &self.held {
-            out.extend_from_slice(&[h.z1, h.z2, h.a1, h.u, h.unsat]);
+            out.extend_from_slice(&[h.z1, h.z2, h.fb, h.u, h.unsat]);
         }
         for net in &self.nets {
             out.extend_from_slice(net.theta());
@@ -647,7 +667,7 @@ impl SpRnnDsc {
             *hd = Held {
                 z1: v[0],
                 z2: v[1],
-                a1: v[2],
+                fb: v[2],
                 u: v[3],
                 unsat: v[4],
             };
@@ -721,13 +741,15 @@ mod tests {
         let v = [[0.2], [0.5], [0.25], [0.4], [0.3], [1.0], [-2.0]];
         let mut u = [0.0];
         law.output(&inputs(&v, 0.0), &mut u).unwrap();
-        // Filter started at a1: x2c' = 0, z2 = dq - a1.
+        // Filter started at its input -k1 z1: w' = 0, x2c = a1, x2c' = q_d''.
         let c = 0.5 + 0.5 / 0.04;
         let z1 = 0.2 - 0.3;
         let a1 = 1.0 - 10.0 * z1;
         let z2 = 0.5 - a1;
-        let want =
-            1.1 * (-8.0 * z2 - z1) - c * z2 + 0.98 * 0.2f64.sin() + 2.0 * 0.5 + 40.0 * (0.5 - 0.4);
+        let want = 1.1 * (-2.0 - 8.0 * z2 - z1) - c * z2
+            + 0.98 * 0.2f64.sin()
+            + 2.0 * 0.5
+            + 40.0 * (0.5 - 0.4);
         assert!((u[0] - want).abs() < 1e-12, "{} vs {want}", u[0]);
         assert!((law.c() - c).abs() < 1e-12);
     }
@@ -765,8 +787,9 @@ mod tests {
                 law.output(&inputs(&vals, t), &mut u).unwrap();
                 let z1 = x[0] - r[0];
                 let a1 = r[1] - k1 * z1;
-                let y = law.x2c[0] - a1;
-                let z2 = x[1] - law.x2c[0];
+                let x2c = r[1] + law.x2c[0];
+                let y = x2c - a1;
+                let z2 = x[1] - x2c;
                 let v = 0.5 * z1 * z1 + 0.5 * m * z2 * z2;
                 let rate = -k1 * z1 * z1 + z1 * y - (m * k2 + c) * z2 * z2;
                 if k == 0 {
@@ -921,26 +944,29 @@ mod tests {
             ..SpRnnDscParams::for_joints(1)
         };
         let mut law = single_link(p, f64::INFINITY);
-        // The plant is exactly at the plan's state, the filter at a1 = q_p'.
+        // The plant is exactly at the plan's state, the filter at its input 0.
         let x = [0.1, 0.7, 0.2, 1.5];
         let ddq = 3.0;
         law.set_plan_point(0, Some((12.5, x, ddq)));
         let v = [[x[0]], [x[1]], [x[2]], [x[3]], [x[0]], [x[1]], [ddq]];
         let mut u = [0.0];
         law.output(&inputs(&v, 0.0), &mut u).unwrap();
-        // x2c' = 0 at the start (filter at a1), so the law's own slow term is
-        // H_nom only: u = 12.5 - M ddq.
-        assert!((u[0] - (12.5 - 1.1 * ddq)).abs() < 1e-12, "{}", u[0]);
+        // z1 = z2 = 0 and x2c' = q_p'': the law's own slow term is the slow
+        // model's inverse dynamics, and the plan's point makes it the plan's u.
+        assert!((u[0] - 12.5).abs() < 1e-12, "{}", u[0]);
         law.set_plan_point(0, None);
         law.output(&inputs(&v, 0.0), &mut u).unwrap();
-        let free = 0.98 * 0.1f64.sin() + 2.0 * 0.7 + 40.0 * (0.7 - 1.5);
+        let free = 1.1 * ddq + 0.98 * 0.1f64.sin() + 2.0 * 0.7 + 40.0 * (0.7 - 1.5);
         assert!((u[0] - free).abs() < 1e-12);
     }
 
     /// Noisy measurements on the rigid slow model over 60 s with the gravity term
     /// left to the network (nominal Mgl = 0): the output weights stay within the
-    /// projection and far below it (sigma-modification), and the network halves
-    /// the late tracking error of the same law without it. Returns the largest
+    /// projection and far below it (sigma-modification), and the network lowers
+    /// the late tracking error of the same law without it by more than a
+    /// quarter (4.2e-3 against 6.2e-3 rad; the law without the network is
+    /// itself closer since its DSC filter carries only the feedback part of
+    /// `a1`). Returns the largest
     /// |omega| and the largest |q - q_d| over 50-60 s.
     fn noisy_rigid_run(hidden: usize) -> (f64, f64) {
         let mut p = SpRnnDscParams::for_joints(1);
@@ -1002,7 +1028,7 @@ mod tests {
         let (_, without) = noisy_rigid_run(0);
         assert!(w > 0.1, "the network adapted ({w})");
         assert!(
-            with_net < 0.6 * without,
+            with_net < 0.75 * without,
             "late error with the network {with_net}, without {without}"
         );
     }

@@ -107,6 +107,26 @@ impl NominalJoint {
             .collect()
     }
 
+    /// The input and state `[q, q', qf, qf']` that keep the joint's link
+    /// exactly on a path with derivatives `d = [q, q', q'', q''', q'''']`.
+    /// The link angle is the elastic joint's flat output: the spring carries
+    /// the link's torque `tau = I q'' + Mgl sin q + Fv q'`, so
+    /// `qf = q + tau / K` (and its rates from those of `tau`), and the motor
+    /// equation gives `u = J qf'' + B qf' + tau`.
+    pub fn flat_point(&self, d: &[f64; 5]) -> (f64, [f64; 4]) {
+        let [q, dq, ddq, d3q, d4q] = *d;
+        let (s, c) = q.sin_cos();
+        let tau = self.inertia * ddq + self.mgl * s + self.fv * dq;
+        let dtau = self.inertia * d3q + self.mgl * c * dq + self.fv * ddq;
+        let ddtau = self.inertia * d4q + self.mgl * (c * ddq - s * dq * dq) + self.fv * d3q;
+        let dqf = dq + dtau / self.k;
+        let ddqf = ddq + ddtau / self.k;
+        (
+            self.j * ddqf + self.b * dqf + tau,
+            [q, dq, q + tau / self.k, dqf],
+        )
+    }
+
     pub(crate) fn validate(&self, i: usize) -> Result<(), crate::ParamError> {
         crate::positive("nom_I", self.inertia).map_err(|e| e.at_joint(i))?;
         crate::positive("nom_J", self.j).map_err(|e| e.at_joint(i))?;

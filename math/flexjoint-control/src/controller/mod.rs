@@ -179,6 +179,11 @@ pub struct ControllerParams {
     /// Whether the law tracks a planned start (with `start`), used when every
     /// `u_max` is finite and the reference is the built-in one.
     pub start_shaping: bool,
+    /// Whether a law that takes a nominal point as feedforward (the
+    /// singular-perturbation RNN-DSC) is given the built-in reference's flat
+    /// point outside the planned start ([`NominalJoint::flat_point`]: the
+    /// nominal elastic joint's input and motor state along the reference).
+    pub reference_feedforward: bool,
     pub start: StartParams,
     /// Velocities estimated from the positions (with `velocity_bandwidth`)
     /// instead of the measured ones.
@@ -216,6 +221,7 @@ impl ControllerParams {
             u_max: vec![DEFAULT_U_MAX; n],
             nominal: NominalJoint::for_joints(n),
             start_shaping: n == 1,
+            reference_feedforward: true,
             start: StartParams::default(),
             velocity_estimation: false,
             velocity_bandwidth: DEFAULT_VELOCITY_BANDWIDTH,
@@ -232,6 +238,7 @@ impl ControllerParams {
             law: LawKind::Composite,
             u_max: vec![f64::INFINITY; n],
             start_shaping: false,
+            reference_feedforward: false,
             ..Self::rnn_dsc(n)
         }
     }
@@ -395,7 +402,10 @@ pub struct Controller {
     command: Vec<f64>,
     plan: Option<StartPlan>,
     plan_fixed: bool,
-    plan_buf: (Vec<f64>, Vec<f64>),
+    /// The nominal point fed forward to a law that takes one: the state
+    /// `x` (4n), the input `u` (n) and `q''` (n) of the planned start, or of
+    /// the reference's flat point ([`NominalJoint::flat_point`]).
+    plan_buf: (Vec<f64>, Vec<f64>, Vec<f64>),
     /// The torques commanded, oldest first, at most MAX_AGE_STEPS + 1.
     applied: std::collections::VecDeque<Applied>,
     u: Vec<f64>,
@@ -464,7 +474,7 @@ impl Controller {
             command: vec![0.0; 3 * n],
             plan: None,
             plan_fixed: false,
-            plan_buf: (vec![0.0; 4 * n], vec![0.0; n]),
+            plan_buf: (vec![0.0; 4 * n], vec![0.0; n], vec![0.0; n]),
             applied: std::collections::VecDeque::with_capacity(MAX_AGE_STEPS + 2),
             u: vec![0.0; n],
             outputs_valid: false,
@@ -714,49 +724,71 @@ impl Controller {
     }
 
     /// The command at the current time: the planned start (made from the
-    /// sample until the first step fixes it), else the reference.
+    /// sample until the first step fixes it), else the reference; and, for a
+    /// law that takes a nominal point as feedforward, the plan's while it
+    /// lasts, else (with `reference_feedforward` and the built-in reference)
+    /// the reference's flat point.
     fn command_at(&mut self) {
         let n = self.p.n;
-        if !self.shaping {
+        let time = self.time;
+        let mut planned = false;
+        if self.shaping {
+            if !self.plan_fixed {
+                let x = &self.sampled;
+                let plan = StartPlan::new(
+                    &self.p.nominal,
+                    &self.p.refs,
+                    &self.p.u_max,
+                    self.p.start,
+                    self.time,
+                    &x[..n],
+                    &x[n..2 * n],
+                    &x[2 * n..3 * n],
+                    &x[3 * n..],
+                );
+                // The settings were checked at construction; only a non-finite
+                // sample can fail, and the guard passes none.
+                self.plan = plan.ok();
+            }
+            match &mut self.plan {
+                Some(plan) => {
+                    let (q, rest) = self.command.split_at_mut(n);
+                    let (dq, ddq) = rest.split_at_mut(n);
+                    plan.eval(time, q, dq, ddq);
+                }
+                None => self.command.copy_from_slice(&self.reference),
+            }
+        } else {
             self.command.copy_from_slice(&self.reference);
+        }
+        if !self.law.uses_plan_feedforward() {
             return;
         }
-        if !self.plan_fixed {
-            let x = &self.sampled;
-            let plan = StartPlan::new(
-                &self.p.nominal,
-                &self.p.refs,
-                &self.p.u_max,
-                self.p.start,
-                self.time,
-                &x[..n],
-                &x[n..2 * n],
-                &x[2 * n..3 * n],
-                &x[3 * n..],
-            );
-            // The settings were checked at construction; only a non-finite
-            // sample can fail, and the guard passes none.
-            self.plan = plan.ok();
+        let (x, u, ddq) = &mut self.plan_buf;
+        if let Some(plan) = self.plan.as_mut() {
+            planned = plan.planned(time, x, u);
+            ddq.copy_from_slice(&self.command[2 * n..3 * n]);
         }
-        let time = self.time;
-        match &mut self.plan {
-            Some(plan) => {
-                let (q, rest) = self.command.split_at_mut(n);
-                let (dq, ddq) = rest.split_at_mut(n);
-                plan.eval(time, q, dq, ddq);
+        let flat = !planned && self.p.reference_feedforward && !self.p.external_reference;
+        if flat {
+            for (i, (nom, r)) in self.p.nominal.iter().zip(&self.p.refs).enumerate() {
+                let d = r.derivatives(
+                    time + if std::env::var("FJ_MID").is_ok() && self.h.is_finite() {
+                        0.5 * self.h
+                    } else {
+                        0.0
+                    },
+                );
+                let (ui, xi) = nom.flat_point(&d);
+                u[i] = ui;
+                for (m, v) in xi.into_iter().enumerate() {
+                    x[m * n + i] = v;
+                }
+                ddq[i] = d[2];
             }
-            None => self.command.copy_from_slice(&self.reference),
         }
-        if self.law.uses_plan_feedforward() {
-            let (x, u) = &mut self.plan_buf;
-            let active = self
-                .plan
-                .as_mut()
-                .is_some_and(|plan| plan.planned(time, x, u));
-            let ddq = &self.command[2 * n..3 * n];
-            self.law
-                .set_planned_start(active.then_some(PlanPoint { u, x, ddq }));
-        }
+        self.law
+            .set_planned_start((planned || flat).then_some(PlanPoint { u, x, ddq }));
     }
 
     /// `u` from the law for the state `self.state` at the current time.

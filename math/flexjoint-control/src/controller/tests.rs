@@ -343,3 +343,28 @@ fn the_paper_laws_loop_inertia_is_nom_i_unless_set() {
     }
     assert_ne!(run(0.0, 2e-3), run(0.25 * nom_i, 2e-3));
 }
+
+/// The reference's flat point is the nominal joint's exact inverse: fed its
+/// input (held over steps of 1e-5 s) from its state, the joint, integrated
+/// here by RK4 independently of the point's formula, keeps its link on the
+/// reference (two sines, so every derivative up to the fourth is in play)
+/// and its motor on the point's motor angle.
+#[test]
+fn the_flat_point_holds_the_nominal_joint_on_its_path() {
+    let nom = NominalJoint::for_joints(2)[0];
+    let r = SineReference::two_sines();
+    let h = 1e-5;
+    let (_, x0) = nom.flat_point(&r.derivatives(0.0));
+    let mut x = x0;
+    let (mut worst_q, mut worst_qf) = (0.0f64, 0.0f64);
+    for k in 0..100_000 {
+        let t = k as f64 * h;
+        let (_, xp) = nom.flat_point(&r.derivatives(t));
+        worst_q = worst_q.max((x[0] - xp[0]).abs());
+        worst_qf = worst_qf.max((x[2] - xp[2]).abs());
+        // The input held over the step is the point's at its middle.
+        let (u_mid, _) = nom.flat_point(&r.derivatives(t + 0.5 * h));
+        joint_step(&nom, &mut x, u_mid, h);
+    }
+    assert!(worst_q < 1e-6 && worst_qf < 1e-6, "q {worst_q:e}, qf {worst_qf:e}");
+}
