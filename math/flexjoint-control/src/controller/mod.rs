@@ -179,10 +179,11 @@ pub struct ControllerParams {
     /// Whether the law tracks a planned start (with `start`), used when every
     /// `u_max` is finite and the reference is the built-in one.
     pub start_shaping: bool,
-    /// Whether a law that takes a nominal point as feedforward (the
-    /// singular-perturbation RNN-DSC) is given the built-in reference's flat
-    /// point outside the planned start ([`NominalJoint::flat_point`]: the
-    /// nominal elastic joint's input and motor state along the reference).
+    /// Whether the law is given the built-in reference's flat point as
+    /// feedforward outside the planned start ([`NominalJoint::flat_point`]:
+    /// the nominal elastic joint's input and motor state along the
+    /// reference): the singular-perturbation RNN-DSC by default, the
+    /// composite when asked (it then takes it as its plan feedforward).
     pub reference_feedforward: bool,
     pub start: StartParams,
     /// Velocities estimated from the positions (with `velocity_bandwidth`)
@@ -297,9 +298,10 @@ impl ControllerParams {
                     ..self.composite_limits.clone()
                 };
                 let law = CompositeController::with_limits(self.composite.clone(), limits)?;
-                Box::new(
-                    law.with_plan_feedforward(self.plan_feedforward && self.shapes_the_start()),
-                )
+                Box::new(law.with_plan_feedforward(
+                    (self.plan_feedforward && self.shapes_the_start())
+                        || self.reference_feedforward,
+                ))
             }
         })
     }

@@ -366,5 +366,8 @@ fn the_flat_point_holds_the_nominal_joint_on_its_path() {
         let (u_mid, _) = nom.flat_point(&r.derivatives(t + 0.5 * h));
         joint_step(&nom, &mut x, u_mid, h);
     }
-    assert!(worst_q < 1e-6 && worst_qf < 1e-6, "q {worst_q:e}, qf {worst_qf:e}");
+    assert!(
+        worst_q < 1e-6 && worst_qf < 1e-6,
+        "q {worst_q:e}, qf {worst_qf:e}"
+    );
 }
