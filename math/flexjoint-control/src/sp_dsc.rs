@@ -27,7 +27,19 @@
 //! on the whole of `a1` lags the command by `tau` (plus half a step when
 //! sampled) and leaves a tracking error in phase with `q_c''` that grows
 //! with the step (on FlexJointPlant2, h = 1e-3 s, exact measurements, the
-//! steady MSE of joint 1 was 9.7e-5 against 1.8e-5 this way).
+//! steady MSE of joint 1 was 9.7e-5 against 1.3e-5 this way, with the
+//! velocity low-pass below).
+//!
+//! Likewise the velocity low-pass (`velocity_filter`, against the sensors'
+//! noise) acts on the measured rates' deviation from the nominal point's
+//! `q_p'`, `qf_p'` (the planned start's, or the reference's flat point; the
+//! command's `q_c'` for both without one), which enter unfiltered: a
+//! low-pass on the rates themselves lags the motion and leaves a torque
+//! error in phase with `q_c''` on an exact trajectory. With both, the law's
+//! torque on the nominal plant following the point is the point's input
+//! (the paper's single link, exact measurements, h = 1e-3 s, no network:
+//! steady MSE 1.0e-8 against 8.7e-7 with the rates filtered and the whole
+//! of `a1` in the DSC filter).
 //!
 //! `dz` is a dead zone of half-width `dead_zone` (the adaptation stops while
 //! `|z2|` is within the noise). With `y = x2c - a1` and
@@ -81,8 +93,9 @@ pub struct SpRnnDscParams {
     /// `J qf'' = -K_v qf' + ...` has its pole at `1 - h K_v / J`: at 1 deadbeat,
     /// past it oscillating, past 2 unstable) [`sp.motor_loop_gain_max`].
     pub motor_loop_gain_max: f64,
-    /// Bandwidth of the law's first-order low-pass on the measured velocities
-    /// q', qf' (rad/s); `+inf` = none [`sp.velocity_filter`].
+    /// Bandwidth of the law's first-order low-pass on the measured velocities'
+    /// deviation from the nominal point's (rad/s); `+inf` = none
+    /// [`sp.velocity_filter`].
     pub velocity_filter: f64,
     /// Time constant of the DSC filter (s), the smallest used [`sp.tau`].
     pub tau: f64,
@@ -268,6 +281,10 @@ pub struct SpRnnDsc {
     u_i_next: Vec<f64>,
     /// Plan feedforward of the next outputs ([`SpRnnDsc::set_plan_point`]).
     ff: Vec<f64>,
+    /// The nominal point's link and motor rates `[q_p', qf_p']` per joint
+    /// (`None`: the command's `q_c'` for both): the velocity low-pass filters
+    /// the measured rates' deviation from them.
+    nominal_rates: Vec<Option<[f64; 2]>>,
     held: Vec<Held>,
     /// Whether the filter has been started at its input (first output).
     started: bool,
@@ -331,6 +348,7 @@ impl SpRnnDsc {
             u_i: vec![0.0; n],
             u_i_next: vec![0.0; n],
             ff: vec![0.0; n],
+            nominal_rates: vec![None; n],
             held: vec![Held::default(); n],
             started: false,
             h: f64::NAN,
@@ -461,6 +479,7 @@ impl SpRnnDsc {
         self.vel_out.fill(0.0);
         self.u_i.fill(0.0);
         self.ff.fill(0.0);
+        self.nominal_rates.fill(None);
         self.held.fill(Held::default());
         self.started = false;
         self.h = f64::NAN;
@@ -474,6 +493,7 @@ impl SpRnnDsc {
     /// `u_p - (M q_p'' + H_nom(q_p, q_p') + K_v (q_p' - qf_p'))`, so on the nominal
     /// plant following the plan exactly its torque is the plan's `u_p`.
     pub fn set_plan_point(&mut self, i: usize, point: Option<(f64, [f64; 4], f64)>) {
+        self.nominal_rates[i] = point.map(|(_, x, _)| [x[1], x[3]]);
         self.ff[i] = match point {
             None => 0.0,
             Some((u_p, x, ddq)) => {
@@ -492,17 +512,20 @@ impl SpRnnDsc {
         if !self.started {
             for i in 0..n {
                 self.x2c[i] = -p.k1[i] * (inp.q[i] - inp.q_d[i]);
-                self.vel[i] = inp.dq[i];
-                self.vel[n + i] = inp.dqf[i];
+                let [dq_n, dqf_n] = self.nominal_rates[i].unwrap_or([inp.dq_d[i]; 2]);
+                self.vel[i] = inp.dq[i] - dq_n;
+                self.vel[n + i] = inp.dqf[i] - dqf_n;
             }
         }
         let a = self.vel_pole;
         for i in 0..n {
-            self.vel_out[i] = a * self.vel[i] + (1.0 - a) * inp.dq[i];
-            self.vel_out[n + i] = a * self.vel[n + i] + (1.0 - a) * inp.dqf[i];
+            let [dq_n, dqf_n] = self.nominal_rates[i].unwrap_or([inp.dq_d[i]; 2]);
+            self.vel_out[i] = a * self.vel[i] + (1.0 - a) * (inp.dq[i] - dq_n);
+            self.vel_out[n + i] = a * self.vel[n + i] + (1.0 - a) * (inp.dqf[i] - dqf_n);
         }
         for i in 0..n {
-            let (dq, dqf) = (self.vel_out[i], self.vel_out[n + i]);
+            let [dq_n, dqf_n] = self.nominal_rates[i].unwrap_or([inp.dq_d[i]; 2]);
+            let (dq, dqf) = (dq_n + self.vel_out[i], dqf_n + self.vel_out[n + i]);
             let m = self.plant.slow.inertia[i];
             let z1 = inp.q[i] - inp.q_d[i];
             // The filter carries the feedback part of a1 only; the command's
@@ -962,11 +985,8 @@ mod tests {
 
     /// Noisy measurements on the rigid slow model over 60 s with the gravity term
     /// left to the network (nominal Mgl = 0): the output weights stay within the
-    /// projection and far below it (sigma-modification), and the network lowers
-    /// the late tracking error of the same law without it by more than a
-    /// quarter (4.2e-3 against 6.2e-3 rad; the law without the network is
-    /// itself closer since its DSC filter carries only the feedback part of
-    /// `a1`). Returns the largest
+    /// projection and far below it (sigma-modification), and the network halves
+    /// the late tracking error of the same law without it. Returns the largest
     /// |omega| and the largest |q - q_d| over 50-60 s.
     fn noisy_rigid_run(hidden: usize) -> (f64, f64) {
         let mut p = SpRnnDscParams::for_joints(1);
@@ -1028,7 +1048,7 @@ mod tests {
         let (_, without) = noisy_rigid_run(0);
         assert!(w > 0.1, "the network adapted ({w})");
         assert!(
-            with_net < 0.75 * without,
+            with_net < 0.6 * without,
             "late error with the network {with_net}, without {without}"
         );
     }

@@ -371,3 +371,40 @@ fn the_flat_point_holds_the_nominal_joint_on_its_path() {
         "q {worst_q:e}, qf {worst_qf:e}"
     );
 }
+
+/// On the nominal plant with exact measurements the real-loop law, network
+/// off and no planned start, tracks the built-in reference with the flat
+/// point fed forward to within a tenth of a milliradian RMS over 3-5 s
+/// (4.5e-5; its torque is then the point's input), and without it (the slow
+/// model's feedforward alone, the elastic deflection left to the feedback)
+/// an order of magnitude worse (4.7e-3).
+#[test]
+fn the_reference_feedforward_makes_the_nominal_loop_exact() {
+    let rms_late = |feedforward: bool| {
+        let mut p = ControllerParams::rnn_dsc(1);
+        p.sp.gamma_adapt = 0.0;
+        p.start_shaping = false;
+        p.u_max = vec![f64::INFINITY];
+        p.reference_feedforward = feedforward;
+        let mut c = controller(p);
+        let h = 1e-3;
+        let mut x = [0.0; 4];
+        let mut sum = 0.0;
+        let mut count = 0;
+        for k in 0..5000 {
+            let t = k as f64 * h;
+            c.set_inputs(&inputs_of(&x));
+            let u = c.u()[0];
+            if t >= 3.0 {
+                sum += (x[0] - c.q_d()[0]).powi(2);
+                count += 1;
+            }
+            c.step(t, h).unwrap();
+            plant_step(&mut x, u, h);
+        }
+        (sum / count as f64).sqrt()
+    };
+    let (with, without) = (rms_late(true), rms_late(false));
+    assert!(with < 1e-4, "with the flat point: {with:e} rad RMS");
+    assert!(without > 10.0 * with, "without: {without:e}, with: {with:e}");
+}
