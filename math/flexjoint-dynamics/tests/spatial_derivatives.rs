@@ -243,8 +243,7 @@ fn state_jacobian_matches_dual_numbers_and_central_differences() {
                 check(a, b, c, d, &format!("unit seed {k}"));
             }
             // Central differences of the plant's right-hand side.
-            let h = 1e-6;
-            let eval = |t: f64| {
+            let fd = common::central_difference(1e-6, |t| {
                 let sh = |v: &[f64], s: &[f64]| -> Vec<f64> {
                     v.iter().zip(s).map(|(a, b)| a + t * b).collect()
                 };
@@ -257,9 +256,7 @@ fn state_jacobian_matches_dual_numbers_and_central_differences() {
                 };
                 spatial_derivatives(&robot, &mut SpatialWorkspace::new(n), &xs, &i2, &mut dx);
                 dx
-            };
-            let (p, m) = (eval(h), eval(-h));
-            let fd: Vec<f64> = p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+            });
             let e = rel(&dense, &fd);
             assert!(e < 1e-6, "n = {n}: against central differences {e:.3e}");
         }
@@ -305,16 +302,13 @@ fn the_planar_chains_jacobian_matches_its_own_central_differences() {
             };
             let mut got = zeros(4 * n);
             jac.apply(&sx, &s, &mut got);
-            let h = 1e-6;
-            let eval = |t: f64| {
+            let fd = common::central_difference(1e-6, |t| {
                 let mut xs = x.clone();
                 xs[k] += t;
                 let mut dx = zeros(4 * n);
                 derivatives(&planar, &mut Workspace::new(n), &xs, &inp, &mut dx);
                 dx
-            };
-            let (p, m) = (eval(h), eval(-h));
-            let fd: Vec<f64> = p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+            });
             let e = rel(&got, &fd);
             assert!(e < 1e-6, "n = {n}, state {k}: {e:.3e}\n{got:?}\n{fd:?}");
         }

@@ -66,6 +66,13 @@ pub fn random_direction(rng: &mut Rng, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64
     )
 }
 
+/// The central difference `(f(h) - f(-h)) / 2h` of a vector-valued `f`,
+/// entry by entry.
+pub fn central_difference(h: f64, f: impl Fn(f64) -> Vec<f64>) -> Vec<f64> {
+    let (p, m) = (f(h), f(-h));
+    p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+}
+
 /// Max |a - b| / max(1, |b|) over entries.
 pub fn rel_err(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
