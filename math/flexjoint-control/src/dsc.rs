@@ -259,6 +259,30 @@ impl DscSignals {
             h_hat: zeros(n),
         }
     }
+
+    /// Filter stage `m` (x2d, x3d, x4d) at this point, from the virtual
+    /// control `x_bar[m]`: its output `x_d[m]` (the stored state once the law
+    /// has run, at the first sample the start of `init`, from `x_bar[m]` or
+    /// from `measured`) and its derivative `x_d_dot[m]`.
+    fn filter(
+        &mut self,
+        m: usize,
+        filter: &FirstOrderFilter,
+        initialized: bool,
+        init: FilterInit,
+        measured: impl Fn(usize) -> f64,
+    ) {
+        for (i, x_d) in self.x_d[m].iter_mut().enumerate() {
+            *x_d = filter_start(
+                initialized,
+                init,
+                filter.state()[i],
+                self.x_bar[m][i],
+                measured(i),
+            );
+        }
+        filter.derivative_at(&self.x_d[m], &self.x_bar[m], &mut self.x_d_dot[m]);
+    }
 }
 
 /// `H1hat` (`m = 0`) or `H2hat` (`m = 1`) into `sig.h_hat[m]`: the oracle's
@@ -495,11 +519,8 @@ impl RnnDsc {
         hinf.stage(&sig.s[0], None, &mut sig.v[0]);
         for i in 0..n {
             sig.x_bar[0][i] = sig.v[0][i] + inp.dq_d[i];
-            sig.x_d[0][i] =
-                filter_start(init, start, self.f2.state()[i], sig.x_bar[0][i], inp.dq[i]);
         }
-        self.f2
-            .derivative_at(&sig.x_d[0], &sig.x_bar[0], &mut sig.x_d_dot[0]);
+        sig.filter(0, &self.f2, init, start, |i| inp.dq[i]);
 
         // Step 2: s2, v2, H1hat, x3bar, x3d.
         for i in 0..n {
@@ -512,16 +533,8 @@ impl RnnDsc {
         network_term(&mut self.nets, oracle.as_deref_mut(), 0, inp, sig);
         for i in 0..n {
             sig.x_bar[1][i] = sig.v[1][i] - sig.h_hat[0][i];
-            sig.x_d[1][i] = filter_start(
-                init,
-                start,
-                self.f3.state()[i],
-                sig.x_bar[1][i],
-                k[i] * inp.qf[i],
-            );
         }
-        self.f3
-            .derivative_at(&sig.x_d[1], &sig.x_bar[1], &mut sig.x_d_dot[1]);
+        sig.filter(1, &self.f3, init, start, |i| k[i] * inp.qf[i]);
 
         // Step 3: s3, v3, x4bar, x4d.
         for i in 0..n {
@@ -533,16 +546,8 @@ impl RnnDsc {
         }
         for i in 0..n {
             sig.x_bar[2][i] = sig.v[2][i] + sig.x_d_dot[1][i];
-            sig.x_d[2][i] = filter_start(
-                init,
-                start,
-                self.f4.state()[i],
-                sig.x_bar[2][i],
-                k[i] * inp.dqf[i],
-            );
         }
-        self.f4
-            .derivative_at(&sig.x_d[2], &sig.x_bar[2], &mut sig.x_d_dot[2]);
+        sig.filter(2, &self.f4, init, start, |i| k[i] * inp.dqf[i]);
 
         // Step 4: s4, v4, H2hat, u.
         for i in 0..n {
