@@ -52,6 +52,8 @@
 mod guard;
 mod predictor;
 #[cfg(test)]
+mod test_helpers;
+#[cfg(test)]
 mod tests;
 
 pub use guard::{DropoutParams, DropoutPolicy, MeasurementGuard, Sample};

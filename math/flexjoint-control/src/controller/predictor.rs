@@ -107,6 +107,7 @@ fn augmented(nom: &NominalJoint) -> M6 {
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_helpers::{assert_state_near, rk4_steps};
     use super::*;
 
     /// The nominal joint integrated by RK4 with many small steps, gravity held
@@ -122,19 +123,7 @@ mod tests {
             ]
         };
         let steps = 20_000;
-        let h = dt / steps as f64;
-        let mut x = x0;
-        for _ in 0..steps {
-            let add = |a: [f64; 4], b: [f64; 4], s: f64| std::array::from_fn(|m| a[m] + s * b[m]);
-            let k1 = f(x);
-            let k2 = f(add(x, k1, h / 2.0));
-            let k3 = f(add(x, k2, h / 2.0));
-            let k4 = f(add(x, k3, h));
-            x = std::array::from_fn(|m| {
-                x[m] + h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m])
-            });
-        }
-        x
+        rk4_steps(f, x0, dt / steps as f64, steps)
     }
 
     #[test]
@@ -147,14 +136,7 @@ mod tests {
             let mut x = x0;
             p.advance(0, &mut x, 7.5, h);
             let want = rk4_reference(&nom, x0, 7.5, h);
-            for m in 0..4 {
-                assert!(
-                    (x[m] - want[m]).abs() < 1e-12 * (1.0 + want[m].abs()),
-                    "h = {h}, component {m}: {} against {}",
-                    x[m],
-                    want[m]
-                );
-            }
+            assert_state_near(&x, &want, 1e-12, &format!("h = {h}"));
             // A step of another size is exact too (computed for it).
             let mut y = x0;
             p.advance(0, &mut y, 7.5, 2.5 * h);

@@ -1,3 +1,4 @@
+use super::test_helpers::{assert_state_near, rk4_steps};
 use super::*;
 
 /// The paper's single link, RK4 with 100 sub-steps of `h` (the gravity
@@ -17,15 +18,7 @@ fn joint_step(nom: &NominalJoint, x: &mut [f64; 4], u: f64, h: f64) {
         ]
     };
     let sub = 100;
-    let dt = h / sub as f64;
-    for _ in 0..sub {
-        let add = |a: [f64; 4], b: [f64; 4], s: f64| std::array::from_fn(|m| a[m] + s * b[m]);
-        let k1 = f(*x);
-        let k2 = f(add(*x, k1, dt / 2.0));
-        let k3 = f(add(*x, k2, dt / 2.0));
-        let k4 = f(add(*x, k3, dt));
-        *x = std::array::from_fn(|m| x[m] + dt / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m]));
-    }
+    *x = rk4_steps(f, *x, h / sub as f64, sub);
 }
 
 fn inputs_of(x: &[f64; 4]) -> [f64; 7] {
@@ -131,15 +124,7 @@ fn the_prediction_reaches_the_true_state_on_the_nominal_plant() {
             joint_step(&nom, &mut x, u, h);
             history.push(x);
             if k > age {
-                let s = c.state();
-                for m in 0..4 {
-                    assert!(
-                        (s[m] - x[m]).abs() < 1e-9 * (1.0 + x[m].abs()),
-                        "age {age}, step {k}, component {m}: {} against {}",
-                        s[m],
-                        x[m]
-                    );
-                }
+                assert_state_near(c.state(), &x, 1e-9, &format!("age {age}, step {k}"));
             }
         }
     }
