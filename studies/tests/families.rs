@@ -12,7 +12,7 @@ use flexjoint_cosim::{run_system, Config, Orchestration as Master};
 use std::path::{Path, PathBuf};
 use studies::cosim::Orchestration;
 use studies::families::{
-    controller_params, flange_of, run_subject, Kind, Scenario, Subject, Unknown, STEADY,
+    controller_params, flange_of, run_subject, Kind, Outcome, Scenario, Subject, Unknown, STEADY,
 };
 
 fn root() -> PathBuf {
@@ -20,6 +20,17 @@ fn root() -> PathBuf {
         .parent()
         .expect("studies/ is inside the workspace")
         .to_path_buf()
+}
+
+/// The run went to its end with every |u_i| within u_max_i; `what` names
+/// it in a failure.
+fn assert_completed_within_u_max(o: &Outcome, what: &str) {
+    assert!(o.completed(), "{what}: {:?}", o.run.stopped);
+    assert!(
+        o.u_ratio() <= 1.0 + 1e-12,
+        "{what}: |u| / u_max {}",
+        o.u_ratio()
+    );
 }
 
 fn ssp(name: &str) -> PathBuf {
@@ -116,16 +127,7 @@ fn a_seeded_handful_of_family_arms_tracks_behind_sensors() {
                         controller_params(kind, subject.n(), &subject.defaults(kind), &[]).unwrap();
                     let o = run_subject(&subject, p, &Scenario::acceptance(order));
                     let id = &subject.id;
-                    assert!(
-                        o.completed(),
-                        "{id} {kind:?} {order:?}: {:?}",
-                        o.run.stopped
-                    );
-                    assert!(
-                        o.u_ratio() <= 1.0 + 1e-12,
-                        "{id} {kind:?}: |u| / u_max {}",
-                        o.u_ratio()
-                    );
+                    assert_completed_within_u_max(&o, &format!("{id} {kind:?} {order:?}"));
                     let m = o.worst_mse();
                     assert!(
                         m <= bound,
@@ -186,16 +188,7 @@ fn two_validation_arms_track_behind_sensors() {
         };
         let p = controller_params(kind, subject.n(), &subject.defaults(kind), &[]).unwrap();
         let o = run_subject(&subject, p, &sc);
-        assert!(
-            o.completed(),
-            "{id} {kind:?} {unknown}: {:?}",
-            o.run.stopped
-        );
-        assert!(
-            o.u_ratio() <= 1.0 + 1e-12,
-            "{id} {kind:?} {unknown}: |u| / u_max {}",
-            o.u_ratio()
-        );
+        assert_completed_within_u_max(&o, &format!("{id} {kind:?} {unknown}"));
         let m = o.run.worst_mse(2.0, 5.0);
         measured.push(format!("{id} {kind:?} {unknown}: {m:.2e}"));
         assert!(
