@@ -67,6 +67,20 @@ fn abi_samples(
     y
 }
 
+/// `steps` steps of the closed loop RnnDscController -> FlexJointPlant
+/// through FMI (the runner), the controller with `settings`.
+fn native_loop(settings: &[(&str, f64)], steps: usize) {
+    let (cp, pp) = (archive("RnnDscController"), archive("FlexJointPlant"));
+    let (cf, pf) = (Fmu::load(&cp).unwrap(), Fmu::load(&pp).unwrap());
+    let mut c = cf.instantiate("controller", false).unwrap();
+    let mut p = pf.instantiate("plant", false).unwrap();
+    init(&mut c, settings);
+    init(&mut p, &[]);
+    let mut cfg = Config::new(&cp, &pp);
+    cfg.t_end = steps as f64 * H;
+    black_box(run_loop(&mut c, &mut p, &cfg).unwrap());
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mode = args.first().map(String::as_str).unwrap_or("");
@@ -83,37 +97,15 @@ fn main() {
             let mut ctl = inprocess::controller(1, 0.2, 0);
             black_box(inprocess::run(&robot, &mut ctl, H, steps));
         }
-        "native" => {
-            let steps = num(1);
-            let (cp, pp) = (archive("RnnDscController"), archive("FlexJointPlant"));
-            let (cf, pf) = (Fmu::load(&cp).unwrap(), Fmu::load(&pp).unwrap());
-            let mut c = cf.instantiate("controller", false).unwrap();
-            let mut p = pf.instantiate("plant", false).unwrap();
-            init(
-                &mut c,
-                &[
-                    ("law", 2.0),
-                    ("u_max[1]", f64::INFINITY),
-                    ("paper.gamma", 0.2),
-                ],
-            );
-            init(&mut p, &[]);
-            let mut cfg = Config::new(&cp, &pp);
-            cfg.t_end = steps as f64 * H;
-            black_box(run_loop(&mut c, &mut p, &cfg).unwrap());
-        }
-        "native-default" => {
-            let steps = num(1);
-            let (cp, pp) = (archive("RnnDscController"), archive("FlexJointPlant"));
-            let (cf, pf) = (Fmu::load(&cp).unwrap(), Fmu::load(&pp).unwrap());
-            let mut c = cf.instantiate("controller", false).unwrap();
-            let mut p = pf.instantiate("plant", false).unwrap();
-            init(&mut c, &[]);
-            init(&mut p, &[]);
-            let mut cfg = Config::new(&cp, &pp);
-            cfg.t_end = steps as f64 * H;
-            black_box(run_loop(&mut c, &mut p, &cfg).unwrap());
-        }
+        "native" => native_loop(
+            &[
+                ("law", 2.0),
+                ("u_max[1]", f64::INFINITY),
+                ("paper.gamma", 0.2),
+            ],
+            num(1),
+        ),
+        "native-default" => native_loop(&[], num(1)),
         "native-sensors" => {
             let steps = num(1);
             let ssp = archives::fmu_dir()
