@@ -39,6 +39,13 @@ fn tag(t: &Table<CtrlVar>, name: &str) -> CtrlVar {
     t.tags[i]
 }
 
+/// The model description of `archive(law, n)`, checked, as XML.
+fn checked_xml(law: &str, n: usize) -> String {
+    let (_, t) = archive(law, n);
+    t.description.check().unwrap();
+    to_xml(&t.description)
+}
+
 fn assert_declares(xml: &str, names: &[&str]) {
     for name in names {
         assert!(xml.contains(&format!("name=\"{name}\"")), "missing {name}");
@@ -47,9 +54,7 @@ fn assert_declares(xml: &str, names: &[&str]) {
 
 #[test]
 fn the_tables_declare_the_contracts_names_and_are_consistent() {
-    let (_, t) = archive("rnn-dsc", 2);
-    t.description.check().unwrap();
-    let xml = to_xml(&t.description);
+    let xml = checked_xml("rnn-dsc", 2);
     assert_declares(
         &xml,
         &[
@@ -95,9 +100,7 @@ fn the_tables_declare_the_contracts_names_and_are_consistent() {
             "still declares {gone}"
         );
     }
-    let (_, t) = archive("composite", 1);
-    t.description.check().unwrap();
-    let xml = to_xml(&t.description);
+    let xml = checked_xml("composite", 1);
     assert_declares(
         &xml,
         &[
