@@ -125,11 +125,18 @@ fn robot_file_round_trips_and_rejects_unknown_keys() {
     assert!(RobotFile::parse(&typo).unwrap_err().contains("Fvv"));
 }
 
-#[test]
-fn step_rolls_back_a_non_finite_state() {
+/// The paper's single link after initialization at t = 0, its motor torque
+/// set to `u`.
+fn driven_single_link(u: f64) -> Plant {
     let mut p = Plant::new(Robot::paper_single_link());
     p.exit_initialization(0.0).unwrap();
-    p.set_real(PlantVar::U(0), 1e308);
+    p.set_real(PlantVar::U(0), u);
+    p
+}
+
+#[test]
+fn step_rolls_back_a_non_finite_state() {
+    let mut p = driven_single_link(1e308);
     let before = p.x.clone();
     match p.do_step(0.0, 1.0) {
         StepOutcome::Discard(msg) => assert!(msg.contains("non-finite"), "{msg}"),
@@ -144,9 +151,7 @@ fn step_rolls_back_a_non_finite_state() {
 /// same step is taken.
 #[test]
 fn step_discards_a_state_past_the_velocity_bound() {
-    let mut p = Plant::new(Robot::paper_single_link());
-    p.exit_initialization(0.0).unwrap();
-    p.set_real(PlantVar::U(0), 1e300);
+    let mut p = driven_single_link(1e300);
     let before = p.x.clone();
     match p.do_step(0.0, 1e-3) {
         StepOutcome::Discard(msg) => {
@@ -159,9 +164,7 @@ fn step_discards_a_state_past_the_velocity_bound() {
     }
     assert_eq!(p.x, before);
     // 1 N.m for 1 ms: far under the bound.
-    let mut p = Plant::new(Robot::paper_single_link());
-    p.exit_initialization(0.0).unwrap();
-    p.set_real(PlantVar::U(0), 1.0);
+    let mut p = driven_single_link(1.0);
     assert_eq!(p.do_step(0.0, 1e-3), StepOutcome::Ok);
     // A lower bound applies: 1 N.m reaches 1e-4 rad/s of motor velocity within 1 ms.
     let mut p = Plant::new(Robot::paper_single_link());
