@@ -441,6 +441,19 @@ mod tests {
     use flexjoint_control::{JointModel, Rule};
     use flexjoint_dynamics::{Link, Robot};
 
+    /// A folder of the test `tag`'s own under the temporary directory
+    /// (the process id in its name), created.
+    fn scratch_dir(tag: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("xtask-{tag}-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    /// The text of the shipped file `path` (from the workspace root).
+    fn shipped(path: &str) -> String {
+        fs::read_to_string(root().join(path)).unwrap()
+    }
+
     fn paper_link() -> Link {
         Robot::paper_single_link().links[0]
     }
@@ -517,7 +530,7 @@ mod tests {
     /// three-link example.
     #[test]
     fn gravity_stiffness_is_the_slope_of_the_plants_gravity_torque() {
-        let text = fs::read_to_string(root().join(THREE_LINK_FILE)).unwrap();
+        let text = shipped(THREE_LINK_FILE);
         let robot = RobotFile::parse(&text).unwrap().robot();
         let d = RobotDesign::planar(&robot);
         let eps = 1e-6;
@@ -540,9 +553,8 @@ mod tests {
     /// A robot file the plant would refuse is refused by the bundler, naming it.
     #[test]
     fn a_bad_robot_file_is_refused_with_the_variable_named() {
-        let dir = std::env::temp_dir().join(format!("xtask-robot-{}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
-        let text = fs::read_to_string(root().join(THREE_LINK_FILE)).unwrap();
+        let dir = scratch_dir("robot");
+        let text = shipped(THREE_LINK_FILE);
         let bad = dir.join("bad.toml");
         fs::write(&bad, text.replacen("K = 300.0", "K = -300.0", 1)).unwrap();
         let e = robot_archives(&bad, "Bad").err().unwrap();
@@ -556,9 +568,8 @@ mod tests {
     /// A 10 MB URDF is refused from its length, naming the bound, at once.
     #[test]
     fn a_10_mb_urdf_is_refused_unread() {
-        let dir = std::env::temp_dir().join(format!("xtask-urdf-{}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
-        let arm = fs::read_to_string(root().join(ARM7_FILE)).unwrap();
+        let dir = scratch_dir("urdf");
+        let arm = shipped(ARM7_FILE);
         fs::write(
             dir.join("arm.toml"),
             arm.replace("urdf = \"arm7.urdf\"", "urdf = \"huge.urdf\""),
@@ -580,7 +591,7 @@ mod tests {
     /// joint 3, where gain_s2 takes over; G2 / (10 G1) by hand from M(0).
     #[test]
     fn three_link_rnn_dsc_defaults_keep_the_loop_gain_ratio() {
-        let text = fs::read_to_string(root().join(THREE_LINK_FILE)).unwrap();
+        let text = shipped(THREE_LINK_FILE);
         let robot = RobotFile::parse(&text).unwrap().robot();
         let d = RobotDesign::planar(&robot);
         let rnn = d.rnn_dsc_gains();
@@ -744,14 +755,9 @@ mod tests {
     /// warning naming them; the shipped files build without a refusal.
     #[test]
     fn the_bundler_refuses_or_warns_outside_the_rules_region() {
-        let dir = std::env::temp_dir().join(format!("xtask-findings-{}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
-        let text = fs::read_to_string(root().join(ARM7_FILE)).unwrap();
-        fs::write(
-            dir.join("arm7.urdf"),
-            fs::read_to_string(root().join("robots/arm7.urdf")).unwrap(),
-        )
-        .unwrap();
+        let dir = scratch_dir("findings");
+        let text = shipped(ARM7_FILE);
+        fs::write(dir.join("arm7.urdf"), shipped("robots/arm7.urdf")).unwrap();
         // Joint 4 holds 18.6 N m of gravity at q0 (Gaz et al.'s inertias); 5 N m cannot.
         let weak = dir.join("weak.toml");
         let mut n = 0;
@@ -776,12 +782,7 @@ mod tests {
         );
         // A design step of 1e-2 s puts every elastic mode far past the region.
         let file = root().join(ARM7_FILE);
-        let mut d = robot_design(
-            &file,
-            &text,
-            Some(&fs::read_to_string(root().join("robots/arm7.urdf")).unwrap()),
-        )
-        .unwrap();
+        let mut d = robot_design(&file, &text, Some(&shipped("robots/arm7.urdf"))).unwrap();
         assert!(check_design(&d, &file, "FlexJointArm7").unwrap().is_empty());
         d.rule.design_step = 1e-2;
         let w = check_design(&d, &file, "FlexJointArm7").unwrap();
