@@ -13,7 +13,53 @@ use crate::{cargo, root, run};
 use std::fs;
 use std::process::Command;
 
-/// One row group of the report: a label and the binary's arguments.
+/// The unknowns every row group is run with: the label, the binary's
+/// extra arguments and its `--limit-factor`.
+const UNKNOWNS: [(&str, &[&str], f64); 3] = [
+    ("nominal", &[], 1.0),
+    ("2 kg unknown", &["--payload", "2"], 3.0),
+    ("Coulomb", &["--coulomb"], 1.0),
+];
+
+/// The rows of the group `name` in the orchestration `order`, its arms
+/// given by `source` (`--family F` or `--files LIST`): the [`UNKNOWNS`],
+/// then with `known_payloads` the payloads written into the robot files.
+fn rows(
+    v: &mut Vec<(String, Vec<String>, f64)>,
+    name: &str,
+    source: [&str; 2],
+    order: &str,
+    known_payloads: bool,
+) {
+    let args = |extra: &[&str]| -> Vec<String> {
+        source
+            .iter()
+            .chain(&["--order", order])
+            .chain(extra)
+            .map(|s| s.to_string())
+            .collect()
+    };
+    let o = if order == "gs" {
+        "Gauss-Seidel"
+    } else {
+        "Jacobi"
+    };
+    for (label, extra, factor) in UNKNOWNS {
+        v.push((format!("{name}, {o}, {label}"), args(extra), factor));
+    }
+    if known_payloads {
+        for kg in ["0.5", "1", "2"] {
+            v.push((
+                format!("{name}, {o}, {kg} kg in the file"),
+                args(&["--payload-known", kg]),
+                3.0,
+            ));
+        }
+    }
+}
+
+/// The report's rows: a label, the binary's arguments and its
+/// `--limit-factor`.
 fn scenarios(quick: bool) -> Vec<(String, Vec<String>, f64)> {
     let presets = "robots/paper-single-link.toml,robots/two-link.toml,robots/three-link-coulomb.toml,robots/arm7.toml";
     let mut v = Vec::new();
@@ -24,58 +70,12 @@ fn scenarios(quick: bool) -> Vec<(String, Vec<String>, f64)> {
     };
     for family in families {
         for order in ["gs", "jacobi"] {
-            let base = |extra: &[&str]| {
-                let mut a: Vec<String> = ["--family", family, "--order", order]
-                    .iter()
-                    .map(|s| s.to_string())
-                    .collect();
-                a.extend(extra.iter().map(|s| s.to_string()));
-                a
-            };
-            let o = if order == "gs" {
-                "Gauss-Seidel"
-            } else {
-                "Jacobi"
-            };
-            v.push((format!("{family}, {o}, nominal"), base(&[]), 1.0));
-            v.push((
-                format!("{family}, {o}, 2 kg unknown"),
-                base(&["--payload", "2"]),
-                3.0,
-            ));
-            v.push((format!("{family}, {o}, Coulomb"), base(&["--coulomb"]), 1.0));
-            if !quick || order == "gs" {
-                for kg in ["0.5", "1", "2"] {
-                    v.push((
-                        format!("{family}, {o}, {kg} kg in the file"),
-                        base(&["--payload-known", kg]),
-                        3.0,
-                    ));
-                }
-            }
+            let known_payloads = !quick || order == "gs";
+            rows(&mut v, family, ["--family", family], order, known_payloads);
         }
     }
     for order in ["gs", "jacobi"] {
-        let o = if order == "gs" {
-            "Gauss-Seidel"
-        } else {
-            "Jacobi"
-        };
-        let files = |extra: &[&str]| {
-            let mut a: Vec<String> = ["--files", presets, "--order", order]
-                .iter()
-                .map(|s| s.to_string())
-                .collect();
-            a.extend(extra.iter().map(|s| s.to_string()));
-            a
-        };
-        v.push((format!("presets, {o}, nominal"), files(&[]), 1.0));
-        v.push((
-            format!("presets, {o}, 2 kg unknown"),
-            files(&["--payload", "2"]),
-            3.0,
-        ));
-        v.push((format!("presets, {o}, Coulomb"), files(&["--coulomb"]), 1.0));
+        rows(&mut v, "presets", ["--files", presets], order, false);
     }
     v
 }
