@@ -49,6 +49,23 @@ impl ModelInfo {
             default_experiment,
         }
     }
+
+    /// An adapter's model: named by its identifier, its default experiment
+    /// from 0 to 10 s at `step_size` (every FMU of the project has that one).
+    pub fn adapter(
+        model_identifier: &str,
+        description: String,
+        capabilities: Capabilities,
+        step_size: f64,
+    ) -> ModelInfo {
+        let experiment = DefaultExperiment::new(10.0, step_size);
+        ModelInfo::new(
+            model_identifier,
+            description,
+            capabilities,
+            Some(experiment),
+        )
+    }
 }
 
 impl<T> TableBuilder<T> {

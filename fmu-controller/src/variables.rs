@@ -5,8 +5,7 @@ use crate::params::ArchiveKind;
 use flexjoint_control::{ControllerParams, N_SIGNALS, SIGNALS};
 use fmi_export::{ModelInfo, ParamTable, Table, TableBuilder};
 use model_description::{
-    Capabilities, Causality, DefaultExperiment, Initial, ModelStructure, Unknown, VarType,
-    Variability,
+    Capabilities, Causality, Initial, ModelStructure, Unknown, VarType, Variability,
 };
 
 /// Which controller quantity a value reference designates.
@@ -156,12 +155,11 @@ pub fn table(
             "Composite (singular-perturbation) controller u = u_s + K_v (dq - dqf) for {n} flexible joint(s), slow law PD + gravity or computed torque"
         ),
     };
-    let experiment = Some(DefaultExperiment::new(10.0, 1e-3));
-    let info = ModelInfo::new(
+    let info = ModelInfo::adapter(
         model_identifier,
         description,
         Capabilities::CO_SIMULATION,
-        experiment,
+        1e-3,
     );
     let derivatives = vec![];
     b.finish(

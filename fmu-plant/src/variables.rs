@@ -6,8 +6,7 @@ use flexjoint_dynamics::spatial::SpatialRobot;
 use flexjoint_dynamics::RobotFile;
 use fmi_export::{ModelInfo, Table, TableBuilder};
 use model_description::{
-    display_unit, Capabilities, Causality, DefaultExperiment, Initial, ModelStructure, Unknown,
-    VarType, Variability,
+    display_unit, Capabilities, Causality, Initial, ModelStructure, Unknown, VarType, Variability,
 };
 
 /// Which plant quantity a value reference designates. Indices are 0-based
@@ -216,13 +215,7 @@ fn finish(
         .clone()
         .unwrap_or_else(|| "FlexJointPlant".to_string());
     let description = file.description.clone().unwrap_or(default_description);
-    let experiment = Some(DefaultExperiment::new(10.0, 1e-3));
-    let info = ModelInfo::new(
-        &model_identifier,
-        description,
-        Capabilities::ALL,
-        experiment,
-    );
+    let info = ModelInfo::adapter(&model_identifier, description, Capabilities::ALL, 1e-3);
     b.finish(
         info,
         ModelStructure {

@@ -5,8 +5,7 @@
 use flexjoint_sensors::{SensorParams, SIGNALS};
 use fmi_export::{ModelInfo, ParamTable, Table, TableBuilder};
 use model_description::{
-    Capabilities, Causality, DefaultExperiment, Initial, ModelStructure, Unknown, VarType,
-    Variability,
+    Capabilities, Causality, Initial, ModelStructure, Unknown, VarType, Variability,
 };
 
 /// Which sensor quantity a value reference designates.
@@ -121,12 +120,11 @@ pub fn table(
     let description = format!(
         "Joint sensors for {n} flexible joint(s): encoder quantization, white noise, bias and a delay of whole communication steps on q, dq, qf, dqf; velocities measured or differenced from the encoder positions"
     );
-    let experiment = Some(DefaultExperiment::new(10.0, 1e-4));
-    let info = ModelInfo::new(
+    let info = ModelInfo::adapter(
         model_identifier,
         description,
         Capabilities::CO_SIMULATION,
-        experiment,
+        1e-4,
     );
     b.finish(info, structure)
 }
