@@ -14,7 +14,7 @@ use test_support::episodes;
 
 use archives::{archive, init};
 use criterion_config::config;
-use episodes::{timed_in_episodes, tracked_state};
+use episodes::{timed_from_fresh, timed_in_episodes, tracked_state};
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use flexjoint_control::Controller;
@@ -172,19 +172,13 @@ fn inproc_updates(
 ) -> Duration {
     let mut inputs = vec![0.0; 7 * n];
     let mut u = 0.0;
-    let total = timed_in_episodes(
-        iters,
-        ctl,
-        k,
-        |ctl| ctl.clone_from(fresh),
-        |ctl, j| {
-            let r = (j % ROWS) * 4 * n;
-            inputs[..4 * n].copy_from_slice(&data[r..r + 4 * n]);
-            ctl.set_inputs(black_box(&inputs));
-            u = ctl.u()[0];
-            ctl.step(j as f64 * H, H).unwrap();
-        },
-    );
+    let total = timed_from_fresh(iters, fresh, ctl, k, |ctl, j| {
+        let r = (j % ROWS) * 4 * n;
+        inputs[..4 * n].copy_from_slice(&data[r..r + 4 * n]);
+        ctl.set_inputs(black_box(&inputs));
+        u = ctl.u()[0];
+        ctl.step(j as f64 * H, H).unwrap();
+    });
     black_box(u);
     total
 }

@@ -55,3 +55,14 @@ pub fn timed_in_episodes<C>(
     }
     total
 }
+
+/// [`timed_in_episodes`] with each episode starting from a copy of `fresh`.
+pub fn timed_from_fresh<C: Clone>(
+    iters: u64,
+    fresh: &C,
+    ctl: &mut C,
+    k: &mut usize,
+    update: impl FnMut(&mut C, usize),
+) -> Duration {
+    timed_in_episodes(iters, ctl, k, |ctl| ctl.clone_from(fresh), update)
+}

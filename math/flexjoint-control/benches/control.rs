@@ -12,7 +12,7 @@ use test_support::episodes;
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use criterion_config::config;
-use episodes::{timed_in_episodes, tracked_state};
+use episodes::{timed_from_fresh, tracked_state};
 use flexjoint_control::{
     CompositeController, CompositeParams, ControllerInputs, InitScales, RecurrentNet, RnnDsc,
     RnnDscParams, SlowLaw, SlowModel, SpPlant, SpRnnDsc, SpRnnDscParams, SplitMix64,
@@ -58,18 +58,12 @@ fn updates(
     k: &mut usize,
 ) -> Duration {
     let mut u = vec![0.0; n];
-    let total = timed_in_episodes(
-        iters,
-        ctl,
-        k,
-        |ctl| ctl.clone_from(fresh),
-        |ctl, j| {
-            let r = (j % ROWS) * 7 * n;
-            let inp = inputs(&data[r..r + 7 * n], n, j as f64 * H);
-            ctl.output(black_box(&inp), &mut u).unwrap();
-            ctl.advance(H).unwrap();
-        },
-    );
+    let total = timed_from_fresh(iters, fresh, ctl, k, |ctl, j| {
+        let r = (j % ROWS) * 7 * n;
+        let inp = inputs(&data[r..r + 7 * n], n, j as f64 * H);
+        ctl.output(black_box(&inp), &mut u).unwrap();
+        ctl.advance(H).unwrap();
+    });
     black_box(&u);
     total
 }
