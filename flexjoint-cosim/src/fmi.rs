@@ -9,7 +9,7 @@
 use crate::md::{ModelDescription, VarType};
 use crate::temp_dir::TempDir;
 use fmi2_sys::*;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, c_void, CString};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
@@ -65,13 +65,7 @@ unsafe extern "C" fn logger_cb(
         return;
     }
     let sink = &*(env as *const LogSink);
-    let text = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            CStr::from_ptr(p).to_string_lossy().into_owned()
-        }
-    };
+    let text = |p: *const c_char| logged_text(p).unwrap_or_default();
     // The message is a printf format; the project's FMUs escape '%'.
     let msg = text(message).replace("%%", "%");
     let cat = text(category);

@@ -107,11 +107,7 @@ fn printf_render(raw: &CStr) -> (bool, String) {
 }
 
 unsafe fn text(p: *const c_char) -> String {
-    if p.is_null() {
-        "(NULL)".into()
-    } else {
-        CStr::from_ptr(p).to_string_lossy().into_owned()
-    }
+    fmi2_sys::logged_text(p).unwrap_or_else(|| "(NULL)".into())
 }
 
 /// The harness's `fmi2CallbackLogger` (the five fixed arguments only).

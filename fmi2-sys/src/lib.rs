@@ -17,7 +17,7 @@
 
 #![allow(non_camel_case_types, non_upper_case_globals)]
 
-use std::ffi::{c_char, c_int, c_uint, c_void};
+use std::ffi::{c_char, c_int, c_uint, c_void, CStr};
 
 // ---- fmi2TypesPlatform.h ----------------------------------------------------
 
@@ -186,6 +186,20 @@ pub fn variadic_logger(f: FixedArgumentLogger) -> fmi2CallbackLogger {
     compile_error!("fmi2-sys: the fixed-argument logger is argued for x86-64 and AArch64 only");
     // SAFETY: same size (function pointers); calling convention argued above.
     unsafe { std::mem::transmute::<FixedArgumentLogger, fmi2CallbackLogger>(f) }
+}
+
+/// A string argument of a [`FixedArgumentLogger`] call (the instance name,
+/// the category, the message): its text, invalid UTF-8 replaced; `None`
+/// for NULL.
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string valid for the call.
+pub unsafe fn logged_text(p: fmi2String) -> Option<String> {
+    if p.is_null() {
+        None
+    } else {
+        Some(CStr::from_ptr(p).to_string_lossy().into_owned())
+    }
 }
 
 extern "C" {

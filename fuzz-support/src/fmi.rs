@@ -6,7 +6,7 @@
 //! adapter: the three adapters export the same C names.
 
 use fmi2_sys::*;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, c_void, CString};
 use std::sync::Mutex;
 
 /// The fmi2 functions the targets call.
@@ -78,11 +78,9 @@ unsafe extern "C" fn keep_message(
         return;
     }
     let text = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            CStr::from_ptr(p).to_string_lossy().replace("%%", "%")
-        }
+        logged_text(p)
+            .map(|t| t.replace("%%", "%"))
+            .unwrap_or_default()
     };
     let sink = &*(env as *const Messages);
     if let Ok(mut m) = sink.lock() {
