@@ -391,5 +391,8 @@ fn the_reference_feedforward_makes_the_nominal_loop_exact() {
     };
     let (with, without) = (rms_late(true), rms_late(false));
     assert!(with < 1e-4, "with the flat point: {with:e} rad RMS");
-    assert!(without > 10.0 * with, "without: {without:e}, with: {with:e}");
+    assert!(
+        without > 10.0 * with,
+        "without: {without:e}, with: {with:e}"
+    );
 }
