@@ -23,9 +23,9 @@ pytestmark = pytest.mark.slow
 
 # system -> (joints, the harness's worst-joint MSE, the bound it must keep)
 CASES = {
-    "FlexJointArm7_Loop_Sensors": (7, 3.03e-6, 1e-5),
+    "FlexJointArm7_Loop_Sensors": (7, 3.07e-6, 1e-5),
     "FlexJointArm7_Loop_Composite_Sensors": (7, 5.85e-6, 1e-4),
-    "FlexJointPlant3_Loop_Sensors": (3, 4.44e-6, 1e-4),
+    "FlexJointPlant3_Loop_Sensors": (3, 4.55e-6, 1e-4),
     "FlexJointPlant3_Loop_Composite_Sensors": (3, 1.06e-5, 1e-4),
 }
 

@@ -27,7 +27,7 @@
 //! on the whole of `a1` lags the command by `tau` (plus half a step when
 //! sampled) and leaves a tracking error in phase with `q_c''` that grows
 //! with the step (on FlexJointPlant2, h = 1e-3 s, exact measurements, the
-//! steady MSE of joint 1 was 9.7e-5 against 1.3e-5 this way, with the
+//! steady MSE of joint 1 was 9.7e-5 against 1.9e-5 this way, with the
 //! velocity low-pass below).
 //!
 //! Likewise the velocity low-pass (`velocity_filter`, against the sensors'
@@ -51,9 +51,7 @@
 //! `K_v` (default 40 N m s/rad), not the command-filtered law's `c K_nom` (~1300).
 //!
 //! Step size: the filter and the integrator are advanced exactly over the
-//! communication step (`exp(-h/tau)`), `w'` in `u_s` is the filter's mean rate
-//! over that step (`(1 - exp(-h/tau)) / h` per unit of `-k1 z1 - w`, `1/tau`
-//! as h -> 0), the adaptation by forward Euler; the
+//! communication step (`exp(-h/tau)`), the adaptation by forward Euler; the
 //! filter time constant used is `max(tau, tau_per_step h)` and the adaptation
 //! gain `Gamma / (1 + Gamma n2 h / M)` (so the per-step correction
 //! `Gamma |O2|^2 h / M <= 1` for any step, `|O2|^2 <= n2`), and the fast gain in
@@ -292,10 +290,6 @@ pub struct SpRnnDsc {
     h: f64,
     /// Derived from h: filter time constant and adaptation gain.
     tau: f64,
-    /// Derived from h: the rate of the DSC filter per unit of `-k1 z1 - w`
-    /// as the filter is advanced over a step, `(1 - exp(-h/tau)) / h`
-    /// (`1 / tau` before a step is known).
-    filter_rate: f64,
     rate: f64,
     t_in: f64,
 }
@@ -353,7 +347,6 @@ impl SpRnnDsc {
             started: false,
             h: f64::NAN,
             tau: params.tau,
-            filter_rate: 1.0 / params.tau,
             rate: params.gamma_adapt,
             t_in: 0.0,
             p: params,
@@ -427,7 +420,6 @@ impl SpRnnDsc {
     fn derive(&mut self, h: f64) {
         self.h = h;
         self.tau = self.p.tau.max(self.p.tau_per_step * h);
-        self.filter_rate = -(-h / self.tau).exp_m1() / h;
         self.vel_pole = (-self.p.velocity_filter * h).exp();
         let gain_max = self.p.motor_loop_gain_max;
         for ((k_v, &k), &j) in self
@@ -454,7 +446,6 @@ impl SpRnnDsc {
     /// values, no velocity low-pass.
     fn underive(&mut self) {
         self.tau = self.p.tau;
-        self.filter_rate = 1.0 / self.p.tau;
         self.vel_pole = 0.0;
         self.k_v.copy_from_slice(&self.p.k_v);
         self.rate = self.p.gamma_adapt;
@@ -531,7 +522,7 @@ impl SpRnnDsc {
             // The filter carries the feedback part of a1 only; the command's
             // own rates are known and enter unfiltered.
             let fb = -p.k1[i] * z1;
-            let dx2c = inp.ddq_d[i] + (fb - self.x2c[i]) * self.filter_rate;
+            let dx2c = inp.ddq_d[i] + (fb - self.x2c[i]) / self.tau;
             let z2 = dq - inp.dq_d[i] - self.x2c[i];
             let chi = [inp.q[i] / p.chi_q, dq / p.chi_dq, inp.ddq_d[i] / p.chi_ddq];
             let mut dhat = [0.0];

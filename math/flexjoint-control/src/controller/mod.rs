@@ -776,13 +776,7 @@ impl Controller {
         let flat = !planned && self.p.reference_feedforward && !self.p.external_reference;
         if flat {
             for (i, (nom, r)) in self.p.nominal.iter().zip(&self.p.refs).enumerate() {
-                let d = r.derivatives(
-                    time + if std::env::var("FJ_MID").is_ok() && self.h.is_finite() {
-                        0.5 * self.h
-                    } else {
-                        0.0
-                    },
-                );
+                let d = r.derivatives(time);
                 let (ui, xi) = nom.flat_point(&d);
                 u[i] = ui;
                 for (m, v) in xi.into_iter().enumerate() {
