@@ -87,7 +87,7 @@ pub const RNN_DSC: &[ParamDef<ControllerParams>] = &[
     joint_param!("sp.K_i", None, NonNegative, sp.k_i[], "law 1: integral gain (1/s3), u_I' = -(nom_I + nom_J) sp.K_i (q - q_cmd) + (u - u_unsat) / sp.T_t (0: none)"),
     joint_param!("sp.T_t", SEC, Positive, sp.t_t[], "law 1: back-calculation (anti-windup) time constant of the integral term"),
     real_param!("sp.motor_loop_gain_max", None, PositiveOrInf, sp.motor_loop_gain_max, "law 1, step rule: the largest sampled motor-loop gain h sp.K_v / nom_J; past it the fast gain used is sp.motor_loop_gain_max nom_J / h"),
-    real_param!("sp.velocity_filter", RAD_S, PositiveOrInf, sp.velocity_filter, "law 1: bandwidth of the first-order low-pass inside the law on the deviation of dq, dqf from the nominal point's rates (the planned start's or the reference's flat point; else dq_cmd), which themselves enter unfiltered (pole exp(-sp.velocity_filter h) per step h; INF: none)"),
+    real_param!("sp.velocity_filter", RAD_S, PositiveOrInf, sp.velocity_filter, "law 1: bandwidth of the first-order low-pass inside the law on dq, dqf, along the reference (sp.reference_feedforward) on their deviation from the flat point's rates, which then enter unfiltered (pole exp(-sp.velocity_filter h) per step h; INF: none)"),
     real_param!("sp.tau", SEC, Positive, sp.tau, "law 1: time constant of the first-order DSC filter x2c (the one used is max(sp.tau, sp.tau_per_step h))"),
     real_param!("sp.tau_per_step", None, NonNegative, sp.tau_per_step, "law 1: the DSC filter's smallest time constant in communication steps"),
     integer_param!("sp.hidden", Some((0, 1000)), "", |s| s.sp.hidden as i32, |s, v| s.sp.hidden = v as usize, "law 1: hidden neurons of each joint's network (0: no network)"),

@@ -216,11 +216,7 @@ def test_the_real_loop_law_meets_the_acceptance(gamma):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", [
-    pytest.param("robust_rl_gamma0.2_K_x0.5_seed0", marks=pytest.mark.xfail(
-        strict=True, reason="the half-stiffness plant's start costs 4.06x the floor (the law follows the "
-                            "nominal plan and the reference's flat point, both made with K = 100)")),
-    "robust_rl_gamma0.2_load_step_seed0"])
+@pytest.mark.parametrize("name", ["robust_rl_gamma0.2_K_x0.5_seed0", "robust_rl_gamma0.2_load_step_seed0"])
 def test_robustness_runs_are_stable_and_within_4x_the_floor(name):
     c, f0 = limited(name), nominal_floor()["mse"]
     assert not c["diverged"], c["message"]

@@ -85,6 +85,8 @@ pub struct PlanPoint<'a> {
     pub u: &'a [f64],
     pub x: &'a [f64],
     pub ddq: &'a [f64],
+    /// Whether the point is the reference's flat point (else the planned start's).
+    pub reference: bool,
 }
 
 /// A boxed copy of a control law (for `Box<dyn ControlLaw>: Clone`).

@@ -33,6 +33,7 @@ fn singular_perturbation_law_does_not_allocate_on_the_step_path() {
                     u: &plan_u,
                     x: &plan_x,
                     ddq: &plan_ddq,
+                    reference: false,
                 }));
                 let inp = ControllerInputs::from_state(t, &x, &r[..n], &r[n..2 * n], &r[2 * n..]);
                 law.set_step(1e-3).unwrap();

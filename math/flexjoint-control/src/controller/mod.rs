@@ -786,7 +786,12 @@ impl Controller {
             }
         }
         self.law
-            .set_planned_start((planned || flat).then_some(PlanPoint { u, x, ddq }));
+            .set_planned_start((planned || flat).then_some(PlanPoint {
+                u,
+                x,
+                ddq,
+                reference: flat,
+            }));
     }
 
     /// `u` from the law for the state `self.state` at the current time.
