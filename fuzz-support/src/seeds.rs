@@ -110,9 +110,12 @@ pub fn states(adapter: Adapter) -> Result<Vec<Seed>, String> {
                         c.set_real(v.value_reference, 0.05 * (1 + i % 5) as f64);
                     }
                 }
+                // A controller may warn (a restart from a sample that is not
+                // where its prediction had the robot, as these fixed inputs
+                // are); the step still completes.
                 for step in 0..10 {
                     let s = c.do_step(step as f64 * 1e-3, 1e-3);
-                    if s != Status::Ok {
+                    if !matches!(s, Status::Ok | Status::Warning) {
                         return Err(format!(
                             "{id} ({variant}): step {step}: {}",
                             c.last_message()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CompositeController2" guid="{25b15d97-ba66-c1e0-148d-8d31e239a236}" description="Composite (singular-perturbation) controller u = u_s + K_v (dq - dqf) for 2 flexible joint(s), slow law PD + gravity or computed torque" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CompositeController2" guid="{d7d50866-10ff-d168-1353-18b1d308c634}" description="Composite (singular-perturbation) controller u = u_s + K_v (dq - dqf) for 2 flexible joint(s), slow law PD + gravity or computed torque" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CompositeController2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -50,250 +50,271 @@
     <Category name="logStatusFatal" description="Log messages with status fmi2Fatal"/>
     <Category name="logAll" description="Log all messages"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.0001"/>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="q[1]" valueReference="0" description="measured link angle, joint 1" causality="input" variability="continuous">
+    <ScalarVariable name="q[1]" valueReference="0" description="measured link angle, joint 1; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="q[2]" valueReference="1" description="measured link angle, joint 2" causality="input" variability="continuous">
+    <ScalarVariable name="q[2]" valueReference="1" description="measured link angle, joint 2; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dq[1]" valueReference="2" description="measured link velocity, joint 1" causality="input" variability="continuous">
+    <ScalarVariable name="dq[1]" valueReference="2" description="measured link velocity, joint 1; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dq[2]" valueReference="3" description="measured link velocity, joint 2" causality="input" variability="continuous">
+    <ScalarVariable name="dq[2]" valueReference="3" description="measured link velocity, joint 2; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="qf[1]" valueReference="4" description="measured motor angle (link side), joint 1" causality="input" variability="continuous">
+    <ScalarVariable name="qf[1]" valueReference="4" description="measured motor angle (link side), joint 1; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="qf[2]" valueReference="5" description="measured motor angle (link side), joint 2" causality="input" variability="continuous">
+    <ScalarVariable name="qf[2]" valueReference="5" description="measured motor angle (link side), joint 2; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dqf[1]" valueReference="6" description="measured motor velocity, joint 1" causality="input" variability="continuous">
+    <ScalarVariable name="dqf[1]" valueReference="6" description="measured motor velocity, joint 1; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dqf[2]" valueReference="7" description="measured motor velocity, joint 2" causality="input" variability="continuous">
+    <ScalarVariable name="dqf[2]" valueReference="7" description="measured motor velocity, joint 2; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_ref[1]" valueReference="8" description="external reference angle (used when external_reference), joint 1" causality="input" variability="continuous">
+    <ScalarVariable name="q_ref[1]" valueReference="8" description="external reference angle (used when external_reference), joint 1; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="q_ref[2]" valueReference="9" description="external reference angle (used when external_reference), joint 2" causality="input" variability="continuous">
+    <ScalarVariable name="q_ref[2]" valueReference="9" description="external reference angle (used when external_reference), joint 2; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dq_ref[1]" valueReference="10" description="external reference velocity (used when external_reference), joint 1" causality="input" variability="continuous">
+    <ScalarVariable name="dq_ref[1]" valueReference="10" description="external reference velocity (used when external_reference), joint 1; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dq_ref[2]" valueReference="11" description="external reference velocity (used when external_reference), joint 2" causality="input" variability="continuous">
+    <ScalarVariable name="dq_ref[2]" valueReference="11" description="external reference velocity (used when external_reference), joint 2; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ddq_ref[1]" valueReference="12" description="external reference acceleration (used when external_reference), joint 1" causality="input" variability="continuous">
+    <ScalarVariable name="ddq_ref[1]" valueReference="12" description="external reference acceleration (used when external_reference), joint 1; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ddq_ref[2]" valueReference="13" description="external reference acceleration (used when external_reference), joint 2" causality="input" variability="continuous">
+    <ScalarVariable name="ddq_ref[2]" valueReference="13" description="external reference acceleration (used when external_reference), joint 2; NaN or INF: a dropout (dropout_policy)" causality="input" variability="continuous">
       <Real unit="rad/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="u[1]" valueReference="14" description="motor torque command (direct feedthrough), joint 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="t_meas" valueReference="14" description="time the measured inputs were taken (JointSensors' t_meas): the prediction starts there; a value outside the last 32 communication steps (the default -INF, an unconnected input) means taken at the communication point they are set at" causality="input" variability="continuous">
+      <Real unit="s" start="-INF"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[1]" valueReference="15" description="motor torque command until the next communication point (output_timing: sampled, from the inputs set before the last step; feedthrough, from the inputs set at this point), joint 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="u[2]" valueReference="15" description="motor torque command (direct feedthrough), joint 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u[2]" valueReference="16" description="motor torque command until the next communication point (output_timing: sampled, from the inputs set before the last step; feedthrough, from the inputs set at this point), joint 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="q_d[1]" valueReference="16" description="reference in use, joint 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_d[1]" valueReference="17" description="reference in use, joint 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_d[2]" valueReference="17" description="reference in use, joint 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_d[2]" valueReference="18" description="reference in use, joint 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="e[1]" valueReference="18" description="tracking error q - q_d, joint 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e[1]" valueReference="19" description="tracking error q - q_d, joint 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="e[2]" valueReference="19" description="tracking error q - q_d, joint 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e[2]" valueReference="20" description="tracking error q - q_d, joint 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_cmd[1]" valueReference="20" description="reference the law tracks: the shaped start (start_shaping), else q_d, joint 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_cmd[1]" valueReference="21" description="reference the law tracks: the shaped start (start_shaping), else q_d, joint 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="q_cmd[2]" valueReference="21" description="reference the law tracks: the shaped start (start_shaping), else q_d, joint 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q_cmd[2]" valueReference="22" description="reference the law tracks: the shaped start (start_shaping), else q_d, joint 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="external_reference" valueReference="22" description="false: built-in q_d = ref_offset + ref_amplitude sin(ref_omega t + ref_phase) + ref_amplitude2 sin(ref_omega2 t + ref_phase2); true: q_ref, dq_ref, ddq_ref inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dropouts" valueReference="23" description="communication points so far at which a measured input was not finite and its last valid value was used" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="external_reference" valueReference="24" description="false: built-in q_d = ref_offset + ref_amplitude sin(ref_omega t + ref_phase) + ref_amplitude2 sin(ref_omega2 t + ref_phase2); true: the q_ref, dq_ref, ddq_ref inputs" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_amplitude[1]" valueReference="23" description="amplitude of the built-in reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_amplitude[1]" valueReference="25" description="amplitude of the built-in reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_amplitude[2]" valueReference="24" description="amplitude of the built-in reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_amplitude[2]" valueReference="26" description="amplitude of the built-in reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_omega[1]" valueReference="25" description="angular frequency of the built-in reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_omega[1]" valueReference="27" description="angular frequency of the built-in reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_omega[2]" valueReference="26" description="angular frequency of the built-in reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_omega[2]" valueReference="28" description="angular frequency of the built-in reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_phase[1]" valueReference="27" description="phase of the built-in reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_phase[1]" valueReference="29" description="phase of the built-in reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_phase[2]" valueReference="28" description="phase of the built-in reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_phase[2]" valueReference="30" description="phase of the built-in reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_offset[1]" valueReference="29" description="offset of the built-in reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_offset[1]" valueReference="31" description="offset of the built-in reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_offset[2]" valueReference="30" description="offset of the built-in reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_offset[2]" valueReference="32" description="offset of the built-in reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_amplitude2[1]" valueReference="31" description="amplitude of the built-in reference's second sine (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_amplitude2[1]" valueReference="33" description="amplitude of the built-in reference's second sine (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_amplitude2[2]" valueReference="32" description="amplitude of the built-in reference's second sine (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_amplitude2[2]" valueReference="34" description="amplitude of the built-in reference's second sine (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_omega2[1]" valueReference="33" description="angular frequency of the built-in reference's second sine" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_omega2[1]" valueReference="35" description="angular frequency of the built-in reference's second sine" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_omega2[2]" valueReference="34" description="angular frequency of the built-in reference's second sine" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_omega2[2]" valueReference="36" description="angular frequency of the built-in reference's second sine" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_phase2[1]" valueReference="35" description="phase of the built-in reference's second sine" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_phase2[1]" valueReference="37" description="phase of the built-in reference's second sine" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_phase2[2]" valueReference="36" description="phase of the built-in reference's second sine" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_phase2[2]" valueReference="38" description="phase of the built-in reference's second sine" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="u_max[1]" valueReference="37" description="torque limit: |u| &lt;= u_max at every instant (INF: no limit). RnnDsc with command_filtered = false and the composite law without K_i clip the command; the command-filtered law saturates inside its chain (the limit is its last filter); the composite's integrator has back-calculation anti-windup" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="u_max[1]" valueReference="39" description="torque limit: |u| &lt;= u_max at every instant (INF: no limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="INF"/>
     </ScalarVariable>
-    <ScalarVariable name="u_max[2]" valueReference="38" description="torque limit: |u| &lt;= u_max at every instant (INF: no limit). RnnDsc with command_filtered = false and the composite law without K_i clip the command; the command-filtered law saturates inside its chain (the limit is its last filter); the composite's integrator has back-calculation anti-windup" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="u_max[2]" valueReference="40" description="torque limit: |u| &lt;= u_max at every instant (INF: no limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="INF"/>
     </ScalarVariable>
-    <ScalarVariable name="start_shaping" valueReference="39" description="shaped start (default true for the single-joint RnnDsc, false for the composite law and n &gt;= 2; used when every u_max is finite, the built-in reference is in use and, for RnnDsc, command_filtered = true): the law tracks q_cmd, the nominal model's best start from the measured state at the first sample under |u| &lt;= start_margin u_max, joined to q_d by t0 + 1.2 start_time; q_d and e stay the requested trajectory" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="e_max" valueReference="41" description="the loop is lost when a measured |q - q_cmd| grows more than e_max above the smallest it has been since the start (a start far from the command is not a lost loop): fmi2DoStep returns fmi2Discard naming the joint (INF: never)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="start_shaping" valueReference="42" description="shaped start, used when every u_max is finite and the built-in reference is in use: the law tracks q_cmd, the nominal model's best start from the measured state at the first sample under |u| &lt;= start_margin u_max, joined to q_d by t0 + 1.2 start_time; q_d and e stay the requested trajectory" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="start_time" valueReference="40" description="time after the first sample within which the planned start joins q_d (then a quintic fade of the small residual over start_time / 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="start_time" valueReference="43" description="time after the first sample within which the planned start joins q_d (then a quintic fade of the small residual over start_time / 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="start_margin" valueReference="41" description="fraction of u_max the start plan may use on the nominal model (0 &lt; start_margin &lt;= 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="start_margin" valueReference="44" description="fraction of u_max the start plan may use on the nominal model (0 &lt; start_margin &lt;= 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="start_piece" valueReference="42" description="length of the start plan's constant-torque pieces (start_time / start_piece a whole number &lt;= 2000)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="start_piece" valueReference="45" description="length of the start plan's constant-torque pieces (start_time / start_piece a whole number &lt;= 200)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="start_smoothing" valueReference="43" description="weight rho of the torque rate in the plan's cost int (q - q_d)^2 dt + rho int (du/dt)^2 dt, in rad2.s2/(N.m)2 (0: the bang-bang bounded least-squares optimum)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="start_smoothing" valueReference="46" description="weight rho of the torque rate in the plan's cost int (q - q_d)^2 dt + rho int (du/dt)^2 dt, in rad2.s2/(N.m)2 (0: the bang-bang bounded least-squares optimum)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-11"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_I[1]" valueReference="44" description="nominal model: link inertia about the joint (start plan; the command-filtered law's compensating signal xi2 uses G1 = 1/nom_I)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.10769791666666664"/>
+    <ScalarVariable name="nom_I[1]" valueReference="47" description="nominal model: link inertia about the joint (start plan, prediction; the RNN-DSC laws' slow inertia nom_I + nom_J and loop gains, law 2's where paper.loop_inertia is 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.2615252728784019"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_I[2]" valueReference="45" description="nominal model: link inertia about the joint (start plan; the command-filtered law's compensating signal xi2 uses G1 = 1/nom_I)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.009606823287213732"/>
+    <ScalarVariable name="nom_I[2]" valueReference="48" description="nominal model: link inertia about the joint (start plan, prediction; the RNN-DSC laws' slow inertia nom_I + nom_J and loop gains, law 2's where paper.loop_inertia is 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.025165776746064017"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_J[1]" valueReference="46" description="nominal model: motor inertia (start plan; the command-filtered law's xi4 uses G2 = K_nom/nom_J)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_J[1]" valueReference="49" description="nominal model: motor inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_J[2]" valueReference="47" description="nominal model: motor inertia (start plan; the command-filtered law's xi4 uses G2 = K_nom/nom_J)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_J[2]" valueReference="50" description="nominal model: motor inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_K[1]" valueReference="48" description="nominal model: joint stiffness (start plan)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_K[1]" valueReference="51" description="nominal model: joint stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_K[2]" valueReference="49" description="nominal model: joint stiffness (start plan)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_K[2]" valueReference="52" description="nominal model: joint stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m/rad" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_Mgl[1]" valueReference="50" description="nominal model: gravity coefficient m g lc (start plan; linearised at the start angle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_Mgl[1]" valueReference="53" description="nominal model: gravity coefficient m g lc (the plan linearises it at the start angle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="7.63665"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_Mgl[2]" valueReference="51" description="nominal model: gravity coefficient m g lc (start plan; linearised at the start angle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_Mgl[2]" valueReference="54" description="nominal model: gravity coefficient m g lc (the plan linearises it at the start angle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="1.2911500000000002"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_Fv[1]" valueReference="52" description="nominal model: link-side viscous friction (start plan)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_Fv[1]" valueReference="55" description="nominal model: link-side viscous friction" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_Fv[2]" valueReference="53" description="nominal model: link-side viscous friction (start plan)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_Fv[2]" valueReference="56" description="nominal model: link-side viscous friction" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_B[1]" valueReference="54" description="nominal model: motor-side viscous damping (start plan)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_B[1]" valueReference="57" description="nominal model: motor-side viscous damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nom_B[2]" valueReference="55" description="nominal model: motor-side viscous damping (start plan)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nom_B[2]" valueReference="58" description="nominal model: motor-side viscous damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_estimation" valueReference="56" description="false: the law uses the dq, dqf inputs; true: they are ignored and the controller estimates the velocities from q, qf (an alpha-beta filter per channel with both poles at exp(-velocity_bandwidth h), each prediction over the step actually taken, so the step may change size)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="velocity_estimation" valueReference="59" description="false: the law uses the dq, dqf inputs; true: they are ignored and the controller estimates the velocities from q, qf (an alpha-beta filter per channel with both poles at exp(-velocity_bandwidth h), each prediction over the step actually taken)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_bandwidth" valueReference="57" description="bandwidth of the velocity estimator (velocity_estimation = true); velocity noise variance sigma_q^2 h velocity_bandwidth^3 / 4 for white position noise sigma_q; with the paper's law (command_filtered = false) the estimator runs at least at 6 / h at step h (both poles at most exp(-6) per step), since an estimate lagging by more than about a step destabilizes that law" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="velocity_bandwidth" valueReference="60" description="bandwidth of the velocity estimator (velocity_estimation = true); with the paper's law it runs at least at 6 / h at step h" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="law" valueReference="58" description="slow law: 1 = PD plus gravity compensation, 2 = computed torque" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+    <ScalarVariable name="dropout_policy" valueReference="61" description="a non-finite measured input (q, dq, qf, dqf, with external_reference q_ref, dq_ref, ddq_ref): 1 = hold its last valid value, log a warning (fmi2DoStep returns fmi2Warning) and count it in dropouts; 2 = fmi2DoStep returns fmi2Error naming it" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[1]" valueReference="59" description="nominal rigid inertia I + J of the slow model" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1.305245"/>
+    <ScalarVariable name="dropout_limit" valueReference="62" description="with dropout_policy = 1: more consecutive samples with a held value than this end the step with fmi2Discard naming the count" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="inertia[2]" valueReference="60" description="nominal rigid inertia I + J of the slow model" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1.0272283333333334"/>
+    <ScalarVariable name="output_timing" valueReference="63" description="when u is computed: 1 = sampled, u at t_k is fixed by the step that ends at t_k from the inputs set before it, carried forward to t_k on the nominal model (no direct feedthrough: every master's orchestration gives the same loop); 2 = direct feedthrough, u at t_k from the inputs set at t_k; 0 = the law's own (the real-loop law sampled, the paper's law and the composite feedthrough)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="mgl[1]" valueReference="61" description="nominal gravity coefficient Mgl of the slow model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="slow_law" valueReference="64" description="the composite's slow law: 1 = PD plus gravity compensation, 2 = computed torque" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia[1]" valueReference="65" description="nominal rigid inertia I + J of the slow model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.2615252728784019"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia[2]" valueReference="66" description="nominal rigid inertia I + J of the slow model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1.025165776746064"/>
+    </ScalarVariable>
+    <ScalarVariable name="mgl[1]" valueReference="67" description="nominal gravity coefficient Mgl of the slow model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="7.63665"/>
     </ScalarVariable>
-    <ScalarVariable name="mgl[2]" valueReference="62" description="nominal gravity coefficient Mgl of the slow model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mgl[2]" valueReference="68" description="nominal gravity coefficient Mgl of the slow model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="1.2911500000000002"/>
     </ScalarVariable>
-    <ScalarVariable name="damping[1]" valueReference="63" description="nominal viscous damping Fv + B of the slow model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping[1]" valueReference="69" description="nominal viscous damping Fv + B of the slow model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="damping[2]" valueReference="64" description="nominal viscous damping Fv + B of the slow model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping[2]" valueReference="70" description="nominal viscous damping Fv + B of the slow model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_n[1]" valueReference="65" description="slow-loop natural frequency" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="6.203588674374392"/>
+    <ScalarVariable name="omega_n[1]" valueReference="71" description="slow-loop natural frequency" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="6.588892174209088"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_n[2]" valueReference="66" description="slow-loop natural frequency" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="18.426558074699123"/>
+    <ScalarVariable name="omega_n[2]" valueReference="72" description="slow-loop natural frequency" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="19.147546583633726"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta[1]" valueReference="67" description="slow-loop damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="zeta[1]" valueReference="73" description="slow-loop damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta[2]" valueReference="68" description="slow-loop damping ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="zeta[2]" valueReference="74" description="slow-loop damping ratio" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_v[1]" valueReference="69" description="fast-loop gain of u = u_s + K_v (dq - dqf)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="12.407177348748784"/>
+    <ScalarVariable name="K_v[1]" valueReference="75" description="fast-loop gain of u = u_s + K_v (dq - dqf)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="13.177784348418175"/>
     </ScalarVariable>
-    <ScalarVariable name="K_v[2]" valueReference="70" description="fast-loop gain of u = u_s + K_v (dq - dqf)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="36.85311614939825"/>
+    <ScalarVariable name="K_v[2]" valueReference="76" description="fast-loop gain of u = u_s + K_v (dq - dqf)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="38.29509316726745"/>
     </ScalarVariable>
-    <ScalarVariable name="K_i[1]" valueReference="71" description="integral gain of the slow loop, u_I' = inertia K_i e + (u - u_unsat) / T_t (0: no integrator, the law is static)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="K_i[1]" valueReference="77" description="integral gain of the slow loop, u_I' = inertia K_i e + (u - u_unsat) / T_t (0: no integrator, the law is static)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="85.81406128627054"/>
     </ScalarVariable>
-    <ScalarVariable name="K_i[2]" valueReference="72" description="integral gain of the slow loop, u_I' = inertia K_i e + (u - u_unsat) / T_t (0: no integrator, the law is static)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0"/>
+    <ScalarVariable name="K_i[2]" valueReference="78" description="integral gain of the slow loop, u_I' = inertia K_i e + (u - u_unsat) / T_t (0: no integrator, the law is static)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2106.0111155523327"/>
     </ScalarVariable>
-    <ScalarVariable name="T_t[1]" valueReference="73" description="back-calculation (anti-windup) time constant of the integral term" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_t[1]" valueReference="79" description="back-calculation (anti-windup) time constant of the integral term" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="T_t[2]" valueReference="74" description="back-calculation (anti-windup) time constant of the integral term" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_t[2]" valueReference="80" description="back-calculation (anti-windup) time constant of the integral term" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="start_feedforward" valueReference="75" description="with start_shaping = true (needed): while the planned start lasts (t0 &lt;= t &lt; t0 + start_time) the plan's torque replaces the rigid-model feedforward, u = u_plan + u_I + inertia (omega_n^2 e + 2 zeta omega_n de) + K_v ((dq - dqf) - (dq_plan - dqf_plan)), e against q_cmd; false: the law tracks q_cmd with its own feedforward" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reference_feedforward" valueReference="81" description="true: outside the planned start the built-in reference's flat point replaces the rigid-model feedforward as start_feedforward's plan does: u = u_ref + u_I + inertia (omega_n^2 e + 2 zeta omega_n de) + K_v ((dq - dqf) - (dq_d - dqf_ref)), with the nominal elastic joint's input u_ref and motor rate dqf_ref along q_d (qf_ref = q_d + (nom_I q_d'' + nom_Mgl sin q_d + nom_Fv q_d') / nom_K, u_ref = nom_J qf_ref'' + nom_B qf_ref' + nom_K (qf_ref - q_d)); false: the slow law's own feedforward; not with external_reference" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="start_feedforward" valueReference="82" description="with start_shaping = true (needed): while the planned start lasts (t0 &lt;= t &lt; t0 + start_time) the plan's torque replaces the rigid-model feedforward, u = u_plan + u_I + inertia (omega_n^2 e + 2 zeta omega_n de) + K_v ((dq - dqf) - (dq_plan - dqf_plan)), e against q_cmd; false: the law tracks q_cmd with its own feedforward" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="15" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="16" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="17" dependencies="9"/>
-      <Unknown index="18" dependencies="10"/>
-      <Unknown index="19" dependencies="1 9"/>
-      <Unknown index="20" dependencies="2 10"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="18" dependencies="9"/>
+      <Unknown index="19" dependencies="10"/>
+      <Unknown index="20" dependencies="1 9"/>
+      <Unknown index="21" dependencies="2 10"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
       <Unknown index="18"/>
@@ -301,6 +322,8 @@
       <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexJointArm7" guid="{1a021d0c-7b09-7ab5-44df-a86efb1bb644}" description="Franka Emika Panda (kinematics from Franka's DH table, inertias from Gaz et al. 2019) with flexible harmonic-drive joints" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexJointArm7" guid="{b0ce8c07-f076-e24b-25f9-de54b53ebb3f}" description="Franka Emika Panda (kinematics from Franka's DH table, inertias from Gaz et al. 2019) with flexible harmonic-drive joints" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FlexJointArm7" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FlexJointArm7" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -619,6 +619,9 @@
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="188" description="Co-Simulation: largest internal RK4 step; a communication step h is split into ceil(h/max_step) equal steps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_velocity" valueReference="189" description="Co-Simulation: the declared physical bound of the state: a step after which some |dq[i]| or |dqf[i]| exceeds it returns fmi2Discard naming it, the state left at the start of the step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

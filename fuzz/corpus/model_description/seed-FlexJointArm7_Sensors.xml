@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexJointArm7_Sensors" guid="{a8495afa-5f23-8b10-6b70-c1ddae32fb43}" description="Joint sensors for 7 flexible joint(s): encoder quantization, white noise, bias and a delay of whole communication steps on q, dq, qf, dqf; velocities measured or differenced from the encoder positions" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexJointArm7_Sensors" guid="{10bfdc0c-c70b-d384-ca80-13521849b7da}" description="Joint sensors for 7 flexible joint(s): encoder quantization, white noise, bias and a delay of whole communication steps on q, dq, qf, dqf; velocities measured or differenced from the encoder positions" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FlexJointArm7_Sensors" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -220,223 +220,226 @@
     <ScalarVariable name="dqf_meas[7]" valueReference="55" description="measured motor velocity of joint 7: velocity_source 1: the input with bias and noise; 2: the difference of the measured positions over the last communication step; delayed by delay_samples" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_q[1]" valueReference="56" description="encoder resolution of q[1] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_meas" valueReference="56" description="time the measured outputs were taken: the communication point at which the inputs they measure were set (with delay_samples = d, those of d steps before); wire it to the controller's t_meas, which then knows the measurement's age in any master's orchestration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="counts_q[1]" valueReference="57" description="encoder resolution of q[1] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_q[2]" valueReference="57" description="encoder resolution of q[2] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_q[2]" valueReference="58" description="encoder resolution of q[2] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_q[3]" valueReference="58" description="encoder resolution of q[3] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_q[3]" valueReference="59" description="encoder resolution of q[3] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_q[4]" valueReference="59" description="encoder resolution of q[4] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_q[4]" valueReference="60" description="encoder resolution of q[4] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_q[5]" valueReference="60" description="encoder resolution of q[5] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_q[5]" valueReference="61" description="encoder resolution of q[5] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_q[6]" valueReference="61" description="encoder resolution of q[6] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_q[6]" valueReference="62" description="encoder resolution of q[6] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_q[7]" valueReference="62" description="encoder resolution of q[7] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_q[7]" valueReference="63" description="encoder resolution of q[7] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_qf[1]" valueReference="63" description="encoder resolution of qf[1] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_qf[1]" valueReference="64" description="encoder resolution of qf[1] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_qf[2]" valueReference="64" description="encoder resolution of qf[2] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_qf[2]" valueReference="65" description="encoder resolution of qf[2] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_qf[3]" valueReference="65" description="encoder resolution of qf[3] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_qf[3]" valueReference="66" description="encoder resolution of qf[3] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_qf[4]" valueReference="66" description="encoder resolution of qf[4] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_qf[4]" valueReference="67" description="encoder resolution of qf[4] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_qf[5]" valueReference="67" description="encoder resolution of qf[5] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_qf[5]" valueReference="68" description="encoder resolution of qf[5] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_qf[6]" valueReference="68" description="encoder resolution of qf[6] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_qf[6]" valueReference="69" description="encoder resolution of qf[6] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="counts_qf[7]" valueReference="69" description="encoder resolution of qf[7] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="counts_qf[7]" valueReference="70" description="encoder resolution of qf[7] in counts per revolution (a whole number; 0: no quantization); step 2 pi / counts" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="262144.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_q[1]" valueReference="70" description="standard deviation of the white noise on q[1]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_q[1]" valueReference="71" description="standard deviation of the white noise on q[1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_q[2]" valueReference="71" description="standard deviation of the white noise on q[2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_q[2]" valueReference="72" description="standard deviation of the white noise on q[2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_q[3]" valueReference="72" description="standard deviation of the white noise on q[3]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_q[3]" valueReference="73" description="standard deviation of the white noise on q[3]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_q[4]" valueReference="73" description="standard deviation of the white noise on q[4]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_q[4]" valueReference="74" description="standard deviation of the white noise on q[4]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_q[5]" valueReference="74" description="standard deviation of the white noise on q[5]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_q[5]" valueReference="75" description="standard deviation of the white noise on q[5]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_q[6]" valueReference="75" description="standard deviation of the white noise on q[6]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_q[6]" valueReference="76" description="standard deviation of the white noise on q[6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_q[7]" valueReference="76" description="standard deviation of the white noise on q[7]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_q[7]" valueReference="77" description="standard deviation of the white noise on q[7]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dq[1]" valueReference="77" description="standard deviation of the white noise on dq[1] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dq[1]" valueReference="78" description="standard deviation of the white noise on dq[1] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dq[2]" valueReference="78" description="standard deviation of the white noise on dq[2] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dq[2]" valueReference="79" description="standard deviation of the white noise on dq[2] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dq[3]" valueReference="79" description="standard deviation of the white noise on dq[3] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dq[3]" valueReference="80" description="standard deviation of the white noise on dq[3] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dq[4]" valueReference="80" description="standard deviation of the white noise on dq[4] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dq[4]" valueReference="81" description="standard deviation of the white noise on dq[4] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dq[5]" valueReference="81" description="standard deviation of the white noise on dq[5] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dq[5]" valueReference="82" description="standard deviation of the white noise on dq[5] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dq[6]" valueReference="82" description="standard deviation of the white noise on dq[6] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dq[6]" valueReference="83" description="standard deviation of the white noise on dq[6] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dq[7]" valueReference="83" description="standard deviation of the white noise on dq[7] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dq[7]" valueReference="84" description="standard deviation of the white noise on dq[7] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_qf[1]" valueReference="84" description="standard deviation of the white noise on qf[1]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_qf[1]" valueReference="85" description="standard deviation of the white noise on qf[1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_qf[2]" valueReference="85" description="standard deviation of the white noise on qf[2]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_qf[2]" valueReference="86" description="standard deviation of the white noise on qf[2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_qf[3]" valueReference="86" description="standard deviation of the white noise on qf[3]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_qf[3]" valueReference="87" description="standard deviation of the white noise on qf[3]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_qf[4]" valueReference="87" description="standard deviation of the white noise on qf[4]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_qf[4]" valueReference="88" description="standard deviation of the white noise on qf[4]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_qf[5]" valueReference="88" description="standard deviation of the white noise on qf[5]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_qf[5]" valueReference="89" description="standard deviation of the white noise on qf[5]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_qf[6]" valueReference="89" description="standard deviation of the white noise on qf[6]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_qf[6]" valueReference="90" description="standard deviation of the white noise on qf[6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_qf[7]" valueReference="90" description="standard deviation of the white noise on qf[7]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_qf[7]" valueReference="91" description="standard deviation of the white noise on qf[7]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dqf[1]" valueReference="91" description="standard deviation of the white noise on dqf[1] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dqf[1]" valueReference="92" description="standard deviation of the white noise on dqf[1] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dqf[2]" valueReference="92" description="standard deviation of the white noise on dqf[2] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dqf[2]" valueReference="93" description="standard deviation of the white noise on dqf[2] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dqf[3]" valueReference="93" description="standard deviation of the white noise on dqf[3] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dqf[3]" valueReference="94" description="standard deviation of the white noise on dqf[3] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dqf[4]" valueReference="94" description="standard deviation of the white noise on dqf[4] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dqf[4]" valueReference="95" description="standard deviation of the white noise on dqf[4] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dqf[5]" valueReference="95" description="standard deviation of the white noise on dqf[5] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dqf[5]" valueReference="96" description="standard deviation of the white noise on dqf[5] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dqf[6]" valueReference="96" description="standard deviation of the white noise on dqf[6] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dqf[6]" valueReference="97" description="standard deviation of the white noise on dqf[6] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_dqf[7]" valueReference="97" description="standard deviation of the white noise on dqf[7] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_dqf[7]" valueReference="98" description="standard deviation of the white noise on dqf[7] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_q[1]" valueReference="98" description="constant bias on q[1] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_q[1]" valueReference="99" description="constant bias on q[1] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_q[2]" valueReference="99" description="constant bias on q[2] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_q[2]" valueReference="100" description="constant bias on q[2] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_q[3]" valueReference="100" description="constant bias on q[3] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_q[3]" valueReference="101" description="constant bias on q[3] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_q[4]" valueReference="101" description="constant bias on q[4] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_q[4]" valueReference="102" description="constant bias on q[4] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_q[5]" valueReference="102" description="constant bias on q[5] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_q[5]" valueReference="103" description="constant bias on q[5] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_q[6]" valueReference="103" description="constant bias on q[6] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_q[6]" valueReference="104" description="constant bias on q[6] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_q[7]" valueReference="104" description="constant bias on q[7] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_q[7]" valueReference="105" description="constant bias on q[7] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dq[1]" valueReference="105" description="constant bias on dq[1] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dq[1]" valueReference="106" description="constant bias on dq[1] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dq[2]" valueReference="106" description="constant bias on dq[2] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dq[2]" valueReference="107" description="constant bias on dq[2] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dq[3]" valueReference="107" description="constant bias on dq[3] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dq[3]" valueReference="108" description="constant bias on dq[3] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dq[4]" valueReference="108" description="constant bias on dq[4] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dq[4]" valueReference="109" description="constant bias on dq[4] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dq[5]" valueReference="109" description="constant bias on dq[5] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dq[5]" valueReference="110" description="constant bias on dq[5] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dq[6]" valueReference="110" description="constant bias on dq[6] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dq[6]" valueReference="111" description="constant bias on dq[6] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dq[7]" valueReference="111" description="constant bias on dq[7] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dq[7]" valueReference="112" description="constant bias on dq[7] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_qf[1]" valueReference="112" description="constant bias on qf[1] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_qf[1]" valueReference="113" description="constant bias on qf[1] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_qf[2]" valueReference="113" description="constant bias on qf[2] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_qf[2]" valueReference="114" description="constant bias on qf[2] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_qf[3]" valueReference="114" description="constant bias on qf[3] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_qf[3]" valueReference="115" description="constant bias on qf[3] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_qf[4]" valueReference="115" description="constant bias on qf[4] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_qf[4]" valueReference="116" description="constant bias on qf[4] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_qf[5]" valueReference="116" description="constant bias on qf[5] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_qf[5]" valueReference="117" description="constant bias on qf[5] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_qf[6]" valueReference="117" description="constant bias on qf[6] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_qf[6]" valueReference="118" description="constant bias on qf[6] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_qf[7]" valueReference="118" description="constant bias on qf[7] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_qf[7]" valueReference="119" description="constant bias on qf[7] (encoder zero offset, added before quantization)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dqf[1]" valueReference="119" description="constant bias on dqf[1] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dqf[1]" valueReference="120" description="constant bias on dqf[1] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dqf[2]" valueReference="120" description="constant bias on dqf[2] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dqf[2]" valueReference="121" description="constant bias on dqf[2] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dqf[3]" valueReference="121" description="constant bias on dqf[3] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dqf[3]" valueReference="122" description="constant bias on dqf[3] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dqf[4]" valueReference="122" description="constant bias on dqf[4] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dqf[4]" valueReference="123" description="constant bias on dqf[4] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dqf[5]" valueReference="123" description="constant bias on dqf[5] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dqf[5]" valueReference="124" description="constant bias on dqf[5] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dqf[6]" valueReference="124" description="constant bias on dqf[6] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dqf[6]" valueReference="125" description="constant bias on dqf[6] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bias_dqf[7]" valueReference="125" description="constant bias on dqf[7] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bias_dqf[7]" valueReference="126" description="constant bias on dqf[7] (used when velocity_source = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="delay_samples" valueReference="126" description="delay d in communication steps: the outputs at t_k are the measurement of the inputs at t_(k-d); the first d outputs hold the measurement of the inputs at initialization (0 ..= 10000)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delay_samples" valueReference="127" description="delay d in communication steps: the outputs at t_k are the measurement of the inputs at t_(k-d); the first d outputs hold the measurement of the inputs at initialization (0 ..= 10000)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="seed" valueReference="127" description="seed of the noise (counter-based: the noise of a sample depends only on the seed, the sample index and the signal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seed" valueReference="128" description="seed of the noise (counter-based: the noise of a sample depends only on the seed, the sample index and the signal)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_source" valueReference="128" description="1: the velocity inputs with bias and noise; 2: the difference of the measured positions over the last communication step (0 at the first step)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="velocity_source" valueReference="129" description="1: the velocity inputs with bias and noise; 2: the difference of the measured positions over the last communication step (0 at the first step)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -470,6 +473,7 @@
       <Unknown index="54" dependencies="19 26"/>
       <Unknown index="55" dependencies="20 27"/>
       <Unknown index="56" dependencies="21 28"/>
+      <Unknown index="57" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="29"/>
@@ -500,6 +504,7 @@
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
+      <Unknown index="57"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

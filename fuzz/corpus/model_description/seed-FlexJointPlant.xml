@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexJointPlant" guid="{e4b9fb33-825f-ddf6-3b3c-b1a40453565a}" description="The paper's single-link flexible-joint robot (section 5, eqs. 50-51)" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexJointPlant" guid="{c0d363a1-6a53-a72a-ad11-bd4499459526}" description="The paper's single-link flexible-joint robot (section 5, eqs. 50-51)" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FlexJointPlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FlexJointPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -121,6 +121,9 @@
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="22" description="Co-Simulation: largest internal RK4 step; a communication step h is split into ceil(h/max_step) equal steps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_velocity" valueReference="23" description="Co-Simulation: the declared physical bound of the state: a step after which some |dq[i]| or |dqf[i]| exceeds it returns fmi2Discard naming it, the state left at the start of the step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexJointPlant2" guid="{45c37291-cb1b-fb68-f5c9-2ab572e0a46b}" description="Two-link planar flexible-joint arm in a vertical plane (link data after Ge, Lee &amp; Harris 1998)" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexJointPlant2" guid="{0b99366f-ce38-3e0d-9bb2-89ff07915aa9}" description="Two-link planar flexible-joint arm in a vertical plane (link data after Ge, Lee &amp; Harris 1998)" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FlexJointPlant2" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FlexJointPlant2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -181,6 +181,9 @@
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="42" description="Co-Simulation: largest internal RK4 step; a communication step h is split into ceil(h/max_step) equal steps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_velocity" valueReference="43" description="Co-Simulation: the declared physical bound of the state: a step after which some |dq[i]| or |dqf[i]| exceeds it returns fmi2Discard naming it, the state left at the start of the step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

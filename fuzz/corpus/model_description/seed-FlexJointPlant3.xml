@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexJointPlant3" guid="{7be3db6a-e961-3e6a-7039-97e1ca862f35}" description="Three-link planar flexible-joint arm with Coulomb friction (example robot file)" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexJointPlant3" guid="{e0100c20-985a-fa53-8eb4-edcab0d4e56f}" description="Three-link planar flexible-joint arm with Coulomb friction (example robot file)" generationTool="flexjoint-fmu fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FlexJointPlant3" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FlexJointPlant3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -241,6 +241,9 @@
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="62" description="Co-Simulation: largest internal RK4 step; a communication step h is split into ceil(h/max_step) equal steps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_velocity" valueReference="63" description="Co-Simulation: the declared physical bound of the state: a step after which some |dq[i]| or |dqf[i]| exceeds it returns fmi2Discard naming it, the state left at the start of the step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
