@@ -360,9 +360,9 @@ fn the_flat_point_holds_the_nominal_joint_on_its_path() {
 /// On the nominal plant with exact measurements the real-loop law, network
 /// off and no planned start, tracks the built-in reference with the flat
 /// point fed forward to within a tenth of a milliradian RMS over 3-5 s
-/// (4.5e-5; its torque is then the point's input), and without it (the slow
+/// (3.9e-5; its torque is then the point's input), and without it (the slow
 /// model's feedforward alone, the elastic deflection left to the feedback)
-/// an order of magnitude worse (4.7e-3).
+/// an order of magnitude worse (2.6e-3).
 #[test]
 fn the_reference_feedforward_makes_the_nominal_loop_exact() {
     let rms_late = |feedforward: bool| {
