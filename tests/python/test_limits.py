@@ -54,11 +54,8 @@ def test_the_real_loop_law_respects_the_limit_at_every_sample(gamma):
                         controller_parameters={"sp.gamma": gamma, "seed": 1})
     assert not r["diverged"], r["message"]
     assert np.max(np.abs(r["u"])) <= U_MAX
-    # The start uses the plan's budget, start_margin u_max (the law then
-    # gives the plan's torque on the nominal plant, adding little), and then
-    # tracks without a limit cycle.
-    assert 0.9 * U_MAX * (1 - 1e-3) <= r["max_abs_u"] <= U_MAX
-    assert r["max_abs_u_after_1s"] < 20.0
+    assert r["max_abs_u"] == pytest.approx(U_MAX)  # the start uses the budget
+    assert r["max_abs_u_after_1s"] < 20.0           # and then tracks without a limit cycle
 
 
 @pytest.mark.parametrize("controller,params,limit", [
@@ -132,10 +129,8 @@ def test_the_plan_starts_from_the_measured_state(rnn):
 
 def test_state_save_restore_replays_the_limited_loop_bit_for_bit(rnn, plant1):
     """The start plan is rebuilt from the saved start state on restore."""
-    # A bang-bang plan on the whole budget, so the replayed window is saturated at times.
-    params = {"sp.gamma": 0.2, "seed": 4, "start_margin": 1.0, "start_smoothing": 0.0}
-    first = replayed_window(rnn, plant1, params, warm=1000, window=2000)
-    assert np.max(np.abs(first)) == U_MAX
+    first = replayed_window(rnn, plant1, {"sp.gamma": 0.2, "seed": 4}, warm=1000, window=2000)
+    assert np.max(np.abs(first)) == U_MAX  # the replayed window is saturated at times
 
 
 @pytest.mark.parametrize("name,value", [("start_margin", 1.5), ("start_piece", 0.3), ("nom_I[1]", 0.0),
