@@ -23,7 +23,8 @@ pub use params::{units, Access, Check, ParamDef, ParamTable, Value};
 pub use state_io::{StateReader, StateWriter, MAX_STATE_BYTES};
 pub use table::{ModelInfo, TableBuilder};
 pub use uri::{
-    check_joint_count, parse_resource, read_resource, resource_path, MAX_JOINTS, MAX_RESOURCE_BYTES,
+    check_joint_count, parse_resource, read_named_resource, read_resource, resource_path,
+    MAX_JOINTS, MAX_RESOURCE_BYTES,
 };
 
 use model_description::ModelDescription;

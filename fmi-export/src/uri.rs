@@ -19,6 +19,16 @@ pub fn read_resource(resources: &Path, name: &str) -> Result<(PathBuf, String), 
     Ok((path, text))
 }
 
+/// The text of a file that another resource names (`urdf = "arm.urdf"` in
+/// `robot.toml`): read from the resources folder by the named path's file
+/// name (an archive keeps its resources flat), refused over `limit` bytes.
+pub fn read_named_resource(resources: &Path, named: &str, limit: u64) -> Result<String, String> {
+    let name = Path::new(named)
+        .file_name()
+        .ok_or_else(|| format!("{named:?} names no file"))?;
+    model_description::bounded::read_to_string(&resources.join(name), limit)
+}
+
 /// The largest number of joints an FMU's resource file may declare.
 pub use flexjoint_error::MAX_JOINTS;
 

@@ -7,7 +7,8 @@
 pub mod params;
 mod variables;
 
-use flexjoint_control::{Controller, ControllerParams, StepError, StepNote, N_SIGNALS};
+use flexjoint_control::{Controller, ControllerParams, NominalArm, StepError, StepNote, N_SIGNALS};
+use flexjoint_dynamics::RobotFile;
 use fmi_export::{Model, ParamTable, StateReader, StateWriter, StepOutcome, Table, Value};
 use params::ArchiveKind;
 use serde::{Deserialize, Serialize};
@@ -26,6 +27,12 @@ pub struct ControllerFile {
     pub law: String,
     /// Number of joints.
     pub n: usize,
+    /// The robot file under `resources/` (with its URDF beside it, if it
+    /// names one) whose links the controller carries as its nominal arm
+    /// ([`NominalArm`]: the coupled reference feedforward); none: each
+    /// joint's own nominal model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<String>,
     /// `[defaults]`: start values of parameters, replacing the math crate's
     /// defaults (`cargo xtask bundle --robot` derives them from the robot
     /// file). Keys are the archive's parameter names; per-joint parameters take
@@ -47,14 +54,48 @@ impl ControllerFile {
         }
     }
 
-    /// The archive's parameter table and settings: the math crate's defaults,
-    /// then `[defaults]` (checked as at initialization, the key named).
+    /// The nominal arm of `robot`, read from the `resources` folder.
+    pub fn arm(&self, resources: &Path) -> Result<Option<NominalArm>, String> {
+        let Some(name) = &self.robot else {
+            return Ok(None);
+        };
+        let (path, file) = fmi_export::parse_resource(resources, name, RobotFile::parse)?;
+        let at = |e: String| format!("{}: {e}", path.display());
+        let urdf = match &file.urdf {
+            Some(u) => Some(
+                fmi_export::read_named_resource(
+                    resources,
+                    u,
+                    flexjoint_dynamics::spatial::MAX_URDF_BYTES as u64,
+                )
+                .map_err(|e| at(format!("urdf = {u:?}: {e}")))?,
+            ),
+            None => None,
+        };
+        let robot = file.spatial_chain(urdf.as_deref()).map_err(at)?;
+        if robot.n() != self.n {
+            return Err(at(format!(
+                "the robot has {} joints, the controller n = {}",
+                robot.n(),
+                self.n
+            )));
+        }
+        NominalArm::new(robot)
+            .map(Some)
+            .map_err(|e| at(e.to_string()))
+    }
+
+    /// The archive's parameter table and settings: the math crate's defaults
+    /// with the nominal arm `arm`, then `[defaults]` (checked as at
+    /// initialization, the key named).
     pub fn settings(
         &self,
+        arm: Option<NominalArm>,
     ) -> Result<(ArchiveKind, ParamTable<ControllerParams>, ControllerParams), String> {
         let kind = self.kind()?;
-        let table = kind.table(self.n);
+        let table = kind.table(self.n, arm.is_some());
         let mut s = kind.defaults(self.n);
+        s.arm = arm;
         if let Some(d) = &self.defaults {
             table.apply_defaults(&mut s, d)?;
             let checked = table.validate(&s).and_then(|()| {
@@ -106,8 +147,9 @@ impl Model for ControllerFmu {
         let (path, file): (_, ControllerFile) =
             fmi_export::parse_resource(resources, RESOURCE_FILE, toml::from_str)?;
         fmi_export::check_joint_count(&path, file.n)?;
+        let arm = file.arm(resources)?;
         let (kind, params, settings) = file
-            .settings()
+            .settings(arm)
             .map_err(|e| format!("{}: {e}", path.display()))?;
         let table = variables::table(&file.model_identifier, kind, &params, &settings);
         let n = file.n;

@@ -22,11 +22,14 @@ pub enum ArchiveKind {
 }
 
 impl ArchiveKind {
-    /// The parameter lists of the archive, in table order.
-    pub fn groups(self) -> &'static [&'static [ParamDef<ControllerParams>]] {
-        match self {
-            ArchiveKind::RnnDsc => &[COMMON, RNN_DSC],
-            ArchiveKind::Composite => &[COMMON, COMPOSITE],
+    /// The parameter lists of the archive, in table order; `arm`: the
+    /// archive carries a robot model ([`ARM`] last).
+    pub fn groups(self, arm: bool) -> &'static [&'static [ParamDef<ControllerParams>]] {
+        match (self, arm) {
+            (ArchiveKind::RnnDsc, false) => &[COMMON, RNN_DSC],
+            (ArchiveKind::RnnDsc, true) => &[COMMON, RNN_DSC, ARM],
+            (ArchiveKind::Composite, false) => &[COMMON, COMPOSITE],
+            (ArchiveKind::Composite, true) => &[COMMON, COMPOSITE, ARM],
         }
     }
 
@@ -38,11 +41,17 @@ impl ArchiveKind {
         }
     }
 
-    /// The parameter table of `n` joints.
-    pub fn table(self, n: usize) -> ParamTable<ControllerParams> {
-        ParamTable::new(n, self.groups())
+    /// The parameter table of `n` joints (`arm`: with a robot model).
+    pub fn table(self, n: usize, arm: bool) -> ParamTable<ControllerParams> {
+        ParamTable::new(n, self.groups(arm))
     }
 }
+
+/// Parameters of a controller that carries a robot model (`robot` in
+/// `controller.toml`).
+pub const ARM: &[ParamDef<ControllerParams>] = &[
+    boolean_param!("coupled_feedforward", coupled_feedforward, "true: the reference's flat point fed forward (sp.reference_feedforward, reference_feedforward) is the whole arm's, from the archive's robot model (resources/robot.toml): the links' coupled torques tau = M(q_d) q_d'' + C(q_d, q_d') q_d' + G(q_d) + nom_Fv q_d' by recursive Newton-Euler with their first two time derivatives, qf = q_d + tau / nom_K, u = nom_J qf'' + nom_B qf' + tau; false: each joint's nominal model alone (nom_I, nom_Mgl)"),
+];
 
 /// Parameters every controller has: the reference, the limit, the start plan,
 /// the nominal model, the velocity estimator, dropouts, timing.

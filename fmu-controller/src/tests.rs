@@ -374,7 +374,7 @@ fn a_step_outside_the_domain_is_an_error_naming_it() {
 #[test]
 fn every_name_is_declared_once_per_archive() {
     for kind in [ArchiveKind::RnnDsc, ArchiveKind::Composite] {
-        let t = kind.table(3);
+        let t = kind.table(3, false);
         let names: Vec<String> = (0..t.len()).map(|k| t.fmu_name(k)).collect();
         let mut sorted = names.clone();
         sorted.sort();
@@ -387,7 +387,7 @@ fn every_name_is_declared_once_per_archive() {
 fn the_defaults_pass_the_range_checks_and_round_trip() {
     for kind in [ArchiveKind::RnnDsc, ArchiveKind::Composite] {
         for n in [1, 2, 7] {
-            let t = kind.table(n);
+            let t = kind.table(n, false);
             let s = kind.defaults(n);
             t.validate(&s).unwrap();
             let mut r = kind.defaults(n);
@@ -400,7 +400,7 @@ fn the_defaults_pass_the_range_checks_and_round_trip() {
 
 #[test]
 fn integers_map_to_the_math_crates_values() {
-    let t = ArchiveKind::RnnDsc.table(1);
+    let t = ArchiveKind::RnnDsc.table(1, false);
     let mut s = ArchiveKind::RnnDsc.defaults(1);
     let slot = |name| t.slot(name, 0).unwrap();
     assert_eq!(s.law, LawKind::Sp);
@@ -425,4 +425,58 @@ fn integers_map_to_the_math_crates_values() {
         )
         .unwrap_err();
     assert!(e.contains("1 (hold) or 2 (error)"), "{e}");
+}
+
+/// A controller whose `controller.toml` names a robot file carries its links
+/// as the nominal arm (and declares `coupled_feedforward` last); a missing
+/// file, a robot of another joint count and a bad robot are refused at load
+/// with the file and the cause named.
+#[test]
+fn a_robot_file_in_the_resources_is_the_nominal_arm() {
+    let two_link = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/two-link.toml"),
+    )
+    .unwrap();
+    let with_robot = |n: usize, robot: Option<&str>| {
+        static LOADS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let k = LOADS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir =
+            std::env::temp_dir().join(format!("fmu-controller-arm-{}-{k}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let text = format!(
+            "model_identifier = \"X\"\nlaw = \"rnn-dsc\"\nn = {n}\nrobot = \"robot.toml\"\n"
+        );
+        std::fs::write(dir.join(RESOURCE_FILE), text).unwrap();
+        if let Some(r) = robot {
+            std::fs::write(dir.join("robot.toml"), r).unwrap();
+        }
+        let r = ControllerFmu::load(&dir);
+        let _ = std::fs::remove_dir_all(&dir);
+        r
+    };
+    let (fmu, table) = with_robot(2, Some(&two_link)).unwrap();
+    let arm = fmu.settings.arm.as_ref().expect("the nominal arm");
+    assert_eq!(arm.n(), 2);
+    assert_eq!(arm.robot().links[1].m, 0.85);
+    let last = table.description.variables.last().unwrap();
+    assert_eq!(last.name, "coupled_feedforward");
+    let (plain, plain_table) = archive("rnn-dsc", 2);
+    assert!(plain.settings.arm.is_none());
+    assert!(plain_table
+        .description
+        .variables
+        .iter()
+        .all(|v| v.name != "coupled_feedforward"));
+
+    let missing = with_robot(2, None).err().unwrap();
+    assert!(missing.contains("robot.toml"), "{missing}");
+    let wrong_n = with_robot(3, Some(&two_link)).err().unwrap();
+    assert!(
+        wrong_n.contains("2 joints") && wrong_n.contains("n = 3"),
+        "{wrong_n}"
+    );
+    let bad = with_robot(2, Some(&two_link.replacen("m = 2.0", "m = -2.0", 1)))
+        .err()
+        .unwrap();
+    assert!(bad.contains("robot.toml") && bad.contains("m[1]"), "{bad}");
 }

@@ -352,14 +352,12 @@ impl Model for Plant {
             }
             Some(urdf) => {
                 // The archive carries the URDF beside robot.toml, by its file name.
-                let name = Path::new(urdf)
-                    .file_name()
-                    .ok_or_else(|| format!("{}: urdf = {urdf:?} names no file", path.display()))?;
-                let upath = resources.join(name);
-                let utext = model_description::bounded::read_to_string(
-                    &upath,
+                let utext = fmi_export::read_named_resource(
+                    resources,
+                    urdf,
                     flexjoint_dynamics::spatial::MAX_URDF_BYTES as u64,
-                )?;
+                )
+                .map_err(|e| format!("{}: urdf = {urdf:?}: {e}", path.display()))?;
                 let robot = file
                     .spatial(&utext)
                     .map_err(|e| format!("{}: {e}", path.display()))?;

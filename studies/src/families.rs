@@ -9,7 +9,9 @@
 
 use crate::cosim::{run, Loop, Orchestration, PlantBlock, Run, SpatialPlantBlock};
 use arm_families::Arm;
-use flexjoint_control::{Controller, ControllerParams, DefaultValue, Defaults, RobotDesign};
+use flexjoint_control::{
+    Controller, ControllerParams, DefaultValue, Defaults, NominalArm, RobotDesign,
+};
 use flexjoint_dynamics::spatial::{Payload, SpatialRobot};
 use flexjoint_dynamics::Robot;
 use flexjoint_dynamics::RobotFile;
@@ -121,6 +123,16 @@ impl Subject {
         self.design.joints.len()
     }
 
+    /// The nominal arm the subject's controllers carry (the robot file's
+    /// links, as `cargo xtask bundle` puts the file into the archives).
+    pub fn arm(&self) -> NominalArm {
+        let robot = match &self.plant {
+            PlantKind::Spatial(r, _) => r.clone(),
+            PlantKind::Planar(r) => SpatialRobot::from_planar(r),
+        };
+        NominalArm::new(robot).expect("the subject's robot was checked")
+    }
+
     /// The `[defaults]` the bundler writes into the archive of `kind`
     /// (a robot-file build's or, for [`Subject::preset`], the preset's).
     pub fn defaults(&self, kind: Kind) -> Defaults {
@@ -133,13 +145,14 @@ impl Subject {
     }
 }
 
-/// The controller an archive with `defaults` builds (its parameter table
-/// applies them as at instantiation), then `overrides` set as a user sets
-/// parameters.
+/// The controller an archive with `defaults` and the nominal arm `arm`
+/// builds (its parameter table applies them as at instantiation), then
+/// `overrides` set as a user sets parameters.
 pub fn controller_params(
     kind: Kind,
     n: usize,
     defaults: &Defaults,
+    arm: Option<NominalArm>,
     overrides: &[(String, DefaultValue)],
 ) -> Result<ControllerParams, String> {
     let mut all = defaults.clone();
@@ -152,9 +165,10 @@ pub fn controller_params(
         model_identifier: "Study".into(),
         law: kind.law().into(),
         n,
+        robot: None,
         defaults: Some(table),
     };
-    file.settings().map(|(_, _, s)| s)
+    file.settings(arm).map(|(_, _, s)| s)
 }
 
 fn value_toml(v: &DefaultValue, n: usize) -> toml::Value {

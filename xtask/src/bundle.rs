@@ -69,19 +69,34 @@ pub fn plant_archive(robot_file: &Path, id: &str) -> Result<Archive, String> {
 
 /// A controller archive: `law` is "rnn-dsc" or "composite". `defaults` (a
 /// `[defaults]` table of parameter start values) replaces the controller's
-/// built-in defaults; the default archives have none.
-pub fn controller_archive(id: &str, law: &str, n: usize, defaults: Option<toml::Table>) -> Archive {
+/// built-in defaults; the default archives have none. With `robot` (a plant
+/// archive) the controller carries that plant's robot file (and URDF) as its
+/// nominal arm (`robot = "robot.toml"` in `controller.toml`).
+pub fn controller_archive(
+    id: &str,
+    law: &str,
+    n: usize,
+    defaults: Option<toml::Table>,
+    robot: Option<&Archive>,
+) -> Archive {
     let mut t = toml::Table::new();
     t.insert("model_identifier".into(), id.into());
     t.insert("law".into(), law.into());
     t.insert("n".into(), (n as i64).into());
+    let mut robot_resources = Vec::new();
+    if let Some(plant) = robot {
+        t.insert("robot".into(), plant.resources[0].0.clone().into());
+        robot_resources.clone_from(&plant.resources);
+    }
     if let Some(d) = defaults {
         t.insert("defaults".into(), toml::Value::Table(d));
     }
+    let mut resources = vec![("controller.toml".into(), toml::to_string(&t).unwrap())];
+    resources.extend(robot_resources);
     Archive {
         id: id.into(),
         package: "fmu-controller",
-        resources: vec![("controller.toml".into(), toml::to_string(&t).unwrap())],
+        resources,
     }
 }
 
@@ -121,13 +136,14 @@ fn default_archives() -> Result<Vec<Archive>, String> {
     let mut v = vec![
         plant_archive(&r.join("paper-single-link.toml"), "FlexJointPlant")?,
         plant_archive(&r.join("two-link.toml"), "FlexJointPlant2")?,
-        controller_archive("RnnDscController", "rnn-dsc", 1, None),
-        controller_archive("CompositeController", "composite", 1, None),
+        controller_archive("RnnDscController", "rnn-dsc", 1, None, None),
+        controller_archive("CompositeController", "composite", 1, None, None),
         sensors_archive("JointSensors", 1),
         sensors_archive("JointSensors2", 2),
     ];
     v.extend(preset_controllers(
         &r.join("two-link.toml"),
+        "FlexJointPlant2",
         "RnnDscController2",
         "CompositeController2",
     )?);
@@ -209,15 +225,22 @@ pub fn check_design(d: &RobotDesign, file: &Path, id: &str) -> Result<Vec<String
 /// robot-file build ([`RobotDesign`]), with the preset's own built-in
 /// reference, so that both controllers of the plant track the same q_d and
 /// plan with the same nominal model.
-fn preset_controllers(file: &Path, rnn_id: &str, comp_id: &str) -> Result<[Archive; 2], String> {
-    let d = robot_design(file, &read(file, fmi_export::MAX_RESOURCE_BYTES)?, None)?;
+fn preset_controllers(
+    file: &Path,
+    plant_id: &str,
+    rnn_id: &str,
+    comp_id: &str,
+) -> Result<[Archive; 2], String> {
+    let plant = plant_archive(file, plant_id)?;
+    let urdf = plant.resources.get(1).map(|r| r.1.as_str());
+    let d = robot_design(file, &plant.resources[0].1, urdf)?;
     check_design(&d, file, rnn_id)?;
     let n = d.joints.len();
     let rnn = defaults_table(&d.preset_defaults(d.rnn_dsc_gains()));
     let comp = defaults_table(&d.preset_defaults(d.composite_gains()));
     Ok([
-        controller_archive(rnn_id, "rnn-dsc", n, Some(rnn)),
-        controller_archive(comp_id, "composite", n, Some(comp)),
+        controller_archive(rnn_id, "rnn-dsc", n, Some(rnn), Some(&plant)),
+        controller_archive(comp_id, "composite", n, Some(comp), Some(&plant)),
     ])
 }
 
@@ -234,10 +257,24 @@ pub fn robot_archives(file: &Path, id: &str) -> Result<Vec<Archive>, String> {
     let n = d.joints.len();
     let rnn = defaults_table(&d.rnn_dsc_defaults());
     let comp = defaults_table(&d.composite_defaults());
+    let rnn = controller_archive(
+        &format!("{id}_RnnDsc"),
+        "rnn-dsc",
+        n,
+        Some(rnn),
+        Some(&plant),
+    );
+    let comp = controller_archive(
+        &format!("{id}_Composite"),
+        "composite",
+        n,
+        Some(comp),
+        Some(&plant),
+    );
     Ok(vec![
         plant,
-        controller_archive(&format!("{id}_RnnDsc"), "rnn-dsc", n, Some(rnn)),
-        controller_archive(&format!("{id}_Composite"), "composite", n, Some(comp)),
+        rnn,
+        comp,
         sensors_archive(&format!("{id}_Sensors"), n),
     ])
 }
@@ -628,8 +665,13 @@ mod tests {
     #[test]
     fn two_link_preset_controllers_carry_the_rules_defaults() {
         let file = root().join("robots/two-link.toml");
-        let [rnn, comp] =
-            preset_controllers(&file, "RnnDscController2", "CompositeController2").unwrap();
+        let [rnn, comp] = preset_controllers(
+            &file,
+            "FlexJointPlant2",
+            "RnnDscController2",
+            "CompositeController2",
+        )
+        .unwrap();
         let d = robot_design(&file, &fs::read_to_string(&file).unwrap(), None).unwrap();
         let (m1, m2, l1, l2) = (2.0, 0.85, 0.35, 0.31);
         let (c1, c2) = (l1 / 2.0, l2 / 2.0);

@@ -24,6 +24,7 @@
 // Index loops over several per-joint arrays read more clearly than zipped iterators.
 #![allow(clippy::needless_range_loop)]
 
+mod arm;
 mod composite;
 mod controller;
 mod design;
@@ -41,6 +42,7 @@ mod sp_dsc;
 mod start;
 mod state;
 
+pub use arm::NominalArm;
 pub use composite::{CompositeController, CompositeLimits, CompositeParams, SlowLaw};
 pub use controller::{
     Controller, ControllerParams, DropoutParams, DropoutPolicy, LawKind, MeasurementGuard,

@@ -140,6 +140,20 @@ impl RobotFile {
         })
     }
 
+    /// The robot of this file as a spatial chain: the URDF arm
+    /// ([`RobotFile::spatial`], with the URDF's text) or the planar chain
+    /// placed in space ([`SpatialRobot::from_planar`]); checked as the plant
+    /// checks it, the error naming the variable.
+    pub fn spatial_chain(&self, urdf_text: Option<&str>) -> Result<SpatialRobot, String> {
+        let robot = match (self.is_spatial(), urdf_text) {
+            (true, Some(text)) => self.spatial(text)?,
+            (true, None) => return Err("the URDF the file names was not given".into()),
+            (false, _) => SpatialRobot::from_planar(&self.robot()),
+        };
+        robot.validate().map_err(|e| e.to_string())?;
+        Ok(robot)
+    }
+
     /// Start angles of the joints (the `q0` of each `[[joint]]`, else 0).
     pub fn start_angles(&self) -> Vec<f64> {
         if self.is_spatial() {

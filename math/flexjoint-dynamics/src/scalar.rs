@@ -147,6 +147,99 @@ impl Scalar for Dual {
     }
 }
 
+/// A quantity along a path with its first two time derivatives,
+/// `[x, x', x'']`: the arithmetic of second-order Taylor series, so that an
+/// algorithm run on such values gives its result's exact time derivatives
+/// along the path (product rule `(ab)'' = a'' b + 2 a' b' + a b''`, and so on).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Jet2(pub [f64; 3]);
+
+impl Add for Jet2 {
+    type Output = Jet2;
+    #[inline]
+    fn add(self, o: Jet2) -> Jet2 {
+        let [a, b] = [self.0, o.0];
+        Jet2([a[0] + b[0], a[1] + b[1], a[2] + b[2]])
+    }
+}
+impl Sub for Jet2 {
+    type Output = Jet2;
+    #[inline]
+    fn sub(self, o: Jet2) -> Jet2 {
+        let [a, b] = [self.0, o.0];
+        Jet2([a[0] - b[0], a[1] - b[1], a[2] - b[2]])
+    }
+}
+impl Mul for Jet2 {
+    type Output = Jet2;
+    #[inline]
+    fn mul(self, o: Jet2) -> Jet2 {
+        let [a, b] = [self.0, o.0];
+        Jet2([
+            a[0] * b[0],
+            a[1] * b[0] + a[0] * b[1],
+            a[2] * b[0] + 2.0 * a[1] * b[1] + a[0] * b[2],
+        ])
+    }
+}
+impl Div for Jet2 {
+    type Output = Jet2;
+    #[inline]
+    fn div(self, o: Jet2) -> Jet2 {
+        // c = a / b from a = c b differentiated twice.
+        let [a, b] = [self.0, o.0];
+        let c0 = a[0] / b[0];
+        let c1 = (a[1] - c0 * b[1]) / b[0];
+        let c2 = (a[2] - 2.0 * c1 * b[1] - c0 * b[2]) / b[0];
+        Jet2([c0, c1, c2])
+    }
+}
+impl Neg for Jet2 {
+    type Output = Jet2;
+    #[inline]
+    fn neg(self) -> Jet2 {
+        Jet2(self.0.map(|x| -x))
+    }
+}
+impl AddAssign for Jet2 {
+    #[inline]
+    fn add_assign(&mut self, o: Jet2) {
+        *self = *self + o;
+    }
+}
+impl SubAssign for Jet2 {
+    #[inline]
+    fn sub_assign(&mut self, o: Jet2) {
+        *self = *self - o;
+    }
+}
+impl Scalar for Jet2 {
+    #[inline]
+    fn cst(x: f64) -> Self {
+        Jet2([x, 0.0, 0.0])
+    }
+    #[inline]
+    fn sin_cos(self) -> (Self, Self) {
+        let [x, dx, ddx] = self.0;
+        let (s, c) = x.sin_cos();
+        (
+            Jet2([s, c * dx, c * ddx - s * dx * dx]),
+            Jet2([c, -s * dx, -s * ddx - c * dx * dx]),
+        )
+    }
+    #[inline]
+    fn tanh(self) -> Self {
+        let [x, dx, ddx] = self.0;
+        let t = x.tanh();
+        let d = 1.0 - t * t;
+        Jet2([t, d * dx, d * ddx - 2.0 * t * d * dx * dx])
+    }
+    #[inline]
+    fn re(self) -> f64 {
+        self.0[0]
+    }
+}
+
 /// Planar spatial transform from the parent frame (i-1) to the frame of link i:
 /// a translation by `(rx, 0)` along the parent link (`rx = l_{i-1}`, 0 for the
 /// first link) followed by a rotation by the joint angle (sine `s`, cosine `c`).

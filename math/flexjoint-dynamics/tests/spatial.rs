@@ -8,7 +8,8 @@ mod common;
 use common::{random_arm, Rng};
 use flexjoint_dynamics::spatial::{
     arm_from_urdf, spatial_derivatives, spatial_directional_derivative, spatial_energy,
-    spatial_mass_matrix, spatial_rnea, InputSeeds, SpatialRobot, SpatialWorkspace,
+    spatial_mass_matrix, spatial_rnea, spatial_rnea_along_path, InputSeeds, SpatialRobot,
+    SpatialWorkspace,
 };
 use flexjoint_dynamics::{derivatives, Inputs, Robot, Workspace};
 use nalgebra::DVector;
@@ -103,6 +104,54 @@ fn crba_is_the_inertia_rnea_sees() {
         }
     }
     assert!(m.cholesky().is_some());
+}
+
+/// The link torques' time derivatives along a path (Taylor arithmetic
+/// through RNEA) equal central differences in time of RNEA evaluated on the
+/// path itself, `q_i(t) = a_i sin(w_i t + p_i)`, on random 7-joint arms.
+#[test]
+fn rnea_along_a_path_has_the_time_derivatives_of_rnea() {
+    let mut rng = Rng::new(11);
+    for _ in 0..5 {
+        let robot = random_arm(&mut rng, 7);
+        let a = rng.vec(7, 0.2, 1.5);
+        let w = rng.vec(7, 0.5, 4.0);
+        let p = rng.vec(7, -3.0, 3.0);
+        let t0 = rng.vec(1, 0.0, 5.0)[0];
+        // d^k/dt^k of a sin(w t + p) is a w^k sin(w t + p + k pi/2).
+        let derivative = |i: usize, k: usize, t: f64| {
+            a[i] * w[i].powi(k as i32)
+                * (w[i] * t + p[i] + k as f64 * std::f64::consts::FRAC_PI_2).sin()
+        };
+        let tau_at = |t: f64| {
+            let q: Vec<f64> = (0..7).map(|i| derivative(i, 0, t)).collect();
+            let dq: Vec<f64> = (0..7).map(|i| derivative(i, 1, t)).collect();
+            let ddq: Vec<f64> = (0..7).map(|i| derivative(i, 2, t)).collect();
+            spatial_rnea(&robot, &q, &dq, &ddq)
+        };
+        let path: Vec<[f64; 5]> = (0..7)
+            .map(|i| std::array::from_fn(|k| derivative(i, k, t0)))
+            .collect();
+        let mut jet = vec![[0.0; 3]; 7];
+        spatial_rnea_along_path(&robot, &path, &mut jet);
+        // Central differences: truncation h^2/6 of the third and h^2/12 of the
+        // fourth derivative, of order 1e-9 of the derivatives' size at
+        // h = 1e-4; rounding eps |tau| / h^2, of order 1e-7 of it.
+        let h = 1e-4;
+        let (lo, mid, hi) = (tau_at(t0 - h), tau_at(t0), tau_at(t0 + h));
+        let d1: Vec<f64> = (0..7).map(|i| (hi[i] - lo[i]) / (2.0 * h)).collect();
+        let d2: Vec<f64> = (0..7)
+            .map(|i| (hi[i] - 2.0 * mid[i] + lo[i]) / (h * h))
+            .collect();
+        let size = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let (s1, s2) = (size(&d1), size(&d2));
+        for i in 0..7 {
+            assert_eq!(jet[i][0], mid[i], "tau[{i}]");
+            let (e1, e2) = ((jet[i][1] - d1[i]).abs(), (jet[i][2] - d2[i]).abs());
+            assert!(e1 < 1e-6 * s1, "tau'[{i}]: {} vs {}", jet[i][1], d1[i]);
+            assert!(e2 < 1e-5 * s2, "tau''[{i}]: {} vs {}", jet[i][2], d2[i]);
+        }
+    }
 }
 
 /// Without damping, friction and inputs the total energy (link and motor

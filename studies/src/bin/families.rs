@@ -260,7 +260,7 @@ fn main() {
                         _ => (n.clone(), v.clone()),
                     })
                     .collect();
-                let p = controller_params(k, s.n(), &defaults, &sets)?;
+                let p = controller_params(k, s.n(), &defaults, Some(s.arm()), &sets)?;
                 Ok(run_subject(s, p, &sc))
             })
             .collect();

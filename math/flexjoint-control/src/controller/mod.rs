@@ -61,8 +61,8 @@ pub use predictor::NominalPredictor;
 
 use crate::{
     CompositeController, CompositeLimits, CompositeParams, ControlLaw, ControllerInputs,
-    NominalJoint, ParamError, PlanPoint, RnnDsc, RnnDscParams, SineReference, SpPlant, SpRnnDsc,
-    SpRnnDscParams, StartParams, StartPlan, VelocityEstimator,
+    NominalArm, NominalJoint, ParamError, PlanPoint, RnnDsc, RnnDscParams, SineReference, SpPlant,
+    SpRnnDsc, SpRnnDscParams, StartParams, StartPlan, VelocityEstimator,
 };
 
 /// Measured-state and reference inputs, in this order, n each: q, dq, qf, dqf,
@@ -187,6 +187,12 @@ pub struct ControllerParams {
     /// reference): the singular-perturbation RNN-DSC by default, the
     /// composite when asked (it then takes it as its plan feedforward).
     pub reference_feedforward: bool,
+    /// The links' coupled rigid-body model (the robot file's), if the
+    /// controller carries one: with `coupled_feedforward` the flat point fed
+    /// forward is the whole arm's ([`NominalArm::flat_point`]), else each
+    /// joint's own.
+    pub arm: Option<NominalArm>,
+    pub coupled_feedforward: bool,
     pub start: StartParams,
     /// Velocities estimated from the positions (with `velocity_bandwidth`)
     /// instead of the measured ones.
@@ -225,6 +231,8 @@ impl ControllerParams {
             nominal: NominalJoint::for_joints(n),
             start_shaping: n == 1,
             reference_feedforward: true,
+            arm: None,
+            coupled_feedforward: true,
             start: StartParams::default(),
             velocity_estimation: false,
             velocity_bandwidth: DEFAULT_VELOCITY_BANDWIDTH,
@@ -334,6 +342,14 @@ impl ControllerParams {
         for (i, j) in self.nominal.iter().enumerate() {
             j.validate(i)?;
         }
+        if let Some(arm) = &self.arm {
+            if arm.n() != n {
+                return Err(ParamError::new(
+                    "n",
+                    format!("the controller has {n} joints, its robot model {}", arm.n()),
+                ));
+            }
+        }
         if self.velocity_estimation {
             crate::positive("velocity_bandwidth", self.velocity_bandwidth)?;
         }
@@ -410,6 +426,10 @@ pub struct Controller {
     /// `x` (4n), the input `u` (n) and `q''` (n) of the planned start, or of
     /// the reference's flat point ([`NominalJoint::flat_point`]).
     plan_buf: (Vec<f64>, Vec<f64>, Vec<f64>),
+    /// The built-in reference's derivatives `[q, q', q'', q''', q'''']` per
+    /// joint at `time`, and the arm's link torques with their rates there.
+    path: Vec<[f64; 5]>,
+    arm_tau: Vec<[f64; 3]>,
     /// The torques commanded, oldest first, at most MAX_AGE_STEPS + 1.
     applied: std::collections::VecDeque<Applied>,
     u: Vec<f64>,
@@ -479,6 +499,8 @@ impl Controller {
             plan: None,
             plan_fixed: false,
             plan_buf: (vec![0.0; 4 * n], vec![0.0; n], vec![0.0; n]),
+            path: vec![[0.0; 5]; n],
+            arm_tau: vec![[0.0; 3]; n],
             applied: std::collections::VecDeque::with_capacity(MAX_AGE_STEPS + 2),
             u: vec![0.0; n],
             outputs_valid: false,
@@ -635,9 +657,12 @@ impl Controller {
                 self.reference[2 * n + i] = ddq;
             }
         } else {
-            let (qd, rest) = self.reference.split_at_mut(n);
-            let (dqd, ddqd) = rest.split_at_mut(n);
-            SineReference::eval_all(&self.p.refs, t, qd, dqd, ddqd);
+            for (i, (d, r)) in self.path.iter_mut().zip(&self.p.refs).enumerate() {
+                *d = r.derivatives(t);
+                for k in 0..3 {
+                    self.reference[k * n + i] = d[k];
+                }
+            }
         }
     }
 
@@ -775,14 +800,23 @@ impl Controller {
         }
         let flat = !planned && self.p.reference_feedforward && !self.p.external_reference;
         if flat {
-            for (i, (nom, r)) in self.p.nominal.iter().zip(&self.p.refs).enumerate() {
-                let d = r.derivatives(time);
-                let (ui, xi) = nom.flat_point(&d);
-                u[i] = ui;
-                for (m, v) in xi.into_iter().enumerate() {
-                    x[m * n + i] = v;
+            // `path` is the reference's at `time` (reference_at ran first).
+            for (d, a) in ddq.iter_mut().zip(&self.path) {
+                *d = a[2];
+            }
+            match &self.p.arm {
+                Some(arm) if self.p.coupled_feedforward => {
+                    arm.flat_point(&self.p.nominal, &self.path, &mut self.arm_tau, u, x)
                 }
-                ddq[i] = d[2];
+                _ => {
+                    for (i, (nom, d)) in self.p.nominal.iter().zip(&self.path).enumerate() {
+                        let (ui, xi) = nom.flat_point(d);
+                        u[i] = ui;
+                        for (m, v) in xi.into_iter().enumerate() {
+                            x[m * n + i] = v;
+                        }
+                    }
+                }
             }
         }
         self.law

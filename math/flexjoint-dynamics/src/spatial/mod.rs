@@ -17,6 +17,8 @@ pub use derivatives::{
     DerivativeWorkspace, StateJacobian,
 };
 pub use model::{check_tensor, Drive, Inertial, Payload, SpatialJoint, SpatialRobot};
-pub use rigid::{spatial_energy, spatial_gravity, spatial_mass_matrix, spatial_rnea};
+pub use rigid::{
+    spatial_energy, spatial_gravity, spatial_mass_matrix, spatial_rnea, spatial_rnea_along_path,
+};
 pub use urdf::{arm_from_urdf, UrdfArm, MAX_URDF_BYTES};
 pub use urdf_xml::MAX_URDF_DEPTH;

@@ -3,8 +3,9 @@
 //! `M q'' + C q' + G`, and the stored energy from world-frame kinematics.
 //! They allocate and serve as cross-checks and for controller design.
 
-use super::algebra::{add3, mat_t_vec3, Force, Motion, Transform};
+use super::algebra::{add3, mat_t_vec3, Force, Motion, Scalar, Transform};
 use super::model::{joint_transform, SpatialRobot};
+use crate::scalar::Jet2;
 use nalgebra::{DMatrix, DVector};
 
 fn transforms(robot: &SpatialRobot, q: &[f64]) -> Vec<Transform<f64>> {
@@ -54,29 +55,69 @@ pub fn spatial_mass_matrix(robot: &SpatialRobot, q: &[f64]) -> DMatrix<f64> {
 pub fn spatial_rnea(robot: &SpatialRobot, q: &[f64], dq: &[f64], ddq: &[f64]) -> DVector<f64> {
     let n = robot.n();
     assert!(
-        dq.len() == n && ddq.len() == n,
-        "dq, ddq must have length n"
+        q.len() == n && dq.len() == n && ddq.len() == n,
+        "q, dq, ddq must have length n"
     );
-    let xup = transforms(robot, q);
-    let mut v = Motion::zero();
-    let mut a = Motion {
-        w: [0.0; 3],
-        v: [0.0, 0.0, robot.g],
+    DVector::from_vec(rnea(robot, q, dq, ddq))
+}
+
+/// The link torques `tau = M(q) q'' + C(q,q') q' + G(q)` along a path and
+/// their first two time derivatives, exact: `path[i]` is joint i's
+/// `[q, q', q'', q''', q'''']`, `tau[i]` receives `[tau_i, tau_i', tau_i'']`.
+/// Recursive Newton-Euler run on second-order Taylor series (the angles as
+/// `[q, q', q'']`, the rates as `[q', q'', q''']`, the accelerations as
+/// `[q'', q''', q'''']`): what the flat point of a flexible-joint arm needs
+/// (`qf = q + K^-1 tau` and its first two rates).
+pub fn spatial_rnea_along_path(robot: &SpatialRobot, path: &[[f64; 5]], tau: &mut [[f64; 3]]) {
+    let n = robot.n();
+    assert!(
+        path.len() == n && tau.len() == n,
+        "path and tau must have length n"
+    );
+    let jet = |k: usize| -> Vec<Jet2> {
+        path.iter()
+            .map(|d| Jet2([d[k], d[k + 1], d[k + 2]]))
+            .collect()
     };
-    let mut f: Vec<Force<f64>> = Vec::with_capacity(n);
-    for i in 0..n {
-        let s = axis(robot, i);
-        v = xup[i].apply_motion(&v).add(&s.scale(dq[i]));
-        a = xup[i]
+    let out = rnea(robot, &jet(0), &jet(1), &jet(2));
+    for (t, o) in tau.iter_mut().zip(out) {
+        *t = o.0;
+    }
+}
+
+/// Recursive Newton-Euler on any scalar: forward pass of link velocities
+/// `v_i = X_i v_{i-1} + S_i q_i'` and accelerations (gravity as the base's
+/// upward acceleration), body forces `f_i = I_i a_i + v_i x* I_i v_i`, then
+/// the backward pass `tau_i = S_i . f_i`, `f_{i-1} += X_i^T f_i`.
+fn rnea<T: Scalar>(robot: &SpatialRobot, q: &[T], dq: &[T], ddq: &[T]) -> Vec<T> {
+    let n = robot.n();
+    let zero = T::cst(0.0);
+    let axis = |i: usize| Motion {
+        w: robot.joints[i].axis.map(T::cst),
+        v: [zero; 3],
+    };
+    let mut v = Motion::<T>::zero();
+    let mut a = Motion {
+        w: [zero; 3],
+        v: [zero, zero, T::cst(robot.g)],
+    };
+    let mut xup = Vec::with_capacity(n);
+    let mut f: Vec<Force<T>> = Vec::with_capacity(n);
+    for (i, joint) in robot.joints.iter().enumerate() {
+        let x = joint_transform(joint, q[i]);
+        let s = axis(i);
+        v = x.apply_motion(&v).add(&s.scale(dq[i]));
+        a = x
             .apply_motion(&a)
             .add(&s.scale(ddq[i]))
             .add(&v.crm(&s.scale(dq[i])));
-        let inertia = robot.body_inertia::<f64>(i);
+        let inertia = robot.body_inertia::<T>(i);
         f.push(inertia.mul_motion(&a).add(&v.crf(&inertia.mul_motion(&v))));
+        xup.push(x);
     }
-    let mut tau = DVector::zeros(n);
+    let mut tau = vec![zero; n];
     for i in (0..n).rev() {
-        tau[i] = axis(robot, i).dot(&f[i]);
+        tau[i] = axis(i).dot(&f[i]);
         if i > 0 {
             let fp = xup[i].transpose_force(&f[i]);
             f[i - 1] = f[i - 1].add(&fp);
