@@ -1,47 +1,99 @@
 """Every robot-file build's closed loop behind its `_Sensors` archive through
 fmpy (`ID_Loop_Sensors.ssp`, `ID_Loop_Composite_Sensors.ssp`: plant,
 sensors at their defaults, 2^18 counts and noise, controller), h = 1e-3,
-10 s, fmpy's Jacobi order (connections start at 0).
+10 s, fmpy's Jacobi order (connections start at 0): on the nominal plant,
+with a 2 kg payload the controllers do not know (at the last link's frame
+origin of FlexJointArm7, at the tip of FlexJointPlant3's last link) and
+with Coulomb friction on every joint (FlexJointPlant3's file has its own;
+FlexJointArm7's file has none, so the plant is given the published values
+of Gaz et al. for the Franka Emika Panda, the harness's
+`studies::families::FLEXJOINTARM7_COULOMB`).
 
 The worst joint's steady-state MSE (2-10 s) equals the in-process family
-harness's Jacobi run (`studies::families`, docs/robots.md "The design
-rule", the presets' table) within 1 %, and FlexJointArm7 is within the
-acceptance's bounds (RNN-DSC 1e-5, composite 1e-4). FlexJointPlant3 is not
-within the RNN-DSC's 1e-5 (2.3e-5: its joints' slow loops are below the
-validated w_s, and `cargo xtask bundle` warns so).
+harness's Jacobi run (`studies::families`, the presets' table of
+docs/robots.md) within 1 %, and stays within the acceptance's bounds
+(RNN-DSC 1e-5, composite 1e-4; x3 with the unknown payload) where the
+harness does: FlexJointPlant3 with 2 kg unknown is not (a 2 kg mass at the
+tip of a 0.3 kg link), and its row asserts only the agreement.
 """
 
 from __future__ import annotations
+
+import tomllib
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from fmi_helpers import MISSING_HINT, ROOT
 
-# 3 FMUs through ctypes for 10 000 steps, four systems: ~16 s.
+# 3 FMUs through ctypes for 10 000 steps, twelve systems: ~50 s.
 pytestmark = pytest.mark.slow
 
-# system -> (joints, the harness's worst-joint MSE, the bound it must keep)
-CASES = {
-    "FlexJointArm7_Loop_Sensors": (7, 3.07e-6, 1e-5),
-    "FlexJointArm7_Loop_Composite_Sensors": (7, 5.85e-6, 1e-4),
-    "FlexJointPlant3_Loop_Sensors": (3, 4.55e-6, 1e-4),
-    "FlexJointPlant3_Loop_Composite_Sensors": (3, 1.06e-5, 1e-4),
+# Gaz et al., IEEE RA-L 4(4) 2019: half the swing phi_1 / 2 of the identified
+# sigmoid friction of each Panda joint (N m), smoothed over 0.1 rad/s as in
+# the harness (arm_families::COULOMB_VELOCITY).
+ARM7_COULOMB = [0.273, 0.436, 0.320, 0.640, 0.420, 0.152, 0.282]
+COULOMB_VELOCITY = 0.1
+
+
+def unknown_payload(robot: str) -> dict[str, float]:
+    """The plant's parameters with 2 kg the controllers do not know."""
+    if robot == "FlexJointArm7":
+        return {"plant.payload_m": 2.0}
+    links = tomllib.loads((ROOT / "robots" / "three-link-coulomb.toml").read_text())["link"]
+    last = links[-1]
+    m0, m1, lc, length = last["m"], 2.0, last["lc"], last["l"]
+    c = (m0 * lc + m1 * length) / (m0 + m1)
+    inertia = last["I"] + m0 * (lc - c) ** 2 + m1 * (length - c) ** 2
+    k = len(links)
+    return {f"plant.m[{k}]": m0 + m1, f"plant.lc[{k}]": c, f"plant.I[{k}]": inertia}
+
+
+def coulomb(robot: str) -> dict[str, float]:
+    if robot == "FlexJointArm7":
+        sets = {f"plant.Fc[{i + 1}]": f for i, f in enumerate(ARM7_COULOMB)}
+        sets["plant.coulomb_velocity"] = COULOMB_VELOCITY
+        return sets
+    return {}
+
+
+SCENARIOS = {"nominal": lambda robot: {}, "2 kg unknown": unknown_payload, "Coulomb": coulomb}
+
+# (robot, joints, controller) -> {scenario: the harness's worst-joint MSE}
+# from `target/release/families --files robots/arm7.toml,robots/three-link-coulomb.toml
+# --order jacobi [--payload 2 | --coulomb]`.
+HARNESS = {
+    ("FlexJointArm7", 7, "RnnDsc"): {"nominal": 3.41e-7, "2 kg unknown": None, "Coulomb": None},
+    ("FlexJointArm7", 7, "Composite"): {"nominal": None, "2 kg unknown": None, "Coulomb": None},
+    ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 6.29e-7, "2 kg unknown": None, "Coulomb": None},
+    ("FlexJointPlant3", 3, "Composite"): {"nominal": None, "2 kg unknown": None, "Coulomb": None},
 }
+BOUND = {"RnnDsc": 1e-5, "Composite": 1e-4}
+OUTSIDE = {("FlexJointPlant3", "2 kg unknown")}
+
+CASES = [(key, scenario) for key in HARNESS for scenario in SCENARIOS]
 
 
-@pytest.mark.parametrize("name", sorted(CASES))
-def test_robot_loop_behind_sensors_tracks_through_fmpy(name):
+@pytest.mark.parametrize("key,scenario", CASES, ids=[f"{k[0]}-{k[2]}-{s}" for k, s in CASES])
+def test_robot_loop_behind_sensors_tracks_through_fmpy(key, scenario):
     from fmpy.ssp.simulation import simulate_ssp
-    path = ROOT / "target" / "ssp" / f"{name}.ssp"
+    robot, n, controller = key
+    system = f"{robot}_Loop_Sensors" if controller == "RnnDsc" else f"{robot}_Loop_Composite_Sensors"
+    path = ROOT / "target" / "ssp" / f"{system}.ssp"
     if not path.is_file():
         pytest.fail(f"{path} is missing: {MISSING_HINT}", pytrace=False)
-    n, harness, bound = CASES[name]
-    r = simulate_ssp(str(path), stop_time=10.0, step_size=1e-3)
+    sets = SCENARIOS[scenario](robot)
+    parameters = SimpleNamespace(parameters=[SimpleNamespace(name=k, value=v) for k, v in sets.items()])
+    r = simulate_ssp(str(path), stop_time=10.0, step_size=1e-3, parameter_set=parameters)
     t = r["time"]
     steady = (t >= 2.0) & (t < 10.0)
     mse = [float(np.mean((r[f"plant.q[{i}]"][steady] - r[f"controller.q_d[{i}]"][steady]) ** 2))
            for i in range(1, n + 1)]
     worst = max(mse)
-    assert np.isfinite(worst) and worst <= bound, (name, mse)
-    assert abs(worst / harness - 1.0) < 0.01, (name, worst, harness)
+    harness = HARNESS[key][scenario]
+    assert np.isfinite(worst), (system, scenario, mse)
+    assert abs(worst / harness - 1.0) < 0.01, (system, scenario, worst, harness)
+    if (robot, scenario) not in OUTSIDE:
+        limit = BOUND[controller] * (3.0 if scenario == "2 kg unknown" else 1.0)
+        assert worst <= limit, (system, scenario, mse)

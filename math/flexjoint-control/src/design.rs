@@ -615,7 +615,13 @@ impl RobotDesign {
         ]
     }
 
-    /// The composite archive's slow model and gains.
+    /// The composite archive's slow model and gains, and the reference's
+    /// flat point as its feedforward (`reference_feedforward`: with the
+    /// archive's robot model the arm's, the same feedforward as the
+    /// RnnDsc archive's; chosen on the tuning family, Gauss-Seidel behind
+    /// the sensors: the worst joint's MSE median 6.2e-9 against 1.5e-7
+    /// without, 95th percentile 2.0e-8 against 7.8e-7; 2 kg unknown 37 of 40
+    /// arms within 1e-4 either way, median 1.2e-7 against 5.3e-7).
     pub fn composite_gains(&self) -> Defaults {
         let r = &self.rule;
         let slow = JointModel::slow_model(&self.design_joints());
@@ -627,6 +633,7 @@ impl RobotDesign {
             ("K_v", self.per(|j| r.composite_k_v(j))),
             ("K_i", self.per(|j| r.composite_k_i(j))),
             ("output_timing", DefaultValue::Integer(1)),
+            ("reference_feedforward", DefaultValue::Bool(true)),
         ]
     }
 

@@ -44,6 +44,24 @@ impl Scalar for f64 {
     }
 }
 
+/// `+=` and `-=` of a scalar type from its `+` and `-`.
+macro_rules! assign_from_binary_ops {
+    ($t:ty) => {
+        impl AddAssign for $t {
+            #[inline]
+            fn add_assign(&mut self, o: $t) {
+                *self = *self + o;
+            }
+        }
+        impl SubAssign for $t {
+            #[inline]
+            fn sub_assign(&mut self, o: $t) {
+                *self = *self - o;
+            }
+        }
+    };
+}
+
 /// Dual number `re + du * eps`, `eps^2 = 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Dual {
@@ -102,18 +120,7 @@ impl Div for Dual {
         }
     }
 }
-impl AddAssign for Dual {
-    #[inline]
-    fn add_assign(&mut self, o: Dual) {
-        *self = *self + o;
-    }
-}
-impl SubAssign for Dual {
-    #[inline]
-    fn sub_assign(&mut self, o: Dual) {
-        *self = *self - o;
-    }
-}
+assign_from_binary_ops!(Dual);
 impl Scalar for Dual {
     #[inline]
     fn cst(x: f64) -> Self {
@@ -201,18 +208,7 @@ impl Neg for Jet2 {
         Jet2(self.0.map(|x| -x))
     }
 }
-impl AddAssign for Jet2 {
-    #[inline]
-    fn add_assign(&mut self, o: Jet2) {
-        *self = *self + o;
-    }
-}
-impl SubAssign for Jet2 {
-    #[inline]
-    fn sub_assign(&mut self, o: Jet2) {
-        *self = *self - o;
-    }
-}
+assign_from_binary_ops!(Jet2);
 impl Scalar for Jet2 {
     #[inline]
     fn cst(x: f64) -> Self {

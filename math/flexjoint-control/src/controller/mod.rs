@@ -188,9 +188,12 @@ pub struct ControllerParams {
     /// composite when asked (it then takes it as its plan feedforward).
     pub reference_feedforward: bool,
     /// The links' coupled rigid-body model (the robot file's), if the
-    /// controller carries one: with `coupled_feedforward` the flat point fed
-    /// forward is the whole arm's ([`NominalArm::flat_point`]), else each
-    /// joint's own.
+    /// controller carries one: with `coupled_feedforward` (the default) the
+    /// flat point fed forward is the whole arm's ([`NominalArm::flat_point`]),
+    /// else each joint's own. Chosen on the tuning family (Gauss-Seidel,
+    /// behind the sensors, the RNN-DSC's worst joint over 2-10 s): median
+    /// 1.6e-8 against 1.0e-7 per joint, largest 7.7e-8 against 1.9e-6; with
+    /// 2 kg unknown 39 of 40 arms within 1e-5 against 38.
     pub arm: Option<NominalArm>,
     pub coupled_feedforward: bool,
     pub start: StartParams,
@@ -209,7 +212,12 @@ impl ControllerParams {
     /// The defaults of an RNN-DSC controller of `n` joints: the real-loop law,
     /// `u_max` = [`DEFAULT_U_MAX`], the nominal model of
     /// [`NominalJoint::for_joints`], the built-in reference, the shaped start
-    /// on a single joint.
+    /// (on any number of joints: a start from rest onto a moving reference
+    /// is what the plan is for; on the two-link preset, whose unplanned start
+    /// saturates `u_max`, the worst joint's MSE over 2-10 s behind the
+    /// sensors is 6.5e-6 against 2.0e-5 (Jacobi 1.2e-5 against 3.3e-5), on
+    /// the three-link 6.3e-7 either way, and on the tuning family no arm's
+    /// count within 1e-5 changes).
     pub fn rnn_dsc(n: usize) -> Self {
         let slow = CompositeParams::single_link(crate::SlowLaw::ComputedTorque);
         Self {
@@ -229,7 +237,7 @@ impl ControllerParams {
             refs: vec![SineReference::default(); n],
             u_max: vec![DEFAULT_U_MAX; n],
             nominal: NominalJoint::for_joints(n),
-            start_shaping: n == 1,
+            start_shaping: true,
             reference_feedforward: true,
             arm: None,
             coupled_feedforward: true,
