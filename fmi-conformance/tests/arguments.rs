@@ -455,14 +455,8 @@ fn step_sizes_times_and_model_exchange_arguments() {
                     s == OK && last == t,
                     || format!("{} {last} vs {t}", status_name(s)),
                 );
-                let outs: Vec<Vr> = fmu
-                    .md
-                    .variables
-                    .iter()
-                    .filter(|v| v.causality == "output")
-                    .map(|v| v.value_reference)
-                    .collect();
-                // Each output is finite, or fmi2Error says it cannot be
+                let outs: Vec<Vr> = fmi_conformance::archive::reals(&fmu.md, "output");
+                // Each Real output is finite, or fmi2Error says it cannot be
                 // computed: never a silently wrong number.
                 for &vr in &outs {
                     inst.log.clear();

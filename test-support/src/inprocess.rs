@@ -54,7 +54,7 @@ pub fn controller(n: usize, gamma: f64, seed: u64) -> Controller {
 /// `RnnDscController*.fmu` with its defaults and `seed`: the law's own for
 /// n = 1; for n = 2 the `[defaults]` `cargo xtask bundle` writes into
 /// RnnDscController2 (the design rule's on the two-link preset), applied
-/// by the controller archive's own parameter table.
+/// by the controller archive's own parameter table, with the preset's arm.
 pub fn default_controller(n: usize, seed: u64) -> Controller {
     let mut p = if n == 2 {
         let design = flexjoint_control::RobotDesign::planar(&robot(2));
@@ -73,13 +73,20 @@ pub fn default_controller(n: usize, seed: u64) -> Controller {
                 (k.to_string(), v)
             })
             .collect();
+        // The archive carries the preset's robot file: its links are the
+        // controller's nominal arm.
+        let arm = flexjoint_control::NominalArm::new(
+            flexjoint_dynamics::spatial::SpatialRobot::from_planar(&robot(2)),
+        )
+        .expect("the preset is valid");
         fmu_controller::ControllerFile {
             model_identifier: "RnnDscController2".into(),
             law: "rnn-dsc".into(),
             n,
+            robot: Some("robot.toml".into()),
             defaults: Some(table),
         }
-        .settings()
+        .settings(Some(arm))
         .expect("the rule's defaults apply")
         .2
     } else {

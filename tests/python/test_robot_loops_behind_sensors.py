@@ -14,7 +14,9 @@ harness's Jacobi run (`studies::families`, the presets' table of
 docs/robots.md) within 1 %, and stays within the acceptance's bounds
 (RNN-DSC 1e-5, composite 1e-4; x3 with the unknown payload) where the
 harness does: FlexJointPlant3 with 2 kg unknown is not (a 2 kg mass at the
-tip of a 0.3 kg link), and its row asserts only the agreement.
+tip of a 0.3 kg link): the RNN-DSC's row asserts the agreement, the
+composite's that the loop is reported lost (fmi2Discard), as the harness
+loses it.
 """
 
 from __future__ import annotations
@@ -51,11 +53,11 @@ def unknown_payload(robot: str) -> dict[str, float]:
 
 
 def coulomb(robot: str) -> dict[str, float]:
+    """Coulomb friction on every joint, smoothed as in the harness."""
+    sets = {"plant.coulomb_velocity": COULOMB_VELOCITY}
     if robot == "FlexJointArm7":
-        sets = {f"plant.Fc[{i + 1}]": f for i, f in enumerate(ARM7_COULOMB)}
-        sets["plant.coulomb_velocity"] = COULOMB_VELOCITY
-        return sets
-    return {}
+        sets.update({f"plant.Fc[{i + 1}]": f for i, f in enumerate(ARM7_COULOMB)})
+    return sets
 
 
 SCENARIOS = {"nominal": lambda robot: {}, "2 kg unknown": unknown_payload, "Coulomb": coulomb}
@@ -64,10 +66,11 @@ SCENARIOS = {"nominal": lambda robot: {}, "2 kg unknown": unknown_payload, "Coul
 # from `target/release/families --files robots/arm7.toml,robots/three-link-coulomb.toml
 # --order jacobi [--payload 2 | --coulomb]`.
 HARNESS = {
-    ("FlexJointArm7", 7, "RnnDsc"): {"nominal": 3.41e-7, "2 kg unknown": None, "Coulomb": None},
-    ("FlexJointArm7", 7, "Composite"): {"nominal": None, "2 kg unknown": None, "Coulomb": None},
-    ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 6.29e-7, "2 kg unknown": None, "Coulomb": None},
-    ("FlexJointPlant3", 3, "Composite"): {"nominal": None, "2 kg unknown": None, "Coulomb": None},
+    ("FlexJointArm7", 7, "RnnDsc"): {"nominal": 3.36e-7, "2 kg unknown": 3.17e-7, "Coulomb": 3.59e-7},
+    ("FlexJointArm7", 7, "Composite"): {"nominal": 1.87e-8, "2 kg unknown": 7.63e-7, "Coulomb": 1.18e-7},
+    ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 6.29e-7, "2 kg unknown": 7.84e-2, "Coulomb": 5.94e-7},
+    # None: the harness loses the loop (at 2.87 s, joint 3).
+    ("FlexJointPlant3", 3, "Composite"): {"nominal": 8.25e-7, "2 kg unknown": None, "Coulomb": 7.92e-7},
 }
 BOUND = {"RnnDsc": 1e-5, "Composite": 1e-4}
 OUTSIDE = {("FlexJointPlant3", "2 kg unknown")}
@@ -76,7 +79,7 @@ CASES = [(key, scenario) for key in HARNESS for scenario in SCENARIOS]
 
 
 @pytest.mark.parametrize("key,scenario", CASES, ids=[f"{k[0]}-{k[2]}-{s}" for k, s in CASES])
-def test_robot_loop_behind_sensors_tracks_through_fmpy(key, scenario):
+def test_robot_loop_behind_sensors_tracks_through_fmpy(key, scenario, capfd):
     from fmpy.ssp.simulation import simulate_ssp
     robot, n, controller = key
     system = f"{robot}_Loop_Sensors" if controller == "RnnDsc" else f"{robot}_Loop_Composite_Sensors"
@@ -85,13 +88,19 @@ def test_robot_loop_behind_sensors_tracks_through_fmpy(key, scenario):
         pytest.fail(f"{path} is missing: {MISSING_HINT}", pytrace=False)
     sets = SCENARIOS[scenario](robot)
     parameters = SimpleNamespace(parameters=[SimpleNamespace(name=k, value=v) for k, v in sets.items()])
+    harness = HARNESS[key][scenario]
+    if harness is None:
+        # The controller ends the run with fmi2Discard naming the lost joint.
+        with pytest.raises(Exception, match="discard"):
+            simulate_ssp(str(path), stop_time=10.0, step_size=1e-3, parameter_set=parameters)
+        assert "the loop is lost: |q[3] - q_cmd[3]|" in capfd.readouterr().out
+        return
     r = simulate_ssp(str(path), stop_time=10.0, step_size=1e-3, parameter_set=parameters)
     t = r["time"]
     steady = (t >= 2.0) & (t < 10.0)
     mse = [float(np.mean((r[f"plant.q[{i}]"][steady] - r[f"controller.q_d[{i}]"][steady]) ** 2))
            for i in range(1, n + 1)]
     worst = max(mse)
-    harness = HARNESS[key][scenario]
     assert np.isfinite(worst), (system, scenario, mse)
     assert abs(worst / harness - 1.0) < 0.01, (system, scenario, worst, harness)
     if (robot, scenario) not in OUTSIDE:

@@ -581,8 +581,14 @@ impl RobotDesign {
 
     /// The RnnDsc archive's gains: the paper's law's `paper.K_nom`,
     /// `paper.gain_s2`, the inertia its step rule's loop gains are taken
-    /// with (`paper.loop_inertia = m_eff`, the one `K_nom`'s rule uses) and
-    /// the singular-perturbation law's `sp.*`.
+    /// with (`paper.loop_inertia = m_eff`, the one `K_nom`'s rule uses), the
+    /// singular-perturbation law's `sp.*` and the planned start
+    /// (`start_shaping`: a start from rest onto a moving reference is what
+    /// the plan is for; on the two-link preset, whose unplanned start
+    /// saturates `u_max`, the worst joint's MSE over 2-10 s behind the
+    /// sensors is 6.5e-6 against 2.0e-5, Jacobi 1.2e-5 against 3.3e-5; on
+    /// the three-link 6.3e-7 either way; on the tuning family no arm's count
+    /// within its bound changes).
     pub fn rnn_dsc_gains(&self) -> Defaults {
         let r = &self.rule;
         let k_nom: Vec<f64> = self.joints.iter().map(JointModel::k_nom).collect();
@@ -612,6 +618,7 @@ impl RobotDesign {
                 "sp.motor_loop_gain_max",
                 DefaultValue::Real(r.fast_loop_gain),
             ),
+            ("start_shaping", DefaultValue::Bool(true)),
         ]
     }
 

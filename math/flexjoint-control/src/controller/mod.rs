@@ -212,12 +212,8 @@ impl ControllerParams {
     /// The defaults of an RNN-DSC controller of `n` joints: the real-loop law,
     /// `u_max` = [`DEFAULT_U_MAX`], the nominal model of
     /// [`NominalJoint::for_joints`], the built-in reference, the shaped start
-    /// (on any number of joints: a start from rest onto a moving reference
-    /// is what the plan is for; on the two-link preset, whose unplanned start
-    /// saturates `u_max`, the worst joint's MSE over 2-10 s behind the
-    /// sensors is 6.5e-6 against 2.0e-5 (Jacobi 1.2e-5 against 3.3e-5), on
-    /// the three-link 6.3e-7 either way, and on the tuning family no arm's
-    /// count within 1e-5 changes).
+    /// on a single joint (a robot-file build's design turns it on for any
+    /// number: `RobotDesign::rnn_dsc_gains`).
     pub fn rnn_dsc(n: usize) -> Self {
         let slow = CompositeParams::single_link(crate::SlowLaw::ComputedTorque);
         Self {
@@ -237,7 +233,7 @@ impl ControllerParams {
             refs: vec![SineReference::default(); n],
             u_max: vec![DEFAULT_U_MAX; n],
             nominal: NominalJoint::for_joints(n),
-            start_shaping: true,
+            start_shaping: n == 1,
             reference_feedforward: true,
             arm: None,
             coupled_feedforward: true,
