@@ -200,13 +200,13 @@ def run(cases: list, quick: bool = False, report: bool = True) -> dict:
                     own_floor=own["tau_L 5 N.m at 5 s"])
     mine.append(e)
 
-    # 4. Two joints with the limit on FlexJointPlant2 (archive defaults: the real-loop law,
-    # no start shaping for n >= 2), the same with the per-joint plan, the paper's law clipped.
+    # 4. Two joints with the limit on FlexJointPlant2 (archive defaults: the real-loop law
+    # with the planned start), the same without the plan, the paper's law clipped.
     two = {"ref_amplitude[1]": 0.5, "ref_amplitude[2]": 0.5, "ref_phase[2]": 1.0,
            "u_max[1]": U_MAX, "u_max[2]": U_MAX}
     for key, extra, gname in (("rl", {}, "sp.gamma"),
                               ("paper", {"law": PAPER}, "paper.gamma"),
-                              ("rl_shaped", {"start_shaping": True}, "sp.gamma")):
+                              ("rl_unshaped", {"start_shaping": False}, "sp.gamma")):
         for g in GAMMAS:
             e, _ = run_case(f"limit_two_link_{key}_gamma{g}_seed0", "RnnDscController2",
                             "FlexJointPlant2", {**two, **extra, gname: g}, seed=0,
@@ -395,8 +395,8 @@ def write_report(cases, meta):
     L.append("")
     L.append("| law | gamma | diverged | MSE (both joints) | peak abs(u) [N.m] | max abs(u) after 1 s [N.m] |")
     L.append("|---|---|---|---|---|---|")
-    for grp, label in (("two_link_rl", "real-loop law (archive defaults: no start shaping)"),
-                       ("two_link_rl_shaped", "real-loop law with start_shaping = true (per-joint plan)"),
+    for grp, label in (("two_link_rl", "real-loop law (archive defaults: the planned start)"),
+                       ("two_link_rl_unshaped", "real-loop law with start_shaping = false"),
                        ("two_link_paper", "paper's law (law = 2), clipped")):
         for c in [c for c in cases if c["limits"]["group"] == grp]:
             L.append(f"| {label} | {gamma_of(c)} | {'yes' if c['diverged'] else 'no'} | {fmt(c['mse'])} | "
