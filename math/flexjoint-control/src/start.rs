@@ -488,10 +488,42 @@ impl StartPlan {
         qf: &[f64],
         dqf: &[f64],
     ) -> Result<Self, crate::ParamError> {
+        Self::check(nominal, u_max, params, q)?;
+        let n = nominal.len();
+        assert!(refs.len() == n);
+        let mut joints = Vec::with_capacity(n);
+        for i in 0..n {
+            joints.push(plan_joint(
+                &nominal[i],
+                &refs[i],
+                params.margin * u_max[i],
+                &params,
+                t0,
+                [q[i], dq[i], qf[i], dqf[i]],
+            ));
+        }
+        let x0 = [q, dq, qf, dqf].concat();
+        Ok(Self {
+            params,
+            t0,
+            x0,
+            joints,
+        })
+    }
+
+    /// Whether a plan can be made with these settings from the angles `q`
+    /// (what [`StartPlan::new`] refuses, without solving for the plan): the
+    /// settings, the nominal model, a finite `u_max` per joint, a nominal
+    /// model slow enough for the plan's sub-steps.
+    pub fn check(
+        nominal: &[NominalJoint],
+        u_max: &[f64],
+        params: StartParams,
+        q: &[f64],
+    ) -> Result<(), crate::ParamError> {
         params.validate()?;
         let n = nominal.len();
-        assert!(refs.len() == n && u_max.len() == n && q.len() == n);
-        let mut joints = Vec::with_capacity(n);
+        assert!(u_max.len() == n && q.len() == n);
         for i in 0..n {
             nominal[i].validate(i)?;
             if !(u_max[i].is_finite() && u_max[i] > 0.0) {
@@ -514,22 +546,8 @@ impl StartPlan {
                     ),
                 ));
             }
-            joints.push(plan_joint(
-                &nominal[i],
-                &refs[i],
-                params.margin * u_max[i],
-                &params,
-                t0,
-                [q[i], dq[i], qf[i], dqf[i]],
-            ));
         }
-        let x0 = [q, dq, qf, dqf].concat();
-        Ok(Self {
-            params,
-            t0,
-            x0,
-            joints,
-        })
+        Ok(())
     }
 
     /// Settings.
@@ -737,12 +755,26 @@ fn plan_joint(
             0.0
         }
     };
+    // H[a][b] (b >= a) sums g(r, a) g(r, b) over r >= b SUB, i.e.
+    // unit[j + (b - a) SUB] unit[j] over j < rows - b SUB: for each lag
+    // d = b - a one running sum over j gives every H[a][a + d] (the same
+    // additions in the same order as summing each entry alone).
+    let mut lagged = vec![vec![0.0; pieces]; pieces];
+    for d in 0..pieces {
+        let mut s = 0.0;
+        let mut j = 0;
+        for b in (d..pieces).rev() {
+            let len = rows - b * SUB;
+            while j < len {
+                s += g(j + b * SUB, b - d) * g(j + b * SUB, b);
+                j += 1;
+            }
+            lagged[d][b - d] = s;
+        }
+    }
     for a in 0..pieces {
         for b in a..pieces {
-            let mut s = 0.0;
-            for r in (b * SUB)..rows {
-                s += g(r, a) * g(r, b);
-            }
+            let mut s = lagged[b - a][a];
             for m_ in 0..4 {
                 s += w_term * unit[rows - a * SUB][m_] * unit[rows - b * SUB][m_] * limit * limit;
             }

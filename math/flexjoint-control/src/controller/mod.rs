@@ -476,10 +476,7 @@ impl Controller {
         };
         let shaping = p.shapes_the_start();
         if shaping {
-            let z = vec![0.0; n];
-            StartPlan::new(
-                &p.nominal, &p.refs, &p.u_max, p.start, start_time, &z, &z, &z, &z,
-            )?;
+            StartPlan::check(&p.nominal, &p.u_max, p.start, &vec![0.0; n])?;
         }
         let mut c = Controller {
             timing: p.timing(),
