@@ -123,6 +123,23 @@ impl Subject {
         self.design.joints.len()
     }
 
+    /// The controller of `kind` as the subject's archive builds it: its
+    /// `[defaults]` and its nominal arm, then `overrides` set as a user
+    /// sets parameters ([`controller_params`]).
+    pub fn controller(
+        &self,
+        kind: Kind,
+        overrides: &[(String, DefaultValue)],
+    ) -> Result<ControllerParams, String> {
+        controller_params(
+            kind,
+            self.n(),
+            &self.defaults(kind),
+            Some(self.arm()),
+            overrides,
+        )
+    }
+
     /// The nominal arm the subject's controllers carry (the robot file's
     /// links, as `cargo xtask bundle` puts the file into the archives).
     pub fn arm(&self) -> NominalArm {

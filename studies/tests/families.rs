@@ -12,7 +12,7 @@ use flexjoint_cosim::{run_system, Config, Orchestration as Master};
 use std::path::{Path, PathBuf};
 use studies::cosim::Orchestration;
 use studies::families::{
-    controller_params, flange_of, run_subject, Kind, Outcome, Scenario, Subject, Unknown, STEADY,
+    flange_of, run_subject, Kind, Outcome, Scenario, Subject, Unknown, STEADY,
 };
 
 fn root() -> PathBuf {
@@ -76,9 +76,7 @@ fn the_family_harness_agrees_with_the_archives() {
             let fmu = run_system(&sys, &cfg).unwrap();
             assert!(!fmu.discarded(), "{system}: {}", fmu.message);
             let series = fmu.series.expect("recorded");
-            let params =
-                controller_params(kind, n, &subject.defaults(kind), Some(subject.arm()), &[])
-                    .unwrap();
+            let params = subject.controller(kind, &[]).unwrap();
             let sc = Scenario {
                 t_end: 1.0,
                 ..Scenario::acceptance(order)
@@ -125,14 +123,7 @@ fn a_seeded_handful_of_family_arms_tracks_behind_sensors() {
             let subject = Subject::of_arm(&arms[k]).unwrap();
             for order in [Orchestration::GaussSeidel, Orchestration::Jacobi] {
                 for (kind, bound) in [(Kind::RnnDsc, 1e-5), (Kind::Composite, 1e-4)] {
-                    let p = controller_params(
-                        kind,
-                        subject.n(),
-                        &subject.defaults(kind),
-                        Some(subject.arm()),
-                        &[],
-                    )
-                    .unwrap();
+                    let p = subject.controller(kind, &[]).unwrap();
                     let o = run_subject(&subject, p, &Scenario::acceptance(order));
                     let id = &subject.id;
                     assert_completed_within_u_max(&o, &format!("{id} {kind:?} {order:?}"));
@@ -194,14 +185,7 @@ fn two_validation_arms_track_behind_sensors() {
             },
             _ => Unknown::default(),
         };
-        let p = controller_params(
-            kind,
-            subject.n(),
-            &subject.defaults(kind),
-            Some(subject.arm()),
-            &[],
-        )
-        .unwrap();
+        let p = subject.controller(kind, &[]).unwrap();
         let o = run_subject(&subject, p, &sc);
         assert_completed_within_u_max(&o, &format!("{id} {kind:?} {unknown}"));
         let m = o.run.worst_mse(2.0, 5.0);

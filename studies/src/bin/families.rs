@@ -17,9 +17,7 @@
 use arm_families::Family;
 use flexjoint_control::{DefaultValue, Severity};
 use studies::cosim::Orchestration;
-use studies::families::{
-    controller_params, flange_of, run_subject, Kind, Outcome, Scenario, Subject, Unknown,
-};
+use studies::families::{flange_of, run_subject, Kind, Outcome, Scenario, Subject, Unknown};
 
 struct Args {
     family: Option<Family>,
@@ -260,7 +258,7 @@ fn main() {
                         _ => (n.clone(), v.clone()),
                     })
                     .collect();
-                let p = controller_params(k, s.n(), &defaults, Some(s.arm()), &sets)?;
+                let p = s.controller(k, &sets)?;
                 Ok(run_subject(s, p, &sc))
             })
             .collect();
