@@ -3,7 +3,8 @@
 //! controller update (`RnnDsc::output` + `advance`, what one fmi2DoStep of
 //! the controller FMU does) for n = 1, 2, 7 joints and 10, 32 hidden neurons;
 //! the singular-perturbation RNN-DSC (n = 1, 7), the composite and the
-//! velocity estimator (n = 1).
+//! velocity estimator (n = 1); the start plan of one joint (what a
+//! controller with `start_shaping` solves at its first step, per joint).
 //!
 //!   cargo bench -p flexjoint-control        (FLEXJOINT_BENCH_QUICK=1: shorter)
 
@@ -15,8 +16,8 @@ use criterion_config::config;
 use episodes::{timed_from_fresh, tracked_state};
 use flexjoint_control::{
     CompositeController, CompositeParams, ControllerInputs, InitScales, RecurrentNet, RnnDsc,
-    RnnDscParams, SlowLaw, SlowModel, SpPlant, SpRnnDsc, SpRnnDscParams, SplitMix64,
-    VelocityEstimator,
+    RnnDscParams, SineReference, SlowLaw, SlowModel, SpPlant, SpRnnDsc, SpRnnDscParams, SplitMix64,
+    StartPlan, VelocityEstimator,
 };
 use std::time::Duration;
 
@@ -168,6 +169,12 @@ fn control(c: &mut Criterion) {
             j += 1;
             black_box(&v);
         })
+    });
+    g.finish();
+    // The start plan of the paper's joint from rest under 50 N m (100 pieces).
+    let mut g = c.benchmark_group("start_plan");
+    g.bench_function(BenchmarkId::new("paper_joint", "n1"), |b| {
+        b.iter(|| StartPlan::from_rest(black_box(SineReference::default()), 50.0).unwrap())
     });
     g.finish();
 }

@@ -192,9 +192,10 @@ impl StartParams {
     }
 
     /// The most pieces a plan has: its bounded least-squares problem is dense
-    /// in them and its cost grows with their cube (one joint: 11 ms at 100
-    /// pieces, 77 ms at 200, 0.59 s at 400, optimized), and it is solved at
-    /// the first sample, at a restart and when a saved state is restored.
+    /// in them and its cost grows with their cube (`cargo bench -p
+    /// flexjoint-control -- start_plan` times the default 100), and it is
+    /// solved at the first sample, at a restart and when a saved state is
+    /// restored.
     pub const MAX_PIECES: usize = 200;
 
     fn pieces(&self) -> usize {
@@ -268,9 +269,9 @@ pub(crate) fn box_qp(h: &[f64], f: &[f64], n: usize) -> Vec<f64> {
         let sl: Vec<f64> = u.iter().map(|x| x + 1.0).collect();
         let su: Vec<f64> = u.iter().map(|x| 1.0 - x).collect();
         let mut rd = vec![0.0; n];
+        mat_vec(h, n, &u, &mut rd);
         for i in 0..n {
-            let hu: f64 = (0..n).map(|j| h[i * n + j] * u[j]).sum();
-            rd[i] = hu - f[i] - zl[i] + zu[i];
+            rd[i] = rd[i] - f[i] - zl[i] + zu[i];
         }
         let mu = (0..n).map(|i| zl[i] * sl[i] + zu[i] * su[i]).sum::<f64>() / (2 * n) as f64;
         let rd_norm = rd.iter().map(|x| x.abs()).fold(0.0, f64::max);
@@ -340,6 +341,33 @@ pub(crate) fn box_qp(h: &[f64], f: &[f64], n: usize) -> Vec<f64> {
     u
 }
 
+/// `y = H x` for a row-major n x n `H`, each row's sum in increasing column
+/// order from -0.0 (the sum of `Iterator::sum`, to the bit), four rows at a
+/// time so their additions overlap.
+fn mat_vec(h: &[f64], n: usize, x: &[f64], y: &mut [f64]) {
+    let mut rows = h.chunks_exact(n);
+    let mut out = y.chunks_exact_mut(4);
+    for y4 in &mut out {
+        let (r0, r1, r2, r3) = (
+            rows.next().unwrap(),
+            rows.next().unwrap(),
+            rows.next().unwrap(),
+            rows.next().unwrap(),
+        );
+        let mut s = [-0.0f64; 4];
+        for j in 0..n {
+            s[0] += r0[j] * x[j];
+            s[1] += r1[j] * x[j];
+            s[2] += r2[j] * x[j];
+            s[3] += r3[j] * x[j];
+        }
+        y4.copy_from_slice(&s);
+    }
+    for (y_i, row) in out.into_remainder().iter_mut().zip(rows) {
+        *y_i = row.iter().zip(x).fold(-0.0, |s, (a, b)| s + a * b);
+    }
+}
+
 fn step_lengths(
     u: &[f64],
     zl: &[f64],
@@ -368,39 +396,56 @@ fn step_lengths(
     (ap, ad)
 }
 
-/// In-place lower Cholesky factor of a symmetric positive definite n x n matrix.
+/// In-place Cholesky factor of a symmetric positive definite n x n matrix
+/// (row-major): on return the upper triangle holds `L^T` (row `j` is column
+/// `j` of the lower factor `L`, `a[j n + i] = L[i][j]` for `i >= j`); the
+/// strict lower triangle is left as it was.
+///
+/// Right-looking: after column `j` of `L` is known it is subtracted from
+/// every later column at once, each entry `a_ij - sum_k L_ik L_jk` taking
+/// its terms in increasing `k` (the order of the textbook dot-product form,
+/// so the factor is the same to the bit), with contiguous, independent
+/// updates the compiler vectorizes.
 fn cholesky(a: &mut [f64], n: usize) {
     for j in 0..n {
-        let mut d = a[j * n + j];
-        for k in 0..j {
-            d -= a[j * n + k] * a[j * n + k];
+        let (done, rest) = a.split_at_mut((j + 1) * n);
+        let row_j = &mut done[j * n..];
+        let d = row_j[j].max(1e-300).sqrt();
+        row_j[j] = d;
+        for x in &mut row_j[j + 1..] {
+            *x /= d;
         }
-        let d = d.max(1e-300).sqrt();
-        a[j * n + j] = d;
-        for i in j + 1..n {
-            let mut s = a[i * n + j];
-            for k in 0..j {
-                s -= a[i * n + k] * a[j * n + k];
+        let row_j = &*row_j;
+        for (r, row_r) in rest.chunks_exact_mut(n).enumerate() {
+            let r = j + 1 + r;
+            let l_rj = row_j[r];
+            for (x, &l_ij) in row_r[r..].iter_mut().zip(&row_j[r..]) {
+                *x -= l_rj * l_ij;
             }
-            a[i * n + j] = s / d;
         }
     }
 }
 
+/// Solves `L L^T x = b` for the factor [`cholesky`] leaves (`L^T` in the
+/// upper triangle), the forward substitution column by column (each `y_i`
+/// takes its terms in increasing `k`, as the row form does).
 fn chol_solve(l: &[f64], n: usize, b: &[f64], x: &mut [f64]) {
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[i * n + k] * x[k];
+    x.copy_from_slice(b);
+    for k in 0..n {
+        let row_k = &l[k * n..(k + 1) * n];
+        let y_k = x[k] / row_k[k];
+        x[k] = y_k;
+        for (x_i, &l_ik) in x[k + 1..].iter_mut().zip(&row_k[k + 1..]) {
+            *x_i -= l_ik * y_k;
         }
-        x[i] = s / l[i * n + i];
     }
     for i in (0..n).rev() {
+        let row_i = &l[i * n..(i + 1) * n];
         let mut s = x[i];
-        for k in i + 1..n {
-            s -= l[k * n + i] * x[k];
+        for (&l_ki, &x_k) in row_i[i + 1..].iter().zip(&x[i + 1..]) {
+            s -= l_ki * x_k;
         }
-        x[i] = s / l[i * n + i];
+        x[i] = s / row_i[i];
     }
 }
 
@@ -850,6 +895,75 @@ mod tests {
         assert!((e[(2, 2)] - (-2.1f64).exp()).abs() < 1e-13);
         let e = expm(&m, 50.0);
         assert!((e[(0, 0)] - (100.0f64).cos()).abs() < 1e-9);
+    }
+
+    /// The textbook dot-product (Cholesky-Crout) factor and substitutions:
+    /// the order of operations the right-looking [`cholesky`] and
+    /// [`chol_solve`] keep.
+    fn dot_product_solve(a: &[f64], n: usize, b: &[f64]) -> Vec<f64> {
+        let mut l = a.to_vec();
+        for j in 0..n {
+            let mut d = l[j * n + j];
+            for k in 0..j {
+                d -= l[j * n + k] * l[j * n + k];
+            }
+            let d = d.max(1e-300).sqrt();
+            l[j * n + j] = d;
+            for i in j + 1..n {
+                let mut s = l[i * n + j];
+                for k in 0..j {
+                    s -= l[i * n + k] * l[j * n + k];
+                }
+                l[i * n + j] = s / d;
+            }
+        }
+        let mut x = vec![0.0; n];
+        for i in 0..n {
+            let mut s = b[i];
+            for k in 0..i {
+                s -= l[i * n + k] * x[k];
+            }
+            x[i] = s / l[i * n + i];
+        }
+        for i in (0..n).rev() {
+            let mut s = x[i];
+            for k in i + 1..n {
+                s -= l[k * n + i] * x[k];
+            }
+            x[i] = s / l[i * n + i];
+        }
+        x
+    }
+
+    #[test]
+    fn factor_and_products_are_those_of_the_textbook_order_to_the_bit() {
+        let mut rng = crate::SplitMix64::new(7);
+        for n in [1, 2, 3, 5, 8, 31, 100] {
+            // H = G G^T + n I, symmetric positive definite.
+            let g: Vec<f64> = (0..n * n).map(|_| rng.next_f64() - 0.5).collect();
+            let mut h = vec![0.0; n * n];
+            for i in 0..n {
+                for j in 0..n {
+                    h[i * n + j] = (0..n).map(|k| g[i * n + k] * g[j * n + k]).sum::<f64>();
+                }
+                h[i * n + i] += n as f64;
+            }
+            let b: Vec<f64> = (0..n).map(|_| rng.next_f64() - 0.5).collect();
+            let mut l = h.clone();
+            cholesky(&mut l, n);
+            let mut x = vec![0.0; n];
+            chol_solve(&l, n, &b, &mut x);
+            let want = dot_product_solve(&h, n, &b);
+            for i in 0..n {
+                assert_eq!(x[i].to_bits(), want[i].to_bits(), "n = {n}, x[{i}]");
+            }
+            let mut y = vec![0.0; n];
+            mat_vec(&h, n, &b, &mut y);
+            for i in 0..n {
+                let want: f64 = (0..n).map(|j| h[i * n + j] * b[j]).sum();
+                assert_eq!(y[i].to_bits(), want.to_bits(), "n = {n}, (H b)[{i}]");
+            }
+        }
     }
 
     #[test]
