@@ -56,6 +56,19 @@ def pytest_configure(config):
         "sweeps, other masters); `cargo xtask test --quick` leaves them out, `cargo xtask test` runs them")
 
 
+def pytest_sessionfinish(session):
+    """A pytest-xdist worker hands its agreement figures to the controller."""
+    workeroutput = getattr(session.config, "workeroutput", None)
+    if workeroutput is not None:
+        workeroutput["agreement"] = dict(AGREEMENT)
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_testnodedown(node, error):
+    """pytest-xdist's controller collects each worker's agreement figures."""
+    AGREEMENT.update(getattr(node, "workeroutput", {}).get("agreement", {}))
+
+
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
     if not AGREEMENT:
         return

@@ -165,9 +165,9 @@ impl Parts {
 /// default tier runs every test: rustfmt, clippy, the archives, `cargo test
 /// --workspace` (the FMI conformance harness included), valgrind's leak
 /// check on the archives' release binaries, pytest with fmpy. The venv is
-/// made (network, unpacking) while the Rust builds run, and the leak check
-/// runs beside pytest. The paper's full reproduction is `cargo xtask
-/// reproduce`'s.
+/// made (network, unpacking) while the Rust builds run; once the tests are
+/// built, the Rust tests and the leak check run beside pytest. The paper's
+/// full reproduction is `cargo xtask reproduce`'s.
 fn test(args: &[String]) -> Result<(), String> {
     let tier = match args {
         [] => Tier::Standard,
@@ -217,14 +217,9 @@ fn test_tier(
             run(cargo().args(["test", "--workspace", "--lib", "--bins"]))
         })?;
     } else {
-        let mut test = cargo();
-        test.args(["test", "--workspace"]);
-        if tier == Tier::Standard {
-            // The first STANDARD_SEQUENCES of each FMU's seeded random call
-            // sequences (the same seed, so a prefix of --full's).
-            test.env("CONFORMANCE_SEQUENCES", STANDARD_SEQUENCES.to_string());
-        }
-        parts.time("cargo test", || run(&mut test))?;
+        parts.time("test build", || {
+            run(cargo().args(["test", "--workspace", "--no-run"]))
+        })?;
     }
     let (py, venv_s) = venv
         .join()
@@ -235,6 +230,11 @@ fn test_tier(
         .push(("venv (beside the builds)".into(), venv_s, 0.0));
     let mut pytest = Command::new(&py);
     pytest.args(["-m", "pytest", "-q", "--durations=15", "tests/python"]);
+    // A worker per core (pytest-xdist), each test file on one worker so that
+    // a module's fixtures (the SSP masters' runs, the sweeps' scheduler) are
+    // made once.
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    pytest.args(["-n", &cores.to_string(), "--dist", "loadfile"]);
     if tier == Tier::Quick {
         pytest.args(["-m", "not slow"]);
         return parts.time("pytest", || run(&mut pytest));
@@ -248,6 +248,10 @@ fn test_tier(
         "FLEXJOINT_RUNNER",
         root().join("target/debug/flexjoint-cosim"),
     );
+    // The three runs share nothing but the archives they read, and none of
+    // them keeps both cores busy alone: the leak check is one process, pytest
+    // mostly one, the test binaries run one after the other. Side by side
+    // they fill the machine.
     let leaks = parts.time("valgrind start", || {
         if tier == Tier::Full {
             start_leak_check(FULL_LEAK_CYCLES, true)
@@ -255,9 +259,70 @@ fn test_tier(
             start_leak_check(LEAK_CYCLES, false)
         }
     })?;
+    let mut test = cargo();
+    test.args(["test", "--workspace"]);
+    if tier == Tier::Standard {
+        // The first STANDARD_SEQUENCES of each FMU's seeded random call
+        // sequences (the same seed, so a prefix of --full's).
+        test.env("CONFORMANCE_SEQUENCES", STANDARD_SEQUENCES.to_string());
+    }
+    let cargo_tests = parts.time("cargo test start", || Background::start(test, "cargo-test"))?;
     let tested = parts.time("pytest", || run(&mut pytest));
+    let cargo_tested = parts.time("cargo test rest", || cargo_tests.finish());
     let checked = parts.time("valgrind rest", || finish_leak_check(leaks));
-    tested.and(checked)
+    tested.and(cargo_tested).and(checked)
+}
+
+/// A command run beside others with its output in a log
+/// (`target/test-logs/NAME.log`), shown when it ends: the summary lines of a
+/// test run that passed, the whole log of one that failed.
+struct Background {
+    shown: String,
+    log: PathBuf,
+    child: std::process::Child,
+}
+
+impl Background {
+    fn start(mut cmd: Command, name: &str) -> Result<Self, String> {
+        let dir = root().join("target/test-logs");
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let log = dir.join(format!("{name}.log"));
+        let file = std::fs::File::create(&log).map_err(|e| format!("{}: {e}", log.display()))?;
+        let err = file.try_clone().map_err(|e| e.to_string())?;
+        let shown = format!("{cmd:?}");
+        eprintln!("xtask: {shown} > {} (beside pytest)", log.display());
+        let child = cmd
+            .current_dir(root())
+            .stdout(file)
+            .stderr(err)
+            .spawn()
+            .map_err(|e| format!("{shown}: {e}"))?;
+        Ok(Self { shown, log, child })
+    }
+
+    fn finish(mut self) -> Result<(), String> {
+        let status = self.child.wait().map_err(|e| e.to_string())?;
+        let text = std::fs::read_to_string(&self.log).unwrap_or_default();
+        if status.success() {
+            for line in text.lines().filter(|l| {
+                let l = l.trim_start();
+                l.starts_with("Running")
+                    || l.starts_with("Doc-tests")
+                    || l.starts_with("test result")
+            }) {
+                eprintln!("{line}");
+            }
+            eprintln!("xtask: {} passed (log: {})", self.shown, self.log.display());
+            Ok(())
+        } else {
+            eprintln!("{text}");
+            Err(format!(
+                "{} failed with {status} (log: {})",
+                self.shown,
+                self.log.display()
+            ))
+        }
+    }
 }
 
 /// The valgrind processes of a leak check with their logs.
@@ -272,7 +337,7 @@ struct LeakCheck {
 /// on the archives' release binaries, in the background: with `per_fmu`
 /// one valgrind process per FMU, all at once (a log per FMU), else one
 /// process for every FMU, which starts valgrind once (a leak's stack names
-/// the FMU's library) and keeps to one core beside pytest. Installs
+/// the FMU's library) and keeps to one core beside the other tests. Installs
 /// valgrind (Debian's package) when it is missing and the user is root.
 fn start_leak_check(cycles: usize, per_fmu: bool) -> Result<LeakCheck, String> {
     let has_valgrind = Command::new("valgrind")
