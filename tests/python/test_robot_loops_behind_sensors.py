@@ -67,7 +67,7 @@ SCENARIOS = {"nominal": lambda robot: {}, "2 kg unknown": unknown_payload, "Coul
 # --order jacobi [--payload 2 | --coulomb]`.
 HARNESS = {
     ("FlexJointArm7", 7, "RnnDsc"): {"nominal": 3.36e-7, "2 kg unknown": 3.17e-7, "Coulomb": 3.59e-7},
-    ("FlexJointArm7", 7, "Composite"): {"nominal": 1.87e-8, "2 kg unknown": 7.63e-7, "Coulomb": 1.18e-7},
+    ("FlexJointArm7", 7, "Composite"): {"nominal": 3.54e-8, "2 kg unknown": 2.59e-6, "Coulomb": 2.44e-7},
     ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 6.29e-7, "2 kg unknown": 7.84e-2, "Coulomb": 5.94e-7},
     # None: the harness loses the loop (at 2.87 s, joint 3).
     ("FlexJointPlant3", 3, "Composite"): {"nominal": 8.25e-7, "2 kg unknown": None, "Coulomb": 7.92e-7},

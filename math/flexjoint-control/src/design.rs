@@ -350,6 +350,20 @@ pub const PRESET_REF_AMPLITUDE: f64 = 1.0;
 /// on 22 (95th percentile 5.3e-6 against 9.4e-6; docs/robots.md).
 pub const SPATIAL_SP_GAMMA: f64 = 20.0;
 
+/// The composite's integral ratio on a spatial arm, `K_i = 0.15 w_s^3`.
+/// Chosen on the tuning family among 0.1, 0.15, 0.2 and 0.3 (the arms within
+/// the acceptance's bound summed over its eight scenarios, nominal, 2 kg
+/// unknown, 2 kg in the file and Coulomb in both orders, then the fewest
+/// lost): with a 2 kg payload it does not know the composite stays within
+/// 1e-4 on 40 of 40 arms in both orders (0.3: 37 and 37, largest 5.6e-3 and
+/// 7.0e-3), at a nominal median of 8.5e-9 against 6.2e-9 (docs/robots.md).
+pub const SPATIAL_COMPOSITE_INTEGRAL_RATIO: f64 = 0.15;
+
+/// The composite's integral ratio on a planar chain, `K_i = 0.3 w_s^3`: the
+/// families hold no planar chain, so this is the planar presets' value as
+/// they were tuned.
+pub const PLANAR_COMPOSITE_INTEGRAL_RATIO: f64 = 0.3;
+
 /// `sp_Gamma` of a planar chain of two or more joints' RnnDsc: the network
 /// does not adapt (the law's default, `SpRnnDscParams::for_joints`; a single
 /// link keeps the law's 20). The families hold no planar chain, so this
@@ -414,7 +428,10 @@ impl Rule {
             fast_loop_gain: 0.25,
             velocity_filter_ratio: 10.0,
             integral_ratio: 0.3,
-            composite_integral_ratio: 0.3,
+            composite_integral_ratio: match class {
+                RobotClass::Planar => PLANAR_COMPOSITE_INTEGRAL_RATIO,
+                RobotClass::Spatial => SPATIAL_COMPOSITE_INTEGRAL_RATIO,
+            },
             network_gamma: match class {
                 RobotClass::Planar => PLANAR_SP_GAMMA,
                 RobotClass::Spatial => SPATIAL_SP_GAMMA,

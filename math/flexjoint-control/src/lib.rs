@@ -52,8 +52,9 @@ pub use controller::{
 };
 pub use design::{
     DefaultValue, Defaults, Finding, JointModel, PathRange, RobotClass, RobotDesign, Rule,
-    Severity, ValidatedRegion, PLANAR_SLOW_BANDWIDTH, PLANAR_SP_GAMMA, PRESET_REF_AMPLITUDE,
-    ROBOT_REF_AMPLITUDE, SPATIAL_SLOW_BANDWIDTH, SPATIAL_SP_GAMMA, VALIDATED,
+    Severity, ValidatedRegion, PLANAR_COMPOSITE_INTEGRAL_RATIO, PLANAR_SLOW_BANDWIDTH,
+    PLANAR_SP_GAMMA, PRESET_REF_AMPLITUDE, ROBOT_REF_AMPLITUDE, SPATIAL_COMPOSITE_INTEGRAL_RATIO,
+    SPATIAL_SLOW_BANDWIDTH, SPATIAL_SP_GAMMA, VALIDATED,
 };
 #[cfg(feature = "study-hooks")]
 pub use dsc::HOracle;
