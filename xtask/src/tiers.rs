@@ -135,6 +135,12 @@ fn test_tier(
         parts.time("unit tests", || {
             run(cargo().args(["test", "--workspace", "--lib", "--bins"]))
         })?;
+        // The runner pytest drives (below), which the unit tests do not
+        // build; with the workspace's features, so no dependency is
+        // compiled again.
+        parts.time("runner", || {
+            run(cargo().args(["build", "--workspace", "--bin", "flexjoint-cosim"]))
+        })?;
     } else {
         parts.time("test build", || {
             run(cargo().args(["test", "--workspace", "--no-run"]))
@@ -154,19 +160,20 @@ fn test_tier(
     // made once.
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     pytest.args(["-n", &cores.to_string(), "--dist", "loadfile"]);
-    if tier == Tier::Quick {
-        pytest.args(["-m", "not slow"]);
-        return parts.time("pytest", || run(&mut pytest));
-    }
     // The runner the pytest cases compare with fmpy and drive SSP systems
-    // and sweeps with: the debug build `cargo test --workspace` has just
-    // made for its integration tests (the FMUs do the work, so it runs
-    // those cases about as fast as a release build, without a fourth build
-    // of the workspace; its numbers are the same to the bit).
+    // and sweeps with: the debug build made above (by `cargo test
+    // --workspace` for its integration tests in the default tier; the FMUs
+    // do the work, so it runs those cases about as fast as a release build,
+    // without a fourth build of the workspace; its numbers are the same to
+    // the bit).
     pytest.env(
         "FLEXJOINT_RUNNER",
         root().join("target/debug/flexjoint-cosim"),
     );
+    if tier == Tier::Quick {
+        pytest.args(["-m", "not slow"]);
+        return parts.time("pytest", || run(&mut pytest));
+    }
     // The three runs share nothing but the archives they read, and none of
     // them keeps both cores busy alone: the leak check is one process, pytest
     // mostly one, the test binaries run one after the other. Side by side
