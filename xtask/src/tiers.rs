@@ -213,16 +213,8 @@ impl Background {
         let dir = root().join("target/test-logs");
         std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         let log = dir.join(format!("{name}.log"));
-        let file = std::fs::File::create(&log).map_err(|e| format!("{}: {e}", log.display()))?;
-        let err = file.try_clone().map_err(|e| e.to_string())?;
         let shown = format!("{cmd:?}");
-        eprintln!("xtask: {shown} > {} (beside pytest)", log.display());
-        let child = cmd
-            .current_dir(root())
-            .stdout(file)
-            .stderr(err)
-            .spawn()
-            .map_err(|e| format!("{shown}: {e}"))?;
+        let child = spawn_logged(&mut cmd, &log)?;
         Ok(Self { shown, log, child })
     }
 
@@ -249,6 +241,19 @@ impl Background {
             ))
         }
     }
+}
+
+/// Starts `cmd` in the workspace root with its standard output and error
+/// in the file `log`, in the background.
+fn spawn_logged(cmd: &mut Command, log: &std::path::Path) -> Result<std::process::Child, String> {
+    let file = std::fs::File::create(log).map_err(|e| format!("{}: {e}", log.display()))?;
+    let err = file.try_clone().map_err(|e| e.to_string())?;
+    eprintln!("xtask: {cmd:?} > {}", log.display());
+    cmd.current_dir(root())
+        .stdout(file)
+        .stderr(err)
+        .spawn()
+        .map_err(|e| format!("{cmd:?}: {e}"))
 }
 
 /// The valgrind processes of a leak check with their logs.
@@ -317,8 +322,6 @@ fn start_leak_check(cycles: usize, per_fmu: bool) -> Result<LeakCheck, String> {
     };
     for id in &ids {
         let log = logs.join(format!("{id}.log"));
-        let file = std::fs::File::create(&log).map_err(|e| format!("{}: {e}", log.display()))?;
-        let err = file.try_clone().map_err(|e| e.to_string())?;
         let mut cmd = Command::new("valgrind");
         cmd.args([
             "--leak-check=full",
@@ -331,9 +334,7 @@ fn start_leak_check(cycles: usize, per_fmu: bool) -> Result<LeakCheck, String> {
         if per_fmu {
             cmd.args(["--fmu", id]);
         }
-        cmd.current_dir(root()).stdout(file).stderr(err);
-        eprintln!("xtask: {cmd:?} > {}", log.display());
-        let child = cmd.spawn().map_err(|e| format!("valgrind: {e}"))?;
+        let child = spawn_logged(&mut cmd, &log)?;
         children.push((id.to_string(), log, child));
     }
     Ok(LeakCheck {

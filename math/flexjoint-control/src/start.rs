@@ -278,11 +278,9 @@ pub(crate) fn box_qp(h: &[f64], f: &[f64], n: usize) -> Vec<f64> {
         if mu < 1e-14 * scale && rd_norm < 1e-11 * scale {
             break;
         }
-        // factor H + D
+        // factor H + D (its upper triangle: all that `cholesky` reads)
         for i in 0..n {
-            for j in 0..n {
-                chol[i * n + j] = h[i * n + j];
-            }
+            chol[i * n + i..(i + 1) * n].copy_from_slice(&h[i * n + i..(i + 1) * n]);
             chol[i * n + i] += zl[i] / sl[i] + zu[i] / su[i];
         }
         cholesky(&mut chol, n);
@@ -608,6 +606,18 @@ impl StartPlan {
     /// The measured state the plan started from: q, dq, qf, dqf (n each).
     pub fn start_state(&self) -> &[f64] {
         &self.x0
+    }
+
+    /// Whether the plan was made from the sample `x` (q, dq, qf, dqf) at `t`,
+    /// bit for bit: then [`StartPlan::new`] from them would make this plan.
+    pub fn made_from(&self, t: f64, x: &[f64]) -> bool {
+        self.t0.to_bits() == t.to_bits()
+            && self.x0.len() == x.len()
+            && self
+                .x0
+                .iter()
+                .zip(x)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
     }
 
     /// The planned nominal input of joint `i` at `t` (0 after the plan).

@@ -766,14 +766,9 @@ impl Controller {
             // Until the first step fixes it, the plan follows the sample; a
             // plan from this very sample and time (outputs read again before
             // the step) is kept rather than solved again.
-            let same_start = |p: &StartPlan, x: &[f64]| {
-                p.t0().to_bits() == time.to_bits()
-                    && p.start_state()
-                        .iter()
-                        .zip(x)
-                        .all(|(a, b)| a.to_bits() == b.to_bits())
-            };
-            if !self.plan_fixed && !matches!(&self.plan, Some(p) if same_start(p, &self.sampled)) {
+            if !self.plan_fixed
+                && !matches!(&self.plan, Some(p) if p.made_from(time, &self.sampled))
+            {
                 let x = &self.sampled;
                 let plan = StartPlan::new(
                     &self.p.nominal,
