@@ -29,17 +29,24 @@
 //! line gives older ones. The optional input `t_meas`, the time the
 //! measurement was taken (an output of `JointSensors`), tells the controller:
 //! a stamp within [`MAX_AGE_STEPS`] steps before the communication point is
-//! the time the prediction starts from; anything else (the default `-INF`, an
-//! unconnected input, a stamp in the future) means "taken at the point it is
-//! set at".
+//! the time the prediction starts from, in either timing (with feedthrough
+//! the sample is carried forward to the point `u` is computed at); anything
+//! else (the default `-INF`, an unconnected input, a stamp in the future)
+//! means "taken at the point it is set at".
 //!
 //! **An inconsistent start.** A master that starts its connections at 0
 //! (fmpy's `simulate_ssp`) gives the first sample(s) a state the robot is not
-//! in. While the start window is open ([`START_CHECK_WINDOW`] after the first
-//! sample, at most [`MAX_RESTARTS`] times), a sample whose positions differ
-//! by more than [`START_JUMP`] from the prediction of the previous sample
-//! restarts the controller from it: the law's state, the estimator and the
-//! start plan begin again there, as at a first sample.
+//! in. Before the first measurement, a sample with every `q` and `qf` within
+//! [`START_JUMP`] of 0 while the reference starts more than
+//! [`UNSET_START_DISTANCE`] away is taken for unset connections (at most
+//! [`UNSET_SAMPLES_MAX`] of them): the controller acts on the robot at rest in
+//! static equilibrium at the reference's start, carried forward under its own
+//! torques, so that its law, estimator and plan begin as from the robot's own
+//! first sample. Then, while the start window is open ([`START_CHECK_WINDOW`]
+//! after the first sample, at most [`MAX_RESTARTS`] times), a sample whose
+//! positions differ by more than [`START_JUMP`] from the prediction of the
+//! previous sample restarts the controller from it: the law's state, the
+//! estimator and the start plan begin again there, as at a first sample.
 //!
 //! **Refusals.** A step outside the law's step domain
 //! ([`ControlLaw::step_domain`]) is refused with [`StepError::Refused`] naming
@@ -105,6 +112,17 @@ pub const START_CHECK_WINDOW: f64 = 0.5;
 /// sample before the start is taken as inconsistent (rad): far above encoder
 /// noise and a step's prediction error, far below a start pose.
 pub const START_JUMP: f64 = 0.01;
+
+/// How far the reference's start must be from a sample at 0, on some joint,
+/// for the sample to be taken for a master's unset connections (rad): a start
+/// pose, not an offset a robot standing at 0 may start from.
+pub const UNSET_START_DISTANCE: f64 = 0.1;
+
+/// Samples taken for a master's unset connections at most: the zeros reach
+/// the controller through at most this many FMUs with direct feedthrough
+/// (each adds a sample in a Jacobi master); a robot that does stand at 0 is
+/// then restarted from.
+pub const UNSET_SAMPLES_MAX: usize = 3;
 
 /// Restarts at most in a run (a sensor that keeps jumping is not a start).
 pub const MAX_RESTARTS: u32 = 3;
@@ -449,6 +467,12 @@ pub struct Controller {
     /// Whether a sample has been consistent with its predecessor since the
     /// start (or the last restart): the tracking check applies from then on.
     consistent: bool,
+    /// Whether a measured sample has arrived; until one does, a sample of a
+    /// master's unset connections is replaced by the expected state
+    /// ([`Controller::stand_in_for_unset`]), and whether the current one was.
+    measured: bool,
+    stand_in: bool,
+    stand_ins: usize,
     /// The smallest |q - q_cmd| per joint since then (INF before).
     best_error: Vec<f64>,
     /// Scratch of the estimator and of the start check.
@@ -510,6 +534,9 @@ impl Controller {
             first_at: f64::NAN,
             restarts: 0,
             consistent: false,
+            measured: false,
+            stand_in: false,
+            stand_ins: 0,
             best_error: vec![f64::INFINITY; n],
             est: [vec![0.0; 2 * n], vec![0.0; 2 * n], vec![0.0; 2 * n]],
             scratch: vec![0.0; 4 * n],
@@ -674,6 +701,9 @@ impl Controller {
         self.sample = self
             .guard
             .filter(&self.inputs, |k| k < 4 * n || p_ext, &mut self.valid);
+        self.sampled_at = self.time - self.age(self.time);
+        self.stand_in = !self.measured && self.stand_in_for_unset();
+        self.measured |= !self.stand_in;
         self.sampled.copy_from_slice(&self.valid[..4 * n]);
         if let Some(e) = &mut self.estimator {
             let [y, pos, vel] = &mut self.est;
@@ -683,8 +713,68 @@ impl Controller {
             self.sampled[n..2 * n].copy_from_slice(&vel[..n]);
             self.sampled[3 * n..].copy_from_slice(&vel[n..]);
         }
-        self.sampled_at = self.time - self.age(self.time);
         self.sample_point = self.time;
+    }
+
+    /// Before the first measurement, within the start window: whether the
+    /// sample is a master's unset connections (every `q` and `qf` within
+    /// [`START_JUMP`] of 0 while the robot is expected more than
+    /// [`UNSET_START_DISTANCE`] from the sampled `q` on some joint); if so, its state is replaced by the
+    /// expected one ([`Self::expected_state`]), so that the law, the
+    /// estimator and the start plan begin as they would from the robot's own
+    /// first sample. A robot that does stand at 0 away from its reference is
+    /// caught by the start check at its next sample.
+    fn stand_in_for_unset(&mut self) -> bool {
+        let n = self.p.n;
+        if self.stand_ins >= UNSET_SAMPLES_MAX {
+            return false;
+        }
+        let v = &self.valid;
+        if !(0..n).all(|i| v[i].abs() <= START_JUMP && v[2 * n + i].abs() <= START_JUMP) {
+            return false;
+        }
+        let mut x = std::mem::take(&mut self.scratch);
+        self.expected_state(&mut x);
+        let unset = (0..n).any(|i| (x[i] - self.valid[i]).abs() > UNSET_START_DISTANCE);
+        if unset {
+            self.valid[..4 * n].copy_from_slice(&x);
+        }
+        self.scratch = x;
+        unset
+    }
+
+    /// The state `x` (4n) the robot is expected in at the sample's time
+    /// before any measurement: the previous (stand-in) sample carried forward
+    /// under the commanded torques; at the first, at rest in static
+    /// equilibrium on the nominal model (the arm's, when the controller has
+    /// one) at the reference's start, where a run's robot starts.
+    fn expected_state(&mut self, x: &mut [f64]) {
+        if !self.previous_at.is_nan() {
+            x.copy_from_slice(&self.previous);
+            self.predict(x, self.previous_at, self.sampled_at);
+            return;
+        }
+        let n = self.p.n;
+        let at_rest: Vec<[f64; 5]> = (0..n)
+            .map(|i| {
+                let q = self
+                    .p
+                    .reference_before_start(i, self.sampled_at, self.valid[4 * n + i]);
+                [q, 0.0, 0.0, 0.0, 0.0]
+            })
+            .collect();
+        let mut u = vec![0.0; n];
+        match &self.p.arm {
+            Some(arm) => arm.flat_point(&self.p.nominal, &at_rest, &mut self.arm_tau, &mut u, x),
+            None => {
+                for (i, (nom, d)) in self.p.nominal.iter().zip(&at_rest).enumerate() {
+                    let (_, xi) = nom.flat_point(d);
+                    for (m, v) in xi.into_iter().enumerate() {
+                        x[m * n + i] = v;
+                    }
+                }
+            }
+        }
     }
 
     /// Carries the state `x` (4n, at `from`) forward to `to` under the
@@ -857,7 +947,12 @@ impl Controller {
             return Ok(());
         }
         self.take_sample();
-        self.state.copy_from_slice(&self.sampled);
+        let mut x = std::mem::take(&mut self.state);
+        x.copy_from_slice(&self.sampled);
+        if self.sampled_at < self.time {
+            self.predict(&mut x, self.sampled_at, self.time);
+        }
+        self.state = x;
         let r = self.law_output();
         self.outputs_valid = r.is_ok();
         r
@@ -956,6 +1051,14 @@ impl Controller {
             self.first_at = t;
         }
         let mut note = self.check_dropouts()?;
+        if self.stand_in {
+            self.stand_ins += 1;
+        }
+        if self.stand_in && matches!(note, StepNote::None) {
+            note = StepNote::Warning(format!(
+                "the measured state at t = {t} is a master's unset connections (every q within {START_JUMP} rad of 0, the reference elsewhere): the controller acts on the robot at rest at the reference's start until a measurement arrives"
+            ));
+        }
         let jumped = self.jumped();
         if jumped == Some(false) {
             self.consistent = true;
@@ -1027,7 +1130,7 @@ fn discard_non_finite(e: crate::NonFinite) -> StepError {
 }
 
 /// Tag of a serialized controller state.
-const CONTROLLER_STATE_TAG: f64 = 2_024_100.0;
+const CONTROLLER_STATE_TAG: f64 = 2_024_101.0;
 
 /// Reads the sections of a serialized controller state, refusing short input.
 struct Sections<'a> {
@@ -1089,6 +1192,9 @@ impl Controller {
             flag(self.plan_fixed),
             held,
             flag(self.consistent),
+            flag(self.measured),
+            flag(self.stand_in),
+            self.stand_ins as f64,
         ]);
         for v in [
             &self.inputs,
@@ -1143,8 +1249,11 @@ impl Controller {
                 head
             ));
         }
-        let sc = r.take(12)?;
+        let sc = r.take(15)?;
         let whole = |x: f64, max: f64| x >= 0.0 && x.fract() == 0.0 && x <= max;
+        if !whole(sc[14], UNSET_SAMPLES_MAX as f64) {
+            return Err(format!("controller state: {} unset samples", sc[14]));
+        }
         if !whole(sc[7], f64::from(MAX_RESTARTS)) {
             return Err(format!("controller state: {} restarts", sc[7]));
         }
@@ -1230,6 +1339,9 @@ impl Controller {
         c.u_fixed = sc[8] != 0.0;
         c.plan_fixed = sc[9] != 0.0;
         c.consistent = sc[11] != 0.0;
+        c.measured = sc[12] != 0.0;
+        c.stand_in = sc[13] != 0.0;
+        c.stand_ins = sc[14] as usize;
         c.sample = if sc[10] < 0.0 {
             Sample::Clean
         } else {

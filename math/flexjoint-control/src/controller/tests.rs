@@ -158,6 +158,84 @@ fn an_inconsistent_first_sample_restarts_the_controller_once() {
     assert_eq!(c.restarts(), 0);
 }
 
+/// A joint whose reference starts at rest at `q0` (`q_d = q0 + 0.5 (1 - cos 2t)`).
+fn controller_from(q0: f64, law: LawKind) -> Controller {
+    controller(params_from(q0, law))
+}
+
+fn params_from(q0: f64, law: LawKind) -> ControllerParams {
+    let mut p = match law {
+        LawKind::Composite => ControllerParams::composite(1),
+        _ => ControllerParams::rnn_dsc(1),
+    };
+    p.law = law;
+    p.refs[0] = SineReference {
+        amplitude: 0.5,
+        omega: 2.0,
+        phase: -std::f64::consts::FRAC_PI_2,
+        offset: q0 + 0.5,
+        ..SineReference::default()
+    };
+    p
+}
+
+#[test]
+fn a_masters_unset_first_samples_are_replaced_by_the_robot_at_its_start() {
+    // The robot stands in static equilibrium at the reference's start; the
+    // master's connections start at 0 (fmpy's simulate_ssp).
+    let h = 1e-3;
+    let nom = NominalJoint::paper();
+    for law in [LawKind::Sp, LawKind::Composite] {
+        let q0 = params_from(0.3, law).refs[0].eval(0.0).0;
+        let x0 = [q0, 0.0, q0 + nom.mgl * q0.sin() / nom.k, 0.0];
+        let mut unset = controller_from(0.3, law);
+        let mut given = controller_from(0.3, law);
+        // In the contract's order; `unset` gets the master's zeros at t = 0.
+        let mut x = x0;
+        for k in 0..200 {
+            let t = k as f64 * h;
+            unset.set_inputs(&if k == 0 { [0.0; 7] } else { inputs_of(&x) });
+            given.set_inputs(&inputs_of(&x));
+            let u = given.u()[0];
+            assert_eq!(unset.u()[0].to_bits(), u.to_bits(), "{law:?} at step {k}");
+            match (k, unset.step(t, h).unwrap()) {
+                (0, StepNote::Warning(w)) => assert!(w.contains("unset"), "{w}"),
+                (0, other) => panic!("{law:?}: no note of the unset sample: {other:?}"),
+                (_, note) => assert_eq!(note, StepNote::None, "{law:?} at step {k}"),
+            }
+            given.step(t, h).unwrap();
+            plant_step(&mut x, u, h);
+        }
+        assert_eq!(unset.restarts(), 0);
+    }
+}
+
+#[test]
+fn a_robot_that_does_stand_at_zero_away_from_its_reference_restarts_the_controller() {
+    // Taken for unset connections for its first samples, then restarted from.
+    let h = 1e-3;
+    let mut c = controller_from(0.3, LawKind::Sp);
+    for k in 0..UNSET_SAMPLES_MAX {
+        c.set_inputs(&[0.0; 7]);
+        assert!(
+            matches!(c.step(k as f64 * h, h).unwrap(), StepNote::Warning(w) if w.contains("unset"))
+        );
+    }
+    c.set_inputs(&[0.0; 7]);
+    match c.step(UNSET_SAMPLES_MAX as f64 * h, h).unwrap() {
+        StepNote::Warning(w) => assert!(w.contains("restarted"), "{w}"),
+        other => panic!("no restart: {other:?}"),
+    }
+    assert_eq!(c.restarts(), 1);
+    // The plan starts from the robot where it is: q_cmd at 0.
+    assert!(c.q_cmd()[0].abs() < 0.01, "q_cmd {}", c.q_cmd()[0]);
+    // A measurement is never taken for unset connections again.
+    for k in UNSET_SAMPLES_MAX + 1..20 {
+        c.set_inputs(&[0.0; 7]);
+        assert_eq!(c.step(k as f64 * h, h).unwrap(), StepNote::None);
+    }
+}
+
 #[test]
 fn a_step_outside_the_laws_domain_is_refused_with_the_domain_named() {
     let mut c = controller(ControllerParams::rnn_dsc(1));
