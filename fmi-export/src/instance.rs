@@ -1051,6 +1051,11 @@ impl<M: Model> Instance<M> {
                 self.run.time = t + h;
                 Status::Ok
             }
+            StepOutcome::Event(msg) => {
+                self.run.time = t + h;
+                self.event(&format!("{F}: step from t = {t}: {msg}"));
+                Status::Ok
+            }
             StepOutcome::Warning(msg) => {
                 self.run.time = t + h;
                 self.log.log(

@@ -47,6 +47,9 @@ pub struct Table<T> {
 #[derive(Debug, Clone, PartialEq)]
 pub enum StepOutcome {
     Ok,
+    /// The step completed as it should; the master may like to know why it
+    /// went as it did (logged under `logEvents`, fmi2DoStep returns fmi2OK).
+    Event(String),
     /// The step completed; the master hears of something (logged under
     /// `logStatusWarning`, fmi2DoStep returns fmi2Warning).
     Warning(String),

@@ -251,6 +251,7 @@ impl Model for ControllerFmu {
         match c.step(t, h) {
             Ok(StepNote::None) => StepOutcome::Ok,
             Ok(StepNote::Warning(w)) => StepOutcome::Warning(w),
+            Ok(StepNote::Event(w)) => StepOutcome::Event(w),
             Err(StepError::Refused(m)) => StepOutcome::Error(m),
             Err(StepError::Discard(m)) => StepOutcome::Discard(m),
         }

@@ -361,7 +361,7 @@ pub fn run<P: Plant>(
     }
     let note = |r: Result<StepNote, StepError>, t: f64, run: &mut Run| -> bool {
         match r {
-            Ok(StepNote::None) => true,
+            Ok(StepNote::None | StepNote::Event(_)) => true,
             Ok(StepNote::Warning(w)) => {
                 run.warnings.push(w);
                 true

@@ -161,3 +161,32 @@ def test_the_sensors_loop_starts_from_the_plants_state_in_every_master():
     assert native["mse"] is not None and not native["diverged"]
     for k in ("mse", "max_abs_u", "samples"):
         assert ssp_run[k] == native[k] == three[k], k
+
+
+def test_fmpys_unset_start_costs_the_arm_only_the_plants_first_torque():
+    """FlexJointArm7_Loop.ssp (the arm at its start pose, the reference from
+    there) through fmpy's simulate_ssp, which starts every connection at 0:
+    the controller's first sample is q = qf = 0 on every joint, 0.8-2.4 rad
+    from the robot. It stands in for it with the robot at rest at the
+    reference's start, so the torque fmpy hands the plant for the second step
+    (its first row, computed from the unset sample) is the native runner's at
+    t = h to 1 %, not a saturated one; what remains is the plant's zero torque
+    in the first step, which the master imposes."""
+    arm = ROOT / "target" / "ssp" / "FlexJointArm7_Loop.ssp"
+    if not arm.is_file() or not RUNNER.is_file():
+        pytest.fail(f"{arm} or {RUNNER} is missing: {MISSING_HINT}", pytrace=False)
+    from fmpy.ssp.simulation import simulate_ssp
+    from flexjoint_fmu.systems import native as native_run
+    h, t_end = 1e-3, 1.0
+    nat = native_run(str(arm), h, t_end=t_end, series=True)
+    s = nat["series"]
+    n = sum(1 for c in s if c.startswith("u["))
+    f = simulate_ssp(str(arm), stop_time=t_end, step_size=h)
+    u_nat = np.array([s[f"u[{i}]"][1] for i in range(1, n + 1)])
+    u_fmpy = np.array([f[f"controller.u[{i}]"][0] for i in range(1, n + 1)])
+    assert np.max(np.abs(u_fmpy - u_nat) / np.abs(u_nat)) < 1e-2, (u_fmpy, u_nat)
+    # fmpy's row k holds t_(k+1); the runner's sample k holds t_k.
+    e_fmpy = np.concatenate([f[f"plant.q[{i}]"][:-1] - f[f"controller.q_d[{i}]"][:-1] for i in range(1, n + 1)])
+    e_nat = np.concatenate([s[f"e[{i}]"][1:] for i in range(1, n + 1)])
+    ratio = np.mean(e_fmpy ** 2) / np.mean(e_nat ** 2)
+    assert 1.0 <= ratio < 1.1, ratio

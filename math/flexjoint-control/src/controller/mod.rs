@@ -39,9 +39,9 @@
 //! in. Before the first measurement, a sample with every `q` and `qf` within
 //! [`START_JUMP`] of 0 while the reference starts more than
 //! [`UNSET_START_DISTANCE`] away is taken for unset connections (at most
-//! [`UNSET_SAMPLES_MAX`] of them): the controller acts on the robot at rest in
-//! static equilibrium at the reference's start, carried forward under its own
-//! torques, so that its law, estimator and plan begin as from the robot's own
+//! [`UNSET_SAMPLES_MAX`] of them): the controller acts on the robot at rest at
+//! the reference's start (motors where the links are, as a plant started from
+//! a pose is), carried forward under its own torques, so that its law, estimator and plan begin as from the robot's own
 //! first sample. Then, while the start window is open ([`START_CHECK_WINDOW`]
 //! after the first sample, at most [`MAX_RESTARTS`] times), a sample whose
 //! positions differ by more than [`START_JUMP`] from the prediction of the
@@ -401,6 +401,9 @@ pub enum StepNote {
     None,
     /// A measured value was held or the controller restarted (the text says which).
     Warning(String),
+    /// The step went as it should, for a reason worth a log line: the
+    /// sample was a master's unset connections, stood in for.
+    Event(String),
 }
 
 /// A torque commanded over `[t, t + dt)`.
@@ -745,35 +748,23 @@ impl Controller {
 
     /// The state `x` (4n) the robot is expected in at the sample's time
     /// before any measurement: the previous (stand-in) sample carried forward
-    /// under the commanded torques; at the first, at rest in static
-    /// equilibrium on the nominal model (the arm's, when the controller has
-    /// one) at the reference's start, where a run's robot starts.
-    fn expected_state(&mut self, x: &mut [f64]) {
+    /// under the commanded torques; at the first, at rest at the reference's
+    /// start with its motors where its links are, as a plant started from a
+    /// pose is (the start of a run's robot).
+    fn expected_state(&self, x: &mut [f64]) {
         if !self.previous_at.is_nan() {
             x.copy_from_slice(&self.previous);
             self.predict(x, self.previous_at, self.sampled_at);
             return;
         }
         let n = self.p.n;
-        let at_rest: Vec<[f64; 5]> = (0..n)
-            .map(|i| {
-                let q = self
-                    .p
-                    .reference_before_start(i, self.sampled_at, self.valid[4 * n + i]);
-                [q, 0.0, 0.0, 0.0, 0.0]
-            })
-            .collect();
-        let mut u = vec![0.0; n];
-        match &self.p.arm {
-            Some(arm) => arm.flat_point(&self.p.nominal, &at_rest, &mut self.arm_tau, &mut u, x),
-            None => {
-                for (i, (nom, d)) in self.p.nominal.iter().zip(&at_rest).enumerate() {
-                    let (_, xi) = nom.flat_point(d);
-                    for (m, v) in xi.into_iter().enumerate() {
-                        x[m * n + i] = v;
-                    }
-                }
-            }
+        x.fill(0.0);
+        for i in 0..n {
+            let q = self
+                .p
+                .reference_before_start(i, self.sampled_at, self.valid[4 * n + i]);
+            x[i] = q;
+            x[2 * n + i] = q;
         }
     }
 
@@ -1055,7 +1046,7 @@ impl Controller {
             self.stand_ins += 1;
         }
         if self.stand_in && matches!(note, StepNote::None) {
-            note = StepNote::Warning(format!(
+            note = StepNote::Event(format!(
                 "the measured state at t = {t} is a master's unset connections (every q within {START_JUMP} rad of 0, the reference elsewhere): the controller acts on the robot at rest at the reference's start until a measurement arrives"
             ));
         }

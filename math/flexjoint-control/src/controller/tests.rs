@@ -181,13 +181,12 @@ fn params_from(q0: f64, law: LawKind) -> ControllerParams {
 
 #[test]
 fn a_masters_unset_first_samples_are_replaced_by_the_robot_at_its_start() {
-    // The robot stands in static equilibrium at the reference's start; the
-    // master's connections start at 0 (fmpy's simulate_ssp).
+    // The robot starts at rest at the reference's start, its motor where its
+    // link is; the master's connections start at 0 (fmpy's simulate_ssp).
     let h = 1e-3;
-    let nom = NominalJoint::paper();
     for law in [LawKind::Sp, LawKind::Composite] {
         let q0 = params_from(0.3, law).refs[0].eval(0.0).0;
-        let x0 = [q0, 0.0, q0 + nom.mgl * q0.sin() / nom.k, 0.0];
+        let x0 = [q0, 0.0, q0, 0.0];
         let mut unset = controller_from(0.3, law);
         let mut given = controller_from(0.3, law);
         // In the contract's order; `unset` gets the master's zeros at t = 0.
@@ -199,7 +198,7 @@ fn a_masters_unset_first_samples_are_replaced_by_the_robot_at_its_start() {
             let u = given.u()[0];
             assert_eq!(unset.u()[0].to_bits(), u.to_bits(), "{law:?} at step {k}");
             match (k, unset.step(t, h).unwrap()) {
-                (0, StepNote::Warning(w)) => assert!(w.contains("unset"), "{w}"),
+                (0, StepNote::Event(w)) => assert!(w.contains("unset"), "{w}"),
                 (0, other) => panic!("{law:?}: no note of the unset sample: {other:?}"),
                 (_, note) => assert_eq!(note, StepNote::None, "{law:?} at step {k}"),
             }
@@ -218,7 +217,7 @@ fn a_robot_that_does_stand_at_zero_away_from_its_reference_restarts_the_controll
     for k in 0..UNSET_SAMPLES_MAX {
         c.set_inputs(&[0.0; 7]);
         assert!(
-            matches!(c.step(k as f64 * h, h).unwrap(), StepNote::Warning(w) if w.contains("unset"))
+            matches!(c.step(k as f64 * h, h).unwrap(), StepNote::Event(w) if w.contains("unset"))
         );
     }
     c.set_inputs(&[0.0; 7]);
