@@ -167,8 +167,8 @@ def test_fmpys_unset_start_costs_the_arm_only_the_plants_first_torque():
     """FlexJointArm7_Loop.ssp (the arm at its start pose, the reference from
     there) through fmpy's simulate_ssp, which starts every connection at 0:
     the controller's first sample is q = qf = 0 on every joint, 0.8-2.4 rad
-    from the robot. It stands in for it with the robot at rest at the
-    reference's start, so the torque fmpy hands the plant for the second step
+    from the robot. It stands in for it with the robot at rest at its pose
+    (the reference's offset, the robot file's q0), so the torque fmpy hands the plant for the second step
     (its first row, computed from the unset sample) is the native runner's at
     t = h to 1 %, not a saturated one; what remains is the plant's zero torque
     in the first step, which the master imposes."""

@@ -37,12 +37,14 @@
 //! **An inconsistent start.** A master that starts its connections at 0
 //! (fmpy's `simulate_ssp`) gives the first sample(s) a state the robot is not
 //! in. Before the first measurement, a sample with every `q` and `qf` within
-//! [`START_JUMP`] of 0 while the reference starts more than
-//! [`UNSET_START_DISTANCE`] away is taken for unset connections (at most
+//! [`START_JUMP`] of 0 while the built-in reference's offset (the pose it
+//! moves about: a robot file's `q0`) is more than [`UNSET_START_DISTANCE`]
+//! away on some joint is taken for unset connections (at most
 //! [`UNSET_SAMPLES_MAX`] of them): the controller acts on the robot at rest at
-//! the reference's start (motors where the links are, as a plant started from
-//! a pose is), carried forward under its own torques, so that its law, estimator and plan begin as from the robot's own
-//! first sample. Then, while the start window is open ([`START_CHECK_WINDOW`]
+//! that pose (motors where the links are, as a plant started from a pose is),
+//! carried forward under its own torques, so that its law, estimator and plan
+//! begin as from the robot's own first sample. (A robot at 0 whose reference
+//! merely starts elsewhere, offset 0, is measured as it is.) Then, while the start window is open ([`START_CHECK_WINDOW`]
 //! after the first sample, at most [`MAX_RESTARTS`] times), a sample whose
 //! positions differ by more than [`START_JUMP`] from the prediction of the
 //! previous sample restarts the controller from it: the law's state, the
@@ -113,9 +115,9 @@ pub const START_CHECK_WINDOW: f64 = 0.5;
 /// noise and a step's prediction error, far below a start pose.
 pub const START_JUMP: f64 = 0.01;
 
-/// How far the reference's start must be from a sample at 0, on some joint,
-/// for the sample to be taken for a master's unset connections (rad): a start
-/// pose, not an offset a robot standing at 0 may start from.
+/// How far the built-in reference's offset (the pose it moves about, where a
+/// robot-file build's robot starts) must be from a sample at 0, on some
+/// joint, for the sample to be taken for a master's unset connections (rad).
 pub const UNSET_START_DISTANCE: f64 = 0.1;
 
 /// Samples taken for a master's unset connections at most: the zeros reach
@@ -719,38 +721,41 @@ impl Controller {
         self.sample_point = self.time;
     }
 
-    /// Before the first measurement, within the start window: whether the
-    /// sample is a master's unset connections (every `q` and `qf` within
-    /// [`START_JUMP`] of 0 while the robot is expected more than
-    /// [`UNSET_START_DISTANCE`] from the sampled `q` on some joint); if so, its state is replaced by the
-    /// expected one ([`Self::expected_state`]), so that the law, the
-    /// estimator and the start plan begin as they would from the robot's own
-    /// first sample. A robot that does stand at 0 away from its reference is
-    /// caught by the start check at its next sample.
+    /// Before the first measurement: whether the sample is a master's unset
+    /// connections (every `q` and `qf` within [`START_JUMP`] of 0 while the
+    /// built-in reference's offset is more than [`UNSET_START_DISTANCE`] from
+    /// there on some joint); if so, its state is replaced by the expected one
+    /// ([`Self::expected_state`]), so that the law, the estimator and the
+    /// start plan begin as they would from the robot's own first sample. A
+    /// robot that does stand at 0 is restarted from after
+    /// [`UNSET_SAMPLES_MAX`] samples.
     fn stand_in_for_unset(&mut self) -> bool {
         let n = self.p.n;
-        if self.stand_ins >= UNSET_SAMPLES_MAX {
+        if self.p.external_reference || self.stand_ins >= UNSET_SAMPLES_MAX {
             return false;
         }
         let v = &self.valid;
-        if !(0..n).all(|i| v[i].abs() <= START_JUMP && v[2 * n + i].abs() <= START_JUMP) {
+        let at_zero = (0..n).all(|i| v[i].abs() <= START_JUMP && v[2 * n + i].abs() <= START_JUMP);
+        let posed = self
+            .p
+            .refs
+            .iter()
+            .any(|r| r.offset.abs() > UNSET_START_DISTANCE);
+        if !(at_zero && posed) {
             return false;
         }
         let mut x = std::mem::take(&mut self.scratch);
         self.expected_state(&mut x);
-        let unset = (0..n).any(|i| (x[i] - self.valid[i]).abs() > UNSET_START_DISTANCE);
-        if unset {
-            self.valid[..4 * n].copy_from_slice(&x);
-        }
+        self.valid[..4 * n].copy_from_slice(&x);
         self.scratch = x;
-        unset
+        true
     }
 
     /// The state `x` (4n) the robot is expected in at the sample's time
     /// before any measurement: the previous (stand-in) sample carried forward
-    /// under the commanded torques; at the first, at rest at the reference's
-    /// start with its motors where its links are, as a plant started from a
-    /// pose is (the start of a run's robot).
+    /// under the commanded torques; at the first, at rest at the built-in
+    /// reference's offset with its motors where its links are, as a plant
+    /// started from a pose is.
     fn expected_state(&self, x: &mut [f64]) {
         if !self.previous_at.is_nan() {
             x.copy_from_slice(&self.previous);
@@ -759,12 +764,9 @@ impl Controller {
         }
         let n = self.p.n;
         x.fill(0.0);
-        for i in 0..n {
-            let q = self
-                .p
-                .reference_before_start(i, self.sampled_at, self.valid[4 * n + i]);
-            x[i] = q;
-            x[2 * n + i] = q;
+        for (i, r) in self.p.refs.iter().enumerate() {
+            x[i] = r.offset;
+            x[2 * n + i] = r.offset;
         }
     }
 
@@ -1047,7 +1049,7 @@ impl Controller {
         }
         if self.stand_in && matches!(note, StepNote::None) {
             note = StepNote::Event(format!(
-                "the measured state at t = {t} is a master's unset connections (every q within {START_JUMP} rad of 0, the reference elsewhere): the controller acts on the robot at rest at the reference's start until a measurement arrives"
+                "the measured state at t = {t} is a master's unset connections (every q within {START_JUMP} rad of 0, the reference's offset elsewhere): the controller acts on the robot at rest at that pose until a measurement arrives"
             ));
         }
         let jumped = self.jumped();

@@ -158,7 +158,7 @@ fn an_inconsistent_first_sample_restarts_the_controller_once() {
     assert_eq!(c.restarts(), 0);
 }
 
-/// A joint whose reference starts at rest at `q0` (`q_d = q0 + 0.5 (1 - cos 2t)`).
+/// A joint whose reference moves about `q0` from there (`q_d = q0 + 0.5 sin 2t`).
 fn controller_from(q0: f64, law: LawKind) -> Controller {
     controller(params_from(q0, law))
 }
@@ -172,8 +172,7 @@ fn params_from(q0: f64, law: LawKind) -> ControllerParams {
     p.refs[0] = SineReference {
         amplitude: 0.5,
         omega: 2.0,
-        phase: -std::f64::consts::FRAC_PI_2,
-        offset: q0 + 0.5,
+        offset: q0,
         ..SineReference::default()
     };
     p
@@ -181,12 +180,11 @@ fn params_from(q0: f64, law: LawKind) -> ControllerParams {
 
 #[test]
 fn a_masters_unset_first_samples_are_replaced_by_the_robot_at_its_start() {
-    // The robot starts at rest at the reference's start, its motor where its
-    // link is; the master's connections start at 0 (fmpy's simulate_ssp).
+    // The robot starts at rest at its pose, its motor where its link is; the
+    // master's connections start at 0 (fmpy's simulate_ssp).
     let h = 1e-3;
     for law in [LawKind::Sp, LawKind::Composite] {
-        let q0 = params_from(0.3, law).refs[0].eval(0.0).0;
-        let x0 = [q0, 0.0, q0, 0.0];
+        let x0 = [0.3, 0.0, 0.3, 0.0];
         let mut unset = controller_from(0.3, law);
         let mut given = controller_from(0.3, law);
         // In the contract's order; `unset` gets the master's zeros at t = 0.
@@ -233,6 +231,28 @@ fn a_robot_that_does_stand_at_zero_away_from_its_reference_restarts_the_controll
         c.set_inputs(&[0.0; 7]);
         assert_eq!(c.step(k as f64 * h, h).unwrap(), StepNote::None);
     }
+}
+
+#[test]
+fn a_robot_at_zero_whose_reference_starts_elsewhere_is_measured_as_it_is() {
+    // The paper's two-link run: the arm at 0, the reference 0.5 sin(2t + 1)
+    // about 0; the first sample is the robot's, not a master's zeros.
+    let h = 1e-3;
+    let mut p = ControllerParams::rnn_dsc(1);
+    p.refs[0] = SineReference {
+        amplitude: 0.5,
+        phase: 1.0,
+        ..SineReference::default()
+    };
+    let mut c = controller(p);
+    let mut x = [0.0; 4];
+    for k in 0..100 {
+        c.set_inputs(&inputs_of(&x));
+        let u = c.u()[0];
+        assert_eq!(c.step(k as f64 * h, h).unwrap(), StepNote::None, "step {k}");
+        plant_step(&mut x, u, h);
+    }
+    assert_eq!(c.restarts(), 0);
 }
 
 #[test]
