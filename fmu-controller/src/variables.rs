@@ -122,9 +122,9 @@ pub fn table(
     let q = |i: usize| input_index[i];
     let q_ref = |i: usize| input_index[4 * n + i];
     let mut outputs = Vec::new();
-    // u: the dependencies of the feedthrough timing (the paper's law, the
-    // composite); with the sampled timing u depends on no input at the same
-    // point, which this upper bound covers.
+    // u: the dependencies of the feedthrough timing (the paper's law, or
+    // output_timing = 2); with the sampled timing u depends on no input at
+    // the same point, which this upper bound covers.
     for &u in &u_index {
         outputs.push(Unknown::on(u, knowns.clone()));
     }

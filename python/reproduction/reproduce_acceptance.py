@@ -468,8 +468,9 @@ COMPOSITE_PLAN = {"controller.u_max[1]": U_MAX, "controller.start_shaping": True
                   "controller.start_feedforward": True, "controller.velocity_estimation": True}
 PLANT_CONTROLLERS = [("RNN-DSC (defaults)", "RnnDscController", {}),
                      ("RNN-DSC, network off (sp.Gamma = 0)", "RnnDscController", {"controller.sp.Gamma": 0.0}),
-                     ("composite + plan + est. (feedthrough)", "CompositeController", COMPOSITE_PLAN),
-                     ("composite + plan + est. (sampled)", "CompositeController",
+                     ("composite + plan + est. (feedthrough)", "CompositeController",
+                      {**COMPOSITE_PLAN, "controller.output_timing": 2}),
+                     ("composite + plan + est. (sampled, its own)", "CompositeController",
                       {**COMPOSITE_PLAN, "controller.output_timing": 1})]
 
 
@@ -502,8 +503,8 @@ def plant_table(res: dict, seeds: int) -> list[str]:
          "validation rows of the in-process study (`cargo run --release -p studies --bin realloop -- plants`); "
          "nothing was tuned on them. The composite is given the start plan's torque and estimated velocities "
          "(`start_shaping`, `start_feedforward`, `velocity_estimation`, `u_max[1] = 50`), in its own timing "
-         "(feedthrough) and sampled (`output_timing = 1`).", "",
-         "| plant | order | " + " | ".join(c for c, _, _ in PLANT_CONTROLLERS) + " | RNN-DSC / composite (own timing) |",
+         "(sampled, `output_timing = 1`) and with direct feedthrough (`output_timing = 2`).", "",
+         "| plant | order | " + " | ".join(c for c, _, _ in PLANT_CONTROLLERS) + " | RNN-DSC / composite (its own timing) |",
          "|---|---|" + "---|" * len(PLANT_CONTROLLERS) + "---|"]
     for plant, _, _ in PLANTS:
         for o in ORDERS:
@@ -518,7 +519,7 @@ def plant_table(res: dict, seeds: int) -> list[str]:
                 else:
                     cells.append(f"{max(w):.3e} ({np.mean(w):.2e})")
                     worsts.append(max(w))
-            ratio = worsts[0] / worsts[2] if worsts[0] and worsts[2] else None
+            ratio = worsts[0] / worsts[3] if worsts[0] and worsts[3] else None
             L.append(f"| {plant} | {o} | " + " | ".join(cells) + f" | {fmt(ratio, 2)} |")
     L.append("")
     return L

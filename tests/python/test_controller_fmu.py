@@ -1,7 +1,7 @@
 """The controller FMUs as a user drives them through fmpy: the paper's law
 (`law = 2`, no torque limit) at the first samples against a hand computation
-of its DSC steps, the output timing of each law (the paper's and the
-composite's direct feedthrough, the real-loop law's sampled output), seeds,
+of its DSC steps, the output timing of each law (the paper's direct
+feedthrough, the real-loop law's and the composite's sampled output), seeds,
 and FMU state save/restore replaying a closed-loop run bit for bit."""
 
 from __future__ import annotations
@@ -99,12 +99,12 @@ def test_filters_follow_the_exact_first_order_response(rnn):
     assert abs(u1 - u0) > 1e-3  # the filters really moved
 
 
-@pytest.mark.parametrize("which", ["paper", "composite", "real-loop, output_timing = 2"])
-def test_u_is_direct_feedthrough_for_the_paper_law_and_the_composite(rnn, composite, which):
-    """The paper's law and the composite (their own timing) and the real-loop law with
+@pytest.mark.parametrize("which", ["paper", "composite, output_timing = 2", "real-loop, output_timing = 2"])
+def test_u_is_direct_feedthrough_for_the_paper_law_and_with_output_timing_2(rnn, composite, which):
+    """The paper's law (its own timing) and the composite and the real-loop law with
     output_timing = 2: u at a point changes with the inputs set at that point, also
     after steps (without a limit, so that no value is clipped to the same u_max)."""
-    a, params = {"paper": (rnn, PAPER), "composite": (composite, {}),
+    a, params = {"paper": (rnn, PAPER), "composite, output_timing = 2": (composite, {"output_timing": 2}),
                  "real-loop, output_timing = 2": (rnn, {"output_timing": 2, "u_max[1]": math.inf})}[which]
     fmu = start(a, params)
     for k in range(3):
@@ -118,24 +118,27 @@ def test_u_is_direct_feedthrough_for_the_paper_law_and_the_composite(rnn, compos
         fmu.doStep(k * 1e-3, 1e-3)
 
 
-def test_the_real_loop_laws_output_is_sampled(rnn):
-    """The default law (law = 1, output_timing 0 = sampled): after the first step u at
-    t_k is fixed by the step that ended at t_k, so inputs set at t_k do not move it."""
-    fmu = start(rnn, {})
-    set_state(fmu, rnn, (0.0, 0.0, 0.0, 0.0))
+@pytest.mark.parametrize("which", ["real-loop", "composite"])
+def test_the_real_loop_laws_and_the_composites_output_is_sampled(rnn, composite, which):
+    """The default law (law = 1) and the composite, output_timing 0 = their own,
+    sampled: after the first step u at t_k is fixed by the step that ended at t_k, so
+    inputs set at t_k do not move it."""
+    a = {"real-loop": rnn, "composite": composite}[which]
+    fmu = start(a, {})
+    set_state(fmu, a, (0.0, 0.0, 0.0, 0.0))
     fmu.doStep(0.0, 1e-3)
-    set_state(fmu, rnn, (0.0, 0.0, 0.0, 0.0))
-    u_a = fmu.getReal([rnn.vr["u[1]"]])[0]
-    set_state(fmu, rnn, (0.05, 0.3, 0.0, 0.0))
-    assert fmu.getReal([rnn.vr["u[1]"]])[0] == u_a
+    set_state(fmu, a, (0.0, 0.0, 0.0, 0.0))
+    u_a = fmu.getReal([a.vr["u[1]"]])[0]
+    set_state(fmu, a, (0.05, 0.3, 0.0, 0.0))
+    assert fmu.getReal([a.vr["u[1]"]])[0] == u_a
     # The inputs set before the next step do decide the u it ends with.
     fmu.doStep(1e-3, 1e-3)
-    u_moved = fmu.getReal([rnn.vr["u[1]"]])[0]
-    other = start(rnn, {})
-    set_state(other, rnn, (0.0, 0.0, 0.0, 0.0))
+    u_moved = fmu.getReal([a.vr["u[1]"]])[0]
+    other = start(a, {})
+    set_state(other, a, (0.0, 0.0, 0.0, 0.0))
     other.doStep(0.0, 1e-3)
     other.doStep(1e-3, 1e-3)
-    assert other.getReal([rnn.vr["u[1]"]])[0] != u_moved
+    assert other.getReal([a.vr["u[1]"]])[0] != u_moved
 
 
 def test_composite_law_by_hand(composite):

@@ -170,23 +170,10 @@ def coarse(controller: str, plant: str, order: str) -> dict:
     return json.loads(p.stdout)
 
 
-# A composite that admits 0.05 s (its domain is 1 / max(omega_n): the single link's and the
-# two-link chain's, preset or robot-file build) tracks it in the contract's order; a Jacobi
-# master's extra sample of delay at that step loses the loop, which the controller's loss
-# check reports (docs/reproduction.md, In a real loop; the next test checks the report).
-
-
-def composite_lost_in_jacobi(controller: str, order: str, r: dict) -> bool:
-    return ("Composite" in controller and order == "jacobi" and r["discarded"]
-            and r["discarded_at"] > 0.0 and "the loop is lost" in r["message"])
-
-
 @pytest.mark.parametrize("order", ORDERS)
 @pytest.mark.parametrize("controller,plant", pairs())
 def test_a_step_of_50_ms_tracks_or_is_refused_at_the_first_step(controller, plant, order):
     r = coarse(controller, plant, order)
-    if composite_lost_in_jacobi(controller, order, r):
-        pytest.xfail("loses the loop in a Jacobi master at 0.05 s (discarded by the loss check)")
     if r["discarded"]:
         assert r["discarded_at"] == 0.0, r["message"]
         assert "step domain" in r["message"], r["message"]

@@ -9,11 +9,11 @@
 //! ```
 //!
 //! **Timing** ([`OutputTiming`]). With [`OutputTiming::Feedthrough`] (the
-//! paper's law, the composite) `u` at a communication point `t_k` is computed
+//! paper's law) `u` at a communication point `t_k` is computed
 //! from the inputs set at `t_k`: a master must set them before it reads `u`,
 //! and a Jacobi master, which reads every output before it sets any input,
 //! gives the loop one sample of delay. With [`OutputTiming::Sampled`] (the
-//! real-loop law) `u` at `t_k` is fixed by the step that ends at `t_k`: the
+//! real-loop law, the composite) `u` at `t_k` is fixed by the step that ends at `t_k`: the
 //! step from `t_{k-1}` computes it from the inputs set at `t_{k-1}`, carried
 //! forward to `t_k` on the nominal model ([`NominalPredictor`]) under the
 //! torques the controller itself commanded, as a digital controller that
@@ -155,8 +155,8 @@ impl LawKind {
     /// The timing the law is designed for.
     pub fn own_timing(self) -> OutputTiming {
         match self {
-            LawKind::Sp => OutputTiming::Sampled,
-            _ => OutputTiming::Feedthrough,
+            LawKind::Sp | LawKind::Composite => OutputTiming::Sampled,
+            LawKind::Paper => OutputTiming::Feedthrough,
         }
     }
 }
