@@ -512,7 +512,10 @@ impl Controller {
             shaping,
             law,
             estimator,
-            predictor: NominalPredictor::new(&p.nominal),
+            predictor: match &p.arm {
+                Some(arm) => NominalPredictor::with_arm(&p.nominal, arm),
+                None => NominalPredictor::new(&p.nominal),
+            },
             guard: MeasurementGuard::new(&vec![0.0; N_SIGNALS * n]),
             h: f64::NAN,
             inputs: vec![0.0; N_SIGNALS * n],
@@ -756,7 +759,7 @@ impl Controller {
     /// under the commanded torques; at the first, at rest at the built-in
     /// reference's offset with its motors where its links are, as a plant
     /// started from a pose is.
-    fn expected_state(&self, x: &mut [f64]) {
+    fn expected_state(&mut self, x: &mut [f64]) {
         if !self.previous_at.is_nan() {
             x.copy_from_slice(&self.previous);
             self.predict(x, self.previous_at, self.sampled_at);
@@ -772,25 +775,15 @@ impl Controller {
 
     /// Carries the state `x` (4n, at `from`) forward to `to` under the
     /// commanded torques (those before the oldest kept are the oldest's).
-    fn predict(&self, x: &mut [f64], from: f64, to: f64) {
-        let n = self.p.n;
+    fn predict(&mut self, x: &mut [f64], from: f64, to: f64) {
         let mut s = from;
-        let mut xi = [0.0; 4];
         for seg in &self.applied {
             let end = (seg.t + seg.dt).min(to);
             let dt = end - s.max(seg.t).max(s);
             if end <= s + 1e-12 * seg.dt || dt <= 0.0 {
                 continue;
             }
-            for i in 0..n {
-                for m in 0..4 {
-                    xi[m] = x[m * n + i];
-                }
-                self.predictor.advance(i, &mut xi, seg.u[i], dt);
-                for m in 0..4 {
-                    x[m * n + i] = xi[m];
-                }
-            }
+            self.predictor.advance_all(x, &seg.u, dt);
             s = end;
         }
     }

@@ -13,12 +13,68 @@
 //! is linear in `x = [q, q', qf, qf']` and the two held torques, so one step
 //! of `h` is exact: `z+ = Phi(h) z`, `z = [x, -Mgl sin q(t_j), u_j]`, with
 //! `Phi(h) = exp(A h)` of the augmented 6 x 6 system, derived once per step
-//! size. The joints are predicted one by one (the coupling of an arm is a
-//! disturbance of order `h^2` per step to the prediction).
+//! size. The joints are predicted one by one.
+//!
+//! A controller that carries its arm ([`crate::NominalArm`]) holds, in place
+//! of each joint's gravity torque, the whole link-side torque its joint
+//! model leaves out: `tau_i = I_i q''_i - K_i (qf_i - q_i) + Fv_i q'_i` with
+//! `q''` the coupled arm's link accelerations at the step's start (the
+//! articulated-body algorithm, [`spatial_derivatives`], on the controller's
+//! nominal drives). The joint transitions stay exact and cheap (one
+//! articulated-body pass per step); the coupling's change over the step is
+//! the remaining error, far below what the gravity-only joint model leaves
+//! out of a coupled arm (the links' inertial coupling and the other joints'
+//! gravity), which a sample more of prediction in a Jacobi master doubles.
 
 use crate::start::{expm, M6};
-use crate::NominalJoint;
+use crate::{NominalArm, NominalJoint};
+use flexjoint_dynamics::spatial::{spatial_derivatives, SpatialRobot, SpatialWorkspace};
+use flexjoint_dynamics::Inputs;
 use nalgebra::Vector6;
+
+/// The coupled model of an arm and its scratch.
+#[derive(Debug, Clone)]
+struct ArmModel {
+    /// The nominal arm with the controller's nominal drives (no Coulomb term).
+    robot: SpatialRobot,
+    ws: SpatialWorkspace,
+    /// The state's derivative (4n) and zero load torques (n).
+    dx: Vec<f64>,
+    zeros: Vec<f64>,
+}
+
+impl ArmModel {
+    fn new(arm: &NominalArm, joints: &[NominalJoint]) -> Self {
+        let mut robot = arm.robot().clone();
+        for (d, j) in robot.drives.iter_mut().zip(joints) {
+            d.k = j.k;
+            d.j = j.j;
+            d.b = j.b;
+            d.fv = j.fv;
+            d.fc = 0.0;
+        }
+        let n = joints.len();
+        Self {
+            robot,
+            ws: SpatialWorkspace::new(n),
+            dx: vec![0.0; 4 * n],
+            zeros: vec![0.0; n],
+        }
+    }
+
+    /// The link accelerations `q''` (the block `dx[n..2n]`) of the state `x`
+    /// under `u`.
+    fn link_accelerations(&mut self, x: &[f64], u: &[f64]) -> &[f64] {
+        let n = self.zeros.len();
+        let inp = Inputs {
+            u,
+            tau_l: &self.zeros,
+            tau_e: &self.zeros,
+        };
+        spatial_derivatives(&self.robot, &mut self.ws, x, &inp, &mut self.dx);
+        &self.dx[n..2 * n]
+    }
+}
 
 /// One joint's transition over one step of the size it was derived for.
 #[derive(Debug, Clone)]
@@ -28,12 +84,15 @@ struct JointStep {
     phi: M6,
 }
 
-/// The per-joint nominal predictor.
+/// The nominal predictor: joint by joint, or on the arm's coupled model.
 #[derive(Debug, Clone)]
 pub struct NominalPredictor {
     joints: Vec<JointStep>,
     /// The step `phi` is derived for (NaN: none yet).
     h: f64,
+    arm: Option<ArmModel>,
+    /// One joint's state (scratch of [`Self::advance_all`]).
+    xi: [f64; 4],
 }
 
 impl NominalPredictor {
@@ -48,6 +107,40 @@ impl NominalPredictor {
                 })
                 .collect(),
             h: f64::NAN,
+            arm: None,
+            xi: [0.0; 4],
+        }
+    }
+
+    /// The predictor on `arm`'s coupled links with the drives of `joints`.
+    pub fn with_arm(joints: &[NominalJoint], arm: &NominalArm) -> Self {
+        Self {
+            arm: Some(ArmModel::new(arm, joints)),
+            ..Self::new(joints)
+        }
+    }
+
+    /// Advances the state `x` (4n: blocks of q, q', qf, qf') over `dt` under
+    /// the held motor torques `u` (n): on the arm's coupled model when the
+    /// predictor has one, else joint by joint ([`Self::advance`]).
+    pub fn advance_all(&mut self, x: &mut [f64], u: &[f64], dt: f64) {
+        let n = self.joints.len();
+        let ddq = self.arm.as_mut().map(|arm| arm.link_accelerations(x, u));
+        for (i, &ui) in u.iter().enumerate() {
+            let mut xi = self.xi;
+            for m in 0..4 {
+                xi[m] = x[m * n + i];
+            }
+            let js = &self.joints[i];
+            let j = &js.joint;
+            let tau = match ddq {
+                Some(a) => j.inertia * a[i] - j.k * (xi[2] - xi[0]) + j.fv * xi[1],
+                None => -j.mgl * xi[0].sin(),
+            };
+            advance_joint(js, self.h, &mut xi, ui, tau, dt);
+            for m in 0..4 {
+                x[m * n + i] = xi[m];
+            }
         }
     }
 
@@ -77,15 +170,21 @@ impl NominalPredictor {
     /// motor torque `u`: one step of the derived size when `dt` is it, else an
     /// exact transition computed for `dt` (a master that changes its step).
     pub fn advance(&self, i: usize, x: &mut [f64; 4], u: f64, dt: f64) {
-        let js = &self.joints[i];
-        let z = Vector6::new(x[0], x[1], x[2], x[3], -js.joint.mgl * x[0].sin(), u);
-        let z = if (dt - self.h).abs() <= 1e-9 * self.h {
-            js.phi * z
-        } else {
-            expm(&augmented(&js.joint), dt) * z
-        };
-        x.copy_from_slice(&z.as_slice()[..4]);
+        let tau = -self.joints[i].joint.mgl * x[0].sin();
+        advance_joint(&self.joints[i], self.h, x, u, tau, dt);
     }
+}
+
+/// Joint `js`'s state `x` over `dt` under the held motor torque `u` and
+/// link-side torque `tau` (its transition derived for the step `h`).
+fn advance_joint(js: &JointStep, h: f64, x: &mut [f64; 4], u: f64, tau: f64, dt: f64) {
+    let z = Vector6::new(x[0], x[1], x[2], x[3], tau, u);
+    let z = if (dt - h).abs() <= 1e-9 * h {
+        js.phi * z
+    } else {
+        expm(&augmented(&js.joint), dt) * z
+    };
+    x.copy_from_slice(&z.as_slice()[..4]);
 }
 
 /// `A` of `z' = A z` for `z = [q, q', qf, qf', tau_g, u]` (the last two held).
@@ -142,6 +241,81 @@ mod tests {
             p.advance(0, &mut y, 7.5, 2.5 * h);
             let want = rk4_reference(&nom, x0, 7.5, 2.5 * h);
             assert!((y[0] - want[0]).abs() < 1e-12 && (y[3] - want[3]).abs() < 1e-10);
+        }
+    }
+
+    /// On the two-link arm the coupled prediction follows the planar plant's
+    /// own closed-form equations (`flexjoint_dynamics::derivatives`,
+    /// integrated here by 5 000 RK4 steps) to its held-coupling error, an
+    /// order of magnitude closer than the per-joint prediction.
+    #[test]
+    fn on_an_arm_the_coupled_prediction_is_the_planar_two_link_plants() {
+        use flexjoint_dynamics::spatial::spatial_mass_matrix;
+        use flexjoint_dynamics::Robot;
+        let planar = Robot::two_link_preset();
+        let arm = NominalArm::new(SpatialRobot::from_planar(&planar)).unwrap();
+        let m = spatial_mass_matrix(arm.robot(), &[0.0, 0.0]);
+        let joints: Vec<NominalJoint> = (planar.links.iter().enumerate())
+            .map(|(i, l)| NominalJoint {
+                inertia: m[(i, i)],
+                j: l.j,
+                k: l.k,
+                mgl: 0.0,
+                fv: l.fv,
+                b: l.b,
+            })
+            .collect();
+        // Moving, the springs carrying a few N m.
+        let x0 = [0.4, -0.3, 1.2, -0.8, 0.42, -0.31, 1.21, -0.82];
+        let u = [3.0, -1.5];
+        let mut ws = flexjoint_dynamics::Workspace::new(2);
+        let zero = [0.0; 2];
+        let inp = Inputs {
+            u: &u,
+            tau_l: &zero,
+            tau_e: &zero,
+        };
+        let mut rate = |x: &[f64; 8]| {
+            let mut dx = [0.0; 8];
+            flexjoint_dynamics::derivatives(&planar, &mut ws, x, &inp, &mut dx);
+            dx
+        };
+        for dt in [1e-3, 2e-3, 5e-3] {
+            let steps = 5_000;
+            let h = dt / steps as f64;
+            let mut want = x0;
+            for _ in 0..steps {
+                let k1 = rate(&want);
+                let k2 = rate(&std::array::from_fn(|m| want[m] + h / 2.0 * k1[m]));
+                let k3 = rate(&std::array::from_fn(|m| want[m] + h / 2.0 * k2[m]));
+                let k4 = rate(&std::array::from_fn(|m| want[m] + h * k3[m]));
+                for m in 0..8 {
+                    want[m] += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m]);
+                }
+            }
+            // The largest error of the angles (q, qf) and of the rates.
+            let error = |p: &mut NominalPredictor| {
+                let mut x = x0;
+                p.advance_all(&mut x, &u, dt);
+                let e = |blocks: [usize; 2]| {
+                    (blocks.iter().flat_map(|b| [2 * b, 2 * b + 1]))
+                        .map(|m| (x[m] - want[m]).abs())
+                        .fold(0.0, f64::max)
+                };
+                (e([0, 2]), e([1, 3]))
+            };
+            let coupled = error(&mut NominalPredictor::with_arm(&joints, &arm));
+            let mut per_joint = NominalPredictor::new(&joints);
+            per_joint.set_step(dt);
+            let per_joint = error(&mut per_joint);
+            assert!(
+                coupled.0 < 1e-4 && coupled.1 < 0.05,
+                "dt = {dt}: coupled {coupled:?}"
+            );
+            assert!(
+                per_joint.0 > 10.0 * coupled.0 && per_joint.1 > 5.0 * coupled.1,
+                "dt = {dt}: per joint {per_joint:?}, coupled {coupled:?}"
+            );
         }
     }
 
