@@ -513,8 +513,11 @@ impl Controller {
             law,
             estimator,
             predictor: match &p.arm {
-                Some(arm) => NominalPredictor::with_arm(&p.nominal, arm),
-                None => NominalPredictor::new(&p.nominal),
+                // The real-loop law on its arm's coupled model; the composite
+                // (which lost arms of the tuning family on it) and the paper's
+                // law joint by joint.
+                Some(arm) if p.law == LawKind::Sp => NominalPredictor::with_arm(&p.nominal, arm),
+                _ => NominalPredictor::new(&p.nominal),
             },
             guard: MeasurementGuard::new(&vec![0.0; N_SIGNALS * n]),
             h: f64::NAN,

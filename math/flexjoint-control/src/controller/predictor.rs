@@ -15,16 +15,15 @@
 //! `Phi(h) = exp(A h)` of the augmented 6 x 6 system, derived once per step
 //! size. The joints are predicted one by one.
 //!
-//! A controller that carries its arm ([`crate::NominalArm`]) holds, in place
-//! of each joint's gravity torque, the whole link-side torque its joint
-//! model leaves out: `tau_i = I_i q''_i - K_i (qf_i - q_i) + Fv_i q'_i` with
-//! `q''` the coupled arm's link accelerations at the step's start (the
-//! articulated-body algorithm, [`spatial_derivatives`], on the controller's
-//! nominal drives). The joint transitions stay exact and cheap (one
-//! articulated-body pass per step); the coupling's change over the step is
-//! the remaining error, far below what the gravity-only joint model leaves
-//! out of a coupled arm (the links' inertial coupling and the other joints'
-//! gravity), which a sample more of prediction in a Jacobi master doubles.
+//! On an arm ([`NominalPredictor::with_arm`]) the prediction is the coupled
+//! model instead: the arm's links (the articulated-body algorithm,
+//! [`spatial_derivatives`]) on the controller's nominal drives (`K`, `J`,
+//! `B`, `Fv`), by classical RK4 in sub-steps of at most
+//! [`ARM_SUBSTEP_PHASE`] / `w_max` (`w_max` the fastest joint's elastic
+//! frequency `sqrt(K (1/I + 1/J))` at the design pose). The gravity-only
+//! joint model leaves out the links' inertial coupling and the other
+//! joints' gravity, an error a Jacobi master's extra sample of prediction
+//! doubles.
 
 use crate::start::{expm, M6};
 use crate::{NominalArm, NominalJoint};
@@ -32,15 +31,23 @@ use flexjoint_dynamics::spatial::{spatial_derivatives, SpatialRobot, SpatialWork
 use flexjoint_dynamics::Inputs;
 use nalgebra::Vector6;
 
+/// The longest RK4 sub-step of the coupled prediction, in radians of the
+/// fastest elastic mode: RK4's relative error per sub-step is then near
+/// 0.5^5 / 120 = 2.6e-4 of that mode's part of the state.
+pub const ARM_SUBSTEP_PHASE: f64 = 0.5;
+
 /// The coupled model of an arm and its scratch.
 #[derive(Debug, Clone)]
 struct ArmModel {
     /// The nominal arm with the controller's nominal drives (no Coulomb term).
     robot: SpatialRobot,
     ws: SpatialWorkspace,
-    /// The state's derivative (4n) and zero load torques (n).
-    dx: Vec<f64>,
+    /// Zero load torques (n).
     zeros: Vec<f64>,
+    /// The longest RK4 sub-step (s), the stages and the stage state.
+    dt_max: f64,
+    k: [Vec<f64>; 4],
+    stage: Vec<f64>,
 }
 
 impl ArmModel {
@@ -54,25 +61,49 @@ impl ArmModel {
             d.fc = 0.0;
         }
         let n = joints.len();
+        let w_max = joints
+            .iter()
+            .map(|j| (j.k * (1.0 / j.inertia + 1.0 / j.j)).sqrt())
+            .fold(0.0, f64::max);
         Self {
             robot,
             ws: SpatialWorkspace::new(n),
-            dx: vec![0.0; 4 * n],
             zeros: vec![0.0; n],
+            dt_max: ARM_SUBSTEP_PHASE / w_max,
+            k: std::array::from_fn(|_| vec![0.0; 4 * n]),
+            stage: vec![0.0; 4 * n],
         }
     }
 
-    /// The link accelerations `q''` (the block `dx[n..2n]`) of the state `x`
-    /// under `u`.
-    fn link_accelerations(&mut self, x: &[f64], u: &[f64]) -> &[f64] {
-        let n = self.zeros.len();
+    /// `x` (4n) over `dt` under the held torques `u`: classical RK4 in
+    /// sub-steps of at most `dt_max`.
+    fn advance(&mut self, x: &mut [f64], u: &[f64], dt: f64) {
+        let steps = (dt / self.dt_max).ceil().max(1.0);
+        let h = dt / steps;
         let inp = Inputs {
             u,
             tau_l: &self.zeros,
             tau_e: &self.zeros,
         };
-        spatial_derivatives(&self.robot, &mut self.ws, x, &inp, &mut self.dx);
-        &self.dx[n..2 * n]
+        for _ in 0..steps as usize {
+            let [k1, k2, k3, k4] = &mut self.k;
+            spatial_derivatives(&self.robot, &mut self.ws, x, &inp, k1);
+            for ((s, &xi), &d) in self.stage.iter_mut().zip(x.iter()).zip(k1.iter()) {
+                *s = xi + 0.5 * h * d;
+            }
+            spatial_derivatives(&self.robot, &mut self.ws, &self.stage, &inp, k2);
+            for ((s, &xi), &d) in self.stage.iter_mut().zip(x.iter()).zip(k2.iter()) {
+                *s = xi + 0.5 * h * d;
+            }
+            spatial_derivatives(&self.robot, &mut self.ws, &self.stage, &inp, k3);
+            for ((s, &xi), &d) in self.stage.iter_mut().zip(x.iter()).zip(k3.iter()) {
+                *s = xi + h * d;
+            }
+            spatial_derivatives(&self.robot, &mut self.ws, &self.stage, &inp, k4);
+            for (m, xi) in x.iter_mut().enumerate() {
+                *xi += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m]);
+            }
+        }
     }
 }
 
@@ -112,7 +143,8 @@ impl NominalPredictor {
         }
     }
 
-    /// The predictor on `arm`'s coupled links with the drives of `joints`.
+    /// The predictor on `arm`'s coupled links with the drives of `joints`
+    /// ([`Self::advance_all`]; [`Self::advance`] stays per joint).
     pub fn with_arm(joints: &[NominalJoint], arm: &NominalArm) -> Self {
         Self {
             arm: Some(ArmModel::new(arm, joints)),
@@ -124,20 +156,17 @@ impl NominalPredictor {
     /// the held motor torques `u` (n): on the arm's coupled model when the
     /// predictor has one, else joint by joint ([`Self::advance`]).
     pub fn advance_all(&mut self, x: &mut [f64], u: &[f64], dt: f64) {
+        if let Some(arm) = &mut self.arm {
+            arm.advance(x, u, dt);
+            return;
+        }
         let n = self.joints.len();
-        let ddq = self.arm.as_mut().map(|arm| arm.link_accelerations(x, u));
         for (i, &ui) in u.iter().enumerate() {
             let mut xi = self.xi;
             for m in 0..4 {
                 xi[m] = x[m * n + i];
             }
-            let js = &self.joints[i];
-            let j = &js.joint;
-            let tau = match ddq {
-                Some(a) => j.inertia * a[i] - j.k * (xi[2] - xi[0]) + j.fv * xi[1],
-                None => -j.mgl * xi[0].sin(),
-            };
-            advance_joint(js, self.h, &mut xi, ui, tau, dt);
+            self.advance(i, &mut xi, ui, dt);
             for m in 0..4 {
                 x[m * n + i] = xi[m];
             }
@@ -170,21 +199,15 @@ impl NominalPredictor {
     /// motor torque `u`: one step of the derived size when `dt` is it, else an
     /// exact transition computed for `dt` (a master that changes its step).
     pub fn advance(&self, i: usize, x: &mut [f64; 4], u: f64, dt: f64) {
-        let tau = -self.joints[i].joint.mgl * x[0].sin();
-        advance_joint(&self.joints[i], self.h, x, u, tau, dt);
+        let js = &self.joints[i];
+        let z = Vector6::new(x[0], x[1], x[2], x[3], -js.joint.mgl * x[0].sin(), u);
+        let z = if (dt - self.h).abs() <= 1e-9 * self.h {
+            js.phi * z
+        } else {
+            expm(&augmented(&js.joint), dt) * z
+        };
+        x.copy_from_slice(&z.as_slice()[..4]);
     }
-}
-
-/// Joint `js`'s state `x` over `dt` under the held motor torque `u` and
-/// link-side torque `tau` (its transition derived for the step `h`).
-fn advance_joint(js: &JointStep, h: f64, x: &mut [f64; 4], u: f64, tau: f64, dt: f64) {
-    let z = Vector6::new(x[0], x[1], x[2], x[3], tau, u);
-    let z = if (dt - h).abs() <= 1e-9 * h {
-        js.phi * z
-    } else {
-        expm(&augmented(&js.joint), dt) * z
-    };
-    x.copy_from_slice(&z.as_slice()[..4]);
 }
 
 /// `A` of `z' = A z` for `z = [q, q', qf, qf', tau_g, u]` (the last two held).
@@ -244,10 +267,9 @@ mod tests {
         }
     }
 
-    /// On the two-link arm the coupled prediction follows the planar plant's
-    /// own closed-form equations (`flexjoint_dynamics::derivatives`,
-    /// integrated here by 5 000 RK4 steps) to its held-coupling error, an
-    /// order of magnitude closer than the per-joint prediction.
+    /// On the two-link arm the coupled prediction is the planar plant's own
+    /// closed-form equations (`flexjoint_dynamics::derivatives`, integrated
+    /// here by 5 000 RK4 steps), more than 100x closer than the per-joint one.
     #[test]
     fn on_an_arm_the_coupled_prediction_is_the_planar_two_link_plants() {
         use flexjoint_dynamics::spatial::spatial_mass_matrix;
@@ -309,11 +331,11 @@ mod tests {
             per_joint.set_step(dt);
             let per_joint = error(&mut per_joint);
             assert!(
-                coupled.0 < 1e-4 && coupled.1 < 0.05,
+                coupled.0 < 1e-6 && coupled.1 < 1e-4,
                 "dt = {dt}: coupled {coupled:?}"
             );
             assert!(
-                per_joint.0 > 10.0 * coupled.0 && per_joint.1 > 5.0 * coupled.1,
+                per_joint.0 > 100.0 * coupled.0 && per_joint.1 > 100.0 * coupled.1,
                 "dt = {dt}: per joint {per_joint:?}, coupled {coupled:?}"
             );
         }
