@@ -66,9 +66,9 @@ SCENARIOS = {"nominal": lambda robot: {}, "2 kg unknown": unknown_payload, "Coul
 # from `target/release/families --files robots/arm7.toml,robots/three-link-coulomb.toml
 # --order jacobi [--payload 2 | --coulomb]`.
 HARNESS = {
-    ("FlexJointArm7", 7, "RnnDsc"): {"nominal": 3.36e-7, "2 kg unknown": 3.17e-7, "Coulomb": 3.59e-7},
+    ("FlexJointArm7", 7, "RnnDsc"): {"nominal": 1.71e-8, "2 kg unknown": 4.61e-7, "Coulomb": 6.45e-8},
     ("FlexJointArm7", 7, "Composite"): {"nominal": 3.54e-8, "2 kg unknown": 2.59e-6, "Coulomb": 2.44e-7},
-    ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 6.29e-7, "2 kg unknown": 7.84e-2, "Coulomb": 5.94e-7},
+    ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 6.19e-7, "2 kg unknown": 7.74e-2, "Coulomb": 5.87e-7},
     # None: the harness loses the loop (at 2.87 s, joint 3).
     ("FlexJointPlant3", 3, "Composite"): {"nominal": 8.25e-7, "2 kg unknown": None, "Coulomb": 7.92e-7},
 }
