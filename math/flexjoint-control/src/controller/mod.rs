@@ -9,16 +9,16 @@
 //! ```
 //!
 //! **Timing** ([`OutputTiming`]). With [`OutputTiming::Feedthrough`] (the
-//! paper's law) `u` at a communication point `t_k` is computed
-//! from the inputs set at `t_k`: a master must set them before it reads `u`,
-//! and a Jacobi master, which reads every output before it sets any input,
-//! gives the loop one sample of delay. With [`OutputTiming::Sampled`] (the
-//! real-loop law, the composite) `u` at `t_k` is fixed by the step that ends at `t_k`: the
-//! step from `t_{k-1}` computes it from the inputs set at `t_{k-1}`, carried
-//! forward to `t_k` on the nominal model ([`NominalPredictor`]) under the
-//! torques the controller itself commanded, as a digital controller that
-//! computes during the sample period and applies its output at the next
-//! sample. `u` then does not depend on the inputs set at the same point, so
+//! paper's law) `u` at a communication point `t_k` is computed from the
+//! inputs set at `t_k`: a master must set them before it reads `u`, and a
+//! Jacobi master, which reads every output before it sets any input, gives
+//! the loop one sample of delay. With [`OutputTiming::Sampled`] (the
+//! real-loop law, the composite) `u` at `t_k` is fixed by the step that ends
+//! at `t_k`: the step from `t_{k-1}` computes it from the inputs set at
+//! `t_{k-1}`, carried forward to `t_k` on the nominal model
+//! ([`NominalPredictor`]) under the torques the controller itself commanded,
+//! as a digital controller that computes during the sample period and
+//! applies its output at the next sample. `u` then does not depend on the inputs set at the same point, so
 //! every orchestration gives the controller the same information. Before the
 //! first step `u` is computed from the inputs as they are (those set during
 //! initialization, or at the start time before the first step).
@@ -44,11 +44,12 @@
 //! that pose (motors where the links are, as a plant started from a pose is),
 //! carried forward under its own torques, so that its law, estimator and plan
 //! begin as from the robot's own first sample. (A robot at 0 whose reference
-//! merely starts elsewhere, offset 0, is measured as it is.) Then, while the start window is open ([`START_CHECK_WINDOW`]
-//! after the first sample, at most [`MAX_RESTARTS`] times), a sample whose
-//! positions differ by more than [`START_JUMP`] from the prediction of the
-//! previous sample restarts the controller from it: the law's state, the
-//! estimator and the start plan begin again there, as at a first sample.
+//! merely starts elsewhere, offset 0, is measured as it is.) Then, while the
+//! start window is open ([`START_CHECK_WINDOW`] after the first sample, at
+//! most [`MAX_RESTARTS`] times), a sample whose positions differ by more than
+//! [`START_JUMP`] from the prediction of the previous sample restarts the
+//! controller from it: the law's state, the estimator and the start plan
+//! begin again there, as at a first sample.
 //!
 //! **Refusals.** A step outside the law's step domain
 //! ([`ControlLaw::step_domain`]) is refused with [`StepError::Refused`] naming
