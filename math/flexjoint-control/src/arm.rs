@@ -125,14 +125,7 @@ mod tests {
         let joints: Vec<NominalJoint> = planar
             .links
             .iter()
-            .map(|l| NominalJoint {
-                inertia: 0.1,
-                j: l.j,
-                k: l.k,
-                mgl: 0.0,
-                fv: l.fv,
-                b: l.b,
-            })
+            .map(|l| NominalJoint::on_drive_of(l, 0.1))
             .collect();
         let (a, w): ([f64; 2], [f64; 2]) = ([0.5, 0.3], [1.0, 2.0]);
         let path_at = |t: f64| -> Vec<[f64; 5]> {

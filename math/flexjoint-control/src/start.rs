@@ -63,6 +63,20 @@ pub struct NominalJoint {
 }
 
 impl NominalJoint {
+    /// The joint of a planar link's drive with link inertia `inertia` and no
+    /// gravity term (the tests' arms).
+    #[cfg(test)]
+    pub(crate) fn on_drive_of(link: &flexjoint_dynamics::Link, inertia: f64) -> Self {
+        NominalJoint {
+            inertia,
+            j: link.j,
+            k: link.k,
+            mgl: 0.0,
+            fv: link.fv,
+            b: link.b,
+        }
+    }
+
     /// The paper's single link (section 5): I = 0.1 about the joint, J = 1, K = 100,
     /// Mgl = 0.98, B1 = B2 = 1.
     pub fn paper() -> Self {

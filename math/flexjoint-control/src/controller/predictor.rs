@@ -278,14 +278,7 @@ mod tests {
         let arm = NominalArm::new(SpatialRobot::from_planar(&planar)).unwrap();
         let m = spatial_mass_matrix(arm.robot(), &[0.0, 0.0]);
         let joints: Vec<NominalJoint> = (planar.links.iter().enumerate())
-            .map(|(i, l)| NominalJoint {
-                inertia: m[(i, i)],
-                j: l.j,
-                k: l.k,
-                mgl: 0.0,
-                fv: l.fv,
-                b: l.b,
-            })
+            .map(|(i, l)| NominalJoint::on_drive_of(l, m[(i, i)]))
             .collect();
         // Moving, the springs carrying a few N m.
         let x0 = [0.4, -0.3, 1.2, -0.8, 0.42, -0.31, 1.21, -0.82];
