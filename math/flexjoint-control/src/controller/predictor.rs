@@ -122,8 +122,6 @@ pub struct NominalPredictor {
     /// The step `phi` is derived for (NaN: none yet).
     h: f64,
     arm: Option<ArmModel>,
-    /// One joint's state (scratch of [`Self::advance_all`]).
-    xi: [f64; 4],
 }
 
 impl NominalPredictor {
@@ -139,7 +137,6 @@ impl NominalPredictor {
                 .collect(),
             h: f64::NAN,
             arm: None,
-            xi: [0.0; 4],
         }
     }
 
@@ -162,7 +159,7 @@ impl NominalPredictor {
         }
         let n = self.joints.len();
         for (i, &ui) in u.iter().enumerate() {
-            let mut xi = self.xi;
+            let mut xi = [0.0; 4];
             for m in 0..4 {
                 xi[m] = x[m * n + i];
             }
