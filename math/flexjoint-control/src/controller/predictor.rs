@@ -121,6 +121,7 @@ pub struct NominalPredictor {
     joints: Vec<JointStep>,
     /// The step `phi` is derived for (NaN: none yet).
     h: f64,
+    /// The arm's coupled model ([`Self::advance_all`]; `None`: joint by joint).
     arm: Option<ArmModel>,
 }
 
