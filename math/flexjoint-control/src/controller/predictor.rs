@@ -28,7 +28,7 @@
 use crate::start::{expm, M6};
 use crate::{NominalArm, NominalJoint};
 use flexjoint_dynamics::spatial::{spatial_derivatives, SpatialRobot, SpatialWorkspace};
-use flexjoint_dynamics::Inputs;
+use flexjoint_dynamics::{Inputs, Rk4};
 use nalgebra::Vector6;
 
 /// The longest RK4 sub-step of the coupled prediction, in radians of the
@@ -44,10 +44,9 @@ struct ArmModel {
     ws: SpatialWorkspace,
     /// Zero load torques (n).
     zeros: Vec<f64>,
-    /// The longest RK4 sub-step (s), the stages and the stage state.
+    /// The longest RK4 sub-step (s) and the integrator's stages.
     dt_max: f64,
-    k: [Vec<f64>; 4],
-    stage: Vec<f64>,
+    rk4: Rk4,
 }
 
 impl ArmModel {
@@ -70,8 +69,7 @@ impl ArmModel {
             ws: SpatialWorkspace::new(n),
             zeros: vec![0.0; n],
             dt_max: ARM_SUBSTEP_PHASE / w_max,
-            k: std::array::from_fn(|_| vec![0.0; 4 * n]),
-            stage: vec![0.0; 4 * n],
+            rk4: Rk4::new(4 * n),
         }
     }
 
@@ -80,29 +78,20 @@ impl ArmModel {
     fn advance(&mut self, x: &mut [f64], u: &[f64], dt: f64) {
         let steps = (dt / self.dt_max).ceil().max(1.0);
         let h = dt / steps;
+        let ArmModel {
+            robot,
+            ws,
+            zeros,
+            rk4,
+            ..
+        } = self;
         let inp = Inputs {
             u,
-            tau_l: &self.zeros,
-            tau_e: &self.zeros,
+            tau_l: zeros,
+            tau_e: zeros,
         };
         for _ in 0..steps as usize {
-            let [k1, k2, k3, k4] = &mut self.k;
-            spatial_derivatives(&self.robot, &mut self.ws, x, &inp, k1);
-            for ((s, &xi), &d) in self.stage.iter_mut().zip(x.iter()).zip(k1.iter()) {
-                *s = xi + 0.5 * h * d;
-            }
-            spatial_derivatives(&self.robot, &mut self.ws, &self.stage, &inp, k2);
-            for ((s, &xi), &d) in self.stage.iter_mut().zip(x.iter()).zip(k2.iter()) {
-                *s = xi + 0.5 * h * d;
-            }
-            spatial_derivatives(&self.robot, &mut self.ws, &self.stage, &inp, k3);
-            for ((s, &xi), &d) in self.stage.iter_mut().zip(x.iter()).zip(k3.iter()) {
-                *s = xi + h * d;
-            }
-            spatial_derivatives(&self.robot, &mut self.ws, &self.stage, &inp, k4);
-            for (m, xi) in x.iter_mut().enumerate() {
-                *xi += h / 6.0 * (k1[m] + 2.0 * k2[m] + 2.0 * k3[m] + k4[m]);
-            }
+            rk4.step_with(x, h, |x, dx| spatial_derivatives(robot, ws, x, &inp, dx));
         }
     }
 }
