@@ -15,6 +15,8 @@
 //!
 //! The two families ([`Family::Tuning`], [`Family::Validation`]) are
 //! declared in `families.toml` beside this crate: seed ranges, disjoint.
+//! The planar chains of soft joints ([`PlanarFamily`], `planar.rs`) are
+//! declared there too.
 //!
 //! ```
 //! let arm = arm_families::generate(7, 1.0);
@@ -503,6 +505,9 @@ impl Family {
             .collect()
     }
 }
+
+mod planar;
+pub use planar::*;
 
 #[cfg(test)]
 mod tests;

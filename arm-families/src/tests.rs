@@ -121,3 +121,66 @@ fn written_files_are_what_the_bundler_reads() {
     assert_eq!(robot, arm.check().unwrap());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_planar_families_are_declared_disjoint_from_each_other_and_the_arms() {
+    let ds = [
+        Family::Tuning.declaration(),
+        Family::Validation.declaration(),
+        PlanarFamily::Tuning.declaration(),
+        PlanarFamily::Validation.declaration(),
+    ];
+    for (a, da) in ds.iter().enumerate() {
+        for db in &ds[a + 1..] {
+            let (ra, rb) = (
+                da.first_seed..da.first_seed + da.count,
+                db.first_seed..db.first_seed + db.count,
+            );
+            assert!(
+                ra.end <= rb.start || rb.end <= ra.start,
+                "{ra:?} and {rb:?} overlap"
+            );
+            assert_ne!(da.id_prefix, db.id_prefix);
+        }
+    }
+    assert!(PlanarFamily::Validation.declaration().count >= 20);
+}
+
+/// Every chain of both planar families is a valid robot file of 2-4 links
+/// within the declared ranges, each joint count present; held straight out
+/// (q_1 = pi/2, the others 0) its first joint's gravity torque, from the
+/// dynamics crate, is within the declared share of the torque limit; and a
+/// chain is a function of its seed.
+#[test]
+fn every_planar_chain_is_a_valid_robot_file_within_its_ranges() {
+    for family in [PlanarFamily::Tuning, PlanarFamily::Validation] {
+        let mut counts = [0usize; 5];
+        for chain in family.chains() {
+            let robot = chain.check().unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(robot.n(), chain.n);
+            assert!((2..=4).contains(&chain.n), "{}", chain.id);
+            counts[chain.n] += 1;
+            for l in &robot.links {
+                assert!((STIFFNESS.0..=STIFFNESS.1).contains(&l.k), "{}", chain.id);
+                assert!((MOTOR_INERTIA.0..=MOTOR_INERTIA.1).contains(&l.j));
+                assert!((LINK_LENGTH.0..LINK_LENGTH.1).contains(&l.l));
+                assert!(l.m > 0.0 && l.m < LINK_MASS.1 && l.fc == 0.0);
+                assert!((l.inertia - l.m * l.l * l.l / 12.0).abs() < 1e-12 && l.lc == l.l / 2.0);
+            }
+            let mut q = vec![0.0; chain.n];
+            q[0] = std::f64::consts::FRAC_PI_2;
+            let g = flexjoint_dynamics::gravity_vector(&robot, &q);
+            assert!(
+                g[0].abs() <= GRAVITY_SHARE * PLANAR_U_MAX * (1.0 + 1e-12),
+                "{}: {}",
+                chain.id,
+                g[0]
+            );
+            assert_eq!(generate_planar_named(&chain.id, chain.seed), chain);
+        }
+        assert!(
+            counts[2..].iter().all(|&c| c > 0),
+            "joint counts {counts:?}"
+        );
+    }
+}

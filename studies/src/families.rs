@@ -8,7 +8,7 @@
 //! ([`crate::cosim::run`]).
 
 use crate::cosim::{run, Loop, Orchestration, PlantBlock, Run, SpatialPlantBlock};
-use arm_families::Arm;
+use arm_families::{Arm, PlanarChain};
 use flexjoint_control::{
     Controller, ControllerParams, DefaultValue, Defaults, NominalArm, RobotDesign,
 };
@@ -108,15 +108,26 @@ impl Subject {
                 preset: false,
             })
         } else {
-            let robot = parsed.robot();
-            robot.validate().map_err(|e| at(e.to_string()))?;
-            Ok(Subject {
-                id,
-                design: RobotDesign::planar(&robot),
-                plant: PlantKind::Planar(robot),
-                preset: false,
-            })
+            Self::planar(id, &parsed).map_err(at)
         }
+    }
+
+    /// A generated planar chain, as `cargo xtask bundle --robot` reads its file.
+    pub fn of_chain(chain: &PlanarChain) -> Result<Subject, String> {
+        let at = |e: String| format!("{}: {e}", chain.id);
+        let parsed = RobotFile::parse(&chain.robot_toml).map_err(at)?;
+        Self::planar(chain.id.clone(), &parsed).map_err(at)
+    }
+
+    fn planar(id: String, parsed: &RobotFile) -> Result<Subject, String> {
+        let robot = parsed.robot();
+        robot.validate().map_err(|e| e.to_string())?;
+        Ok(Subject {
+            id,
+            design: RobotDesign::planar(&robot),
+            plant: PlantKind::Planar(robot),
+            preset: false,
+        })
     }
 
     pub fn n(&self) -> usize {

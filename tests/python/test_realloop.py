@@ -179,9 +179,7 @@ def test_changed_plant_unknown_to_the_rnn_dsc_within_three_times_its_own_floor()
 @pytest.mark.slow
 @pytest.mark.parametrize("controller,params", [
     ("CompositeController2", {}),
-    pytest.param("RnnDscController2", {"sp.gamma": 0.2}, marks=pytest.mark.xfail(
-        strict=True, reason="the two-link preset's real-loop defaults: the noise adds more than 20 % here "
-        "(its acceptance bound, 2x its noiseless run, is test_real_loop_defaults.py's)")),
+    ("RnnDscController2", {"sp.gamma": 0.2}),
 ])
 def test_two_link_controllers_at_1_khz_with_noise(controller, params):
     """Both two-link controllers (CompositeController2 with the defaults derived

@@ -68,7 +68,7 @@ SCENARIOS = {"nominal": lambda robot: {}, "2 kg unknown": unknown_payload, "Coul
 HARNESS = {
     ("FlexJointArm7", 7, "RnnDsc"): {"nominal": 1.71e-8, "2 kg unknown": 4.61e-7, "Coulomb": 6.45e-8},
     ("FlexJointArm7", 7, "Composite"): {"nominal": 3.54e-8, "2 kg unknown": 2.59e-6, "Coulomb": 2.44e-7},
-    ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 6.19e-7, "2 kg unknown": 7.74e-2, "Coulomb": 5.87e-7},
+    ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 8.05e-7, "2 kg unknown": 5.95e-2, "Coulomb": 7.66e-7},
     # None: the harness loses the loop (at 2.87 s, joint 3).
     ("FlexJointPlant3", 3, "Composite"): {"nominal": 8.25e-7, "2 kg unknown": None, "Coulomb": 7.92e-7},
 }

@@ -1,5 +1,5 @@
 //! `cargo xtask families [--quick] [--jobs N]` (N threads, default 1): the derived controllers on the whole arm
-//! families (arm-families/families.toml) and the planar presets, behind the
+//! families and planar families (arm-families/families.toml) and the presets, behind the
 //! `_Sensors` archives' default sensors at h = 1e-3 in both orchestrations,
 //! nominal, with a payload the controllers do not know, with payloads
 //! written into the robot files and with Coulomb friction on every joint:
@@ -13,11 +13,22 @@ use crate::{cargo, root, run};
 use std::fs;
 use std::process::Command;
 
-/// The unknowns every row group is run with: the label, the binary's
-/// extra arguments and its `--limit-factor`.
-const UNKNOWNS: [(&str, &[&str], f64); 3] = [
+/// An unknown a row group is run with: the label, the binary's extra
+/// arguments and its `--limit-factor`.
+type Unknown = (&'static str, &'static [&'static str], f64);
+
+/// The unknowns the spatial families and the presets are run with.
+const UNKNOWNS: [Unknown; 3] = [
     ("nominal", &[], 1.0),
     ("2 kg unknown", &["--payload", "2"], 3.0),
+    ("Coulomb", &["--coulomb"], 1.0),
+];
+
+/// The unknowns the planar families (soft joints, light links, 50 N m) are
+/// run with: 0.5 kg at the tip, as the rule's planar class was chosen with.
+const PLANAR_UNKNOWNS: [Unknown; 3] = [
+    ("nominal", &[], 1.0),
+    ("0.5 kg unknown", &["--payload", "0.5"], 3.0),
     ("Coulomb", &["--coulomb"], 1.0),
 ];
 
@@ -29,6 +40,7 @@ fn rows(
     name: &str,
     source: [&str; 2],
     order: &str,
+    unknowns: &[Unknown],
     known_payloads: bool,
 ) {
     let args = |extra: &[&str]| -> Vec<String> {
@@ -44,7 +56,7 @@ fn rows(
     } else {
         "Jacobi"
     };
-    for (label, extra, factor) in UNKNOWNS {
+    for &(label, extra, factor) in unknowns {
         v.push((format!("{name}, {o}, {label}"), args(extra), factor));
     }
     if known_payloads {
@@ -71,11 +83,32 @@ fn scenarios(quick: bool) -> Vec<(String, Vec<String>, f64)> {
     for family in families {
         for order in ["gs", "jacobi"] {
             let known_payloads = !quick || order == "gs";
-            rows(&mut v, family, ["--family", family], order, known_payloads);
+            rows(
+                &mut v,
+                family,
+                ["--family", family],
+                order,
+                &UNKNOWNS,
+                known_payloads,
+            );
+        }
+    }
+    for family in families {
+        for order in ["gs", "jacobi"] {
+            let name = format!("planar {family}");
+            let source = ["--planar-family", family];
+            rows(&mut v, &name, source, order, &PLANAR_UNKNOWNS, false);
         }
     }
     for order in ["gs", "jacobi"] {
-        rows(&mut v, "presets", ["--files", presets], order, false);
+        rows(
+            &mut v,
+            "presets",
+            ["--files", presets],
+            order,
+            &UNKNOWNS,
+            false,
+        );
     }
     v
 }

@@ -10,7 +10,13 @@
 use flexjoint_dynamics::spatial::{Drive, SpatialRobot};
 use flexjoint_dynamics::{JointNominals, Robot};
 
+use crate::hinf::HInfinityTerm;
 use crate::SlowModel;
+
+/// The smallest `sp.k2` of the rule as a fraction of `w_s`, where the
+/// H-infinity term alone gives the z2 loop more than its designed gain
+/// ([`Rule::sp_k2`]).
+pub const K2_FLOOR: f64 = 0.1;
 
 /// The composite's slow-loop frequency as a fraction of each joint's elastic
 /// mode on a planar chain: the single link's tuning (`omega_n = 9.95` at
@@ -359,17 +365,43 @@ pub const SPATIAL_SP_GAMMA: f64 = 20.0;
 /// 7.0e-3), at a nominal median of 8.5e-9 against 6.2e-9 (docs/robots.md).
 pub const SPATIAL_COMPOSITE_INTEGRAL_RATIO: f64 = 0.15;
 
-/// The composite's integral ratio on a planar chain, `K_i = 0.3 w_s^3`: the
-/// families hold no planar chain, so this is the planar presets' value as
-/// they were tuned.
+/// The composite's integral ratio on a planar chain, `K_i = 0.3 w_s^3` (the
+/// single link's tuning), kept on the planar tuning family (`PlanT001` ..
+/// `PlanT024`, arm_families::PlanarFamily) with the fast damping ratio 0.3:
+/// by the chains within the acceptance's bound (1e-4, x3 with a payload;
+/// torque ripple at most 0.5 N m) summed over nominal in both orders, 0.5 kg
+/// unknown and Coulomb unknown, then the fewest lost, 0.15 gives 48 against
+/// 51. The family's best, 0.15 with the fast damping 0.45 (56, none lost,
+/// where 0.3 / 0.3 loses 14 of 96 runs), is not taken: on the two-link
+/// preset it puts the torque ripple at 0.59 N m, above the acceptance's 0.5,
+/// and its sampled fast loop at a 50 ms step, `h K_v / J = 2.9`, past the
+/// stability limit 2 that the composite's step domain does not check
+/// (docs/robots.md).
 pub const PLANAR_COMPOSITE_INTEGRAL_RATIO: f64 = 0.3;
 
+/// How much of the H-infinity gain the RNN-DSC's second surface counts on a
+/// planar chain ([`Rule::surface_hinf`]). At the planar slow bandwidth
+/// (`w_s = 0.3 w_e`) the z2 loop's gain beyond the designed `M 0.8 w_s`
+/// takes damping from the elastic mode (the two-link preset's first joint,
+/// linearised with the law: the elastic mode decays at 1.6 /s with `k2 =
+/// 0.8 w_s` beside `c = 13`). Chosen on the planar tuning family among 0,
+/// 0.35, 0.5, 0.75 and 1 (chains within the bound, 1e-5, x3 with 0.5 kg
+/// unknown, torque ripple at most 0.5 N m, summed over nominal in both
+/// orders, 0.5 kg unknown and Coulomb unknown; then the fewest lost): 45
+/// and none lost at 0.5, against 35 and 3 lost at 0, 44 at 0.35, 41 at 1.
+pub const PLANAR_SURFACE_HINF: f64 = 0.5;
+
+/// The same on a spatial arm: 0 (`k2 = 0.8 w_s` beside the H-infinity
+/// term). On the tuning family with a 2 kg payload it does not know, 0.5
+/// loses one arm in either order and 1 loses 4 (Gauss-Seidel), where 0
+/// keeps 38 of 40 within the bound and loses none.
+pub const SPATIAL_SURFACE_HINF: f64 = 0.0;
+
 /// `sp_Gamma` of a planar chain of two or more joints' RnnDsc: the network
-/// does not adapt (the law's default, `SpRnnDscParams::for_joints`; a single
-/// link keeps the law's 20). The families hold no planar chain, so this
-/// choice is not the tuning family's: it is the law's, and docs/robots.md
-/// reports it on the planar presets (on the two-link preset the adapting
-/// network raises the worst joint's MSE from 1.3e-4 to 1.8e-2).
+/// does not adapt (a single link keeps the law's 20). Chosen on the planar
+/// tuning family: with `sp.Gamma = 20` the four scenarios' count within the
+/// bound (without the ripple bound) falls from 47 to 34 and 3 runs are lost, and it is lower at every
+/// other surface gain and slow bandwidth tried (docs/robots.md).
 pub const PLANAR_SP_GAMMA: f64 = 0.0;
 
 /// The design rule's constants: how each joint's gains follow from its
@@ -411,6 +443,11 @@ pub struct Rule {
     /// Where between `M_ii + J` (0) and the smallest slow inertia with the
     /// other joints free along the path (1) the design takes the slow inertia.
     pub coupled_inertia: f64,
+    /// How much of the H-infinity term's gain `c` the second surface's gain
+    /// counts: `M k2 + surface_hinf c = M 0.8 w_s` (1: the term is part of the
+    /// designed z2 loop; 0: `k2 = 0.8 w_s` beside it), `k2` at least
+    /// [`K2_FLOOR`] `w_s`.
+    pub surface_hinf: f64,
 }
 
 impl Rule {
@@ -438,6 +475,10 @@ impl Rule {
             },
             path_inertia: 1.0,
             coupled_inertia: 0.5,
+            surface_hinf: match class {
+                RobotClass::Planar => PLANAR_SURFACE_HINF,
+                RobotClass::Spatial => SPATIAL_SURFACE_HINF,
+            },
         }
     }
 
@@ -456,6 +497,7 @@ impl Rule {
             "network_gamma" => &mut self.network_gamma,
             "path_inertia" => &mut self.path_inertia,
             "coupled_inertia" => &mut self.coupled_inertia,
+            "surface_hinf" => &mut self.surface_hinf,
             _ => return Err(format!("no rule constant {name}")),
         };
         *f = v;
@@ -480,6 +522,15 @@ impl Rule {
     /// The composite's `K_v`.
     pub fn composite_k_v(&self, j: &JointModel) -> f64 {
         self.fast_gain(j, self.composite_fast_damping)
+    }
+
+    /// The RNN-DSC's `sp.k2` of joint `j` beside the H-infinity gain `c`: the
+    /// z2 loop's gain `M k2 + surface_hinf c` is `M 0.8 w_s` (`M = nom_I + J`),
+    /// `k2` at least [`K2_FLOOR`] `w_s`.
+    pub fn sp_k2(&self, j: &JointModel, c: f64) -> f64 {
+        let w_s = self.slow_frequency(j);
+        let m = j.m_diag + j.j;
+        (0.8 * w_s - self.surface_hinf * c / m).max(K2_FLOOR * w_s)
     }
 
     /// The RNN-DSC's integral gain.
@@ -608,6 +659,8 @@ impl RobotDesign {
     /// within its bound changes).
     pub fn rnn_dsc_gains(&self) -> Defaults {
         let r = &self.rule;
+        let n = self.joints.len();
+        let c = HInfinityTerm::new(crate::SpRnnDscParams::for_joints(n).gamma).gain();
         let k_nom: Vec<f64> = self.joints.iter().map(JointModel::k_nom).collect();
         let gain_s2 = self
             .joints
@@ -623,7 +676,7 @@ impl RobotDesign {
                 DefaultValue::PerJoint(self.joints.iter().map(|j| j.m_eff).collect()),
             ),
             ("sp.k1", self.per(|j| r.slow_frequency(j))),
-            ("sp.k2", self.per(|j| 0.8 * r.slow_frequency(j))),
+            ("sp.k2", self.per(|j| r.sp_k2(j, c))),
             ("sp.K_v", self.per(|j| r.sp_k_v(j))),
             ("sp.K_i", self.per(|j| r.k_i(j))),
             (
@@ -768,10 +821,11 @@ mod tests {
     /// rule's statement (docs/robots.md): `w_e = sqrt(K (1/M + 1/J)) =
     /// sqrt(1100)`; the path and the free slow inertia are `M` and `M + J`
     /// (one joint), so the design inertia is `M`; `w_s = min(0.3 w_e,
-    /// 0.1 / h)`, `sp.K_v = min(1.2 J w_e, 0.25 J / h)`, the composite's
-    /// `K_v = min(0.6 J w_e, 0.25 J / h)`, `K_i = 0.3 w_s^3`, the velocity
-    /// filter `10 w_s`. With K = 1e5 the step caps take over: `w_s = 100`,
-    /// both `K_v = 250`.
+    /// 0.1 / h)`, `sp.k2 = max(0.8 w_s - 0.5 c / (M + J), 0.1 w_s)` with the
+    /// H-infinity gain `c = 1/2 + 1/(2 0.2^2) = 13`, `sp.K_v = min(1.2 J w_e,
+    /// 0.25 J / h)`, `sp.K_i = 0.3 w_s^3`, the velocity filter `10 w_s`; the
+    /// composite's `K_v = min(0.6 J w_e, 0.25 J / h)`, `K_i = 0.3 w_s^3`.
+    /// With K = 1e5 the step caps take over: `w_s = 100`, both `K_v = 250`.
     #[test]
     fn the_rule_on_a_single_link_is_the_hand_derivation() {
         let text = |k: f64| {
@@ -789,6 +843,7 @@ mod tests {
             let w_s = (0.3 * w_e).min(0.1 / h);
             let sp_kv = (1.2 * w_e).min(0.25 / h);
             let comp_kv = (0.6 * w_e).min(0.25 / h);
+            let sp_k2 = (0.8 * w_s - 0.5 * 13.0 / 1.1).max(0.1 * w_s);
             let get = |g: &Defaults, name: &str| -> f64 {
                 match &g.iter().find(|(n, _)| *n == name).unwrap().1 {
                     DefaultValue::PerJoint(v) => v[0],
@@ -801,7 +856,7 @@ mod tests {
             };
             let rnn = d.rnn_dsc_defaults();
             close(get(&rnn, "sp.k1"), w_s, "sp.k1");
-            close(get(&rnn, "sp.k2"), 0.8 * w_s, "sp.k2");
+            close(get(&rnn, "sp.k2"), sp_k2, "sp.k2");
             close(get(&rnn, "sp.K_v"), sp_kv, "sp.K_v");
             close(get(&rnn, "sp.K_i"), 0.3 * w_s.powi(3), "sp.K_i");
             close(
@@ -819,8 +874,10 @@ mod tests {
             close(get(&comp, "K_v"), comp_kv, "K_v");
             close(get(&comp, "K_i"), 0.3 * w_s.powi(3), "K_i");
             if k == 100.0 {
-                // The paper's composite tuning is the fixed point.
+                // The paper's composite tuning is the fixed point; the
+                // H-infinity gain takes 5.9 of k2's 7.96.
                 assert!((w_s - 9.95).abs() < 5e-3 && (comp_kv - 19.9).abs() < 1e-2);
+                assert!((sp_k2 - 2.05).abs() < 1e-2, "{sp_k2}");
             } else {
                 assert_eq!((w_s, sp_kv, comp_kv), (100.0, 250.0, 250.0));
             }

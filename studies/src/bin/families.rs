@@ -4,6 +4,7 @@
 //! distribution of the worst joint's steady-state MSE (2-10 s).
 //!
 //!   cargo run --release -p studies --bin families -- --family tuning|validation
+//!       [--planar-family tuning|validation]  the planar chains (arm_families::PlanarFamily)
 //!       [--order gs|jacobi] [--h H] [--t-end T] [--kind rnn|composite|both]
 //!       [--payload KG]        a point mass at the flange the controllers do not know
 //!       [--payload-known KG]  the same written into the robot file (drives sized for it)
@@ -14,13 +15,14 @@
 //!       [--set rnn:NAME=V] [--set composite:NAME=V] [--scale rnn:NAME=F]
 //!       [--rule NAME=V]       a constant of flexjoint_control::Rule
 
-use arm_families::Family;
+use arm_families::{Family, PlanarFamily};
 use flexjoint_control::{DefaultValue, Severity};
 use studies::cosim::Orchestration;
 use studies::families::{flange_of, run_subject, Kind, Outcome, Scenario, Subject, Unknown};
 
 struct Args {
     family: Option<Family>,
+    planar_family: Option<PlanarFamily>,
     files: Vec<String>,
     preset_files: Vec<String>,
     scenario: Scenario,
@@ -43,6 +45,7 @@ struct Args {
 fn parse() -> Result<Args, String> {
     let mut a = Args {
         family: None,
+        planar_family: None,
         files: vec![],
         preset_files: vec![],
         scenario: Scenario::acceptance(Orchestration::GaussSeidel),
@@ -68,6 +71,7 @@ fn parse() -> Result<Args, String> {
         let num = |s: String| s.parse::<f64>().map_err(|e| format!("{s}: {e}"));
         match k.as_str() {
             "--family" => a.family = Some(Family::parse(&v()?)?),
+            "--planar-family" => a.planar_family = Some(PlanarFamily::parse(&v()?)?),
             "--files" => a.files = v()?.split(',').map(String::from).collect(),
             "--preset-files" => a.preset_files = v()?.split(',').map(String::from).collect(),
             "--order" => {
@@ -184,6 +188,20 @@ fn main() {
             subjects.push((s, flange_of(arm), fc));
         }
     }
+    if let Some(f) = a.planar_family {
+        let chains = f.chains();
+        for chain in chains.iter().take(a.arms.unwrap_or(chains.len())) {
+            if !a.only.is_empty() && !a.only.contains(&chain.id) {
+                continue;
+            }
+            let mut s = Subject::of_chain(chain).expect("family chains are valid");
+            for (k, v) in &a.rule {
+                s.design.rule.set(k, *v).unwrap();
+            }
+            let fc = vec![arm_families::planar_coulomb(); chain.n];
+            subjects.push((s, [0.0; 3], fc));
+        }
+    }
     for (f, preset) in a
         .files
         .iter()
@@ -282,10 +300,11 @@ fn main() {
                     Err(e) => line += &format!(" | {}: ERROR {e}", k.label()),
                     Ok(o) => {
                         line += &format!(
-                            " | {}: {:.2e} u/umax {:.2}",
+                            " | {}: {:.2e} u/umax {:.2} ripple {:.2}",
                             k.label(),
                             o.worst_mse(),
-                            o.u_ratio()
+                            o.u_ratio(),
+                            o.run.ripple(0.02, 1.0)
                         );
                         if let Some((t, m)) = &o.run.stopped {
                             line += &format!(" LOST at {t:.3}: {}", &m[..m.len().min(90)]);
