@@ -2,25 +2,6 @@ use super::*;
 use flexjoint_dynamics::spatial::spatial_gravity;
 
 #[test]
-fn the_families_are_declared_disjoint_and_large_enough() {
-    let (t, v) = (
-        Family::Tuning.declaration(),
-        Family::Validation.declaration(),
-    );
-    assert!(v.count >= 40, "the validation family has {} arms", v.count);
-    assert!(t.count >= 1);
-    let (ts, vs) = (
-        t.first_seed..t.first_seed + t.count,
-        v.first_seed..v.first_seed + v.count,
-    );
-    assert!(
-        ts.end <= vs.start || vs.end <= ts.start,
-        "{ts:?} and {vs:?} overlap"
-    );
-    assert_ne!(t.id_prefix, v.id_prefix);
-}
-
-#[test]
 fn an_arm_is_a_function_of_its_seed() {
     assert_eq!(generate(42, 1.0), generate(42, 1.0));
     assert_ne!(generate(42, 1.0).urdf, generate(43, 1.0).urdf);
@@ -123,7 +104,7 @@ fn written_files_are_what_the_bundler_reads() {
 }
 
 #[test]
-fn the_planar_families_are_declared_disjoint_from_each_other_and_the_arms() {
+fn the_four_families_are_declared_disjoint_and_large_enough() {
     let ds = [
         Family::Tuning.declaration(),
         Family::Validation.declaration(),
@@ -143,7 +124,12 @@ fn the_planar_families_are_declared_disjoint_from_each_other_and_the_arms() {
             assert_ne!(da.id_prefix, db.id_prefix);
         }
     }
-    assert!(PlanarFamily::Validation.declaration().count >= 20);
+    assert!(
+        ds[1].count >= 40,
+        "the validation family has {} arms",
+        ds[1].count
+    );
+    assert!(ds[0].count >= 1 && ds[2].count >= 1 && ds[3].count >= 20);
 }
 
 /// Every chain of both planar families is a valid robot file of 2-4 links

@@ -168,38 +168,44 @@ fn main() {
             std::process::exit(2);
         }
     };
-    // The subjects: the family's arms (payload written into the file if asked) or files.
+    // The subjects: the family's arms (payload written into the file if asked),
+    // the planar family's chains, files; each with the rule's constants set.
     let mut subjects: Vec<(Subject, [f64; 3], Vec<f64>)> = Vec::new();
+    let taken = |id: &str, k: usize| {
+        k < a.arms.unwrap_or(usize::MAX) && (a.only.is_empty() || a.only.iter().any(|o| o == id))
+    };
+    let mut add = |mut s: Subject, flange: [f64; 3], fc: Vec<f64>| {
+        for (k, v) in &a.rule {
+            s.design.rule.set(k, *v).unwrap();
+        }
+        subjects.push((s, flange, fc));
+    };
     if let Some(f) = a.family {
-        let arms = f.arms(a.payload_known);
-        for arm in arms.iter().take(a.arms.unwrap_or(arms.len())) {
-            if !a.only.is_empty() && !a.only.contains(&arm.id) {
-                continue;
+        for (k, arm) in f.arms(a.payload_known).iter().enumerate() {
+            if taken(&arm.id, k) {
+                let fc = arm
+                    .drives
+                    .iter()
+                    .map(arm_families::coulomb_friction)
+                    .collect();
+                add(
+                    Subject::of_arm(arm).expect("family arms are valid"),
+                    flange_of(arm),
+                    fc,
+                );
             }
-            let mut s = Subject::of_arm(arm).expect("family arms are valid");
-            for (k, v) in &a.rule {
-                s.design.rule.set(k, *v).unwrap();
-            }
-            let fc = arm
-                .drives
-                .iter()
-                .map(arm_families::coulomb_friction)
-                .collect();
-            subjects.push((s, flange_of(arm), fc));
         }
     }
     if let Some(f) = a.planar_family {
-        let chains = f.chains();
-        for chain in chains.iter().take(a.arms.unwrap_or(chains.len())) {
-            if !a.only.is_empty() && !a.only.contains(&chain.id) {
-                continue;
+        for (k, chain) in f.chains().iter().enumerate() {
+            if taken(&chain.id, k) {
+                let fc = vec![arm_families::planar_coulomb(); chain.n];
+                add(
+                    Subject::of_chain(chain).expect("family chains are valid"),
+                    [0.0; 3],
+                    fc,
+                );
             }
-            let mut s = Subject::of_chain(chain).expect("family chains are valid");
-            for (k, v) in &a.rule {
-                s.design.rule.set(k, *v).unwrap();
-            }
-            let fc = vec![arm_families::planar_coulomb(); chain.n];
-            subjects.push((s, [0.0; 3], fc));
         }
     }
     for (f, preset) in a
@@ -210,11 +216,8 @@ fn main() {
     {
         let mut s = Subject::of_file(std::path::Path::new(f)).expect("a valid robot file");
         s.preset = preset;
-        for (k, v) in &a.rule {
-            s.design.rule.set(k, *v).unwrap();
-        }
         let fc = s.file_coulomb();
-        subjects.push((s, [0.0; 3], fc));
+        add(s, [0.0; 3], fc);
     }
     if a.survey {
         // The quantities the bundle's findings check, over the subjects.
