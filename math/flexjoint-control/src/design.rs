@@ -400,8 +400,8 @@ pub const SPATIAL_SURFACE_HINF: f64 = 0.0;
 /// `sp_Gamma` of a planar chain of two or more joints' RnnDsc: the network
 /// does not adapt (a single link keeps the law's 20). Chosen on the planar
 /// tuning family: with `sp.Gamma = 20` the four scenarios' count within the
-/// bound (without the ripple bound) falls from 47 to 34 and 3 runs are lost, and it is lower at every
-/// other surface gain and slow bandwidth tried (docs/robots.md).
+/// MSE bound falls from 47 to 34 and 3 runs are lost, and it is lower at
+/// every other surface share and slow bandwidth tried (docs/robots.md).
 pub const PLANAR_SP_GAMMA: f64 = 0.0;
 
 /// The design rule's constants: how each joint's gains follow from its
@@ -825,7 +825,8 @@ mod tests {
     /// H-infinity gain `c = 1/2 + 1/(2 0.2^2) = 13`, `sp.K_v = min(1.2 J w_e,
     /// 0.25 J / h)`, `sp.K_i = 0.3 w_s^3`, the velocity filter `10 w_s`; the
     /// composite's `K_v = min(0.6 J w_e, 0.25 J / h)`, `K_i = 0.3 w_s^3`.
-    /// With K = 1e5 the step caps take over: `w_s = 100`, both `K_v = 250`.
+    /// With K = 1e5 the step caps take over: `w_s = 100`, both `K_v = 250`;
+    /// with K = 50 `sp.k2` is its floor.
     #[test]
     fn the_rule_on_a_single_link_is_the_hand_derivation() {
         let text = |k: f64| {
@@ -833,7 +834,7 @@ mod tests {
                 "g = 9.8\n[[link]]\nm = 1.0\nl = 0.1\nlc = 0.1\nI = 0.09\nK = {k}\nJ = 1.0\nB = 1.0\nFv = 1.0\nFc = 0.0\n"
             )
         };
-        for k in [100.0, 1e5] {
+        for k in [50.0, 100.0, 1e5] {
             let robot = flexjoint_dynamics::RobotFile::parse(&text(k))
                 .unwrap()
                 .robot();
@@ -878,6 +879,10 @@ mod tests {
                 // H-infinity gain takes 5.9 of k2's 7.96.
                 assert!((w_s - 9.95).abs() < 5e-3 && (comp_kv - 19.9).abs() < 1e-2);
                 assert!((sp_k2 - 2.05).abs() < 1e-2, "{sp_k2}");
+            } else if k == 50.0 {
+                // w_s = 0.3 sqrt(550) = 7.04: the H-infinity gain's half
+                // (5.9) is more than 0.7 w_s, so k2 is the floor 0.1 w_s.
+                assert!((sp_k2 - 0.1 * w_s).abs() < 1e-15 && (w_s - 7.035).abs() < 1e-3);
             } else {
                 assert_eq!((w_s, sp_kv, comp_kv), (100.0, 250.0, 250.0));
             }
