@@ -170,6 +170,9 @@ pub struct CompositeController {
     /// Whether the law takes a planned start's torque as feedforward at the
     /// co-simulation interface ([`crate::ControlLaw::uses_plan_feedforward`]).
     plan_feedforward: bool,
+    /// The motor inertias J (kg m^2) the fast term acts on, when known: the
+    /// step domain then also holds the sampled fast loop stable.
+    motor_inertia: Option<Vec<f64>>,
 }
 
 impl CompositeController {
@@ -178,14 +181,36 @@ impl CompositeController {
     /// upper end by the slow loop's frequency.
     pub const STEP_DOMAIN: (f64, f64) = (1e-5, 0.1);
 
+    /// The largest sampled fast-loop gain `h K_v / J` the step domain admits:
+    /// the motor-velocity loop `J dqf' = -K_v dqf` held over a step has the
+    /// pole `1 - h K_v / J`, unstable past 2.
+    pub const FAST_LOOP_GAIN_MAX: f64 = 2.0;
+
     /// The communication steps the law works at with its gains:
     /// [`Self::STEP_DOMAIN`], the upper end at most 1 / max(omega_n) (the
     /// three-link example, omega_n up to 46 1/s, tracks at 0.02 s and runs
-    /// away at 0.05 s; FlexJointArm7's wrist, 119 1/s, tracks at 5e-3 s).
+    /// away at 0.05 s; FlexJointArm7's wrist, 119 1/s, tracks at 5e-3 s)
+    /// and, with the motor inertias known ([`Self::with_motor_inertia`]),
+    /// below `FAST_LOOP_GAIN_MAX J / K_v` on every joint.
     pub fn step_domain(&self) -> (f64, f64) {
         let w = self.p.omega_n.iter().copied().fold(0.0, f64::max);
         let (lo, hi) = Self::STEP_DOMAIN;
-        (lo, hi.min(1.0 / w))
+        let fast = self.motor_inertia.as_ref().map_or(f64::INFINITY, |j| {
+            j.iter()
+                .zip(&self.p.k_v)
+                .filter(|(_, &kv)| kv > 0.0)
+                .map(|(&j, &kv)| Self::FAST_LOOP_GAIN_MAX * j / kv)
+                .fold(f64::INFINITY, f64::min)
+        });
+        (lo, hi.min(1.0 / w).min(fast))
+    }
+
+    /// The controller whose step domain also bounds the fast loop by the
+    /// motor inertias `j` (one per joint, > 0).
+    pub fn with_motor_inertia(mut self, j: Vec<f64>) -> Result<Self, ParamError> {
+        per_joint("nom_J", &j, self.p.n, positive)?;
+        self.motor_inertia = Some(j);
+        Ok(self)
     }
 
     /// Validates `params` and builds the controller (no limit, no integrator).
@@ -210,6 +235,7 @@ impl CompositeController {
             t_in: 0.0,
             planned: None,
             plan_feedforward: false,
+            motor_inertia: None,
         })
     }
 
@@ -405,6 +431,77 @@ mod tests {
         // 1.1 (-2 + 5 + 10) + 0.98 sin 0.2 + 2 * 0.5 + 20 * 0.1
         let want = 1.1 * 13.0 + 0.98 * 0.2f64.sin() + 1.0 + 2.0;
         assert!((u[0] - want).abs() < 1e-13, "{} vs {want}", u[0]);
+    }
+
+    /// The paper's single link under the composite with a fast gain of 60
+    /// (J = 1), its torque held over steps of `h` (RK4, 50 sub-steps), from
+    /// 0.1 rad onto q_d = 0: the largest |q| + |qf| over the last second of 5 s.
+    fn held_loop(h: f64) -> f64 {
+        let (i, j, k, b, fv, mgl) = (0.1, 1.0, 100.0, 1.0, 1.0, 0.98);
+        let mut p = params(SlowLaw::PdGravity);
+        p.k_v = vec![60.0];
+        let mut c = CompositeController::new(p).unwrap();
+        let f = |x: [f64; 4], u: f64| {
+            [
+                x[1],
+                (k * (x[2] - x[0]) - fv * x[1] - mgl * x[0].sin()) / i,
+                x[3],
+                (u - b * x[3] - k * (x[2] - x[0])) / j,
+            ]
+        };
+        let mut x = [0.1, 0.0, 0.1, 0.0];
+        let steps = (5.0 / h).round() as usize;
+        let mut worst: f64 = 0.0;
+        for n in 0..steps {
+            let v = [[x[0]], [x[1]], [x[2]], [x[3]], [0.0], [0.0], [0.0]];
+            let mut u = [0.0];
+            if c.output(&inputs(&v), &mut u).is_err() {
+                return f64::INFINITY;
+            }
+            c.advance(h).unwrap();
+            let dt = h / 50.0;
+            for _ in 0..50 {
+                let k1 = f(x, u[0]);
+                let k2 = f(std::array::from_fn(|m| x[m] + 0.5 * dt * k1[m]), u[0]);
+                let k3 = f(std::array::from_fn(|m| x[m] + 0.5 * dt * k2[m]), u[0]);
+                let k4 = f(std::array::from_fn(|m| x[m] + dt * k3[m]), u[0]);
+                x = std::array::from_fn(|m| {
+                    x[m] + dt / 6.0 * (k1[m] + 2.0 * (k2[m] + k3[m]) + k4[m])
+                });
+            }
+            if (n + 1) as f64 * h > 4.0 {
+                worst = worst.max(x[0].abs() + x[2].abs());
+            }
+        }
+        if worst.is_finite() {
+            worst
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// With the motor inertias known the step domain ends at `2 J / K_v`
+    /// (here 1/30 s, inside the slow loop's 1 / omega_n = 0.1 s), and that is
+    /// where the held loop on the plant turns unstable: 10 % inside it
+    /// settles, 10 % past it grows.
+    #[test]
+    fn the_step_domain_holds_the_sampled_fast_loop_stable() {
+        let mut p = params(SlowLaw::PdGravity);
+        p.k_v = vec![60.0];
+        let c = CompositeController::new(p.clone()).unwrap();
+        assert_eq!(c.step_domain().1, 0.1);
+        let c = c.with_motor_inertia(vec![1.0]).unwrap();
+        assert!((c.step_domain().1 - 2.0 / 60.0).abs() < 1e-15);
+        let bound = c.step_domain().1;
+        let inside = held_loop(0.9 * bound);
+        let past = held_loop(1.1 * bound);
+        assert!(inside < 1e-3, "{inside}");
+        assert!(past > 1.0, "{past}");
+        let e = CompositeController::new(p)
+            .unwrap()
+            .with_motor_inertia(vec![0.0])
+            .unwrap_err();
+        assert_eq!(e.variable, "nom_J");
     }
 
     #[test]

@@ -373,10 +373,10 @@ pub const SPATIAL_COMPOSITE_INTEGRAL_RATIO: f64 = 0.15;
 /// unknown and Coulomb unknown, then the fewest lost, 0.15 gives 48 against
 /// 51. The family's best, 0.15 with the fast damping 0.45 (56, none lost,
 /// where 0.3 / 0.3 loses 14 of 96 runs), is not taken: on the two-link
-/// preset it puts the torque ripple at 0.59 N m, above the acceptance's 0.5,
-/// and its sampled fast loop at a 50 ms step, `h K_v / J = 2.9`, past the
-/// stability limit 2 that the composite's step domain does not check
-/// (docs/robots.md).
+/// preset it puts the torque ripple at 0.59 N m, above the acceptance's 0.5
+/// (and its sampled fast loop at a 50 ms step at `h K_v / J = 2.9`, past the
+/// stability limit 2, which the composite's step domain now refuses;
+/// docs/robots.md).
 pub const PLANAR_COMPOSITE_INTEGRAL_RATIO: f64 = 0.3;
 
 /// How much of the H-infinity gain the RNN-DSC's second surface counts on a

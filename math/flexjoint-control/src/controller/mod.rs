@@ -332,7 +332,8 @@ impl ControllerParams {
                     u_max: self.u_max.clone(),
                     ..self.composite_limits.clone()
                 };
-                let law = CompositeController::with_limits(self.composite.clone(), limits)?;
+                let law = CompositeController::with_limits(self.composite.clone(), limits)?
+                    .with_motor_inertia(self.nominal.iter().map(|j| j.j).collect())?;
                 Box::new(law.with_plan_feedforward(
                     (self.plan_feedforward && self.shapes_the_start())
                         || self.reference_feedforward,
