@@ -167,7 +167,9 @@ impl JointModel {
         self.sp_slow_frequency()
     }
 
-    /// `sp_k2 = 0.8 w_s`.
+    /// `sp_k2 = 0.8 w_s`: the law's own single-link tuning; the design rule's
+    /// [`Rule::sp_k2`] counts a share of the H-infinity gain in it on a
+    /// planar chain.
     pub fn sp_k2(&self) -> f64 {
         0.8 * self.sp_slow_frequency()
     }
