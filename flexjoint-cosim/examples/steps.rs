@@ -9,6 +9,8 @@
 //!                              (target/ssp/FlexJointLoopSensors.ssp, the sensors' defaults)
 //!   steps ctrl-abi STEPS       default controller updates through the C ABI (set x, get u, do step)
 //!   steps ctrl-abi-paper STEPS the same with the paper's law
+//!   steps ctrl-abi-arm7 STEPS  FlexJointArm7_RnnDsc's updates through the C ABI (n = 7, 1e-3 s)
+//!   steps ctrl-abi-arm7-composite STEPS  the same of FlexJointArm7_Composite
 //!   steps ctrl-inproc STEPS    the default controller's updates in process (the pipeline)
 //!   steps plant-abi STEPS      plant fmi2DoStep of 1e-4 s (n = 1)
 //!   steps plant-inproc STEPS   one RK4 step of 1e-4 s in process (n = 1)
@@ -63,6 +65,47 @@ fn abi_samples(
         c.set_real_raw(&vr_in, &state_row(t));
         c.get_real_raw(&vr_out, &mut y);
         assert!(c.do_step_raw(t, H).is_ok());
+    }
+    y
+}
+
+/// `steps` updates of the FlexJointArm7 controller `name` (its defaults, n =
+/// 7) through the C ABI at its design step 1e-3 s: each sample is the controller's last
+/// reference plus a small offset (motors 1 mrad ahead, velocities from the
+/// reference's differences), so the loop stays tracked and the law, the
+/// arm's coupled prediction and the flat point run as in a real loop.
+fn arm7_samples(name: &str, steps: usize) -> Vec<f64> {
+    const N: usize = 7;
+    let h = 1e-3;
+    let fmu = Fmu::load(archive(name)).unwrap();
+    let mut c = fmu.instantiate("controller", false).unwrap();
+    init(&mut c, &[]);
+    let names = |stem: &str| -> Vec<String> { (1..=N).map(|i| format!("{stem}[{i}]")).collect() };
+    let inputs: Vec<String> = ["q", "dq", "qf", "dqf"]
+        .iter()
+        .flat_map(|s| names(s))
+        .collect();
+    let outputs: Vec<String> = ["u", "q_d"].iter().flat_map(|s| names(s)).collect();
+    let vr_in = c.vrs(&inputs).unwrap();
+    let vr_out = c.vrs(&outputs).unwrap();
+    let mut y = vec![0.0; 2 * N];
+    assert!(c.get_real_raw(&vr_out, &mut y).is_ok());
+    let mut qd_prev: Vec<f64> = y[N..].to_vec();
+    let mut x = vec![0.0; 4 * N];
+    for k in 0..steps {
+        let t = k as f64 * h;
+        for i in 0..N {
+            let q = y[N + i] + 1e-4 * (3.0 * t + i as f64).sin();
+            let dq = (y[N + i] - qd_prev[i]) / h;
+            x[i] = q;
+            x[N + i] = dq;
+            x[2 * N + i] = q + 1e-3;
+            x[3 * N + i] = dq;
+        }
+        qd_prev.copy_from_slice(&y[N..]);
+        c.set_real_raw(&vr_in, &x);
+        assert!(c.get_real_raw(&vr_out, &mut y).is_ok());
+        assert!(c.do_step_raw(t, h).is_ok(), "step {k}");
     }
     y
 }
@@ -132,6 +175,12 @@ fn main() {
                 &outputs,
                 num(1),
             ));
+        }
+        "ctrl-abi-arm7" => {
+            black_box(arm7_samples("FlexJointArm7_RnnDsc", num(1)));
+        }
+        "ctrl-abi-arm7-composite" => {
+            black_box(arm7_samples("FlexJointArm7_Composite", num(1)));
         }
         "ctrl-abi-paper" => {
             let outputs = ["u[1]", "q_d[1]"];
