@@ -33,8 +33,9 @@ const PLANAR_UNKNOWNS: [Unknown; 3] = [
 ];
 
 /// The rows of the group `name` in the orchestration `order`, its arms
-/// given by `source` (`--family F` or `--files LIST`): the [`UNKNOWNS`],
-/// then with `known_payloads` the payloads written into the robot files.
+/// given by `source` (`--family F`, `--planar-family F` or `--files LIST`):
+/// the `unknowns`, then with `known_payloads` the payloads written into the
+/// robot files.
 fn rows(
     v: &mut Vec<(String, Vec<String>, f64)>,
     name: &str,
