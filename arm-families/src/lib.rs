@@ -296,6 +296,15 @@ impl Arm {
     }
 }
 
+/// Panics unless `id` is a C identifier (an archive's modelIdentifier).
+fn assert_c_identifier(id: &str) {
+    assert!(
+        id.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+            && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
+        "{id} is not a C identifier"
+    );
+}
+
 /// The arm of `seed` named `id`, with a point payload of `payload` kg at
 /// the flange (0: none).
 ///
@@ -306,11 +315,7 @@ pub fn generate_named(id: &str, seed: u64, payload: f64) -> Arm {
         payload.is_finite() && payload >= 0.0,
         "payload must be finite and >= 0 (got {payload})"
     );
-    assert!(
-        id.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
-            && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
-        "{id} is not a C identifier"
-    );
+    assert_c_identifier(id);
     let mut rng = Rng(seed ^ 0x5EED_A4A5_0000_0000);
     let n = 2 + (rng.next_u64() % 6) as usize;
     let base_height = rng.range(0.1, 0.35);

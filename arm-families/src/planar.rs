@@ -13,7 +13,7 @@
 //! 0.1..0.5). These are not catalogue drives; the spatial families'
 //! harmonic drives are ([`crate::CATALOGUE`]).
 
-use crate::Rng;
+use crate::{Rng, G};
 use serde::Deserialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -51,9 +51,6 @@ pub const GRAVITY_SHARE: f64 = 0.5;
 pub fn planar_coulomb() -> f64 {
     crate::COULOMB_FRACTION * PLANAR_U_MAX
 }
-
-/// Gravity of every generated chain (m/s^2).
-pub const G: f64 = crate::G;
 
 /// A generated planar chain: its identifier, seed and robot file.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,12 +105,7 @@ fn straight_out_torque(lengths: &[f64], masses: &[f64]) -> f64 {
 /// # Panics
 /// If `id` is not a C identifier.
 pub fn generate_planar_named(id: &str, seed: u64) -> PlanarChain {
-    assert!(
-        !id.is_empty()
-            && !id.starts_with(|c: char| c.is_ascii_digit())
-            && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
-        "{id:?} is not a C identifier"
-    );
+    crate::assert_c_identifier(id);
     // A stream of its own, apart from the spatial arms' of the same seed.
     let mut rng = Rng(seed ^ 0x504C_414E_4152_0000);
     let n = 2 + (rng.next_u64() % 3) as usize;

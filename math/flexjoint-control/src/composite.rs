@@ -434,14 +434,15 @@ mod tests {
     }
 
     /// The paper's single link under the composite with a fast gain of 60
-    /// (J = 1), its torque held over steps of `h` (RK4, 50 sub-steps), from
+    /// (J = 1), its torque held over steps of `h` (the project's RK4,
+    /// `rk4_array_step`, 50 sub-steps), from
     /// 0.1 rad onto q_d = 0: the largest |q| + |qf| over the last second of 5 s.
     fn held_loop(h: f64) -> f64 {
         let (i, j, k, b, fv, mgl) = (0.1, 1.0, 100.0, 1.0, 1.0, 0.98);
         let mut p = params(SlowLaw::PdGravity);
         p.k_v = vec![60.0];
         let mut c = CompositeController::new(p).unwrap();
-        let f = |x: [f64; 4], u: f64| {
+        let f = |x: &[f64; 4], u: f64| {
             [
                 x[1],
                 (k * (x[2] - x[0]) - fv * x[1] - mgl * x[0].sin()) / i,
@@ -459,15 +460,8 @@ mod tests {
                 return f64::INFINITY;
             }
             c.advance(h).unwrap();
-            let dt = h / 50.0;
             for _ in 0..50 {
-                let k1 = f(x, u[0]);
-                let k2 = f(std::array::from_fn(|m| x[m] + 0.5 * dt * k1[m]), u[0]);
-                let k3 = f(std::array::from_fn(|m| x[m] + 0.5 * dt * k2[m]), u[0]);
-                let k4 = f(std::array::from_fn(|m| x[m] + dt * k3[m]), u[0]);
-                x = std::array::from_fn(|m| {
-                    x[m] + dt / 6.0 * (k1[m] + 2.0 * (k2[m] + k3[m]) + k4[m])
-                });
+                flexjoint_dynamics::rk4_array_step(&mut x, h / 50.0, |x| f(x, u[0]));
             }
             if (n + 1) as f64 * h > 4.0 {
                 worst = worst.max(x[0].abs() + x[2].abs());

@@ -1044,11 +1044,11 @@ impl Controller {
         let mut note = self.check_dropouts()?;
         if self.stand_in {
             self.stand_ins += 1;
-        }
-        if self.stand_in && matches!(note, StepNote::None) {
-            note = StepNote::Event(format!(
-                "the measured state at t = {t} is a master's unset connections (every q within {START_JUMP} rad of 0, the reference's offset elsewhere): the controller acts on the robot at rest at that pose until a measurement arrives"
-            ));
+            if matches!(note, StepNote::None) {
+                note = StepNote::Event(format!(
+                    "the measured state at t = {t} is a master's unset connections (every q within {START_JUMP} rad of 0, the reference's offset elsewhere): the controller acts on the robot at rest at that pose until a measurement arrives"
+                ));
+            }
         }
         let jumped = self.jumped();
         if jumped == Some(false) {
