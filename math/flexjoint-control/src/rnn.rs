@@ -7,6 +7,24 @@ fn sigmoid(x: f64) -> f64 {
     1.0 / (1.0 + (-x).exp())
 }
 
+/// Whether every entry of `x` is finite, without a branch per entry: `v - v`
+/// is 0 for a finite `v` and NaN otherwise, and a NaN survives any sum, so
+/// four running sums (in any order) are 0 exactly when all entries are finite.
+#[allow(clippy::eq_op)] // `v - v` is the test itself, not a slip
+fn all_finite(x: &[f64]) -> bool {
+    let mut acc = [0.0_f64; 4];
+    let mut chunks = x.chunks_exact(4);
+    for c in &mut chunks {
+        for (a, &v) in acc.iter_mut().zip(c) {
+            *a += v - v;
+        }
+    }
+    for &v in chunks.remainder() {
+        acc[0] += v - v;
+    }
+    acc.iter().sum::<f64>() == 0.0
+}
+
 /// Half-widths of the uniform initial weight distributions, per parameter block.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InitScales {
@@ -184,18 +202,22 @@ impl RecurrentNet {
         for (o, &c) in self.o1.iter_mut().zip(chi) {
             *o = sigmoid(c);
         }
-        let vt0 = self.vartheta_range().start;
-        let al0 = self.alpha_range().start;
-        for j in 0..self.n_hidden {
-            let row = &self.theta[vt0 + j * self.n_in..vt0 + (j + 1) * self.n_in];
-            let mut net = self.theta[al0 + j] * self.hidden_prev[j];
+        let (omega, rest) = self.theta.split_at(self.n_out * self.n_hidden);
+        let (vartheta, alpha) = rest.split_at(self.n_hidden * self.n_in);
+        for (((o2, row), &a), &prev) in self
+            .o2
+            .iter_mut()
+            .zip(vartheta.chunks_exact(self.n_in))
+            .zip(alpha)
+            .zip(&self.hidden_prev)
+        {
+            let mut net = a * prev;
             for (w, o) in row.iter().zip(&self.o1) {
                 net += w * o;
             }
-            self.o2[j] = sigmoid(net);
+            *o2 = sigmoid(net);
         }
-        for (k, yk) in y.iter_mut().enumerate() {
-            let w = &self.theta[k * self.n_hidden..(k + 1) * self.n_hidden];
+        for (yk, w) in y.iter_mut().zip(omega.chunks_exact(self.n_hidden)) {
             *yk = w.iter().zip(&self.o2).map(|(a, b)| a * b).sum();
         }
     }
@@ -249,8 +271,6 @@ impl RecurrentNet {
         let (r_vt, r_al) = r_rest.split_at(b - a);
         let (o_om, o_rest) = out.split_at_mut(a);
         let (o_vt, o_al) = o_rest.split_at_mut(b - a);
-        // A running `&=` of is_finite: one integer AND per entry, no branch.
-        let mut finite = true;
         // omega_jk: dY_k/d omega_jk = O2_j.
         for (((o_row, th_row), r_row), &sk) in o_om
             .chunks_exact_mut(n2)
@@ -260,7 +280,6 @@ impl RecurrentNet {
         {
             for (((o, &th), &r), &o2) in o_row.iter_mut().zip(th_row).zip(r_row).zip(&self.o2) {
                 *o = th + h * r * (o2 * sk);
-                finite &= o.is_finite();
             }
         }
         // vartheta_ij and alpha_j: through sigmoid'(net_j) sum_k omega_jk s_k.
@@ -277,12 +296,10 @@ impl RecurrentNet {
             g *= self.o2[j] * (1.0 - self.o2[j]);
             for (((o, &th), &r), &o1) in o_row.iter_mut().zip(th_row).zip(r_row).zip(&self.o1) {
                 *o = th + h * r * (g * o1);
-                finite &= o.is_finite();
             }
             o_al[j] = th_al[j] + h * r_al[j] * (g * self.hidden_prev[j]);
-            finite &= o_al[j].is_finite();
         }
-        finite
+        all_finite(out)
     }
 
     /// Makes `theta` (of the same length, e.g. filled by
@@ -442,6 +459,21 @@ mod tests {
     }
 
     /// An overflowing update is reported in any block, and theta is not touched.
+    #[test]
+    fn all_finite_finds_any_non_finite_entry_at_any_position() {
+        for len in 0..10 {
+            let clean: Vec<f64> = (0..len).map(|i| (i as f64 - 4.0) * 1e300).collect();
+            assert!(all_finite(&clean), "{len}");
+            for pos in 0..len {
+                for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                    let mut x = clean.clone();
+                    x[pos] = bad;
+                    assert!(!all_finite(&x), "{len} {pos} {bad}");
+                }
+            }
+        }
+    }
+
     #[test]
     fn adapted_into_reports_a_non_finite_entry_in_each_block() {
         let mut net = random_net(9);
