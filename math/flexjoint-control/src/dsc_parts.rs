@@ -16,6 +16,22 @@ pub(crate) fn zeros<const K: usize>(n: usize) -> [Vec<f64>; K] {
 /// Number of per-joint input signals (q, q', q_f, q_f', q_d, q_d', q_d'').
 const SIGNALS: usize = 7;
 
+/// Writes the `blocks` (of one entry per joint each) one after another into
+/// `out`, `out[k n + i] = blocks[k][i]`, joint by joint in one pass: for the
+/// few joints of a robot that is cheaper than a copy call per block.
+fn stack_into(out: &mut [f64], blocks: &[&[f64]]) {
+    let n = out.len() / blocks.len();
+    assert!(
+        n * blocks.len() == out.len() && blocks.iter().all(|b| b.len() == n),
+        "every block has one entry per joint"
+    );
+    for i in 0..n {
+        for (k, b) in blocks.iter().enumerate() {
+            out[k * n + i] = b[i];
+        }
+    }
+}
+
 /// The inputs of the last `output`, held over the following `advance`:
 /// the time and `[q, q', q_f, q_f', q_d, q_d', q_d'']` (n each).
 #[derive(Debug, Clone, Default)]
@@ -40,14 +56,11 @@ impl HeldInputs {
     }
 
     pub(crate) fn store(&mut self, inp: &ControllerInputs) {
-        let n = self.n;
         self.t = inp.t;
-        for (k, x) in [inp.q, inp.dq, inp.qf, inp.dqf, inp.q_d, inp.dq_d, inp.ddq_d]
-            .iter()
-            .enumerate()
-        {
-            self.values[k * n..(k + 1) * n].copy_from_slice(x);
-        }
+        stack_into(
+            &mut self.values,
+            &[inp.q, inp.dq, inp.qf, inp.dqf, inp.q_d, inp.dq_d, inp.ddq_d],
+        );
     }
 
     pub(crate) fn clear(&mut self) {
@@ -138,21 +151,13 @@ impl AdaptiveNets {
 
     /// `H1hat(chi1)` at the held hidden state.
     pub(crate) fn h1(&mut self, inp: &ControllerInputs, out: &mut [f64]) {
-        let n = out.len();
-        self.chi1[..n].copy_from_slice(inp.q);
-        self.chi1[n..2 * n].copy_from_slice(inp.dq);
-        self.chi1[2 * n..].copy_from_slice(inp.q_d);
+        stack_into(&mut self.chi1, &[inp.q, inp.dq, inp.q_d]);
         self.net1.forward(&self.chi1, out);
     }
 
     /// `H2hat(chi2)` at the held hidden state.
     pub(crate) fn h2(&mut self, inp: &ControllerInputs, out: &mut [f64]) {
-        let n = out.len();
-        self.chi2[..n].copy_from_slice(inp.q);
-        self.chi2[n..2 * n].copy_from_slice(inp.dq);
-        self.chi2[2 * n..3 * n].copy_from_slice(inp.qf);
-        self.chi2[3 * n..4 * n].copy_from_slice(inp.dqf);
-        self.chi2[4 * n..].copy_from_slice(inp.q_d);
+        stack_into(&mut self.chi2, &[inp.q, inp.dq, inp.qf, inp.dqf, inp.q_d]);
         self.net2.forward(&self.chi2, out);
     }
 

@@ -781,8 +781,15 @@ impl Controller {
     /// Carries the state `x` (4n, at `from`) forward to `to` under the
     /// commanded torques (those before the oldest kept are the oldest's).
     fn predict(&mut self, x: &mut [f64], from: f64, to: f64) {
+        // The history is in time order: the segments that end by `from`
+        // (all but the last one or two of a full history) contribute nothing.
+        let first = self
+            .applied
+            .iter()
+            .rposition(|seg| seg.t + seg.dt <= from)
+            .map_or(0, |k| k + 1);
         let mut s = from;
-        for seg in &self.applied {
+        for seg in self.applied.range(first..) {
             let end = (seg.t + seg.dt).min(to);
             let dt = end - s.max(seg.t).max(s);
             if end <= s + 1e-12 * seg.dt || dt <= 0.0 {
