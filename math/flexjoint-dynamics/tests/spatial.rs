@@ -249,19 +249,7 @@ fn directional_derivative_matches_central_differences() {
         let (mut val, mut tan) = (vec![0.0; 4 * n], vec![0.0; 4 * n]);
         spatial_directional_derivative(&robot, &mut ws, &x, &sx, &inp, &seed, &mut val, &mut tan);
         let eval = |t: f64, ws: &mut SpatialWorkspace| {
-            let xs: Vec<f64> = x.iter().zip(&sx).map(|(a, b)| a + t * b).collect();
-            let shift = |v: &[f64], s: &[f64]| -> Vec<f64> {
-                v.iter().zip(s).map(|(a, b)| a + t * b).collect()
-            };
-            let (u2, l2, e2) = (shift(&u, &su), shift(&tl, &sl), shift(&te, &se));
-            let mut dx = vec![0.0; 4 * n];
-            let i2 = Inputs {
-                u: &u2,
-                tau_l: &l2,
-                tau_e: &e2,
-            };
-            spatial_derivatives(&robot, ws, &xs, &i2, &mut dx);
-            dx
+            common::spatial_derivatives_along(&robot, ws, &x, &sx, &inp, &seed, t)
         };
         let h = 1e-6;
         let (p, m) = (eval(h, &mut ws), eval(-h, &mut ws));

@@ -243,19 +243,14 @@ fn state_jacobian_matches_dual_numbers_and_central_differences() {
                 check(a, b, c, d, &format!("unit seed {k}"));
             }
             // Central differences of the plant's right-hand side.
+            let seed = InputSeeds {
+                u: &su,
+                tau_l: &sl,
+                tau_e: &se,
+            };
             let fd = common::central_difference(1e-6, |t| {
-                let sh = |v: &[f64], s: &[f64]| -> Vec<f64> {
-                    v.iter().zip(s).map(|(a, b)| a + t * b).collect()
-                };
-                let (xs, u2, l2, e2) = (sh(&x, &sx), sh(&u, &su), sh(&tl, &sl), sh(&te, &se));
-                let mut dx = zeros(4 * n);
-                let i2 = Inputs {
-                    u: &u2,
-                    tau_l: &l2,
-                    tau_e: &e2,
-                };
-                spatial_derivatives(&robot, &mut SpatialWorkspace::new(n), &xs, &i2, &mut dx);
-                dx
+                let mut ws = SpatialWorkspace::new(n);
+                common::spatial_derivatives_along(&robot, &mut ws, &x, &sx, &inp, &seed, t)
             });
             let e = rel(&dense, &fd);
             assert!(e < 1e-6, "n = {n}: against central differences {e:.3e}");

@@ -3,7 +3,10 @@
 #![allow(dead_code)]
 
 use flexjoint_dynamics::spatial::algebra::Transform;
-use flexjoint_dynamics::spatial::{Drive, Inertial, Payload, SpatialJoint, SpatialRobot};
+use flexjoint_dynamics::spatial::{
+    spatial_derivatives, Drive, Inertial, InputSeeds, Payload, SpatialJoint, SpatialRobot,
+    SpatialWorkspace,
+};
 use flexjoint_dynamics::{Inputs, Link, Rk4, Robot, Workspace};
 use nalgebra::{DMatrix, DVector, Rotation3, Vector3};
 
@@ -71,6 +74,36 @@ pub fn random_direction(rng: &mut Rng, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64
 pub fn central_difference(h: f64, f: impl Fn(f64) -> Vec<f64>) -> Vec<f64> {
     let (p, m) = (f(h), f(-h));
     p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect()
+}
+
+/// The spatial model's right-hand side at `x + t sx` with the inputs moved
+/// to `inp + t seed`: what the directional derivative along `(sx; seed)`
+/// is checked against by differences in `t`.
+pub fn spatial_derivatives_along(
+    robot: &SpatialRobot,
+    ws: &mut SpatialWorkspace,
+    x: &[f64],
+    sx: &[f64],
+    inp: &Inputs,
+    seed: &InputSeeds,
+    t: f64,
+) -> Vec<f64> {
+    let shift =
+        |v: &[f64], s: &[f64]| -> Vec<f64> { v.iter().zip(s).map(|(a, b)| a + t * b).collect() };
+    let xs = shift(x, sx);
+    let (u, tau_l, tau_e) = (
+        shift(inp.u, seed.u),
+        shift(inp.tau_l, seed.tau_l),
+        shift(inp.tau_e, seed.tau_e),
+    );
+    let shifted = Inputs {
+        u: &u,
+        tau_l: &tau_l,
+        tau_e: &tau_e,
+    };
+    let mut dx = vec![0.0; x.len()];
+    spatial_derivatives(robot, ws, &xs, &shifted, &mut dx);
+    dx
 }
 
 /// Max |a - b| / max(1, |b|) over entries.
