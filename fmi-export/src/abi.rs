@@ -209,6 +209,19 @@ macro_rules! __fmi2_array_function {
     };
 }
 
+/// For [`export_fmu_functions!`]: an fmi2 function that hands its
+/// arguments, as they are, to one method of the instance.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_method_function {
+    ($name:ident($($param:ident: $pty:ty),*) -> $method:ident($($arg:expr),*)) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, $($param: $pty),*) -> fmi2Status {
+            with::<M>(c, stringify!($name), |inst| inst.$method($($arg),*)).raw()
+        }
+    };
+}
+
 /// For [`export_fmu_functions!`]: the fmi2GetXXX and fmi2SetXXX functions
 /// of each variable type, `(vr, n, value)` into the instance's methods.
 #[doc(hidden)]
@@ -496,40 +509,21 @@ macro_rules! export_fmu_functions {
                 }
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
+            $crate::__fmi2_method_function!(fmi2SetupExperiment(
                 _tolerance_defined: fmi2Boolean,
                 _tolerance: fmi2Real,
                 start_time: fmi2Real,
                 stop_time_defined: fmi2Boolean,
-                stop_time: fmi2Real,
-            ) -> fmi2Status {
-                with::<M>(c, "fmi2SetupExperiment", |inst| {
-                    inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
-                })
-                .raw()
-            }
+                stop_time: fmi2Real
+            ) -> setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time)));
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                with::<M>(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode()).raw()
-            }
+            $crate::__fmi2_method_function!(fmi2EnterInitializationMode() -> enter_initialization_mode());
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                with::<M>(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode()).raw()
-            }
+            $crate::__fmi2_method_function!(fmi2ExitInitializationMode() -> exit_initialization_mode());
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                with::<M>(c, "fmi2Terminate", |i| i.terminate()).raw()
-            }
+            $crate::__fmi2_method_function!(fmi2Terminate() -> terminate());
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                with::<M>(c, "fmi2Reset", |i| i.reset()).raw()
-            }
+            $crate::__fmi2_method_function!(fmi2Reset() -> reset());
 
             $crate::__fmi2_get_set_functions! {
                 fmi2GetReal, fmi2SetReal: fmi2Real => get_real, set_real;
@@ -691,10 +685,7 @@ macro_rules! export_fmu_functions {
                 .raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                with::<M>(c, "fmi2EnterEventMode", |i| i.enter_event_mode()).raw()
-            }
+            $crate::__fmi2_method_function!(fmi2EnterEventMode() -> enter_event_mode());
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(
@@ -711,10 +702,7 @@ macro_rules! export_fmu_functions {
                 .raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-                with::<M>(c, "fmi2EnterContinuousTimeMode", |i| i.enter_continuous_time_mode()).raw()
-            }
+            $crate::__fmi2_method_function!(fmi2EnterContinuousTimeMode() -> enter_continuous_time_mode());
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
@@ -738,10 +726,7 @@ macro_rules! export_fmu_functions {
                 .raw()
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
-                with::<M>(c, "fmi2SetTime", |i| i.set_time(t)).raw()
-            }
+            $crate::__fmi2_method_function!(fmi2SetTime(t: fmi2Real) -> set_time(t));
 
             $crate::__fmi2_array_function!(fmi2SetContinuousStates(x: *const fmi2Real, nx: usize) {
                 x = slice(x, nx, "x");
@@ -751,14 +736,7 @@ macro_rules! export_fmu_functions {
                 dx = slice_mut(dx, nx, "derivatives");
             } -> get_derivatives);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(
-                c: fmi2Component,
-                _z: *mut fmi2Real,
-                ni: usize,
-            ) -> fmi2Status {
-                with::<M>(c, "fmi2GetEventIndicators", |i| i.get_event_indicators(ni)).raw()
-            }
+            $crate::__fmi2_method_function!(fmi2GetEventIndicators(_z: *mut fmi2Real, ni: usize) -> get_event_indicators(ni));
 
             $crate::__fmi2_array_function!(fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize) {
                 x = slice_mut(x, nx, "x");
@@ -782,15 +760,7 @@ macro_rules! export_fmu_functions {
                 "not supported (maxOutputDerivativeOrder=\"0\")"
             );
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                t: fmi2Real,
-                h: fmi2Real,
-                _no_set_prior: fmi2Boolean,
-            ) -> fmi2Status {
-                with::<M>(c, "fmi2DoStep", |i| i.do_step(t, h)).raw()
-            }
+            $crate::__fmi2_method_function!(fmi2DoStep(t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> do_step(t, h));
 
             $crate::__fmi2_unsupported_function!(
                 fmi2CancelStep(),
