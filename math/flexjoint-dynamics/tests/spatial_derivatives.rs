@@ -268,11 +268,7 @@ fn the_planar_chains_jacobian_matches_its_own_central_differences() {
         planar.links[0].fc = 0.2;
         let spatial = SpatialRobot::from_planar(&planar);
         let x = rng.vec(4 * n, -1.5, 1.5);
-        let (u, tl, te) = (
-            rng.vec(n, -5.0, 5.0),
-            rng.vec(n, -1.0, 1.0),
-            rng.vec(n, -1.0, 1.0),
-        );
+        let (u, tl, te) = common::random_inputs(&mut rng, n);
         let inp = Inputs {
             u: &u,
             tau_l: &tl,
