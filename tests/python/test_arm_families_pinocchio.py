@@ -39,6 +39,13 @@ from fmi_helpers import FMU_DIR, ROOT, Archive, MEDriver, record_agreement  # no
 
 ABA_RTOL = 1e-9
 JACOBIAN_RTOL = 1e-8
+# The family generator: FLEXJOINT_ARM_FAMILIES (cargo xtask test passes the
+# debug build it has made with the workspace's features), else cargo builds
+# and runs the release binary.
+ARM_FAMILIES = (
+    [os.environ["FLEXJOINT_ARM_FAMILIES"]] if "FLEXJOINT_ARM_FAMILIES" in os.environ
+    else ["cargo", "run", "-q", "--release", "-p", "arm-families", "--"]
+)
 FAMILY_SIZE = tomllib.loads((ROOT / "arm-families" / "families.toml").read_text())["validation"]["count"]
 
 
@@ -54,8 +61,8 @@ def family_selection() -> list[tuple[int, float]]:
 
 def write_family(out: Path, payload: float, limit: int) -> None:
     r = subprocess.run(
-        ["cargo", "run", "-q", "--release", "-p", "arm-families", "--", "--family", "validation",
-         "--out", str(out), "--payload", repr(payload), "--limit", str(limit)],
+        ARM_FAMILIES + ["--family", "validation",
+                        "--out", str(out), "--payload", repr(payload), "--limit", str(limit)],
         cwd=ROOT, capture_output=True, text=True,
     )
     assert r.returncode == 0, r.stderr[-3000:]

@@ -113,20 +113,26 @@ fn test_tier(
     parts.time("rustfmt", || {
         run(cargo().args(["fmt", "--all", "--", "--check"]))
     })?;
-    parts.time("clippy", || {
-        run(cargo().args([
-            "clippy",
-            "--workspace",
-            "--all-targets",
-            "--",
-            "-D",
-            "warnings",
-        ]))
-    })?;
+    // Clippy checks the dev profile's build directory, the archives are
+    // release builds: the two run side by side (clippy alone keeps about
+    // one core busy), and both are waited for before either's failure counts.
+    let mut clippy = cargo();
+    clippy.args([
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ]);
+    let clippy = parts.time("clippy start", || Background::start(clippy, "clippy"))?;
     // The archives before the tests: the conformance harness
     // (fmi-conformance/) and the other integration tests load
     // target/fmu/*.fmu as a master would.
-    parts.time("bundle", || bundle::bundle_cli(&[]))?;
+    let bundled = parts.time("bundle", || bundle::bundle_cli(&[]));
+    let linted = parts.time("clippy rest", || clippy.finish());
+    bundled?;
+    linted?;
     // The users' interface reference is what the archives say.
     parts.time("interface", || {
         interface::interface_cli(&["--check".to_string()])
@@ -139,11 +145,23 @@ fn test_tier(
         // build; with the workspace's features, so no dependency is
         // compiled again.
         parts.time("runner", || {
-            run(cargo().args(["build", "--workspace", "--bin", "flexjoint-cosim"]))
+            run(cargo().args([
+                "build",
+                "--workspace",
+                "--bin",
+                "flexjoint-cosim",
+                "--bin",
+                "arm-families",
+            ]))
         })?;
     } else {
         parts.time("test build", || {
             run(cargo().args(["test", "--workspace", "--no-run"]))
+        })?;
+        // The family generator pytest writes robot files with (no
+        // integration test of its crate builds it).
+        parts.time("arm-families", || {
+            run(cargo().args(["build", "--workspace", "--bin", "arm-families"]))
         })?;
     }
     let (py, venv_s) = venv
@@ -169,6 +187,13 @@ fn test_tier(
     pytest.env(
         "FLEXJOINT_RUNNER",
         root().join("target/debug/flexjoint-cosim"),
+    );
+    // The family generator, likewise the debug build above: a release
+    // build of its own would compile its dependencies again with its own
+    // features.
+    pytest.env(
+        "FLEXJOINT_ARM_FAMILIES",
+        root().join("target/debug/arm-families"),
     );
     if tier == Tier::Quick {
         pytest.args(["-m", "not slow"]);
