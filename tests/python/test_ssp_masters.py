@@ -170,8 +170,10 @@ def test_fmpys_unset_start_costs_the_arm_only_the_plants_first_torque():
     from the robot. It stands in for it with the robot at rest at its pose
     (the reference's offset, the robot file's q0), so the torque fmpy hands the plant for the second step
     (its first row, computed from the unset sample) is the native runner's at
-    t = h to 1 %, not a saturated one; what remains is the plant's zero torque
-    in the first step, which the master imposes."""
+    t = h to 1 %, not a saturated one. The plant's zero torque in the first
+    step, which the master imposes, the controller finds at its first
+    measured sample and returns in the torques after it, so the tracking
+    error over the first second is within 10 % of the native run's."""
     arm = ROOT / "target" / "ssp" / "FlexJointArm7_Loop.ssp"
     if not arm.is_file() or not RUNNER.is_file():
         pytest.fail(f"{arm} or {RUNNER} is missing: {MISSING_HINT}", pytrace=False)

@@ -480,6 +480,15 @@ pub struct Controller {
     measured: bool,
     stand_in: bool,
     stand_ins: usize,
+    /// Whether the first measured sample after stand-ins has been checked
+    /// for a first step the robot went without torque in
+    /// ([`Controller::check_zero_start`]); what is left to return of that
+    /// step's impulse per joint (N m s), and what `u` adds of it (N m).
+    zero_start_checked: bool,
+    lost_impulse: Vec<f64>,
+    impulse_pending: bool,
+    impulse_in_u: bool,
+    impulse_added: Vec<f64>,
     /// The smallest |q - q_cmd| per joint since then (INF before).
     best_error: Vec<f64>,
     /// Scratch of the estimator and of the start check.
@@ -550,6 +559,11 @@ impl Controller {
             measured: false,
             stand_in: false,
             stand_ins: 0,
+            zero_start_checked: false,
+            lost_impulse: vec![0.0; n],
+            impulse_pending: false,
+            impulse_in_u: false,
+            impulse_added: vec![0.0; n],
             best_error: vec![f64::INFINITY; n],
             est: [vec![0.0; 2 * n], vec![0.0; 2 * n], vec![0.0; 2 * n]],
             scratch: vec![0.0; 4 * n],
@@ -770,11 +784,101 @@ impl Controller {
             self.predict(x, self.previous_at, self.sampled_at);
             return;
         }
+        self.start_pose(x);
+    }
+
+    /// At rest at the built-in reference's offset with the motors where the
+    /// links are, as a plant started from a pose is.
+    fn start_pose(&self, x: &mut [f64]) {
         let n = self.p.n;
         x.fill(0.0);
         for (i, r) in self.p.refs.iter().enumerate() {
             x[i] = r.offset;
             x[2 * n + i] = r.offset;
+        }
+    }
+
+    /// At the first measured sample after stand-ins for a master's unset
+    /// connections: whether the robot went without torque in the first
+    /// step. A master that starts every connection at 0 (fmpy's
+    /// `simulate_ssp`) hands the plant 0 for its first step as it hands the
+    /// controller zeros; a master that sets the controller's output before
+    /// the plant steps does not. The measured motor velocities decide: they
+    /// are compared with the prediction from the start pose under the
+    /// torques commanded and with the same but the first step's at 0 (the
+    /// two differ by that step's impulse over the motor inertias). If the
+    /// robot went without, the history takes the 0 (later predictions start
+    /// from what the robot got) and the impulse is returned over the next
+    /// steps ([`Self::return_impulse`]). Not with estimated velocities (a
+    /// loop that estimates them may not measure them).
+    fn check_zero_start(&mut self) {
+        self.zero_start_checked = true;
+        let n = self.p.n;
+        let first_step = matches!(self.applied.front(), Some(a) if a.t == self.first_at);
+        if self.estimator.is_some() || !first_step {
+            return;
+        }
+        let mut commanded = vec![0.0; 4 * n];
+        self.start_pose(&mut commanded);
+        let mut without = commanded.clone();
+        self.predict(&mut commanded, self.first_at, self.sampled_at);
+        let u0 = std::mem::replace(&mut self.applied[0].u, vec![0.0; n]);
+        self.predict(&mut without, self.first_at, self.sampled_at);
+        let miss = |x: &[f64]| -> f64 {
+            (3 * n..4 * n)
+                .map(|k| (self.sampled[k] - x[k]).powi(2))
+                .sum()
+        };
+        if miss(&without) < miss(&commanded) {
+            let dt = self.applied[0].dt;
+            for (l, u) in self.lost_impulse.iter_mut().zip(&u0) {
+                *l = u * dt;
+            }
+            self.impulse_pending = true;
+        } else {
+            self.applied[0].u = u0;
+        }
+    }
+
+    /// Adds what is left of the impulse a first step lost
+    /// ([`Self::check_zero_start`]) to `u`, all of it over this step where
+    /// the torque limit leaves room, else up to the limit (the rest in the
+    /// steps after, until [`START_CHECK_WINDOW`] after the first sample).
+    fn return_impulse(&mut self) {
+        self.impulse_in_u = self.impulse_pending && self.h > 0.0;
+        if !self.impulse_in_u {
+            return;
+        }
+        for (((u, l), m), a) in self
+            .u
+            .iter_mut()
+            .zip(&self.lost_impulse)
+            .zip(&self.p.u_max)
+            .zip(&mut self.impulse_added)
+        {
+            let with = (*u + l / self.h).clamp(-m, *m);
+            *a = with - *u;
+            *u = with;
+        }
+    }
+
+    /// Takes what the torque just recorded returned off the impulse left
+    /// ([`Self::return_impulse`]).
+    fn impulse_returned(&mut self, h: f64) {
+        self.impulse_in_u = false;
+        let mut left = false;
+        for (l, a) in self.lost_impulse.iter_mut().zip(&self.impulse_added) {
+            // All of it when the whole was added.
+            *l = if (a * h - *l).abs() <= 1e-12 * l.abs() {
+                0.0
+            } else {
+                *l - a * h
+            };
+            left |= *l != 0.0;
+        }
+        if !left || self.time - self.first_at > START_CHECK_WINDOW {
+            self.impulse_pending = false;
+            self.lost_impulse.fill(0.0);
         }
     }
 
@@ -838,6 +942,7 @@ impl Controller {
         self.restarts += 1;
         self.consistent = false;
         self.best_error.fill(f64::INFINITY);
+        self.impulse_pending = false;
         self.take_sample();
     }
 
@@ -935,7 +1040,9 @@ impl Controller {
             &c[n..2 * n],
             &c[2 * n..],
         );
-        self.law.output(&inp, &mut self.u)
+        self.law.output(&inp, &mut self.u)?;
+        self.return_impulse();
+        Ok(())
     }
 
     /// `u`, the reference and the command for the inputs as set (feedthrough,
@@ -1056,6 +1163,8 @@ impl Controller {
                     "the measured state at t = {t} is a master's unset connections (every q within {START_JUMP} rad of 0, the reference's offset elsewhere): the controller acts on the robot at rest at that pose until a measurement arrives"
                 ));
             }
+        } else if self.stand_ins > 0 && !self.zero_start_checked {
+            self.check_zero_start();
         }
         let jumped = self.jumped();
         if jumped == Some(false) {
@@ -1084,6 +1193,9 @@ impl Controller {
             self.plan_fixed = true;
         }
         self.record_applied(t, h);
+        if self.impulse_in_u {
+            self.impulse_returned(h);
+        }
         self.previous.copy_from_slice(&self.sampled);
         self.previous_at = self.sampled_at;
         self.time = t + h;
@@ -1128,7 +1240,7 @@ fn discard_non_finite(e: crate::NonFinite) -> StepError {
 }
 
 /// Tag of a serialized controller state.
-const CONTROLLER_STATE_TAG: f64 = 2_024_101.0;
+const CONTROLLER_STATE_TAG: f64 = 2_024_102.0;
 
 /// Reads the sections of a serialized controller state, refusing short input.
 struct Sections<'a> {
@@ -1193,6 +1305,9 @@ impl Controller {
             flag(self.measured),
             flag(self.stand_in),
             self.stand_ins as f64,
+            flag(self.zero_start_checked),
+            flag(self.impulse_pending),
+            flag(self.impulse_in_u),
         ]);
         for v in [
             &self.inputs,
@@ -1204,6 +1319,8 @@ impl Controller {
             &self.reference,
             &self.command,
             &self.best_error,
+            &self.lost_impulse,
+            &self.impulse_added,
         ] {
             out.extend_from_slice(v);
         }
@@ -1247,7 +1364,7 @@ impl Controller {
                 head
             ));
         }
-        let sc = r.take(15)?;
+        let sc = r.take(18)?;
         let whole = |x: f64, max: f64| x >= 0.0 && x.fract() == 0.0 && x <= max;
         if !whole(sc[14], UNSET_SAMPLES_MAX as f64) {
             return Err(format!("controller state: {} unset samples", sc[14]));
@@ -1275,6 +1392,8 @@ impl Controller {
             n,
             3 * n,
             3 * n,
+            n,
+            n,
             n,
         ];
         let mut parts = Vec::with_capacity(sizes.len());
@@ -1340,6 +1459,9 @@ impl Controller {
         c.measured = sc[12] != 0.0;
         c.stand_in = sc[13] != 0.0;
         c.stand_ins = sc[14] as usize;
+        c.zero_start_checked = sc[15] != 0.0;
+        c.impulse_pending = sc[16] != 0.0;
+        c.impulse_in_u = sc[17] != 0.0;
         c.sample = if sc[10] < 0.0 {
             Sample::Clean
         } else {
@@ -1357,11 +1479,21 @@ impl Controller {
             &mut c.reference,
             &mut c.command,
             &mut c.best_error,
+            &mut c.lost_impulse,
+            &mut c.impulse_added,
         ]
         .into_iter()
         .zip(parts)
         {
             dst.copy_from_slice(src);
+        }
+        if !c
+            .lost_impulse
+            .iter()
+            .chain(&c.impulse_added)
+            .all(|x| x.is_finite())
+        {
+            return Err("controller state: the impulse to return is not finite".into());
         }
         c.plan = match plan_state {
             Some((t0, x)) if c.shaping => Some(

@@ -207,6 +207,66 @@ fn a_masters_unset_first_samples_are_replaced_by_the_robot_at_its_start() {
     }
 }
 
+/// A Jacobi loop (each side steps on the other's outputs of the step
+/// before) of the single link from rest at 0.3 rad, 0.6 s. `unset`: its
+/// connections start at 0, so the controller's first sample is zeros (else
+/// the robot's). `first` is the torque the plant gets in its first step
+/// (None: the controller's, as a master that sets it before the plant
+/// steps; Some(v): v, as fmpy's 0). The controller's torque after each step.
+fn zero_start_loop(law: LawKind, unset: bool, first: Option<f64>) -> Vec<f64> {
+    let h = 1e-3;
+    let mut c = controller_from(0.3, law);
+    let mut x = [0.3, 0.0, 0.3, 0.0];
+    let mut us = Vec::new();
+    let mut u_plant = 0.0;
+    for k in 0..600 {
+        let t = k as f64 * h;
+        c.set_inputs(&if k == 0 && unset {
+            [0.0; 7]
+        } else {
+            inputs_of(&x)
+        });
+        if k == 0 {
+            u_plant = first.unwrap_or(c.u()[0]);
+        }
+        c.step(t, h).unwrap();
+        plant_step(&mut x, u_plant, h);
+        u_plant = c.u()[0];
+        us.push(u_plant);
+    }
+    us
+}
+
+#[test]
+fn a_first_step_the_robot_went_without_torque_is_returned_in_the_next() {
+    for law in [LawKind::Sp, LawKind::Composite] {
+        let u0 = controller_from(0.3, law).u()[0];
+        assert!(u0.abs() > 1.0, "{law:?}: a start that needs torque: {u0}");
+        let given = zero_start_loop(law, true, None);
+        let lost = zero_start_loop(law, true, Some(0.0));
+        // Delivered: nothing returned, the loop of a first sample that was the robot's.
+        let measured = zero_start_loop(law, false, None);
+        assert!(
+            given
+                .iter()
+                .zip(&measured)
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
+            "{law:?}"
+        );
+        // Lost: the first step's impulse (u0 h) comes back within 0.1 s,
+        // all at once where the limit leaves room (the composite), else as
+        // the plan leaves the limit (the real-loop law's planned start is
+        // at u_max); besides it, the law's own answer to the motor's missing
+        // momentum is a few per cent.
+        let returned: f64 = (1..=100).map(|k| lost[k] - given[k]).sum();
+        assert!(
+            (returned - u0).abs() < 0.05 * u0.abs(),
+            "{law:?}: returned {returned}, lost {u0}"
+        );
+        assert!(lost.iter().all(|u| u.abs() <= 50.0), "{law:?}: past u_max");
+    }
+}
+
 #[test]
 fn a_robot_that_does_stand_at_zero_away_from_its_reference_restarts_the_controller() {
     // Taken for unset connections for its first samples, then restarted from.
