@@ -9,12 +9,16 @@ FlexJointArm7's file has none, so the plant is given the published values
 of Gaz et al. for the Franka Emika Panda, the harness's
 `studies::families::FLEXJOINTARM7_COULOMB`).
 
-The worst joint's steady-state MSE (2-10 s) equals the in-process family
-harness's Jacobi run (`studies::families`, the presets' table of
-docs/robots.md) within 1 %, and stays within the acceptance's bounds
+fmpy's run is the in-process family harness's Jacobi run (`studies::families`,
+the presets' table of docs/robots.md) to rounding while both are the same
+loop: the worst joint's MSE over 1-2 s agrees to 1e-6. Later a last-bit
+difference flips an encoder level in one run and not the other, and from
+there the two are two runs of the same noisy loop (on FlexJointArm7 the
+torques agree to 1e-11 at 1 s and 1e-10 at 3 s, and differ by 0.3 N m at 6 s),
+so the steady-state MSE (2-10 s) is checked against the acceptance's bounds
 (RNN-DSC 1e-5, composite 1e-4; x3 with the unknown payload) where the
-harness does: FlexJointPlant3 with 2 kg unknown is not (a 2 kg mass at the
-tip of a 0.3 kg link): the RNN-DSC's row asserts the agreement, the
+harness meets them: FlexJointPlant3 with 2 kg unknown does not (a 2 kg mass
+at the tip of a 0.3 kg link): the RNN-DSC's row asserts the agreement, the
 composite's that the loop is reported lost (fmi2Discard), as the harness
 loses it.
 """
@@ -62,15 +66,20 @@ def coulomb(robot: str) -> dict[str, float]:
 
 SCENARIOS = {"nominal": lambda robot: {}, "2 kg unknown": unknown_payload, "Coulomb": coulomb}
 
-# (robot, joints, controller) -> {scenario: the harness's worst-joint MSE}
-# from `target/release/families --files robots/arm7.toml,robots/three-link-coulomb.toml
-# --order jacobi [--payload 2 | --coulomb]`.
+# (robot, joints, controller) -> {scenario: the harness's worst-joint MSE over
+# 1-2 s} from `target/release/families --files
+# robots/arm7.toml,robots/three-link-coulomb.toml --order jacobi --early
+# [--payload 2 | --coulomb]` (its "early" figure).
 HARNESS = {
-    ("FlexJointArm7", 7, "RnnDsc"): {"nominal": 1.71e-8, "2 kg unknown": 4.61e-7, "Coulomb": 6.45e-8},
-    ("FlexJointArm7", 7, "Composite"): {"nominal": 3.54e-8, "2 kg unknown": 2.59e-6, "Coulomb": 2.44e-7},
-    ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 8.05e-7, "2 kg unknown": 5.95e-2, "Coulomb": 7.66e-7},
+    ("FlexJointArm7", 7, "RnnDsc"): {"nominal": 2.163059237e-7, "2 kg unknown": 2.226023213e-6,
+                                     "Coulomb": 2.312581331e-7},
+    ("FlexJointArm7", 7, "Composite"): {"nominal": 4.210113955e-8, "2 kg unknown": 4.010386772e-6,
+                                        "Coulomb": 1.293853840e-7},
+    ("FlexJointPlant3", 3, "RnnDsc"): {"nominal": 3.984592518e-6, "2 kg unknown": 5.496295754e-2,
+                                       "Coulomb": 3.975583959e-6},
     # None: the harness loses the loop (at 2.87 s, joint 3).
-    ("FlexJointPlant3", 3, "Composite"): {"nominal": 8.25e-7, "2 kg unknown": None, "Coulomb": 7.92e-7},
+    ("FlexJointPlant3", 3, "Composite"): {"nominal": 2.686059187e-6, "2 kg unknown": None,
+                                          "Coulomb": 2.664744814e-6},
 }
 BOUND = {"RnnDsc": 1e-5, "Composite": 1e-4}
 OUTSIDE = {("FlexJointPlant3", "2 kg unknown")}
@@ -96,13 +105,19 @@ def test_robot_loop_behind_sensors_tracks_through_fmpy(key, scenario, capfd):
         assert "the loop is lost: |q[3] - q_cmd[3]|" in capfd.readouterr().out
         return
     r = simulate_ssp(str(path), stop_time=10.0, step_size=1e-3, parameter_set=parameters)
-    t = r["time"]
-    steady = (t >= 2.0) & (t < 10.0)
-    mse = [float(np.mean((r[f"plant.q[{i}]"][steady] - r[f"controller.q_d[{i}]"][steady]) ** 2))
-           for i in range(1, n + 1)]
-    worst = max(mse)
+
+    def worst_over(k0: int, k1: int) -> tuple[float, list[float]]:
+        # fmpy's row j holds the outputs after the step from t_j: the
+        # harness's samples k0..k1 (t_k) are its rows k0 - 1..k1 - 1.
+        rows = slice(k0 - 1, k1 - 1)
+        mse = [float(np.mean((r[f"plant.q[{i}]"][rows] - r[f"controller.q_d[{i}]"][rows]) ** 2))
+               for i in range(1, n + 1)]
+        return max(mse), mse
+
+    early, _ = worst_over(1000, 2000)
+    assert abs(early / harness - 1.0) < 1e-6, (system, scenario, early, harness)
+    worst, mse = worst_over(2000, 10000)
     assert np.isfinite(worst), (system, scenario, mse)
-    assert abs(worst / harness - 1.0) < 0.01, (system, scenario, worst, harness)
     if (robot, scenario) not in OUTSIDE:
         limit = BOUND[controller] * (3.0 if scenario == "2 kg unknown" else 1.0)
         assert worst <= limit, (system, scenario, mse)

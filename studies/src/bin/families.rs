@@ -14,6 +14,10 @@
 //!       [--preset-files A.toml]  planar files as presets (RnnDscController2's defaults)
 //!       [--set rnn:NAME=V] [--set composite:NAME=V] [--scale rnn:NAME=F]
 //!       [--rule NAME=V]       a constant of flexjoint_control::Rule
+//!       [--early]             also the worst joint's MSE over 1-2 s to ten digits (where
+//!                             another master's run of the same loop is still the same to
+//!                             rounding: an encoder level flipped by a last-bit difference
+//!                             parts two runs later)
 
 use arm_families::{Family, PlanarFamily};
 use flexjoint_control::{DefaultValue, Severity};
@@ -35,6 +39,7 @@ struct Args {
     joints: bool,
     design: bool,
     trace: bool,
+    early: bool,
     survey: bool,
     md: Option<String>,
     limit_factor: f64,
@@ -58,6 +63,7 @@ fn parse() -> Result<Args, String> {
         joints: false,
         design: false,
         trace: false,
+        early: false,
         survey: false,
         md: None,
         limit_factor: 1.0,
@@ -107,6 +113,7 @@ fn parse() -> Result<Args, String> {
             }
             "--design" => a.design = true,
             "--trace" => a.trace = true,
+            "--early" => a.early = true,
             "--survey" => a.survey = true,
             "--md" => a.md = Some(v()?),
             "--limit-factor" => a.limit_factor = num(v()?)?,
@@ -309,6 +316,9 @@ fn main() {
                             o.u_ratio(),
                             o.run.ripple(0.02, 1.0)
                         );
+                        if a.early && o.completed() {
+                            line += &format!(" early {:.9e}", o.run.worst_mse(1.0, 2.0));
+                        }
                         if let Some((t, m)) = &o.run.stopped {
                             line += &format!(" LOST at {t:.3}: {}", &m[..m.len().min(90)]);
                         }
