@@ -246,13 +246,8 @@ fn a_first_step_the_robot_went_without_torque_is_returned_in_the_next() {
         let lost = zero_start_loop(law, true, Some(0.0));
         // Delivered: nothing returned, the loop of a first sample that was the robot's.
         let measured = zero_start_loop(law, false, None);
-        assert!(
-            given
-                .iter()
-                .zip(&measured)
-                .all(|(a, b)| a.to_bits() == b.to_bits()),
-            "{law:?}"
-        );
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&given), bits(&measured), "{law:?}");
         // Lost: the first step's impulse (u0 h) comes back within 0.1 s,
         // all at once where the limit leaves room (the composite), else as
         // the plan leaves the limit (the real-loop law's planned start is
