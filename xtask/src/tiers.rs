@@ -141,29 +141,25 @@ fn test_tier(
         parts.time("unit tests", || {
             run(cargo().args(["test", "--workspace", "--lib", "--bins"]))
         })?;
-        // The runner pytest drives (below), which the unit tests do not
-        // build; with the workspace's features, so no dependency is
-        // compiled again.
-        parts.time("runner", || {
-            run(cargo().args([
-                "build",
-                "--workspace",
-                "--bin",
-                "flexjoint-cosim",
-                "--bin",
-                "arm-families",
-            ]))
-        })?;
     } else {
         parts.time("test build", || {
             run(cargo().args(["test", "--workspace", "--no-run"]))
         })?;
-        // The family generator pytest writes robot files with (no
-        // integration test of its crate builds it).
-        parts.time("arm-families", || {
-            run(cargo().args(["build", "--workspace", "--bin", "arm-families"]))
-        })?;
     }
+    // The binaries pytest drives (below): the runner (built by the
+    // integration tests in the default tier, not by the unit tests) and the
+    // family generator (built by neither); with the workspace's features, so
+    // no dependency is compiled again.
+    parts.time("runner and arm-families", || {
+        run(cargo().args([
+            "build",
+            "--workspace",
+            "--bin",
+            "flexjoint-cosim",
+            "--bin",
+            "arm-families",
+        ]))
+    })?;
     let (py, venv_s) = venv
         .join()
         .map_err(|_| "the venv set-up panicked".to_string())??;

@@ -202,8 +202,11 @@ impl RecurrentNet {
         for (o, &c) in self.o1.iter_mut().zip(chi) {
             *o = sigmoid(c);
         }
-        let (omega, rest) = self.theta.split_at(self.n_out * self.n_hidden);
-        let (vartheta, alpha) = rest.split_at(self.n_hidden * self.n_in);
+        let (omega, vartheta, alpha) = (
+            &self.theta[self.omega_range()],
+            &self.theta[self.vartheta_range()],
+            &self.theta[self.alpha_range()],
+        );
         for (((o2, row), &a), &prev) in self
             .o2
             .iter_mut()
